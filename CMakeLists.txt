@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(PostureLab VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Workbench for curve-constrained hyper-redundant manipulators")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings are errors in CI (CI=true in the environment) or when asked for.
+set(_werror_default OFF)
+if("$ENV{CI}" STREQUAL "true")
+  set(_werror_default ON)
+endif()
+option(POSTURELAB_WERROR "Treat compiler warnings as errors" ${_werror_default})
+option(POSTURELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POSTURELAB_BUILD_GUI "Build the Qt workbench" ON)
+option(POSTURELAB_BUILD_TESTS "Build the tests" ON)
+option(POSTURELAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+add_library(posturelab_warnings INTERFACE)
+target_compile_options(posturelab_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${POSTURELAB_WERROR}>:-Werror>)
+if(POSTURELAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(box2d 2.4 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(engine)
+if(POSTURELAB_BUILD_GUI)
+  set(CMAKE_AUTOMOC ON)
+  set(CMAKE_AUTORCC ON)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Test PrintSupport)
+  find_package(QCustomPlotQt6 REQUIRED)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(app)
+
+if(POSTURELAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,21 @@
+# posturelab-cli: the headless front (kinematics, runs, validation). No Qt.
+file(GLOB POSTURELAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/cli_main\\.cpp$")
+add_library(posturelab_cli_lib STATIC ${POSTURELAB_CLI_SOURCES})
+target_include_directories(posturelab_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(posturelab_cli_lib PUBLIC posturelab_engine PRIVATE posturelab_warnings)
+add_executable(posturelab-cli cli/cli_main.cpp)
+target_link_libraries(posturelab-cli PRIVATE posturelab_cli_lib posturelab_warnings)
+
+if(POSTURELAB_BUILD_GUI)
+  # posturelab: the workbench. Everything but main() lives in a library the GUI tests link.
+  file(GLOB POSTURELAB_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+  list(FILTER POSTURELAB_GUI_SOURCES EXCLUDE REGEX ".*/gui_main\\.cpp$")
+  add_library(posturelab_gui_lib STATIC ${POSTURELAB_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/posturelab.qrc)
+  target_include_directories(posturelab_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(posturelab_gui_lib PUBLIC
+    POSTURELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes" POSTURELAB_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PRIVATE posturelab_warnings)
+  add_executable(posturelab gui/gui_main.cpp)
+  target_link_libraries(posturelab PRIVATE posturelab_gui_lib posturelab_warnings)
+endif()

@@ -1,0 +1,59 @@
+#include "app/cli/cli.hpp"
+
+#include <functional>
+#include <ostream>
+
+namespace posturelab::cli {
+namespace {
+
+struct Subcommand {
+  const char* name;
+  const char* usage;
+  const char* summary;
+  std::function<int(const std::vector<std::string>&, std::ostream&, std::ostream&)> run;
+};
+
+const std::vector<Subcommand>& subcommands() {
+  static const std::vector<Subcommand> table = {
+      {"ik", "ik --links N --link-length L --x X --y Y --alpha0 A [--branch +|-] [--exact-tip]",
+       "inverse kinematics of the serpenoid arm (paper eq. 5, 6); JSON on stdout", commandIk},
+      {"fk", "fk --links N --link-length L --posture A1 A2 ALPHA0",
+       "forward kinematics of a posture: joint angles, joint positions, tip; JSON on stdout",
+       commandFk},
+  };
+  return table;
+}
+
+void printHelp(std::ostream& out) {
+  out << "posturelab-cli — headless front of PostureLab (curve-constrained hyper-redundant arms)\n\n"
+         "usage: posturelab-cli <command> [options]\n\ncommands:\n";
+  for (const auto& command : subcommands())
+    out << "  " << command.usage << "\n      " << command.summary << "\n";
+  out << "\nLengths are in metres, angles in radians. Exit status: 0 ok, 1 no answer "
+         "(unreachable target, diverged run), 2 bad input.\n"
+         "posturelab-cli <command> --help shows the usage of one command.\n";
+}
+
+}  // namespace
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty() || args.front() == "--help" || args.front() == "-h" || args.front() == "help") {
+    printHelp(args.empty() ? err : out);
+    return args.empty() ? kExitBadInput : kExitOk;
+  }
+  for (const auto& command : subcommands()) {
+    if (args.front() != command.name) continue;
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    for (const auto& word : rest) {
+      if (word == "--help" || word == "-h") {
+        out << "usage: posturelab-cli " << command.usage << "\n  " << command.summary << "\n";
+        return kExitOk;
+      }
+    }
+    return command.run(rest, out, err);
+  }
+  err << "posturelab-cli: unknown command '" << args.front() << "' (try --help)\n";
+  return kExitBadInput;
+}
+
+}  // namespace posturelab::cli

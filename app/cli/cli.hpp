@@ -1,0 +1,26 @@
+#pragma once
+/// @file
+/// posturelab-cli: the headless front. Each subcommand lives in its own command_*.cpp.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace posturelab::cli {
+
+/// Exit codes shared by every subcommand.
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFailure = 1,   ///< the input was well formed but the answer is "no" (unreachable, diverged)
+  kExitBadInput = 2,  ///< bad arguments or an invalid file
+};
+
+/// Runs `posturelab-cli <args…>` (args exclude the program name); writes results to `out`
+/// and one-line reasons to `err`; returns the process exit code.
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// Subcommands: the words after the subcommand name.
+int commandIk(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int commandFk(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+}  // namespace posturelab::cli

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of PostureLab from Debian 12's archive.
+# Idempotent: when everything is present it prints nothing and exits 0.
+# Runs as root; uses sudo only when not root.
+set -euo pipefail
+
+packages=(
+  # build tools
+  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
+  # engine
+  libeigen3-dev libboost-dev libbox2d-dev nlohmann-json3-dev
+  # GUI
+  qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-svg-dev
+  libqcustomplot-dev libgl-dev
+  # tests and benchmarks
+  libmujoco-dev libqhull-dev libgtest-dev libbenchmark-dev
+  # headless GUI runs, screenshots
+  xvfb xauth imagemagick
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -eq 0 ]; then sudo=(); else sudo=(sudo); fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${sudo[@]}" apt-get update -qq
+"${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done"

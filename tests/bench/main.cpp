@@ -1,0 +1,4 @@
+// posturelab-bench: every benchmark case registers itself in its own file of this folder.
+#include <benchmark/benchmark.h>
+
+BENCHMARK_MAIN();
