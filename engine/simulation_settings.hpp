@@ -1,0 +1,76 @@
+#pragma once
+/// @file
+/// The choices a scene makes about how it is run: controller, gains, time scaling,
+/// integrator, plant. Names are the scene file's and the CLI's (DESIGN.md section 4).
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace posturelab {
+
+/// Which control law produces the joint torques.
+enum class ControllerType {
+  Feedforward,     ///< τ = τ_ff + Kv(q̇_d − q̇) + Kp(q_d − q), paper (15)
+  Pd,              ///< τ = Kv(q̇_d − q̇) + Kp(q_d − q)
+  OpenLoop,        ///< τ = τ_ff
+  ComputedTorque,  ///< τ = M(q)(q̈_d + Kv ė + Kp e) + c + g
+};
+
+/// How the plant state is advanced over one step with the torque held.
+enum class IntegratorType {
+  Euler,              ///< explicit Euler, the paper's
+  SemiImplicitEuler,  ///< velocity first, then position with the new velocity
+  Rk4,                ///< classic fourth-order Runge–Kutta
+};
+
+/// What is being controlled.
+enum class PlantType {
+  Rigid,  ///< the exact rigid-body dynamics (RNEA/ABA)
+  Box2d,  ///< Box2D bodies and revolute joints, with real contacts
+};
+
+/// The time scaling z(t), z: 0 → 1 over the duration.
+enum class TimingProfile {
+  BangBang,     ///< z̈ = +4/T² then −4/T², the paper's
+  Trapezoidal,  ///< accelerate, cruise, decelerate
+  Quintic,      ///< z = 10τ³ − 15τ⁴ + 6τ⁵, τ = t/T: zero velocity and acceleration at both ends
+};
+
+/// How the posture path η(z) passes through its waypoints.
+enum class PathInterpolation {
+  CubicSpline,  ///< C² natural cubic spline, exact η′ and η″
+  Linear,       ///< piecewise linear: η″ has impulses at the corners, so τ_ff jumps there
+};
+
+/// The scene file's names: "feedforward", "pd", "open-loop", "computed-torque", …
+std::string_view toString(ControllerType value);
+std::string_view toString(IntegratorType value);
+std::string_view toString(PlantType value);
+std::string_view toString(TimingProfile value);
+std::string_view toString(PathInterpolation value);
+std::optional<ControllerType> controllerTypeFromString(std::string_view name);
+std::optional<IntegratorType> integratorTypeFromString(std::string_view name);
+std::optional<PlantType> plantTypeFromString(std::string_view name);
+std::optional<TimingProfile> timingProfileFromString(std::string_view name);
+std::optional<PathInterpolation> pathInterpolationFromString(std::string_view name);
+
+/// Controller choice and gains. Gains are per joint (size n) once resolved for an arm.
+struct ControllerSettings {
+  ControllerType type = ControllerType::Feedforward;
+  Eigen::VectorXd kp;  ///< position gains [N·m/rad], size n (paper: 4.0 each)
+  Eigen::VectorXd kv;  ///< velocity gains [N·m·s/rad], size n (paper: 0.02 each)
+};
+
+/// Time stepping and plant.
+struct StepSettings {
+  double duration = 8.0;  ///< motion time T [s] (paper: 8)
+  double dt = 0.005;      ///< control step [s] (paper: 5 ms)
+  IntegratorType integrator = IntegratorType::Euler;
+  PlantType plant = PlantType::Rigid;
+  int substeps = 1;       ///< plant steps per control step, torque held (≥ 1)
+};
+
+}  // namespace posturelab
