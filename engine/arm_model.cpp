@@ -51,6 +51,9 @@ Result<ArmModel> ArmModel::create(const ArmDefinition& definition) {
     model.inertia_[i] = inertia;
     model.friction_[i] = link.friction;
   }
+  // Parallel axis: I_joint = I_com + m·c²; first moment m·c.
+  model.jointInertia_ = model.inertia_.array() + model.mass_.array() * model.com_.array().square();
+  model.firstMoment_ = model.mass_.array() * model.com_.array();
   return model;
 }
 

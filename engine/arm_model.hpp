@@ -46,10 +46,15 @@ class ArmModel {
   const Eigen::VectorXd& frictions() const { return friction_; } ///< b_i [N·m·s/rad]
   double gravity() const { return gravity_; }                    ///< g along −y [m/s²]
   double totalLength() const { return length_.sum(); }           ///< ℓ [m]
+  /// I_i + m_i·c_i², inertia of link i about its joint [kg·m²] (derived, for the dynamics).
+  const Eigen::VectorXd& jointInertias() const { return jointInertia_; }
+  /// m_i·c_i, first moment of mass of link i about its joint [kg·m] (derived, for the dynamics).
+  const Eigen::VectorXd& firstMoments() const { return firstMoment_; }
 
  private:
   ArmModel() = default;
   Eigen::VectorXd length_, mass_, com_, inertia_, friction_;
+  Eigen::VectorXd jointInertia_, firstMoment_;
   double gravity_ = 0.0;
 };
 
