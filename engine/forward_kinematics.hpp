@@ -23,4 +23,8 @@ Eigen::Vector2d tipPosition(const Eigen::Ref<const Eigen::VectorXd>& linkLengths
 Eigen::Matrix2Xd tipJacobian(const Eigen::Ref<const Eigen::VectorXd>& linkLengths,
                              const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// Same, into a preallocated 2×n matrix (no allocation), O(n) [m/rad].
+void tipJacobian(const Eigen::Ref<const Eigen::VectorXd>& linkLengths,
+                 const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::Ref<Eigen::Matrix2Xd> jacobian);
+
 }  // namespace posturelab

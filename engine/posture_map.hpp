@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "engine/posture.hpp"
+#include "engine/result.hpp"
 
 namespace posturelab {
 
@@ -19,6 +20,10 @@ class PostureMap {
   PostureMap(int links, double linkLength);
   /// Per-link lengths [m], all > 0, size n ≥ 1.
   explicit PostureMap(const Eigen::VectorXd& linkLengths);
+  /// Validating factories: fail naming the link (1-based) whose length is not positive and
+  /// finite, or a link count below 1. (The constructors assume valid input.)
+  static Result<PostureMap> create(int links, double linkLength);
+  static Result<PostureMap> create(const Eigen::VectorXd& linkLengths);
 
   int links() const { return static_cast<int>(jacobian_.rows()); }
   /// Curve length ℓ = Σ L_i [m].

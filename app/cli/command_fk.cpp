@@ -1,12 +1,51 @@
-#include "app/cli/cli.hpp"
-
 #include <ostream>
 
-namespace posturelab::cli {
+#include "app/cli/arguments.hpp"
+#include "app/cli/cli.hpp"
+#include "app/cli/json_output.hpp"
+#include "engine/forward_kinematics.hpp"
+#include "engine/posture_map.hpp"
+#include "engine/serpenoid_curve.hpp"
 
-int commandFk(const std::vector<std::string>&, std::ostream&, std::ostream& err) {
-  err << "posturelab-cli fk: not built yet\n";
-  return kExitFailure;
+namespace posturelab::cli {
+namespace {
+
+constexpr long long kMaxLinks = 100000;
+
+int badInput(std::ostream& err, const std::string& reason) {
+  err << "posturelab-cli fk: " << reason << "\n";
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int commandFk(const std::vector<std::string>& words, std::ostream& out, std::ostream& err) {
+  const auto args = Arguments::parse(words, {{"--links", 1}, {"--link-length", 1}, {"--posture", 3}});
+  if (!args) return badInput(err, args.error());
+  if (!args->positional().empty()) return badInput(err, "unexpected argument '" + args->positional().front() + "'");
+  const auto links = args->integer("--links", 1, kMaxLinks);
+  if (!links) return badInput(err, links.error());
+  const auto linkLength = args->number("--link-length");
+  if (!linkLength) return badInput(err, linkLength.error());
+  if (*linkLength <= 0.0) return badInput(err, "--link-length: must be positive, got " + args->values("--link-length").front());
+  Posture lambda;
+  for (int k = 0; k < 3; ++k) {
+    const auto value = args->number("--posture", static_cast<std::size_t>(k));
+    if (!value) return badInput(err, value.error());
+    lambda[k] = *value;
+  }
+
+  const PostureMap map(static_cast<int>(*links), *linkLength);
+  const Eigen::VectorXd q = map.jointAngles(lambda);
+  Eigen::Matrix2Xd joints;
+  jointPositions(map.linkLengths(), q, Eigen::Vector2d::Zero(), joints);
+  nlohmann::json document;
+  document["q"] = vectorJson(q);
+  document["joints"] = pointsJson(joints);
+  document["tip"] = pointJson(joints.col(joints.cols() - 1));
+  document["curve_end"] = pointJson(serpenoidEndPoint(lambda, map.curveLength()));
+  printJson(out, document);
+  return kExitOk;
 }
 
 }  // namespace posturelab::cli

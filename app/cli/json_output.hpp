@@ -1,0 +1,22 @@
+#pragma once
+/// @file
+/// JSON building blocks of posturelab-cli's kinematics output (nlohmann-json, shortest
+/// round-trip representation of every double: no precision is lost).
+
+#include <iosfwd>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+
+namespace posturelab::cli {
+
+/// [x, y] of a point [m].
+nlohmann::json pointJson(const Eigen::Vector2d& point);
+/// [v_0, …, v_{n−1}] of a vector.
+nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& values);
+/// [[x, y], …] of the columns of a 2×m matrix of points [m].
+nlohmann::json pointsJson(const Eigen::Ref<const Eigen::Matrix2Xd>& points);
+/// Writes `document` on one line followed by a newline.
+void printJson(std::ostream& out, const nlohmann::json& document);
+
+}  // namespace posturelab::cli
