@@ -1,0 +1,120 @@
+#pragma once
+/// @file
+/// The posture space λ = (a1, a2, α0) as three linked 2-D projections (paper Fig. 3a / 4):
+/// a1–a2 (large, with the obstacle map of one α0 slice), a1–α0 below it (shares the a1 axis)
+/// and α0–a2 to its right (shares the a2 axis). Shows the path η(z), the waypoints, and the
+/// desired and actual postures at the playback time. Editing only *emits intents*.
+
+#include <QString>
+#include <QVector>
+#include <QWidget>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "engine/posture.hpp"
+
+class QCustomPlot;
+
+namespace posturelab::widgets {
+
+/// State of one cell of the posture-space obstacle map.
+enum class PostureCellState : std::uint8_t {
+  Free = 0,              ///< the arm at this posture touches nothing
+  Obstacle = 1,          ///< the arm overlaps an obstacle
+  SelfIntersecting = 2,  ///< the arm crosses itself
+  Unknown = 3,           ///< not computed (drawn transparent)
+};
+
+/// One α0 slice of the posture-space obstacle map: a regular grid over (a1, a2).
+struct PostureSliceGrid {
+  int width = 0;          ///< cells along a1, ≥ 1
+  int height = 0;         ///< cells along a2, ≥ 1
+  double a1Min = 0.0;     ///< a1 of the first cell centre [rad]
+  double a1Max = 0.0;     ///< a1 of the last cell centre [rad]
+  double a2Min = 0.0;     ///< a2 of the first cell centre [rad]
+  double a2Max = 0.0;     ///< a2 of the last cell centre [rad]
+  double alpha0 = 0.0;    ///< the slice's α0 [rad]
+  /// Row-major, size width·height: cells[j·width + i] is the cell at (a1_i, a2_j).
+  std::vector<PostureCellState> cells;
+};
+
+/// Three linked QCustomPlot panels of the posture space.
+///
+/// Mouse and keys:
+/// - left drag of a waypoint marker: move it within that panel's two coordinates
+///   → waypointDragged(k, before, after, finished, dragId); click selects → waypointSelected(k).
+/// - double-click on empty space: waypointInsertRequested(index, posture) with the
+///   posture at the click (third coordinate taken from the nearest point of the path) and the
+///   index where it falls along the path.
+/// - Delete / Backspace: waypointRemoveRequested(selected).
+/// - context menu on a waypoint: "Move earlier" / "Move later" → waypointMoveRequested(from, to),
+///   "Delete waypoint" → waypointRemoveRequested.
+/// - wheel / drag on empty space: zoom / pan (linked axes follow); double-click a panel's
+///   corner legend or call resetView() to fit.
+class PostureSpaceView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PostureSpaceView(QWidget* parent = nullptr);
+  ~PostureSpaceView() override;
+
+  // ---- data to show (none of these emits a signal) ----
+
+  /// The path's waypoints in order [rad].
+  void setWaypoints(const std::vector<Posture>& waypoints);
+  /// The path η(z) sampled densely from z = 0 to 1 [rad] (a polyline in each panel).
+  void setPath(const std::vector<Posture>& samples);
+  /// The desired posture η(z_d) and the actual posture Jλ⁺·q at the playback time [rad].
+  void setPlaybackPostures(const Posture& desired, const Posture& actual);
+  /// Hides or shows the two playback markers (hidden until setPlaybackPostures is called).
+  void setPlaybackMarkersVisible(bool visible);
+  /// The obstacle map of one α0 slice, drawn under the a1–a2 panel; the slice's α0 is marked
+  /// by a dashed line in the two α0 panels. An empty grid (width or height 0) removes the map.
+  void setObstacleMap(const PostureSliceGrid& grid);
+  /// Selects waypoint k (−1: none) without emitting waypointSelected.
+  void setSelectedWaypoint(int k);
+
+  int selectedWaypoint() const { return selected_; }
+  const std::vector<Posture>& waypoints() const { return waypoints_; }
+
+  /// Panels, for tests and for export: 0 = a1–a2, 1 = a1–α0, 2 = α0–a2.
+  enum Panel : int { kPanelA1A2 = 0, kPanelA1Alpha0 = 1, kPanelAlpha0A2 = 2 };
+  /// Widget pixel of posture λ in `panel` (the widget's own coordinates).
+  QPointF pixelOf(const Posture& lambda, Panel panel) const;
+  /// The underlying plot (e.g. to savePng it).
+  QCustomPlot* plot() const { return plot_; }
+
+  QSize sizeHint() const override { return {520, 520}; }
+
+ public slots:
+  /// Fits all axes to the waypoints, the path and the map, keeping a1 and a2 linked.
+  void resetView();
+
+ signals:
+  /// The user clicked waypoint k (−1: clicked empty space).
+  void waypointSelected(int k);
+  /// The user drags waypoint k. `before` is the waypoint when the drag started (the same in
+  /// every emission of one drag), `after` where the user wants it now [rad]. finished = true
+  /// once on release; emissions with the same dragId belong to one drag (one undo step).
+  void waypointDragged(int k, const posturelab::Posture& before,
+                       const posturelab::Posture& after, bool finished, int dragId);
+  /// Insert `posture` as the new waypoint number `index` (0 ≤ index ≤ count).
+  void waypointInsertRequested(int index, const posturelab::Posture& posture);
+  /// Remove waypoint k.
+  void waypointRemoveRequested(int k);
+  /// Move waypoint `from` to position `to` (the others keep their order).
+  void waypointMoveRequested(int from, int to);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  struct Impl;
+  QCustomPlot* plot_ = nullptr;
+  std::unique_ptr<Impl> impl_;
+  std::vector<Posture> waypoints_;
+  int selected_ = -1;
+};
+
+}  // namespace posturelab::widgets

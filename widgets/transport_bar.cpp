@@ -1,0 +1,139 @@
+#include "widgets/transport_bar.hpp"
+
+#include <QAction>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSlider>
+#include <QStyle>
+#include <QToolButton>
+
+#include <algorithm>
+#include <cmath>
+
+namespace posturelab::widgets {
+
+namespace {
+
+QToolButton* makeButton(QAction* action, QWidget* parent) {
+  auto* button = new QToolButton(parent);
+  button->setDefaultAction(action);
+  button->setAutoRaise(true);
+  button->setIconSize(QSize(20, 20));
+  return button;
+}
+
+QAction* makeAction(QWidget* owner, QStyle::StandardPixmap icon, const QString& text,
+                    const QKeySequence& key) {
+  auto* action = new QAction(owner->style()->standardIcon(icon), text, owner);
+  action->setShortcut(key);
+  action->setShortcutContext(Qt::WindowShortcut);
+  action->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
+  owner->addAction(action);
+  return action;
+}
+
+}  // namespace
+
+TransportBar::TransportBar(QWidget* parent) : QWidget(parent) {
+  playAction_ = makeAction(this, QStyle::SP_MediaPlay, tr("Play"), QKeySequence(Qt::Key_Space));
+  stepBackAction_ =
+      makeAction(this, QStyle::SP_MediaSeekBackward, tr("Step back"), QKeySequence(Qt::Key_Left));
+  stepForwardAction_ = makeAction(this, QStyle::SP_MediaSeekForward, tr("Step forward"),
+                                  QKeySequence(Qt::Key_Right));
+  resetAction_ =
+      makeAction(this, QStyle::SP_MediaSkipBackward, tr("Reset to t = 0"), QKeySequence(Qt::Key_Home));
+
+  connect(playAction_, &QAction::triggered, this, &TransportBar::playPauseRequested);
+  connect(stepBackAction_, &QAction::triggered, this, &TransportBar::stepBackwardRequested);
+  connect(stepForwardAction_, &QAction::triggered, this, &TransportBar::stepForwardRequested);
+  connect(resetAction_, &QAction::triggered, this, &TransportBar::resetRequested);
+
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(6, 2, 6, 2);
+  layout->setSpacing(4);
+  layout->addWidget(makeButton(resetAction_, this));
+  layout->addWidget(makeButton(stepBackAction_, this));
+  playButton_ = makeButton(playAction_, this);
+  layout->addWidget(playButton_);
+  layout->addWidget(makeButton(stepForwardAction_, this));
+
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setRange(0, 0);
+  slider_->setFocusPolicy(Qt::ClickFocus);
+  slider_->setToolTip(tr("Timeline: drag to scrub"));
+  layout->addWidget(slider_, 1);
+  connect(slider_, &QSlider::sliderMoved, this, [this](int value) {
+    emit scrubbed(static_cast<double>(value) / kSliderStepsPerSecond);
+  });
+  // A click on the groove jumps (actionTriggered without sliderMoved); keyboard paging too.
+  connect(slider_, &QSlider::actionTriggered, this, [this](int action) {
+    if (action == QAbstractSlider::SliderMove || action == QAbstractSlider::SliderNoAction) return;
+    emit scrubbed(static_cast<double>(slider_->sliderPosition()) / kSliderStepsPerSecond);
+  });
+
+  timeLabel_ = new QLabel(this);
+  timeLabel_->setFont(QFont(QStringLiteral("monospace")));
+  timeLabel_->setMinimumWidth(timeLabel_->fontMetrics().horizontalAdvance(QStringLiteral("000.000 / 000.000 s")));
+  timeLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  layout->addWidget(timeLabel_);
+
+  speedBox_ = new QComboBox(this);
+  for (double factor : kSpeeds) speedBox_->addItem(QStringLiteral("%1×").arg(factor), factor);
+  speedBox_->setToolTip(tr("Playback speed"));
+  speedBox_->setFocusPolicy(Qt::ClickFocus);
+  setSpeed(1.0);
+  layout->addWidget(speedBox_);
+  connect(speedBox_, &QComboBox::activated, this,
+          [this](int index) { emit speedChanged(speedBox_->itemData(index).toDouble()); });
+
+  updateLabel();
+}
+
+void TransportBar::setDuration(double duration) {
+  duration_ = std::max(0.0, duration);
+  const QSignalBlocker block(slider_);
+  slider_->setRange(0, static_cast<int>(std::lround(duration_ * kSliderStepsPerSecond)));
+  slider_->setPageStep(std::max(1, slider_->maximum() / 20));
+  slider_->setSingleStep(std::max(1, slider_->maximum() / 200));
+  updateLabel();
+}
+
+void TransportBar::setTime(double t) {
+  time_ = std::clamp(t, 0.0, duration_);
+  if (!slider_->isSliderDown()) {
+    const QSignalBlocker block(slider_);
+    slider_->setValue(static_cast<int>(std::lround(time_ * kSliderStepsPerSecond)));
+  }
+  updateLabel();
+}
+
+void TransportBar::setPlaying(bool playing) {
+  playing_ = playing;
+  playAction_->setText(playing ? tr("Pause") : tr("Play"));
+  playAction_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  playAction_->setToolTip(QStringLiteral("%1 (%2)").arg(
+      playAction_->text(), playAction_->shortcut().toString(QKeySequence::NativeText)));
+}
+
+void TransportBar::setSpeed(double factor) {
+  int best = 0;
+  for (int i = 1; i < speedBox_->count(); ++i) {
+    // nearest on a log scale: speeds are ratios
+    if (std::abs(std::log(speedBox_->itemData(i).toDouble() / factor)) <
+        std::abs(std::log(speedBox_->itemData(best).toDouble() / factor)))
+      best = i;
+  }
+  const QSignalBlocker block(speedBox_);
+  speedBox_->setCurrentIndex(best);
+}
+
+double TransportBar::speed() const { return speedBox_->currentData().toDouble(); }
+
+QString TransportBar::timeText() const {
+  return QStringLiteral("%1 / %2 s").arg(time_, 0, 'f', 3).arg(duration_, 0, 'f', 3);
+}
+
+void TransportBar::updateLabel() { timeLabel_->setText(timeText()); }
+
+}  // namespace posturelab::widgets
