@@ -147,5 +147,13 @@ Result<std::monostate> validateScene(const Scene& scene);
 inline constexpr int kMaxSceneLinks = 100000;
 /// Maximum number of control steps (duration / dt) a scene may ask for.
 inline constexpr double kMaxSceneSteps = 1e7;
+/// Maximum plant substeps per control step.
+inline constexpr int kMaxSubsteps = 10000;
+/// Maximum vertices of one polygon obstacle.
+inline constexpr int kMaxPolygonPoints = 1000;
+/// Consecutive waypoints closer than this in posture space [rad] are refused as duplicates.
+inline constexpr double kMinWaypointSpacing = 1e-9;
+/// Polygons with less area than this [m²] are refused as degenerate.
+inline constexpr double kMinPolygonArea = 1e-12;
 
 }  // namespace posturelab

@@ -26,7 +26,7 @@ inline constexpr int kSceneVersion = 1;
 /// "<JSON pointer>: <reason>", e.g. "/path/waypoints/2: expected 3 numbers, got 2".
 Result<Scene> parseScene(std::string_view text);
 /// Same from an already parsed document (ordered, so unknown keys keep their order).
-Result<Scene> parseScene(const nlohmann::ordered_json& document);
+Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document);
 /// Reads and parses a file; messages are prefixed with the path ("x.json: /arm/links: …").
 Result<Scene> loadSceneFile(const std::string& path);
 

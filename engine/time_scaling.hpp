@@ -5,10 +5,10 @@
 /// For t < 0: z = ż = z̈ = 0; for t ≥ T: z = 1, ż = z̈ = 0. Allocation-free.
 ///
 /// Profiles (τ = t/T):
-/// - BangBang, the paper's: z̈ = +4/T² on [0, T/2), −4/T² on [T/2, T]; z = 2τ² then
+/// - BangBang, the paper's: z̈ = +4/T² on [0, T/2), −4/T² on [T/2, T); z = 2τ² then
 ///   1 − 2(1 − τ)²; peak speed ż(T/2) = 2/T; z̈ jumps at 0, T/2 and T.
 /// - Trapezoidal: constant z̈ = a on [0, fT), cruise at ż = v on [fT, (1 − f)T), z̈ = −a on
-///   [(1 − f)T, T], with f the accel fraction in (0, 0.5] (default 1/4), v = 1/((1 − f)T),
+///   [(1 − f)T, T), with f the accel fraction in (0, 0.5] (default 1/4), v = 1/((1 − f)T),
 ///   a = v/(fT). f = 0.5 is the bang-bang profile.
 /// - Quintic: z = 10τ³ − 15τ⁴ + 6τ⁵; ż = z̈ = 0 at both ends, z̈ continuous; peak speed 15/(8T).
 

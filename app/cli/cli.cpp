@@ -20,6 +20,14 @@ const std::vector<Subcommand>& subcommands() {
       {"fk", "fk --links N --link-length L --posture A1 A2 ALPHA0",
        "forward kinematics of a posture: joint angles, joint positions, tip; JSON on stdout",
        commandFk},
+      {"validate", "validate SCENE",
+       "check a scene file; one-line summary on stdout (exit 0) or the key and reason on stderr (exit 2)",
+       commandValidate},
+      {"run", "run SCENE [--controller NAME|all] [--plant rigid|box2d] [--out DIR]",
+       "simulate a scene (default: its own controller; all = open-loop, pd, feedforward, "
+       "computed-torque) and print a table; only with --out are DIR/trace-<controller>.csv and "
+       "DIR/summary.json written; exit 1 if a run diverged or collided",
+       commandRun},
   };
   return table;
 }

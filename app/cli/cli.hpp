@@ -22,5 +22,8 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
 /// Subcommands: the words after the subcommand name.
 int commandIk(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int commandFk(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `validate SCENE`: one-line summary on `out` and 0, or one line naming the key on `err` and 2.
+int commandValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace posturelab::cli
