@@ -5,6 +5,7 @@
 /// and α0–a2 to its right (shares the a2 axis). Shows the path η(z), the waypoints, and the
 /// desired and actual postures at the playback time. Editing only *emits intents*.
 
+#include <QPointF>
 #include <QString>
 #include <QVector>
 #include <QWidget>
@@ -80,7 +81,7 @@ class PostureSpaceView : public QWidget {
 
   /// Panels, for tests and for export: 0 = a1–a2, 1 = a1–α0, 2 = α0–a2.
   enum Panel : int { kPanelA1A2 = 0, kPanelA1Alpha0 = 1, kPanelAlpha0A2 = 2 };
-  /// Widget pixel of posture λ in `panel` (the widget's own coordinates).
+  /// Pixel of posture λ in `panel`, in the coordinates of plot() (which receives the mouse).
   QPointF pixelOf(const Posture& lambda, Panel panel) const;
   /// The underlying plot (e.g. to savePng it).
   QCustomPlot* plot() const { return plot_; }
@@ -111,6 +112,13 @@ class PostureSpaceView : public QWidget {
 
  private:
   struct Impl;
+  /// Panel under a pixel of plot(), −1 for none.
+  int panelAt(const QPointF& pixel) const;
+  /// Waypoint marker within grab distance of a pixel in `panel`, −1 for none.
+  int waypointAt(const QPointF& pixel, int panel) const;
+  /// The posture at a pixel of `panel`: its two coordinates from the pixel, the third from the
+  /// nearest path sample; `insertIndex` gets where a waypoint there falls along the path.
+  Posture postureAt(const QPointF& pixel, int panel, int* insertIndex) const;
   QCustomPlot* plot_ = nullptr;
   std::unique_ptr<Impl> impl_;
   std::vector<Posture> waypoints_;

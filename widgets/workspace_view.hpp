@@ -11,6 +11,8 @@
 #include <QVector>
 #include <QWidget>
 
+class QPainter;
+
 #include <memory>
 #include <vector>
 
@@ -127,6 +129,18 @@ class WorkspaceView : public QWidget {
 
  private:
   struct Interaction;
+  void paintLegend(QPainter& painter) const;
+  /// Outline of obstacle `index` in widget pixels (circles as a 48-gon).
+  QPolygonF obstacleHitPolygon(int index) const;
+  /// Resize / vertex handles of obstacle `index` [px].
+  QVector<QPointF> handlePixels(int index) const;
+  /// The round rotation handle above a box [px].
+  QPointF rotateHandlePixel(const BoxObstacle& box) const;
+  /// Topmost obstacle under a pixel, −1 for none.
+  int obstacleAt(const QPointF& pixel) const;
+  /// The obstacle being dragged as it would be with the cursor at `world` [m].
+  Obstacle draggedObstacle(const QPointF& world, Qt::KeyboardModifiers modifiers) const;
+  void updateHoverCursor(const QPointF& pixel);
 
   QVector<QPointF> actualArm_;
   QVector<QPointF> desiredArm_;
