@@ -1,0 +1,137 @@
+#include <cstdio>
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+#include "app/cli/arguments.hpp"
+#include "app/cli/cli.hpp"
+#include "engine/atomic_file.hpp"
+#include "engine/run_summary_json.hpp"
+#include "engine/scene_json.hpp"
+#include "engine/simulation.hpp"
+#include "engine/trace_csv.hpp"
+
+namespace posturelab::cli {
+namespace {
+
+constexpr ControllerType kAllControllers[] = {ControllerType::OpenLoop, ControllerType::Pd,
+                                              ControllerType::Feedforward,
+                                              ControllerType::ComputedTorque};
+
+int badInput(std::ostream& err, const std::string& reason) {
+  err << "posturelab-cli run: " << reason << "\n";
+  return kExitBadInput;
+}
+
+std::string formatNumber(const char* format, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, format, value);
+  return buffer;
+}
+
+void printTable(std::ostream& out, const std::vector<SimulationRun>& runs) {
+  char line[256];
+  std::snprintf(line, sizeof line, "%-16s %-9s %14s %14s %12s %12s %10s %9s\n", "controller",
+                "status", "max posture", "rms posture", "max tip", "max |tau|", "spectral", "sim");
+  out << line;
+  std::snprintf(line, sizeof line, "%-16s %-9s %14s %14s %12s %12s %10s %9s\n", "", "", "[rad]",
+                "[rad]", "[m]", "[N·m]", "radius", "[ms]");
+  out << line;
+  for (const SimulationRun& run : runs) {
+    const std::string radius =
+        run.spectralRadius ? formatNumber("%.6f", *run.spectralRadius) : std::string("-");
+    std::snprintf(line, sizeof line, "%-16s %-9s %14.6e %14.6e %12.4e %12.4e %10s %9.3f\n",
+                  std::string(toString(run.controller)).c_str(),
+                  std::string(toString(run.outcome.status)).c_str(), run.summary.maxPostureError,
+                  run.summary.rmsPostureError, run.summary.maxTipError, run.summary.maxAbsTorque,
+                  radius.c_str(), run.simSeconds * 1e3);
+    out << line;
+  }
+  for (const SimulationRun& run : runs) {
+    if (!run.stabilityNote.empty())
+      out << "note (" << toString(run.controller) << "): " << run.stabilityNote << "\n";
+  }
+}
+
+}  // namespace
+
+int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  auto parsed = Arguments::parse(args, {{"--controller", 1}, {"--plant", 1}, {"--out", 1}});
+  if (!parsed) return badInput(err, parsed.error());
+  if (parsed->positional().size() != 1)
+    return badInput(err, parsed->positional().empty() ? "missing SCENE file"
+                                                      : "expected one SCENE file, got " +
+                                                            std::to_string(parsed->positional().size()));
+  const std::string scenePath = parsed->positional().front();
+  auto scene = loadSceneFile(scenePath);
+  if (!scene) return badInput(err, scene.error());
+
+  std::vector<ControllerType> controllers;
+  if (parsed->has("--controller")) {
+    const std::string& name = parsed->values("--controller").front();
+    if (name == "all") {
+      controllers.assign(std::begin(kAllControllers), std::end(kAllControllers));
+    } else if (auto type = controllerTypeFromString(name)) {
+      controllers.push_back(*type);
+    } else {
+      return badInput(err, "--controller: unknown controller '" + name +
+                               "' (feedforward, pd, open-loop, computed-torque or all)");
+    }
+  } else {
+    controllers.push_back(scene->controller.type);
+  }
+
+  SimulationOptions options;
+  if (parsed->has("--plant")) {
+    const std::string& name = parsed->values("--plant").front();
+    const auto type = plantTypeFromString(name);
+    if (!type) return badInput(err, "--plant: unknown plant '" + name + "' (rigid or box2d)");
+    options.plantType = *type;
+  }
+  const PlantType plantType = options.plantType.value_or(scene->simulation.plant);
+  if (plantType == PlantType::Box2d)
+    return badInput(err, "plant 'box2d' is not available in this build yet (use --plant rigid)");
+
+  std::vector<SimulationRun> runs;
+  for (ControllerType controller : controllers) {
+    auto run = simulate(*scene, controller, options);
+    if (!run) return badInput(err, run.error());
+    runs.push_back(std::move(run.value()));
+  }
+
+  if (parsed->has("--out")) {
+    const std::string directory = parsed->values("--out").front();
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error) return badInput(err, "--out: cannot create '" + directory + "' (" + error.message() + ")");
+    // Stage every file first, then move them all into place.
+    StagedFiles files;
+    std::vector<const SimulationRun*> pointers;
+    for (const SimulationRun& run : runs) {
+      const std::string path = (std::filesystem::path(directory) /
+                                ("trace-" + std::string(toString(run.controller)) + ".csv"))
+                                   .string();
+      if (auto staged = files.stage(path, traceToCsv(run.trace)); !staged)
+        return badInput(err, staged.error());
+      pointers.push_back(&run);
+    }
+    const std::string summaryPath = (std::filesystem::path(directory) / "summary.json").string();
+    if (auto staged = files.stage(summaryPath, runSummaryToJson(scenePath, scene->name, pointers));
+        !staged)
+      return badInput(err, staged.error());
+    if (auto committed = files.commit(); !committed) return badInput(err, committed.error());
+  }
+
+  printTable(out, runs);
+  int code = kExitOk;
+  for (const SimulationRun& run : runs) {
+    if (run.outcome.status == RunStatus::Ok) continue;
+    err << "posturelab-cli run: " << toString(run.controller) << ": " << run.outcome.message;
+    if (!run.outcome.hint.empty()) err << "; " << run.outcome.hint;
+    err << "\n";
+    code = kExitFailure;
+  }
+  return code;
+}
+
+}  // namespace posturelab::cli

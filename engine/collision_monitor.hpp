@@ -1,0 +1,28 @@
+#pragma once
+/// @file
+/// The seam through which the simulation asks "does the arm touch an obstacle?" each step.
+/// The rigid plant knows nothing of obstacles; the Box2D world implements this interface.
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+namespace posturelab {
+
+/// One contact between the arm and an obstacle.
+struct Collision {
+  int link = 0;          ///< 1-based link index
+  std::string obstacle;  ///< the obstacle's name, or "obstacle <k>" (1-based) when it has none
+};
+
+/// Answers, for a joint vector, the first link (from the base) that overlaps an obstacle.
+class CollisionMonitor {
+ public:
+  virtual ~CollisionMonitor() = default;
+  /// The first collision at joint angles q [rad] (relative, size n), or none. Called once per
+  /// trace row; it should not allocate when there is no collision.
+  virtual std::optional<Collision> firstCollision(const Eigen::Ref<const Eigen::VectorXd>& q) = 0;
+};
+
+}  // namespace posturelab
