@@ -25,7 +25,7 @@ class DynamicsWorkspace {
   int links() const { return static_cast<int>(cosQ.size()); }
 
   // Joint transforms: X_i maps parent-frame motion to link-i frame, rotation by q_i after a
-  // shift by L_{i-1} along the parent x axis.
+  // shift by L_{i-1} along the parent x axis. Filled by batchSinCos at the start of each call.
   std::vector<double> cosQ, sinQ;        ///< cos q_i, sin q_i [-], size n
 
   // Link velocity v_i and acceleration a_i (motion vectors, link frame).
@@ -43,8 +43,8 @@ class DynamicsWorkspace {
   std::vector<double> inertiaXX, inertiaXY, inertiaYY;  ///< [kg, kg, kg]
 
   // ABA joint-space quantities: u_i = τ_i − S_iᵀ p_i, D_i = S_iᵀ I^A_i S_i.
-  std::vector<double> jointForce;   ///< u_i [N·m]
-  std::vector<double> jointInertia; ///< D_i [kg·m²]
+  std::vector<double> jointForce;          ///< u_i [N·m]
+  std::vector<double> inverseJointInertia; ///< 1/D_i [1/(kg·m²)]
 };
 
 }  // namespace posturelab

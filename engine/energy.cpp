@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "engine/batch_sin_cos.hpp"
+
 namespace posturelab {
 
 double kineticEnergy(const ArmModel& model, DynamicsWorkspace& ws,
@@ -10,7 +12,9 @@ double kineticEnergy(const ArmModel& model, DynamicsWorkspace& ws,
                      const Eigen::Ref<const Eigen::VectorXd>& qd) {
   const int n = model.links();
   assert(ws.links() == n && q.size() == n && qd.size() == n);
-  (void)ws;
+  double* cq = ws.cosQ.data();
+  double* sq = ws.sinQ.data();
+  batchSinCos(q.data(), n, sq, cq);
   const double* length = model.lengths().data();
   const double* mass = model.masses().data();
   const double* moment = model.firstMoments().data();
@@ -21,8 +25,7 @@ double kineticEnergy(const ArmModel& model, DynamicsWorkspace& ws,
   double shift = 0.0;
   double twice = 0.0;
   for (int i = 0; i < n; ++i) {
-    const double c = std::cos(q[i]);
-    const double s = std::sin(q[i]);
+    const double c = cq[i], s = sq[i];
     const double vyShifted = vy + shift * w;
     const double vxNew = c * vx + s * vyShifted;
     const double vyNew = -s * vx + c * vyShifted;

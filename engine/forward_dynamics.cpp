@@ -1,7 +1,7 @@
 #include "engine/forward_dynamics.hpp"
 
 #include <cassert>
-#include <cmath>
+#include "engine/batch_sin_cos.hpp"
 
 namespace posturelab {
 
@@ -32,16 +32,15 @@ void forwardDynamics(const ArmModel& model, DynamicsWorkspace& ws,
   double* uX = ws.inertiaWX.data();
   double* uY = ws.inertiaWY.data();
   double* u = ws.jointForce.data();
+  double* invD = ws.inverseJointInertia.data();
+  batchSinCos(q, n, sq, cq);
 
   // Pass 1, base to tip: v_i = X_i v_{i−1} + S q̇_i, c_i = v_i × S q̇_i = (0, vy q̇, −vx q̇),
   // p_i = v_i ×* I_i v_i = (mc ω vx, −ω (mc ω + m vy), m ω vx).
   double w = 0.0, vx = 0.0, vy = 0.0;
   double shift = 0.0;
   for (int i = 0; i < n; ++i) {
-    const double c = std::cos(q[i]);
-    const double s = std::sin(q[i]);
-    cq[i] = c;
-    sq[i] = s;
+    const double c = cq[i], s = sq[i];
     const double vyShifted = vy + shift * w;
     const double vxNew = c * vx + s * vyShifted;
     const double vyNew = -s * vx + c * vyShifted;
@@ -81,24 +80,28 @@ void forwardDynamics(const ArmModel& model, DynamicsWorkspace& ws,
     uX[i] = iWX;
     uY[i] = iWY;
     u[i] = ui;
+    const double inverseD = 1.0 / D;
+    invD[i] = inverseD;
     if (i == 0) break;
-    const double invD = 1.0 / D;
     // I^a = I^A − U Uᵀ / D (its ω row and column vanish: I^a S = 0).
-    const double xx = iXX - iWX * iWX * invD;
-    const double xy = iXY - iWX * iWY * invD;
-    const double yy = iYY - iWY * iWY * invD;
+    const double xx = iXX - iWX * iWX * inverseD;
+    const double xy = iXY - iWX * iWY * inverseD;
+    const double yy = iYY - iWY * iWY * inverseD;
     // p^a = p^A + I^a c + U u / D, c = (0, cX, cY).
-    const double ratio = ui * invD;
+    const double ratio = ui * inverseD;
     const double qN = bN + D * ratio;  // the ω part of I^a c is zero
     const double qX = bX + xx * cX[i] + xy * cY[i] + iWX * ratio;
     const double qY = bY + xy * cX[i] + yy * cY[i] + iWY * ratio;
     // Transform to frame i−1: rotate by +q_i (B = R̂ A R̂ᵀ), shift by L_{i−1} (Pᵀ B P).
+    // The 2×2 block rotates as mean ½(xx + yy) fixed, deviator (½(xx − yy), xy) by 2 q_i.
     const double c = cq[i], s = sq[i];
     const double L = length[i - 1];
-    const double cc = c * c, ss = s * s, cs = c * s;
-    const double bXX = cc * xx - 2.0 * cs * xy + ss * yy;
-    const double bXY = cs * (xx - yy) + (cc - ss) * xy;
-    const double bYY = ss * xx + 2.0 * cs * xy + cc * yy;
+    const double cos2 = c * c - s * s, sin2 = 2.0 * c * s;
+    const double mean = 0.5 * (xx + yy), deviator = 0.5 * (xx - yy);
+    const double rotated = cos2 * deviator - sin2 * xy;
+    const double bXX = mean + rotated;
+    const double bXY = sin2 * deviator + cos2 * xy;
+    const double bYY = mean - rotated;
     aWW = L * L * bYY;
     aWX = L * bXY;
     aWY = L * bYY;
@@ -120,7 +123,7 @@ void forwardDynamics(const ArmModel& model, DynamicsWorkspace& ws,
     const double ayShifted = accY + shift * accW;
     const double axNew = c * accX + s * ayShifted + cX[i];
     const double ayNew = -s * accX + c * ayShifted + cY[i];
-    const double acc = (u[i] - uW[i] * accW - uX[i] * axNew - uY[i] * ayNew) / uW[i];
+    const double acc = (u[i] - uW[i] * accW - uX[i] * axNew - uY[i] * ayNew) * invD[i];
     qdd[i] = acc;
     accW += acc;
     accX = axNew;

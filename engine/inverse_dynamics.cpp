@@ -1,8 +1,8 @@
 #include "engine/inverse_dynamics.hpp"
 
 #include <cassert>
-#include <cmath>
 
+#include "engine/batch_sin_cos.hpp"
 #include "engine/newton_euler_pass.hpp"
 
 namespace posturelab {
@@ -22,16 +22,14 @@ void newtonEulerPass(const ArmModel& model, DynamicsWorkspace& ws, const double*
   double* fN = ws.forceN.data();
   double* fX = ws.forceX.data();
   double* fY = ws.forceY.data();
+  batchSinCos(q, n, sq, cq);
 
   // Base: v_0 = 0; a_0 = −gravity = (0, 0, g), so gravity acts on every link.
   double w = 0.0, vx = 0.0, vy = 0.0;
   double aw = 0.0, ax = 0.0, ay = model.gravity();
   double shift = 0.0;  // L_{i−1}: joint i lies at x = L_{i−1} in frame i−1 (joint 1 at the base)
   for (int i = 0; i < n; ++i) {
-    const double c = std::cos(q[i]);
-    const double s = std::sin(q[i]);
-    cq[i] = c;
-    sq[i] = s;
+    const double c = cq[i], s = sq[i];
     const double rate = qd[i];
     const double jointAcc = qdd ? qdd[i] : 0.0;
     // v_i = X_i v_{i−1} + S q̇_i: shift to joint i (vy += L ω), rotate by −q_i.

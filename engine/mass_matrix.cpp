@@ -1,7 +1,7 @@
 #include "engine/mass_matrix.hpp"
 
 #include <cassert>
-#include <cmath>
+#include "engine/batch_sin_cos.hpp"
 
 namespace posturelab {
 
@@ -20,10 +20,7 @@ void massMatrix(const ArmModel& model, DynamicsWorkspace& ws,
   double* cWX = ws.inertiaWX.data();
   double* cWY = ws.inertiaWY.data();
 
-  for (int i = 0; i < n; ++i) {
-    cq[i] = std::cos(q[i]);
-    sq[i] = std::sin(q[i]);
-  }
+  batchSinCos(q, n, sq, cq);
   // Composite inertias, tip to base: I^C_i = I_i + X_{i+1}ᵀ I^C_{i+1} X_{i+1}; only the
   // ω column I^C_i S is kept per link, the full matrix is carried.
   double aWW = 0.0, aWX = 0.0, aWY = 0.0, aXX = 0.0, aXY = 0.0, aYY = 0.0;
