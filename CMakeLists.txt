@@ -33,6 +33,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
+find_package(ompl 1.5 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
@@ -49,3 +50,5 @@ if(POSTURELAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(cmake/Packaging.cmake)

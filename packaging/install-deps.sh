@@ -8,7 +8,7 @@ packages=(
   # build tools
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   # engine
-  libeigen3-dev libboost-dev libbox2d-dev nlohmann-json3-dev
+  libeigen3-dev libboost-dev libbox2d-dev nlohmann-json3-dev libompl-dev
   # GUI
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-svg-dev
   libqcustomplot-dev libgl-dev
@@ -16,6 +16,8 @@ packages=(
   libmujoco-dev libqhull-dev libgtest-dev libbenchmark-dev
   # headless GUI runs, screenshots
   xvfb xauth imagemagick
+  # the Debian package and its checks (tests/packaging)
+  dpkg-dev desktop-file-utils appstream
 )
 
 missing=()

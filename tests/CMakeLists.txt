@@ -23,3 +23,8 @@ endforeach()
 if(POSTURELAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# --- Packaging and fuzzing (helper "pkg"): the Debian package test (tests/packaging) and the
+# libFuzzer targets built with clang++ (tests/fuzz). Run them with ctest -R 'packag|fuzz'.
+add_subdirectory(packaging)
+add_subdirectory(fuzz)

@@ -1,0 +1,35 @@
+# The fuzz targets, built apart from the main (GCC) build with Clang's libFuzzer,
+# AddressSanitizer and UndefinedBehaviorSanitizer. tests/fuzz/CMakeLists.txt drives this
+# project as an ExternalProject with CMAKE_CXX_COMPILER set to clang++.
+cmake_minimum_required(VERSION 3.25)
+project(PostureLabFuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT POSTURELAB_SOURCE_DIR)
+  message(FATAL_ERROR "set POSTURELAB_SOURCE_DIR to the PostureLab source tree")
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+
+# The engine files the scene loader pulls in; the linker names any that are missing.
+set(scene_loader_sources scene_json.cpp scene.cpp simulation_settings.cpp arm_model.cpp)
+list(TRANSFORM scene_loader_sources PREPEND ${POSTURELAB_SOURCE_DIR}/engine/)
+add_library(fuzz_scene_loader_engine STATIC ${scene_loader_sources})
+target_include_directories(fuzz_scene_loader_engine PUBLIC ${POSTURELAB_SOURCE_DIR})
+target_link_libraries(fuzz_scene_loader_engine
+  PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
+# The library is instrumented for coverage and sanitizers; only the target links the fuzzer main.
+target_compile_options(fuzz_scene_loader_engine PRIVATE
+  -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+add_executable(fuzz_scene_loader ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz_scene_loader.cpp)
+target_link_libraries(fuzz_scene_loader PRIVATE fuzz_scene_loader_engine)
+target_compile_options(fuzz_scene_loader PRIVATE ${sanitizers} -Wall -Wextra -Wpedantic -Werror)
+target_link_options(fuzz_scene_loader PRIVATE ${sanitizers})

@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# Builds the Debian package from a complete build tree, unpacks it and checks what it holds:
+#   test_deb_package.sh BUILD_DIR SOURCE_DIR VERSION
+# Files (binaries, scenes, desktop entry, metainfo, icons), the control fields (Depends from
+# dpkg-shlibdeps), desktop-file-validate, appstreamcli validate, and the packaged
+# posturelab-cli on the packaged scenes. Every failed check is printed; exit 1 if any failed.
+set -euo pipefail
+build=$1 source=$2 version=$3
+app_id=io.github.posturelab.PostureLab
+icon_sizes=(16 22 24 32 48 64 128 256)
+
+failures=0
+fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+pass() { echo "ok: $*"; }
+need() { command -v "$1" >/dev/null || { echo "FAIL: $1 not found (run packaging/install-deps.sh)" >&2; exit 1; }; }
+for tool in cpack dpkg-deb dpkg-shlibdeps desktop-file-validate appstreamcli readelf; do need "$tool"; done
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# 1. The package, from what the build tree holds.
+(cd "$build" && cpack -G DEB -B "$work/out" >"$work/cpack.log" 2>&1) ||
+  { cat "$work/cpack.log" >&2; echo "FAIL: cpack -G DEB" >&2; exit 1; }
+mapfile -t debs < <(find "$work/out" -maxdepth 1 -name '*.deb')
+[ ${#debs[@]} -eq 1 ] || { echo "FAIL: expected one .deb, got ${#debs[@]}" >&2; exit 1; }
+deb=${debs[0]}
+arch=$(dpkg --print-architecture)
+[ "$(basename "$deb")" = "posturelab_${version}_${arch}.deb" ] && pass "file name $(basename "$deb")" ||
+  fail "file name $(basename "$deb"), expected posturelab_${version}_${arch}.deb"
+
+# 2. Control fields.
+field() { dpkg-deb -f "$deb" "$1"; }
+[ "$(field Package)" = posturelab ] && pass "Package: posturelab" || fail "Package: $(field Package)"
+[ "$(field Version)" = "$version" ] && pass "Version: $version" || fail "Version: $(field Version), expected $version"
+depends=$(field Depends)
+for library in libc6 libstdc++6 libqt6widgets6 libqt6svg6 libbox2d2; do
+  grep -Eq "(^|, )$library( |,|$)" <<<"$depends" && pass "Depends names $library" ||
+    fail "Depends lacks $library: $depends"
+done
+
+# 3. The file list: everything under /usr, nothing from the build tree.
+dpkg-deb -c "$deb" | awk '{print $6}' | sed 's|^\./|/|' >"$work/contents"
+outside=$(grep -Ev '^/$|^/usr(/|$)' "$work/contents" || true)
+[ -z "$outside" ] && pass "every file is under /usr" || fail "files outside /usr: $outside"
+dpkg-deb -x "$deb" "$work/root"
+root=$work/root
+expect_file() { [ -f "$root$1" ] && pass "$1" || fail "missing $1"; }
+for binary in posturelab posturelab-cli; do
+  expect_file "/usr/bin/$binary"
+  [ -x "$root/usr/bin/$binary" ] || fail "/usr/bin/$binary is not executable"
+  if readelf -d "$root/usr/bin/$binary" | grep -Eq 'R(UN)?PATH'; then
+    fail "/usr/bin/$binary carries an RPATH/RUNPATH: $(readelf -d "$root/usr/bin/$binary" | grep -E 'R(UN)?PATH')"
+  fi
+done
+scenes=/usr/share/posturelab/scenes
+expect_file "$scenes/paper.json"
+for scene in "$source"/scenes/*.json; do
+  [ -e "$scene" ] || continue
+  cmp -s "$scene" "$root$scenes/$(basename "$scene")" && pass "$scenes/$(basename "$scene")" ||
+    fail "$scenes/$(basename "$scene") is missing or differs from the source tree"
+done
+desktop=/usr/share/applications/$app_id.desktop
+metainfo=/usr/share/metainfo/$app_id.metainfo.xml
+expect_file "$desktop"
+expect_file "$metainfo"
+expect_file "/usr/share/icons/hicolor/scalable/apps/$app_id.svg"
+for size in "${icon_sizes[@]}"; do
+  png=/usr/share/icons/hicolor/${size}x${size}/apps/$app_id.png
+  expect_file "$png"
+  [ -f "$root$png" ] || continue
+  # PNG: 8-byte signature, IHDR length and type, then width and height as 32-bit big-endian.
+  read -r w3 w2 w1 w0 h3 h2 h1 h0 < <(od -An -tu1 -j16 -N8 "$root$png")
+  width=$(((w3 << 24) | (w2 << 16) | (w1 << 8) | w0)) height=$(((h3 << 24) | (h2 << 16) | (h1 << 8) | h0))
+  [ "$width" = "$size" ] && [ "$height" = "$size" ] || fail "$png is ${width}x${height}, expected ${size}x${size}"
+done
+
+# 4. The desktop entry and the metainfo validate and agree with each other and the package.
+desktop-file-validate "$root$desktop" && pass "desktop-file-validate" || fail "desktop-file-validate $desktop"
+appstreamcli validate --no-net "$root$metainfo" >"$work/appstream.log" 2>&1 && pass "appstreamcli validate" ||
+  { cat "$work/appstream.log" >&2; fail "appstreamcli validate $metainfo"; }
+grep -qx "Icon=$app_id" "$root$desktop" && pass "desktop Icon=$app_id" || fail "desktop Icon is not $app_id"
+exec_binary=$(sed -n 's/^Exec=\([^ ]*\).*/\1/p' "$root$desktop")
+[ -x "$root/usr/bin/$exec_binary" ] && pass "desktop Exec=$exec_binary is packaged" ||
+  fail "desktop Exec=$exec_binary is not in /usr/bin"
+grep -q "<launchable type=\"desktop-id\">$app_id.desktop</launchable>" "$root$metainfo" &&
+  pass "metainfo launchable is $app_id.desktop" || fail "metainfo launchable does not name $app_id.desktop"
+grep -q "<release version=\"$version\"" "$root$metainfo" && pass "metainfo has release $version" ||
+  fail "metainfo has no <release version=\"$version\"> (update it with the project version)"
+
+# 5. The packaged programs run from the unpacked tree.
+cli=$root/usr/bin/posturelab-cli
+"$cli" --help >"$work/help.txt" && pass "posturelab-cli --help" || fail "posturelab-cli --help exited non-zero"
+for scene in "$root$scenes"/*.json; do
+  [ -e "$scene" ] || continue
+  "$cli" validate "$scene" >"$work/validate.txt" 2>&1 && pass "validate $(basename "$scene"): $(head -1 "$work/validate.txt")" ||
+    fail "posturelab-cli validate $scene: $(cat "$work/validate.txt")"
+done
+if grep -Eq '^  run( |$)' "$work/help.txt"; then
+  if "$cli" run "$root$scenes/paper.json" --out "$work/run" >"$work/run.txt" 2>&1; then
+    pass "posturelab-cli run paper.json"
+    [ -s "$work/run/summary.json" ] || fail "run wrote no summary.json"
+    compgen -G "$work/run/trace-*.csv" >/dev/null || fail "run wrote no trace-*.csv"
+  else
+    fail "posturelab-cli run paper.json: $(cat "$work/run.txt")"
+  fi
+else
+  echo "note: posturelab-cli has no run command yet; only validate was checked"
+fi
+"$root/usr/bin/posturelab" --version >"$work/gui-version.txt" 2>&1 &&
+  grep -q "$version" "$work/gui-version.txt" && pass "posturelab --version: $(cat "$work/gui-version.txt")" ||
+  fail "posturelab --version: $(cat "$work/gui-version.txt")"
+
+echo "package contents:"
+grep -v '/$' "$work/contents" | sed 's/^/  /'
+if [ "$failures" -ne 0 ]; then
+  echo "$failures check(s) failed" >&2
+  exit 1
+fi
+echo "all package checks passed"
