@@ -11,8 +11,8 @@ namespace {
 
 /// Gauss–Kronrod order, depth and relative tolerance of the adaptive quadrature.
 constexpr unsigned kKronrodPoints = 31;
-constexpr unsigned kMaxDepth = 15;
-constexpr double kRelativeTolerance = 1e-14;
+constexpr unsigned kMaxDepth = 12;
+constexpr double kRelativeTolerance = 1e-12;
 
 using Quadrature = boost::math::quadrature::gauss_kronrod<double, kKronrodPoints>;
 
