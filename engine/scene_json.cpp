@@ -1,5 +1,6 @@
 #include "engine/scene_json.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -536,6 +537,26 @@ Result<Scene> parseScene(std::string_view text) {
     const auto at = message.find("at line ");
     if (at != std::string::npos) return fail("malformed JSON " + message.substr(at));
     return fail("malformed JSON at byte " + std::to_string(error.byte) + ": " + message);
+  } catch (const nlohmann::json::exception& error) {
+    // e.g. "[json.exception.out_of_range.406] number overflow parsing '1e400'": no position is
+    // reported, so locate the quoted literal in the text.
+    std::string message = error.what();
+    const auto bracket = message.find("] ");
+    if (bracket != std::string::npos) message = message.substr(bracket + 2);
+    const auto open = message.find('\'');
+    const auto close = message.rfind('\'');
+    if (open != std::string::npos && close > open) {
+      const auto at = text.find(message.substr(open + 1, close - open - 1));
+      if (at != std::string_view::npos) {
+        const auto before = text.substr(0, at);
+        const auto line = 1 + std::count(before.begin(), before.end(), '\n');
+        const auto lineStart = before.rfind('\n');
+        const auto column = at - (lineStart == std::string_view::npos ? 0 : lineStart + 1) + 1;
+        return fail("malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
+                    message);
+      }
+    }
+    return fail("malformed JSON: " + message);
   }
   return parseSceneDocument(document);
 }
