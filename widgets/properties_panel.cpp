@@ -1,23 +1,388 @@
 #include "widgets/properties_panel.hpp"
 
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHash>
+#include <QLabel>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QSpinBox>
 #include <QVBoxLayout>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
 
-struct PropertiesPanel::Impl {};
+namespace {
+
+/// A spin box that reports only finished edits and shows units.
+QDoubleSpinBox* makeDouble(QWidget* parent, double lo, double hi, int decimals, double step,
+                           const QString& suffix) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(lo, hi);
+  box->setDecimals(decimals);
+  box->setSingleStep(step);
+  box->setSuffix(suffix);
+  box->setKeyboardTracking(false);
+  box->setAccelerated(true);
+  box->setAlignment(Qt::AlignRight);
+  return box;
+}
+
+QComboBox* makeChoice(QWidget* parent, const QList<std::pair<QString, QString>>& items) {
+  auto* box = new QComboBox(parent);
+  for (const auto& [name, text] : items) box->addItem(text, name);
+  return box;
+}
+
+void selectData(QComboBox* box, const QString& name) {
+  const QSignalBlocker block(box);
+  const int i = box->findData(name);
+  box->setCurrentIndex(i >= 0 ? i : 0);
+}
+
+void setDouble(QDoubleSpinBox* box, double value) {
+  const QSignalBlocker block(box);
+  box->setValue(value);
+}
+
+constexpr double kPi = std::numbers::pi;
+
+}  // namespace
+
+struct PropertiesPanel::Impl {
+  QHash<QString, QWidget*> editors;
+  QLabel* stability = nullptr;
+  QGroupBox* obstacleGroup = nullptr;
+  QLabel* obstacleType = nullptr;
+  QLineEdit* obstacleName = nullptr;
+  QDoubleSpinBox* centerX = nullptr;
+  QDoubleSpinBox* centerY = nullptr;
+  QDoubleSpinBox* radius = nullptr;
+  QDoubleSpinBox* width = nullptr;
+  QDoubleSpinBox* height = nullptr;
+  QDoubleSpinBox* angle = nullptr;
+  QFormLayout* obstacleForm = nullptr;
+  int obstacleIndex = -1;
+  Obstacle obstacle;
+  QGroupBox* waypointGroup = nullptr;
+  std::array<QDoubleSpinBox*, 3> waypointBoxes{};
+  int waypointIndex = -1;
+  Posture waypoint = Posture::Zero();
+};
 
 PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
-  new QVBoxLayout(this);
+  auto* scroll = new QScrollArea(this);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  auto* content = new QWidget(scroll);
+  auto* column = new QVBoxLayout(content);
+  column->setContentsMargins(6, 6, 6, 6);
+  scroll->setWidget(content);
+  auto* outer = new QVBoxLayout(this);
+  outer->setContentsMargins(0, 0, 0, 0);
+  outer->addWidget(scroll);
+
+  auto group = [&](const QString& title) {
+    auto* box = new QGroupBox(title, content);
+    auto* form = new QFormLayout(box);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form->setLabelAlignment(Qt::AlignRight);
+    column->addWidget(box);
+    return form;
+  };
+  // each editor emits editRequested(key, value) on a finished user edit
+  auto addDouble = [&](QFormLayout* form, const QString& label, const QString& key, double lo, double hi,
+                       int decimals, double step, const QString& suffix) {
+    auto* box = makeDouble(content, lo, hi, decimals, step, suffix);
+    form->addRow(label, box);
+    impl_->editors.insert(key, box);
+    connect(box, &QDoubleSpinBox::editingFinished, this, [this, box, key] {
+      if (box->isReadOnly()) return;
+      const double last = box->property("shown").toDouble();
+      if (box->value() != last) {
+        box->setProperty("shown", box->value());
+        emit editRequested(key, box->value());
+      }
+    });
+    return box;
+  };
+  auto addChoice = [&](QFormLayout* form, const QString& label, const QString& key,
+                       const QList<std::pair<QString, QString>>& items) {
+    auto* box = makeChoice(content, items);
+    form->addRow(label, box);
+    impl_->editors.insert(key, box);
+    connect(box, &QComboBox::activated, this,
+            [this, box, key](int index) { emit editRequested(key, box->itemData(index).toString()); });
+    return box;
+  };
+
+  QFormLayout* control = group(tr("Controller"));
+  addChoice(control, tr("Type"), QStringLiteral("/controller/type"),
+            {{QStringLiteral("feedforward"), tr("Feedforward (τ_ff + PD)")},
+             {QStringLiteral("pd"), tr("PD only")},
+             {QStringLiteral("open-loop"), tr("Open loop (τ_ff)")},
+             {QStringLiteral("computed-torque"), tr("Computed torque")}});
+  addDouble(control, tr("Kp"), QStringLiteral("/controller/kp"), 0.0, 1e6, 4, 0.1, tr(" N·m/rad"));
+  addDouble(control, tr("Kv"), QStringLiteral("/controller/kv"), 0.0, 1e6, 4, 0.01, tr(" N·m·s/rad"));
+  impl_->stability = new QLabel(QStringLiteral("—"), content);
+  impl_->stability->setToolTip(
+      tr("Spectral radius ρ of the linearized closed loop's one-step matrix at the start posture; "
+         "ρ > 1 means the run will diverge"));
+  control->addRow(tr("Stability ρ"), impl_->stability);
+
+  QFormLayout* timing = group(tr("Timing"));
+  addChoice(timing, tr("Profile"), QStringLiteral("/timing/profile"),
+            {{QStringLiteral("bang-bang"), tr("Bang-bang")},
+             {QStringLiteral("trapezoidal"), tr("Trapezoidal")},
+             {QStringLiteral("quintic"), tr("Quintic")}});
+  addDouble(timing, tr("Duration T"), QStringLiteral("/timing/duration"), 1e-3, 1e5, 3, 0.5, tr(" s"));
+  addChoice(timing, tr("Path"), QStringLiteral("/path/interpolation"),
+            {{QStringLiteral("cubic-spline"), tr("Cubic spline")}, {QStringLiteral("linear"), tr("Linear")}});
+
+  QFormLayout* simulation = group(tr("Simulation"));
+  addDouble(simulation, tr("Step dt"), QStringLiteral("/simulation/dt"), 1e-6, 10.0, 6, 0.001, tr(" s"));
+  addChoice(simulation, tr("Integrator"), QStringLiteral("/simulation/integrator"),
+            {{QStringLiteral("euler"), tr("Explicit Euler")},
+             {QStringLiteral("semi-implicit-euler"), tr("Semi-implicit Euler")},
+             {QStringLiteral("rk4"), tr("Runge–Kutta 4")}});
+  addChoice(simulation, tr("Plant"), QStringLiteral("/simulation/plant"),
+            {{QStringLiteral("rigid"), tr("Rigid body (exact)")}, {QStringLiteral("box2d"), tr("Box2D")}});
+
+  QFormLayout* arm = group(tr("Arm"));
+  auto* links = new QSpinBox(content);
+  links->setRange(1, 100000);
+  links->setKeyboardTracking(false);
+  links->setAlignment(Qt::AlignRight);
+  arm->addRow(tr("Links n"), links);
+  impl_->editors.insert(QStringLiteral("/arm/links"), links);
+  connect(links, &QSpinBox::editingFinished, this, [this, links] {
+    if (links->isReadOnly()) return;
+    if (links->value() != links->property("shown").toInt()) {
+      links->setProperty("shown", links->value());
+      emit editRequested(QStringLiteral("/arm/links"), links->value());
+    }
+  });
+  addDouble(arm, tr("Link length L"), QStringLiteral("/arm/link_length"), 1e-4, 100.0, 4, 0.01, tr(" m"));
+  addDouble(arm, tr("Link mass m"), QStringLiteral("/arm/link_mass"), 1e-6, 1e4, 4, 0.05, tr(" kg"));
+  addDouble(arm, tr("Gravity g"), QStringLiteral("/arm/gravity"), 0.0, 100.0, 3, 0.5, tr(" m/s²"));
+
+  // ---- the selected obstacle
+  impl_->obstacleGroup = new QGroupBox(tr("Obstacle"), content);
+  impl_->obstacleForm = new QFormLayout(impl_->obstacleGroup);
+  impl_->obstacleForm->setLabelAlignment(Qt::AlignRight);
+  impl_->obstacleType = new QLabel(content);
+  impl_->obstacleName = new QLineEdit(content);
+  impl_->centerX = makeDouble(content, -1e4, 1e4, 4, 0.01, tr(" m"));
+  impl_->centerY = makeDouble(content, -1e4, 1e4, 4, 0.01, tr(" m"));
+  impl_->radius = makeDouble(content, 1e-4, 1e4, 4, 0.005, tr(" m"));
+  impl_->width = makeDouble(content, 1e-4, 1e4, 4, 0.005, tr(" m"));
+  impl_->height = makeDouble(content, 1e-4, 1e4, 4, 0.005, tr(" m"));
+  impl_->angle = makeDouble(content, -180.0, 180.0, 2, 5.0, tr(" °"));
+  impl_->obstacleForm->addRow(tr("Type"), impl_->obstacleType);
+  impl_->obstacleForm->addRow(tr("Name"), impl_->obstacleName);
+  impl_->obstacleForm->addRow(tr("Centre x"), impl_->centerX);
+  impl_->obstacleForm->addRow(tr("Centre y"), impl_->centerY);
+  impl_->obstacleForm->addRow(tr("Radius"), impl_->radius);
+  impl_->obstacleForm->addRow(tr("Width"), impl_->width);
+  impl_->obstacleForm->addRow(tr("Height"), impl_->height);
+  impl_->obstacleForm->addRow(tr("Angle"), impl_->angle);
+  column->addWidget(impl_->obstacleGroup);
+  impl_->obstacleGroup->setVisible(false);
+  auto obstacleEdit = [this] {
+    if (impl_->obstacleIndex < 0) return;
+    Obstacle after = impl_->obstacle;
+    after.name = impl_->obstacleName->text().toStdString();
+    const Eigen::Vector2d c(impl_->centerX->value(), impl_->centerY->value());
+    if (auto* circle = std::get_if<CircleObstacle>(&after.shape)) {
+      circle->center = c;
+      circle->radius = impl_->radius->value();
+    } else if (auto* box = std::get_if<BoxObstacle>(&after.shape)) {
+      box->center = c;
+      box->size = {impl_->width->value(), impl_->height->value()};
+      box->angle = impl_->angle->value() * kPi / 180.0;
+      // keep the exact angle when the user did not change the rounded degrees
+      if (std::abs(box->angle - std::get<BoxObstacle>(impl_->obstacle.shape).angle) < 0.5e-2 * kPi / 180.0)
+        box->angle = std::get<BoxObstacle>(impl_->obstacle.shape).angle;
+    } else if (auto* polygon = std::get_if<PolygonObstacle>(&after.shape)) {
+      // the centre field moves the polygon by its vertex mean
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (const auto& p : polygon->points) mean += p;
+      if (!polygon->points.empty()) mean /= static_cast<double>(polygon->points.size());
+      const Eigen::Vector2d shift = c - mean;
+      if (shift.norm() > 0.5e-4)
+        for (auto& p : polygon->points) p += shift;
+    }
+    const Obstacle before = impl_->obstacle;
+    const bool same = before.name == after.name && [&] {
+      if (const auto* a = std::get_if<CircleObstacle>(&before.shape)) {
+        const auto& b = std::get<CircleObstacle>(after.shape);
+        return (a->center - b.center).norm() < 0.5e-4 && std::abs(a->radius - b.radius) < 0.5e-4;
+      }
+      if (const auto* a = std::get_if<BoxObstacle>(&before.shape)) {
+        const auto& b = std::get<BoxObstacle>(after.shape);
+        return (a->center - b.center).norm() < 0.5e-4 && (a->size - b.size).norm() < 0.5e-4 && a->angle == b.angle;
+      }
+      const auto& a = std::get<PolygonObstacle>(before.shape).points;
+      const auto& b = std::get<PolygonObstacle>(after.shape).points;
+      return a == b;
+    }();
+    if (same) return;
+    impl_->obstacle = after;
+    emit obstacleEdited(impl_->obstacleIndex, before, after);
+  };
+  for (QDoubleSpinBox* box : {impl_->centerX, impl_->centerY, impl_->radius, impl_->width, impl_->height, impl_->angle})
+    connect(box, &QDoubleSpinBox::editingFinished, this, obstacleEdit);
+  connect(impl_->obstacleName, &QLineEdit::editingFinished, this, obstacleEdit);
+
+  // ---- the selected waypoint
+  impl_->waypointGroup = new QGroupBox(tr("Waypoint"), content);
+  auto* wform = new QFormLayout(impl_->waypointGroup);
+  wform->setLabelAlignment(Qt::AlignRight);
+  const std::array<QString, 3> names{QStringLiteral("a₁"), QStringLiteral("a₂"), QStringLiteral("α₀")};
+  for (int c = 0; c < 3; ++c) {
+    auto* box = makeDouble(content, -100.0, 100.0, 4, 0.01, tr(" rad"));
+    impl_->waypointBoxes[static_cast<std::size_t>(c)] = box;
+    wform->addRow(names[static_cast<std::size_t>(c)], box);
+    connect(box, &QDoubleSpinBox::editingFinished, this, [this, c, box] {
+      if (impl_->waypointIndex < 0) return;
+      if (std::abs(box->value() - impl_->waypoint[c]) < 0.5e-4) return;
+      const Posture before = impl_->waypoint;
+      Posture after = before;
+      after[c] = box->value();
+      impl_->waypoint = after;
+      emit waypointEdited(impl_->waypointIndex, before, after);
+    });
+  }
+  column->addWidget(impl_->waypointGroup);
+  impl_->waypointGroup->setVisible(false);
+  column->addStretch(1);
+
+  setValues(values_);
 }
 
 PropertiesPanel::~PropertiesPanel() = default;
 
-void PropertiesPanel::setValues(const PropertiesValues& values) { values_ = values; }
-void PropertiesPanel::setSpectralRadius(std::optional<double>) {}
-void PropertiesPanel::setObstacle(int, const Obstacle&) {}
-void PropertiesPanel::clearObstacle() {}
-void PropertiesPanel::setWaypoint(int, const Posture&) {}
-void PropertiesPanel::clearWaypoint() {}
-QWidget* PropertiesPanel::editorFor(const QString&) const { return nullptr; }
+void PropertiesPanel::setValues(const PropertiesValues& values) {
+  values_ = values;
+  auto combo = [&](const char* key) { return static_cast<QComboBox*>(impl_->editors.value(QLatin1String(key))); };
+  auto spin = [&](const char* key) { return static_cast<QDoubleSpinBox*>(impl_->editors.value(QLatin1String(key))); };
+  auto show = [&](const char* key, double v, bool readOnly = false) {
+    QDoubleSpinBox* box = spin(key);
+    setDouble(box, v);
+    box->setProperty("shown", box->value());
+    box->setReadOnly(readOnly);
+    box->setEnabled(!readOnly);
+  };
+  selectData(combo("/controller/type"), values.controller);
+  show("/controller/kp", values.kp, values.gainsPerJoint);
+  show("/controller/kv", values.kv, values.gainsPerJoint);
+  const QString perJoint = tr("per-joint gains in the scene file: joint 1 shown");
+  spin("/controller/kp")->setToolTip(values.gainsPerJoint ? perJoint : QString());
+  spin("/controller/kv")->setToolTip(values.gainsPerJoint ? perJoint : QString());
+  const bool computedTorque = values.controller == QLatin1String("computed-torque");
+  spin("/controller/kp")->setSuffix(computedTorque ? tr(" 1/s²") : tr(" N·m/rad"));
+  spin("/controller/kv")->setSuffix(computedTorque ? tr(" 1/s") : tr(" N·m·s/rad"));
+  selectData(combo("/timing/profile"), values.profile);
+  show("/timing/duration", values.duration);
+  selectData(combo("/path/interpolation"), values.interpolation);
+  show("/simulation/dt", values.dt);
+  selectData(combo("/simulation/integrator"), values.integrator);
+  selectData(combo("/simulation/plant"), values.plant);
+  auto* links = static_cast<QSpinBox*>(impl_->editors.value(QStringLiteral("/arm/links")));
+  {
+    const QSignalBlocker block(links);
+    links->setValue(values.links);
+    links->setProperty("shown", links->value());
+    links->setReadOnly(values.linksDiffer);
+    links->setEnabled(!values.linksDiffer);
+  }
+  show("/arm/link_length", values.linkLength, values.linksDiffer);
+  show("/arm/link_mass", values.linkMass, values.linksDiffer);
+  show("/arm/gravity", values.gravity);
+}
+
+void PropertiesPanel::setSpectralRadius(std::optional<double> rho) {
+  QLabel* label = impl_->stability;
+  if (!rho || !std::isfinite(*rho)) {
+    label->setText(QStringLiteral("—"));
+    label->setStyleSheet(QString());
+    return;
+  }
+  const bool unstable = *rho > 1.0;
+  label->setText(unstable ? tr("ρ = %1 — diverges").arg(*rho, 0, 'f', 6) : tr("ρ = %1 — stable").arg(*rho, 0, 'f', 6));
+  const QColor colour = unstable ? viewPalette().contact : viewPalette().feedforward.darker(130);
+  label->setStyleSheet(QStringLiteral("QLabel { color: %1; font-weight: %2; }")
+                           .arg(colour.name(), unstable ? QStringLiteral("bold") : QStringLiteral("normal")));
+}
+
+void PropertiesPanel::setObstacle(int index, const Obstacle& obstacle) {
+  if (index < 0) {
+    clearObstacle();
+    return;
+  }
+  impl_->obstacleIndex = index;
+  impl_->obstacle = obstacle;
+  impl_->obstacleGroup->setTitle(tr("Obstacle %1").arg(index + 1));
+  {
+    const QSignalBlocker block(impl_->obstacleName);
+    impl_->obstacleName->setText(QString::fromStdString(obstacle.name));
+  }
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  const bool circle = std::holds_alternative<CircleObstacle>(obstacle.shape);
+  const bool box = std::holds_alternative<BoxObstacle>(obstacle.shape);
+  if (const auto* o = std::get_if<CircleObstacle>(&obstacle.shape)) {
+    c = o->center;
+    setDouble(impl_->radius, o->radius);
+    impl_->obstacleType->setText(tr("circle"));
+  } else if (const auto* o = std::get_if<BoxObstacle>(&obstacle.shape)) {
+    c = o->center;
+    setDouble(impl_->width, o->size.x());
+    setDouble(impl_->height, o->size.y());
+    setDouble(impl_->angle, o->angle * 180.0 / kPi);
+    impl_->obstacleType->setText(tr("box"));
+  } else if (const auto* o = std::get_if<PolygonObstacle>(&obstacle.shape)) {
+    for (const auto& p : o->points) c += p;
+    if (!o->points.empty()) c /= static_cast<double>(o->points.size());
+    impl_->obstacleType->setText(tr("polygon, %1 vertices").arg(o->points.size()));
+  }
+  setDouble(impl_->centerX, c.x());
+  setDouble(impl_->centerY, c.y());
+  impl_->obstacleForm->setRowVisible(impl_->radius, circle);
+  impl_->obstacleForm->setRowVisible(impl_->width, box);
+  impl_->obstacleForm->setRowVisible(impl_->height, box);
+  impl_->obstacleForm->setRowVisible(impl_->angle, box);
+  impl_->obstacleGroup->setVisible(true);
+}
+
+void PropertiesPanel::clearObstacle() {
+  impl_->obstacleIndex = -1;
+  impl_->obstacleGroup->setVisible(false);
+}
+
+void PropertiesPanel::setWaypoint(int k, const Posture& lambda) {
+  if (k < 0) {
+    clearWaypoint();
+    return;
+  }
+  impl_->waypointIndex = k;
+  impl_->waypoint = lambda;
+  impl_->waypointGroup->setTitle(tr("Waypoint %1").arg(k + 1));
+  for (int c = 0; c < 3; ++c) setDouble(impl_->waypointBoxes[static_cast<std::size_t>(c)], lambda[c]);
+  impl_->waypointGroup->setVisible(true);
+}
+
+void PropertiesPanel::clearWaypoint() {
+  impl_->waypointIndex = -1;
+  impl_->waypointGroup->setVisible(false);
+}
+
+QWidget* PropertiesPanel::editorFor(const QString& key) const { return impl_->editors.value(key, nullptr); }
 
 }  // namespace posturelab::widgets

@@ -1,30 +1,218 @@
 #include "widgets/torque_plot.hpp"
 
 #include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "widgets/live_plot.hpp"
+#include "widgets/view_palette.hpp"
+
 namespace posturelab::widgets {
 
-struct TorquePlot::Impl {};
+namespace {
+/// With "all" joints, a legend is shown only up to this many joints.
+constexpr int kMaxLegendJoints = 10;
+/// Relative margin above and below the data when fitting.
+constexpr double kFitMargin = 0.06;
+}  // namespace
+
+struct TorquePlot::Impl {
+  std::vector<LiveGraph> feedforward;  ///< τ_ff of joint i (empty if none given)
+  std::vector<LiveGraph> applied;      ///< τ of joint i
+  int joints = 0;
+  int selected = -1;
+  double playbackTime = 0.0;
+  bool live = false;
+  std::unique_ptr<TimeCursor> cursor;
+  HoverReadout* hover = nullptr;
+  QCPItemText* styleNote = nullptr;
+};
 
 TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
   selector_ = new QComboBox(this);
+  selector_->setToolTip(tr("Joint whose torques are shown"));
+  selector_->addItem(tr("all joints"), -1);
   plot_ = new QCustomPlot(this);
+  styleTimePlot(plot_);
+  styleAxisRect(plot_->axisRect());
+  plot_->xAxis->setLabel(tr("t [s]"));
+  plot_->yAxis->setLabel(tr("τ [N·m]"));
+  plot_->legend->setVisible(true);
+  plot_->legend->setBrush(QColor(255, 255, 255, 215));
+  plot_->legend->setBorderPen(QPen(viewPalette().grid.darker(110)));
+  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  impl_->cursor = std::make_unique<TimeCursor>(plot_, plot_->axisRect());
+  impl_->cursor->setVisible(false);
+  impl_->styleNote = new QCPItemText(plot_);
+  impl_->styleNote->position->setType(QCPItemPosition::ptAxisRectRatio);
+  impl_->styleNote->position->setCoords(0.01, 0.02);
+  impl_->styleNote->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+  impl_->styleNote->setText(tr("dashed: τ_ff (nominal)   solid: τ (applied)"));
+  impl_->styleNote->setColor(viewPalette().text);
+  impl_->styleNote->setVisible(false);
+  impl_->hover = new HoverReadout(plot_, [](const QCPGraph* g, double t, double v) {
+    return QStringLiteral("%1\nt = %2 s\nτ = %3 N·m").arg(g->property("readout").toString()).arg(t, 0, 'f', 3).arg(v, 0, 'g', 5);
+  });
+  connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] { resetView(); });
+
+  auto* top = new QHBoxLayout;
+  top->setContentsMargins(6, 4, 6, 0);
+  auto* label = new QLabel(tr("Joint torques"), this);
+  QFont bold = label->font();
+  bold.setBold(true);
+  label->setFont(bold);
+  top->addWidget(label);
+  top->addStretch(1);
+  top->addWidget(new QLabel(tr("Show:"), this));
+  top->addWidget(selector_);
   auto* layout = new QVBoxLayout(this);
-  layout->addWidget(selector_);
-  layout->addWidget(plot_);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(2);
+  layout->addLayout(top);
+  layout->addWidget(plot_, 1);
+
+  connect(selector_, &QComboBox::activated, this, [this](int index) {
+    const int joint = selector_->itemData(index).toInt();
+    setSelectedJoint(joint);
+    emit jointSelected(joint);
+  });
 }
 
 TorquePlot::~TorquePlot() = default;
 
-void TorquePlot::setTorques(const JointSeries&, const JointSeries&) {}
-void TorquePlot::clear() {}
-void TorquePlot::setPlaybackTime(double) {}
-void TorquePlot::setSelectedJoint(int) {}
-int TorquePlot::selectedJoint() const { return -1; }
-int TorquePlot::jointCount() const { return 0; }
-int TorquePlot::shownSampleCount() const { return 0; }
-void TorquePlot::resetView() {}
+void TorquePlot::setTorques(const JointSeries& feedforward, const JointSeries& applied) {
+  plot_->clearGraphs();
+  impl_->feedforward.clear();
+  impl_->applied.clear();
+  impl_->hover->hide();
+  const int n = static_cast<int>(std::max(feedforward.perJoint.size(), applied.perJoint.size()));
+  impl_->joints = n;
+  for (int i = 0; i < n; ++i) {
+    const QColor colour = jointColor(i);
+    if (i < feedforward.perJoint.size()) {
+      QCPGraph* g = plot_->addGraph();
+      g->setPen(QPen(colour, 1.5, Qt::DashLine));
+      g->setName(tr("τ_ff joint %1").arg(i + 1));
+      g->setProperty("readout", tr("joint %1, τ_ff").arg(i + 1));
+      impl_->feedforward.emplace_back(g);
+      impl_->feedforward.back().setData(feedforward.t, feedforward.perJoint[i]);
+    }
+    if (i < applied.perJoint.size()) {
+      QCPGraph* g = plot_->addGraph();
+      g->setPen(QPen(colour, 1.5));
+      g->setName(tr("τ joint %1").arg(i + 1));
+      g->setProperty("readout", tr("joint %1, τ").arg(i + 1));
+      impl_->applied.emplace_back(g);
+      impl_->applied.back().setData(applied.t, applied.perJoint[i]);
+    }
+  }
+  // the selector: "all joints", "joint 1" … "joint n"
+  const int keep = impl_->selected < n ? impl_->selected : -1;
+  {
+    const QSignalBlocker block(selector_);
+    selector_->clear();
+    selector_->addItem(tr("all joints"), -1);
+    for (int i = 0; i < n; ++i) selector_->addItem(tr("joint %1").arg(i + 1), i);
+  }
+  if (impl_->live) setPlaybackTime(impl_->playbackTime);
+  setSelectedJoint(keep);
+  resetView();
+}
+
+void TorquePlot::clear() { setTorques({}, {}); }
+
+void TorquePlot::setPlaybackTime(double t) {
+  impl_->live = true;
+  impl_->playbackTime = t;
+  for (LiveGraph& g : impl_->feedforward) g.showUpTo(t);
+  for (LiveGraph& g : impl_->applied) g.showUpTo(t);
+  impl_->cursor->setTime(t);
+  impl_->cursor->setVisible(impl_->joints > 0);
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TorquePlot::setSelectedJoint(int joint) {
+  impl_->selected = (joint >= 0 && joint < impl_->joints) ? joint : -1;
+  const bool all = impl_->selected < 0;
+  auto apply = [&](std::vector<LiveGraph>& graphs, bool feedforward) {
+    for (int i = 0; i < static_cast<int>(graphs.size()); ++i) {
+      QCPGraph* g = graphs[static_cast<std::size_t>(i)].graph();
+      const bool visible = all || i == impl_->selected;
+      g->setVisible(visible);
+      QPen pen = g->pen();
+      pen.setWidthF(all ? 1.2 : 2.0);
+      g->setPen(pen);
+      g->removeFromLegend();
+      if (!visible) continue;
+      if (all) {
+        // one legend row per joint (the solid τ), the note explains the dashes
+        if (!feedforward && impl_->joints <= kMaxLegendJoints) {
+          g->addToLegend();
+          g->setName(tr("joint %1").arg(i + 1));
+        }
+      } else {
+        g->addToLegend();
+        g->setName(feedforward ? tr("τ_ff (nominal)") : tr("τ (applied)"));
+      }
+    }
+  };
+  apply(impl_->feedforward, true);
+  apply(impl_->applied, false);
+  plot_->legend->setVisible(plot_->legend->itemCount() > 0);
+  impl_->styleNote->setVisible(all && impl_->joints > 0 && !impl_->feedforward.empty());
+  if (all) plot_->legend->setColumnSpacing(4);
+  plot_->legend->setWrap(impl_->joints > 5 && all ? 5 : 0);
+  plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  {
+    const QSignalBlocker block(selector_);
+    selector_->setCurrentIndex(impl_->selected + 1);
+  }
+  resetView();
+}
+
+int TorquePlot::selectedJoint() const { return impl_->selected; }
+int TorquePlot::jointCount() const { return impl_->joints; }
+
+int TorquePlot::shownSampleCount() const {
+  if (!impl_->applied.empty()) return impl_->applied.front().shownCount();
+  if (!impl_->feedforward.empty()) return impl_->feedforward.front().shownCount();
+  return 0;
+}
+
+void TorquePlot::resetView() {
+  bool anyKey = false, anyValue = false;
+  QCPRange keys, values;
+  auto include = [&](const LiveGraph& g) {
+    if (!g.graph()->visible()) return;
+    bool found = false;
+    const QCPRange k = g.keyRange(found);
+    if (found) {
+      keys = anyKey ? QCPRange(std::min(keys.lower, k.lower), std::max(keys.upper, k.upper)) : k;
+      anyKey = true;
+    }
+    const QCPRange v = g.valueRange(found, false);
+    if (found) {
+      values = anyValue ? QCPRange(std::min(values.lower, v.lower), std::max(values.upper, v.upper)) : v;
+      anyValue = true;
+    }
+  };
+  for (const LiveGraph& g : impl_->feedforward) include(g);
+  for (const LiveGraph& g : impl_->applied) include(g);
+  plot_->xAxis->setRange(anyKey && keys.size() > 0 ? keys : QCPRange(0.0, 1.0));
+  if (anyValue) {
+    const double pad = std::max(values.size(), 1e-9) * kFitMargin;
+    // room at the top for the legend
+    plot_->yAxis->setRange(values.lower - pad, values.upper + pad + values.size() * 0.15);
+  } else {
+    plot_->yAxis->setRange(-1.0, 1.0);
+  }
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
 
 }  // namespace posturelab::widgets
