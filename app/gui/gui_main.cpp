@@ -1,20 +1,44 @@
 #include <QApplication>
+#include <QIcon>
 
 #include <iostream>
 
+#include "app/gui/command_line.hpp"
 #include "app/gui/display_check.hpp"
 #include "app/gui/main_window.hpp"
+#include "app/gui/resources.hpp"
 
 int main(int argc, char** argv) {
-  if (const std::string message = posturelab::gui::missingDisplayMessage(argc, argv);
-      !message.empty()) {
+  using namespace posturelab::gui;
+  if (const std::string message = missingDisplayMessage(argc, argv); !message.empty()) {
     std::cerr << message << "\n";
     return 1;
   }
   QApplication app(argc, argv);
   QApplication::setApplicationName("PostureLab");
   QApplication::setOrganizationName("PostureLab");
-  posturelab::gui::MainWindow window;
+  QApplication::setApplicationVersion(POSTURELAB_VERSION);
+  ensureResources();
+  QApplication::setWindowIcon(QIcon(":/icons/posturelab.svg"));
+
+  const auto options = parseCommandLine(QApplication::arguments());
+  if (!options) {
+    std::cerr << "posturelab: " << options.error() << "\n";
+    return kExitBadScene;
+  }
+  const auto scene = loadStartupScene(options->scenePath);
+  if (!scene) {
+    std::cerr << "posturelab: " << scene.error() << "\n";
+    return kExitBadScene;
+  }
+
+  MainWindow window;
+  window.setScene(*scene, options->scenePath);
+  if (!options->screenshotPath.isEmpty()) {
+    window.resize(1600, 1000);
+    window.show();
+    return takeScreenshot(window, options->screenshotPath);
+  }
   window.show();
   return QApplication::exec();
 }

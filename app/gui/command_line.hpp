@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// The workbench's command line: `posturelab [SCENE]` and
+/// `posturelab --screenshot FILE.png [SCENE]` (DESIGN.md section 4, "GUI from scripts").
+
+#include <QString>
+#include <QStringList>
+
+#include "engine/result.hpp"
+#include "engine/scene.hpp"
+
+namespace posturelab::gui {
+
+class MainWindow;
+
+/// What the command line asks for.
+struct CommandLineOptions {
+  QString scenePath;       ///< scene file to open; empty: the paper scene
+  QString screenshotPath;  ///< --screenshot FILE.png; empty: run interactively
+};
+
+/// Parses the arguments (argv[0] first) with QCommandLineParser; --help and --version print
+/// and exit as usual. Fails with one line on an unknown option or too many scenes.
+Result<CommandLineOptions> parseCommandLine(const QStringList& arguments);
+
+/// The scene the workbench starts with: the file `path`, or for an empty path the paper
+/// scene (POSTURELAB_SCENES_DIR "/paper.json", else the copy built into the resources, else
+/// Scene::paperDefaults()). Fails with the loader's one-line message.
+Result<Scene> loadStartupScene(const QString& path);
+
+/// Exit code of a scene that cannot be loaded.
+inline constexpr int kExitBadScene = 2;
+/// Exit code of a screenshot that cannot be written or a simulation that never finished.
+inline constexpr int kExitScreenshotFailed = 3;
+
+/// The --screenshot run on a shown window with its scene loaded: waits for the simulation
+/// (and the posture-space map), sets playback to the end, renders the window with
+/// QWidget::grab() and saves it as a PNG at `file`. Returns 0 on success, otherwise prints
+/// one line on stderr and returns kExitScreenshotFailed.
+int takeScreenshot(MainWindow& window, const QString& file);
+
+}  // namespace posturelab::gui

@@ -1,0 +1,11 @@
+#pragma once
+/// @file
+/// The workbench's Qt resources (icons, the built-in paper scene) live in a static library,
+/// so they have to be registered explicitly before the first ":/…" path is used.
+
+namespace posturelab::gui {
+
+/// Registers resources/posturelab.qrc once; cheap to call again.
+void ensureResources();
+
+}  // namespace posturelab::gui
