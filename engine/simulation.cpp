@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 
+#include "engine/box2d_plant.hpp"
 #include "engine/controller.hpp"
 #include "engine/forward_kinematics.hpp"
 #include "engine/rigid_plant.hpp"
@@ -71,11 +72,14 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   Plant* plant = options.plant;
   if (plant == nullptr) {
     const PlantType type = options.plantType.value_or(scene.simulation.plant);
-    if (type != PlantType::Rigid)
-      return fail("plant '" + std::string(toString(type)) +
-                  "' is not available in this build (use 'rigid')");
-    ownedPlant = std::make_unique<RigidPlant>(*plantModel, scene.simulation.integrator,
-                                              scene.simulation.substeps);
+    if (type == PlantType::Box2d) {
+      auto box2d = makeBox2dPlant(scene);
+      if (!box2d) return fail(box2d.error());
+      ownedPlant = std::move(box2d.value());
+    } else {
+      ownedPlant = std::make_unique<RigidPlant>(*plantModel, scene.simulation.integrator,
+                                                scene.simulation.substeps);
+    }
     plant = ownedPlant.get();
   }
   if (plant->links() != n)
@@ -94,7 +98,8 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   SimulationRun run;
   run.controller = controllerType;
   run.plant = std::string(plant->name());
-  run.integrator = scene.simulation.integrator;
+  run.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
+                                        : scene.simulation.integrator;
   run.dt = dt;
   run.trace = Trace(n, steps + 1);
 
@@ -111,7 +116,9 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   problem.kp = gains->kp;
   problem.kv = gains->kv;
   problem.dt = dt;
-  problem.integrator = scene.simulation.integrator;
+  // Box2D steps semi-implicit Euler (velocity first), whatever the scene's integrator says.
+  problem.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
+                                            : scene.simulation.integrator;
   problem.substeps = scene.simulation.substeps;
   const auto stability = estimateStability(problem);
   if (stability) {

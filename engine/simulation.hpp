@@ -39,7 +39,9 @@ struct SimulationOptions {
   /// Use this plant instead of building one from the scene (e.g. a Box2D plant). It must have
   /// the scene's number of links; simulate() resets it to the start state. Not owned.
   Plant* plant = nullptr;
-  /// Override the scene's `simulation.plant` choice when no `plant` is given.
+  /// Override the scene's `simulation.plant` choice when no `plant` is given: rigid builds a
+  /// RigidPlant of Scene::plantArmModel(); box2d calls makeBox2dPlant(scene) (the stability
+  /// estimate then uses semi-implicit Euler, which is how Box2D steps).
   std::optional<PlantType> plantType;
   /// Checked once per control step; when it reads true the run stops with status cancelled.
   const std::atomic<bool>* cancel = nullptr;
@@ -61,7 +63,7 @@ inline constexpr int kProgressInterval = 256;
 struct SimulationRun {
   ControllerType controller = ControllerType::Feedforward;
   std::string plant;          ///< the plant's name ("rigid", "box2d")
-  IntegratorType integrator = IntegratorType::Euler;
+  IntegratorType integrator = IntegratorType::Euler;  ///< the scene's; semi-implicit for box2d
   double dt = 0.0;            ///< control step [s]
   int steps = 0;              ///< control steps taken (N when ok; the stopping step otherwise)
   Trace trace;

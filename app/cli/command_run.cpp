@@ -88,9 +88,6 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (!type) return badInput(err, "--plant: unknown plant '" + name + "' (rigid or box2d)");
     options.plantType = *type;
   }
-  const PlantType plantType = options.plantType.value_or(scene->simulation.plant);
-  if (plantType == PlantType::Box2d)
-    return badInput(err, "plant 'box2d' is not available in this build yet (use --plant rigid)");
 
   std::vector<SimulationRun> runs;
   for (ControllerType controller : controllers) {
