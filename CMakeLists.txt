@@ -22,7 +22,12 @@ option(POSTURELAB_BUILD_TESTS "Build the tests" ON)
 option(POSTURELAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 add_library(posturelab_warnings INTERFACE)
+# GCC 12 at -O3 reports false positives inside libstdc++: -Wrestrict in string concatenation
+# (GCC bug 105329) and -Wmaybe-uninitialized when std::variant / std::optional members are
+# copied (GCC bug 107138 and relatives). Those two are off for GCC; -Wuninitialized and
+# everything else stay on, and clang (the fuzzer build) keeps them all.
 target_compile_options(posturelab_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>
                        $<$<BOOL:${POSTURELAB_WERROR}>:-Werror>)
 if(POSTURELAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -4,5 +4,7 @@ add_library(posturelab_engine STATIC ${POSTURELAB_ENGINE_SOURCES})
 target_include_directories(posturelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(posturelab_engine
   PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE box2d::box2d posturelab_warnings)
+  PRIVATE box2d::box2d ${OMPL_LIBRARIES} posturelab_warnings)
+# OMPL (the posture planner) is private to the engine; its headers are system headers.
+target_include_directories(posturelab_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 set_target_properties(posturelab_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -28,6 +28,13 @@ const std::vector<Subcommand>& subcommands() {
        "computed-torque) and print a table; only with --out are DIR/trace-<controller>.csv and "
        "DIR/summary.json written; exit 1 if a run diverged or collided",
        commandRun},
+      {"plan",
+       "plan SCENE --goal-tip X Y | --goal-posture A1 A2 ALPHA0 [--seed N] [--time-limit S] "
+       "[--planner NAME] [--margin M] [--out SCENE_OUT]",
+       "plan a collision-free posture path from the scene's first waypoint (OMPL, the arm's "
+       "redundancy for tip goals); writes SCENE_OUT with the planned waypoints, or prints them; "
+       "exit 1 if no path is found",
+       commandPlan},
   };
   return table;
 }

@@ -25,5 +25,7 @@ int commandFk(const std::vector<std::string>& args, std::ostream& out, std::ostr
 int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 /// `validate SCENE`: one-line summary on `out` and 0, or one line naming the key on `err` and 2.
 int commandValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `plan SCENE --goal-tip X Y | --goal-posture A1 A2 ALPHA0 …`: a collision-free posture path.
+int commandPlan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace posturelab::cli
