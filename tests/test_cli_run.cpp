@@ -1,0 +1,150 @@
+// posturelab-cli run, the real binary: files, CSV header, rows, summary.json keys, exit codes.
+#include <QtTest/QtTest>
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+
+namespace {
+
+struct Outcome {
+  int code = -1;
+  QString out, err;
+};
+
+Outcome runCli(const QStringList& arguments) {
+  QProcess process;
+  process.start(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
+  if (!process.waitForFinished(300000)) qFatal("posturelab-cli did not finish");
+  return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
+          QString::fromUtf8(process.readAllStandardError())};
+}
+
+QString paperScene() { return QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"); }
+
+QString expectedHeader(int n) {
+  QStringList names = {"t", "z", "zdot", "zddot", "a1_des", "a2_des", "alpha0_des", "a1", "a2",
+                       "alpha0", "posture_error", "tip_x_des", "tip_y_des", "tip_x", "tip_y", "tip_error"};
+  for (const char* group : {"q_des_", "qdot_des_", "qddot_des_", "q_", "qdot_", "tau_ff_", "tau_"})
+    for (int i = 1; i <= n; ++i) names << QString("%1%2").arg(group).arg(i);
+  names << "collision";
+  return names.join(',');
+}
+
+}  // namespace
+
+class TestCliRun : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void writesTracesAndSummary() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString out = dir.filePath("out");
+    const Outcome result = runCli({"run", paperScene(), "--controller", "all", "--out", out});
+    QVERIFY2(result.code == 0, qPrintable(result.err));
+    QVERIFY(result.err.isEmpty());
+    for (const char* name : {"open-loop", "pd", "feedforward", "computed-torque"}) {
+      QVERIFY(result.out.contains(name));
+      QFile csv(out + "/trace-" + name + ".csv");
+      QVERIFY2(csv.open(QIODevice::ReadOnly), name);
+      const QList<QByteArray> lines = csv.readAll().split('\n');
+      QCOMPARE(QString::fromUtf8(lines.front()), expectedHeader(10));
+      QCOMPARE(lines.size(), 1 + 1601 + 1);  // header, rows k = 0 … 1600, empty after the last '\n'
+      QVERIFY(lines.back().isEmpty());
+      QCOMPARE(lines[1].split(',').size(), 16 + 7 * 10 + 1);
+      QCOMPARE(lines[1601].split(',').front(), QByteArray("8"));
+    }
+    QFile summaryFile(out + "/summary.json");
+    QVERIFY(summaryFile.open(QIODevice::ReadOnly));
+    QJsonParseError error;
+    const QJsonDocument summary = QJsonDocument::fromJson(summaryFile.readAll(), &error);
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+    QVERIFY(summary.object().contains("scene"));
+    const QJsonArray runs = summary.object().value("runs").toArray();
+    QCOMPARE(runs.size(), 4);
+    for (const auto& value : runs) {
+      const QJsonObject entry = value.toObject();
+      for (const char* key : {"controller", "plant", "status", "steps", "max_posture_error",
+                              "rms_posture_error", "max_tip_error", "rms_tip_error",
+                              "max_abs_torque", "sim_seconds", "spectral_radius"})
+        QVERIFY2(entry.contains(key), key);
+      QCOMPARE(entry.value("status").toString(), QStringLiteral("ok"));
+      QCOMPARE(entry.value("plant").toString(), QStringLiteral("rigid"));
+      QCOMPARE(entry.value("steps").toInt(), 1600);
+    }
+    // No temporaries are left behind.
+    QCOMPARE(QDir(out).entryList(QDir::Files | QDir::Hidden).size(), 5);
+  }
+
+  void withoutOutWritesNothing() {
+    QTemporaryDir dir;
+    const Outcome result = runCli({"run", paperScene(), "--controller", "pd"});
+    QCOMPARE(result.code, 0);
+    QVERIFY(result.out.contains("pd"));
+    QVERIFY(!result.out.contains("feedforward"));
+  }
+
+  void badInputIsOneLineAndExitTwo_data() {
+    QTest::addColumn<QStringList>("arguments");
+    QTest::newRow("no scene") << QStringList{"run"};
+    QTest::newRow("missing file") << QStringList{"run", "/nonexistent/scene.json"};
+    QTest::newRow("unknown controller") << QStringList{"run", paperScene(), "--controller", "magic"};
+    QTest::newRow("unknown plant") << QStringList{"run", paperScene(), "--plant", "water"};
+    QTest::newRow("unknown option") << QStringList{"run", paperScene(), "--speed", "2"};
+  }
+
+  void badInputIsOneLineAndExitTwo() {
+    QFETCH(QStringList, arguments);
+    const Outcome result = runCli(arguments);
+    QCOMPARE(result.code, 2);
+    QVERIFY(result.out.isEmpty());
+    QCOMPARE(result.err.count('\n'), 1);
+    QVERIFY(result.err.endsWith('\n'));
+  }
+
+  void box2dPlantRuns() {
+    // The Box2D plant steps semi-implicitly: at the paper's 5 ms it may diverge (exit 1), but
+    // it is accepted (not exit 2) and named in the summary.
+    QTemporaryDir dir;
+    const Outcome result = runCli({"run", paperScene(), "--controller", "feedforward", "--plant",
+                                   "box2d", "--out", dir.path()});
+    QVERIFY2(result.code == 0 || result.code == 1, qPrintable(result.err));
+    QFile summary(dir.filePath("summary.json"));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    const QJsonObject entry = QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray()[0].toObject();
+    QCOMPARE(entry.value("plant").toString(), QStringLiteral("box2d"));
+    QCOMPARE(entry.value("integrator").toString(), QStringLiteral("semi-implicit-euler"));
+  }
+
+  void divergedRunExitsOne() {
+    QTemporaryDir dir;
+    QFile original(paperScene());
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    QJsonObject scene = QJsonDocument::fromJson(original.readAll()).object();
+    QJsonObject simulation = scene.value("simulation").toObject();
+    simulation["integrator"] = "semi-implicit-euler";
+    scene["simulation"] = simulation;
+    const QString path = dir.filePath("unstable.json");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(scene).toJson());
+    file.close();
+    const Outcome result = runCli({"run", path, "--controller", "pd", "--out", dir.filePath("o")});
+    QCOMPARE(result.code, 1);
+    QVERIFY(result.out.contains("diverged"));
+    QCOMPARE(result.err.count('\n'), 1);
+    QVERIFY(result.err.contains("step"));
+    QFile summary(dir.filePath("o/summary.json"));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    const QJsonObject entry = QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray()[0].toObject();
+    QCOMPARE(entry.value("status").toString(), QStringLiteral("diverged"));
+    QVERIFY(entry.value("spectral_radius").toDouble() > 1.0);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestCliRun)
+#include "test_cli_run.moc"
