@@ -23,7 +23,7 @@ constexpr double kGrabRadius = 9.0;
 /// Cursor travel before a press becomes a drag [px].
 constexpr double kDragThreshold = 2.0;
 /// Relative margin around the data when fitting.
-constexpr double kFitMargin = 0.08;
+constexpr double kFitMargin = 0.14;
 /// Smallest span an axis is fitted to [rad].
 constexpr double kMinSpan = 0.2;
 
@@ -197,8 +197,7 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
   auto swatch = [&](const QString& name, const QColor& colour) {
     auto* g = plot_->addGraph(top->axis(QCPAxis::atBottom), top->axis(QCPAxis::atLeft));
     g->setName(name);
-    g->setPen(QPen(colour.darker(115)));
-    g->setBrush(colour);
+    g->setPen(Qt::NoPen);
     g->setLineStyle(QCPGraph::lsNone);
     g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, colour.darker(115), colour, 10));
     return g;

@@ -468,7 +468,10 @@ void WorkspaceView::paintEvent(QPaintEvent* /*event*/) {
       QFont f = font();
       f.setBold(true);
       p.setFont(f);
-      p.drawText(target + QPointF(8, -6), unreachableMessage_);
+      // the label on the side of the target away from the nearer widget edge
+      const int textWidth = p.fontMetrics().horizontalAdvance(unreachableMessage_);
+      const bool left = target.x() + 8 + textWidth > width() - 4;
+      p.drawText(target + QPointF(left ? -8.0 - textWidth : 8.0, 18.0), unreachableMessage_);
       p.setFont(font());
     }
   }
