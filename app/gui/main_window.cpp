@@ -732,7 +732,7 @@ void MainWindow::onSceneChanged(SceneChanges what) {
   updateTitle();
 
   simulation_.request(scene);
-  if (what & (SceneChange::Obstacles | SceneChange::Other)) requestObstacleMap();
+  requestObstacleMap(what & (SceneChange::Obstacles | SceneChange::Other));
 }
 
 void MainWindow::selectWaypoint(int k) {
@@ -748,7 +748,7 @@ void MainWindow::selectWaypoint(int k) {
   else
     properties_->clearWaypoint();
   refreshWaypointGhost();
-  if (sliceChanged) requestObstacleMap();
+  if (sliceChanged) requestObstacleMap(false);
 }
 
 void MainWindow::refreshWaypointGhost() {
@@ -762,7 +762,7 @@ void MainWindow::refreshWaypointGhost() {
                                postureJoints(lambda, scene.linkLengths(), scene.arm.base));
 }
 
-void MainWindow::requestObstacleMap() {
+void MainWindow::requestObstacleMap(bool sceneChanged) {
   const Scene& scene = document_.scene();
   const auto& waypoints = scene.path.waypoints;
   if (waypoints.empty()) return;
@@ -770,7 +770,13 @@ void MainWindow::requestObstacleMap() {
   double extent = kMapMinExtent;
   for (const Posture& w : waypoints)
     extent = std::max({extent, kMapMargin * std::abs(w[kA1]), kMapMargin * std::abs(w[kA2])});
-  obstacleMap_.request(scene, waypoints[static_cast<std::size_t>(k)][kAlpha0], extent);
+  const double alpha0 = waypoints[static_cast<std::size_t>(k)][kAlpha0];
+  // Only a new scene or a new slice (α0, extent) needs a new map.
+  if (!sceneChanged && mapRequested_ && alpha0 == mapAlpha0_ && extent == mapExtent_) return;
+  mapRequested_ = true;
+  mapAlpha0_ = alpha0;
+  mapExtent_ = extent;
+  obstacleMap_.request(scene, alpha0, extent);
 }
 
 void MainWindow::onSimulationFinished(std::shared_ptr<const SimulationResult> result) {

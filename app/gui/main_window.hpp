@@ -125,7 +125,8 @@ class MainWindow : public QMainWindow {
 
   void onSceneChanged(SceneChanges what);
   void onSimulationFinished(std::shared_ptr<const SimulationResult> result);
-  void requestObstacleMap();
+  /// Asks for the map of the selected waypoint's α0 slice if the scene or the slice changed.
+  void requestObstacleMap(bool sceneChanged);
   void showFrame(double t);
   void updateStatus(int row);
   void refreshWaypointGhost();
@@ -190,7 +191,10 @@ class MainWindow : public QMainWindow {
   std::optional<WorldReport> displayReport_;
   bool fitPending_ = true;
   int selectedWaypoint_ = -1;
-  bool mapPending_ = false;
+  /// α0 [rad] and half-width [rad] of the obstacle map last asked for.
+  double mapAlpha0_ = 0.0;
+  double mapExtent_ = 0.0;
+  bool mapRequested_ = false;
 
   /// The Shift-drag of a waypoint tip in progress: start posture, curve end, α0 interval.
   struct WaypointSwing {

@@ -93,7 +93,7 @@ void ObstacleMapRunner::start() {
         this,
         [this, generation, grid = std::move(grid), failure, seconds] {
           --pending_;
-          if (generation == generation_ && !debounce_.isActive()) {
+          if (generation == generation_) {
             if (grid) {
               lastSeconds_ = seconds;
               emit finished(*grid);

@@ -2,12 +2,8 @@
 
 #include <QtGlobal>
 
-namespace {
-
-// Q_INIT_RESOURCE must be expanded outside any namespace.
-void initPostureLabResources() { Q_INIT_RESOURCE(posturelab); }
-
-}  // namespace
+// Q_INIT_RESOURCE must be expanded outside any namespace (also an anonymous one).
+static void initPostureLabResources() { Q_INIT_RESOURCE(posturelab); }
 
 namespace posturelab::gui {
 

@@ -114,7 +114,9 @@ void SimulationRunner::start() {
 
 void SimulationRunner::deliver(std::shared_ptr<SimulationResult> result) {
   --pending_;
-  const bool current = result->generation == generation_ && !debounce_.isActive();
+  // The newest run started is shown even while a newer request waits out its debounce: a
+  // drag then shows the run of the previous mouse position instead of nothing.
+  const bool current = result->generation == generation_;
   if (current) {
     last_ = result;
     emit finished(last_);
