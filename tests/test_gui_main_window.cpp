@@ -338,7 +338,12 @@ void TestGuiMainWindow::dragFrameRateWithCompare() {
   for (int frame = 0; frame < kFrames; ++frame) {
     at += QPointF(frame < kFrames / 2 ? 1.5 : -1.5, 0.5);
     sendMouse(view, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
-    QVERIFY(waitIdle());
+    // Wait for the simulation only: the obstacle map follows on its own, later.
+    QElapsedTimer waited;
+    waited.start();
+    while (window_->simulationRunner()->isBusy() && waited.elapsed() < kIdleWait)
+      QCoreApplication::processEvents(QEventLoop::AllEvents);
+    QVERIFY(!window_->simulationRunner()->isBusy());
     view->repaint();
   }
   const double seconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
