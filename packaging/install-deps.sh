@@ -8,7 +8,8 @@ packages=(
   # build tools
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   # engine
-  libeigen3-dev libboost-dev libbox2d-dev nlohmann-json3-dev libompl-dev
+  libeigen3-dev libboost-dev libbox2d-dev nlohmann-json3-dev
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # GUI
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-svg-dev
   libqcustomplot-dev libgl-dev
