@@ -46,7 +46,10 @@ class TestCliRun : public QObject {
     const QString out = dir.filePath("out");
     const Outcome result = runCli({"run", paperScene(), "--controller", "all", "--out", out});
     QVERIFY2(result.code == 0, qPrintable(result.err));
-    QVERIFY(result.err.isEmpty());
+    // PD lags the path by ≈ 0.14 rad and its arm clips the overhead disc: the one line on
+    // stderr says so (a collision is a result; the run still completes).
+    QCOMPARE(result.err.count('\n'), 1);
+    QVERIFY2(result.err.contains("pd: collision") && result.err.contains("overhead disc"), qPrintable(result.err));
     for (const char* name : {"open-loop", "pd", "feedforward", "computed-torque"}) {
       QVERIFY(result.out.contains(name));
       QFile csv(out + "/trace-" + name + ".csv");
@@ -72,7 +75,8 @@ class TestCliRun : public QObject {
                               "rms_posture_error", "max_tip_error", "rms_tip_error",
                               "max_abs_torque", "sim_seconds", "spectral_radius"})
         QVERIFY2(entry.contains(key), key);
-      QCOMPARE(entry.value("status").toString(), QStringLiteral("ok"));
+      const bool pd = entry.value("controller").toString() == QStringLiteral("pd");
+      QCOMPARE(entry.value("status").toString(), pd ? QStringLiteral("collision") : QStringLiteral("ok"));
       QCOMPARE(entry.value("plant").toString(), QStringLiteral("rigid"));
       QCOMPARE(entry.value("steps").toInt(), 1600);
     }
@@ -143,6 +147,36 @@ class TestCliRun : public QObject {
     const QJsonObject entry = QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray()[0].toObject();
     QCOMPARE(entry.value("status").toString(), QStringLiteral("diverged"));
     QVERIFY(entry.value("spectral_radius").toDouble() > 1.0);
+  }
+
+  void collisionIsMarkedAndReported() {
+    // A disc over the middle of the straight start posture (links along the x axis).
+    QTemporaryDir dir;
+    QFile original(paperScene());
+    QVERIFY(original.open(QIODevice::ReadOnly));
+    QJsonObject scene = QJsonDocument::fromJson(original.readAll()).object();
+    QJsonArray obstacles = scene.value("obstacles").toArray();
+    obstacles.append(QJsonObject{{"type", "circle"}, {"name", "post"},
+                                 {"center", QJsonArray{0.42, 0.0}}, {"radius", 0.02}});
+    scene["obstacles"] = obstacles;
+    const QString path = dir.filePath("blocked.json");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(scene).toJson());
+    file.close();
+    const Outcome result = runCli({"run", path, "--controller", "feedforward", "--out", dir.filePath("o")});
+    QCOMPARE(result.code, 0);  // a collision is a result, not a failed run
+    QVERIFY2(result.err.contains("link") && result.err.contains("post"), qPrintable(result.err));
+    QCOMPARE(result.err.count('\n'), 1);
+    QFile summary(dir.filePath("o/summary.json"));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    const QJsonObject entry = QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray()[0].toObject();
+    QCOMPARE(entry.value("status").toString(), QStringLiteral("collision"));
+    QFile trace(dir.filePath("o/trace-feedforward.csv"));
+    QVERIFY(trace.open(QIODevice::ReadOnly));
+    trace.readLine();
+    const QByteArray firstRow = trace.readLine().trimmed();
+    QVERIFY2(firstRow.endsWith(",1"), firstRow.constData());
   }
 };
 

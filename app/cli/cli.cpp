@@ -26,7 +26,7 @@ const std::vector<Subcommand>& subcommands() {
       {"run", "run SCENE [--controller NAME|all] [--plant rigid|box2d] [--out DIR]",
        "simulate a scene (default: its own controller; all = open-loop, pd, feedforward, "
        "computed-torque) and print a table; only with --out are DIR/trace-<controller>.csv and "
-       "DIR/summary.json written; exit 1 if a run diverged or collided",
+       "DIR/summary.json written; a collision is reported as a status; exit 1 if a run diverged",
        commandRun},
       {"plan",
        "plan SCENE --goal-tip X Y | --goal-posture A1 A2 ALPHA0 [--seed N] [--time-limit S] "

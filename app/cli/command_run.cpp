@@ -1,5 +1,6 @@
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "engine/scene_json.hpp"
 #include "engine/simulation.hpp"
 #include "engine/trace_csv.hpp"
+#include "engine/world_collision_monitor.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -88,6 +90,15 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (!type) return badInput(err, "--plant: unknown plant '" + name + "' (rigid or box2d)");
     options.plantType = *type;
   }
+  // Every row's `collision` column comes from the actual arm against the scene's obstacles;
+  // a run that touches one ends with status collision (first time, link and obstacle).
+  std::optional<WorldCollisionMonitor> monitor;
+  if (!scene->obstacles.empty()) {
+    auto made = WorldCollisionMonitor::fromScene(*scene);
+    if (!made) return badInput(err, made.error());
+    monitor.emplace(std::move(made.value()));
+    options.collisions = &*monitor;
+  }
 
   std::vector<SimulationRun> runs;
   for (ControllerType controller : controllers) {
@@ -120,13 +131,15 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
   }
 
   printTable(out, runs);
+  // A collision is a result (the status column and summary.json say so, one line here);
+  // a run that diverged or was cancelled did not finish, and the exit status says that.
   int code = kExitOk;
   for (const SimulationRun& run : runs) {
     if (run.outcome.status == RunStatus::Ok) continue;
     err << "posturelab-cli run: " << toString(run.controller) << ": " << run.outcome.message;
     if (!run.outcome.hint.empty()) err << "; " << run.outcome.hint;
     err << "\n";
-    code = kExitFailure;
+    if (run.outcome.status != RunStatus::Collision) code = kExitFailure;
   }
   return code;
 }
