@@ -28,6 +28,7 @@ std::string runSummaryToJson(const std::string& scene, const std::string& name,
       entry["spectral_radius"] = nullptr;
     entry["integrator"] = std::string(toString(run->integrator));
     entry["dt"] = run->dt;
+    entry["control_substeps"] = run->controlSubsteps;
     if (!run->outcome.message.empty()) entry["message"] = run->outcome.message;
     if (!run->outcome.hint.empty()) entry["hint"] = run->outcome.hint;
     if (!run->stabilityNote.empty()) entry["stability_warning"] = run->stabilityNote;

@@ -1,6 +1,7 @@
 #include "engine/simulation.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -101,6 +102,12 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   run.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
                                         : scene.simulation.integrator;
   run.dt = dt;
+  run.controlSubsteps = options.controlSubsteps > 0 ? options.controlSubsteps
+                        : run.plant == "box2d"
+                            ? std::max(1, static_cast<int>(std::ceil(dt / kBox2dControlPeriod - 1e-9)))
+                            : 1;
+  // The controller period h = dt / k: the sampled loop the estimate and the plant see.
+  const double controlPeriod = dt / run.controlSubsteps;
   run.trace = Trace(n, steps + 1);
 
   DesiredState desired(n);
@@ -115,7 +122,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   problem.type = controllerType;
   problem.kp = gains->kp;
   problem.kv = gains->kv;
-  problem.dt = dt;
+  problem.dt = controlPeriod;
   // Box2D steps semi-implicit Euler (velocity first), whatever the scene's integrator says.
   problem.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
                                             : scene.simulation.integrator;
@@ -228,7 +235,14 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     }
     if (options.progress && (k % kProgressInterval == 0)) options.progress(k, steps);
     if (k == steps) break;
-    plant->step(tau, dt);
+    plant->step(tau, controlPeriod);
+    // Between rows (k > 1 only): the controller at t + j·h, on-line feedforward, one plant step.
+    for (int j = 1; j < run.controlSubsteps; ++j) {
+      trajectory.evaluate(t + j * controlPeriod, desired);
+      if (controller.usesFeedforward()) feedforward.torque(desired, tauFf);
+      controller.torque(desired, tauFf, plant->q(), plant->qd(), tau);
+      plant->step(tau, controlPeriod);
+    }
   }
   const auto stop = std::chrono::steady_clock::now();
   run.simSeconds = std::chrono::duration<double>(stop - start).count();

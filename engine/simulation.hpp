@@ -54,7 +54,17 @@ struct SimulationOptions {
   bool stopAtCollision = false;
   /// τ_ff precomputed off-line for exactly this scene (rows ≥ N + 1, same dt); else on-line RNEA.
   const FeedforwardTable* feedforwardTable = nullptr;
+  /// Controller evaluations per control step (the controller runs at dt / k between trace
+  /// rows, one plant step each). 0 = automatic: 1 on the rigid plant; on the Box2D plant
+  /// k = ⌈dt / kBox2dControlPeriod⌉, because Box2D's first-order, iterative stepping tracks the
+  /// exact dynamics only when the controller runs at its step rate (engine/box2d_plant.hpp:
+  /// at the paper's 5 ms every controller ends ≈ 1 rad off; at 1 ms feedforward stays within
+  /// ≈ 2e-5 rad). The trace keeps one row per control step dt either way.
+  int controlSubsteps = 0;
 };
+
+/// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].
+inline constexpr double kBox2dControlPeriod = 0.001;
 
 /// Progress is reported every this many control steps.
 inline constexpr int kProgressInterval = 256;
@@ -64,7 +74,8 @@ struct SimulationRun {
   ControllerType controller = ControllerType::Feedforward;
   std::string plant;          ///< the plant's name ("rigid", "box2d")
   IntegratorType integrator = IntegratorType::Euler;  ///< the scene's; semi-implicit for box2d
-  double dt = 0.0;            ///< control step [s]
+  double dt = 0.0;            ///< control step [s] (one trace row each)
+  int controlSubsteps = 1;    ///< controller evaluations per control step (SimulationOptions)
   int steps = 0;              ///< control steps taken (N when ok; the stopping step otherwise)
   Trace trace;
   TraceSummary summary;
