@@ -30,6 +30,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/gui/path_planning_controller.hpp"
 #include "app/gui/resources.hpp"
 #include "app/gui/scene_commands.hpp"
 #include "app/gui/tool_icons.hpp"
@@ -237,6 +238,10 @@ void MainWindow::createViews() {
 }
 
 void MainWindow::createActions() {
+  planning_ = new PathPlanningController(&document_, workspace_, this);
+  connect(planning_, &PathPlanningController::planFinished, this,
+          [this](bool, const QString& message) { statusBar()->showMessage(message, kMessageMilliseconds); });
+
   newAction_ = new QAction(tr("&New"), this);
   newAction_->setShortcut(QKeySequence::New);
   newAction_->setIcon(QIcon::fromTheme("document-new"));
@@ -358,6 +363,9 @@ void MainWindow::createMenus() {
   controller->addActions(controllerGroup_->actions());
   simulation->addAction(compareAction_);
   simulation->addSeparator();
+  simulation->addAction(planning_->planToLastWaypointAction());
+  simulation->addAction(planning_->planToTipAction());
+  simulation->addSeparator();
   simulation->addAction(transport_->playPauseAction());
   simulation->addAction(transport_->stepBackwardAction());
   simulation->addAction(transport_->stepForwardAction());
@@ -380,6 +388,7 @@ void MainWindow::createToolBar() {
   tools->addAction(redoAction_);
   tools->addSeparator();
   tools->addAction(compareAction_);
+  tools->addAction(planning_->planToTipAction());
   tools->addAction(fitAction_);
   tools->addAction(transport_->playPauseAction());
   for (QAction* action : {deleteAction_, duplicateAction_, undoAction_, redoAction_, fitAction_})

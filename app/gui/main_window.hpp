@@ -40,6 +40,8 @@ class WorkspaceView;
 
 namespace posturelab::gui {
 
+class PathPlanningController;
+
 /// The PostureLab main window.
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -85,6 +87,8 @@ class MainWindow : public QMainWindow {
   long framesDrawn() const { return framesDrawn_; }
   double framesPerSecond() const;
   QAction* compareAction() const { return compareAction_; }
+  /// "Plan path" (to the last waypoint, or to a clicked tip target).
+  PathPlanningController* pathPlanning() const { return planning_; }
 
   /// Runs the event loop until the simulation and the obstacle map are done and on display
   /// (or `timeoutMilliseconds` passed). True when idle.
@@ -174,6 +178,7 @@ class MainWindow : public QMainWindow {
   QAction* fitAction_ = nullptr;
   QActionGroup* controllerGroup_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  PathPlanningController* planning_ = nullptr;
 
   QLabel* statusTime_ = nullptr;
   QLabel* statusSpeed_ = nullptr;

@@ -1,0 +1,82 @@
+#pragma once
+/// @file
+/// "Plan path" in the workbench: plans a collision-free posture path (engine/posture_planner.hpp)
+/// from the scene's first waypoint to the last waypoint, or to a tip target the user clicks in
+/// the workspace, on a worker thread with a progress dialog that can cancel; the result is one
+/// undoable edit (ReplacePathCommand).
+
+#include <atomic>
+#include <memory>
+#include <optional>
+
+#include <QObject>
+#include <QString>
+
+#include "engine/posture_planner.hpp"
+#include "engine/result.hpp"
+
+class QAction;
+class QProgressDialog;
+class QThread;
+class QWidget;
+
+namespace posturelab::widgets {
+class WorkspaceView;
+}
+
+namespace posturelab::gui {
+
+class SceneDocument;
+
+/// Owns the planning actions, the worker thread and the progress dialog.
+class PathPlanningController : public QObject {
+  Q_OBJECT
+ public:
+  /// Plans shorter than this do not show the progress dialog [ms].
+  static constexpr int kProgressDelayMilliseconds = 300;
+
+  PathPlanningController(SceneDocument* document, widgets::WorkspaceView* workspace,
+                         QWidget* dialogParent);
+  ~PathPlanningController() override;
+
+  /// "Plan path to the last waypoint": the goal is that waypoint's posture.
+  QAction* planToLastWaypointAction() const { return toLastWaypoint_; }
+  /// "Plan path to a tip…" (checkable): the next left click in the workspace picks the tip
+  /// target [m]; Escape leaves the pick mode.
+  QAction* planToTipAction() const { return toTip_; }
+
+  /// Starts planning from the first waypoint to `goal` with `request`'s other settings;
+  /// false when a plan is already running or the scene has fewer than two waypoints.
+  bool plan(const PlanGoal& goal);
+  bool isRunning() const { return thread_ != nullptr; }
+  /// Asks the running plan to stop (its result is then "cancelled").
+  void cancel() { cancel_ = true; }
+
+  /// The settings every plan starts from (seed, time limit, clearance margin, planner).
+  PlanRequest& settings() { return settings_; }
+
+ signals:
+  /// A plan ended: applied (ok) or not, with a one-line message for the status bar.
+  void planFinished(bool ok, const QString& message);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void setPickMode(bool on);
+  void onThreadFinished();
+
+  SceneDocument* document_;
+  widgets::WorkspaceView* workspace_;
+  QWidget* dialogParent_;
+  QAction* toLastWaypoint_ = nullptr;
+  QAction* toTip_ = nullptr;
+  QProgressDialog* progress_ = nullptr;
+  QThread* thread_ = nullptr;
+  std::atomic<bool> cancel_{false};
+  PlanRequest settings_;
+  /// Written by the worker thread, read on the GUI thread after it finished.
+  std::optional<Result<PlanResult>> result_;
+};
+
+}  // namespace posturelab::gui
