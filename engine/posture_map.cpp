@@ -70,7 +70,8 @@ void PostureMap::build() {
   const Eigen::VectorXd& sigma = svd.singularValues();
   const double threshold =
       sigma[0] * static_cast<double>(std::max<Eigen::Index>(n, 3)) * Eigen::NumTraits<double>::epsilon();
-  Eigen::Vector3d inverseSigma = Eigen::Vector3d::Zero();
+  // Thin SVD: min(n, 3) singular values, V is 3×min(n, 3), U is n×min(n, 3).
+  Eigen::VectorXd inverseSigma = Eigen::VectorXd::Zero(sigma.size());
   for (Eigen::Index k = 0; k < sigma.size(); ++k)
     if (sigma[k] > threshold) inverseSigma[k] = 1.0 / sigma[k];
   pseudoInverse_ = svd.matrixV() * inverseSigma.asDiagonal() * svd.matrixU().transpose();
