@@ -14,6 +14,7 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -68,6 +69,18 @@ void setState(ob::State* state, const Posture& lambda) {
   double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
   for (int i = 0; i < 3; ++i) v[i] = lambda[i];
 }
+
+/// The posture space (a1, a2, α0) as OMPL sees it. Its default projection (for KPIECE's grid)
+/// is the fixed orthogonal projection on (a1, a2) instead of OMPL's random linear one for
+/// three dimensions, so every planner's cells are the same from run to run.
+class PostureStateSpace : public ob::RealVectorStateSpace {
+ public:
+  PostureStateSpace() : ob::RealVectorStateSpace(3) {}
+  void registerProjections() override {
+    registerDefaultProjection(
+        std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(this, std::vector<unsigned int>{0, 1}));
+  }
+};
 
 /// The validity test of @file, with its own scratch buffers (one checker per planning call).
 class PostureValidity {
@@ -364,7 +377,7 @@ Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& reques
   if (validity.segmentValid(request.start, goalPosture, request.checkStep)) {
     searchPath = {request.start, goalPosture};
   } else {
-    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    auto space = std::make_shared<PostureStateSpace>();
     ob::RealVectorBounds boxBounds(3);
     for (unsigned i = 0; i < 3; ++i) {
       boxBounds.setLow(i, bounds.lo[static_cast<int>(i)]);
