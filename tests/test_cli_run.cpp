@@ -2,6 +2,7 @@
 #include <QtTest/QtTest>
 
 #include <QFile>
+#include <QMap>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -24,6 +25,27 @@ Outcome runCli(const QStringList& arguments) {
 }
 
 QString paperScene() { return QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"); }
+
+/// Writes the paper scene, changed by `edit`, to `dir`/`name` and returns its path (empty on failure).
+template <class Edit>
+QString writePaperVariant(const QTemporaryDir& dir, const QString& name, Edit edit) {
+  QFile original(paperScene());
+  if (!original.open(QIODevice::ReadOnly)) return {};
+  QJsonObject scene = QJsonDocument::fromJson(original.readAll()).object();
+  edit(scene);
+  const QString path = dir.filePath(name);
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) return {};
+  file.write(QJsonDocument(scene).toJson());
+  return path;
+}
+
+/// The first run of DIR/summary.json.
+QJsonObject firstSummaryRun(const QString& path) {
+  QFile summary(path);
+  if (!summary.open(QIODevice::ReadOnly)) return {};
+  return QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray()[0].toObject();
+}
 
 QString expectedHeader(int n) {
   QStringList names = {"t", "z", "zdot", "zddot", "a1_des", "a2_des", "alpha0_des", "a1", "a2",
@@ -111,40 +133,43 @@ class TestCliRun : public QObject {
   }
 
   void box2dPlantRuns() {
-    // The Box2D plant steps semi-implicitly: at the paper's 5 ms it may diverge (exit 1), but
-    // it is accepted (not exit 2) and named in the summary.
+    // The Box2D plant steps semi-implicitly; its controller runs at 1 ms between the 5 ms
+    // trace rows (control_substeps 5), and the paper's result holds there too.
     QTemporaryDir dir;
-    const Outcome result = runCli({"run", paperScene(), "--controller", "feedforward", "--plant",
-                                   "box2d", "--out", dir.path()});
-    QVERIFY2(result.code == 0 || result.code == 1, qPrintable(result.err));
+    const Outcome result = runCli({"run", paperScene(), "--controller", "all", "--plant", "box2d",
+                                   "--out", dir.path()});
+    QVERIFY2(result.code == 0, qPrintable(result.err));
     QFile summary(dir.filePath("summary.json"));
     QVERIFY(summary.open(QIODevice::ReadOnly));
-    const QJsonObject entry = QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray()[0].toObject();
-    QCOMPARE(entry.value("plant").toString(), QStringLiteral("box2d"));
-    QCOMPARE(entry.value("integrator").toString(), QStringLiteral("semi-implicit-euler"));
+    const QJsonArray runs = QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray();
+    QCOMPARE(runs.size(), 4);
+    QMap<QString, double> maxError;
+    for (const auto& value : runs) {
+      const QJsonObject entry = value.toObject();
+      QCOMPARE(entry.value("plant").toString(), QStringLiteral("box2d"));
+      QCOMPARE(entry.value("integrator").toString(), QStringLiteral("semi-implicit-euler"));
+      QCOMPARE(entry.value("control_substeps").toInt(), 5);
+      QCOMPARE(entry.value("steps").toInt(), 1600);
+      maxError[entry.value("controller").toString()] = entry.value("max_posture_error").toDouble();
+    }
+    QVERIFY(maxError["feedforward"] < 0.2 * maxError["pd"]);
+    QVERIFY(maxError["pd"] < maxError["open-loop"]);
   }
 
   void divergedRunExitsOne() {
     QTemporaryDir dir;
-    QFile original(paperScene());
-    QVERIFY(original.open(QIODevice::ReadOnly));
-    QJsonObject scene = QJsonDocument::fromJson(original.readAll()).object();
-    QJsonObject simulation = scene.value("simulation").toObject();
-    simulation["integrator"] = "semi-implicit-euler";
-    scene["simulation"] = simulation;
-    const QString path = dir.filePath("unstable.json");
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(QJsonDocument(scene).toJson());
-    file.close();
+    const QString path = writePaperVariant(dir, "unstable.json", [](QJsonObject& scene) {
+      QJsonObject simulation = scene.value("simulation").toObject();
+      simulation["integrator"] = "semi-implicit-euler";
+      scene["simulation"] = simulation;
+    });
+    QVERIFY(!path.isEmpty());
     const Outcome result = runCli({"run", path, "--controller", "pd", "--out", dir.filePath("o")});
     QCOMPARE(result.code, 1);
     QVERIFY(result.out.contains("diverged"));
     QCOMPARE(result.err.count('\n'), 1);
     QVERIFY(result.err.contains("step"));
-    QFile summary(dir.filePath("o/summary.json"));
-    QVERIFY(summary.open(QIODevice::ReadOnly));
-    const QJsonObject entry = QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray()[0].toObject();
+    const QJsonObject entry = firstSummaryRun(dir.filePath("o/summary.json"));
     QCOMPARE(entry.value("status").toString(), QStringLiteral("diverged"));
     QVERIFY(entry.value("spectral_radius").toDouble() > 1.0);
   }
@@ -152,26 +177,19 @@ class TestCliRun : public QObject {
   void collisionIsMarkedAndReported() {
     // A disc over the middle of the straight start posture (links along the x axis).
     QTemporaryDir dir;
-    QFile original(paperScene());
-    QVERIFY(original.open(QIODevice::ReadOnly));
-    QJsonObject scene = QJsonDocument::fromJson(original.readAll()).object();
-    QJsonArray obstacles = scene.value("obstacles").toArray();
-    obstacles.append(QJsonObject{{"type", "circle"}, {"name", "post"},
-                                 {"center", QJsonArray{0.42, 0.0}}, {"radius", 0.02}});
-    scene["obstacles"] = obstacles;
-    const QString path = dir.filePath("blocked.json");
-    QFile file(path);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(QJsonDocument(scene).toJson());
-    file.close();
+    const QString path = writePaperVariant(dir, "blocked.json", [](QJsonObject& scene) {
+      QJsonArray obstacles = scene.value("obstacles").toArray();
+      obstacles.append(QJsonObject{{"type", "circle"}, {"name", "post"},
+                                   {"center", QJsonArray{0.42, 0.0}}, {"radius", 0.02}});
+      scene["obstacles"] = obstacles;
+    });
+    QVERIFY(!path.isEmpty());
     const Outcome result = runCli({"run", path, "--controller", "feedforward", "--out", dir.filePath("o")});
     QCOMPARE(result.code, 0);  // a collision is a result, not a failed run
     QVERIFY2(result.err.contains("link") && result.err.contains("post"), qPrintable(result.err));
     QCOMPARE(result.err.count('\n'), 1);
-    QFile summary(dir.filePath("o/summary.json"));
-    QVERIFY(summary.open(QIODevice::ReadOnly));
-    const QJsonObject entry = QJsonDocument::fromJson(summary.readAll()).object()["runs"].toArray()[0].toObject();
-    QCOMPARE(entry.value("status").toString(), QStringLiteral("collision"));
+    QCOMPARE(firstSummaryRun(dir.filePath("o/summary.json")).value("status").toString(),
+             QStringLiteral("collision"));
     QFile trace(dir.filePath("o/trace-feedforward.csv"));
     QVERIFY(trace.open(QIODevice::ReadOnly));
     trace.readLine();
