@@ -3,6 +3,7 @@
 // collision-free; Ctrl+Z puts the old path back.
 
 #include <QAction>
+#include <QApplication>
 #include <QMouseEvent>
 #include <QSettings>
 #include <QStandardPaths>
@@ -106,8 +107,15 @@ class TestGuiPlanPath : public QObject {
     direct.path.waypoints = {before.path.waypoints.front(), before.path.waypoints.back()};
     direct.path.interpolation = PathInterpolation::Linear;
     QVERIFY(collisionsAlong(direct) > 0);
+    QTRY_VERIFY_WITH_TIMEOUT(QApplication::activeModalWidget() == nullptr, kWait);
+    // A slow plan showed the window-modal progress dialog; the main window takes the keys again.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
-    QVERIFY(window_->document()->scene().path.waypoints == before.path.waypoints);
+    QVERIFY2(window_->document()->scene().path.waypoints == before.path.waypoints,
+             qPrintable(QString("undo index %1 of %2, focus %3")
+                            .arg(undo->index()).arg(undo->count())
+                            .arg(QApplication::focusWidget() ? QApplication::focusWidget()->metaObject()->className() : "none")));
   }
 
   void clickATipTarget() {

@@ -106,6 +106,8 @@ void PathPlanningController::onThreadFinished() {
   thread_->wait();
   thread_->deleteLater();
   thread_ = nullptr;
+  // Close the (window-modal) dialog now, so input reaches the main window again at once.
+  progress_->close();
   progress_->deleteLater();
   progress_ = nullptr;
   if (!result_ || !result_->ok()) {
