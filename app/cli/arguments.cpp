@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "engine/scene.hpp"
+
 namespace posturelab::cli {
 
 Result<double> parseNumber(const std::string& text, const std::string& what) {
@@ -66,6 +68,16 @@ Result<long long> Arguments::integer(const std::string& option, long long lo, lo
     return fail(option + ": must be between " + std::to_string(lo) + " and " + std::to_string(hi) +
                 ", got " + text);
   return value;
+}
+
+Result<EqualLinkArm> equalLinkArm(const Arguments& args) {
+  const auto links = args.integer("--links", 1, kMaxSceneLinks);
+  if (!links) return fail(links.error());
+  const auto linkLength = args.number("--link-length");
+  if (!linkLength) return fail(linkLength.error());
+  if (*linkLength <= 0.0)
+    return fail("--link-length: must be positive, got " + args.values("--link-length").front());
+  return EqualLinkArm{static_cast<int>(*links), *linkLength};
 }
 
 }  // namespace posturelab::cli

@@ -36,6 +36,15 @@ class Arguments {
   std::vector<std::string> positional_;
 };
 
+/// An arm of equal links, as the kinematics commands take it.
+struct EqualLinkArm {
+  int links = 0;            ///< n, 1 … kMaxSceneLinks
+  double linkLength = 0.0;  ///< L [m] > 0
+};
+
+/// Reads `--links N` and `--link-length L`; fails naming the option.
+Result<EqualLinkArm> equalLinkArm(const Arguments& args);
+
 /// Parses a whole string as a finite double ("1e-3", "-0.5"); fails on trailing junk.
 Result<double> parseNumber(const std::string& text, const std::string& what);
 

@@ -10,8 +10,6 @@
 namespace posturelab::cli {
 namespace {
 
-constexpr long long kMaxLinks = 100000;
-
 int badInput(std::ostream& err, const std::string& reason) {
   err << "posturelab-cli fk: " << reason << "\n";
   return kExitBadInput;
@@ -23,11 +21,8 @@ int commandFk(const std::vector<std::string>& words, std::ostream& out, std::ost
   const auto args = Arguments::parse(words, {{"--links", 1}, {"--link-length", 1}, {"--posture", 3}});
   if (!args) return badInput(err, args.error());
   if (!args->positional().empty()) return badInput(err, "unexpected argument '" + args->positional().front() + "'");
-  const auto links = args->integer("--links", 1, kMaxLinks);
-  if (!links) return badInput(err, links.error());
-  const auto linkLength = args->number("--link-length");
-  if (!linkLength) return badInput(err, linkLength.error());
-  if (*linkLength <= 0.0) return badInput(err, "--link-length: must be positive, got " + args->values("--link-length").front());
+  const auto arm = equalLinkArm(*args);
+  if (!arm) return badInput(err, arm.error());
   Posture lambda;
   for (int k = 0; k < 3; ++k) {
     const auto value = args->number("--posture", static_cast<std::size_t>(k));
@@ -35,7 +30,7 @@ int commandFk(const std::vector<std::string>& words, std::ostream& out, std::ost
     lambda[k] = *value;
   }
 
-  const PostureMap map(static_cast<int>(*links), *linkLength);
+  const PostureMap map(arm->links, arm->linkLength);
   const Eigen::VectorXd q = map.jointAngles(lambda);
   Eigen::Matrix2Xd joints;
   jointPositions(map.linkLengths(), q, Eigen::Vector2d::Zero(), joints);

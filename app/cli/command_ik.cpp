@@ -11,8 +11,6 @@
 namespace posturelab::cli {
 namespace {
 
-constexpr long long kMaxLinks = 100000;
-
 int badInput(std::ostream& err, const std::string& reason) {
   err << "posturelab-cli ik: " << reason << "\n";
   return kExitBadInput;
@@ -26,11 +24,8 @@ int commandIk(const std::vector<std::string>& words, std::ostream& out, std::ost
                                              {"--exact-tip", 0}});
   if (!args) return badInput(err, args.error());
   if (!args->positional().empty()) return badInput(err, "unexpected argument '" + args->positional().front() + "'");
-  const auto links = args->integer("--links", 1, kMaxLinks);
-  if (!links) return badInput(err, links.error());
-  const auto linkLength = args->number("--link-length");
-  if (!linkLength) return badInput(err, linkLength.error());
-  if (*linkLength <= 0.0) return badInput(err, "--link-length: must be positive, got " + args->values("--link-length").front());
+  const auto arm = equalLinkArm(*args);
+  if (!arm) return badInput(err, arm.error());
   const auto x = args->number("--x");
   if (!x) return badInput(err, x.error());
   const auto y = args->number("--y");
@@ -44,7 +39,7 @@ int commandIk(const std::vector<std::string>& words, std::ostream& out, std::ost
     else if (word != "+") return badInput(err, "--branch: expected + or -, got '" + word + "'");
   }
 
-  const PostureMap map(static_cast<int>(*links), *linkLength);
+  const PostureMap map(arm->links, arm->linkLength);
   const Eigen::Vector2d target(*x, *y);
   const auto range = reachableAlpha0(target, map.curveLength());
   if (!range) {
