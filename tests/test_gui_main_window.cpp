@@ -20,7 +20,7 @@
 
 #include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
-#include "app/gui/trace_series.hpp"
+#include "widgets/trace_series.hpp"
 #include "engine/scene_json.hpp"
 #include "engine/serpenoid_curve.hpp"
 #include "widgets/error_plot.hpp"
@@ -83,7 +83,7 @@ int firstCircle(const Scene& scene) {
 
 /// The discrete arm's tip [m] of waypoint posture λ in world coordinates.
 QPointF ghostTip(const Scene& scene, const Posture& lambda) {
-  return postureJoints(lambda, scene.linkLengths(), scene.arm.base).back();
+  return widgets::postureJoints(lambda, scene.linkLengths(), scene.arm.base).back();
 }
 
 }  // namespace

@@ -34,7 +34,7 @@
 #include "app/gui/resources.hpp"
 #include "app/gui/scene_commands.hpp"
 #include "app/gui/tool_icons.hpp"
-#include "app/gui/trace_series.hpp"
+#include "widgets/trace_series.hpp"
 #include "engine/forward_kinematics.hpp"
 #include "engine/posture_path.hpp"
 #include "engine/scene_json.hpp"
@@ -48,6 +48,13 @@
 #include "widgets/workspace_view.hpp"
 
 namespace posturelab::gui {
+
+using widgets::armJoints;
+using widgets::errorSeries;
+using widgets::jointSeries;
+using widgets::postureJoints;
+using widgets::rowAt;
+using widgets::tipTrail;
 
 namespace {
 
@@ -179,6 +186,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createViews();
   createActions();
   createMenus();
+  createExporters();
   createToolBar();
   createStatusBar();
   connectDocument();
@@ -340,6 +348,9 @@ void MainWindow::createMenus() {
   file->addAction(saveAction_);
   file->addAction(saveAsAction_);
   file->addSeparator();
+  exportMenu_ = file->addMenu(tr("&Export"));
+  exportMenu_->setObjectName("exportMenu");
+  file->addSeparator();
   file->addAction(quitAction_);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -370,6 +381,10 @@ void MainWindow::createMenus() {
   simulation->addAction(transport_->stepBackwardAction());
   simulation->addAction(transport_->stepForwardAction());
   simulation->addAction(transport_->resetAction());
+}
+
+void MainWindow::createExporters() {
+  // Each exporter adds its actions to File ▸ Export and runs long work off the GUI thread.
 }
 
 void MainWindow::createToolBar() {

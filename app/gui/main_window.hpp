@@ -89,6 +89,8 @@ class MainWindow : public QMainWindow {
   QAction* compareAction() const { return compareAction_; }
   /// "Plan path" (to the last waypoint, or to a clicked tip target).
   PathPlanningController* pathPlanning() const { return planning_; }
+  /// File ▸ Export: the export controllers add their actions here.
+  QMenu* exportMenu() const { return exportMenu_; }
 
   /// Runs the event loop until the simulation and the obstacle map are done and on display
   /// (or `timeoutMilliseconds` passed). True when idle.
@@ -111,6 +113,8 @@ class MainWindow : public QMainWindow {
   void createViews();
   void createActions();
   void createMenus();
+  /// The File ▸ Export controllers (plots, workspace, trace, animation).
+  void createExporters();
   void createToolBar();
   void createStatusBar();
   void connectDocument();
@@ -178,6 +182,7 @@ class MainWindow : public QMainWindow {
   QAction* fitAction_ = nullptr;
   QActionGroup* controllerGroup_ = nullptr;
   QMenu* recentMenu_ = nullptr;
+  QMenu* exportMenu_ = nullptr;
   PathPlanningController* planning_ = nullptr;
 
   QLabel* statusTime_ = nullptr;

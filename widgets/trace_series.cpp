@@ -1,4 +1,4 @@
-#include "app/gui/trace_series.hpp"
+#include "widgets/trace_series.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include "engine/forward_kinematics.hpp"
 #include "engine/posture_map.hpp"
 
-namespace posturelab::gui {
+namespace posturelab::widgets {
 
-widgets::JointSeries jointSeries(const Trace& trace, JointGroup group) {
-  widgets::JointSeries series;
+JointSeries jointSeries(const Trace& trace, JointGroup group) {
+  JointSeries series;
   const int rows = trace.rows();
   const int n = trace.links();
   series.t.resize(rows);
@@ -22,8 +22,8 @@ widgets::JointSeries jointSeries(const Trace& trace, JointGroup group) {
   return series;
 }
 
-widgets::ErrorSeries errorSeries(const SimulationRun& run) {
-  widgets::ErrorSeries series;
+ErrorSeries errorSeries(const SimulationRun& run) {
+  ErrorSeries series;
   series.controller = QString::fromUtf8(toString(run.controller).data(),
                                         static_cast<qsizetype>(toString(run.controller).size()));
   const Trace& trace = run.trace;
@@ -83,4 +83,4 @@ QVector<QPointF> postureJoints(const Posture& lambda, const Eigen::VectorXd& lin
   return toPoints(joints);
 }
 
-}  // namespace posturelab::gui
+}  // namespace posturelab::widgets

@@ -12,12 +12,12 @@
 #include "engine/trace.hpp"
 #include "widgets/plot_series.hpp"
 
-namespace posturelab::gui {
+namespace posturelab::widgets {
 
 /// One per-joint column group over time (e.g. JointGroup::Tau: the applied torques [N·m]).
-widgets::JointSeries jointSeries(const Trace& trace, JointGroup group);
+JointSeries jointSeries(const Trace& trace, JointGroup group);
 /// Posture and tip errors of one run, labelled with its controller.
-widgets::ErrorSeries errorSeries(const SimulationRun& run);
+ErrorSeries errorSeries(const SimulationRun& run);
 /// The desired (tip_x_des, tip_y_des) or actual (tip_x, tip_y) tip over time, world frame [m].
 QVector<QPointF> tipTrail(const Trace& trace, bool desired);
 /// The row shown at playback time t [s] for control step dt [s]: round(t/dt), clamped to the rows.
@@ -32,4 +32,4 @@ QVector<QPointF> postureJoints(const Posture& lambda, const Eigen::VectorXd& lin
 /// The points of an Eigen 2×(n+1) joint matrix as a QVector.
 QVector<QPointF> toPoints(const Eigen::Matrix2Xd& joints);
 
-}  // namespace posturelab::gui
+}  // namespace posturelab::widgets
