@@ -11,12 +11,11 @@
 #include <QVector>
 #include <QWidget>
 
-class QPainter;
-
 #include <memory>
 #include <vector>
 
 #include "engine/obstacle.hpp"
+#include "widgets/workspace_painter.hpp"
 
 namespace posturelab::widgets {
 
@@ -72,7 +71,13 @@ class WorkspaceView : public QWidget {
   // ---- selection and view ----
 
   /// Selected obstacle index, −1 for none.
-  int selectedObstacle() const { return selectedObstacle_; }
+  int selectedObstacle() const { return chrome_.selectedObstacle; }
+  /// Everything shown, as plain data (what exports paint with paintWorkspace).
+  const WorkspaceFrame& frame() const { return frame_; }
+  /// The interactive chrome over the frame (selection, tip handle, unreachable target).
+  const WorkspaceChrome& chrome() const { return chrome_; }
+  /// The current view: centre, zoom and the widget's size.
+  WorkspaceTransform viewTransform() const;
   /// Pixels per metre of the current view.
   double pixelsPerMetre() const { return pixelsPerMetre_; }
   /// World point [m] (y up) shown at the centre of the widget.
@@ -129,7 +134,6 @@ class WorkspaceView : public QWidget {
 
  private:
   struct Interaction;
-  void paintLegend(QPainter& painter) const;
   /// Outline of obstacle `index` in widget pixels (circles as a 48-gon).
   QPolygonF obstacleHitPolygon(int index) const;
   /// Resize / vertex handles of obstacle `index` [px].
@@ -142,24 +146,9 @@ class WorkspaceView : public QWidget {
   Obstacle draggedObstacle(const QPointF& world, Qt::KeyboardModifiers modifiers) const;
   void updateHoverCursor(const QPointF& pixel);
 
-  QVector<QPointF> actualArm_;
-  QVector<QPointF> desiredArm_;
-  double linkWidth_ = 0.02;
-  QVector<QPointF> curve_;
-  QVector<QPointF> desiredTrail_;
-  QVector<QPointF> actualTrail_;
-  int trailShownCount_ = -1;
-  std::vector<Obstacle> obstacles_;
-  QVector<int> contactObstacles_;
-  QVector<int> contactLinks_;
-  int waypointIndex_ = -1;
-  QVector<QPointF> waypointArm_;
-  bool unreachable_ = false;
-  QPointF unreachableTarget_;
-  QString unreachableMessage_;
-  QString overlayText_;
+  WorkspaceFrame frame_;
+  WorkspaceChrome chrome_;
 
-  int selectedObstacle_ = -1;
   QPointF centre_{0.4, 0.0};
   double pixelsPerMetre_ = 600.0;
   bool fittedOnce_ = false;

@@ -1,0 +1,431 @@
+#include "widgets/workspace_painter.hpp"
+
+#include <QCoreApplication>
+#include <QFontMetrics>
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "widgets/view_palette.hpp"
+
+namespace posturelab::widgets {
+
+namespace {
+
+/// Grid lines at least this far apart [px].
+constexpr double kMinGridSpacing = 70.0;
+/// Segments of a circle's outline polygon.
+constexpr int kCircleSegments = 48;
+
+QString tr(const char* text) {
+  return QCoreApplication::translate("posturelab::widgets::WorkspaceView", text);
+}
+
+QPointF toQ(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
+
+/// Rotates v by angle [rad] counter-clockwise.
+Eigen::Vector2d rotate(const Eigen::Vector2d& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+/// A "nice" grid spacing (1, 2 or 5 × 10^k) [m] at least `minimum` [m].
+double niceStep(double minimum) {
+  const double decade = std::pow(10.0, std::floor(std::log10(minimum)));
+  for (double f : {1.0, 2.0, 5.0, 10.0})
+    if (f * decade >= minimum) return f * decade;
+  return 10.0 * decade;
+}
+
+QRectF pointsBounds(const QVector<QPointF>& points) {
+  if (points.isEmpty()) return {};
+  double x0 = points[0].x(), x1 = x0, y0 = points[0].y(), y1 = y0;
+  for (const QPointF& p : points) {
+    x0 = std::min(x0, p.x());
+    x1 = std::max(x1, p.x());
+    y0 = std::min(y0, p.y());
+    y1 = std::max(y1, p.y());
+  }
+  return QRectF(QPointF(x0, y0), QPointF(x1, y1));
+}
+
+QRectF unite(const QRectF& a, const QRectF& b) {
+  if (a.isNull()) return b;
+  if (b.isNull()) return a;
+  return a.united(b);
+}
+
+/// Sum of the segment lengths of a polyline [m].
+double polylineLength(const QVector<QPointF>& points) {
+  double length = 0.0;
+  for (int i = 1; i < points.size(); ++i) {
+    const QPointF d = points[i] - points[i - 1];
+    length += std::hypot(d.x(), d.y());
+  }
+  return length;
+}
+
+/// Draws an arm as capsules (round-capped thick segments) with joint dots.
+void paintArm(QPainter& p, const QVector<QPointF>& px, double widthPx, const QColor& fill,
+              const QColor& outline, const QVector<int>& redLinks, bool joints) {
+  if (px.size() < 2) return;
+  const QColor red = viewPalette().contact;
+  const bool ghost = fill.alpha() < 255;
+  if (!ghost) {
+    QPen pen(outline, widthPx + 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+    p.setPen(pen);
+    p.drawPolyline(px.constData(), static_cast<int>(px.size()));
+    QPen inner(fill, widthPx, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
+    p.setPen(inner);
+    for (int i = 0; i + 1 < px.size(); ++i) {
+      inner.setColor(redLinks.contains(i) ? red : fill);
+      p.setPen(inner);
+      p.drawLine(px[i], px[i + 1]);
+    }
+  } else {
+    // one polyline so that overlapping caps do not darken the joints
+    p.setPen(QPen(fill, widthPx, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.drawPolyline(px.constData(), static_cast<int>(px.size()));
+  }
+  if (!joints) return;
+  const double r = std::clamp(0.22 * widthPx, 1.5, 4.0);
+  p.setPen(QPen(outline, 1.0));
+  p.setBrush(ghost ? QColor(255, 255, 255, 140) : QColor(255, 255, 255));
+  for (int i = 1; i + 1 < px.size(); ++i) p.drawEllipse(px[i], r, r);
+}
+
+void drawHandle(QPainter& p, const QPointF& at, bool round = false) {
+  p.setPen(QPen(viewPalette().selection.darker(130), 1.2));
+  p.setBrush(Qt::white);
+  const QRectF r(at - QPointF(kHandleHalf, kHandleHalf), QSizeF(2 * kHandleHalf, 2 * kHandleHalf));
+  if (round)
+    p.drawEllipse(r);
+  else
+    p.drawRect(r);
+}
+
+QString tickLabel(double value, double step) {
+  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  if (std::abs(value) < 0.5 * step) value = 0.0;
+  return QString::number(value, 'f', decimals);
+}
+
+void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view) {
+  const ViewPalette& pal = viewPalette();
+  struct Entry {
+    QString text;
+    QPen pen;
+  };
+  QVector<Entry> entries;
+  if (!f.actualArm.isEmpty()) entries.push_back({tr("arm"), QPen(pal.arm, 5.0, Qt::SolidLine, Qt::RoundCap)});
+  if (!f.desiredArm.isEmpty())
+    entries.push_back({tr("desired"), QPen(pal.desiredGhost, 5.0, Qt::SolidLine, Qt::RoundCap)});
+  if (!f.waypointArm.isEmpty())
+    entries.push_back({tr("waypoint"), QPen(pal.waypointGhost, 5.0, Qt::SolidLine, Qt::RoundCap)});
+  if (!f.curve.isEmpty()) entries.push_back({tr("serpenoid curve"), QPen(pal.curve, 1.5)});
+  if (!f.desiredTrail.isEmpty()) entries.push_back({tr("desired tip"), QPen(pal.desiredTrail, 1.6, Qt::DashLine)});
+  if (!f.actualTrail.isEmpty()) entries.push_back({tr("actual tip"), QPen(pal.actualTrail, 1.6)});
+  if (!f.contactObstacles.isEmpty()) entries.push_back({tr("contact"), QPen(pal.contact, 5.0)});
+  if (entries.isEmpty()) return;
+  const QFontMetrics fm = p.fontMetrics();
+  int textWidth = 0;
+  for (const Entry& e : entries) textWidth = std::max(textWidth, fm.horizontalAdvance(e.text));
+  const int rowH = fm.height() + 2;
+  const QRectF box(static_cast<int>(view.size.width()) - textWidth - 48, 8, textWidth + 40,
+                   rowH * entries.size() + 8);
+  p.setRenderHint(QPainter::Antialiasing, false);
+  p.setPen(QPen(pal.grid.darker(110), 1.0));
+  p.setBrush(QColor(255, 255, 255, 215));
+  p.drawRect(box);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  for (int i = 0; i < entries.size(); ++i) {
+    const double y = box.top() + 4 + rowH * (i + 0.5);
+    p.setPen(entries[i].pen);
+    p.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 26, y));
+    p.setPen(pal.text);
+    p.drawText(QRectF(box.left() + 32, y - rowH / 2.0, textWidth + 4, rowH), Qt::AlignVCenter, entries[i].text);
+  }
+}
+
+/// The selection outline and handles, the waypoint tip handle and the unreachable target.
+void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view,
+                 const QFont& font, const WorkspaceChrome& chrome) {
+  const ViewPalette& pal = viewPalette();
+  if (f.waypointArm.size() >= 2 && chrome.waypointIndex >= 0) {
+    const QPointF tip = view.toPixel(f.waypointArm.back());
+    p.setPen(QPen(pal.computedTorque.darker(120), 1.5));
+    p.setBrush(QColor(255, 255, 255, 220));
+    p.drawEllipse(tip, kHandleGrab - 1.0, kHandleGrab - 1.0);
+    p.setPen(pal.computedTorque.darker(140));
+    p.drawText(tip + QPointF(kHandleGrab + 2, -kHandleGrab), tr("waypoint %1").arg(chrome.waypointIndex + 1));
+    if (chrome.unreachable) {
+      const QPointF target = view.toPixel(chrome.unreachableTarget);
+      p.setPen(QPen(pal.contact, 1.6, Qt::DashLine));
+      p.drawLine(tip, target);
+      p.setPen(QPen(pal.contact, 1.6));
+      p.drawLine(target + QPointF(-5, -5), target + QPointF(5, 5));
+      p.drawLine(target + QPointF(-5, 5), target + QPointF(5, -5));
+      QFont bold = font;
+      bold.setBold(true);
+      p.setFont(bold);
+      // the label on the side of the target away from the nearer edge
+      const int textWidth = p.fontMetrics().horizontalAdvance(chrome.unreachableMessage);
+      const bool left = target.x() + 8 + textWidth > static_cast<int>(view.size.width()) - 4;
+      p.drawText(target + QPointF(left ? -8.0 - textWidth : 8.0, 18.0), chrome.unreachableMessage);
+      p.setFont(font);
+    }
+  }
+
+  const int selected = chrome.selectedObstacle;
+  if (selected >= 0 && selected < static_cast<int>(f.obstacles.size())) {
+    const Obstacle& o = f.obstacles[static_cast<std::size_t>(selected)];
+    p.setPen(QPen(pal.selection, 1.5, Qt::DashLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawPolygon(obstacleOutline(o, view));
+    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+      const QPointF top = view.toPixel(toQ(b->center + rotate({0.0, 0.5 * b->size.y()}, b->angle)));
+      p.setPen(QPen(pal.selection, 1.0));
+      p.drawLine(top, boxRotateHandle(*b, view));
+    }
+    for (const QPointF& h : obstacleHandles(o, view)) drawHandle(p, h);
+    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) drawHandle(p, boxRotateHandle(*b, view), true);
+  }
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> boxCornerPoints(const BoxObstacle& box) {
+  const Eigen::Vector2d h = 0.5 * box.size;
+  return {box.center + rotate({-h.x(), -h.y()}, box.angle),
+          box.center + rotate({h.x(), -h.y()}, box.angle),
+          box.center + rotate({h.x(), h.y()}, box.angle),
+          box.center + rotate({-h.x(), h.y()}, box.angle)};
+}
+
+QPolygonF obstacleOutline(const Obstacle& o, const WorkspaceTransform& view) {
+  QPolygonF poly;
+  if (const auto* c = std::get_if<CircleObstacle>(&o.shape)) {
+    for (int i = 0; i < kCircleSegments; ++i) {
+      const double a = 2.0 * std::numbers::pi * i / kCircleSegments;
+      poly << view.toPixel(toQ(c->center) + c->radius * QPointF(std::cos(a), std::sin(a)));
+    }
+  } else if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+    for (const auto& q : boxCornerPoints(*b)) poly << view.toPixel(toQ(q));
+  } else if (const auto* g = std::get_if<PolygonObstacle>(&o.shape)) {
+    for (const auto& q : g->points) poly << view.toPixel(toQ(q));
+  }
+  return poly;
+}
+
+QVector<QPointF> obstacleHandles(const Obstacle& o, const WorkspaceTransform& view) {
+  QVector<QPointF> handles;
+  if (const auto* c = std::get_if<CircleObstacle>(&o.shape)) {
+    handles << view.toPixel(toQ(c->center) + QPointF(c->radius, 0.0));
+  } else if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+    for (const auto& q : boxCornerPoints(*b)) handles << view.toPixel(toQ(q));
+  } else if (const auto* g = std::get_if<PolygonObstacle>(&o.shape)) {
+    for (const auto& q : g->points) handles << view.toPixel(toQ(q));
+  }
+  return handles;
+}
+
+QPointF boxRotateHandle(const BoxObstacle& box, const WorkspaceTransform& view) {
+  const Eigen::Vector2d up = rotate({0.0, 1.0}, box.angle);
+  const QPointF top = view.toPixel(toQ(box.center + 0.5 * box.size.y() * up));
+  // screen y points down: the world direction `up` is (up.x, −up.y) on screen
+  return top + kRotateHandleOffset * QPointF(up.x(), -up.y());
+}
+
+QRectF workspaceBounds(const WorkspaceFrame& f) {
+  QRectF bounds;
+  const QVector<QPointF>& armForReach = !f.actualArm.isEmpty() ? f.actualArm : f.desiredArm;
+  if (armForReach.size() >= 2) {
+    // the reach disc |p − base| ≤ ℓ holds every posture of the arm
+    const double reach = polylineLength(armForReach);
+    bounds = QRectF(armForReach.front() - QPointF(reach, reach), QSizeF(2 * reach, 2 * reach));
+  }
+  bounds = unite(bounds, pointsBounds(f.actualArm));
+  bounds = unite(bounds, pointsBounds(f.desiredArm));
+  bounds = unite(bounds, pointsBounds(f.waypointArm));
+  bounds = unite(bounds, pointsBounds(f.curve));
+  for (const Obstacle& o : f.obstacles) {
+    if (const auto* c = std::get_if<CircleObstacle>(&o.shape)) {
+      bounds = unite(bounds, QRectF(toQ(c->center) - QPointF(c->radius, c->radius),
+                                    QSizeF(2 * c->radius, 2 * c->radius)));
+    } else if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+      QVector<QPointF> corners;
+      for (const auto& p : boxCornerPoints(*b)) corners.push_back(toQ(p));
+      bounds = unite(bounds, pointsBounds(corners));
+    } else if (const auto* poly = std::get_if<PolygonObstacle>(&o.shape)) {
+      QVector<QPointF> points;
+      for (const auto& p : poly->points) points.push_back(toQ(p));
+      bounds = unite(bounds, pointsBounds(points));
+    }
+  }
+  if (bounds.isNull()) return {-0.1, -0.5, 1.0, 1.0};
+  return bounds;
+}
+
+WorkspaceTransform fitWorkspace(const QRectF& boundsIn, const QSizeF& size) {
+  QRectF bounds = boundsIn;
+  if (bounds.width() <= 0.0 && bounds.height() <= 0.0) bounds.adjust(-0.5, -0.5, 0.5, 0.5);
+  const double w = std::max(1.0, size.width()) * (1.0 - 2 * kFitMargin);
+  const double h = std::max(1.0, size.height()) * (1.0 - 2 * kFitMargin);
+  const double scale = std::min(w / std::max(bounds.width(), 1e-9), h / std::max(bounds.height(), 1e-9));
+  return {bounds.center(), scale, size};
+}
+
+void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view,
+                    const QFont& font, const WorkspaceChrome* chrome) {
+  const ViewPalette& pal = viewPalette();
+  const double width = static_cast<int>(view.size.width());
+  const double height = static_cast<int>(view.size.height());
+  const double s = view.pixelsPerMetre;
+  auto toPixel = [&view](const QPointF& world) { return view.toPixel(world); };
+  p.setFont(font);
+  p.fillRect(QRectF(0, 0, width, height), pal.background);
+  p.setRenderHint(QPainter::Antialiasing, false);
+
+  // ---- metric grid: major lines every `step` m, minor every step/5
+  const QPointF topLeft = view.toWorld(QPointF(0, 0));
+  const QPointF bottomRight = view.toWorld(QPointF(width, height));
+  const double step = niceStep(kMinGridSpacing / s);
+  const double minor = step / 5.0;
+  auto drawLines = [&](double spacing, const QColor& colour) {
+    p.setPen(QPen(colour, 1.0));
+    for (double x = std::ceil(topLeft.x() / spacing) * spacing; x <= bottomRight.x(); x += spacing) {
+      const double px = std::round(toPixel({x, 0}).x()) + 0.5;
+      p.drawLine(QPointF(px, 0), QPointF(px, height));
+    }
+    for (double y = std::ceil(bottomRight.y() / spacing) * spacing; y <= topLeft.y(); y += spacing) {
+      const double py = std::round(toPixel({0, y}).y()) + 0.5;
+      p.drawLine(QPointF(0, py), QPointF(width, py));
+    }
+  };
+  if (minor * s >= 8.0) drawLines(minor, pal.gridMinor);
+  drawLines(step, pal.grid);
+  // world axes
+  p.setPen(QPen(pal.axis, 1.0));
+  const QPointF origin = toPixel({0, 0});
+  p.drawLine(QPointF(std::round(origin.x()) + 0.5, 0), QPointF(std::round(origin.x()) + 0.5, height));
+  p.drawLine(QPointF(0, std::round(origin.y()) + 0.5), QPointF(width, std::round(origin.y()) + 0.5));
+
+  p.setRenderHint(QPainter::Antialiasing, true);
+
+  // ---- reach circle |p − base| = ℓ
+  const QVector<QPointF>& armForReach = !f.actualArm.isEmpty() ? f.actualArm : f.desiredArm;
+  if (armForReach.size() >= 2) {
+    const double reach = polylineLength(armForReach) * s;
+    p.setPen(QPen(pal.reach, 1.0, Qt::DashLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawEllipse(toPixel(armForReach.front()), reach, reach);
+  }
+
+  // ---- obstacles
+  for (int i = 0; i < static_cast<int>(f.obstacles.size()); ++i) {
+    const Obstacle& o = f.obstacles[static_cast<std::size_t>(i)];
+    const bool hit = f.contactObstacles.contains(i);
+    QColor fill = hit ? pal.contact : pal.obstacle;
+    fill.setAlpha(hit ? 110 : 90);
+    p.setBrush(fill);
+    p.setPen(QPen(hit ? pal.contact.darker(120) : pal.obstacle.darker(130), 1.4));
+    if (const auto* c = std::get_if<CircleObstacle>(&o.shape)) {
+      const double r = c->radius * s;
+      p.drawEllipse(toPixel(toQ(c->center)), r, r);
+    } else if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+      QPolygonF poly;
+      for (const auto& q : boxCornerPoints(*b)) poly << toPixel(toQ(q));
+      p.drawPolygon(poly);
+    } else if (const auto* g = std::get_if<PolygonObstacle>(&o.shape)) {
+      QPolygonF poly;
+      for (const auto& q : g->points) poly << toPixel(toQ(q));
+      p.drawPolygon(poly);
+    }
+    if (!o.name.empty()) {
+      p.setPen(pal.text);
+      const QRectF box = obstacleOutline(o, view).boundingRect();
+      p.drawText(QRectF(box.left(), box.bottom() + 2, std::max(box.width(), 120.0), 16),
+                 Qt::AlignLeft | Qt::AlignTop, QString::fromStdString(o.name));
+    }
+  }
+
+  // ---- tip trails (up to the playback time) and the serpenoid curve
+  auto trail = [&](const QVector<QPointF>& points, const QPen& pen) {
+    const int n = f.trailShownCount < 0 ? static_cast<int>(points.size())
+                                        : std::min(f.trailShownCount, static_cast<int>(points.size()));
+    if (n < 2) return;
+    QPolygonF px(n);
+    for (int i = 0; i < n; ++i) px[i] = toPixel(points[i]);
+    p.setPen(pen);
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(px);
+  };
+  trail(f.desiredTrail, QPen(pal.desiredTrail, 1.6, Qt::DashLine, Qt::RoundCap));
+  trail(f.actualTrail, QPen(pal.actualTrail, 1.6, Qt::SolidLine, Qt::RoundCap));
+  if (f.curve.size() >= 2) {
+    QPolygonF px(f.curve.size());
+    for (int i = 0; i < f.curve.size(); ++i) px[i] = toPixel(f.curve[i]);
+    p.setPen(QPen(pal.curve, 1.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(px);
+  }
+
+  // ---- arms: desired ghost, waypoint ghost, actual
+  const double widthPx = std::max(3.0, f.linkWidth * s);
+  auto toPixels = [&](const QVector<QPointF>& world) {
+    QVector<QPointF> px(world.size());
+    for (int i = 0; i < world.size(); ++i) px[i] = toPixel(world[i]);
+    return px;
+  };
+  paintArm(p, toPixels(f.desiredArm), widthPx, pal.desiredGhost, pal.arm, {}, false);
+  paintArm(p, toPixels(f.waypointArm), widthPx, pal.waypointGhost, pal.computedTorque, {}, true);
+  paintArm(p, toPixels(f.actualArm), widthPx, pal.arm, pal.armOutline, f.contactLinks, true);
+
+  // base: a small ground symbol under joint 1
+  if (!armForReach.isEmpty()) {
+    const QPointF b = toPixel(armForReach.front());
+    p.setPen(QPen(pal.text, 1.2));
+    p.setBrush(pal.background);
+    QPolygonF tri;
+    tri << b << b + QPointF(-9, 13) << b + QPointF(9, 13);
+    p.drawPolygon(tri);
+    for (int i = -2; i <= 2; ++i)
+      p.drawLine(b + QPointF(4.0 * i + 2, 13), b + QPointF(4.0 * i - 2, 18));
+    p.setBrush(Qt::white);
+    p.drawEllipse(b, 3.5, 3.5);
+  }
+
+  if (chrome != nullptr) paintChrome(p, f, view, font, *chrome);
+
+  // ---- tick labels along the bottom and left edges, unit in the corner
+  p.setRenderHint(QPainter::Antialiasing, false);
+  QFont small = font;
+  small.setPointSizeF(std::max(6.0, font.pointSizeF() - 1.0));
+  p.setFont(small);
+  p.setPen(pal.text);
+  for (double x = std::ceil(topLeft.x() / step) * step; x <= bottomRight.x(); x += step) {
+    const double px = toPixel({x, 0}).x();
+    if (px < 34) continue;
+    p.drawText(QPointF(px + 3, height - 4), tickLabel(x, step));
+  }
+  for (double y = std::ceil(bottomRight.y() / step) * step; y <= topLeft.y(); y += step) {
+    const double py = toPixel({0, y}).y();
+    if (py > height - 18) continue;
+    p.drawText(QPointF(3, py - 3), tickLabel(y, step));
+  }
+  p.drawText(QPointF(3, height - 4), tr("[m]"));
+
+  // ---- overlay text and legend
+  p.setFont(font);
+  if (!f.overlayText.isEmpty()) {
+    const QRect r = p.fontMetrics().boundingRect(
+        QRect(8, 8, static_cast<int>(width) - 16, static_cast<int>(height)), Qt::AlignLeft, f.overlayText);
+    p.fillRect(r.adjusted(-4, -2, 4, 2), QColor(255, 255, 255, 200));
+    p.drawText(r, Qt::AlignLeft, f.overlayText);
+  }
+  paintLegend(p, f, view);
+}
+
+}  // namespace posturelab::widgets

@@ -1,0 +1,99 @@
+#pragma once
+/// @file
+/// Paints the workspace (grid, reach circle, obstacles, tip trails, serpenoid curve, arms, base,
+/// tick labels, overlay, legend) from a plain data snapshot onto any QPainter of any size: the
+/// WorkspaceView widget, a QImage (PNG export, animation frames on a worker thread) or a
+/// QSvgGenerator. Touches no QWidget, so it is safe off the GUI thread.
+
+#include <QFont>
+#include <QPointF>
+#include <QPolygonF>
+#include <QRectF>
+#include <QSizeF>
+#include <QString>
+#include <QVector>
+
+#include <vector>
+
+#include "engine/obstacle.hpp"
+
+class QPainter;
+
+namespace posturelab::widgets {
+
+/// Half the side of a square handle [px].
+inline constexpr double kHandleHalf = 4.5;
+/// How near the cursor must be to a handle to grab it [px]; also the waypoint tip handle's size.
+inline constexpr double kHandleGrab = 8.0;
+/// Distance of the box rotation handle beyond the box's top edge [px].
+inline constexpr double kRotateHandleOffset = 24.0;
+/// Fraction of the target left as margin around the scene when fitting.
+inline constexpr double kFitMargin = 0.08;
+
+/// World [m] (y up) ↔ device pixels (y down): `centre` is drawn at the middle of `size`.
+struct WorkspaceTransform {
+  QPointF centre{0.4, 0.0};     ///< world point at the middle of the target [m]
+  double pixelsPerMetre = 600;  ///< zoom [px/m], > 0
+  QSizeF size{640, 480};        ///< target size [px]
+
+  /// World point [m] → pixel: x = W/2 + (x_w − c_x)·s, y = H/2 − (y_w − c_y)·s.
+  QPointF toPixel(const QPointF& world) const {
+    return {size.width() / 2.0 + (world.x() - centre.x()) * pixelsPerMetre,
+            size.height() / 2.0 - (world.y() - centre.y()) * pixelsPerMetre};
+  }
+  /// Pixel → world point [m].
+  QPointF toWorld(const QPointF& pixel) const {
+    return {centre.x() + (pixel.x() - size.width() / 2.0) / pixelsPerMetre,
+            centre.y() - (pixel.y() - size.height() / 2.0) / pixelsPerMetre};
+  }
+};
+
+/// Everything the workspace shows at one instant, in world metres. Plain data: copyable to a
+/// worker thread.
+struct WorkspaceFrame {
+  QVector<QPointF> actualArm;    ///< actual joint positions, base first (n+1) [m]; empty: none
+  QVector<QPointF> desiredArm;   ///< desired ghost q_d (n+1) [m]; empty: none
+  QVector<QPointF> waypointArm;  ///< the selected waypoint's posture (n+1) [m]; empty: none
+  double linkWidth = 0.02;       ///< capsule diameter of every link [m]
+  QVector<QPointF> curve;        ///< serpenoid curve of the desired posture [m]
+  QVector<QPointF> desiredTrail; ///< whole desired tip trail [m]
+  QVector<QPointF> actualTrail;  ///< whole actual tip trail [m]
+  int trailShownCount = -1;      ///< trail points drawn (samples up to the playback time); −1: all
+  std::vector<Obstacle> obstacles;  ///< in scene order
+  QVector<int> contactObstacles; ///< obstacles touching the arm (indices into `obstacles`)
+  QVector<int> contactLinks;     ///< links touching them (0-based)
+  QString overlayText;           ///< top-left status text; empty: none
+};
+
+/// Interactive chrome drawn over a frame in the widget only (never in exports): the selected
+/// obstacle's outline and handles, the waypoint ghost's tip handle and label, the unreachable
+/// tip target.
+struct WorkspaceChrome {
+  int selectedObstacle = -1;  ///< −1: none
+  int waypointIndex = -1;     ///< 0-based; −1: no tip handle
+  bool unreachable = false;
+  QPointF unreachableTarget;  ///< [m]
+  QString unreachableMessage;
+};
+
+/// Paints `frame` seen through `view` onto `painter` (the target is view.size pixels), text in
+/// `font` (its point size converts at the painter device's logical DPI). `chrome` null: none.
+void paintWorkspace(QPainter& painter, const WorkspaceFrame& frame, const WorkspaceTransform& view,
+                    const QFont& font, const WorkspaceChrome* chrome = nullptr);
+
+/// The world rectangle [m] holding everything drawn: the arm's reach disc |p − base| ≤ ℓ, arms,
+/// ghosts, curve and obstacles. A default rectangle when the frame is empty.
+QRectF workspaceBounds(const WorkspaceFrame& frame);
+/// The view of size `size` [px] in which `bounds` [m] fills the target with kFitMargin around.
+WorkspaceTransform fitWorkspace(const QRectF& bounds, const QSizeF& size);
+
+/// Outline of an obstacle in pixels (circles as a 48-gon).
+QPolygonF obstacleOutline(const Obstacle& obstacle, const WorkspaceTransform& view);
+/// Resize / vertex handles of an obstacle [px].
+QVector<QPointF> obstacleHandles(const Obstacle& obstacle, const WorkspaceTransform& view);
+/// The round rotation handle above a box [px].
+QPointF boxRotateHandle(const BoxObstacle& box, const WorkspaceTransform& view);
+/// The four corners of a box [m], counter-clockwise from (−w/2, −h/2) in its own frame.
+std::vector<Eigen::Vector2d> boxCornerPoints(const BoxObstacle& box);
+
+}  // namespace posturelab::widgets
