@@ -34,6 +34,7 @@
 #include "app/gui/resources.hpp"
 #include "app/gui/scene_commands.hpp"
 #include "app/gui/tool_icons.hpp"
+#include "app/gui/view_export_controller.hpp"
 #include "widgets/trace_series.hpp"
 #include "engine/forward_kinematics.hpp"
 #include "engine/posture_path.hpp"
@@ -385,6 +386,7 @@ void MainWindow::createMenus() {
 
 void MainWindow::createExporters() {
   // Each exporter adds its actions to File ▸ Export and runs long work off the GUI thread.
+  new ViewExportController(this);
 }
 
 void MainWindow::createToolBar() {

@@ -1,0 +1,45 @@
+#pragma once
+/// @file
+/// The workspace frame (widgets/workspace_painter.hpp) of a run at playback time t, as the
+/// main window shows it: actual arm and desired ghost of trace row round(t/dt) (rowAt), the
+/// serpenoid curve of the desired posture, the tip trails up to that row, the obstacles in
+/// contact with the actual arm, and an overlay "t = … s · controller". Plain engine and Qt GUI
+/// types only (no QWidget): one builder per worker thread.
+
+#include <memory>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "engine/scene.hpp"
+#include "engine/simulation.hpp"
+#include "engine/world.hpp"
+#include "widgets/workspace_painter.hpp"
+
+namespace posturelab::gui {
+
+/// Points drawn along the serpenoid curve (the main window draws as many).
+inline constexpr int kPlaybackCurveSamples = 64;
+
+class PlaybackFrameBuilder {
+ public:
+  /// `scene` and `run` must outlive the builder (the run's trace is read, not copied).
+  PlaybackFrameBuilder(const Scene& scene, const SimulationRun& run);
+
+  /// The trace row shown at t [s].
+  int rowAt(double t) const;
+  /// The frame at t [s]: the arm parts of `base` are replaced, its obstacles and link width kept.
+  widgets::WorkspaceFrame frameAt(double t, const widgets::WorkspaceFrame& base);
+
+ private:
+  const Scene& scene_;
+  const SimulationRun& run_;
+  Eigen::VectorXd lengths_;
+  QVector<QPointF> desiredTrail_;
+  QVector<QPointF> actualTrail_;
+  std::optional<World> world_;
+  std::unique_ptr<WorldWorkspace> workspace_;
+  std::optional<WorldReport> report_;
+};
+
+}  // namespace posturelab::gui
