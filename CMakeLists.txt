@@ -42,13 +42,13 @@ find_package(ompl 1.5 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
-if(POSTURELAB_BUILD_GUI)
-  set(CMAKE_AUTOMOC ON)
-  set(CMAKE_AUTORCC ON)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Test PrintSupport)
-  find_package(QCustomPlotQt6 REQUIRED)
-  add_subdirectory(widgets)
-endif()
+# The plot widgets are needed by the workbench and by `posturelab-cli run --plots`, which
+# renders the same figures offscreen; POSTURELAB_BUILD_GUI only decides about the workbench.
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Test PrintSupport)
+find_package(QCustomPlotQt6 REQUIRED)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(POSTURELAB_BUILD_TESTS)

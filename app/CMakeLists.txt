@@ -1,9 +1,10 @@
-# posturelab-cli: the headless front (kinematics, runs, validation). No Qt.
+# posturelab-cli: the headless front (kinematics, runs, validation, planning). Qt only for
+# `run --plots`, which draws the workbench's plot widgets on the offscreen platform.
 file(GLOB POSTURELAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/cli_main\\.cpp$")
 add_library(posturelab_cli_lib STATIC ${POSTURELAB_CLI_SOURCES})
 target_include_directories(posturelab_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(posturelab_cli_lib PUBLIC posturelab_engine PRIVATE posturelab_warnings)
+target_link_libraries(posturelab_cli_lib PUBLIC posturelab_engine PRIVATE posturelab_widgets posturelab_warnings)
 add_executable(posturelab-cli cli/cli_main.cpp)
 target_link_libraries(posturelab-cli PRIVATE posturelab_cli_lib posturelab_warnings)
 

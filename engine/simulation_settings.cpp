@@ -72,4 +72,12 @@ std::optional<PathInterpolation> pathInterpolationFromString(std::string_view na
   return valueOf(kInterpolationNames, name);
 }
 
+std::vector<ControllerType> comparedControllers(ControllerType own) {
+  std::vector<ControllerType> others;
+  for (ControllerType type : {ControllerType::Feedforward, ControllerType::Pd,
+                              ControllerType::OpenLoop, ControllerType::ComputedTorque})
+    if (type != own) others.push_back(type);
+  return others;
+}
+
 }  // namespace posturelab

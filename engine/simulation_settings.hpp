@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -56,6 +57,10 @@ std::optional<IntegratorType> integratorTypeFromString(std::string_view name);
 std::optional<PlantType> plantTypeFromString(std::string_view name);
 std::optional<TimingProfile> timingProfileFromString(std::string_view name);
 std::optional<PathInterpolation> pathInterpolationFromString(std::string_view name);
+
+/// The controllers compared with the scene's own, in the order the workbench runs and lists
+/// them (feedforward, PD, open loop, computed torque), without `own`.
+std::vector<ControllerType> comparedControllers(ControllerType own);
 
 /// Controller choice and gains. Gains are per joint (size n) once resolved for an arm.
 struct ControllerSettings {

@@ -81,7 +81,16 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   plot_->legend->setVisible(true);
   plot_->legend->setBrush(QColor(255, 255, 255, 215));
   plot_->legend->setBorderPen(QPen(viewPalette().grid.darker(110)));
-  impl_->postureRect->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  // the legend right of the posture-error panel, at its top, never over the data
+  auto* side = new QCPLayoutGrid;
+  plot_->plotLayout()->addElement(0, 1, side);
+  plot_->plotLayout()->setColumnStretchFactor(1, 0.001);
+  impl_->postureRect->insetLayout()->take(plot_->legend);
+  side->addElement(0, 0, plot_->legend);
+  side->addElement(1, 0, new QCPLayoutElement(plot_));
+  side->setRowStretchFactor(0, 0.001);
+  side->setRowStretchFactor(1, 1.0);
+  side->setMargins(QMargins(6, 10, 6, 0));
 
   impl_->postureCursor = std::make_unique<TimeCursor>(plot_, impl_->postureRect);
   impl_->tipCursor = std::make_unique<TimeCursor>(plot_, impl_->tipRect);
@@ -238,13 +247,12 @@ void ErrorPlot::resetView() {
     }
     if (impl_->log) {
       if (!any) values = QCPRange(1e-6, 1.0);
-      // a legend's worth of room on top
-      y->setRange(values.lower / kLogHeadroom, values.upper * kLogHeadroom * kLogHeadroom);
+      y->setRange(values.lower / kLogHeadroom, values.upper * kLogHeadroom);
     } else {
       const double top = any ? std::max(values.upper, 0.0) : 1.0;
       const double bottom = any ? std::min(values.lower, 0.0) : 0.0;
       const double span = std::max(top - bottom, 1e-12);
-      y->setRange(bottom, top + span * (kLinearHeadroom + 0.25));
+      y->setRange(bottom, top + span * kLinearHeadroom);
     }
   };
   fit(impl_->posture, impl_->postureRect->axis(QCPAxis::atLeft));

@@ -31,7 +31,7 @@ struct TorquePlot::Impl {
   bool live = false;
   std::unique_ptr<TimeCursor> cursor;
   HoverReadout* hover = nullptr;
-  QCPItemText* styleNote = nullptr;
+  QCPTextElement* styleNote = nullptr;  ///< "dashed: τ_ff …" under the legend
 };
 
 TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -46,16 +46,26 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   plot_->legend->setVisible(true);
   plot_->legend->setBrush(QColor(255, 255, 255, 215));
   plot_->legend->setBorderPen(QPen(viewPalette().grid.darker(110)));
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  // Legend and line-style note to the right of the axis rect, never over the data:
+  // column 1 of the plot layout holds [legend, note, filler] from the top.
+  auto* side = new QCPLayoutGrid;
+  plot_->plotLayout()->addElement(0, 1, side);
+  plot_->plotLayout()->setColumnStretchFactor(1, 0.001);
+  plot_->axisRect()->insetLayout()->take(plot_->legend);
+  side->addElement(0, 0, plot_->legend);
+  QFont noteFont = plot_->font();
+  noteFont.setPointSizeF(noteFont.pointSizeF() - 1.0);
+  impl_->styleNote = new QCPTextElement(plot_, QString(), noteFont);
+  impl_->styleNote->setTextColor(viewPalette().text);
+  impl_->styleNote->setTextFlags(Qt::AlignLeft | Qt::AlignTop);
+  side->addElement(1, 0, impl_->styleNote);
+  side->addElement(2, 0, new QCPLayoutElement(plot_));
+  side->setRowStretchFactor(0, 0.001);
+  side->setRowStretchFactor(1, 0.001);
+  side->setRowStretchFactor(2, 1.0);
+  side->setMargins(QMargins(6, 10, 6, 0));
   impl_->cursor = std::make_unique<TimeCursor>(plot_, plot_->axisRect());
   impl_->cursor->setVisible(false);
-  impl_->styleNote = new QCPItemText(plot_);
-  impl_->styleNote->position->setType(QCPItemPosition::ptAxisRectRatio);
-  impl_->styleNote->position->setCoords(0.01, 0.02);
-  impl_->styleNote->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
-  impl_->styleNote->setText(tr("dashed: τ_ff (nominal)   solid: τ (applied)"));
-  impl_->styleNote->setColor(viewPalette().text);
-  impl_->styleNote->setVisible(false);
   impl_->hover = new HoverReadout(plot_, [](const QCPGraph* g, double t, double v) {
     return QStringLiteral("%1\nt = %2 s\nτ = %3 N·m").arg(g->property("readout").toString()).arg(t, 0, 'f', 3).arg(v, 0, 'g', 5);
   });
@@ -165,10 +175,13 @@ void TorquePlot::setSelectedJoint(int joint) {
   apply(impl_->feedforward, true);
   apply(impl_->applied, false);
   plot_->legend->setVisible(plot_->legend->itemCount() > 0);
-  impl_->styleNote->setVisible(all && impl_->joints > 0 && !impl_->feedforward.empty());
+  const bool explainDashes = all && impl_->joints > 0 && !impl_->feedforward.empty();
+  impl_->styleNote->setText(explainDashes ? tr("dashed: τ_ff (nominal)\nsolid: τ (applied)")
+                                          : QString());
   if (all) plot_->legend->setColumnSpacing(4);
+  // more than five joints: columns of five
+  plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst);
   plot_->legend->setWrap(impl_->joints > 5 && all ? 5 : 0);
-  plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
   {
     const QSignalBlocker block(selector_);
     selector_->setCurrentIndex(impl_->selected + 1);
@@ -207,8 +220,7 @@ void TorquePlot::resetView() {
   plot_->xAxis->setRange(anyKey && keys.size() > 0 ? keys : QCPRange(0.0, 1.0));
   if (anyValue) {
     const double pad = std::max(values.size(), 1e-9) * kFitMargin;
-    // room at the top for the legend
-    plot_->yAxis->setRange(values.lower - pad, values.upper + pad + values.size() * 0.15);
+    plot_->yAxis->setRange(values.lower - pad, values.upper + pad);
   } else {
     plot_->yAxis->setRange(-1.0, 1.0);
   }

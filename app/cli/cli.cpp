@@ -23,10 +23,14 @@ const std::vector<Subcommand>& subcommands() {
       {"validate", "validate SCENE",
        "check a scene file; one-line summary on stdout (exit 0) or the key and reason on stderr (exit 2)",
        commandValidate},
-      {"run", "run SCENE [--controller NAME|all] [--plant rigid|box2d] [--out DIR]",
+      {"run",
+       "run SCENE [--controller NAME|all] [--plant rigid|box2d] [--out DIR] "
+       "[--plots png,pdf,svg [--plot-size WxH] [--plot-dpi D] [--plot-joint J|all] [--plot-log]]",
        "simulate a scene (default: its own controller; all = open-loop, pd, feedforward, "
        "computed-torque) and print a table; only with --out are DIR/trace-<controller>.csv and "
-       "DIR/summary.json written; a collision is reported as a status; exit 1 if a run diverged",
+       "DIR/summary.json written; --plots adds the workbench's figures DIR/torques-<controller>.FMT "
+       "and DIR/errors.FMT (size in px at 96 dpi, default 1000x600; --plot-dpi scales PNG pixels "
+       "and sets the vector page size); a collision is reported as a status; exit 1 if a run diverged",
        commandRun},
       {"plan",
        "plan SCENE --goal-tip X Y | --goal-posture A1 A2 ALPHA0 [--seed N] [--time-limit S] "

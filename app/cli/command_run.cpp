@@ -6,6 +6,7 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
+#include "app/cli/run_plots.hpp"
 #include "engine/atomic_file.hpp"
 #include "engine/run_summary_json.hpp"
 #include "engine/scene_json.hpp"
@@ -58,7 +59,9 @@ void printTable(std::ostream& out, const std::vector<SimulationRun>& runs) {
 }  // namespace
 
 int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  auto parsed = Arguments::parse(args, {{"--controller", 1}, {"--plant", 1}, {"--out", 1}});
+  std::map<std::string, int> optionCounts = {{"--controller", 1}, {"--plant", 1}, {"--out", 1}};
+  addRunPlotOptions(optionCounts);
+  auto parsed = Arguments::parse(args, optionCounts);
   if (!parsed) return badInput(err, parsed.error());
   if (parsed->positional().size() != 1)
     return badInput(err, parsed->positional().empty() ? "missing SCENE file"
@@ -67,6 +70,11 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
   const std::string scenePath = parsed->positional().front();
   auto scene = loadSceneFile(scenePath);
   if (!scene) return badInput(err, scene.error());
+
+  auto plots = readRunPlotRequest(*parsed, static_cast<int>(scene->linkLengths().size()));
+  if (!plots) return badInput(err, plots.error());
+  if (!plots->formats.empty() && !parsed->has("--out"))
+    return badInput(err, "--plots needs --out DIR (the figures are written beside the traces)");
 
   std::vector<ControllerType> controllers;
   if (parsed->has("--controller")) {
@@ -125,6 +133,9 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
     }
     const std::string summaryPath = (std::filesystem::path(directory) / "summary.json").string();
     if (auto staged = files.stage(summaryPath, runSummaryToJson(scenePath, scene->name, pointers));
+        !staged)
+      return badInput(err, staged.error());
+    if (auto staged = stageRunPlots(*plots, runs, scene->controller.type, scene->name, directory, files);
         !staged)
       return badInput(err, staged.error());
     if (auto committed = files.commit(); !committed) return badInput(err, committed.error());

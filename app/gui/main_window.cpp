@@ -31,10 +31,12 @@
 #include <nlohmann/json.hpp>
 
 #include "app/gui/path_planning_controller.hpp"
+#include "app/gui/plot_exporter.hpp"
 #include "app/gui/resources.hpp"
 #include "app/gui/scene_commands.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/view_export_controller.hpp"
+#include "widgets/run_figures.hpp"
 #include "widgets/trace_series.hpp"
 #include "engine/forward_kinematics.hpp"
 #include "engine/posture_path.hpp"
@@ -51,8 +53,6 @@
 namespace posturelab::gui {
 
 using widgets::armJoints;
-using widgets::errorSeries;
-using widgets::jointSeries;
 using widgets::postureJoints;
 using widgets::rowAt;
 using widgets::tipTrail;
@@ -386,6 +386,8 @@ void MainWindow::createMenus() {
 
 void MainWindow::createExporters() {
   // Each exporter adds its actions to File ▸ Export and runs long work off the GUI thread.
+  plotExporter_ = new PlotExporter(this);
+  exportMenu_->addAction(plotExporter_->action());
   new ViewExportController(this);
 }
 
@@ -828,14 +830,10 @@ void MainWindow::onSimulationFinished(std::shared_ptr<const SimulationResult> re
     }
   }
 
-  const bool hasFeedforward =
-      own.controller == ControllerType::Feedforward || own.controller == ControllerType::OpenLoop;
-  torquePlot_->setTorques(hasFeedforward ? jointSeries(own.trace, JointGroup::TauFf)
-                                         : widgets::JointSeries{},
-                          jointSeries(own.trace, JointGroup::Tau));
-  QVector<widgets::ErrorSeries> runs;
-  for (const SimulationRun& run : result_->runs) runs.push_back(errorSeries(run));
-  errorPlot_->setRuns(runs);
+  widgets::showRunTorques(*torquePlot_, own);
+  std::vector<const SimulationRun*> runs;
+  for (const SimulationRun& run : result_->runs) runs.push_back(&run);
+  widgets::showRunErrors(*errorPlot_, runs);
   workspace_->setTipTrails(tipTrail(own.trace, true), tipTrail(own.trace, false));
   workspace_->setLinkWidth(scene.arm.effectiveWidth());
   properties_->setSpectralRadius(own.spectralRadius);

@@ -41,6 +41,7 @@ class WorkspaceView;
 namespace posturelab::gui {
 
 class PathPlanningController;
+class PlotExporter;
 
 /// The PostureLab main window.
 class MainWindow : public QMainWindow {
@@ -91,6 +92,8 @@ class MainWindow : public QMainWindow {
   PathPlanningController* pathPlanning() const { return planning_; }
   /// File ▸ Export: the export controllers add their actions here.
   QMenu* exportMenu() const { return exportMenu_; }
+  /// File ▸ Export ▸ Plots (torque and error figures to PNG, PDF, SVG).
+  PlotExporter* plotExporter() const { return plotExporter_; }
 
   /// Runs the event loop until the simulation and the obstacle map are done and on display
   /// (or `timeoutMilliseconds` passed). True when idle.
@@ -184,6 +187,7 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QMenu* exportMenu_ = nullptr;
   PathPlanningController* planning_ = nullptr;
+  PlotExporter* plotExporter_ = nullptr;
 
   QLabel* statusTime_ = nullptr;
   QLabel* statusSpeed_ = nullptr;

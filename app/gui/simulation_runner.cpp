@@ -9,14 +9,6 @@
 
 namespace posturelab::gui {
 
-std::vector<ControllerType> comparedControllers(ControllerType own) {
-  std::vector<ControllerType> others;
-  for (ControllerType type : {ControllerType::Feedforward, ControllerType::Pd,
-                              ControllerType::OpenLoop, ControllerType::ComputedTorque})
-    if (type != own) others.push_back(type);
-  return others;
-}
-
 SimulationRunner::SimulationRunner(QObject* parent) : QObject(parent) {
   // One worker: a superseded run stops at its next control step, so the queue stays short.
   pool_.setMaxThreadCount(1);

@@ -83,7 +83,4 @@ class SimulationRunner : public QObject {
   std::shared_ptr<const SimulationResult> last_;
 };
 
-/// The controllers run with compare on after the scene's own: every other controller type.
-std::vector<ControllerType> comparedControllers(ControllerType own);
-
 }  // namespace posturelab::gui

@@ -1,0 +1,128 @@
+#include "app/cli/run_plots.hpp"
+
+#include <QApplication>
+#include <QByteArray>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+namespace posturelab::cli {
+namespace {
+
+/// The process's QApplication: the plot widgets need one. Created once, on the offscreen
+/// platform unless QT_QPA_PLATFORM says otherwise, and kept until exit.
+void ensureApplication() {
+  if (QCoreApplication::instance()) return;
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  static int argc = 1;
+  static char name[] = "posturelab-cli";
+  static char* argv[] = {name, nullptr};
+  // Qt's notes (a missing XDG_RUNTIME_DIR, the offscreen plugin's limits) are noise in a batch
+  // run's stderr; only Qt's errors get through.
+  qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
+    if (type == QtCriticalMsg || type == QtFatalMsg)
+      std::fprintf(stderr, "posturelab-cli: Qt: %s\n", qPrintable(message));
+  });
+  static QApplication application(argc, argv);
+}
+
+Result<std::pair<int, int>> parseSize(const std::string& text) {
+  const auto x = text.find_first_of("xX");
+  if (x == std::string::npos) return fail("--plot-size: expected WIDTHxHEIGHT, got '" + text + "'");
+  auto width = parseNumber(text.substr(0, x), "--plot-size width");
+  if (!width) return fail(width.error());
+  auto height = parseNumber(text.substr(x + 1), "--plot-size height");
+  if (!height) return fail(height.error());
+  if (*width != static_cast<int>(*width) || *height != static_cast<int>(*height))
+    return fail("--plot-size: width and height must be whole pixels, got '" + text + "'");
+  return std::pair<int, int>{static_cast<int>(*width), static_cast<int>(*height)};
+}
+
+}  // namespace
+
+void addRunPlotOptions(std::map<std::string, int>& valueCounts) {
+  valueCounts.emplace("--plots", 1);
+  valueCounts.emplace("--plot-size", 1);
+  valueCounts.emplace("--plot-dpi", 1);
+  valueCounts.emplace("--plot-joint", 1);
+  valueCounts.emplace("--plot-log", 0);
+}
+
+Result<RunPlotRequest> readRunPlotRequest(const Arguments& args, int links) {
+  RunPlotRequest request;
+  if (!args.has("--plots")) {
+    for (const char* option : {"--plot-size", "--plot-dpi", "--plot-joint", "--plot-log"})
+      if (args.has(option)) return fail(std::string(option) + " needs --plots FORMATS");
+    return request;
+  }
+  std::stringstream list(args.values("--plots").front());
+  std::string name;
+  while (std::getline(list, name, ',')) {
+    const auto format = widgets::plotFormatFromName(name);
+    if (!format) return fail("--plots: unknown format '" + name + "' (png, pdf, svg)");
+    bool seen = false;
+    for (widgets::PlotFormat f : request.formats) seen = seen || f == *format;
+    if (!seen) request.formats.push_back(*format);
+  }
+  if (request.formats.empty()) return fail("--plots: no format given (png, pdf, svg)");
+
+  if (args.has("--plot-size")) {
+    auto size = parseSize(args.values("--plot-size").front());
+    if (!size) return fail(size.error());
+    request.figure.page.width = size->first;
+    request.figure.page.height = size->second;
+  }
+  if (args.has("--plot-dpi")) {
+    auto dpi = args.number("--plot-dpi");
+    if (!dpi) return fail(dpi.error());
+    request.figure.page.dotsPerInch = *dpi;
+  }
+  if (auto problem = widgets::checkExportOptions(request.figure.page))
+    return fail("--plots: " + *problem);
+  if (args.has("--plot-joint") && args.values("--plot-joint").front() != "all") {
+    auto joint = args.integer("--plot-joint", 1, links);
+    if (!joint) return fail(joint.error());
+    request.figure.joint = static_cast<int>(*joint) - 1;
+  }
+  request.figure.logScale = args.has("--plot-log");
+  return request;
+}
+
+Result<std::monostate> stageRunPlots(const RunPlotRequest& request,
+                                     const std::vector<SimulationRun>& runs, ControllerType own,
+                                     const std::string& sceneName, const std::string& directory,
+                                     StagedFiles& files) {
+  if (request.formats.empty() || runs.empty()) return std::monostate{};
+  ensureApplication();
+  const std::filesystem::path folder(directory);
+  auto stage = [&](const std::string& stem, widgets::PlotFormat format,
+                   const Result<QByteArray>& bytes) -> Result<std::monostate> {
+    const std::string path =
+        (folder / (stem + "." + widgets::toSuffix(format).toStdString())).string();
+    if (!bytes) return fail(path + ": " + bytes.error());
+    return files.stage(path, std::string(bytes->constData(), static_cast<std::size_t>(bytes->size())));
+  };
+  for (widgets::PlotFormat format : request.formats) {
+    for (const SimulationRun& run : runs) {
+      widgets::FigureOptions figure = request.figure;
+      figure.page.title = QString::fromStdString(sceneName + " — joint torques, " +
+                                                 std::string(toString(run.controller)));
+      const std::string stem = "torques-" + std::string(toString(run.controller));
+      if (auto staged = stage(stem, format, widgets::renderTorqueFigure(run, format, figure));
+          !staged)
+        return staged;
+    }
+    widgets::FigureOptions figure = request.figure;
+    figure.page.title = QString::fromStdString(sceneName + " — tracking errors");
+    if (auto staged = stage("errors", format,
+                            widgets::renderErrorFigure(widgets::inCompareOrder(runs, own), format,
+                                                       figure));
+        !staged)
+      return staged;
+  }
+  return std::monostate{};
+}
+
+}  // namespace posturelab::cli

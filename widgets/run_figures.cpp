@@ -1,0 +1,54 @@
+#include "widgets/run_figures.hpp"
+
+#include "widgets/error_plot.hpp"
+#include "widgets/torque_plot.hpp"
+#include "widgets/trace_series.hpp"
+
+namespace posturelab::widgets {
+
+void showRunTorques(TorquePlot& plot, const SimulationRun& run) {
+  // PD and computed torque do not apply τ_ff; drawing it would suggest they do.
+  const bool appliesFeedforward =
+      run.controller == ControllerType::Feedforward || run.controller == ControllerType::OpenLoop;
+  plot.setTorques(appliesFeedforward ? jointSeries(run.trace, JointGroup::TauFf) : JointSeries{},
+                  jointSeries(run.trace, JointGroup::Tau));
+}
+
+void showRunErrors(ErrorPlot& plot, const std::vector<const SimulationRun*>& runs) {
+  QVector<ErrorSeries> series;
+  for (const SimulationRun* run : runs) series.push_back(errorSeries(*run));
+  plot.setRuns(series);
+}
+
+Result<QByteArray> renderTorqueFigure(const SimulationRun& run, PlotFormat format,
+                                      const FigureOptions& options) {
+  TorquePlot plot;
+  showRunTorques(plot, run);
+  plot.setSelectedJoint(options.joint);
+  plot.resetView();
+  return renderPlot(*plot.plot(), format, options.page);
+}
+
+Result<QByteArray> renderErrorFigure(const std::vector<const SimulationRun*>& runs,
+                                     PlotFormat format, const FigureOptions& options) {
+  if (runs.empty()) return fail("no run to plot");
+  ErrorPlot plot;
+  plot.setCompare(runs.size() > 1);
+  plot.setLogScale(options.logScale);
+  showRunErrors(plot, runs);
+  plot.resetView();
+  return renderPlot(*plot.plot(), format, options.page);
+}
+
+std::vector<const SimulationRun*> inCompareOrder(const std::vector<SimulationRun>& runs,
+                                                 ControllerType own) {
+  std::vector<ControllerType> order{own};
+  for (ControllerType other : comparedControllers(own)) order.push_back(other);
+  std::vector<const SimulationRun*> sorted;
+  for (ControllerType type : order)
+    for (const SimulationRun& run : runs)
+      if (run.controller == type) sorted.push_back(&run);
+  return sorted;
+}
+
+}  // namespace posturelab::widgets
