@@ -260,6 +260,9 @@ void TestGuiPlotExport::legendsStayBesideTheData() {
   torques.plot()->replot();
   QCPLegend* legend = torques.plot()->legend;
   QCOMPARE(legend->itemCount(), 10);  // one entry per joint
+  // two columns of five, already after the first run is shown (the docks show each run once)
+  QCOMPARE(legend->columnCount(), 2);
+  QCOMPARE(legend->rowCount(), 5);
   QVERIFY2(!legend->outerRect().intersects(torques.plot()->axisRect()->rect()),
            "the torque legend should not cover the axis rect");
   QVERIFY(legend->outerRect().bottom() <= torques.plot()->height());

@@ -122,6 +122,8 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
     }
     items.rect->setBackground(QBrush(Qt::white));
   }
+  // the α₀ × a₂ panel is the narrow one: three ticks across keep its labels apart
+  right->axis(QCPAxis::atBottom)->ticker()->setTickCount(3);
   // shared axes: a1 of panels 0 and 1, a2 of panels 0 and 2, α0 of panels 1 and 2
   auto link = [](QCPAxis* a, QCPAxis* b) {
     QObject::connect(a, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), b,

@@ -18,6 +18,8 @@ namespace posturelab::widgets {
 namespace {
 /// With "all" joints, a legend is shown only up to this many joints.
 constexpr int kMaxLegendJoints = 10;
+/// Legend entries per column (more joints: a second column).
+constexpr int kLegendRows = 5;
 /// Relative margin above and below the data when fitting.
 constexpr double kFitMargin = 0.06;
 }  // namespace
@@ -150,6 +152,10 @@ void TorquePlot::setPlaybackTime(double t) {
 void TorquePlot::setSelectedJoint(int joint) {
   impl_->selected = (joint >= 0 && joint < impl_->joints) ? joint : -1;
   const bool all = impl_->selected < 0;
+  // The grid's wrap and fill order decide where each entry added below goes: set them first,
+  // so the legend looks the same however often the joint was chosen before.
+  plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst, false);
+  plot_->legend->setWrap(impl_->joints > kLegendRows && all ? kLegendRows : 0);
   auto apply = [&](std::vector<LiveGraph>& graphs, bool feedforward) {
     for (int i = 0; i < static_cast<int>(graphs.size()); ++i) {
       QCPGraph* g = graphs[static_cast<std::size_t>(i)].graph();
@@ -179,9 +185,7 @@ void TorquePlot::setSelectedJoint(int joint) {
   impl_->styleNote->setText(explainDashes ? tr("dashed: τ_ff (nominal)\nsolid: τ (applied)")
                                           : QString());
   if (all) plot_->legend->setColumnSpacing(4);
-  // more than five joints: columns of five
-  plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst);
-  plot_->legend->setWrap(impl_->joints > 5 && all ? 5 : 0);
+  plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst, true);
   {
     const QSignalBlocker block(selector_);
     selector_->setCurrentIndex(impl_->selected + 1);

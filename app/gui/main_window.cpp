@@ -242,7 +242,7 @@ void MainWindow::createViews() {
   tabifyDockWidget(postureDock_, propertiesDock_);
   postureDock_->raise();
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
-  resizeDocks({postureDock_}, {560}, Qt::Horizontal);
+  resizeDocks({postureDock_}, {480}, Qt::Horizontal);
   resizeDocks({torqueDock_, errorDock_}, {330, 330}, Qt::Vertical);
 }
 

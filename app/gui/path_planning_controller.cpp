@@ -9,6 +9,7 @@
 
 #include "app/gui/replace_path_command.hpp"
 #include "app/gui/scene_document.hpp"
+#include "app/gui/tool_icons.hpp"
 #include "widgets/workspace_view.hpp"
 
 namespace posturelab::gui {
@@ -27,7 +28,7 @@ PathPlanningController::PathPlanningController(SceneDocument* document,
     if (!waypoints.empty()) plan(waypoints.back());
   });
 
-  toTip_ = new QAction(tr("Plan path to a &tip…"), this);
+  toTip_ = new QAction(toolIcon(ToolIcon::PlanToTip), tr("Plan path to a &tip…"), this);
   toTip_->setObjectName("planToTipAction");
   toTip_->setCheckable(true);
   toTip_->setShortcut(QKeySequence(tr("Ctrl+Shift+P")));

@@ -69,6 +69,21 @@ void drawIcon(QPainter& painter, ToolIcon kind) {
       painter.drawEllipse(QRectF(11, 11, 10, 10));
       break;
     }
+    case ToolIcon::PlanToTip: {
+      // an obstacle, a path bending around it, and the tip target (a ring with a cross)
+      painter.drawEllipse(QRectF(12, 12, 9, 9));
+      painter.setBrush(Qt::NoBrush);
+      painter.setPen(QPen(palette.curve, 2.4, Qt::SolidLine, Qt::RoundCap));
+      QPainterPath route;
+      route.moveTo(4, 28);
+      route.cubicTo(4, 14, 10, 6, 22, 8);
+      painter.drawPath(route);
+      painter.setPen(QPen(palette.contact, 2.0, Qt::SolidLine, Qt::RoundCap));
+      painter.drawEllipse(QRectF(21, 3, 9, 9));
+      painter.drawLine(QPointF(25.5, 1), QPointF(25.5, 14));
+      painter.drawLine(QPointF(19, 7.5), QPointF(32, 7.5));
+      break;
+    }
   }
 }
 

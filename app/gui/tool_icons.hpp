@@ -8,7 +8,7 @@
 namespace posturelab::gui {
 
 /// The icons the workbench draws itself.
-enum class ToolIcon { AddCircle, AddBox, AddPolygon, Delete, Duplicate, Compare, Fit };
+enum class ToolIcon { AddCircle, AddBox, AddPolygon, Delete, Duplicate, Compare, Fit, PlanToTip };
 
 /// A crisp icon (16 to 48 px) for `kind`.
 QIcon toolIcon(ToolIcon kind);
