@@ -9,7 +9,7 @@
 #include <QPixmap>
 
 #include "app/gui/main_window.hpp"
-#include "app/gui/resources.hpp"
+#include "app/gui/scene_locations.hpp"
 #include "engine/scene_json.hpp"
 
 namespace posturelab::gui {
@@ -53,10 +53,9 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
 
 Result<Scene> loadStartupScene(const QString& path) {
   if (!path.isEmpty()) return loadSceneFile(QFileInfo(path).absoluteFilePath().toStdString());
-  const QString installed = QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json");
-  if (QFileInfo::exists(installed)) return loadSceneFile(installed.toStdString());
-  ensureResources();
-  QFile embedded(QStringLiteral(":/scenes/paper.json"));
+  const QString file = defaultScenePath();
+  if (!file.startsWith(':')) return loadSceneFile(file.toStdString());
+  QFile embedded(file);
   if (embedded.open(QIODevice::ReadOnly)) {
     const QByteArray text = embedded.readAll();
     return parseScene(std::string_view(text.constData(), static_cast<std::size_t>(text.size())));

@@ -24,8 +24,10 @@ struct CommandLineOptions {
 Result<CommandLineOptions> parseCommandLine(const QStringList& arguments);
 
 /// The scene the workbench starts with: the file `path`, or for an empty path the paper
-/// scene (POSTURELAB_SCENES_DIR "/paper.json", else the copy built into the resources, else
-/// Scene::paperDefaults()). Fails with the loader's one-line message.
+/// scene defaultScenePath() (app/gui/scene_locations.hpp: $POSTURELAB_SCENES_DIR, the installed
+/// share/posturelab/scenes beside the executable, the source tree's scenes/, else the copy
+/// built into the resources). Fails with the loader's one-line message; a broken installed
+/// paper.json is reported, not replaced by the embedded copy.
 Result<Scene> loadStartupScene(const QString& path);
 
 /// Exit code of a scene that cannot be loaded.

@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
   QApplication::setApplicationName("PostureLab");
   QApplication::setOrganizationName("PostureLab");
   QApplication::setApplicationVersion(POSTURELAB_VERSION);
+  // The desktop entry is installed as io.github.posturelab.PostureLab.desktop
+  // (cmake/Packaging.cmake); the window manager matches windows to it by this id.
+  QGuiApplication::setDesktopFileName(QStringLiteral("io.github.posturelab.PostureLab"));
   ensureResources();
   QApplication::setWindowIcon(QIcon(":/icons/posturelab.svg"));
 
