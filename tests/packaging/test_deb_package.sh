@@ -2,8 +2,9 @@
 # Builds the Debian package from a complete build tree, unpacks it and checks what it holds:
 #   test_deb_package.sh BUILD_DIR SOURCE_DIR VERSION
 # Files (binaries, scenes, desktop entry, metainfo, icons), the control fields (Depends from
-# dpkg-shlibdeps), desktop-file-validate, appstreamcli validate, and the packaged
-# posturelab-cli on the packaged scenes. Every failed check is printed; exit 1 if any failed.
+# dpkg-shlibdeps), desktop-file-validate, appstreamcli validate, the packaged
+# posturelab-cli on the packaged scenes, and the packaged GUI's --screenshot with the scenes
+# of the package. Every failed check is printed; exit 1 if any failed.
 set -euo pipefail
 build=$1 source=$2 version=$3
 app_id=io.github.posturelab.PostureLab
@@ -109,6 +110,42 @@ fi
 "$root/usr/bin/posturelab" --version >"$work/gui-version.txt" 2>&1 &&
   grep -q "$version" "$work/gui-version.txt" && pass "posturelab --version: $(cat "$work/gui-version.txt")" ||
   fail "posturelab --version: $(cat "$work/gui-version.txt")"
+
+# 6. The packaged GUI starts without the source tree: it finds its default scene in
+# ../share/posturelab/scenes beside the binary, or in $POSTURELAB_SCENES_DIR (which comes first).
+# The binary still knows the source tree's scenes/ as a later fallback, so the package's own
+# paper.json is replaced by a broken one in a relocated copy: the start must then fail on it.
+gui=$root/usr/bin/posturelab
+png_ok() { [ -s "$1" ] && [ "$(od -An -tx1 -N8 "$1" | tr -d ' ')" = 89504e470d0a1a0a ]; }
+screenshot() {  # screenshot BINARY OUT.png [VAR=VALUE...]: the GUI's --screenshot, headless
+  local binary=$1 out=$2
+  shift 2
+  env -u POSTURELAB_SCENES_DIR QT_QPA_PLATFORM=offscreen "$@" "$binary" --screenshot "$out" >"$work/gui.txt" 2>&1
+}
+if screenshot "$gui" "$work/installed.png" && png_ok "$work/installed.png"; then
+  pass "posturelab --screenshot from the unpacked package"
+else
+  fail "posturelab --screenshot from the unpacked package: $(cat "$work/gui.txt")"
+fi
+if screenshot "$gui" "$work/variable.png" POSTURELAB_SCENES_DIR="$root$scenes" && png_ok "$work/variable.png"; then
+  pass "posturelab --screenshot with POSTURELAB_SCENES_DIR in the package"
+else
+  fail "posturelab --screenshot with POSTURELAB_SCENES_DIR=$root$scenes: $(cat "$work/gui.txt")"
+fi
+mkdir -p "$work/broken"
+echo '{ "format": "posturelab-scene"' >"$work/broken/paper.json"
+status=0
+screenshot "$gui" "$work/broken.png" POSTURELAB_SCENES_DIR="$work/broken" || status=$?
+[ "$status" -eq 2 ] && grep -Fq "$work/broken/paper.json" "$work/gui.txt" &&
+  pass "POSTURELAB_SCENES_DIR comes first (its broken paper.json is reported)" ||
+  fail "POSTURELAB_SCENES_DIR=$work/broken: exit $status, $(cat "$work/gui.txt")"
+cp -a "$root/usr" "$work/relocated"
+echo '{ "format": "posturelab-scene"' >"$work/relocated/share/posturelab/scenes/paper.json"
+status=0
+screenshot "$work/relocated/bin/posturelab" "$work/relocated.png" || status=$?
+[ "$status" -eq 2 ] && grep -Fq "$work/relocated/share/posturelab/scenes/paper.json" "$work/gui.txt" &&
+  pass "the GUI reads its default scene from ../share/posturelab/scenes beside it" ||
+  fail "relocated package with a broken paper.json: exit $status, $(cat "$work/gui.txt")"
 
 echo "package contents:"
 grep -v '/$' "$work/contents" | sed 's/^/  /'
