@@ -34,6 +34,18 @@ if(POSTURELAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# lld links the ~45 executables about 3x faster than ld.bfd (an asan test executable: 1.7 s
+# against 5.0 s of CPU), which is most of a build's link time.
+find_program(POSTURELAB_LLD NAMES ld.lld DOC "LLVM's linker (packaging/install-deps.sh installs lld)")
+set(_lld_default OFF)
+if(POSTURELAB_LLD AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set(_lld_default ON)
+endif()
+option(POSTURELAB_USE_LLD "Link with lld (-fuse-ld=lld)" ${_lld_default})
+if(POSTURELAB_USE_LLD)
+  add_link_options(-fuse-ld=lld)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -50,6 +62,16 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Test PrintSupport)
 find_package(QCustomPlotQt6 REQUIRED)
 add_subdirectory(widgets)
 add_subdirectory(app)
+
+include(cmake/PrecompiledHeaders.cmake)
+posturelab_precompile_headers(posturelab_engine ${POSTURELAB_PCH_STANDARD} ${POSTURELAB_PCH_EIGEN})
+posturelab_precompile_headers(posturelab_cli_lib ${POSTURELAB_PCH_STANDARD} ${POSTURELAB_PCH_EIGEN})
+if(POSTURELAB_BUILD_GUI)
+  # qcustomplot.h includes the QtPrintSupport and QtWidgets umbrella headers.
+  posturelab_precompile_headers(posturelab_widgets ${POSTURELAB_PCH_STANDARD}
+                                ${POSTURELAB_PCH_EIGEN} <QtWidgets> <qcustomplot.h>)
+  posturelab_reuse_precompiled_headers(posturelab_gui_lib posturelab_widgets)
+endif()
 
 if(POSTURELAB_BUILD_TESTS)
   enable_testing()

@@ -41,6 +41,7 @@ if(POSTURELAB_BUILD_FUZZERS)
             ${CMAKE_CURRENT_SOURCE_DIR}/regressions
             ${CMAKE_CURRENT_SOURCE_DIR}/seeds
             ${PROJECT_SOURCE_DIR}/scenes)
-  set_tests_properties(fuzz_scene_loader PROPERTIES TIMEOUT 300
+  # COST: it runs for its whole time budget, so a parallel ctest starts it first.
+  set_tests_properties(fuzz_scene_loader PROPERTIES TIMEOUT 300 COST ${POSTURELAB_FUZZ_SECONDS}
     ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0:detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
