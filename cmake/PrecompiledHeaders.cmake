@@ -8,7 +8,12 @@
 # A GCC PCH is used only when the flags that affect it (optimization level, -g level, -pedantic,
 # the sanitizers, macros the headers test) are the same; CMake adds -Winvalid-pch, and with
 # POSTURELAB_WERROR an unusable PCH fails the build instead of silently costing time.
-option(POSTURELAB_PRECOMPILE_HEADERS "Precompile the third-party headers of libraries and tests" ON)
+#
+# On by default only in the asan preset: with the PCH, GCC 12 at -O3 (the release build) reports
+# a -Wstringop-overflow false positive inside libstdc++'s char_traits.h in
+# engine/posture_planner.cpp that it does not report without one, and -O3 spends most of a
+# translation unit's time after parsing anyway.
+option(POSTURELAB_PRECOMPILE_HEADERS "Precompile the third-party headers of libraries and tests" OFF)
 
 set(POSTURELAB_PCH_STANDARD <algorithm> <cmath> <functional> <memory> <optional> <string>
     <string_view> <utility> <variant> <vector>)
