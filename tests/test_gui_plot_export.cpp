@@ -24,7 +24,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <csignal>
 #include <memory>
+
+#include <sys/resource.h>
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/plot_exporter.hpp"
@@ -246,6 +249,30 @@ void TestGuiPlotExport::failingWriteLeavesOldFile() {
            failed.error().c_str());
   QCOMPARE(readAll(path), QByteArray("old bytes"));
   QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"old.png"});
+
+  // a full disk, simulated by a 64-byte file size limit (root is bound by it too): the write
+  // sits in QSaveFile's buffer until the flush, which must fail the save
+  const QByteArray figure(1500, 'x');
+  {
+    struct sigaction ignore = {}, previous = {};
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGXFSZ, &ignore, &previous);
+    rlimit saved = {};
+    getrlimit(RLIMIT_FSIZE, &saved);
+    rlimit tiny = saved;
+    tiny.rlim_cur = 64;
+    QVERIFY(setrlimit(RLIMIT_FSIZE, &tiny) == 0);
+    failed = widgets::saveBytesAtomically(path, figure);
+    setrlimit(RLIMIT_FSIZE, &saved);
+    sigaction(SIGXFSZ, &previous, nullptr);
+  }
+  QVERIFY2(!failed.ok(), "a write beyond the size limit must fail");
+  QVERIFY2(QString::fromStdString(failed.error()).contains(QStringLiteral("old.png")),
+           failed.error().c_str());
+  QCOMPARE(readAll(path), QByteArray("old bytes"));
+  QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"old.png"});
+  QVERIFY(widgets::saveBytesAtomically(path, figure).ok());  // with room again it goes through
+  QCOMPARE(readAll(path), figure);
 }
 
 void TestGuiPlotExport::legendsStayBesideTheData() {

@@ -186,13 +186,9 @@ void TestGuiSaveFailure::fullDiskKeepsOldFile() {
     QVERIFY(fullDisk.installed());
     saved = window_->saveFileAs(path);
   }
-  // Qt 6.4's QSaveFile::commit() ignores a failed flush of its write buffer and renames the
-  // truncated temporary file over the old one (a 1500-byte write under a 16-byte limit:
-  // commit() true, the file left with 16 bytes). MainWindow::saveFileAs has to flush() before
-  // commit(); until it does this save destroys the old file. When that is fixed this check
-  // passes, QTest reports XPASS (a failure) and this QEXPECT_FAIL must go.
-  QEXPECT_FAIL("", "MainWindow::saveFileAs commits without flush(): the failed write is not seen",
-               Abort);
+  // Qt 6.4's QSaveFile::commit() ignores a failed flush of its write buffer and would rename
+  // the truncated temporary over the old file (a 1500-byte write under a 16-byte limit); the
+  // save goes through widgets::commitSaveFile, which flushes first and keeps the old file.
   QVERIFY(!saved);
   QCOMPARE(readBytes(path), before);
   QCOMPARE(entriesOf(folder), QStringList{"scene.plab.json"});

@@ -5,7 +5,6 @@
 #include <QImage>
 #include <QPageSize>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 #include <qcustomplot.h>
 
@@ -131,16 +130,6 @@ Result<QByteArray> renderPlot(QCustomPlot& plot, PlotFormat format,
     case PlotFormat::Svg: return renderSvg(plot, options);
   }
   return fail("unknown plot format");
-}
-
-Result<std::monostate> saveBytesAtomically(const QString& path, const QByteArray& bytes) {
-  QSaveFile file(path);
-  const bool written = file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size() &&
-                       file.commit();
-  if (!written)
-    return fail("cannot write " + QDir::toNativeSeparators(path).toStdString() + ": " +
-                file.errorString().toStdString());
-  return std::monostate{};
 }
 
 }  // namespace posturelab::widgets

@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "engine/result.hpp"
+#include "widgets/atomic_save.hpp"
 
 class QCustomPlot;
 
@@ -47,9 +48,5 @@ std::optional<std::string> checkExportOptions(const PlotExportOptions& options);
 /// size and view as they were. GUI thread only (QCustomPlot is a widget).
 Result<QByteArray> renderPlot(QCustomPlot& plot, PlotFormat format,
                               const PlotExportOptions& options);
-
-/// Writes `bytes` to `path` through QSaveFile: the old file stays intact if anything fails,
-/// and the message names the file and the reason.
-Result<std::monostate> saveBytesAtomically(const QString& path, const QByteArray& bytes);
 
 }  // namespace posturelab::widgets

@@ -20,7 +20,6 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
-#include <QSaveFile>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
@@ -36,6 +35,7 @@
 #include "app/gui/scene_commands.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/view_export_controller.hpp"
+#include "widgets/atomic_save.hpp"
 #include "widgets/run_figures.hpp"
 #include "widgets/trace_series.hpp"
 #include "engine/forward_kinematics.hpp"
@@ -593,15 +593,11 @@ bool MainWindow::openFile(const QString& path) {
 
 bool MainWindow::saveFileAs(const QString& path) {
   const QString absolute = QFileInfo(path).absoluteFilePath();
-  QSaveFile file(absolute);
-  const std::string text = sceneToJson(document_.scene());
-  const bool written = file.open(QIODevice::WriteOnly) &&
-                       file.write(text.data(), static_cast<qint64>(text.size())) ==
-                           static_cast<qint64>(text.size()) &&
-                       file.commit();
+  const Result<std::monostate> written =
+      widgets::saveBytesAtomically(absolute, QByteArray::fromStdString(sceneToJson(document_.scene())));
   if (!written) {
-    const QString message =
-        tr("Cannot save %1: %2").arg(QDir::toNativeSeparators(absolute), file.errorString());
+    // "cannot write <path>: <reason>"; the old file is as it was
+    const QString message = tr("Not saved: %1").arg(QString::fromStdString(written.error()));
     statusBar()->showMessage(message, kMessageMilliseconds);
     auto* box = new QMessageBox(QMessageBox::Warning, tr("Save failed"), message,
                                 QMessageBox::Ok, this);

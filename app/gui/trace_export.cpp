@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/trace_csv.hpp"
+#include "widgets/atomic_save.hpp"
 
 namespace posturelab::gui {
 
@@ -41,8 +42,7 @@ QString traceFileName(ControllerType controller) {
 Result<std::monostate> exportTraceCsv(const QString& path, const Trace& trace) {
   QSaveFile file(path);
   if (auto written = writeAll(file, traceToCsv(trace)); !written) return written;
-  if (!file.commit()) return writeFailure(path, file.errorString());
-  return std::monostate{};
+  return widgets::commitSaveFile(file);
 }
 
 Result<std::vector<QString>> exportTraceCsvs(const QString& folder, const std::vector<SimulationRun>& runs) {
@@ -58,7 +58,7 @@ Result<std::vector<QString>> exportTraceCsvs(const QString& folder, const std::v
     if (auto written = writeAll(*files.back(), traceToCsv(run.trace)); !written) return fail(written.error());
   }
   for (auto& file : files)
-    if (!file->commit()) return writeFailure(file->fileName(), file->errorString());
+    if (auto committed = widgets::commitSaveFile(*file); !committed) return fail(committed.error());
   return paths;
 }
 

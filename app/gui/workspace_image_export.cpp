@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "widgets/atomic_save.hpp"
 #include "widgets/workspace_view.hpp"
 
 namespace posturelab::gui {
@@ -78,8 +79,7 @@ Result<std::monostate> savePngAtomically(const QImage& image, const QString& pat
     file.cancelWriting();
     return writeFailure(path, reason);
   }
-  if (!file.commit()) return writeFailure(path, file.errorString());
-  return std::monostate{};
+  return widgets::commitSaveFile(file);
 }
 
 Result<std::monostate> exportWorkspaceImage(const QString& path, const WorkspaceSnapshot& snapshot,
@@ -122,8 +122,7 @@ Result<std::monostate> exportWorkspaceImage(const QString& path, const Workspace
     file.cancelWriting();
     return writeFailure(path, reason);
   }
-  if (!file.commit()) return writeFailure(path, file.errorString());
-  return std::monostate{};
+  return widgets::commitSaveFile(file);
 }
 
 Result<std::monostate> exportWorkspaceImage(const QString& path, const widgets::WorkspaceView& view,
