@@ -384,6 +384,9 @@ void TestGuiPlotExport::dialogExportMatchesCliPixelForPixel() {
   QTest::keyClicks(dialog->widthBox(), QStringLiteral("1000"));
   dialog->heightBox()->selectAll();
   QTest::keyClicks(dialog->heightBox(), QStringLiteral("600"));
+  // POSTURELAB_SCREENSHOT_DIR=folder keeps a picture of the filled dialog, to look at
+  if (const QString shots = qEnvironmentVariable("POSTURELAB_SCREENSHOT_DIR"); !shots.isEmpty())
+    dialog->grab().save(QDir(shots).filePath(QStringLiteral("plot-export-dialog.png")));
   QPushButton* ok = dialog->buttons()->button(QDialogButtonBox::Ok);
   QVERIFY2(ok->isEnabled(), qPrintable(dialog->findChild<QLabel*>("problemLabel")->text()));
   QSignalSpy done(exporter, &PlotExporter::exported);
