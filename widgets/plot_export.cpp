@@ -37,6 +37,18 @@ Result<QByteArray> renderPng(QCustomPlot& plot, const PlotExportOptions& options
   return bytes;
 }
 
+/// Draws `plot` laid out at the options' size onto a vector `device` (PDF writer, SVG
+/// generator) in logical pixels; false if the painter cannot start on it.
+bool paintVector(QCustomPlot& plot, QPaintDevice& device, const PlotExportOptions& options) {
+  QCPPainter painter;
+  if (!painter.begin(&device)) return false;
+  painter.setMode(QCPPainter::pmVectorized);
+  painter.setMode(QCPPainter::pmNoCaching);
+  plot.toPainter(&painter, options.width, options.height);
+  painter.end();
+  return true;
+}
+
 Result<QByteArray> renderPdf(QCustomPlot& plot, const PlotExportOptions& options) {
   QByteArray bytes;
   QBuffer buffer(&bytes);
@@ -51,12 +63,7 @@ Result<QByteArray> renderPdf(QCustomPlot& plot, const PlotExportOptions& options
     writer.setPageSize(QPageSize(inches, QPageSize::Inch, QString(), QPageSize::ExactMatch));
     writer.setTitle(options.title);
     writer.setCreator(QStringLiteral("PostureLab"));
-    QCPPainter painter;
-    if (!painter.begin(&writer)) return fail("could not start the PDF writer");
-    painter.setMode(QCPPainter::pmVectorized);
-    painter.setMode(QCPPainter::pmNoCaching);
-    plot.toPainter(&painter, options.width, options.height);
-    painter.end();
+    if (!paintVector(plot, writer, options)) return fail("could not start the PDF writer");
   }
   if (bytes.isEmpty()) return fail("the PDF writer produced nothing");
   return bytes;
@@ -76,12 +83,7 @@ Result<QByteArray> renderSvg(QCustomPlot& plot, const PlotExportOptions& options
     generator.setViewBox(QRect(0, 0, options.width, options.height));
     generator.setTitle(options.title);
     generator.setDescription(QStringLiteral("PostureLab plot"));
-    QCPPainter painter;
-    if (!painter.begin(&generator)) return fail("could not start the SVG generator");
-    painter.setMode(QCPPainter::pmVectorized);
-    painter.setMode(QCPPainter::pmNoCaching);
-    plot.toPainter(&painter, options.width, options.height);
-    painter.end();
+    if (!paintVector(plot, generator, options)) return fail("could not start the SVG generator");
   }
   if (bytes.isEmpty()) return fail("the SVG generator produced nothing");
   return bytes;

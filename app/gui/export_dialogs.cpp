@@ -35,6 +35,16 @@ QSpinBox* sideSpin(int value, const char* name, QWidget* parent) {
   return spin;
 }
 
+/// "W px × H px" in a row.
+QHBoxLayout* sizeRow(QSpinBox* width, QSpinBox* height, QWidget* parent) {
+  auto* row = new QHBoxLayout;
+  row->addWidget(width);
+  row->addWidget(new QLabel(QStringLiteral("×"), parent));
+  row->addWidget(height);
+  row->addStretch(1);
+  return row;
+}
+
 /// "current view" / "fit the scene" radio buttons in a row; returns the "fit" button.
 QRadioButton* viewChoice(QFormLayout* form, QWidget* parent) {
   auto* current = new QRadioButton(QObject::tr("Current view"), parent);
@@ -107,12 +117,7 @@ WorkspaceExportDialog::WorkspaceExportDialog(const QSize& viewSize, const QStrin
   form->addRow(tr("Format:"), format_);
   width_ = sideSpin(viewSize.width(), "widthSpin", this);
   height_ = sideSpin(viewSize.height(), "heightSpin", this);
-  auto* size = new QHBoxLayout;
-  size->addWidget(width_);
-  size->addWidget(new QLabel(QStringLiteral("×"), this));
-  size->addWidget(height_);
-  size->addStretch(1);
-  form->addRow(tr("Size:"), size);
+  form->addRow(tr("Size:"), sizeRow(width_, height_, this));
   scale_ = new QDoubleSpinBox(this);
   scale_->setObjectName("scaleSpin");
   scale_->setRange(kMinScale, kMaxScale);
@@ -203,12 +208,7 @@ AnimationExportDialog::AnimationExportDialog(const QSize& viewSize, double durat
   auto* form = new QFormLayout;
   width_ = sideSpin(viewSize.width(), "widthSpin", this);
   height_ = sideSpin(viewSize.height(), "heightSpin", this);
-  auto* size = new QHBoxLayout;
-  size->addWidget(width_);
-  size->addWidget(new QLabel(QStringLiteral("×"), this));
-  size->addWidget(height_);
-  size->addStretch(1);
-  form->addRow(tr("Frame size:"), size);
+  form->addRow(tr("Frame size:"), sizeRow(width_, height_, this));
   fps_ = new QDoubleSpinBox(this);
   fps_->setObjectName("fpsSpin");
   fps_->setRange(kMinFps, kMaxFps);
