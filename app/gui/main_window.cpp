@@ -32,6 +32,7 @@
 #include "app/gui/path_planning_controller.hpp"
 #include "app/gui/plot_exporter.hpp"
 #include "app/gui/resources.hpp"
+#include "app/gui/scene_locations.hpp"
 #include "app/gui/scene_commands.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/view_export_controller.hpp"
@@ -167,6 +168,13 @@ std::string toJsonText(const QVariant& value) {
     case QMetaType::Float: return nlohmann::json(value.toDouble()).dump();
     default: return nlohmann::json(value.toString().toStdString()).dump();
   }
+}
+
+/// Where File ▸ Open starts without a document: the installed (or source) example scenes; the
+/// home folder when the only scenes are the embedded ones (":/…" is no folder for a dialog).
+QString exampleScenesFolder() {
+  const QString folder = scenesDirectory();
+  return folder.startsWith(QLatin1Char(':')) ? QDir::homePath() : folder;
 }
 
 QString formatPosture(const Posture& lambda) {
@@ -629,7 +637,7 @@ void MainWindow::newScene() {
 void MainWindow::openWithDialog() {
   if (!maybeSave()) return;
   const QString folder = document_.filePath().isEmpty()
-                             ? QStringLiteral(POSTURELAB_SCENES_DIR)
+                             ? exampleScenesFolder()
                              : QFileInfo(document_.filePath()).absolutePath();
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open scene"), folder, tr("PostureLab scenes (*.plab.json *.json);;All files (*)"));

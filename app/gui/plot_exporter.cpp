@@ -63,7 +63,12 @@ void PlotExporter::openDialog() {
   if (!file.isEmpty() && last_.folder.isEmpty()) initial.folder = QFileInfo(file).absolutePath();
   dialog_ = new PlotExportDialog(initial, window_);
   dialog_->setAttribute(Qt::WA_DeleteOnClose);
-  connect(dialog_, &QDialog::accepted, this, [this] { finish(dialog_->choice()); });
+  // The export runs after the dialog has finished closing: its progress dialog processes
+  // events, and the accepted dialog (delete-on-close) must not be deleted under its own signal.
+  connect(dialog_, &QDialog::accepted, this, [this] {
+    const PlotExportChoice choice = dialog_->choice();
+    QMetaObject::invokeMethod(this, [this, choice] { finish(choice); }, Qt::QueuedConnection);
+  });
   connect(dialog_, &QObject::destroyed, this, [this] { dialog_ = nullptr; });
   dialog_->open();
 }
