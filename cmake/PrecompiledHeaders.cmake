@@ -11,7 +11,7 @@
 #
 # On by default only in the asan preset: with the PCH, GCC 12 at -O3 (the release build) reports
 # a -Wstringop-overflow false positive inside libstdc++'s char_traits.h in
-# engine/posture_planner.cpp that it does not report without one, and -O3 spends most of a
+# engine/planning/posture_planner.cpp that it does not report without one, and -O3 spends most of a
 # translation unit's time after parsing anyway.
 option(POSTURELAB_PRECOMPILE_HEADERS "Precompile the third-party headers of libraries and tests" OFF)
 

@@ -1,5 +1,5 @@
 # The engine: kinematics, dynamics, scenes, simulation, the Box2D world. No Qt, ever.
-file(GLOB POSTURELAB_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB_RECURSE POSTURELAB_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(posturelab_engine STATIC ${POSTURELAB_ENGINE_SOURCES})
 target_include_directories(posturelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(posturelab_engine

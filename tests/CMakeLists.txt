@@ -41,7 +41,7 @@ endforeach()
 # (ctest's own CTestCostData.txt takes over after the first run). Measured in the asan build.
 set(_slow_tests test_gui_main_window 200 test_gui_plan_path 30 test_cli_plan 20)
 
-file(GLOB POSTURELAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB_RECURSE POSTURELAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${POSTURELAB_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})

@@ -10,7 +10,7 @@
 
 #include <variant>
 
-#include "engine/result.hpp"
+#include "engine/core/result.hpp"
 
 class QSaveFile;
 

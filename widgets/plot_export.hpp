@@ -12,7 +12,7 @@
 #include <string_view>
 #include <variant>
 
-#include "engine/result.hpp"
+#include "engine/core/result.hpp"
 #include "widgets/atomic_save.hpp"
 
 class QCustomPlot;

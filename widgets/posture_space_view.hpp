@@ -14,7 +14,7 @@
 #include <memory>
 #include <vector>
 
-#include "engine/posture.hpp"
+#include "engine/core/posture.hpp"
 
 class QCustomPlot;
 

@@ -12,8 +12,8 @@
 #include <memory>
 #include <optional>
 
-#include "engine/obstacle.hpp"
-#include "engine/posture.hpp"
+#include "engine/model/obstacle.hpp"
+#include "engine/core/posture.hpp"
 
 class QScrollArea;
 

@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "engine/result.hpp"
-#include "engine/simulation.hpp"
+#include "engine/core/result.hpp"
+#include "engine/sim/simulation.hpp"
 #include "widgets/plot_export.hpp"
 
 namespace posturelab::widgets {

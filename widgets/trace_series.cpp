@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/forward_kinematics.hpp"
-#include "engine/posture_map.hpp"
+#include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/kinematics/posture_jacobian.hpp"
 
 namespace posturelab::widgets {
 
@@ -77,7 +77,7 @@ QVector<QPointF> armJoints(const Trace& trace, int row, JointGroup group,
 
 QVector<QPointF> postureJoints(const Posture& lambda, const Eigen::VectorXd& linkLengths,
                                const Eigen::Vector2d& base) {
-  const PostureMap map(linkLengths);
+  const PostureJacobian map(linkLengths);
   Eigen::Matrix2Xd joints;
   jointPositions(linkLengths, map.jointAngles(lambda), base, joints);
   return toPoints(joints);

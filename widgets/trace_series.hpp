@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Turns a simulation trace (engine/trace.hpp) into what the views and plots take: per-joint
+/// Turns a simulation trace (engine/sim/trace.hpp) into what the views and plots take: per-joint
 /// series, error series, tip trails, and the arm's joint positions at one playback time.
 
 #include <QPointF>
@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/simulation.hpp"
-#include "engine/trace.hpp"
+#include "engine/sim/simulation.hpp"
+#include "engine/sim/trace.hpp"
 #include "widgets/plot_series.hpp"
 
 namespace posturelab::widgets {

@@ -15,7 +15,7 @@
 
 #include <vector>
 
-#include "engine/obstacle.hpp"
+#include "engine/model/obstacle.hpp"
 
 class QPainter;
 

@@ -14,7 +14,7 @@
 #include <memory>
 #include <vector>
 
-#include "engine/obstacle.hpp"
+#include "engine/model/obstacle.hpp"
 #include "widgets/workspace_painter.hpp"
 
 namespace posturelab::widgets {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "engine/scene.hpp"
+#include "engine/model/scene.hpp"
 
 namespace posturelab::cli {
 

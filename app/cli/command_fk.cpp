@@ -3,9 +3,9 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
 #include "app/cli/json_output.hpp"
-#include "engine/forward_kinematics.hpp"
-#include "engine/posture_map.hpp"
-#include "engine/serpenoid_curve.hpp"
+#include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/kinematics/posture_jacobian.hpp"
+#include "engine/kinematics/serpenoid_curve.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -30,7 +30,7 @@ int commandFk(const std::vector<std::string>& words, std::ostream& out, std::ost
     lambda[k] = *value;
   }
 
-  const PostureMap map(arm->links, arm->linkLength);
+  const PostureJacobian map(arm->links, arm->linkLength);
   const Eigen::VectorXd q = map.jointAngles(lambda);
   Eigen::Matrix2Xd joints;
   jointPositions(map.linkLengths(), q, Eigen::Vector2d::Zero(), joints);

@@ -3,10 +3,10 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
 #include "app/cli/json_output.hpp"
-#include "engine/forward_kinematics.hpp"
-#include "engine/inverse_kinematics.hpp"
-#include "engine/posture_map.hpp"
-#include "engine/serpenoid_curve.hpp"
+#include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/kinematics/inverse_kinematics.hpp"
+#include "engine/kinematics/posture_jacobian.hpp"
+#include "engine/kinematics/serpenoid_curve.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -39,7 +39,7 @@ int commandIk(const std::vector<std::string>& words, std::ostream& out, std::ost
     else if (word != "+") return badInput(err, "--branch: expected + or -, got '" + word + "'");
   }
 
-  const PostureMap map(arm->links, arm->linkLength);
+  const PostureJacobian map(arm->links, arm->linkLength);
   const Eigen::Vector2d target(*x, *y);
   const auto range = reachableAlpha0(target, map.curveLength());
   if (!range) {

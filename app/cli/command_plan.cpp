@@ -4,9 +4,9 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
 #include "app/cli/json_output.hpp"
-#include "engine/posture_planner.hpp"
-#include "engine/scene.hpp"
-#include "engine/scene_json.hpp"
+#include "engine/planning/posture_planner.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/io/scene_json.hpp"
 
 namespace posturelab::cli {
 namespace {

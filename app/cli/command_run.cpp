@@ -7,12 +7,12 @@
 #include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
 #include "app/cli/run_plots.hpp"
-#include "engine/atomic_file.hpp"
-#include "engine/run_summary_json.hpp"
-#include "engine/scene_json.hpp"
-#include "engine/simulation.hpp"
-#include "engine/trace_csv.hpp"
-#include "engine/world_collision_monitor.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/io/run_summary_json.hpp"
+#include "engine/io/scene_json.hpp"
+#include "engine/sim/simulation.hpp"
+#include "engine/io/trace_csv.hpp"
+#include "engine/world/world_collision_monitor.hpp"
 
 namespace posturelab::cli {
 namespace {

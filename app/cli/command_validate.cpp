@@ -4,7 +4,7 @@
 
 #include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
-#include "engine/scene_json.hpp"
+#include "engine/io/scene_json.hpp"
 
 namespace posturelab::cli {
 namespace {

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "app/cli/arguments.hpp"
-#include "engine/atomic_file.hpp"
-#include "engine/result.hpp"
-#include "engine/simulation.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/core/result.hpp"
+#include "engine/sim/simulation.hpp"
 #include "widgets/run_figures.hpp"
 
 namespace posturelab::cli {

@@ -10,7 +10,7 @@
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
-#include "engine/scene_json.hpp"
+#include "engine/io/scene_json.hpp"
 
 namespace posturelab::gui {
 

@@ -6,8 +6,8 @@
 #include <QString>
 #include <QStringList>
 
-#include "engine/result.hpp"
-#include "engine/scene.hpp"
+#include "engine/core/result.hpp"
+#include "engine/model/scene.hpp"
 
 namespace posturelab::gui {
 

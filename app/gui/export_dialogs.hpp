@@ -12,7 +12,7 @@
 
 #include "app/gui/animation_exporter.hpp"
 #include "app/gui/workspace_image_export.hpp"
-#include "engine/simulation_settings.hpp"
+#include "engine/model/simulation_settings.hpp"
 
 class QCheckBox;
 class QComboBox;

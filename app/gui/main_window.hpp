@@ -19,8 +19,8 @@
 #include "app/gui/playback_clock.hpp"
 #include "app/gui/scene_document.hpp"
 #include "app/gui/simulation_runner.hpp"
-#include "engine/inverse_kinematics.hpp"
-#include "engine/world.hpp"
+#include "engine/kinematics/inverse_kinematics.hpp"
+#include "engine/world/world.hpp"
 
 class QAction;
 class QActionGroup;

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "engine/world.hpp"
+#include "engine/world/world.hpp"
 
 namespace posturelab::gui {
 
@@ -69,7 +69,7 @@ void ObstacleMapRunner::start() {
       if (!world) {
         failure = QString::fromStdString(world.error());
       } else {
-        const PostureMap map(scene.linkLengths());
+        const PostureJacobian map(scene.linkLengths());
         PostureSliceOptions options;
         options.cancel = cancel.get();
         options.progress = [this, generation](int done, int total) {

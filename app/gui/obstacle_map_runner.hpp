@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Recomputes the posture-space obstacle map of one α0 slice (engine/posture_space_map.hpp)
+/// Recomputes the posture-space obstacle map of one α0 slice (engine/planning/obstacle_map.hpp)
 /// off the GUI thread whenever the obstacles, the arm or the slice change; a new request
 /// cancels the one in flight; progress and the finished grid arrive on the GUI thread.
 
@@ -12,8 +12,8 @@
 #include <QThreadPool>
 #include <QTimer>
 
-#include "engine/posture_space_map.hpp"
-#include "engine/scene.hpp"
+#include "engine/planning/obstacle_map.hpp"
+#include "engine/model/scene.hpp"
 #include "widgets/posture_space_view.hpp"
 
 namespace posturelab::gui {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// "Plan path" in the workbench: plans a collision-free posture path (engine/posture_planner.hpp)
+/// "Plan path" in the workbench: plans a collision-free posture path (engine/planning/posture_planner.hpp)
 /// from the scene's first waypoint to the last waypoint, or to a tip target the user clicks in
 /// the workspace, on a worker thread with a progress dialog that can cancel; the result is one
 /// undoable edit (ReplacePathCommand).
@@ -12,8 +12,8 @@
 #include <QObject>
 #include <QString>
 
-#include "engine/posture_planner.hpp"
-#include "engine/result.hpp"
+#include "engine/planning/posture_planner.hpp"
+#include "engine/core/result.hpp"
 
 class QAction;
 class QProgressDialog;

@@ -2,7 +2,7 @@
 
 #include <QCoreApplication>
 
-#include "engine/serpenoid_curve.hpp"
+#include "engine/kinematics/serpenoid_curve.hpp"
 #include "widgets/trace_series.hpp"
 
 namespace posturelab::gui {

@@ -11,9 +11,9 @@
 
 #include <Eigen/Core>
 
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
-#include "engine/world.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/simulation.hpp"
+#include "engine/world/world.hpp"
 #include "widgets/workspace_painter.hpp"
 
 namespace posturelab::gui {

@@ -12,7 +12,7 @@
 #include <QStringList>
 
 #include "app/gui/plot_export_dialog.hpp"
-#include "engine/result.hpp"
+#include "engine/core/result.hpp"
 
 class QAction;
 

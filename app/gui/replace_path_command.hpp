@@ -7,8 +7,8 @@
 
 #include <QUndoCommand>
 
-#include "engine/posture.hpp"
-#include "engine/simulation_settings.hpp"
+#include "engine/core/posture.hpp"
+#include "engine/model/simulation_settings.hpp"
 
 namespace posturelab::gui {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/gui/scene_document.hpp"
-#include "engine/scene_json.hpp"
+#include "engine/io/scene_json.hpp"
 
 namespace posturelab::gui {
 

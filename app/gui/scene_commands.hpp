@@ -10,10 +10,10 @@
 #include <QString>
 #include <QUndoCommand>
 
-#include "engine/obstacle.hpp"
-#include "engine/posture.hpp"
-#include "engine/result.hpp"
-#include "engine/scene.hpp"
+#include "engine/model/obstacle.hpp"
+#include "engine/core/posture.hpp"
+#include "engine/core/result.hpp"
+#include "engine/model/scene.hpp"
 
 namespace posturelab::gui {
 

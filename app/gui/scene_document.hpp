@@ -10,9 +10,9 @@
 #include <QString>
 #include <QUndoStack>
 
-#include "engine/obstacle.hpp"
-#include "engine/posture.hpp"
-#include "engine/scene.hpp"
+#include "engine/model/obstacle.hpp"
+#include "engine/core/posture.hpp"
+#include "engine/model/scene.hpp"
 
 namespace posturelab::gui {
 

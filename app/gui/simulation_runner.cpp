@@ -4,8 +4,8 @@
 #include <optional>
 #include <utility>
 
-#include "engine/world.hpp"
-#include "engine/world_collision_monitor.hpp"
+#include "engine/world/world.hpp"
+#include "engine/world/world_collision_monitor.hpp"
 
 namespace posturelab::gui {
 

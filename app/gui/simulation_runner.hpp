@@ -16,8 +16,8 @@
 #include <QThreadPool>
 #include <QTimer>
 
-#include "engine/scene.hpp"
-#include "engine/simulation.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/simulation.hpp"
 
 namespace posturelab::gui {
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "engine/trace_csv.hpp"
+#include "engine/io/trace_csv.hpp"
 #include "widgets/atomic_save.hpp"
 
 namespace posturelab::gui {

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The trace of a run as CSV (engine/trace_csv.hpp: DESIGN.md section 4's columns, 17
+/// The trace of a run as CSV (engine/io/trace_csv.hpp: DESIGN.md section 4's columns, 17
 /// significant digits), written atomically with QSaveFile: on failure the old file is intact.
 
 #include <variant>
@@ -8,8 +8,8 @@
 
 #include <QString>
 
-#include "engine/result.hpp"
-#include "engine/simulation.hpp"
+#include "engine/core/result.hpp"
+#include "engine/sim/simulation.hpp"
 
 namespace posturelab::gui {
 

@@ -12,7 +12,7 @@
 #include <QSize>
 #include <QString>
 
-#include "engine/result.hpp"
+#include "engine/core/result.hpp"
 #include "widgets/workspace_painter.hpp"
 
 namespace posturelab::widgets {

@@ -7,11 +7,11 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "engine/arm_model.hpp"
-#include "engine/dynamics_workspace.hpp"
-#include "engine/forward_dynamics.hpp"
-#include "engine/inverse_dynamics.hpp"
-#include "mujoco_chain.hpp"
+#include "engine/model/arm_model.hpp"
+#include "engine/dynamics/dynamics_workspace.hpp"
+#include "engine/dynamics/forward_dynamics.hpp"
+#include "engine/dynamics/inverse_dynamics.hpp"
+#include "support/mujoco_chain.hpp"
 
 using namespace posturelab;
 

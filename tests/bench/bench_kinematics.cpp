@@ -1,9 +1,9 @@
 // Kinematics costs: closed-form IK (5), q = Jλ·λ (6), joint positions, tip-exact IK.
 #include <benchmark/benchmark.h>
 
-#include "engine/forward_kinematics.hpp"
-#include "engine/inverse_kinematics.hpp"
-#include "engine/posture_map.hpp"
+#include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/kinematics/inverse_kinematics.hpp"
+#include "engine/kinematics/posture_jacobian.hpp"
 
 namespace {
 
@@ -18,7 +18,7 @@ BENCHMARK(BM_InverseKinematicsClosedForm);
 
 void BM_JointAngles(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const posturelab::PostureMap map(n, 0.8 / n);
+  const posturelab::PostureJacobian map(n, 0.8 / n);
   Eigen::VectorXd q(n);
   const posturelab::Posture lambda(0.9, -0.4, 0.3);
   for (auto _ : state) {
@@ -31,7 +31,7 @@ BENCHMARK(BM_JointAngles)->Arg(10)->Arg(100)->Arg(1000);
 
 void BM_JointPositions(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
-  const posturelab::PostureMap map(n, 0.8 / n);
+  const posturelab::PostureJacobian map(n, 0.8 / n);
   const Eigen::VectorXd q = map.jointAngles(posturelab::Posture(0.9, -0.4, 0.3));
   Eigen::Matrix2Xd joints(2, n + 1);
   for (auto _ : state) {
@@ -43,7 +43,7 @@ void BM_JointPositions(benchmark::State& state) {
 BENCHMARK(BM_JointPositions)->Arg(10)->Arg(100)->Arg(1000);
 
 void BM_InverseKinematicsTipExact(benchmark::State& state) {
-  const posturelab::PostureMap map(10, 0.08);
+  const posturelab::PostureJacobian map(10, 0.08);
   const Eigen::Vector2d target(0.5, 0.3);
   for (auto _ : state) {
     auto solution = posturelab::inverseKinematicsTipExact(map, target, 0.3);

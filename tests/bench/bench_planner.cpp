@@ -5,11 +5,11 @@
 
 #include <string>
 
-#include "engine/forward_kinematics.hpp"
-#include "engine/posture_map.hpp"
-#include "engine/posture_planner.hpp"
-#include "engine/scene.hpp"
-#include "engine/scene_json.hpp"
+#include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/kinematics/posture_jacobian.hpp"
+#include "engine/planning/posture_planner.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/io/scene_json.hpp"
 
 namespace {
 
@@ -50,7 +50,7 @@ void BM_PlanToLastWaypoint(benchmark::State& state, const char* file) {
 /// To the tip of the scene's last waypoint: the goal is the whole redundant α0 family.
 void BM_PlanToTip(benchmark::State& state, const char* file) {
   const Scene scene = exampleScene(file);
-  const PostureMap map(scene.linkLengths());
+  const PostureJacobian map(scene.linkLengths());
   PlanRequest request;
   request.start = scene.path.waypoints.front();
   request.goal = Eigen::Vector2d(

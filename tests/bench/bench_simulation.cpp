@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "engine/scene_json.hpp"
-#include "engine/simulation.hpp"
+#include "engine/io/scene_json.hpp"
+#include "engine/sim/simulation.hpp"
 
 namespace {
 

@@ -2,11 +2,11 @@
 // slice of the paper scene (DESIGN.md section 5: ≤ 100 ms), one Box2D plant step.
 #include <benchmark/benchmark.h>
 
-#include "engine/box2d_plant.hpp"
-#include "engine/posture_space_map.hpp"
-#include "engine/scene.hpp"
-#include "engine/scene_json.hpp"
-#include "engine/world.hpp"
+#include "engine/world/box2d_plant.hpp"
+#include "engine/planning/obstacle_map.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/io/scene_json.hpp"
+#include "engine/world/world.hpp"
 
 namespace {
 
@@ -24,7 +24,7 @@ const Posture kMidPosture(0.5, 0.0, 0.6);
 
 void BM_WorldFirstContact(benchmark::State& state) {
   const World world = paperWorld();
-  const PostureMap map(world.linkLengths());
+  const PostureJacobian map(world.linkLengths());
   WorldWorkspace ws(world);
   const Eigen::VectorXd q = map.jointAngles(kMidPosture);
   for (auto _ : state) benchmark::DoNotOptimize(world.firstObstacleContact(q, ws));
@@ -33,7 +33,7 @@ BENCHMARK(BM_WorldFirstContact);
 
 void BM_WorldSummary(benchmark::State& state) {
   const World world = paperWorld();
-  const PostureMap map(world.linkLengths());
+  const PostureJacobian map(world.linkLengths());
   WorldWorkspace ws(world);
   for (auto _ : state) benchmark::DoNotOptimize(world.summarize(map, kMidPosture, ws));
 }
@@ -41,7 +41,7 @@ BENCHMARK(BM_WorldSummary);
 
 void BM_WorldFullQuery(benchmark::State& state) {
   const World world = paperWorld();
-  const PostureMap map(world.linkLengths());
+  const PostureJacobian map(world.linkLengths());
   WorldWorkspace ws(world);
   WorldReport report = world.makeReport();
   for (auto _ : state) {
@@ -53,7 +53,7 @@ BENCHMARK(BM_WorldFullQuery);
 
 void BM_PostureSlice200(benchmark::State& state) {
   const World world = paperWorld();
-  const PostureMap map(world.linkLengths());
+  const PostureJacobian map(world.linkLengths());
   PostureSliceSpec spec;
   spec.alpha0 = 0.6;
   spec.a1Count = 200;
@@ -68,7 +68,7 @@ void BM_Box2dPlantStep(benchmark::State& state) {
   Scene scene = paperScene();
   scene.obstacles.clear();
   auto plant = makeBox2dPlant(scene);
-  const PostureMap map(scene.linkLengths());
+  const PostureJacobian map(scene.linkLengths());
   const Eigen::VectorXd q0 = map.jointAngles(kMidPosture);
   (*plant)->reset(q0, Eigen::VectorXd::Zero(q0.size()));
   const Eigen::VectorXd tau = Eigen::VectorXd::Constant(q0.size(), 1e-3);

@@ -1,7 +1,7 @@
 /// @file
 /// libFuzzer target for the scene loader: posturelab::parseScene on arbitrary bytes.
 /// Besides "no crash, no sanitizer report", every accepted scene must survive the
-/// round trip promised by engine/scene_json.hpp: sceneToJson(parse(text)) parses again
+/// round trip promised by engine/io/scene_json.hpp: sceneToJson(parse(text)) parses again
 /// and prints the same text (load → save → load gives an equal Scene, bit for bit).
 
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "engine/scene_json.hpp"
+#include "engine/io/scene_json.hpp"
 
 namespace {
 

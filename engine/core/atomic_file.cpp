@@ -1,0 +1,58 @@
+#include "engine/core/atomic_file.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+namespace posturelab {
+
+StagedFiles::~StagedFiles() {
+  for (const Entry& entry : entries_) {
+    std::error_code ignored;
+    std::filesystem::remove(entry.temporary, ignored);
+  }
+}
+
+Result<std::monostate> StagedFiles::stage(const std::string& path, const std::string& contents) {
+  const std::filesystem::path target(path);
+  std::random_device seed;
+  // A hidden sibling: ".<name>.tmp-<random>" (built by append: GCC 12 misreports operator+ here).
+  std::string name(1, '.');
+  name.append(target.filename().string()).append(".tmp-").append(std::to_string(seed()));
+  const std::string temporary = (target.parent_path() / name).string();
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    if (!file) return fail(path + ": cannot write (" + std::strerror(errno) + ")");
+    file.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    file.flush();
+    if (!file) {
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      return fail(path + ": write failed (" + std::strerror(errno) + ")");
+    }
+  }
+  entries_.push_back({temporary, path});
+  return std::monostate{};
+}
+
+Result<std::monostate> StagedFiles::commit() {
+  while (!entries_.empty()) {
+    const Entry entry = entries_.front();
+    std::error_code error;
+    std::filesystem::rename(entry.temporary, entry.target, error);
+    if (error) return fail(entry.target + ": cannot move into place (" + error.message() + ")");
+    entries_.erase(entries_.begin());
+  }
+  return std::monostate{};
+}
+
+Result<std::monostate> writeFileAtomically(const std::string& path, const std::string& contents) {
+  StagedFiles files;
+  if (auto staged = files.stage(path, contents); !staged) return staged;
+  return files.commit();
+}
+
+}  // namespace posturelab

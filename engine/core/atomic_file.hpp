@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// Writing files so that readers see either the old file or the whole new one: the contents go
+/// to a temporary file in the same folder, are flushed, and the temporary is renamed over the
+/// target. Several files can be staged first and moved into place together at the end.
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "engine/core/result.hpp"
+
+namespace posturelab {
+
+/// Files written to temporaries, moved into place by commit(); removed if never committed.
+class StagedFiles {
+ public:
+  StagedFiles() = default;
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+  ~StagedFiles();
+
+  /// Writes `contents` to a temporary next to `path`; fails naming the path and the reason.
+  Result<std::monostate> stage(const std::string& path, const std::string& contents);
+  /// Renames every staged temporary over its target, in staging order.
+  Result<std::monostate> commit();
+
+ private:
+  struct Entry {
+    std::string temporary, target;
+  };
+  std::vector<Entry> entries_;
+};
+
+/// Stages and commits one file.
+Result<std::monostate> writeFileAtomically(const std::string& path, const std::string& contents);
+
+}  // namespace posturelab

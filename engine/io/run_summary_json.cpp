@@ -1,0 +1,40 @@
+#include "engine/io/run_summary_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace posturelab {
+
+std::string runSummaryToJson(const std::string& scene, const std::string& name,
+                             const std::vector<const SimulationRun*>& runs) {
+  nlohmann::ordered_json document;
+  document["scene"] = scene;
+  document["name"] = name;
+  document["runs"] = nlohmann::ordered_json::array();
+  for (const SimulationRun* run : runs) {
+    nlohmann::ordered_json entry;
+    entry["controller"] = std::string(toString(run->controller));
+    entry["plant"] = run->plant;
+    entry["status"] = std::string(toString(run->outcome.status));
+    entry["steps"] = run->steps;
+    entry["max_posture_error"] = run->summary.maxPostureError;
+    entry["rms_posture_error"] = run->summary.rmsPostureError;
+    entry["max_tip_error"] = run->summary.maxTipError;
+    entry["rms_tip_error"] = run->summary.rmsTipError;
+    entry["max_abs_torque"] = run->summary.maxAbsTorque;
+    entry["sim_seconds"] = run->simSeconds;
+    if (run->spectralRadius)
+      entry["spectral_radius"] = *run->spectralRadius;
+    else
+      entry["spectral_radius"] = nullptr;
+    entry["integrator"] = std::string(toString(run->integrator));
+    entry["dt"] = run->dt;
+    entry["control_substeps"] = run->controlSubsteps;
+    if (!run->outcome.message.empty()) entry["message"] = run->outcome.message;
+    if (!run->outcome.hint.empty()) entry["hint"] = run->outcome.hint;
+    if (!run->stabilityNote.empty()) entry["stability_warning"] = run->stabilityNote;
+    document["runs"].push_back(std::move(entry));
+  }
+  return document.dump(2) + "\n";
+}
+
+}  // namespace posturelab

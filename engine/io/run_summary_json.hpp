@@ -1,0 +1,24 @@
+#pragma once
+/// @file
+/// summary.json of a headless run (DESIGN.md section 4):
+///   {"scene": <scene file or name>, "name": <scene name>, "runs": [ {"controller", "plant",
+///    "status" (ok | diverged | collision), "steps", "max_posture_error", "rms_posture_error",
+///    "max_tip_error", "rms_tip_error", "max_abs_torque", "sim_seconds", "spectral_radius",
+///    plus "integrator", "dt", and when there is something to say "message", "hint",
+///    "stability_warning"}, … ]}
+/// spectral_radius is null when it was not estimated. Doubles are written round-trip exact.
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "engine/core/result.hpp"
+#include "engine/sim/simulation.hpp"
+
+namespace posturelab {
+
+/// The summary document as text (2-space indented, trailing newline).
+std::string runSummaryToJson(const std::string& scene, const std::string& name,
+                             const std::vector<const SimulationRun*>& runs);
+
+}  // namespace posturelab

@@ -1,0 +1,633 @@
+#include "engine/io/scene_json.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+namespace posturelab {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// Largest scene file read [bytes]; anything bigger is refused before reading.
+constexpr std::uintmax_t kMaxSceneFileBytes = 256u * 1024u * 1024u;
+
+/// The one reason a document is refused; thrown inside the reader, caught at its entry.
+struct Refusal {
+  std::string message;
+};
+
+[[noreturn]] void refuse(const std::string& pointer, const std::string& reason) {
+  throw Refusal{pointer + ": " + reason};
+}
+
+std::string describe(const Json& value) {
+  std::string text = value.dump();
+  if (text.size() > 40) text = text.substr(0, 37) + "...";
+  return std::string(value.type_name()) + " " + text;
+}
+
+std::string child(const std::string& pointer, const std::string& key) {
+  // RFC 6901: '~' → "~0", '/' → "~1".
+  std::string escaped;
+  for (char c : key) {
+    if (c == '~') escaped += "~0";
+    else if (c == '/') escaped += "~1";
+    else escaped += c;
+  }
+  return pointer + "/" + escaped;
+}
+
+std::string child(const std::string& pointer, std::size_t index) { return pointer + "/" + std::to_string(index); }
+
+const Json& requireObject(const Json& value, const std::string& pointer) {
+  if (!value.is_object()) refuse(pointer.empty() ? "(document)" : pointer, "expected an object, got " + describe(value));
+  return value;
+}
+
+const Json* member(const Json& object, const char* key) {
+  const auto it = object.find(key);
+  return it == object.end() ? nullptr : &*it;
+}
+
+const Json& required(const Json& object, const char* key, const std::string& pointer, const std::string& hint = "") {
+  const Json* value = member(object, key);
+  if (!value) refuse(child(pointer, key), "required key is missing" + hint);
+  return *value;
+}
+
+double number(const Json& value, const std::string& pointer) {
+  if (!value.is_number()) refuse(pointer, "expected a number, got " + describe(value));
+  const double x = value.get<double>();
+  if (!std::isfinite(x)) refuse(pointer, "must be finite");
+  return x;
+}
+
+long long integer(const Json& value, const std::string& pointer) {
+  if (value.is_number_unsigned()) {
+    const auto x = value.get<std::uint64_t>();
+    if (x > static_cast<std::uint64_t>(1) << 62) refuse(pointer, "integer out of range (" + value.dump() + ")");
+    return static_cast<long long>(x);
+  }
+  if (!value.is_number_integer()) refuse(pointer, "expected an integer, got " + describe(value));
+  return value.get<long long>();
+}
+
+const std::string& string(const Json& value, const std::string& pointer) {
+  if (!value.is_string()) refuse(pointer, "expected a string, got " + describe(value));
+  return value.get_ref<const std::string&>();
+}
+
+/// A JSON array of exactly `count` numbers.
+template <int Count>
+Eigen::Matrix<double, Count, 1> numbers(const Json& value, const std::string& pointer) {
+  if (!value.is_array() || value.size() != Count) {
+    const std::string got = value.is_array() ? std::to_string(value.size()) : describe(value);
+    refuse(pointer, "expected " + std::to_string(Count) + " numbers, got " + got);
+  }
+  Eigen::Matrix<double, Count, 1> result;
+  for (int j = 0; j < Count; ++j) result[j] = number(value[static_cast<std::size_t>(j)], child(pointer, static_cast<std::size_t>(j)));
+  return result;
+}
+
+const Json& array(const Json& value, const std::string& pointer, std::size_t maxSize) {
+  if (!value.is_array()) refuse(pointer, "expected an array, got " + describe(value));
+  if (value.size() > maxSize)
+    refuse(pointer, "at most " + std::to_string(maxSize) + " entries (got " + std::to_string(value.size()) + ")");
+  return value;
+}
+
+/// Looks a name up with one of simulation_settings' tables; refuses listing the accepted names.
+template <class Enum, class Lookup>
+Enum named(const Json& value, const std::string& pointer, const char* what, Lookup lookup,
+           std::initializer_list<Enum> all) {
+  const std::string& name = string(value, pointer);
+  if (const auto found = lookup(name)) return *found;
+  std::string accepted;
+  for (Enum e : all) accepted += (accepted.empty() ? "" : ", ") + std::string(toString(e));
+  refuse(pointer, "unknown " + std::string(what) + " '" + name + "' (accepted: " + accepted + ")");
+}
+
+/// Every member of `object` not in `known`, as (key, JSON text).
+ExtraKeys extras(const Json& object, std::initializer_list<const char*> known) {
+  ExtraKeys result;
+  for (const auto& [key, value] : object.items()) {
+    bool isKnown = false;
+    for (const char* k : known) isKnown = isKnown || key == k;
+    if (!isKnown) result.members.emplace_back(key, value.dump());
+  }
+  return result;
+}
+
+std::optional<double> inertiaOf(const Json& value, const std::string& pointer) {
+  if (value.is_string()) {
+    if (value.get_ref<const std::string&>() == "uniform-beam") return std::nullopt;
+    refuse(pointer, "unknown inertia '" + value.get<std::string>() +
+                        "' (accepted: \"uniform-beam\" or a number [kg*m^2] about the centre of mass)");
+  }
+  if (!value.is_number()) refuse(pointer, "expected \"uniform-beam\" or a number, got " + describe(value));
+  return number(value, pointer);
+}
+
+GainValue gainOf(const Json& value, const std::string& pointer) {
+  if (value.is_array()) {
+    array(value, pointer, static_cast<std::size_t>(kMaxSceneLinks));
+    std::vector<double> gains;
+    gains.reserve(value.size());
+    for (std::size_t i = 0; i < value.size(); ++i) gains.push_back(number(value[i], child(pointer, i)));
+    return gains;
+  }
+  if (!value.is_number()) refuse(pointer, "expected a number or an array of numbers (one per link), got " + describe(value));
+  return number(value, pointer);
+}
+
+void readArm(const Json& object, SceneArm& arm) {
+  const std::string at = "/arm";
+  requireObject(object, at);
+  const Json& links = required(object, "links", at, " (a number of links or an array of link objects)");
+  if (links.is_array()) {
+    arm.linksForm = LinksForm::PerLink;
+    array(links, at + "/links", static_cast<std::size_t>(kMaxSceneLinks));
+    if (links.empty()) refuse(at + "/links", "needs at least one link");
+    for (const char* key : {"link_length", "link_mass", "inertia", "friction"})
+      if (member(object, key))
+        refuse(child(at, key), "not allowed with a per-link array in /arm/links (give it in each link)");
+    arm.definition.links.reserve(links.size());
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const std::string li = child(at + "/links", i);
+      const Json& link = requireObject(links[i], li);
+      LinkDefinition definition;
+      definition.length = number(required(link, "length", li), li + "/length");
+      definition.mass = number(required(link, "mass", li), li + "/mass");
+      if (const Json* v = member(link, "inertia")) definition.inertia = inertiaOf(*v, li + "/inertia");
+      if (const Json* v = member(link, "com_offset")) definition.comOffset = number(*v, li + "/com_offset");
+      if (const Json* v = member(link, "friction")) definition.friction = number(*v, li + "/friction");
+      arm.definition.links.push_back(definition);
+      arm.linkExtra.push_back(extras(link, {"length", "mass", "inertia", "com_offset", "friction"}));
+    }
+    while (!arm.linkExtra.empty() && arm.linkExtra.back().empty()) arm.linkExtra.pop_back();
+  } else {
+    arm.linksForm = LinksForm::Uniform;
+    if (!links.is_number_integer() && !links.is_number_unsigned())
+      refuse(at + "/links", "expected a whole number of links or an array of link objects, got " + describe(links));
+    const long long n = integer(links, at + "/links");
+    // Checked before anything of size n is allocated.
+    if (n < 1 || n > kMaxSceneLinks)
+      refuse(at + "/links", "the number of links must be between 1 and " + std::to_string(kMaxSceneLinks) +
+                                " (got " + std::to_string(n) + ")");
+    LinkDefinition definition;
+    definition.length = number(required(object, "link_length", at, " (length of every link [m])"), at + "/link_length");
+    definition.mass = number(required(object, "link_mass", at, " (mass of every link [kg])"), at + "/link_mass");
+    if (const Json* v = member(object, "inertia")) definition.inertia = inertiaOf(*v, at + "/inertia");
+    if (const Json* v = member(object, "friction")) definition.friction = number(*v, at + "/friction");
+    arm.definition.links.assign(static_cast<std::size_t>(n), definition);
+  }
+  if (const Json* v = member(object, "base")) arm.base = numbers<2>(*v, at + "/base");
+  if (const Json* v = member(object, "gravity")) arm.definition.gravity = number(*v, at + "/gravity");
+  if (const Json* v = member(object, "width")) arm.width = number(*v, at + "/width");
+  arm.extra = extras(object, {"links", "link_length", "link_mass", "inertia", "friction", "base", "gravity", "width"});
+}
+
+void readPath(const Json& object, ScenePath& path) {
+  const std::string at = "/path";
+  requireObject(object, at);
+  const Json& waypoints = array(required(object, "waypoints", at), at + "/waypoints", static_cast<std::size_t>(kMaxSceneLinks));
+  path.waypoints.reserve(waypoints.size());
+  for (std::size_t k = 0; k < waypoints.size(); ++k) path.waypoints.push_back(numbers<3>(waypoints[k], child(at + "/waypoints", k)));
+  if (const Json* v = member(object, "interpolation"))
+    path.interpolation = named(*v, at + "/interpolation", "interpolation", pathInterpolationFromString,
+                               {PathInterpolation::CubicSpline, PathInterpolation::Linear});
+  path.extra = extras(object, {"waypoints", "interpolation"});
+}
+
+void readTiming(const Json& object, SceneTiming& timing) {
+  const std::string at = "/timing";
+  requireObject(object, at);
+  if (const Json* v = member(object, "profile"))
+    timing.profile = named(*v, at + "/profile", "profile", timingProfileFromString,
+                           {TimingProfile::BangBang, TimingProfile::Trapezoidal, TimingProfile::Quintic});
+  if (const Json* v = member(object, "duration")) timing.duration = number(*v, at + "/duration");
+  if (const Json* v = member(object, "accel_fraction")) timing.accelFraction = number(*v, at + "/accel_fraction");
+  timing.extra = extras(object, {"profile", "duration", "accel_fraction"});
+}
+
+void readController(const Json& object, SceneController& controller) {
+  const std::string at = "/controller";
+  requireObject(object, at);
+  if (const Json* v = member(object, "type"))
+    controller.type = named(*v, at + "/type", "controller", controllerTypeFromString,
+                            {ControllerType::Feedforward, ControllerType::Pd, ControllerType::OpenLoop,
+                             ControllerType::ComputedTorque});
+  if (const Json* v = member(object, "kp")) controller.kp = gainOf(*v, at + "/kp");
+  if (const Json* v = member(object, "kv")) controller.kv = gainOf(*v, at + "/kv");
+  controller.extra = extras(object, {"type", "kp", "kv"});
+}
+
+void readSimulation(const Json& object, SceneSimulation& simulation) {
+  const std::string at = "/simulation";
+  requireObject(object, at);
+  if (const Json* v = member(object, "dt")) simulation.dt = number(*v, at + "/dt");
+  if (const Json* v = member(object, "integrator"))
+    simulation.integrator = named(*v, at + "/integrator", "integrator", integratorTypeFromString,
+                                  {IntegratorType::Euler, IntegratorType::SemiImplicitEuler, IntegratorType::Rk4});
+  if (const Json* v = member(object, "plant"))
+    simulation.plant = named(*v, at + "/plant", "plant", plantTypeFromString, {PlantType::Rigid, PlantType::Box2d});
+  if (const Json* v = member(object, "substeps")) {
+    const long long substeps = integer(*v, at + "/substeps");
+    if (substeps < 1 || substeps > kMaxSubsteps)
+      refuse(at + "/substeps", "must be between 1 and " + std::to_string(kMaxSubsteps) + " (got " +
+                                   std::to_string(substeps) + ")");
+    simulation.substeps = static_cast<int>(substeps);
+  }
+  simulation.extra = extras(object, {"dt", "integrator", "plant", "substeps"});
+}
+
+void readPlantModel(const Json& object, ScenePlantModel& plant) {
+  const std::string at = "/plant_model";
+  requireObject(object, at);
+  plant.present = true;
+  if (const Json* v = member(object, "mass_scale")) plant.massScale = number(*v, at + "/mass_scale");
+  if (const Json* v = member(object, "tip_payload")) plant.tipPayload = number(*v, at + "/tip_payload");
+  plant.extra = extras(object, {"mass_scale", "tip_payload"});
+}
+
+Obstacle readObstacle(const Json& object, const std::string& at, ExtraKeys& extra) {
+  requireObject(object, at);
+  const std::string& type = string(required(object, "type", at, " (circle, box or polygon)"), at + "/type");
+  Obstacle obstacle;
+  if (const Json* v = member(object, "name")) obstacle.name = string(*v, at + "/name");
+  if (type == "circle") {
+    CircleObstacle circle;
+    circle.center = numbers<2>(required(object, "center", at), at + "/center");
+    circle.radius = number(required(object, "radius", at), at + "/radius");
+    obstacle.shape = circle;
+    extra = extras(object, {"type", "name", "center", "radius"});
+  } else if (type == "box") {
+    BoxObstacle box;
+    box.center = numbers<2>(required(object, "center", at), at + "/center");
+    box.size = numbers<2>(required(object, "size", at), at + "/size");
+    box.angle = 0.0;
+    if (const Json* v = member(object, "angle")) box.angle = number(*v, at + "/angle");
+    obstacle.shape = box;
+    extra = extras(object, {"type", "name", "center", "size", "angle"});
+  } else if (type == "polygon") {
+    PolygonObstacle polygon;
+    const Json& points = array(required(object, "points", at), at + "/points", static_cast<std::size_t>(kMaxPolygonPoints));
+    for (std::size_t k = 0; k < points.size(); ++k) polygon.points.push_back(numbers<2>(points[k], child(at + "/points", k)));
+    obstacle.shape = std::move(polygon);
+    extra = extras(object, {"type", "name", "points"});
+  } else {
+    refuse(at + "/type", "unknown obstacle type '" + type + "' (accepted: circle, box, polygon)");
+  }
+  return obstacle;
+}
+
+Scene readScene(const Json& document) {
+  requireObject(document, "");
+  const Json& format = required(document, "format", "", " (expected \"posturelab-scene\")");
+  if (string(format, "/format") != kSceneFormat)
+    refuse("/format", "unsupported format '" + format.get<std::string>() + "' (expected \"posturelab-scene\")");
+  const Json& version = required(document, "version", "", " (expected 1)");
+  if (!version.is_number_integer() || integer(version, "/version") != kSceneVersion)
+    refuse("/version", "unsupported version " + version.dump() + " (this build reads version " +
+                           std::to_string(kSceneVersion) + ")");
+  Scene scene;
+  if (const Json* v = member(document, "name")) scene.name = string(*v, "/name");
+  readArm(required(document, "arm", ""), scene.arm);
+  readPath(required(document, "path", "", " (with \"waypoints\")"), scene.path);
+  if (const Json* v = member(document, "timing")) readTiming(*v, scene.timing);
+  if (const Json* v = member(document, "controller")) readController(*v, scene.controller);
+  if (const Json* v = member(document, "simulation")) readSimulation(*v, scene.simulation);
+  if (const Json* v = member(document, "plant_model")) readPlantModel(*v, scene.plantModel);
+  if (const Json* v = member(document, "obstacles")) {
+    const Json& obstacles = array(*v, "/obstacles", 100000);
+    for (std::size_t k = 0; k < obstacles.size(); ++k) {
+      ExtraKeys extra;
+      scene.obstacles.push_back(readObstacle(obstacles[k], child("/obstacles", k), extra));
+      scene.obstacleExtra.push_back(std::move(extra));
+    }
+    while (!scene.obstacleExtra.empty() && scene.obstacleExtra.back().empty()) scene.obstacleExtra.pop_back();
+  }
+  scene.extra = extras(document, {"format", "version", "name", "arm", "path", "timing", "controller", "simulation",
+                                  "plant_model", "obstacles"});
+  return scene;
+}
+
+// ----- writing -----
+
+void appendExtras(Json& object, const ExtraKeys& extra) {
+  for (const auto& [key, text] : extra.members) {
+    if (object.contains(key)) continue;  // a known key always wins over a kept one
+    object[key] = Json::parse(text, nullptr, false);
+  }
+}
+
+Json vector2(const Eigen::Vector2d& v) { return Json::array({v.x(), v.y()}); }
+
+Json gainJson(const GainValue& gain) {
+  if (const auto* number = std::get_if<double>(&gain)) return *number;
+  return Json(std::get<std::vector<double>>(gain));
+}
+
+Json inertiaJson(const std::optional<double>& inertia) {
+  if (inertia) return *inertia;
+  return "uniform-beam";
+}
+
+bool allLinksEqual(const SceneArm& arm) {
+  const auto& links = arm.definition.links;
+  if (links.empty() || links.front().comOffset) return false;
+  for (const auto& link : links) {
+    if (link.length != links.front().length || link.mass != links.front().mass ||
+        link.inertia != links.front().inertia || link.friction != links.front().friction || link.comOffset)
+      return false;
+  }
+  return true;
+}
+
+Json armJson(const SceneArm& arm) {
+  Json object = Json::object();
+  const auto& links = arm.definition.links;
+  if (arm.linksForm == LinksForm::Uniform && allLinksEqual(arm)) {
+    const LinkDefinition& link = links.front();
+    object["links"] = links.size();
+    object["link_length"] = link.length;
+    object["link_mass"] = link.mass;
+    object["inertia"] = inertiaJson(link.inertia);
+    if (link.friction != 0.0) object["friction"] = link.friction;
+  } else {
+    Json array = Json::array();
+    for (std::size_t i = 0; i < links.size(); ++i) {
+      const LinkDefinition& link = links[i];
+      Json entry = Json::object();
+      entry["length"] = link.length;
+      entry["mass"] = link.mass;
+      entry["inertia"] = inertiaJson(link.inertia);
+      if (link.comOffset) entry["com_offset"] = *link.comOffset;
+      if (link.friction != 0.0) entry["friction"] = link.friction;
+      if (i < arm.linkExtra.size()) appendExtras(entry, arm.linkExtra[i]);
+      array.push_back(std::move(entry));
+    }
+    object["links"] = std::move(array);
+  }
+  object["base"] = vector2(arm.base);
+  object["gravity"] = arm.definition.gravity;
+  if (arm.width) object["width"] = *arm.width;
+  appendExtras(object, arm.extra);
+  return object;
+}
+
+Json obstacleJson(const Obstacle& obstacle, const ExtraKeys* extra) {
+  Json object = Json::object();
+  if (const auto* circle = std::get_if<CircleObstacle>(&obstacle.shape)) {
+    object["type"] = "circle";
+    if (!obstacle.name.empty()) object["name"] = obstacle.name;
+    object["center"] = vector2(circle->center);
+    object["radius"] = circle->radius;
+  } else if (const auto* box = std::get_if<BoxObstacle>(&obstacle.shape)) {
+    object["type"] = "box";
+    if (!obstacle.name.empty()) object["name"] = obstacle.name;
+    object["center"] = vector2(box->center);
+    object["size"] = vector2(box->size);
+    object["angle"] = box->angle;
+  } else {
+    object["type"] = "polygon";
+    if (!obstacle.name.empty()) object["name"] = obstacle.name;
+    Json points = Json::array();
+    for (const auto& p : std::get<PolygonObstacle>(obstacle.shape).points) points.push_back(vector2(p));
+    object["points"] = std::move(points);
+  }
+  if (extra) appendExtras(object, *extra);
+  return object;
+}
+
+Json sceneDocument(const Scene& scene) {
+  Json document = Json::object();
+  document["format"] = kSceneFormat;
+  document["version"] = kSceneVersion;
+  document["name"] = scene.name;
+  document["arm"] = armJson(scene.arm);
+
+  Json path = Json::object();
+  Json waypoints = Json::array();
+  for (const auto& w : scene.path.waypoints) waypoints.push_back(Json::array({w[0], w[1], w[2]}));
+  path["waypoints"] = std::move(waypoints);
+  path["interpolation"] = toString(scene.path.interpolation);
+  appendExtras(path, scene.path.extra);
+  document["path"] = std::move(path);
+
+  Json timing = Json::object();
+  timing["profile"] = toString(scene.timing.profile);
+  timing["duration"] = scene.timing.duration;
+  if (scene.timing.profile == TimingProfile::Trapezoidal || scene.timing.accelFraction != SceneTiming{}.accelFraction)
+    timing["accel_fraction"] = scene.timing.accelFraction;
+  appendExtras(timing, scene.timing.extra);
+  document["timing"] = std::move(timing);
+
+  Json controller = Json::object();
+  controller["type"] = toString(scene.controller.type);
+  controller["kp"] = gainJson(scene.controller.kp);
+  controller["kv"] = gainJson(scene.controller.kv);
+  appendExtras(controller, scene.controller.extra);
+  document["controller"] = std::move(controller);
+
+  Json simulation = Json::object();
+  simulation["dt"] = scene.simulation.dt;
+  simulation["integrator"] = toString(scene.simulation.integrator);
+  simulation["plant"] = toString(scene.simulation.plant);
+  simulation["substeps"] = scene.simulation.substeps;
+  appendExtras(simulation, scene.simulation.extra);
+  document["simulation"] = std::move(simulation);
+
+  const ScenePlantModel& plant = scene.plantModel;
+  if (plant.present || plant.massScale != 1.0 || plant.tipPayload != 0.0 || !plant.extra.empty()) {
+    Json object = Json::object();
+    object["mass_scale"] = plant.massScale;
+    object["tip_payload"] = plant.tipPayload;
+    appendExtras(object, plant.extra);
+    document["plant_model"] = std::move(object);
+  }
+
+  Json obstacles = Json::array();
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
+    obstacles.push_back(obstacleJson(scene.obstacles[k], k < scene.obstacleExtra.size() ? &scene.obstacleExtra[k] : nullptr));
+  document["obstacles"] = std::move(obstacles);
+  appendExtras(document, scene.extra);
+  return document;
+}
+
+/// Pretty printing with 2-space indents, but arrays of plain values on one line
+/// ([0.6, -0.3, 0.5]), so waypoints and points read as rows. Numbers via dump(): shortest
+/// text that reads back to the same double.
+void print(const Json& value, std::string& out, int indent) {
+  const std::string pad(static_cast<std::size_t>(indent + 2), ' ');
+  const std::string close(static_cast<std::size_t>(indent), ' ');
+  if (value.is_object()) {
+    if (value.empty()) {
+      out += "{}";
+      return;
+    }
+    out += "{\n";
+    bool first = true;
+    for (const auto& [key, item] : value.items()) {
+      if (!first) out += ",\n";
+      first = false;
+      out += pad + Json(key).dump() + ": ";
+      print(item, out, indent + 2);
+    }
+    out += "\n" + close + "}";
+    return;
+  }
+  if (value.is_array()) {
+    bool flat = true;
+    for (const auto& item : value) flat = flat && !item.is_structured();
+    if (flat) {
+      out += "[";
+      for (std::size_t k = 0; k < value.size(); ++k) out += (k ? ", " : "") + value[k].dump();
+      out += "]";
+      return;
+    }
+    out += "[\n";
+    for (std::size_t k = 0; k < value.size(); ++k) {
+      out += pad;
+      print(value[k], out, indent + 2);
+      out += k + 1 < value.size() ? ",\n" : "\n";
+    }
+    out += close + "]";
+    return;
+  }
+  out += value.dump();
+}
+
+std::string errnoText() { return std::strerror(errno); }
+
+}  // namespace
+
+Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document) {
+  try {
+    Scene scene = readScene(document);
+    if (auto valid = validateScene(scene); !valid) return fail(valid.error());
+    return scene;
+  } catch (const Refusal& refusal) {
+    return fail(refusal.message);
+  } catch (const std::exception& error) {
+    return fail(std::string("scene: ") + error.what());
+  }
+}
+
+Result<Scene> parseScene(std::string_view text) {
+  Json document;
+  try {
+    document = Json::parse(text.begin(), text.end());
+  } catch (const nlohmann::json::parse_error& error) {
+    // nlohmann: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error …"
+    std::string message = error.what();
+    const auto at = message.find("at line ");
+    if (at != std::string::npos) return fail("malformed JSON " + message.substr(at));
+    return fail("malformed JSON at byte " + std::to_string(error.byte) + ": " + message);
+  } catch (const nlohmann::json::exception& error) {
+    // e.g. "[json.exception.out_of_range.406] number overflow parsing '1e400'": no position is
+    // reported, so locate the quoted literal in the text.
+    std::string message = error.what();
+    const auto bracket = message.find("] ");
+    if (bracket != std::string::npos) message = message.substr(bracket + 2);
+    const auto open = message.find('\'');
+    const auto close = message.rfind('\'');
+    if (open != std::string::npos && close > open) {
+      const auto at = text.find(message.substr(open + 1, close - open - 1));
+      if (at != std::string_view::npos) {
+        const auto before = text.substr(0, at);
+        const auto line = 1 + std::count(before.begin(), before.end(), '\n');
+        const auto lineStart = before.rfind('\n');
+        const auto column = at - (lineStart == std::string_view::npos ? 0 : lineStart + 1) + 1;
+        return fail("malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(column) + ": " +
+                    message);
+      }
+    }
+    return fail("malformed JSON: " + message);
+  }
+  return parseSceneDocument(document);
+}
+
+Result<Scene> loadSceneFile(const std::string& path) {
+  std::error_code code;
+  if (std::filesystem::is_directory(path, code)) return fail(path + ": is a directory, not a scene file");
+  const auto size = std::filesystem::file_size(path, code);
+  if (code) return fail(path + ": cannot read (" + code.message() + ")");
+  if (size > kMaxSceneFileBytes)
+    return fail(path + ": " + std::to_string(size) + " bytes, larger than any scene file (limit " +
+                std::to_string(kMaxSceneFileBytes) + ")");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return fail(path + ": cannot open (" + errnoText() + ")");
+  std::ostringstream text;
+  text << file.rdbuf();
+  if (file.bad()) return fail(path + ": read error (" + errnoText() + ")");
+  auto scene = parseScene(text.str());
+  if (!scene) return fail(path + ": " + scene.error());
+  return scene;
+}
+
+std::string sceneToJson(const Scene& scene) {
+  std::string out;
+  print(sceneDocument(scene), out, 0);
+  out += "\n";
+  return out;
+}
+
+Result<std::monostate> saveSceneFile(const Scene& scene, const std::string& path) {
+  const std::string text = sceneToJson(scene);
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
+  std::string temporary = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
+  const int fd = ::mkstemp(temporary.data());
+  if (fd < 0) return fail(path + ": cannot create a temporary file in " + folder.string() + " (" + errnoText() + ")");
+  auto abandon = [&](const std::string& what) {
+    const std::string reason = errnoText();
+    ::close(fd);
+    ::unlink(temporary.c_str());
+    return fail(path + ": " + what + " (" + reason + "); the file was not changed");
+  };
+  // Keep the permissions of the file being replaced; a new file gets rw-r--r--.
+  struct stat existing {};
+  const mode_t mode = ::stat(path.c_str(), &existing) == 0 ? (existing.st_mode & 07777) : 0644;
+  if (::fchmod(fd, mode) != 0) return abandon("cannot set permissions");
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t count = ::write(fd, text.data() + written, text.size() - written);
+    if (count < 0 && errno == EINTR) continue;
+    if (count <= 0) return abandon("cannot write");
+    written += static_cast<std::size_t>(count);
+  }
+  if (::fsync(fd) != 0) return abandon("cannot flush to disk");
+  if (::close(fd) != 0) {
+    const std::string reason = errnoText();
+    ::unlink(temporary.c_str());
+    return fail(path + ": cannot close (" + reason + "); the file was not changed");
+  }
+  if (::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = errnoText();
+    ::unlink(temporary.c_str());
+    return fail(path + ": cannot replace (" + reason + "); the file was not changed");
+  }
+  // Make the rename itself durable.
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+  return std::monostate{};
+}
+
+}  // namespace posturelab

@@ -1,0 +1,159 @@
+#pragma once
+/// @file
+/// The scene: everything a user sets up for one experiment (arm, posture path, timing,
+/// controller, simulation, obstacles), as the scene file (DESIGN.md section 4, version 1)
+/// describes it. The scene also remembers *how* the file wrote things (links as a count or
+/// per link, gains as one number or per joint) and every key it did not recognise, so that
+/// saving writes the file back as it was given. Reading and writing: engine/io/scene_json.hpp.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/model/arm_model.hpp"
+#include "engine/model/obstacle.hpp"
+#include "engine/core/posture.hpp"
+#include "engine/core/result.hpp"
+#include "engine/model/simulation_settings.hpp"
+
+namespace posturelab {
+
+/// Members of one JSON object that version 1 does not know, kept in file order as
+/// (key, JSON text of the value) and written back unchanged on save.
+struct ExtraKeys {
+  std::vector<std::pair<std::string, std::string>> members;
+  bool empty() const { return members.empty(); }
+  bool operator==(const ExtraKeys&) const = default;
+};
+
+/// How `arm.links` was written: a count with `link_length`/`link_mass`/`inertia`, or an
+/// array of per-link objects `{ "length", "mass", "inertia", "com_offset", "friction" }`.
+enum class LinksForm {
+  Uniform,  ///< "links": n, "link_length": L, "link_mass": m — all links equal
+  PerLink,  ///< "links": [ {…}, … ]
+};
+
+/// The arm: dynamics (ArmDefinition) and where and how wide it is drawn.
+struct SceneArm {
+  /// Links base to tip and gravity; `inertia` nullopt means "uniform-beam" (m·L²/12).
+  ArmDefinition definition;
+  Eigen::Vector2d base = Eigen::Vector2d::Zero();  ///< position of joint 1 in the world [m]
+  std::optional<double> width;  ///< drawn / collision width of every link [m] > 0; default L_1/4
+  /// How `links` is written back. Uniform is written per link anyway if the links differ.
+  LinksForm linksForm = LinksForm::Uniform;
+  ExtraKeys extra;                     ///< unknown keys of "arm"
+  std::vector<ExtraKeys> linkExtra;    ///< unknown keys of each per-link object (may be shorter than n)
+
+  /// The width used for drawing and contacts [m]: `width`, or a quarter of link 1's length.
+  double effectiveWidth() const;
+};
+
+/// The posture path: waypoints in posture space and how they are joined.
+struct ScenePath {
+  std::vector<Posture> waypoints;  ///< ≥ 2, consecutive ones distinct [rad]
+  PathInterpolation interpolation = PathInterpolation::CubicSpline;
+  ExtraKeys extra;
+};
+
+/// The time scaling z(t) of the path.
+struct SceneTiming {
+  TimingProfile profile = TimingProfile::BangBang;
+  double duration = 8.0;  ///< T [s] > 0 (paper: 8)
+  /// Trapezoidal profile only: fraction of T spent accelerating (and as much decelerating),
+  /// in (0, 0.5]; file key "accel_fraction", default 0.25.
+  double accelFraction = 0.25;
+  ExtraKeys extra;
+};
+
+/// A gain as the file gives it: one number for every joint, or one number per joint.
+using GainValue = std::variant<double, std::vector<double>>;
+
+/// The controller and its gains as given.
+struct SceneController {
+  ControllerType type = ControllerType::Feedforward;
+  GainValue kp = 4.0;   ///< [N·m/rad] (paper: 4.0); for computed torque, [1/s²] of ë + Kv ė + Kp e = 0
+  GainValue kv = 0.02;  ///< [N·m·s/rad] (paper: 0.02); for computed torque, [1/s]
+  ExtraKeys extra;
+};
+
+/// Stepping and plant.
+struct SceneSimulation {
+  double dt = 0.005;  ///< control step [s] (paper: 5 ms), 0 < dt ≤ duration
+  IntegratorType integrator = IntegratorType::Euler;
+  PlantType plant = PlantType::Rigid;
+  int substeps = 1;   ///< plant steps per control step, torque held, in [1, 10000]
+  ExtraKeys extra;
+};
+
+/// How the plant differs from the controller's model (file key "plant_model", optional):
+/// every link's mass and inertia scaled by `massScale`, and a point mass `tipPayload` at the tip.
+struct ScenePlantModel {
+  double massScale = 1.0;   ///< plant mass / model mass, per link, > 0
+  double tipPayload = 0.0;  ///< point mass at the tip of link n [kg] ≥ 0
+  bool present = false;     ///< the file had "plant_model" (written back only then or if non-default)
+  ExtraKeys extra;
+};
+
+/// One whole scene (scene file version 1).
+struct Scene {
+  std::string name;  ///< shown in the title bar and summaries; may be empty
+  SceneArm arm;
+  ScenePath path;
+  SceneTiming timing;
+  SceneController controller;
+  SceneSimulation simulation;
+  ScenePlantModel plantModel;
+  std::vector<Obstacle> obstacles;
+  std::vector<ExtraKeys> obstacleExtra;  ///< unknown keys of each obstacle object (may be shorter)
+  ExtraKeys extra;                       ///< unknown top-level keys
+
+  /// The paper's scene (DESIGN.md section 1) with the example path and obstacles of
+  /// scenes/paper.json: n = 10, L = 0.08 m, m = 0.3 kg, T = 8 s bang-bang, Euler at 5 ms,
+  /// Kp = 4, Kv = 0.02, feedforward, rigid plant.
+  static Scene paperDefaults();
+
+  int links() const { return static_cast<int>(arm.definition.links.size()); }
+  /// L_i [m], size n: what PostureJacobian(linkLengths) needs.
+  Eigen::VectorXd linkLengths() const;
+  /// The controller's model of the arm (validated).
+  Result<ArmModel> armModel() const;
+  /// The arm that is simulated: the model with `plantModel` applied (mass scale; tip payload
+  /// added to link n with its centre of mass and inertia moved by the parallel-axis rule).
+  Result<ArmModel> plantArmModel() const;
+  /// Controller type and gains resolved to size-n vectors; fails if an array has the wrong length.
+  Result<ControllerSettings> controllerSettings() const;
+  /// Duration, dt, integrator, plant, substeps.
+  StepSettings stepSettings() const;
+};
+
+/// Same scene: every value and every kept unknown key equal (doubles compared exactly).
+bool operator==(const Scene& a, const Scene& b);
+
+/// Resolves a gain to n joints: a number is repeated, an array must have exactly n entries.
+/// @param pointer the JSON pointer named in the message, e.g. "/controller/kp".
+Result<Eigen::VectorXd> resolveGain(const GainValue& gain, int n, const std::string& pointer);
+
+/// Checks every value of a scene that is already typed (ranges, counts, array lengths,
+/// degenerate obstacles, consecutive duplicate waypoints). The message names the key as a
+/// JSON pointer of the scene file and the reason, e.g. "/obstacles/1/radius: must be > 0 (got -0.1)".
+/// parseScene runs it before returning; the GUI runs it on edited scenes.
+Result<std::monostate> validateScene(const Scene& scene);
+
+/// Maximum number of links a scene may have.
+inline constexpr int kMaxSceneLinks = 100000;
+/// Maximum number of control steps (duration / dt) a scene may ask for.
+inline constexpr double kMaxSceneSteps = 1e7;
+/// Maximum plant substeps per control step.
+inline constexpr int kMaxSubsteps = 10000;
+/// Maximum vertices of one polygon obstacle.
+inline constexpr int kMaxPolygonPoints = 1000;
+/// Consecutive waypoints closer than this in posture space [rad] are refused as duplicates.
+inline constexpr double kMinWaypointSpacing = 1e-9;
+/// Polygons with less area than this [m²] are refused as degenerate.
+inline constexpr double kMinPolygonArea = 1e-12;
+
+}  // namespace posturelab

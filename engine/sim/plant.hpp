@@ -1,0 +1,34 @@
+#pragma once
+/// @file
+/// What the controller drives: a plant holds the arm's state (q, q̇) and advances it by one
+/// control step under a torque held over that step. The rigid plant (engine/sim/rigid_plant.hpp)
+/// integrates the exact dynamics; a Box2D plant implements the same interface.
+
+#include <string_view>
+
+#include <Eigen/Core>
+
+namespace posturelab {
+
+/// An arm that can be reset and stepped. Implementations allocate nothing in step().
+class Plant {
+ public:
+  virtual ~Plant() = default;
+
+  /// Number of joints n.
+  virtual int links() const = 0;
+  /// A short name for reports ("rigid", "box2d").
+  virtual std::string_view name() const = 0;
+  /// Puts the arm at joint angles q0 [rad] (relative) with velocities qd0 [rad/s], size n.
+  virtual void reset(const Eigen::Ref<const Eigen::VectorXd>& q0,
+                     const Eigen::Ref<const Eigen::VectorXd>& qd0) = 0;
+  /// Advances the state by one control step of dt [s] with the joint torques tau [N·m] (size n)
+  /// held constant over the whole step (the plant may take several inner steps).
+  virtual void step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dt) = 0;
+  /// Current joint angles [rad], size n.
+  virtual const Eigen::VectorXd& q() const = 0;
+  /// Current joint velocities [rad/s], size n.
+  virtual const Eigen::VectorXd& qd() const = 0;
+};
+
+}  // namespace posturelab

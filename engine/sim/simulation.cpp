@@ -1,0 +1,260 @@
+#include "engine/sim/simulation.hpp"
+
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "engine/world/box2d_plant.hpp"
+#include "engine/control/controller.hpp"
+#include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/sim/rigid_plant.hpp"
+#include "engine/sim/stability_estimate.hpp"
+
+namespace posturelab {
+namespace {
+
+std::string number(double value) {
+  std::ostringstream text;
+  text.precision(6);
+  text << value;
+  return text.str();
+}
+
+/// The first joint (0-based) whose angle or speed is non-finite or beyond the runaway bounds,
+/// or −1 when the state is fine.
+int runawayJoint(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    // !(|x| ≤ bound) is also true for NaN.
+    if (!(std::abs(q[i]) <= kRunawayJointAngle) || !(std::abs(qd[i]) <= kRunawayJointSpeed))
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int firstNonFinite(const Eigen::VectorXd& v) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i])) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
+
+int controlSteps(const Scene& scene) {
+  const double ratio = scene.timing.duration / scene.simulation.dt;
+  const auto steps = static_cast<long long>(std::llround(ratio));
+  return static_cast<int>(std::max(1LL, steps));
+}
+
+DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
+  return DesiredTrajectory(PostureJacobian(scene.linkLengths()),
+                           PosturePath(scene.path.waypoints, scene.path.interpolation),
+                           TimeScaling(scene.timing.profile, scene.timing.duration,
+                                       scene.timing.accelFraction),
+                           scene.arm.base);
+}
+
+Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType,
+                               const SimulationOptions& options) {
+  if (auto valid = validateScene(scene); !valid) return fail(valid.error());
+  auto model = scene.armModel();
+  if (!model) return fail(model.error());
+  auto plantModel = scene.plantArmModel();
+  if (!plantModel) return fail(plantModel.error());
+  auto gains = scene.controllerSettings();
+  if (!gains) return fail(gains.error());
+  const int n = model->links();
+  const int steps = controlSteps(scene);
+  const double dt = scene.simulation.dt;
+
+  // The plant: the caller's, or one built from the scene.
+  std::unique_ptr<Plant> ownedPlant;
+  Plant* plant = options.plant;
+  if (plant == nullptr) {
+    const PlantType type = options.plantType.value_or(scene.simulation.plant);
+    if (type == PlantType::Box2d) {
+      auto box2d = makeBox2dPlant(scene);
+      if (!box2d) return fail(box2d.error());
+      ownedPlant = std::move(box2d.value());
+    } else {
+      ownedPlant = std::make_unique<RigidPlant>(*plantModel, scene.simulation.integrator,
+                                                scene.simulation.substeps);
+    }
+    plant = ownedPlant.get();
+  }
+  if (plant->links() != n)
+    return fail("plant has " + std::to_string(plant->links()) + " links, the scene " +
+                std::to_string(n));
+  if (options.feedforwardTable != nullptr &&
+      (options.feedforwardTable->rows() < steps + 1 || options.feedforwardTable->dt() != dt))
+    return fail("feedforward table does not match the scene (rows or dt)");
+
+  const DesiredTrajectory trajectory = makeDesiredTrajectory(scene);
+  FeedforwardTorque feedforward(*model, trajectory);
+  Controller controller(*model, controllerType, gains->kp, gains->kv);
+  const Eigen::Matrix3Xd& pseudoInverse = trajectory.postureMap().pseudoInverse();
+  const Eigen::VectorXd& lengths = trajectory.postureMap().linkLengths();
+
+  SimulationRun run;
+  run.controller = controllerType;
+  run.plant = std::string(plant->name());
+  run.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
+                                        : scene.simulation.integrator;
+  run.dt = dt;
+  run.controlSubsteps = options.controlSubsteps > 0 ? options.controlSubsteps
+                        : run.plant == "box2d"
+                            ? std::max(1, static_cast<int>(std::ceil(dt / kBox2dControlPeriod - 1e-9)))
+                            : 1;
+  // The controller period h = dt / k: the sampled loop the estimate and the plant see.
+  const double controlPeriod = dt / run.controlSubsteps;
+  run.trace = Trace(n, steps + 1);
+
+  DesiredState desired(n);
+  trajectory.evaluate(0.0, desired);
+
+  // Stability of the sampled loop at the start posture (plant model: the scene's, even when a
+  // plant override is given).
+  StabilityProblem problem;
+  problem.plant = &plantModel.value();
+  problem.controller = &model.value();
+  problem.posture = desired.q;
+  problem.type = controllerType;
+  problem.kp = gains->kp;
+  problem.kv = gains->kv;
+  problem.dt = controlPeriod;
+  // Box2D steps semi-implicit Euler (velocity first), whatever the scene's integrator says.
+  problem.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
+                                            : scene.simulation.integrator;
+  problem.substeps = scene.simulation.substeps;
+  const auto stability = estimateStability(problem);
+  if (stability) {
+    run.spectralRadius = stability->spectralRadius;
+    run.stabilityNote = stability->warning;
+  } else {
+    run.stabilityNote = stability.error();
+  }
+
+  plant->reset(desired.q, desired.qd);
+  Eigen::VectorXd tauFf = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
+  RunOutcome& outcome = run.outcome;
+  bool collided = false;
+
+  auto diverge = [&](int k, int joint, const std::string& what) {
+    outcome.status = RunStatus::Diverged;
+    outcome.step = k;
+    outcome.time = k * dt;
+    outcome.joint = joint + 1;
+    outcome.message = "diverged at step " + std::to_string(k) + " (t = " + number(k * dt) +
+                      " s): joint " + std::to_string(joint + 1) + " " + what;
+    if (run.spectralRadius && !run.stabilityNote.empty()) {
+      outcome.hint = "spectral radius " + number(*run.spectralRadius) + " > 1 at the start: Kv·dt and Kp·dt² are too large for the lightest mode; try a smaller dt or rk4";
+    } else {
+      outcome.hint = "the linearized loop is stable at the start" +
+                     (run.spectralRadius ? " (spectral radius " + number(*run.spectralRadius) + ")" : std::string()) +
+                     ", so the arm left its neighbourhood: check gains, dt and the plant model; try a smaller dt or rk4";
+    }
+  };
+
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k <= steps; ++k) {
+    if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+      outcome.status = RunStatus::Cancelled;
+      outcome.step = k;
+      outcome.time = k * dt;
+      outcome.message = "cancelled at step " + std::to_string(k);
+      break;
+    }
+    const double t = k * dt;
+    const Eigen::VectorXd& q = plant->q();
+    const Eigen::VectorXd& qd = plant->qd();
+    if (const int joint = runawayJoint(q, qd); joint >= 0) {
+      const bool finite = std::isfinite(q[joint]) && std::isfinite(qd[joint]);
+      diverge(k, joint, finite ? "ran away (|q| > 1e3 rad or |q̇| > 1e4 rad/s)" : "is not finite");
+      break;
+    }
+    trajectory.evaluate(t, desired);
+    if (controller.usesFeedforward()) {
+      if (options.feedforwardTable != nullptr)
+        tauFf = options.feedforwardTable->torque(k);
+      else
+        feedforward.torque(desired, tauFf);
+    }
+    controller.torque(desired, tauFf, q, qd, tau);
+    if (const int joint = firstNonFinite(tau); joint >= 0) {
+      diverge(k, joint, "torque is not finite");
+      break;
+    }
+
+    // Row k: the state at t and the torque held from t.
+    double* row = run.trace.appendRow();
+    Posture lambda;
+    lambda.noalias() = pseudoInverse * q;
+    const Eigen::Vector2d tip = tipPosition(lengths, q, trajectory.base());
+    row[kColT] = t;
+    row[kColZ] = desired.z;
+    row[kColZdot] = desired.zdot;
+    row[kColZddot] = desired.zddot;
+    row[kColA1Des] = desired.lambda[kA1];
+    row[kColA2Des] = desired.lambda[kA2];
+    row[kColAlpha0Des] = desired.lambda[kAlpha0];
+    row[kColA1] = lambda[kA1];
+    row[kColA2] = lambda[kA2];
+    row[kColAlpha0] = lambda[kAlpha0];
+    row[kColPostureError] = (desired.lambda - lambda).norm();  // ‖η(z_d) − Jλ⁺q‖
+    row[kColTipXDes] = desired.tip.x();
+    row[kColTipYDes] = desired.tip.y();
+    row[kColTipX] = tip.x();
+    row[kColTipY] = tip.y();
+    row[kColTipError] = (desired.tip - tip).norm();
+    const int base = kTraceFixedColumns;
+    for (int i = 0; i < n; ++i) {
+      row[base + i] = desired.q[i];
+      row[base + n + i] = desired.qd[i];
+      row[base + 2 * n + i] = desired.qdd[i];
+      row[base + 3 * n + i] = q[i];
+      row[base + 4 * n + i] = qd[i];
+      row[base + 5 * n + i] = tauFf[i];
+      row[base + 6 * n + i] = tau[i];
+    }
+    if (options.collisions != nullptr) {
+      if (auto contact = options.collisions->firstCollision(q)) {
+        row[run.trace.collisionColumn()] = 1.0;
+        if (!collided) {
+          collided = true;
+          outcome.step = k;
+          outcome.time = t;
+          outcome.message = "collision at step " + std::to_string(k) + " (t = " + number(t) +
+                            " s): link " + std::to_string(contact->link) + " touches " +
+                            contact->obstacle;
+          outcome.collision = std::move(contact);
+        }
+        if (options.stopAtCollision) break;
+      }
+    }
+    if (options.progress && (k % kProgressInterval == 0)) options.progress(k, steps);
+    if (k == steps) break;
+    plant->step(tau, controlPeriod);
+    // Between rows (k > 1 only): the controller at t + j·h, on-line feedforward, one plant step.
+    for (int j = 1; j < run.controlSubsteps; ++j) {
+      trajectory.evaluate(t + j * controlPeriod, desired);
+      if (controller.usesFeedforward()) feedforward.torque(desired, tauFf);
+      controller.torque(desired, tauFf, plant->q(), plant->qd(), tau);
+      plant->step(tau, controlPeriod);
+    }
+  }
+  const auto stop = std::chrono::steady_clock::now();
+  run.simSeconds = std::chrono::duration<double>(stop - start).count();
+
+  if (outcome.status == RunStatus::Ok && collided) outcome.status = RunStatus::Collision;
+  run.steps = outcome.status == RunStatus::Ok || (collided && !options.stopAtCollision &&
+                                                  outcome.status == RunStatus::Collision)
+                  ? steps
+                  : outcome.step;
+  run.summary = summarize(run.trace);
+  if (options.progress) options.progress(run.steps, steps);
+  return run;
+}
+
+}  // namespace posturelab

@@ -1,0 +1,101 @@
+#pragma once
+/// @file
+/// One headless run of a scene under one controller: desired trajectory (11), feedforward
+/// torque (13)(14), control law, plant, integrator, trace, summary and the stability estimate.
+///
+/// The run starts on the path at rest as the path does: q(0) = q_d(0), q̇(0) = q̇_d(0). Each
+/// control step k = 0 … N−1 (N = round(T/dt)) evaluates the desired state at t = k·dt, reads
+/// the plant's state, computes τ, writes trace row k and lets the plant advance by dt with τ
+/// held. Row N is the final state (see engine/sim/trace.hpp).
+///
+/// Divergence: the run stops at the first step whose state is non-finite or runs away
+/// (|q_i| > kRunawayJointAngle or |q̇_i| > kRunawayJointSpeed, or a non-finite torque), with
+/// status diverged, the step, time, joint and a hint based on the stability estimate. The bad
+/// state is not written: every value in the trace is finite.
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "engine/sim/collision_monitor.hpp"
+#include "engine/control/desired_trajectory.hpp"
+#include "engine/control/feedforward_torque.hpp"
+#include "engine/sim/plant.hpp"
+#include "engine/core/result.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/model/simulation_settings.hpp"
+#include "engine/sim/trace.hpp"
+
+namespace posturelab {
+
+/// A joint angle beyond this [rad] (≈ 160 turns) is a runaway state.
+inline constexpr double kRunawayJointAngle = 1e3;
+/// A joint speed beyond this [rad/s] is a runaway state (the paper's motion peaks near 1 rad/s).
+inline constexpr double kRunawayJointSpeed = 1e4;
+
+/// How to run, beyond what the scene says. Everything is optional.
+struct SimulationOptions {
+  /// Use this plant instead of building one from the scene (e.g. a Box2D plant). It must have
+  /// the scene's number of links; simulate() resets it to the start state. Not owned.
+  Plant* plant = nullptr;
+  /// Override the scene's `simulation.plant` choice when no `plant` is given: rigid builds a
+  /// RigidPlant of Scene::plantArmModel(); box2d calls makeBox2dPlant(scene) (the stability
+  /// estimate then uses semi-implicit Euler, which is how Box2D steps).
+  std::optional<PlantType> plantType;
+  /// Checked once per control step; when it reads true the run stops with status cancelled.
+  const std::atomic<bool>* cancel = nullptr;
+  /// Called every kProgressInterval control steps and at the end with (step, total steps).
+  std::function<void(int step, int steps)> progress;
+  /// Asked once per trace row; a collision marks that row's `collision` column with 1.
+  CollisionMonitor* collisions = nullptr;
+  /// Stop the run at the first collision (status collision); otherwise the run goes on and the
+  /// status is collision at the end if any row collided.
+  bool stopAtCollision = false;
+  /// τ_ff precomputed off-line for exactly this scene (rows ≥ N + 1, same dt); else on-line RNEA.
+  const FeedforwardTable* feedforwardTable = nullptr;
+  /// Controller evaluations per control step (the controller runs at dt / k between trace
+  /// rows, one plant step each). 0 = automatic: 1 on the rigid plant; on the Box2D plant
+  /// k = ⌈dt / kBox2dControlPeriod⌉, because Box2D's first-order, iterative stepping tracks the
+  /// exact dynamics only when the controller runs at its step rate (engine/world/box2d_plant.hpp:
+  /// at the paper's 5 ms every controller ends ≈ 1 rad off; at 1 ms feedforward stays within
+  /// ≈ 2e-5 rad). The trace keeps one row per control step dt either way.
+  int controlSubsteps = 0;
+};
+
+/// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].
+inline constexpr double kBox2dControlPeriod = 0.001;
+
+/// Progress is reported every this many control steps.
+inline constexpr int kProgressInterval = 256;
+
+/// Everything one run produces.
+struct SimulationRun {
+  ControllerType controller = ControllerType::Feedforward;
+  std::string plant;          ///< the plant's name ("rigid", "box2d")
+  IntegratorType integrator = IntegratorType::Euler;  ///< the scene's; semi-implicit for box2d
+  double dt = 0.0;            ///< control step [s] (one trace row each)
+  int controlSubsteps = 1;    ///< controller evaluations per control step (SimulationOptions)
+  int steps = 0;              ///< control steps taken (N when ok; the stopping step otherwise)
+  Trace trace;
+  TraceSummary summary;
+  RunOutcome outcome;
+  /// ρ of the linearized closed loop at the start posture (engine/sim/stability_estimate.hpp);
+  /// empty when not estimated (arm too large), see stabilityNote.
+  std::optional<double> spectralRadius;
+  /// The estimate's warning (ρ > 1), or why there is no estimate; empty otherwise.
+  std::string stabilityNote;
+  double simSeconds = 0.0;    ///< wall time of the step loop alone [s] (steady_clock)
+};
+
+/// N = round(T/dt) control steps of the scene (at least 1).
+int controlSteps(const Scene& scene);
+/// The scene's desired trajectory: its arm's Jλ, its path, its time scaling and base.
+DesiredTrajectory makeDesiredTrajectory(const Scene& scene);
+
+/// Runs the scene under `controller`. Fails (nothing run) on an invalid scene, gains of the
+/// wrong size, an unavailable plant or a plant override of the wrong size.
+Result<SimulationRun> simulate(const Scene& scene, ControllerType controller,
+                               const SimulationOptions& options = {});
+
+}  // namespace posturelab

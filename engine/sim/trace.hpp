@@ -1,0 +1,114 @@
+#pragma once
+/// @file
+/// The record of one simulation run, one row per control step, with exactly the columns of the
+/// trace CSV (DESIGN.md section 4):
+///   t, z, zdot, zddot, a1_des, a2_des, alpha0_des, a1, a2, alpha0, posture_error,
+///   tip_x_des, tip_y_des, tip_x, tip_y, tip_error,
+///   q_des_1…n, qdot_des_1…n, qddot_des_1…n, q_1…n, qdot_1…n, tau_ff_1…n, tau_1…n, collision.
+///
+/// Row k (k = 0 … N, N = number of control steps) is time t = k·dt: the desired and the actual
+/// state at t and the torque the controller computes at t, which is held over [t, t + dt).
+/// The last row (k = N, t = N·dt = T) is the final state; its torque is what the controller
+/// would apply next and is not applied. A complete run therefore has N + 1 rows.
+/// (a1, a2, alpha0) = Jλ⁺·q; posture_error = ‖η(z_d) − Jλ⁺·q‖ [rad];
+/// tip_error = ‖tip(q_d) − tip(q)‖ [m]; tau_ff is 0 for controllers without feedforward.
+/// Every value in a trace is finite: the simulation stops before writing a non-finite state.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/sim/collision_monitor.hpp"
+
+namespace posturelab {
+
+/// Indices of the leading columns.
+enum TraceColumn : int {
+  kColT = 0, kColZ, kColZdot, kColZddot,
+  kColA1Des, kColA2Des, kColAlpha0Des, kColA1, kColA2, kColAlpha0, kColPostureError,
+  kColTipXDes, kColTipYDes, kColTipX, kColTipY, kColTipError,
+  kTraceFixedColumns  ///< number of leading columns (16)
+};
+
+/// The per-joint column groups, in file order.
+enum class JointGroup : int { QDes = 0, QdotDes, QddotDes, Q, Qdot, TauFf, Tau };
+inline constexpr int kJointGroups = 7;
+
+/// A table of rows × columns doubles, preallocated for a capacity of rows.
+class Trace {
+ public:
+  Trace() = default;
+  /// Empty trace for an n-link arm with room for `capacity` rows (allocated now).
+  Trace(int links, int capacity);
+
+  int links() const { return links_; }
+  int columns() const { return columns_; }
+  int rows() const { return rows_; }
+  int capacity() const { return capacity_; }
+  /// Column of joint i (0-based) in group g.
+  int column(JointGroup group, int joint) const {
+    return kTraceFixedColumns + static_cast<int>(group) * links_ + joint;
+  }
+  /// The last column, collision (0 or 1).
+  int collisionColumn() const { return columns_ - 1; }
+  /// Column names exactly as in the CSV header.
+  std::vector<std::string> header() const;
+
+  double value(int row, int column) const { return data_[index(row, column)]; }
+  /// The values of one row, columns() of them.
+  const double* row(int k) const { return data_.data() + index(k, 0); }
+  /// One column as a vector of rows() values.
+  std::vector<double> columnValues(int column) const;
+
+  /// Opens the next row (zeroed) and returns it for writing; precondition rows() < capacity().
+  double* appendRow();
+  /// Drops the last row (used when a row turns out to be invalid before it is complete).
+  void dropLastRow() { if (rows_ > 0) --rows_; }
+
+ private:
+  std::size_t index(int row, int column) const {
+    return static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) +
+           static_cast<std::size_t>(column);
+  }
+  int links_ = 0;
+  int columns_ = 0;
+  int rows_ = 0;
+  int capacity_ = 0;
+  std::vector<double> data_;  ///< row-major
+};
+
+/// How a run ended.
+enum class RunStatus {
+  Ok,         ///< reached t = T
+  Diverged,   ///< stopped at a non-finite or runaway state
+  Collision,  ///< the arm touched an obstacle (stops the run only when asked to)
+  Cancelled,  ///< stopped by the caller's cancellation flag
+};
+/// "ok", "diverged", "collision", "cancelled".
+std::string_view toString(RunStatus status);
+
+/// Status with where and why.
+struct RunOutcome {
+  RunStatus status = RunStatus::Ok;
+  int step = -1;        ///< control step k where it happened (−1 when ok)
+  double time = 0.0;    ///< t = k·dt [s]
+  int joint = 0;        ///< 1-based joint that ran away (diverged), 0 otherwise
+  std::optional<Collision> collision;  ///< the first contact (status collision)
+  std::string message;  ///< one line: what happened, where
+  std::string hint;     ///< one line: what to try (diverged), may be empty
+};
+
+/// Statistics over every row of a trace.
+struct TraceSummary {
+  double maxPostureError = 0.0;  ///< max posture_error [rad]
+  double rmsPostureError = 0.0;  ///< √(mean posture_error²) [rad]
+  double maxTipError = 0.0;      ///< max tip_error [m]
+  double rmsTipError = 0.0;      ///< √(mean tip_error²) [m]
+  double maxAbsTorque = 0.0;     ///< max |tau_i| over rows and joints [N·m]
+};
+
+/// Summary of a trace (all zero for an empty trace).
+TraceSummary summarize(const Trace& trace);
+
+}  // namespace posturelab

@@ -1,0 +1,279 @@
+#include "engine/world/world.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include <box2d/b2_distance.h>
+#include <box2d/box2d.h>
+
+#include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/model/scene.hpp"
+
+// Note on threads: b2Distance increments the diagnostic globals b2_gjkCalls / b2_gjkIters /
+// b2_gjkMaxIters without synchronisation. Nothing here reads them; concurrent queries race
+// only on those counters, never on the geometry (every proxy and cache is local).
+
+namespace posturelab {
+namespace {
+
+/// One convex piece as Box2D sees it: vertices in Box2D units, relative to the arm base.
+struct Piece {
+  std::array<b2Vec2, b2_maxPolygonVertices> vertices{};
+  int count = 0;       ///< 1 for a disc (its centre), else the polygon's vertex count
+  double radius = 0;   ///< disc radius [m]; 0 for polygons (no skin)
+  Eigen::Vector4d box; ///< min x, min y, max x, max y of the piece [m], relative to the base
+  int obstacle = 0;
+};
+
+// Gap between two axis-aligned boxes [m]; 0 when they overlap. A lower bound of the distance
+// between anything inside them.
+double boxGap(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  const double dx = std::max({0.0, b[0] - a[2], a[0] - b[2]});
+  const double dy = std::max({0.0, b[1] - a[3], a[1] - b[3]});
+  return std::hypot(dx, dy);
+}
+
+// Distance between the cores (radius-free convex hulls) of two vertex sets [Box2D units].
+double coreDistance(const b2Vec2* a, int countA, const b2Vec2* b, int countB) {
+  b2DistanceInput input;
+  input.proxyA.Set(a, countA, 0.0f);
+  input.proxyB.Set(b, countB, 0.0f);
+  input.transformA.SetIdentity();
+  input.transformB.SetIdentity();
+  input.useRadii = false;
+  b2SimplexCache cache;
+  cache.count = 0;
+  b2DistanceOutput output;
+  b2Distance(&output, &cache, &input);
+  return output.distance;
+}
+
+std::string number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+struct World::Impl {
+  Eigen::VectorXd lengths;
+  Eigen::VectorXd radius;  ///< capsule radius per link [m]
+  Eigen::Vector2d base;
+  double scale = 1.0;
+  int obstacleCount = 0;
+  std::vector<ConvexPiece> convex;
+  std::vector<Piece> pieces;
+
+  // Fills ws.joints_ (relative to the base) and ws.linkBox_ for q.
+  void place(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws) const;
+  // The segment of link i in Box2D units.
+  std::array<b2Vec2, 2> segment(const WorldWorkspace& ws, int i) const;
+  // Surface gap [m] between link i and piece p, 0 if touching or overlapping.
+  double gap(const std::array<b2Vec2, 2>& link, int i, const Piece& p) const {
+    const double core = coreDistance(link.data(), 2, p.vertices.data(), p.count) / scale;
+    return std::max(0.0, core - radius[i] - p.radius);
+  }
+  bool selfTouch(const WorldWorkspace& ws, int i, int j) const;
+};
+
+void World::Impl::place(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws) const {
+  jointPositions(lengths, q, Eigen::Vector2d::Zero(), ws.joints_);
+  const Eigen::Index n = lengths.size();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Vector2d lo = ws.joints_.col(i).cwiseMin(ws.joints_.col(i + 1)).array() - radius[i];
+    const Eigen::Vector2d hi = ws.joints_.col(i).cwiseMax(ws.joints_.col(i + 1)).array() + radius[i];
+    ws.linkBox_.col(i) << lo, hi;
+  }
+}
+
+std::array<b2Vec2, 2> World::Impl::segment(const WorldWorkspace& ws, int i) const {
+  return {b2Vec2(static_cast<float>(ws.joints_(0, i) * scale), static_cast<float>(ws.joints_(1, i) * scale)),
+          b2Vec2(static_cast<float>(ws.joints_(0, i + 1) * scale),
+                 static_cast<float>(ws.joints_(1, i + 1) * scale))};
+}
+
+bool World::Impl::selfTouch(const WorldWorkspace& ws, int i, int j) const {
+  if (boxGap(ws.linkBox_.col(i), ws.linkBox_.col(j)) > 0.0) return false;
+  const std::array<b2Vec2, 2> a = segment(ws, i);
+  const std::array<b2Vec2, 2> b = segment(ws, j);
+  // capsules touch iff the segments are within r_i + r_j
+  return coreDistance(a.data(), 2, b.data(), 2) / scale <= radius[i] + radius[j];
+}
+
+WorldWorkspace::WorldWorkspace(const World& world)
+    : q_(world.links()), joints_(2, world.links() + 1), linkBox_(4, world.links()) {}
+
+World::World(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+
+Result<World> World::create(const WorldDefinition& definition) {
+  const Eigen::Index n = definition.linkLengths.size();
+  if (n < 1) return fail("world: the arm needs at least one link");
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double length = definition.linkLengths[i];
+    if (!std::isfinite(length) || length <= 0.0) {
+      return fail("link " + std::to_string(i + 1) + ": length must be positive and finite (got " +
+                  number(length) + ")");
+    }
+  }
+  const double width = definition.linkWidth.value_or(0.25 * definition.linkLengths[0]);
+  if (!std::isfinite(width) || width <= 0.0) {
+    return fail("arm width must be positive and finite (got " + number(width) + ")");
+  }
+  if (!definition.base.allFinite()) return fail("arm base is not finite");
+  if (!std::isfinite(definition.lengthScale) || definition.lengthScale <= 0.0) {
+    return fail("world length scale must be positive and finite (got " +
+                number(definition.lengthScale) + ")");
+  }
+  auto convex = convexPieces(definition.obstacles);
+  if (!convex) return fail(convex.error());
+
+  auto impl = std::make_shared<Impl>();
+  impl->lengths = definition.linkLengths;
+  impl->radius = Eigen::VectorXd::Constant(n, 0.5 * width);
+  impl->base = definition.base;
+  impl->scale = definition.lengthScale;
+  impl->obstacleCount = static_cast<int>(definition.obstacles.size());
+  impl->convex = std::move(*convex);
+  impl->pieces.reserve(impl->convex.size());
+  for (const ConvexPiece& c : impl->convex) {
+    Piece p;
+    p.obstacle = c.obstacle;
+    if (c.isCircle) {
+      const Eigen::Vector2d center = c.center - definition.base;
+      p.count = 1;
+      p.vertices[0].Set(static_cast<float>(center.x() * impl->scale), static_cast<float>(center.y() * impl->scale));
+      p.radius = c.radius;
+      p.box << center.array() - c.radius, center.array() + c.radius;
+    } else {
+      p.count = static_cast<int>(c.vertices.size());
+      Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+      Eigen::Vector2d hi = -lo;
+      for (int k = 0; k < p.count; ++k) {
+        const Eigen::Vector2d v = c.vertices[k] - definition.base;
+        p.vertices[k].Set(static_cast<float>(v.x() * impl->scale), static_cast<float>(v.y() * impl->scale));
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+      p.box << lo, hi;
+    }
+    impl->pieces.push_back(p);
+  }
+  return World(std::move(impl));
+}
+
+Result<World> World::fromScene(const Scene& scene) {
+  WorldDefinition definition;
+  definition.obstacles = scene.obstacles;
+  definition.linkLengths = scene.linkLengths();
+  definition.linkWidth = scene.arm.width;
+  definition.base = scene.arm.base;
+  return create(definition);
+}
+
+int World::links() const { return static_cast<int>(impl_->lengths.size()); }
+int World::obstacles() const { return impl_->obstacleCount; }
+const std::vector<ConvexPiece>& World::pieces() const { return impl_->convex; }
+double World::linkRadius(int link) const { return impl_->radius[link]; }
+const Eigen::VectorXd& World::linkLengths() const { return impl_->lengths; }
+const Eigen::Vector2d& World::base() const { return impl_->base; }
+
+WorldReport World::makeReport() const {
+  WorldReport report;
+  const int n = links();
+  report.obstacleContacts.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(std::max(1, obstacles())));
+  report.selfContacts.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n) / 2 + 1);
+  report.linkClearance = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  return report;
+}
+
+void World::query(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws, WorldReport& report) const {
+  const Impl& w = *impl_;
+  w.place(q, ws);
+  report.obstacleContacts.clear();
+  report.selfContacts.clear();
+  if (report.linkClearance.size() != links()) report.linkClearance.resize(links());
+  const int n = links();
+  for (int i = 0; i < n; ++i) {
+    const std::array<b2Vec2, 2> link = w.segment(ws, i);
+    double best = std::numeric_limits<double>::infinity();
+    for (const Piece& p : w.pieces) {
+      // boxes apart by more than the best gap so far cannot hold a nearer piece
+      const double lower = boxGap(ws.linkBox_.col(i), p.box);
+      if (lower > 0.0 && lower >= best) continue;
+      const double g = w.gap(link, i, p);
+      best = std::min(best, g);
+      if (g == 0.0) {
+        const ObstacleContact contact{i, p.obstacle};
+        if (report.obstacleContacts.empty() || !(report.obstacleContacts.back() == contact)) {
+          report.obstacleContacts.push_back(contact);
+        }
+      }
+    }
+    report.linkClearance[i] = best;
+    for (int j = i + 2; j < n; ++j) {
+      if (w.selfTouch(ws, i, j)) report.selfContacts.push_back({i, j});
+    }
+  }
+}
+
+void World::query(const PostureJacobian& map, const Posture& lambda, WorldWorkspace& ws, WorldReport& report) const {
+  map.jointAngles(lambda, ws.q_);
+  query(ws.q_, ws, report);
+}
+
+WorldSummary World::summarize(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws) const {
+  const Impl& w = *impl_;
+  w.place(q, ws);
+  WorldSummary summary;
+  const int n = links();
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    const std::array<b2Vec2, 2> link = w.segment(ws, i);
+    for (const Piece& p : w.pieces) {
+      const double lower = boxGap(ws.linkBox_.col(i), p.box);
+      if (lower >= best) continue;  // once best = 0 every remaining pair is skipped: hit known
+      best = std::min(best, w.gap(link, i, p));
+    }
+  }
+  summary.clearance = best;
+  summary.obstacleHit = !w.pieces.empty() && best == 0.0;
+  for (int i = 0; i < n && !summary.selfContact; ++i) {
+    for (int j = i + 2; j < n; ++j) {
+      if (w.selfTouch(ws, i, j)) {
+        summary.selfContact = true;
+        break;
+      }
+    }
+  }
+  return summary;
+}
+
+WorldSummary World::summarize(const PostureJacobian& map, const Posture& lambda, WorldWorkspace& ws) const {
+  map.jointAngles(lambda, ws.q_);
+  return summarize(ws.q_, ws);
+}
+
+std::optional<ObstacleContact> World::firstObstacleContact(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                           WorldWorkspace& ws) const {
+  const Impl& w = *impl_;
+  if (w.pieces.empty()) return std::nullopt;
+  w.place(q, ws);
+  const int n = links();
+  for (int i = 0; i < n; ++i) {
+    std::optional<ObstacleContact> first;
+    for (const Piece& p : w.pieces) {
+      if (boxGap(ws.linkBox_.col(i), p.box) > 0.0) continue;
+      if (first && p.obstacle >= first->obstacle) continue;
+      const std::array<b2Vec2, 2> link = w.segment(ws, i);
+      if (w.gap(link, i, p) == 0.0) first = ObstacleContact{i, p.obstacle};
+    }
+    if (first) return first;
+  }
+  return std::nullopt;
+}
+
+}  // namespace posturelab

@@ -1,0 +1,118 @@
+// The four control laws against their formulas (computed torque against M·a + h from the mass
+// matrix and bias forces), and one whole control + plant step without heap allocation.
+#include <QtTest/QtTest>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "engine/dynamics/bias_forces.hpp"
+#include "engine/control/controller.hpp"
+#include "engine/control/feedforward_torque.hpp"
+#include "engine/dynamics/mass_matrix.hpp"
+#include "engine/sim/rigid_plant.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/simulation.hpp"
+
+namespace {
+std::atomic<long> gAllocations{0};
+}  // namespace
+
+// Counts every heap allocation of the process (the test checks a window of zero).
+void* operator new(std::size_t size) {
+  ++gAllocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace posturelab;
+
+namespace {
+
+struct Fixture {
+  Fixture() : scene(Scene::paperDefaults()), model(*scene.armModel()), n(model.links()),
+              desired(n), q(n), qd(n), tauFf(n), tau(n) {
+    trajectoryTime = 3.1;
+    kp = Eigen::VectorXd::LinSpaced(n, 1.0, 5.0);
+    kv = Eigen::VectorXd::LinSpaced(n, 0.01, 0.05);
+    const DesiredTrajectory trajectory = makeDesiredTrajectory(scene);
+    trajectory.evaluate(trajectoryTime, desired);
+    q = desired.q + Eigen::VectorXd::LinSpaced(n, -0.01, 0.02);
+    qd = desired.qd + Eigen::VectorXd::LinSpaced(n, 0.03, -0.01);
+    tauFf = Eigen::VectorXd::LinSpaced(n, 0.002, -0.003);
+  }
+  Scene scene;
+  ArmModel model;
+  int n;
+  double trajectoryTime;
+  DesiredState desired;
+  Eigen::VectorXd q, qd, tauFf, tau, kp, kv;
+};
+
+constexpr double kLawTolerance = 1e-14;
+
+}  // namespace
+
+class TestController : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void pdFeedforwardAndOpenLoop() {
+    Fixture f;
+    const Eigen::VectorXd pd = (f.kv.array() * (f.desired.qd - f.qd).array() +
+                                f.kp.array() * (f.desired.q - f.q).array()).matrix();
+    Controller pdLaw(f.model, ControllerType::Pd, f.kp, f.kv);
+    pdLaw.torque(f.desired, f.tauFf, f.q, f.qd, f.tau);
+    QVERIFY((f.tau - pd).cwiseAbs().maxCoeff() < kLawTolerance);
+    Controller ffLaw(f.model, ControllerType::Feedforward, f.kp, f.kv);
+    ffLaw.torque(f.desired, f.tauFf, f.q, f.qd, f.tau);
+    QVERIFY((f.tau - (f.tauFf + pd)).cwiseAbs().maxCoeff() < kLawTolerance);
+    Controller openLaw(f.model, ControllerType::OpenLoop, f.kp, f.kv);
+    openLaw.torque(f.desired, f.tauFf, f.q, f.qd, f.tau);
+    QCOMPARE(f.tau, f.tauFf);
+    QVERIFY(ffLaw.usesFeedforward() && openLaw.usesFeedforward() && !pdLaw.usesFeedforward());
+  }
+
+  void computedTorqueIsMassMatrixTimesCommandPlusBias() {
+    Fixture f;
+    DynamicsWorkspace ws(f.model);
+    Eigen::MatrixXd M(f.n, f.n);
+    Eigen::VectorXd h(f.n);
+    massMatrix(f.model, ws, f.q, M);
+    biasForces(f.model, ws, f.q, f.qd, h);
+    const Eigen::VectorXd a = (f.desired.qdd.array() + f.kv.array() * (f.desired.qd - f.qd).array() +
+                               f.kp.array() * (f.desired.q - f.q).array()).matrix();
+    const Eigen::VectorXd expected = M * a + h;
+    Controller law(f.model, ControllerType::ComputedTorque, f.kp, f.kv);
+    law.torque(f.desired, f.tauFf, f.q, f.qd, f.tau);
+    QVERIFY((f.tau - expected).cwiseAbs().maxCoeff() < 1e-12 * (1e-3 + expected.cwiseAbs().maxCoeff()));
+  }
+
+  void stepAllocatesNothing() {
+    Fixture f;
+    const DesiredTrajectory trajectory = makeDesiredTrajectory(f.scene);
+    FeedforwardTorque feedforward(f.model, trajectory);
+    RigidPlant euler(f.model, IntegratorType::Euler, 1);
+    RigidPlant rk4(f.model, IntegratorType::Rk4, 3);
+    euler.reset(f.q, f.qd);
+    rk4.reset(f.q, f.qd);
+    for (ControllerType type : {ControllerType::Feedforward, ControllerType::Pd,
+                                ControllerType::OpenLoop, ControllerType::ComputedTorque}) {
+      Controller law(f.model, type, f.kp, f.kv);
+      const long before = gAllocations.load();
+      for (int k = 0; k < 10; ++k) {
+        trajectory.evaluate(k * 0.005, f.desired);
+        feedforward.torque(f.desired, f.tauFf);
+        law.torque(f.desired, f.tauFf, euler.q(), euler.qd(), f.tau);
+        euler.step(f.tau, 0.005);
+        rk4.step(f.tau, 0.005);
+      }
+      QCOMPARE(gAllocations.load() - before, 0L);
+    }
+  }
+};
+
+QTEST_APPLESS_MAIN(TestController)
+#include "test_controller.moc"

@@ -1,0 +1,177 @@
+// The posture-space planner: collision-free splines around the example scenes' obstacles,
+// tip goals through the arm's redundancy, refusals, and seeded reproducibility.
+#include <QtTest>
+
+#include <atomic>
+#include <string>
+
+#include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/kinematics/posture_jacobian.hpp"
+#include "engine/control/posture_path.hpp"
+#include "engine/planning/posture_planner.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/io/scene_json.hpp"
+#include "engine/world/world.hpp"
+
+using namespace posturelab;
+
+namespace {
+
+/// Samples checked along a planned spline: far denser than the planner's own check step.
+constexpr int kDenseSamples = 20000;
+/// The discrete tip of a tip-goal plan lands on the target to this fraction of the arm length.
+constexpr double kTipTolerance = 1e-9;
+
+Scene loadScene(const char* file) {
+  const auto scene = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/" + file);
+  if (!scene) qFatal("%s", scene.error().c_str());
+  return *scene;
+}
+
+/// Number of densely sampled postures of the planned path that touch an obstacle or themselves.
+int collisionsAlong(const Scene& scene, const PlanResult& plan) {
+  const auto world = World::fromScene(scene);
+  if (!world) qFatal("%s", world.error().c_str());
+  const PostureJacobian map(scene.linkLengths());
+  WorldWorkspace ws(*world);
+  const PosturePath path(plan.waypoints, plan.interpolation);
+  int collisions = 0;
+  for (int s = 0; s < kDenseSamples; ++s) {
+    const WorldSummary summary = world->summarize(map, path.eta(s / double(kDenseSamples - 1)), ws);
+    if (summary.obstacleHit || summary.selfContact) ++collisions;
+  }
+  return collisions;
+}
+
+Eigen::Vector2d tipOf(const Scene& scene, const Posture& lambda) {
+  const PostureJacobian map(scene.linkLengths());
+  return tipPosition(scene.linkLengths(), map.jointAngles(lambda), scene.arm.base);
+}
+
+/// The paper scene with a disc on the straight posture-space route from its start to its goal,
+/// so that a plan needs the search (the direct segment is blocked).
+Scene blockedPaperScene() {
+  Scene scene = loadScene("paper.json");
+  const Posture goal = scene.path.waypoints.back();
+  const PostureJacobian map(scene.linkLengths());
+  Eigen::Matrix2Xd joints;
+  jointPositions(scene.linkLengths(), map.jointAngles(0.5 * goal), scene.arm.base, joints);
+  Obstacle blocker;
+  blocker.shape = CircleObstacle{joints.col(joints.cols() - 1), 0.04};
+  blocker.name = "blocker";
+  scene.obstacles.push_back(blocker);
+  return scene;
+}
+
+}  // namespace
+
+class TestPosturePlanner : public QObject {
+  Q_OBJECT
+ private slots:
+  void plansEveryExampleSceneToItsLastWaypoint_data() {
+    QTest::addColumn<QString>("file");
+    for (const char* file : {"paper.json", "tight-passage.json", "snake-30.json", "gravity-computed-torque.json"})
+      QTest::newRow(file) << file;
+  }
+  void plansEveryExampleSceneToItsLastWaypoint() {
+    QFETCH(QString, file);
+    const Scene scene = loadScene(file.toUtf8().constData());
+    PlanRequest request;
+    request.start = scene.path.waypoints.front();
+    request.goal = scene.path.waypoints.back();
+    request.seed = 7;
+    const auto plan = planPosturePath(scene, request);
+    QVERIFY2(plan.ok(), plan.error().c_str());
+    QVERIFY(plan->waypoints.size() >= 2);
+    QCOMPARE(plan->waypoints.front(), request.start);
+    QVERIFY((plan->waypoints.back() - scene.path.waypoints.back()).norm() < 1e-12);
+    QCOMPARE(collisionsAlong(scene, *plan), 0);
+    qInfo("%s: %zu waypoints, %d search states, %d refinements, min clearance %.4g m, %.3g ms",
+          qPrintable(file), plan->waypoints.size(), plan->searchStates, plan->refinements,
+          plan->minClearance, 1e3 * plan->planSeconds);
+  }
+
+  void aroundAnObstacleAcrossTheDirectRoute() {
+    const Scene scene = blockedPaperScene();
+    PlanRequest request;
+    request.start = scene.path.waypoints.front();
+    request.goal = scene.path.waypoints.back();
+    const auto plan = planPosturePath(scene, request);
+    QVERIFY2(plan.ok(), plan.error().c_str());
+    QVERIFY(plan->searchStates > 2);
+    QCOMPARE(collisionsAlong(scene, *plan), 0);
+  }
+
+  void tipGoalUsesTheRedundancy() {
+    const Scene scene = loadScene("paper.json");
+    const Eigen::Vector2d target = tipOf(scene, scene.path.waypoints.back());
+    PlanRequest request;
+    request.start = scene.path.waypoints.front();
+    request.goal = target;
+    request.seed = 3;
+    const auto plan = planPosturePath(scene, request);
+    QVERIFY2(plan.ok(), plan.error().c_str());
+    QVERIFY(plan->validGoalPostures > 10);
+    const double ell = scene.linkLengths().sum();
+    QVERIFY((tipOf(scene, plan->waypoints.back()) - target).norm() < kTipTolerance * ell);
+    QCOMPARE(collisionsAlong(scene, *plan), 0);
+  }
+
+  void goalInsideAnObstacleIsRefused() {
+    const Scene scene = loadScene("paper.json");
+    PlanRequest request;
+    request.start = scene.path.waypoints.front();
+    const auto* box = std::get_if<BoxObstacle>(&scene.obstacles[1].shape);
+    QVERIFY(box != nullptr);
+    request.goal = Eigen::Vector2d(box->center);
+    const auto plan = planPosturePath(scene, request);
+    QVERIFY(!plan.ok());
+    QVERIFY2(plan.error().find("inside obstacle 2") != std::string::npos, plan.error().c_str());
+  }
+
+  void collidingGoalPostureAndUnreachableTipAreRefused() {
+    const Scene scene = loadScene("paper.json");
+    const PostureJacobian map(scene.linkLengths());
+    PlanRequest request;
+    request.start = scene.path.waypoints.front();
+    // Swing the straight arm onto the wall (box 2, centred at x ≈ 0.53 m below the x axis).
+    request.goal = Posture(0.0, 0.0, -0.36);
+    auto plan = planPosturePath(scene, request);
+    QVERIFY(!plan.ok());
+    QVERIFY2(plan.error().find("goal posture") != std::string::npos, plan.error().c_str());
+    request.goal = Eigen::Vector2d(5.0, 0.0);
+    plan = planPosturePath(scene, request);
+    QVERIFY(!plan.ok());
+    QVERIFY2(plan.error().find("goal tip") != std::string::npos, plan.error().c_str());
+  }
+
+  void seededPlansAreReproducible() {
+    Scene scene = loadScene("tight-passage.json");
+    PlanRequest request;
+    request.start = scene.path.waypoints.front();
+    request.goal = scene.path.waypoints.back();
+    request.seed = 42;
+    const auto first = planPosturePath(scene, request);
+    const auto second = planPosturePath(scene, request);
+    QVERIFY2(first.ok(), first.error().c_str());
+    QVERIFY2(second.ok(), second.error().c_str());
+    QCOMPARE(first->waypoints.size(), second->waypoints.size());
+    for (std::size_t k = 0; k < first->waypoints.size(); ++k)
+      QCOMPARE(first->waypoints[k], second->waypoints[k]);
+  }
+
+  void cancellationStops() {
+    const Scene scene = blockedPaperScene();
+    std::atomic<bool> cancel{true};
+    PlanRequest request;
+    request.start = scene.path.waypoints.front();
+    request.goal = scene.path.waypoints.back();
+    request.cancel = &cancel;
+    const auto plan = planPosturePath(scene, request);
+    QVERIFY(!plan.ok());
+    QVERIFY2(plan.error().find("cancelled") != std::string::npos, plan.error().c_str());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPosturePlanner)
+#include "test_posture_planner.moc"

@@ -1,0 +1,241 @@
+// Saving from the workbench when the write fails: a full disk (RLIMIT_FSIZE with SIGXFSZ
+// ignored), a read-only folder (only when not root: root writes there anyway) and a target
+// whose parent is a regular file (fails for root too). Each time the old file keeps its bytes,
+// no temporary file is left beside it, the document stays modified under its old name, and
+// the message box "saveErrorBox" and the status bar name the file.
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <memory>
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include "app/gui/command_line.hpp"
+#include "app/gui/main_window.hpp"
+#include "app/gui/scene_commands.hpp"
+#include "engine/io/scene_json.hpp"
+
+using namespace posturelab;
+using namespace posturelab::gui;
+
+namespace {
+
+/// How long to wait for a simulation or a map before failing a test [ms] (not a timing limit:
+/// it only turns a hang into a failure).
+constexpr int kIdleWait = 30000;
+/// The largest file the process may write while the disk is "full" [bytes]: far less than any
+/// scene file, so the write of the new scene stops part-way.
+constexpr rlim_t kFullDiskBytes = 16;
+
+/// Lowers the soft limit on the size of files this process writes (RLIMIT_FSIZE) and ignores
+/// SIGXFSZ, so that a write past the limit fails with EFBIG instead of killing the test, as on
+/// a full disk; restores both when it goes out of scope.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    previousHandler_ = std::signal(SIGXFSZ, SIG_IGN);
+    installed_ = getrlimit(RLIMIT_FSIZE, &previous_) == 0;
+    rlimit lowered = previous_;
+    lowered.rlim_cur = bytes;
+    installed_ = installed_ && setrlimit(RLIMIT_FSIZE, &lowered) == 0;
+  }
+  ~FileSizeLimit() {
+    if (installed_) setrlimit(RLIMIT_FSIZE, &previous_);
+    std::signal(SIGXFSZ, previousHandler_);
+  }
+  FileSizeLimit(const FileSizeLimit&) = delete;
+  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
+  /// True when the limit is in force.
+  bool installed() const { return installed_; }
+
+ private:
+  rlimit previous_{};
+  bool installed_ = false;
+  void (*previousHandler_)(int) = SIG_DFL;
+};
+
+QByteArray readBytes(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+bool writeBytes(const QString& path, const QByteArray& bytes) {
+  QFile file(path);
+  return file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size();
+}
+
+/// Every entry of `folder` but . and .., hidden ones included (QSaveFile's temporary files).
+QStringList entriesOf(const QString& folder) {
+  return QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::System | QDir::NoDotAndDotDot,
+                                QDir::Name);
+}
+
+}  // namespace
+
+class TestGuiSaveFailure : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void initTestCase();
+  void init();
+  void cleanup();
+
+  void fullDiskKeepsOldFile();
+  void readOnlyFolderKeepsOldFile();
+  void parentIsRegularFile();
+
+ private:
+  bool waitIdle() { return window_->waitUntilIdle(kIdleWait); }
+  /// Saves the current scene to `path` (which must succeed), then edits the scene once.
+  void saveThenEdit(const QString& path);
+  /// One edit through the undo stack (adds a circle), so the document is modified.
+  void edit();
+  /// The failed save of `path` was reported: the box and the status bar name the file, the
+  /// document is still modified and still belongs to `documentPath`.
+  void checkReported(const QString& path, const QString& documentPath);
+
+  QTemporaryDir settingsDir_;
+  std::unique_ptr<QTemporaryDir> files_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+void TestGuiSaveFailure::initTestCase() {
+  // Never touch the user's settings: test-mode paths, and QSettings in a temporary folder.
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName("PostureLabTests");
+  QCoreApplication::setApplicationName("test_gui_save_failure");
+  QVERIFY(settingsDir_.isValid());
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+}
+
+void TestGuiSaveFailure::init() {
+  files_ = std::make_unique<QTemporaryDir>();
+  QVERIFY(files_->isValid());
+  window_ = std::make_unique<MainWindow>();
+  const auto scene = loadStartupScene(QString());
+  QVERIFY2(scene.ok(), scene.error().c_str());
+  window_->setScene(*scene, QString());
+  window_->resize(1200, 800);
+  window_->show();
+  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  QVERIFY(waitIdle());
+}
+
+void TestGuiSaveFailure::cleanup() {
+  window_.reset();
+  files_.reset();
+}
+
+void TestGuiSaveFailure::edit() {
+  const int count = static_cast<int>(window_->document()->scene().obstacles.size());
+  Obstacle circle{CircleObstacle{Eigen::Vector2d(-0.4, 0.5), 0.03}, "added by the test"};
+  window_->document()->undoStack()->push(
+      new AddObstacleCommand(window_->document(), count, circle, "Add circle"));
+  QVERIFY(waitIdle());
+  QVERIFY(window_->document()->isModified());
+  QVERIFY(window_->isWindowModified());
+}
+
+void TestGuiSaveFailure::saveThenEdit(const QString& path) {
+  QVERIFY(window_->saveFileAs(path));
+  QVERIFY(!window_->document()->isModified());
+  edit();
+}
+
+void TestGuiSaveFailure::checkReported(const QString& path, const QString& documentPath) {
+  const QString name = QFileInfo(path).fileName();
+  auto* box = window_->findChild<QMessageBox*>("saveErrorBox");
+  QVERIFY(box != nullptr);
+  QVERIFY(box->isVisible());
+  QVERIFY2(box->text().contains(name), qPrintable(box->text()));
+  const QString status = window_->statusBar()->currentMessage();
+  QVERIFY2(status.contains(name), qPrintable(status));
+  QVERIFY(window_->document()->isModified());
+  QVERIFY(window_->isWindowModified());
+  QCOMPARE(window_->document()->filePath(), documentPath);
+}
+
+void TestGuiSaveFailure::fullDiskKeepsOldFile() {
+  const QString folder = files_->filePath("full");
+  QVERIFY(QDir().mkpath(folder));
+  const QString path = QDir(folder).filePath("scene.plab.json");
+  saveThenEdit(path);
+  if (QTest::currentTestFailed()) return;
+  const QByteArray before = readBytes(path);
+  QVERIFY(!before.isEmpty());
+  const std::string edited = sceneToJson(window_->document()->scene());
+  QVERIFY(edited.size() > kFullDiskBytes);
+  QVERIFY(QByteArray::fromStdString(edited) != before);
+
+  bool saved = true;
+  {
+    const FileSizeLimit fullDisk(kFullDiskBytes);
+    QVERIFY(fullDisk.installed());
+    saved = window_->saveFileAs(path);
+  }
+  // Qt 6.4's QSaveFile::commit() ignores a failed flush of its write buffer and would rename
+  // the truncated temporary over the old file (a 1500-byte write under a 16-byte limit); the
+  // save goes through widgets::commitSaveFile, which flushes first and keeps the old file.
+  QVERIFY(!saved);
+  QCOMPARE(readBytes(path), before);
+  QCOMPARE(entriesOf(folder), QStringList{"scene.plab.json"});
+  checkReported(path, QFileInfo(path).absoluteFilePath());
+  if (QTest::currentTestFailed()) return;
+
+  // With room on the disk again the same save goes through.
+  QVERIFY(window_->saveFileAs(path));
+  QCOMPARE(readBytes(path), QByteArray::fromStdString(edited));
+  QVERIFY(!window_->document()->isModified());
+}
+
+void TestGuiSaveFailure::readOnlyFolderKeepsOldFile() {
+  if (geteuid() == 0) QSKIP("root writes into a read-only folder; see parentIsRegularFile");
+  const QString folder = files_->filePath("locked");
+  QVERIFY(QDir().mkpath(folder));
+  const QString path = QDir(folder).filePath("scene.plab.json");
+  saveThenEdit(path);
+  if (QTest::currentTestFailed()) return;
+  const QByteArray before = readBytes(path);
+  QVERIFY(!before.isEmpty());
+
+  const QFileDevice::Permissions writable = QFile::permissions(folder);
+  QVERIFY(QFile::setPermissions(folder, QFileDevice::ReadOwner | QFileDevice::ExeOwner));
+  const bool saved = window_->saveFileAs(path);
+  const QStringList entries = entriesOf(folder);
+  QVERIFY(QFile::setPermissions(folder, writable));
+  QVERIFY(!saved);
+  QCOMPARE(readBytes(path), before);
+  QCOMPARE(entries, QStringList{"scene.plab.json"});
+  checkReported(path, QFileInfo(path).absoluteFilePath());
+}
+
+void TestGuiSaveFailure::parentIsRegularFile() {
+  // "plain" is a file, so "plain/scene.plab.json" cannot be created by anyone, root included.
+  const QString plain = files_->filePath("plain");
+  const QByteArray plainBytes = "not a folder\n";
+  QVERIFY(writeBytes(plain, plainBytes));
+  edit();
+  if (QTest::currentTestFailed()) return;
+  const QString path = plain + "/scene.plab.json";
+
+  QVERIFY(!window_->saveFileAs(path));
+  QCOMPARE(readBytes(plain), plainBytes);
+  QCOMPARE(entriesOf(files_->path()), QStringList{"plain"});
+  checkReported(path, QString());
+}
+
+QTEST_MAIN(TestGuiSaveFailure)
+#include "test_gui_save_failure.moc"
