@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # posturelab-cli: the headless front (kinematics, runs, validation, planning). Qt only for
 # `run --plots`, which draws the workbench's plot widgets on the offscreen platform.
 file(GLOB POSTURELAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

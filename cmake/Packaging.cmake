@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install rules and the Debian package (CPack). Included at the end of the top-level
 # CMakeLists.txt, after the targets are defined. `cpack -G DEB` in the build tree writes
 # posturelab_<version>_<arch>.deb; tests/packaging/test_deb_package.sh checks what it holds.

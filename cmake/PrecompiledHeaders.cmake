@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Precompiled headers (target_precompile_headers) for the build's most repeated parsing: Qt's
 # module headers (<QtTest> pulls all of QtCore; <qcustomplot.h> pulls the QtPrintSupport and
 # QtWidgets umbrellas), Eigen and the standard library. Measured on the test executables of

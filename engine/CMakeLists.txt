@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The engine: kinematics, dynamics, scenes, simulation, the Box2D world. No Qt, ever.
 file(GLOB_RECURSE POSTURELAB_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(posturelab_engine STATIC ${POSTURELAB_ENGINE_SOURCES})

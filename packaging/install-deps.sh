@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs every build and test dependency of PostureLab from Debian 12's archive.
 # Idempotent: when everything is present it prints nothing and exits 0.
 # Runs as root; uses sudo only when not root.

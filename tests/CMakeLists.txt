@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every tests/test_*.cpp is one QTest executable registered with CTest, run headless.
 find_package(mujoco REQUIRED)
 find_package(benchmark REQUIRED)

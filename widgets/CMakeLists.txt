@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Qt Widgets and QCustomPlot views: they show engine data and emit intents, never own the scene.
 file(GLOB POSTURELAB_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(posturelab_widgets STATIC ${POSTURELAB_WIDGETS_SOURCES})

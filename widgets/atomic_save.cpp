@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/atomic_save.hpp"
 
 #include <QDir>

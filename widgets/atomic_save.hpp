@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Finishing a QSaveFile so that a failed write never replaces the old file. Qt 6.4's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Tracking errors against time, like the paper's Fig. 7: the posture error ‖η(z_d) − Jλ⁺q‖

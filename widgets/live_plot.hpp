@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Building blocks the time plots share: a graph shown up to the playback time (updated by the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Writing a QCustomPlot to PNG, PDF or SVG at a chosen size and resolution, atomically.

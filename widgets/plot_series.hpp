@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Plain data the plots take: sampled series over one time axis. The app fills them from a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The posture space λ = (a1, a2, α0) as three linked 2-D projections (paper Fig. 3a / 4):

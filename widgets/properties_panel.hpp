@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The scene's settings as a form: controller, gains, timing, stepping, arm, and the selected

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// What the torque and error plots show of simulation runs, in one place, so the workbench's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Joint torques against time, like the paper's Fig. 6: the nominal torques τ_ff (dashed)

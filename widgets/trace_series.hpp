@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Turns a simulation trace (engine/sim/trace.hpp) into what the views and plots take: per-joint

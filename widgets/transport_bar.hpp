@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Playback controls: play/pause, step, reset, a scrubbing timeline, speed and "t / T".

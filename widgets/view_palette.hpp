@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Colours shared by every PostureLab view, so the arm, ghosts and obstacles look alike

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Paints the workspace (grid, reach circle, obstacles, tip trails, serpenoid curve, arms, base,

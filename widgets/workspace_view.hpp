@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The workspace: the arm, its desired ghost, the serpenoid curve, tip trails and obstacles

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// A small, strict reader of `--name value…` command-line arguments for posturelab-cli.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// posturelab-cli: the headless front. Each subcommand lives in its own command_*.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab-cli plan: a collision-free posture path into a scene's waypoints.
 #include <ostream>
 

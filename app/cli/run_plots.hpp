@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// `posturelab-cli run … --plots png,pdf,svg`: the torque and error figures of the runs, drawn

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// A run as a numbered PNG frame sequence (frame-0001.png, …) and optionally a GIF made by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Tells, before QApplication exists, whether Qt will find a display, so that a machine

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The dialogs of File ▸ Export for the workspace: image, trace CSV and animation. Each takes

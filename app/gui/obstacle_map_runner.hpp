@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Recomputes the posture-space obstacle map of one α0 slice (engine/planning/obstacle_map.hpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/path_planning_controller.hpp"
 
 #include <QAction>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// "Plan path" in the workbench: plans a collision-free posture path (engine/planning/posture_planner.hpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The playback clock: plays a finished trace back at real time × speed. A QTimer ticks at

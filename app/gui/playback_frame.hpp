@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The workspace frame (widgets/workspace_painter.hpp) of a run at playback time t, as the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The "Export plots" dialog: which plots (torques, errors), which formats (PNG, PDF, SVG),

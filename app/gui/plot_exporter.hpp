@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// File ▸ Export ▸ Plots…: writes the torque and error figures of the run on display to PNG,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/replace_path_command.hpp"
 
 #include "app/gui/scene_document.hpp"

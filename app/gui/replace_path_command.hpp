@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// One undoable edit that replaces the whole posture path (waypoints and interpolation) —

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The workbench's Qt resources (icons, the built-in paper scene) live in a static library,

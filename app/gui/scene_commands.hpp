@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// One QUndoCommand per user action on the scene. Commands hold the values before and after

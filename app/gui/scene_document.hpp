@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The open scene of the workbench: the Scene itself, the file it came from, whether it has

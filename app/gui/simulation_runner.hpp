@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Re-simulates the scene whenever it changes, off the GUI thread. Requests are debounced by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The toolbar's icons, drawn at run time in the views' palette (no image files to keep in step

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The trace of a run as CSV (engine/io/trace_csv.hpp: DESIGN.md section 4's columns, 17

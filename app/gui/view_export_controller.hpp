@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// File ▸ Export for the workspace: "Workspace image…" (PNG / SVG), "Trace as CSV…" and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The control laws compared in the paper (section 4.2, Fig. 7) plus computed torque:

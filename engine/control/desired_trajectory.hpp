@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The desired joint trajectory of a posture path driven by a time scaling, paper (11):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The posture path η(z) ∈ ℝ³, z ∈ [0, 1], through the scene's waypoints (paper section 5:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The time scaling z(t): how fast the path parameter goes from 0 to 1 over the duration T

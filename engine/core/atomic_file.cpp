@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/core/atomic_file.hpp"
 
 #include <cerrno>

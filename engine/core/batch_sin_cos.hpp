@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Sines and cosines of many angles at once, for the joint transforms of the dynamics.

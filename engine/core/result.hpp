@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Result<T>: a value or a human-readable reason why there is none (C++20 has no std::expected).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Joint-space bias forces of the planar arm: everything in τ that does not depend on q̈.

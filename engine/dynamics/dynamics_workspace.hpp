@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Preallocated buffers for the planar rigid-body algorithms (RNEA, ABA, CRBA, energy).

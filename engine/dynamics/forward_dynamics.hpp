@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Forward dynamics of the planar arm by the articulated-body algorithm, O(n); M is never formed.

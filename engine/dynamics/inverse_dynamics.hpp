@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Inverse dynamics of the planar arm by the recursive Newton–Euler algorithm, O(n).

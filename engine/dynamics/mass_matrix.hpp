@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Joint-space inertia matrix of the planar arm by the composite-rigid-body algorithm, O(n²).

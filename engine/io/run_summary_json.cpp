@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/io/run_summary_json.hpp"
 
 #include <nlohmann/json.hpp>

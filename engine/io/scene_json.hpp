@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Reading and writing scene files (JSON, UTF-8, DESIGN.md section 4, format

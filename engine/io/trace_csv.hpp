@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The trace as CSV (DESIGN.md section 4): the header line of Trace::header(), then one line

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Forward kinematics of the planar serial arm: relative joint angles to joint positions.

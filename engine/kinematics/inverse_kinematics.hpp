@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Inverse kinematics of the serpenoid curve (paper, equation 5) and its redundancy,

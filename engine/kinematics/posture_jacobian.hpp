@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The discretization (6): a posture λ fixes the joint angles q = Jλ·λ of an n-link arm whose

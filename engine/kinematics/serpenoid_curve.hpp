@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The continuous serpenoid curve of length ℓ (paper, equations 1–4).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The immutable physical model of a planar serial arm: n rigid links joined by revolute

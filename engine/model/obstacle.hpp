@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Static obstacles of a scene, as the user defines them (scene file `obstacles`), in metres

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The scene: everything a user sets up for one experiment (arm, posture path, timing,

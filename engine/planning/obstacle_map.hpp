@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Obstacle maps of the posture space: which postures λ = (a1, a2, α0) put the arm into an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Collision-free posture paths: a sampling-based search in the posture space (a1, a2, α0)

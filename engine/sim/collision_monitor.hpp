@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The seam through which the simulation asks "does the arm touch an obstacle?" each step.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// One step of a second-order system q̈ = f(q, q̇) with the input (the joint torque) held

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// What the controller drives: a plant holds the arm's state (q, q̇) and advances it by one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The exact rigid-body plant: forward dynamics by the articulated-body algorithm of its own

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// One headless run of a scene under one controller: desired trajectory (11), feedforward

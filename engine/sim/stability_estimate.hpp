@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// A cheap prediction of whether a closed loop will blow up (DESIGN.md section 6): linearize

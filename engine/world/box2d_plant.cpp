@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/world/box2d_plant.hpp"
 
 #include <algorithm>

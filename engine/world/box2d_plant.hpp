@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The arm as Box2D bodies: one dynamic body per link, revolute joints at the base (to a static

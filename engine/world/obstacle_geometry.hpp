@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Obstacles as convex pieces: what the Box2D world and plant turn into shapes. A circle is

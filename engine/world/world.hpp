@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The collision world: the scene's static obstacles and the arm's links as shapes, and the

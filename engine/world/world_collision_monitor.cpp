@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/world/world_collision_monitor.hpp"
 
 #include "engine/model/scene.hpp"

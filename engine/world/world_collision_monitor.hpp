@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The simulation's CollisionMonitor seam answered by the Box2D World: each trace row the

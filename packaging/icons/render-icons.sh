@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Renders the application icon resources/icons/posturelab.svg into the PNG sizes of the
 # hicolor theme (packaging/icons/NxN.png, committed). Re-run it whenever the SVG changes.
 # Needs rsvg-convert (librsvg2-bin) to draw the SVG at each size, since ImageMagick's SVG

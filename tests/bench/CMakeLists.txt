@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # posturelab-bench: Google Benchmark cases, with MuJoCo's figures in the same run.
 file(GLOB POSTURELAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(posturelab-bench ${POSTURELAB_BENCH_SOURCES})

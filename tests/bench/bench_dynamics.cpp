@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Dynamics benchmarks: RNEA, ABA, one complete control step, and MuJoCo's mj_step on the
 // same chain, with the speed-up over MuJoCo measured in the same run.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Kinematics costs: closed-form IK (5), q = Jλ·λ (6), joint positions, tip-exact IK.
 #include <benchmark/benchmark.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Planning time of the posture planner on the example scenes (target: ≤ 50 ms median for the
 // paper scene). Each case plans from the scene's first waypoint; the median over repetitions
 // is what Google Benchmark's *_median row reports.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper scene end to end (1600 control steps, rigid plant): DESIGN.md section 5 asks for
 // ≤ 1 ms for feedforward. The wall time reported is simulate() as a whole; the counter
 // "loop_ms" is the step loop alone (SimulationRun::simSeconds).

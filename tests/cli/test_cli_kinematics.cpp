@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab-cli ik / fk run as real processes: JSON, agreement with the engine, exit codes.
 #include <QtTest>
 

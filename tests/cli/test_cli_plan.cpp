@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab-cli plan, run as a user runs it: a planned scene file that validates, the same
 // waypoints for the same seed in two processes, and one-line refusals.
 #include <QtTest>

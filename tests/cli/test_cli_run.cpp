@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab-cli run, the real binary: files, CSV header, rows, summary.json keys, exit codes.
 #include <QtTest/QtTest>
 

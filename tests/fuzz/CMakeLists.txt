@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzzing the scene loader (included from the end of tests/CMakeLists.txt).
 # The main build uses GCC; libFuzzer needs Clang, so the fuzz targets are a separate CMake
 # project (tests/fuzz/clang) built with clang++ as an ExternalProject inside this build tree.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /// @file
 /// libFuzzer target for the scene loader: posturelab::parseScene on arbitrary bytes.
 /// Besides "no crash, no sanitizer report", every accepted scene must survive the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs one libFuzzer target the way CI does:
 #   run_fuzzer.sh FUZZER WORKDIR SECONDS RUNS DICT REGRESSIONS SEED_DIR...
 # 1. replays every file in REGRESSIONS (inputs that once crashed; each must now pass),

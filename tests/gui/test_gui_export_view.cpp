@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // File ▸ Export for the workspace, on the real main window: workspace PNG / SVG (painted by the
 // widget's own painter, compared with WorkspaceView::grab()), trace CSV (byte-identical to the
 // engine's traceToCsv and to posturelab-cli run --out), animation frames and GIF (worker

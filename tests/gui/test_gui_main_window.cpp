@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The workbench driven like a user: real mouse and key events on the main window's views,
 // undo with Ctrl+Z, playback with Space, failed loads, save/open round trips, the screenshot.
 // Frame rates are measured and printed (qInfo), never asserted.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // "Plan path" in the workbench, driven like a user: the menu action and Ctrl+Shift+P then a
 // click on a tip target in the workspace; the result is one undoable edit whose spline is
 // collision-free; Ctrl+Z puts the old path back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Plot export: the renderer's formats, sizes and resolutions; `posturelab-cli run --plots`; the
 // File ▸ Export ▸ Plots dialog driven with real events; GUI and CLI figures pixel-identical;
 // failing writes; legends beside the data, never over it.

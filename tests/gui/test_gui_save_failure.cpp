@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Saving from the workbench when the write fails: a full disk (RLIMIT_FSIZE with SIGXFSZ
 // ignored), a read-only folder (only when not root: root writes there anyway) and a target
 // whose parent is a regular file (fails for root too). Each time the old file keeps its bytes,

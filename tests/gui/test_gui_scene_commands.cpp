@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The scene document and its undo commands without any view: every command undoes to the
 // scene it started from (compared with operator== of the engine's Scene), drags merge into one
 // step, property edits are validated by the scene parser, and the modified flag follows the

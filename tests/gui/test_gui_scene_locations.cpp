@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where the workbench looks for its scenes (app/gui/scene_locations.hpp): the order of the
 // candidates, $POSTURELAB_SCENES_DIR first when it is a folder, the source tree's scenes/
 // next in a build tree, the embedded copy of paper.json last; the startup scene is read from

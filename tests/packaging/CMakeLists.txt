@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Debian package: built with CPack from this build tree, unpacked and checked.
 # Needs the build to be complete (cpack installs the built binaries); CI runs ctest after it.
 add_test(NAME packaging_deb

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the Debian package from a complete build tree, unpacks it and checks what it holds:
 #   test_deb_package.sh BUILD_DIR SOURCE_DIR VERSION
 # Files (binaries, scenes, desktop entry, metainfo, icons), the control fields (Depends from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Test helper for the dynamics tests: random non-uniform arms and random states. Header-only.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Test and benchmark helper: the MuJoCo model equivalent to an ArmModel. Header-only.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TorquePlot and ErrorPlot: live fill up to the playback time, joint selector, compare, log scale.
 #include <QCheckBox>
 #include <QComboBox>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // PostureSpaceView: dragging a waypoint marker, double-click insert and Delete emit intents.
 #include <QApplication>
 #include <QMouseEvent>

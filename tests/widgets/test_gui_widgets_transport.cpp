@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TransportBar: keys and the timeline emit requests; setters do not emit.
 #include <QAction>
 #include <QComboBox>

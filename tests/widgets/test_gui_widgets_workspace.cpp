@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // WorkspaceView: real mouse and key events produce the right intents in world metres.
 #include <QApplication>
 #include <QMouseEvent>

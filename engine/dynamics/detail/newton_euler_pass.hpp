@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// Internal: the recursive Newton–Euler pass shared by inverseDynamics and biasForces.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The four control laws against their formulas (computed torque against M·a + h from the mass
 // matrix and bias forces), and one whole control + plant step without heap allocation.
 #include <QtTest/QtTest>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // q̇_d and q̈_d of (11) against central finite differences of q_d(t) and q̇_d(t).
 #include <QtTest/QtTest>
 

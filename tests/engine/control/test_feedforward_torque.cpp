@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // τ_ff = μ(z)·z̈ + ν(z, ż) (13)(14): linear in z̈, ν quadratic in ż without gravity and friction,
 // μ = M(q_d)·Jλ·η′ against the mass matrix, and the off-line table equals on-line evaluation.
 #include <QtTest/QtTest>

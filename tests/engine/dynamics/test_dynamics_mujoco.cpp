@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Inverse and forward dynamics against MuJoCo (mj_inverse, mj_forward) on the same chain.
 #include <QtTest>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Energy: closed forms, ½ q̇ᵀ M q̇, conservation in free motion (RK4), and the power balance.
 #include <QtTest>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Forward dynamics (ABA): round trip with RNEA, dense reference solve, closed form, no allocation.
 // Eigen's heap guard, live in Release too: with EIGEN_RUNTIME_NO_MALLOC every Eigen heap
 // allocation first checks eigen_assert(is_malloc_allowed()); here a failed check is counted

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Inverse dynamics (RNEA) against closed forms for one and two links, and bias forces.
 #include <QtTest>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mass matrix (CRBA): columns from RNEA, symmetry, positive definiteness, two-link closed form.
 #include <QtTest>
 

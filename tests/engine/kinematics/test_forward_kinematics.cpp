@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Forward kinematics of the planar arm; the discrete tip against the serpenoid end point.
 #include <QtTest>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Inverse kinematics (paper eq. 5), its α0 interval, and the tip-exact refinement.
 #include <QtTest>
 

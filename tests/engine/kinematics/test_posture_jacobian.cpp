@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The posture map q = Jλ·λ (paper eq. 6, section 4.1) and its Moore–Penrose pseudo-inverse.
 #include <QtTest>
 

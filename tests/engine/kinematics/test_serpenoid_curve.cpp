@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The serpenoid curve (paper eqs 1–4) against quadrature and finite differences.
 #include <QtTest>
 

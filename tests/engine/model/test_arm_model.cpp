@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ArmModel: defaults, derived constants, and validation messages that name the link and field.
 #include <QtTest>
 

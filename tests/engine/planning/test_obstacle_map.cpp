@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Posture-space obstacle maps: cells agree with direct world queries, threads do not change the
 // result, cancellation stops early, and the clearance along a path.
 #include <atomic>

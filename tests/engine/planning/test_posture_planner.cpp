@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The posture-space planner: collision-free splines around the example scenes' obstacles,
 // tip goals through the arm's redundancy, refusals, and seeded reproducibility.
 #include <QtTest>

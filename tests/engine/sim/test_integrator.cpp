@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Orders of accuracy of the three integrators on a known ODE, and the rigid plant against the
 // closed-form small-angle pendulum and against energy conservation.
 #include <QtTest/QtTest>

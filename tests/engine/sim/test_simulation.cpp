@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's result (Fig. 7) on scenes/paper.json, every example scene, divergence reports,
 // determinism, cancellation and a plant that differs from the controller's model.
 #include <QtTest/QtTest>

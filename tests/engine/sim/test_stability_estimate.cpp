@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The stability estimate: its one-step matrices against hand-formed ones, and its prediction
 // against the simulation (ρ > 1 diverges, ρ < 1 does not).
 #include <QtTest/QtTest>

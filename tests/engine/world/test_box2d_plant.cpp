@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Box2D plant: contacts stop the arm, collisions are reported, the paper scene runs and
 // feedforward beats PD on it, runs are deterministic, joints hold together; and a fidelity
 // measurement against the exact rigid plant (printed with qInfo, only sanity asserted).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // World: overlap and clearance queries against closed forms; polygon splitting and refusal;
 // self-contact; allocation-free queries.
 #include <atomic>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The fuzz targets, built apart from the main (GCC) build with Clang's libFuzzer,
 # AddressSanitizer and UndefinedBehaviorSanitizer. tests/fuzz/CMakeLists.txt drives this
 # project as an ExternalProject with CMAKE_CXX_COMPILER set to clang++.
