@@ -54,18 +54,36 @@ find_package(box2d 2.4 REQUIRED)
 find_package(ompl 1.5 REQUIRED)
 find_package(Threads REQUIRED)
 
+include(cmake/PrecompiledHeaders.cmake)
+include(GNUInstallDirs)
+# The engine's headers install as <prefix>/include/posturelab/engine/<folder>/<file>.hpp.
+set(POSTURELAB_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/posturelab)
 add_subdirectory(engine)
-# The plot widgets are needed by the workbench and by `posturelab-cli run --plots`, which
-# renders the same figures offscreen; POSTURELAB_BUILD_GUI only decides about the workbench.
-set(CMAKE_AUTOMOC ON)
-set(CMAKE_AUTORCC ON)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg Test PrintSupport)
-find_package(QCustomPlotQt6 REQUIRED)
-add_subdirectory(widgets)
+# Qt: the workbench and the plot widgets need Widgets and QCustomPlot (also for
+# `posturelab-cli run --plots`, which renders the workbench's figures offscreen); the tests need
+# QtTest. POSTURELAB_BUILD_GUI=OFF builds the engine and a CLI without any Qt (its --plots
+# then says that it needs the GUI libraries).
+if(POSTURELAB_BUILD_GUI OR POSTURELAB_BUILD_TESTS)
+  set(CMAKE_AUTOMOC ON)
+  set(CMAKE_AUTORCC ON)
+endif()
+if(POSTURELAB_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport)
+  find_package(QCustomPlotQt6 REQUIRED)
+  add_subdirectory(widgets)
+endif()
+if(POSTURELAB_BUILD_TESTS)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+endif()
 add_subdirectory(app)
 
-include(cmake/PrecompiledHeaders.cmake)
-posturelab_precompile_headers(posturelab_engine ${POSTURELAB_PCH_STANDARD} ${POSTURELAB_PCH_EIGEN})
+posturelab_precompile_headers(posturelab_core ${POSTURELAB_PCH_STANDARD} ${POSTURELAB_PCH_EIGEN})
+get_property(_engine_libraries GLOBAL PROPERTY POSTURELAB_ENGINE_LIBRARIES)
+foreach(library IN LISTS _engine_libraries)
+  if(NOT library STREQUAL "posturelab_core")
+    posturelab_reuse_precompiled_headers(${library} posturelab_core)
+  endif()
+endforeach()
 posturelab_precompile_headers(posturelab_cli_lib ${POSTURELAB_PCH_STANDARD} ${POSTURELAB_PCH_EIGEN})
 if(POSTURELAB_BUILD_GUI)
   # qcustomplot.h includes the QtPrintSupport and QtWidgets umbrella headers.
@@ -79,4 +97,5 @@ if(POSTURELAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+include(cmake/EngineExport.cmake)
 include(cmake/Packaging.cmake)

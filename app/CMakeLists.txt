@@ -1,13 +1,25 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # posturelab-cli: the headless front (kinematics, runs, validation, planning). Qt only for
-# `run --plots`, which draws the workbench's plot widgets on the offscreen platform.
+# `run --plots`, which draws the workbench's plot widgets on the offscreen platform; without
+# the GUI libraries (POSTURELAB_BUILD_GUI=OFF) the CLI has no Qt and --plots says so.
 file(GLOB POSTURELAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/cli_main\\.cpp$")
+if(POSTURELAB_BUILD_GUI)
+  list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/run_plots_without_gui\\.cpp$")
+else()
+  list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/run_plots\\.cpp$")
+endif()
 add_library(posturelab_cli_lib STATIC ${POSTURELAB_CLI_SOURCES})
 target_include_directories(posturelab_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(posturelab_cli_lib PUBLIC posturelab_engine PRIVATE posturelab_widgets posturelab_warnings)
+target_link_libraries(posturelab_cli_lib PUBLIC posturelab_engine PRIVATE posturelab_warnings)
+if(POSTURELAB_BUILD_GUI)
+  target_link_libraries(posturelab_cli_lib PRIVATE posturelab_widgets)
+endif()
+# No QObject in the CLI: no moc step.
+set_target_properties(posturelab_cli_lib PROPERTIES AUTOMOC OFF)
 add_executable(posturelab-cli cli/cli_main.cpp)
 target_link_libraries(posturelab-cli PRIVATE posturelab_cli_lib posturelab_warnings)
+set_target_properties(posturelab-cli PROPERTIES AUTOMOC OFF)
 
 if(POSTURELAB_BUILD_GUI)
   # posturelab: the workbench. Everything but main() lives in a library the GUI tests link.

@@ -3,6 +3,9 @@
 # CMakeLists.txt, after the targets are defined. `cpack -G DEB` in the build tree writes
 # posturelab_<version>_<arch>.deb; tests/packaging/test_deb_package.sh checks what it holds.
 include(GNUInstallDirs)
+# What the application needs at run time is the Runtime component, the only one in the
+# package; the engine's headers, libraries and CMake package are Development (EngineExport.cmake).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
 
 # Reverse-DNS id of the application: the desktop entry, the AppStream metainfo and the icon
 # are all installed under this name.
@@ -33,6 +36,7 @@ foreach(size ${POSTURELAB_ICON_SIZES})
 endforeach()
 
 set(CPACK_GENERATOR DEB)
+set(CPACK_INSTALL_CMAKE_PROJECTS "${PROJECT_BINARY_DIR};${PROJECT_NAME};Runtime;/")
 set(CPACK_PACKAGE_NAME posturelab)
 set(CPACK_PACKAGE_VENDOR "PostureLab developers")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})

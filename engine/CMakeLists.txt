@@ -1,11 +1,46 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The engine: kinematics, dynamics, scenes, simulation, the Box2D world. No Qt, ever.
-file(GLOB_RECURSE POSTURELAB_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(posturelab_engine STATIC ${POSTURELAB_ENGINE_SOURCES})
-target_include_directories(posturelab_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(posturelab_engine
-  PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE box2d::box2d ${OMPL_LIBRARIES} posturelab_warnings)
-# OMPL (the posture planner) is private to the engine; its headers are system headers.
-target_include_directories(posturelab_engine SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-set_target_properties(posturelab_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+#
+# One small static library per folder (posturelab_<folder>, exported as posturelab::<folder>),
+# each linking the folders its headers and sources use:
+#
+#   core ← model ← dynamics ← control (+ kinematics) ← sim ← io
+#   core ← kinematics;  world (Box2D) ← sim, planning (OMPL)
+#
+# world/ implements the header-only interfaces sim/plant.hpp and sim/collision_monitor.hpp, so
+# it sees sim's headers (the include root is shared) without linking the sim library; sim links
+# world for the Box2D plant. Only world/ links Box2D and only planning/ links OMPL.
+# posturelab_engine (ALIAS posturelab::engine) is all of them; the fronts link that.
+
+# posturelab_engine_library(<folder> [PUBLIC <dep>...] [PRIVATE <dep>...]): the library of
+# engine/<folder>, every .cpp of the folder (and its subfolders, e.g. dynamics/detail/).
+function(posturelab_engine_library folder)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "PUBLIC;PRIVATE")
+  set(target posturelab_${folder})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  add_library(${target} STATIC ${sources})
+  add_library(posturelab::${folder} ALIAS ${target})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${POSTURELAB_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(${target} PUBLIC ${arg_PUBLIC}
+                        PRIVATE ${arg_PRIVATE} $<BUILD_INTERFACE:posturelab_warnings>)
+  # No fused multiply-add contraction: the same source gives the same numbers on every build
+  # (tests/engine/sim/test_golden_trace.cpp checks the paper run's trace bit for bit).
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+  # Eigen's heap guard (Eigen::internal::set_is_malloc_allowed) in the engine's own code, so that
+  # a test can forbid Eigen heap allocations over a stretch of engine calls (asserts on, i.e.
+  # without NDEBUG: tests/engine/control/test_controller.cpp). It is always allowed otherwise.
+  target_compile_definitions(${target} PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${folder})
+  set_property(GLOBAL APPEND PROPERTY POSTURELAB_ENGINE_LIBRARIES ${target})
+endfunction()
+
+foreach(folder core model kinematics dynamics control world sim planning io)
+  add_subdirectory(${folder})
+endforeach()
+
+add_library(posturelab_engine INTERFACE)
+add_library(posturelab::engine ALIAS posturelab_engine)
+get_property(_engine_libraries GLOBAL PROPERTY POSTURELAB_ENGINE_LIBRARIES)
+target_link_libraries(posturelab_engine INTERFACE ${_engine_libraries})
+set_target_properties(posturelab_engine PROPERTIES EXPORT_NAME engine)

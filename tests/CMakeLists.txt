@@ -1,23 +1,34 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Every tests/test_*.cpp is one QTest executable registered with CTest, run headless.
+# Every tests/**/test_*.cpp is one QTest executable registered with CTest, run headless.
+# A test links what it includes: the engine and QtTest always; posturelab_cli_lib when it
+# includes app/cli/…, the workbench library for app/gui/…; a test_gui_* the plot widgets;
+# MuJoCo for …mujoco… (support/mujoco_chain.hpp); it waits for posturelab-cli when it runs it
+# (POSTURELAB_CLI_PATH). Without the GUI (POSTURELAB_BUILD_GUI=OFF) the test_gui_* are left out.
 find_package(mujoco REQUIRED)
-find_package(benchmark REQUIRED)
+if(POSTURELAB_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 
 option(POSTURELAB_BUILD_PACKAGING_TESTS
        "Test the Debian package built from this tree (tests/packaging)" ON)
 
-# What every test executable is compiled and linked with; test_gui_* also link the GUI library.
+# What every test executable is compiled and linked with; test_gui_* also link the plot widgets
+# (Qt Widgets, QCustomPlot: the same Qt definitions for the GUI PCH and every GUI test).
 # The precompiled-header owners below get the same, so that their PCH fits every test.
 function(posturelab_test_usage target gui)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${target} PRIVATE posturelab_engine posturelab_cli_lib Qt6::Test
-                        mujoco::mujoco posturelab_warnings)
+  target_link_libraries(${target} PRIVATE posturelab_engine Qt6::Test Boost::headers
+                        posturelab_warnings)
   if(gui)
-    target_link_libraries(${target} PRIVATE posturelab_gui_lib)
+    target_link_libraries(${target} PRIVATE posturelab_widgets)
   endif()
   target_compile_definitions(${target} PRIVATE
     POSTURELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
     POSTURELAB_CLI_PATH="$<TARGET_FILE:posturelab-cli>")
+  # The tests' own code at -O1 in the release build: what they exercise (engine, widgets, app)
+  # stays -O3, and the optimizer's time on the test translation units (Eigen- and
+  # QTest-heavy, minutes each at -O3) was most of the release build.
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
 endfunction()
 
 # One PCH for the non-GUI tests and one for the GUI tests (QtTest itself differs with
@@ -25,9 +36,13 @@ endfunction()
 # for another test to be built.
 set(_test_pch ${POSTURELAB_PCH_STANDARD} ${POSTURELAB_PCH_EIGEN} <QtTest> <atomic> <random>)
 set(_gui_test_pch ${_test_pch} <QtWidgets> <qcustomplot.h>)
+set(_test_groups test)
+if(POSTURELAB_BUILD_GUI)
+  list(APPEND _test_groups gui_test)
+endif()
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/pch_owner.cpp
      CONTENT "// Owner of a precompiled header shared by the test executables.\n")
-foreach(group test gui_test)
+foreach(group IN LISTS _test_groups)
   add_library(posturelab_${group}_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/pch_owner.cpp)
   set_target_properties(posturelab_${group}_pch PROPERTIES AUTOMOC OFF)
   if(group STREQUAL "gui_test")
@@ -45,15 +60,38 @@ set(_slow_tests test_gui_main_window 200 test_gui_plan_path 30 test_cli_plan 20)
 file(GLOB_RECURSE POSTURELAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${POSTURELAB_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
+  set(gui OFF)
   if(name MATCHES "^test_gui_")
-    posturelab_test_usage(${name} ON)
+    set(gui ON)
+    if(NOT POSTURELAB_BUILD_GUI)
+      continue()
+    endif()
+  endif()
+  add_executable(${name} ${source})
+  # build/tests/<folder>/test_x, as the source tests/<folder>/test_x.cpp
+  file(RELATIVE_PATH _relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  get_filename_component(_folder ${_relative} DIRECTORY)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/${_folder})
+  posturelab_test_usage(${name} ${gui})
+  if(gui)
     posturelab_reuse_precompiled_headers(${name} posturelab_gui_test_pch)
   else()
-    posturelab_test_usage(${name} OFF)
     posturelab_reuse_precompiled_headers(${name} posturelab_test_pch)
   endif()
-  add_dependencies(${name} posturelab-cli)
+  file(STRINGS ${source} _includes REGEX "^[ \t]*#[ \t]*include")
+  if(_includes MATCHES "\"app/cli/")
+    target_link_libraries(${name} PRIVATE posturelab_cli_lib)
+  endif()
+  if(_includes MATCHES "\"app/gui/")
+    target_link_libraries(${name} PRIVATE posturelab_gui_lib)
+  endif()
+  if(_includes MATCHES "[<\"][^>\"]*mujoco")
+    target_link_libraries(${name} PRIVATE mujoco::mujoco)
+  endif()
+  file(STRINGS ${source} _runs_cli REGEX "POSTURELAB_CLI_PATH" LIMIT_COUNT 1)
+  if(_runs_cli)
+    add_dependencies(${name} posturelab-cli)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
   list(FIND _slow_tests ${name} _slow)
@@ -63,6 +101,38 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
     set_tests_properties(${name} PROPERTIES COST ${_cost})
   endif()
 endforeach()
+
+# The engine never includes Qt (the layers: engine ← widgets ← app).
+add_test(NAME engine_includes_no_qt
+  COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_no_qt.cmake)
+
+# The engine and the CLI build without Qt Widgets and QCustomPlot (POSTURELAB_BUILD_GUI=OFF), in
+# a separate configure below this build tree; only posturelab-cli is built (not again under the
+# sanitizers: the question is the same).
+if(POSTURELAB_BUILD_GUI AND NOT POSTURELAB_SANITIZE)
+  add_test(NAME build_without_gui
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/without_gui
+            -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+            -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_build_without_gui.cmake)
+  set_tests_properties(build_without_gui PROPERTIES TIMEOUT 900 COST 100)
+endif()
+
+# An outside CMake project builds against `cmake --install` of this build and runs the paper
+# scene (tests/consumer, cmake/EngineExport.cmake).
+set(_consumer_linker_flags "")
+if(POSTURELAB_SANITIZE)
+  set(_consumer_linker_flags "-fsanitize=address,undefined")
+endif()
+add_test(NAME engine_package_consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DSCENE=${PROJECT_SOURCE_DIR}/scenes/paper.json
+          -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -DLINKER_FLAGS=${_consumer_linker_flags}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(engine_package_consumer PROPERTIES TIMEOUT 300)
 
 if(POSTURELAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -2,37 +2,25 @@
 #include "widgets/atomic_save.hpp"
 
 #include <QDir>
-#include <QSaveFile>
+
+#include <string>
 
 namespace posturelab::widgets {
 namespace {
 
-Failure cannotWrite(const QSaveFile& file, const QString& reason) {
-  return fail("cannot write " + QDir::toNativeSeparators(file.fileName()).toStdString() + ": " +
-              reason.toStdString());
+std::string nativePath(const QString& path) { return QDir::toNativeSeparators(path).toStdString(); }
+std::string bytesOf(const QByteArray& bytes) {
+  return std::string(bytes.constData(), static_cast<std::size_t>(bytes.size()));
 }
 
 }  // namespace
 
-Result<std::monostate> commitSaveFile(QSaveFile& file) {
-  if (file.error() != QFileDevice::NoError || !file.flush()) {
-    const QString reason = file.errorString();
-    file.cancelWriting();
-    return cannotWrite(file, reason);
-  }
-  if (!file.commit()) return cannotWrite(file, file.errorString());
-  return std::monostate{};
+Result<std::monostate> saveBytesAtomically(const QString& path, const QByteArray& bytes) {
+  return writeFileAtomically(nativePath(path), bytesOf(bytes));
 }
 
-Result<std::monostate> saveBytesAtomically(const QString& path, const QByteArray& bytes) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) return cannotWrite(file, file.errorString());
-  if (file.write(bytes) != bytes.size()) {
-    const QString reason = file.errorString();
-    file.cancelWriting();
-    return cannotWrite(file, reason);
-  }
-  return commitSaveFile(file);
+Result<std::monostate> stageBytes(StagedFiles& files, const QString& path, const QByteArray& bytes) {
+  return files.stage(nativePath(path), bytesOf(bytes));
 }
 
 }  // namespace posturelab::widgets

@@ -1,27 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Finishing a QSaveFile so that a failed write never replaces the old file. Qt 6.4's
-/// QSaveFile::commit() does not report a failed flush of its write buffer: under a full disk
-/// (or a file size limit) it renames the truncated temporary over the old file and returns
-/// true. Every save in the app therefore ends through commitSaveFile, which flushes first.
+/// The workbench's saves and exports, through the engine's one atomic writer
+/// (engine/core/atomic_file.hpp: temporary in the same folder, fsync, rename, fsync of the
+/// folder). A figure or image is rendered into memory first and then written in one piece, so a
+/// failed write (full disk, missing folder) leaves the old file as it was and says why.
 
 #include <QByteArray>
 #include <QString>
 
 #include <variant>
 
+#include "engine/core/atomic_file.hpp"
 #include "engine/core/result.hpp"
-
-class QSaveFile;
 
 namespace posturelab::widgets {
 
-/// Flushes `file` and renames it over its target; on any failure the temporary is discarded,
-/// the target is untouched and the message is "cannot write <path>: <reason>".
-Result<std::monostate> commitSaveFile(QSaveFile& file);
-
-/// Writes `bytes` to `path` through QSaveFile and commitSaveFile.
+/// Writes `bytes` to `path` atomically; the error names the path and the reason.
 Result<std::monostate> saveBytesAtomically(const QString& path, const QByteArray& bytes);
+
+/// Stages `bytes` for `path` in `files` (committed together with the others).
+Result<std::monostate> stageBytes(StagedFiles& files, const QString& path, const QByteArray& bytes);
 
 }  // namespace posturelab::widgets

@@ -25,11 +25,9 @@ constexpr double kLogHeadroom = 2.0;
 
 QString displayName(const ErrorSeries& run) {
   if (!run.label.isEmpty()) return run.label;
-  if (run.controller == QLatin1String("feedforward")) return QObject::tr("feedforward");
-  if (run.controller == QLatin1String("pd")) return QObject::tr("PD");
-  if (run.controller == QLatin1String("open-loop")) return QObject::tr("open loop");
-  if (run.controller == QLatin1String("computed-torque")) return QObject::tr("computed torque");
-  return run.controller;
+  if (!run.controller) return {};
+  const std::string_view name = posturelab::displayName(*run.controller);
+  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
 }
 
 }  // namespace

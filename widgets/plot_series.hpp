@@ -7,6 +7,10 @@
 #include <QString>
 #include <QVector>
 
+#include <optional>
+
+#include "engine/model/simulation_settings.hpp"
+
 namespace posturelab::widgets {
 
 /// One quantity per joint over time, e.g. the torques of every joint of one run.
@@ -17,10 +21,9 @@ struct JointSeries {
 
 /// The tracking errors of one run (one controller) over time.
 struct ErrorSeries {
-  /// The controller's scene-file name: "feedforward", "pd", "open-loop", "computed-torque"
-  /// (picks the colour); any other name is drawn in a neutral colour.
-  QString controller;
-  QString label;                 ///< legend text; empty: derived from `controller`
+  /// The controller (picks the colour); none: a neutral colour.
+  std::optional<ControllerType> controller;
+  QString label;                 ///< legend text; empty: the controller's displayName
   QVector<double> t;             ///< sample times [s], ascending, size K
   QVector<double> postureError;  ///< ‖η(z_d) − Jλ⁺·q‖ [rad], size K
   QVector<double> tipError;      ///< ‖tip_d − tip‖ [m], size K (may be empty: no tip panel data)

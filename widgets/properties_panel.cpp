@@ -55,6 +55,29 @@ void setDouble(QDoubleSpinBox* box, double value) {
 
 constexpr double kPi = std::numbers::pi;
 
+/// A scene-file name as the combo boxes' item data (what an edit writes into the scene).
+QString fileName(std::string_view name) {
+  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+}
+
+/// The controller choice: its name and what it adds up.
+QString choiceLabel(ControllerType type) {
+  const QString name = fileName(displayName(type));
+  switch (type) {
+    case ControllerType::Feedforward: return QObject::tr("%1 (τ_ff + PD)").arg(name);
+    case ControllerType::Pd: return QObject::tr("%1 only").arg(name);
+    case ControllerType::OpenLoop: return QObject::tr("%1 (τ_ff)").arg(name);
+    case ControllerType::ComputedTorque: return name;
+  }
+  return name;
+}
+
+/// The plant choice: its name, and that the rigid one is exact.
+QString choiceLabel(PlantType type) {
+  const QString name = fileName(displayName(type));
+  return type == PlantType::Rigid ? QObject::tr("%1 (exact)").arg(name) : name;
+}
+
 }  // namespace
 
 struct PropertiesPanel::Impl {
@@ -125,11 +148,9 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   };
 
   QFormLayout* control = group(tr("Controller"));
-  addChoice(control, tr("Type"), QStringLiteral("/controller/type"),
-            {{QStringLiteral("feedforward"), tr("Feedforward (τ_ff + PD)")},
-             {QStringLiteral("pd"), tr("PD only")},
-             {QStringLiteral("open-loop"), tr("Open loop (τ_ff)")},
-             {QStringLiteral("computed-torque"), tr("Computed torque")}});
+  QList<std::pair<QString, QString>> controllers;  // (scene-file name, label)
+  for (ControllerType type : kAllControllers) controllers.append({fileName(toString(type)), choiceLabel(type)});
+  addChoice(control, tr("Type"), QStringLiteral("/controller/type"), controllers);
   addDouble(control, tr("Kp"), QStringLiteral("/controller/kp"), 0.0, 1e6, 4, 0.1, tr(" N·m/rad"));
   addDouble(control, tr("Kv"), QStringLiteral("/controller/kv"), 0.0, 1e6, 4, 0.01, tr(" N·m·s/rad"));
   impl_->stability = new QLabel(QStringLiteral("—"), content);
@@ -153,8 +174,9 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
             {{QStringLiteral("euler"), tr("Explicit Euler")},
              {QStringLiteral("semi-implicit-euler"), tr("Semi-implicit Euler")},
              {QStringLiteral("rk4"), tr("Runge–Kutta 4")}});
-  addChoice(simulation, tr("Plant"), QStringLiteral("/simulation/plant"),
-            {{QStringLiteral("rigid"), tr("Rigid body (exact)")}, {QStringLiteral("box2d"), tr("Box2D")}});
+  QList<std::pair<QString, QString>> plants;  // (scene-file name, label)
+  for (PlantType type : kAllPlants) plants.append({fileName(toString(type)), choiceLabel(type)});
+  addChoice(simulation, tr("Plant"), QStringLiteral("/simulation/plant"), plants);
 
   QFormLayout* arm = group(tr("Arm"));
   auto* links = new QSpinBox(content);
@@ -281,13 +303,13 @@ void PropertiesPanel::setValues(const PropertiesValues& values) {
     box->setReadOnly(readOnly);
     box->setEnabled(!readOnly);
   };
-  selectData(combo("/controller/type"), values.controller);
+  selectData(combo("/controller/type"), fileName(toString(values.controller)));
   show("/controller/kp", values.kp, values.gainsPerJoint);
   show("/controller/kv", values.kv, values.gainsPerJoint);
   const QString perJoint = tr("per-joint gains in the scene file: joint 1 shown");
   spin("/controller/kp")->setToolTip(values.gainsPerJoint ? perJoint : QString());
   spin("/controller/kv")->setToolTip(values.gainsPerJoint ? perJoint : QString());
-  const bool computedTorque = values.controller == QLatin1String("computed-torque");
+  const bool computedTorque = values.controller == ControllerType::ComputedTorque;
   spin("/controller/kp")->setSuffix(computedTorque ? tr(" 1/s²") : tr(" N·m/rad"));
   spin("/controller/kv")->setSuffix(computedTorque ? tr(" 1/s") : tr(" N·m·s/rad"));
   selectData(combo("/timing/profile"), values.profile);
@@ -295,7 +317,7 @@ void PropertiesPanel::setValues(const PropertiesValues& values) {
   selectData(combo("/path/interpolation"), values.interpolation);
   show("/simulation/dt", values.dt);
   selectData(combo("/simulation/integrator"), values.integrator);
-  selectData(combo("/simulation/plant"), values.plant);
+  selectData(combo("/simulation/plant"), fileName(toString(values.plant)));
   auto* links = static_cast<QSpinBox*>(impl_->editors.value(QStringLiteral("/arm/links")));
   {
     const QSignalBlocker block(links);

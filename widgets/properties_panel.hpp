@@ -15,6 +15,7 @@
 
 #include "engine/model/obstacle.hpp"
 #include "engine/core/posture.hpp"
+#include "engine/model/simulation_settings.hpp"
 
 class QScrollArea;
 
@@ -22,7 +23,7 @@ namespace posturelab::widgets {
 
 /// Everything the form shows of a scene (names are the scene file's, DESIGN.md section 4).
 struct PropertiesValues {
-  QString controller = QStringLiteral("feedforward");  ///< feedforward | pd | open-loop | computed-torque
+  ControllerType controller = ControllerType::Feedforward;
   double kp = 4.0;                                     ///< Kp [N·m/rad] (computed torque: [1/s²])
   double kv = 0.02;                                    ///< Kv [N·m·s/rad] (computed torque: [1/s])
   bool gainsPerJoint = false;  ///< the scene gives per-joint gains: kp/kv show joint 1, read-only
@@ -31,7 +32,7 @@ struct PropertiesValues {
   QString interpolation = QStringLiteral("cubic-spline");  ///< cubic-spline | linear
   double dt = 0.005;                                  ///< control step [s]
   QString integrator = QStringLiteral("euler");       ///< euler | semi-implicit-euler | rk4
-  QString plant = QStringLiteral("rigid");            ///< rigid | box2d
+  PlantType plant = PlantType::Rigid;
   int links = 10;                                     ///< n
   double linkLength = 0.08;                           ///< L [m]
   double linkMass = 0.3;                              ///< m [kg]

@@ -25,8 +25,7 @@ JointSeries jointSeries(const Trace& trace, JointGroup group) {
 
 ErrorSeries errorSeries(const SimulationRun& run) {
   ErrorSeries series;
-  series.controller = QString::fromUtf8(toString(run.controller).data(),
-                                        static_cast<qsizetype>(toString(run.controller).size()));
+  series.controller = run.controller;
   const Trace& trace = run.trace;
   const int rows = trace.rows();
   series.t.resize(rows);

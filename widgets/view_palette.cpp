@@ -10,12 +10,15 @@ const ViewPalette& viewPalette() {
   return palette;
 }
 
-QColor controllerColor(const QString& controller) {
+QColor controllerColor(std::optional<ControllerType> controller) {
   const ViewPalette& p = viewPalette();
-  if (controller == QLatin1String("feedforward")) return p.feedforward;
-  if (controller == QLatin1String("pd")) return p.pd;
-  if (controller == QLatin1String("open-loop")) return p.openLoop;
-  if (controller == QLatin1String("computed-torque")) return p.computedTorque;
+  if (!controller) return p.neutral;
+  switch (*controller) {
+    case ControllerType::Feedforward: return p.feedforward;
+    case ControllerType::Pd: return p.pd;
+    case ControllerType::OpenLoop: return p.openLoop;
+    case ControllerType::ComputedTorque: return p.computedTorque;
+  }
   return p.neutral;
 }
 

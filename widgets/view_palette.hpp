@@ -7,6 +7,10 @@
 #include <QColor>
 #include <QString>
 
+#include <optional>
+
+#include "engine/model/simulation_settings.hpp"
+
 namespace posturelab::widgets {
 
 /// The workbench's colour scheme.
@@ -39,9 +43,8 @@ struct ViewPalette {
 /// The palette in use.
 const ViewPalette& viewPalette();
 
-/// The colour of a controller by its scene-file name ("feedforward", "pd", "open-loop",
-/// "computed-torque"); `neutral` for any other name.
-QColor controllerColor(const QString& controller);
+/// The colour of a controller; `neutral` for none.
+QColor controllerColor(std::optional<ControllerType> controller);
 
 /// A distinct colour for joint i (0-based), cycling through ten hues.
 QColor jointColor(int joint);

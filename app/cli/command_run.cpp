@@ -18,10 +18,6 @@
 namespace posturelab::cli {
 namespace {
 
-constexpr ControllerType kAllControllers[] = {ControllerType::OpenLoop, ControllerType::Pd,
-                                              ControllerType::Feedforward,
-                                              ControllerType::ComputedTorque};
-
 int badInput(std::ostream& err, const std::string& reason) {
   err << "posturelab-cli run: " << reason << "\n";
   return kExitBadInput;
@@ -74,14 +70,14 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
 
   auto plots = readRunPlotRequest(*parsed, static_cast<int>(scene->linkLengths().size()));
   if (!plots) return badInput(err, plots.error());
-  if (!plots->formats.empty() && !parsed->has("--out"))
+  if (*plots && !parsed->has("--out"))
     return badInput(err, "--plots needs --out DIR (the figures are written beside the traces)");
 
   std::vector<ControllerType> controllers;
   if (parsed->has("--controller")) {
     const std::string& name = parsed->values("--controller").front();
     if (name == "all") {
-      controllers.assign(std::begin(kAllControllers), std::end(kAllControllers));
+      controllers.assign(kPaperFigureControllers.begin(), kPaperFigureControllers.end());
     } else if (auto type = controllerTypeFromString(name)) {
       controllers.push_back(*type);
     } else {
@@ -136,9 +132,12 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (auto staged = files.stage(summaryPath, runSummaryToJson(scenePath, scene->name, pointers));
         !staged)
       return badInput(err, staged.error());
-    if (auto staged = stageRunPlots(*plots, runs, scene->controller.type, scene->name, directory, files);
-        !staged)
-      return badInput(err, staged.error());
+    if (*plots) {
+      if (auto staged =
+              stageRunPlots(**plots, runs, scene->controller.type, scene->name, directory, files);
+          !staged)
+        return badInput(err, staged.error());
+    }
     if (auto committed = files.commit(); !committed) return badInput(err, committed.error());
   }
 

@@ -9,7 +9,15 @@
 #include <filesystem>
 #include <sstream>
 
+#include "widgets/run_figures.hpp"
+
 namespace posturelab::cli {
+
+struct RunPlotRequest {
+  std::vector<widgets::PlotFormat> formats;  ///< at least one
+  widgets::FigureOptions figure;             ///< size, resolution, joint, log scale
+};
+
 namespace {
 
 /// The process's QApplication: the plot widgets need one. Created once, on the offscreen
@@ -43,21 +51,13 @@ Result<std::pair<int, int>> parseSize(const std::string& text) {
 
 }  // namespace
 
-void addRunPlotOptions(std::map<std::string, int>& valueCounts) {
-  valueCounts.emplace("--plots", 1);
-  valueCounts.emplace("--plot-size", 1);
-  valueCounts.emplace("--plot-dpi", 1);
-  valueCounts.emplace("--plot-joint", 1);
-  valueCounts.emplace("--plot-log", 0);
-}
-
-Result<RunPlotRequest> readRunPlotRequest(const Arguments& args, int links) {
-  RunPlotRequest request;
+Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const Arguments& args, int links) {
   if (!args.has("--plots")) {
     for (const char* option : {"--plot-size", "--plot-dpi", "--plot-joint", "--plot-log"})
       if (args.has(option)) return fail(std::string(option) + " needs --plots FORMATS");
-    return request;
+    return std::shared_ptr<const RunPlotRequest>();
   }
+  RunPlotRequest request;
   std::stringstream list(args.values("--plots").front());
   std::string name;
   while (std::getline(list, name, ',')) {
@@ -88,7 +88,7 @@ Result<RunPlotRequest> readRunPlotRequest(const Arguments& args, int links) {
     request.figure.joint = static_cast<int>(*joint) - 1;
   }
   request.figure.logScale = args.has("--plot-log");
-  return request;
+  return std::shared_ptr<const RunPlotRequest>(std::make_shared<RunPlotRequest>(std::move(request)));
 }
 
 Result<std::monostate> stageRunPlots(const RunPlotRequest& request,

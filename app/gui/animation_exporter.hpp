@@ -7,7 +7,7 @@
 /// Frames: frame k (k = 0 … N−1, file number k+1) shows the run at t = k/fps through
 /// PlaybackFrameBuilder (trace row round(t/dt)); N = ⌊T·fps⌋ + 1 with T = (rows − 1)·dt the
 /// run's simulated duration, so both t = 0 and, when T·fps is whole, t = T are included
-/// (the paper run: 8 s × 30 fps → 241 frames). Each frame is written with QSaveFile, so a
+/// (the paper run: 8 s × 30 fps → 241 frames). Each frame is written atomically (widgets/atomic_save.hpp), so a
 /// cancelled or failed export leaves only whole frames. The GIF's frame delay is 100/fps
 /// rounded to whole centiseconds (GIF's unit), looping forever.
 

@@ -76,15 +76,7 @@ QString fromStd(std::string_view text) {
   return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
 }
 
-QString controllerLabel(ControllerType type) {
-  switch (type) {
-    case ControllerType::Feedforward: return QObject::tr("Feedforward");
-    case ControllerType::Pd: return QObject::tr("PD");
-    case ControllerType::OpenLoop: return QObject::tr("Open loop");
-    case ControllerType::ComputedTorque: return QObject::tr("Computed torque");
-  }
-  return {};
-}
+QString controllerLabel(ControllerType type) { return fromStd(displayName(type)); }
 
 /// Which kind of edit turned `before` into `after` (undo text and merge id).
 ObstacleEditKind classifyObstacleEdit(const Obstacle& before, const Obstacle& after) {
@@ -128,7 +120,7 @@ Obstacle shifted(Obstacle obstacle, const Eigen::Vector2d& offset) {
 /// The panel's values from a scene.
 widgets::PropertiesValues propertiesOf(const Scene& scene) {
   widgets::PropertiesValues values;
-  values.controller = fromStd(toString(scene.controller.type));
+  values.controller = scene.controller.type;
   const auto firstGain = [](const GainValue& gain) {
     if (const double* single = std::get_if<double>(&gain)) return *single;
     const auto& perJoint = std::get<std::vector<double>>(gain);
@@ -143,7 +135,7 @@ widgets::PropertiesValues propertiesOf(const Scene& scene) {
   values.interpolation = fromStd(toString(scene.path.interpolation));
   values.dt = scene.simulation.dt;
   values.integrator = fromStd(toString(scene.simulation.integrator));
-  values.plant = fromStd(toString(scene.simulation.plant));
+  values.plant = scene.simulation.plant;
   const auto& links = scene.arm.definition.links;
   values.links = static_cast<int>(links.size());
   if (!links.empty()) {
@@ -339,8 +331,7 @@ void MainWindow::createActions() {
   });
 
   controllerGroup_ = new QActionGroup(this);
-  for (ControllerType type : {ControllerType::Feedforward, ControllerType::Pd,
-                              ControllerType::OpenLoop, ControllerType::ComputedTorque}) {
+  for (ControllerType type : kAllControllers) {
     auto* action = new QAction(controllerLabel(type), controllerGroup_);
     action->setCheckable(true);
     action->setData(static_cast<int>(type));

@@ -64,7 +64,7 @@ class MainWindow : public QMainWindow {
   /// Loads a scene file. On failure the current scene stays, a message box (non-blocking) and
   /// the status bar say why, and false is returned. Does not ask about unsaved changes.
   bool openFile(const QString& path);
-  /// Writes the scene atomically (QSaveFile) to `path` and makes it the document's file.
+  /// Writes the scene atomically (widgets/atomic_save.hpp) to `path` and makes it the document's file.
   bool saveFileAs(const QString& path);
   /// Save to the current file (asks for a name when there is none).
   bool save();

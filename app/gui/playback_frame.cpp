@@ -52,7 +52,7 @@ widgets::WorkspaceFrame PlaybackFrameBuilder::frameAt(double t, const widgets::W
       if (!frame.contactLinks.contains(contact.link)) frame.contactLinks.push_back(contact.link);
     }
   }
-  const std::string_view controller = toString(run_.controller);
+  const std::string_view controller = displayName(run_.controller);
   frame.overlayText = QCoreApplication::translate("posturelab::gui::PlaybackFrame", "t = %1 s · %2")
                           .arg(values[kColT], 0, 'f', 3)
                           .arg(QString::fromUtf8(controller.data(), static_cast<qsizetype>(controller.size())));

@@ -3,7 +3,7 @@
 /// @file
 /// File ▸ Export ▸ Plots…: writes the torque and error figures of the run on display to PNG,
 /// PDF and SVG through the same renderer as `posturelab-cli run --plots` (widgets/run_figures),
-/// or the docks' plots as shown. Every file is written atomically (QSaveFile); a failure leaves
+/// or the docks' plots as shown. Every file is written atomically (widgets/atomic_save.hpp); a failure leaves
 /// the old file intact and says which file and why.
 
 #include <functional>

@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// The trace of a run as CSV (engine/io/trace_csv.hpp: DESIGN.md section 4's columns, 17
-/// significant digits), written atomically with QSaveFile: on failure the old file is intact.
+/// significant digits), written atomically (widgets/atomic_save.hpp): on failure the old file is intact.
 
 #include <variant>
 #include <vector>

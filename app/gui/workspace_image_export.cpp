@@ -3,7 +3,7 @@
 
 #include <QCoreApplication>
 #include <QPainter>
-#include <QSaveFile>
+#include <QBuffer>
 #include <QSvgGenerator>
 
 #include <algorithm>
@@ -73,14 +73,11 @@ QImage renderWorkspaceImage(const WorkspaceSnapshot& snapshot, const widgets::Wo
 }
 
 Result<std::monostate> savePngAtomically(const QImage& image, const QString& path) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) return writeFailure(path, file.errorString());
-  if (!image.save(&file, "PNG")) {
-    const QString reason = file.error() != QFileDevice::NoError ? file.errorString() : tr("PNG encoding failed");
-    file.cancelWriting();
-    return writeFailure(path, reason);
-  }
-  return widgets::commitSaveFile(file);
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG")) return writeFailure(path, tr("PNG encoding failed"));
+  return widgets::saveBytesAtomically(path, bytes);
 }
 
 Result<std::monostate> exportWorkspaceImage(const QString& path, const WorkspaceSnapshot& snapshot,
@@ -98,32 +95,26 @@ Result<std::monostate> exportWorkspaceImage(const QString& path, const Workspace
     return savePngAtomically(renderWorkspaceImage(snapshot, view, options.scale), path);
   }
 
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) return writeFailure(path, file.errorString());
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
   QSvgGenerator svg;
-  svg.setOutputDevice(&file);
+  svg.setOutputDevice(&buffer);
   svg.setSize(options.size);
   svg.setViewBox(QRect(QPoint(0, 0), options.size));
   svg.setResolution(kSvgDpi);
   svg.setTitle(tr("PostureLab workspace"));
   {
     QPainter painter;
-    if (!painter.begin(&svg)) {
-      file.cancelWriting();
-      return writeFailure(path, tr("SVG generator did not start"));
-    }
+    if (!painter.begin(&svg)) return writeFailure(path, tr("SVG generator did not start"));
     // the same text height in pixels as the widget: points × logicalDpi / kSvgDpi
     QFont font = snapshot.font;
     if (font.pointSizeF() > 0) font.setPointSizeF(font.pointSizeF() * snapshot.logicalDpi / kSvgDpi);
     widgets::paintWorkspace(painter, snapshot.frame, view, font);
     painter.end();
   }
-  if (file.error() != QFileDevice::NoError) {
-    const QString reason = file.errorString();
-    file.cancelWriting();
-    return writeFailure(path, reason);
-  }
-  return widgets::commitSaveFile(file);
+  buffer.close();
+  return widgets::saveBytesAtomically(path, bytes);
 }
 
 Result<std::monostate> exportWorkspaceImage(const QString& path, const widgets::WorkspaceView& view,

@@ -4,7 +4,7 @@
 /// The workspace as a PNG or SVG file, painted by the widget's own painter
 /// (widgets/workspace_painter.hpp) from a snapshot without the interactive chrome (selection
 /// outline and handles, the waypoint tip handle, the unreachable target). Files are written
-/// atomically (QSaveFile): a failed write leaves the old file as it was.
+/// atomically (widgets/atomic_save.hpp): a failed write leaves the old file as it was.
 
 #include <variant>
 

@@ -14,7 +14,7 @@ std::string runSummaryToJson(const std::string& scene, const std::string& name,
   for (const SimulationRun* run : runs) {
     nlohmann::ordered_json entry;
     entry["controller"] = std::string(toString(run->controller));
-    entry["plant"] = run->plant;
+    entry["plant"] = toString(run->plant);
     entry["status"] = std::string(toString(run->outcome.status));
     entry["steps"] = run->steps;
     entry["max_posture_error"] = run->summary.maxPostureError;

@@ -11,11 +11,9 @@
 #include <initializer_list>
 #include <sstream>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
+
+#include "engine/core/atomic_file.hpp"
 
 namespace posturelab {
 namespace {
@@ -588,47 +586,7 @@ std::string sceneToJson(const Scene& scene) {
 }
 
 Result<std::monostate> saveSceneFile(const Scene& scene, const std::string& path) {
-  const std::string text = sceneToJson(scene);
-  const std::filesystem::path target(path);
-  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::string temporary = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) return fail(path + ": cannot create a temporary file in " + folder.string() + " (" + errnoText() + ")");
-  auto abandon = [&](const std::string& what) {
-    const std::string reason = errnoText();
-    ::close(fd);
-    ::unlink(temporary.c_str());
-    return fail(path + ": " + what + " (" + reason + "); the file was not changed");
-  };
-  // Keep the permissions of the file being replaced; a new file gets rw-r--r--.
-  struct stat existing {};
-  const mode_t mode = ::stat(path.c_str(), &existing) == 0 ? (existing.st_mode & 07777) : 0644;
-  if (::fchmod(fd, mode) != 0) return abandon("cannot set permissions");
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t count = ::write(fd, text.data() + written, text.size() - written);
-    if (count < 0 && errno == EINTR) continue;
-    if (count <= 0) return abandon("cannot write");
-    written += static_cast<std::size_t>(count);
-  }
-  if (::fsync(fd) != 0) return abandon("cannot flush to disk");
-  if (::close(fd) != 0) {
-    const std::string reason = errnoText();
-    ::unlink(temporary.c_str());
-    return fail(path + ": cannot close (" + reason + "); the file was not changed");
-  }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = errnoText();
-    ::unlink(temporary.c_str());
-    return fail(path + ": cannot replace (" + reason + "); the file was not changed");
-  }
-  // Make the rename itself durable.
-  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
-  return std::monostate{};
+  return writeFileAtomically(path, sceneToJson(scene));
 }
 
 }  // namespace posturelab

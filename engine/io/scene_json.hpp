@@ -34,8 +34,9 @@ Result<Scene> loadSceneFile(const std::string& path);
 /// The scene as a JSON document (2-space indented, trailing newline), DESIGN.md key order,
 /// defaults written out, unknown keys appended to their objects.
 std::string sceneToJson(const Scene& scene);
-/// Writes atomically: a temporary file in the same folder, flushed to disk (fsync), then
-/// renamed over `path`. On any failure `path` is untouched and the temporary is removed.
+/// Writes atomically (writeFileAtomically, engine/core/atomic_file.hpp): a temporary file in
+/// the same folder, flushed to disk, renamed over `path`, the folder flushed. On any failure
+/// `path` is untouched and the temporary is removed.
 Result<std::monostate> saveSceneFile(const Scene& scene, const std::string& path);
 
 }  // namespace posturelab

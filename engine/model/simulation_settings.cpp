@@ -35,6 +35,17 @@ constexpr NameTable<PathInterpolation, 2> kInterpolationNames{{
     {PathInterpolation::Linear, "linear"},
 }};
 
+constexpr NameTable<ControllerType, 4> kControllerDisplayNames{{
+    {ControllerType::Feedforward, "Feedforward"},
+    {ControllerType::Pd, "PD"},
+    {ControllerType::OpenLoop, "Open loop"},
+    {ControllerType::ComputedTorque, "Computed torque"},
+}};
+constexpr NameTable<PlantType, 2> kPlantDisplayNames{{
+    {PlantType::Rigid, "Rigid body"},
+    {PlantType::Box2d, "Box2D"},
+}};
+
 template <class Enum, std::size_t N>
 std::string_view nameOf(const NameTable<Enum, N>& table, Enum value) {
   for (const auto& [key, name] : table)
@@ -57,6 +68,9 @@ std::string_view toString(PlantType value) { return nameOf(kPlantNames, value); 
 std::string_view toString(TimingProfile value) { return nameOf(kProfileNames, value); }
 std::string_view toString(PathInterpolation value) { return nameOf(kInterpolationNames, value); }
 
+std::string_view displayName(ControllerType value) { return nameOf(kControllerDisplayNames, value); }
+std::string_view displayName(PlantType value) { return nameOf(kPlantDisplayNames, value); }
+
 std::optional<ControllerType> controllerTypeFromString(std::string_view name) {
   return valueOf(kControllerNames, name);
 }
@@ -75,8 +89,7 @@ std::optional<PathInterpolation> pathInterpolationFromString(std::string_view na
 
 std::vector<ControllerType> comparedControllers(ControllerType own) {
   std::vector<ControllerType> others;
-  for (ControllerType type : {ControllerType::Feedforward, ControllerType::Pd,
-                              ControllerType::OpenLoop, ControllerType::ComputedTorque})
+  for (ControllerType type : kAllControllers)
     if (type != own) others.push_back(type);
   return others;
 }

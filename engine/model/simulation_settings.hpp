@@ -4,6 +4,7 @@
 /// The choices a scene makes about how it is run: controller, gains, time scaling,
 /// integrator, plant. Names are the scene file's and the CLI's (DESIGN.md section 4).
 
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -47,6 +48,19 @@ enum class PathInterpolation {
   Linear,       ///< piecewise linear: η″ has impulses at the corners, so τ_ff jumps there
 };
 
+/// Every controller, in the order the workbench lists and runs them (feedforward, PD, open
+/// loop, computed torque).
+inline constexpr std::array<ControllerType, 4> kAllControllers = {
+    ControllerType::Feedforward, ControllerType::Pd, ControllerType::OpenLoop,
+    ControllerType::ComputedTorque};
+/// Every controller in the paper's Fig. 7 order (open loop, PD, feedforward), then computed
+/// torque: the rows of `posturelab-cli run --controller all`.
+inline constexpr std::array<ControllerType, 4> kPaperFigureControllers = {
+    ControllerType::OpenLoop, ControllerType::Pd, ControllerType::Feedforward,
+    ControllerType::ComputedTorque};
+/// Every plant.
+inline constexpr std::array<PlantType, 2> kAllPlants = {PlantType::Rigid, PlantType::Box2d};
+
 /// The scene file's names: "feedforward", "pd", "open-loop", "computed-torque", …
 std::string_view toString(ControllerType value);
 std::string_view toString(IntegratorType value);
@@ -58,6 +72,12 @@ std::optional<IntegratorType> integratorTypeFromString(std::string_view name);
 std::optional<PlantType> plantTypeFromString(std::string_view name);
 std::optional<TimingProfile> timingProfileFromString(std::string_view name);
 std::optional<PathInterpolation> pathInterpolationFromString(std::string_view name);
+
+/// What a person reads: "Feedforward", "PD", "Open loop", "Computed torque" (legends,
+/// status bar, menus; the same words everywhere).
+std::string_view displayName(ControllerType value);
+/// "Rigid body", "Box2D".
+std::string_view displayName(PlantType value);
 
 /// The controllers compared with the scene's own, in the order the workbench runs and lists
 /// them (feedforward, PD, open loop, computed torque), without `own`.

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include "engine/model/simulation_settings.hpp"
+
 namespace posturelab {
 
 /// An arm that can be reset and stepped. Implementations allocate nothing in step().
@@ -18,8 +20,10 @@ class Plant {
 
   /// Number of joints n.
   virtual int links() const = 0;
-  /// A short name for reports ("rigid", "box2d").
-  virtual std::string_view name() const = 0;
+  /// Which kind of plant this is.
+  virtual PlantType type() const = 0;
+  /// The scene file's name of the kind, for reports ("rigid", "box2d").
+  std::string_view name() const { return toString(type()); }
   /// Puts the arm at joint angles q0 [rad] (relative) with velocities qd0 [rad/s], size n.
   virtual void reset(const Eigen::Ref<const Eigen::VectorXd>& q0,
                      const Eigen::Ref<const Eigen::VectorXd>& qd0) = 0;

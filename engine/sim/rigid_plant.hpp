@@ -24,7 +24,7 @@ class RigidPlant final : public Plant, private SecondOrderSystem {
   RigidPlant(ArmModel model, IntegratorType integrator, int substeps = 1);
 
   int links() const override { return model_.links(); }
-  std::string_view name() const override { return "rigid"; }
+  PlantType type() const override { return PlantType::Rigid; }
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q0,
              const Eigen::Ref<const Eigen::VectorXd>& qd0) override;
   void step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dt) override;

@@ -99,12 +99,12 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
 
   SimulationRun run;
   run.controller = controllerType;
-  run.plant = std::string(plant->name());
-  run.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
-                                        : scene.simulation.integrator;
+  run.plant = plant->type();
+  run.integrator = run.plant == PlantType::Box2d ? IntegratorType::SemiImplicitEuler
+                                                 : scene.simulation.integrator;
   run.dt = dt;
   run.controlSubsteps = options.controlSubsteps > 0 ? options.controlSubsteps
-                        : run.plant == "box2d"
+                        : run.plant == PlantType::Box2d
                             ? std::max(1, static_cast<int>(std::ceil(dt / kBox2dControlPeriod - 1e-9)))
                             : 1;
   // The controller period h = dt / k: the sampled loop the estimate and the plant see.
@@ -125,8 +125,8 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   problem.kv = gains->kv;
   problem.dt = controlPeriod;
   // Box2D steps semi-implicit Euler (velocity first), whatever the scene's integrator says.
-  problem.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
-                                            : scene.simulation.integrator;
+  problem.integrator = run.plant == PlantType::Box2d ? IntegratorType::SemiImplicitEuler
+                                                     : scene.simulation.integrator;
   problem.substeps = scene.simulation.substeps;
   const auto stability = estimateStability(problem);
   if (stability) {

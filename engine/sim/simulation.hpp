@@ -73,7 +73,7 @@ inline constexpr int kProgressInterval = 256;
 /// Everything one run produces.
 struct SimulationRun {
   ControllerType controller = ControllerType::Feedforward;
-  std::string plant;          ///< the plant's name ("rigid", "box2d")
+  PlantType plant = PlantType::Rigid;  ///< the plant the run was driven on
   IntegratorType integrator = IntegratorType::Euler;  ///< the scene's; semi-implicit for box2d
   double dt = 0.0;            ///< control step [s] (one trace row each)
   int controlSubsteps = 1;    ///< controller evaluations per control step (SimulationOptions)

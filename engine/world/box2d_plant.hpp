@@ -76,7 +76,7 @@ class Box2dPlant final : public Plant {
   Box2dPlant& operator=(const Box2dPlant&) = delete;
 
   int links() const override;
-  std::string_view name() const override { return "box2d"; }
+  PlantType type() const override { return PlantType::Box2d; }
   void reset(const Eigen::Ref<const Eigen::VectorXd>& q0, const Eigen::Ref<const Eigen::VectorXd>& qd0) override;
   void step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dt) override;
   const Eigen::VectorXd& q() const override;

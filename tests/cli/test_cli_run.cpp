@@ -2,6 +2,7 @@
 // posturelab-cli run, the real binary: files, CSV header, rows, summary.json keys, exit codes.
 #include <QtTest/QtTest>
 
+#include <QDir>
 #include <QFile>
 #include <QMap>
 #include <QJsonArray>
@@ -17,8 +18,10 @@ struct Outcome {
   QString out, err;
 };
 
-Outcome runCli(const QStringList& arguments) {
+/// Runs posturelab-cli with `arguments` in `workingDirectory` (empty: this process's).
+Outcome runCli(const QStringList& arguments, const QString& workingDirectory = {}) {
   QProcess process;
+  if (!workingDirectory.isEmpty()) process.setWorkingDirectory(workingDirectory);
   process.start(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
   if (!process.waitForFinished(300000)) qFatal("posturelab-cli did not finish");
   return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
@@ -108,11 +111,16 @@ class TestCliRun : public QObject {
   }
 
   void withoutOutWritesNothing() {
+    // run in an empty folder: without --out nothing appears there (nor beside the scene)
     QTemporaryDir dir;
-    const Outcome result = runCli({"run", paperScene(), "--controller", "pd"});
+    QVERIFY(dir.isValid());
+    const QStringList scenesBefore = QDir(POSTURELAB_SCENES_DIR).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
+    const Outcome result = runCli({"run", paperScene(), "--controller", "pd"}, dir.path());
     QCOMPARE(result.code, 0);
     QVERIFY(result.out.contains("pd"));
     QVERIFY(!result.out.contains("feedforward"));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot), QStringList());
+    QCOMPARE(QDir(POSTURELAB_SCENES_DIR).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot), scenesBefore);
   }
 
   void badInputIsOneLineAndExitTwo_data() {

@@ -52,7 +52,7 @@ int visibleGraphs(QCustomPlot* plot) {
   return n;
 }
 
-ErrorSeries errors(const QString& controller, double scale) {
+ErrorSeries errors(posturelab::ControllerType controller, double scale) {
   ErrorSeries e;
   e.controller = controller;
   e.t = times();
@@ -125,8 +125,9 @@ class TestGuiWidgetsPlots : public QObject {
     plot.setFixedSize(640, 480);
     plot.show();
     QVERIFY(QTest::qWaitForWindowExposed(&plot));
-    plot.setRuns({errors("feedforward", 1e-4), errors("pd", 1e-2), errors("open-loop", 1.0),
-                  errors("computed-torque", 1e-5)});
+    using posturelab::ControllerType;
+    plot.setRuns({errors(ControllerType::Feedforward, 1e-4), errors(ControllerType::Pd, 1e-2),
+                  errors(ControllerType::OpenLoop, 1.0), errors(ControllerType::ComputedTorque, 1e-5)});
     QCOMPARE(plot.runCount(), 4);
     QCOMPARE(plot.visibleCurveCount(), 1);  // compare off: the scene's controller only
     QSignalSpy compare(&plot, &ErrorPlot::compareToggled);

@@ -1,11 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The four control laws against their formulas (computed torque against M·a + h from the mass
 // matrix and bias forces), and one whole control + plant step without heap allocation.
-#include <QtTest/QtTest>
-
+//
+// Two guards watch the step: every operator new of the process is counted, and Eigen's heap
+// guard (EIGEN_RUNTIME_NO_MALLOC, Eigen::internal::set_is_malloc_allowed) sees Eigen's own
+// allocations, which use malloc. In this file a failed Eigen check is counted (live in Release
+// too); the engine is compiled with the guard as well (engine/CMakeLists.txt), where a failed
+// check is an assertion: with asserts on (the asan preset) an Eigen allocation inside the
+// engine's step aborts this test.
 #include <atomic>
 #include <cstdlib>
 #include <new>
+#include <vector>
+inline std::atomic<int> g_failedEigenChecks{0};
+#define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x) \
+  do {                  \
+    if (!(x)) ++g_failedEigenChecks; \
+  } while (false)
+#include <Eigen/Core>
+
+#include <QtTest/QtTest>
 
 #include "engine/dynamics/bias_forces.hpp"
 #include "engine/control/controller.hpp"
@@ -91,6 +106,20 @@ class TestController : public QObject {
     QVERIFY((f.tau - expected).cwiseAbs().maxCoeff() < 1e-12 * (1e-3 + expected.cwiseAbs().maxCoeff()));
   }
 
+  void heapGuardsAreArmed() {
+    // Both guards see an allocation: a dynamic Eigen temporary, and a std::vector.
+    const int failedBefore = g_failedEigenChecks.load();
+    const long newBefore = gAllocations.load();
+    const Eigen::VectorXd a = Eigen::VectorXd::Ones(8);
+    Eigen::internal::set_is_malloc_allowed(false);
+    const double norm = (a + a).eval().norm();
+    Eigen::internal::set_is_malloc_allowed(true);
+    const std::vector<double> buffer(8, norm);
+    QVERIFY(g_failedEigenChecks.load() > failedBefore);
+    QVERIFY(gAllocations.load() > newBefore);
+    QCOMPARE(buffer.front(), norm);
+  }
+
   void stepAllocatesNothing() {
     Fixture f;
     const DesiredTrajectory trajectory = makeDesiredTrajectory(f.scene);
@@ -103,6 +132,8 @@ class TestController : public QObject {
                                 ControllerType::OpenLoop, ControllerType::ComputedTorque}) {
       Controller law(f.model, type, f.kp, f.kv);
       const long before = gAllocations.load();
+      const int failedBefore = g_failedEigenChecks.load();
+      Eigen::internal::set_is_malloc_allowed(false);
       for (int k = 0; k < 10; ++k) {
         trajectory.evaluate(k * 0.005, f.desired);
         feedforward.torque(f.desired, f.tauFf);
@@ -110,7 +141,9 @@ class TestController : public QObject {
         euler.step(f.tau, 0.005);
         rk4.step(f.tau, 0.005);
       }
+      Eigen::internal::set_is_malloc_allowed(true);
       QCOMPARE(gAllocations.load() - before, 0L);
+      QCOMPARE(g_failedEigenChecks.load() - failedBefore, 0);
     }
   }
 };

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Box2D plant: contacts stop the arm, collisions are reported, the paper scene runs and
-// feedforward beats PD on it, runs are deterministic, joints hold together; and a fidelity
-// measurement against the exact rigid plant (printed with qInfo, only sanity asserted).
+// feedforward beats PD on it and stays within ≈ 2e-5 rad at 1 ms (asserted), runs are
+// deterministic, joints hold together; and a fidelity sweep against the exact rigid plant
+// over Box2D's settings (printed with qInfo, only sanity asserted).
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -22,6 +23,9 @@ namespace {
 constexpr double kContactPenetration = 1e-3;  // [m]
 /// The Box2D joints stay together to this [m] over the paper run (measured ≈ 1e-6).
 constexpr double kJointGapTolerance = 1e-4;
+/// The paper scene under feedforward with the controller at 1 ms on the Box2D plant stays
+/// within this of its path [rad] (the claim ≈ 2e-5 rad; measured 2.09e-5).
+constexpr double kBox2dFeedforwardErrorAt1ms = 3e-5;
 
 std::unique_ptr<Box2dPlant> box2dPlant(const Scene& scene, const Box2dPlantOptions& options = {}) {
   auto model = scene.plantArmModel();
@@ -187,6 +191,10 @@ class TestBox2dPlant : public QObject {
           ff.summary.maxPostureError, pd.summary.maxPostureError, ffRigid.summary.maxPostureError,
           pdRigid.summary.maxPostureError, maxJointDeviation(ff.trace, ffRigid.trace), ffPlant->maxJointGap());
     QVERIFY(ff.summary.maxPostureError < 0.5 * pd.summary.maxPostureError);
+    // the fidelity claim (simulation.hpp, SimulationOptions::controlSubsteps): at 1 ms
+    // feedforward stays within ≈ 2e-5 rad on the Box2D plant (measured 2.09e-5 rad)
+    QVERIFY2(ff.summary.maxPostureError < kBox2dFeedforwardErrorAt1ms,
+             qPrintable(QString::number(ff.summary.maxPostureError)));
     QVERIFY(ffPlant->maxJointGap() < kJointGapTolerance);
   }
 
