@@ -29,6 +29,8 @@ std::string runSummaryToJson(const std::string& scene, const std::string& name,
     entry["integrator"] = std::string(toString(run->integrator));
     entry["dt"] = run->dt;
     entry["control_substeps"] = run->controlSubsteps;
+    entry["max_contact_force"] = run->summary.maxContactForce;
+    entry["contact_time"] = run->summary.contactTime;
     if (!run->outcome.message.empty()) entry["message"] = run->outcome.message;
     if (!run->outcome.hint.empty()) entry["hint"] = run->outcome.hint;
     if (!run->stabilityNote.empty()) entry["stability_warning"] = run->stabilityNote;

@@ -4,7 +4,9 @@
 ///   {"scene": <scene file or name>, "name": <scene name>, "runs": [ {"controller", "plant",
 ///    "status" (ok | diverged | collision), "steps", "max_posture_error", "rms_posture_error",
 ///    "max_tip_error", "rms_tip_error", "max_abs_torque", "sim_seconds", "spectral_radius",
-///    plus "integrator", "dt", and when there is something to say "message", "hint",
+///    plus "integrator", "dt", "control_substeps", "max_contact_force" (largest total normal
+///    force of the obstacles on the arm [N], 0 on the rigid plant), "contact_time" (time in
+///    contact [s]: dt × rows in contact), and when there is something to say "message", "hint",
 ///    "stability_warning"}, … ]}
 /// spectral_radius is null when it was not estimated. Doubles are written round-trip exact.
 

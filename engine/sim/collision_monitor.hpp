@@ -5,8 +5,11 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include "engine/sim/contact.hpp"
 
 namespace posturelab {
 
@@ -23,6 +26,12 @@ class CollisionMonitor {
   /// The first collision at joint angles q [rad] (relative, size n), or none. Called once per
   /// trace row; it should not allocate when there is no collision.
   virtual std::optional<Collision> firstCollision(const Eigen::Ref<const Eigen::VectorXd>& q) = 0;
+  /// Every arm–obstacle contact at q (where, which link and obstacle; no force), replacing
+  /// `out`'s contents. Asked only for rows where firstCollision found one. Default: none known.
+  virtual void contacts(const Eigen::Ref<const Eigen::VectorXd>& q, std::vector<ContactPoint>& out) {
+    static_cast<void>(q);
+    out.clear();
+  }
 };
 
 }  // namespace posturelab

@@ -4,9 +4,12 @@
 /// control step under a torque held over that step. The rigid plant (engine/sim/rigid_plant.hpp)
 /// integrates the exact dynamics; a Box2D plant implements the same interface.
 
+#include <span>
 #include <string_view>
 
 #include <Eigen/Core>
+
+#include "engine/sim/contact.hpp"
 
 namespace posturelab {
 
@@ -29,6 +32,14 @@ class Plant {
   virtual const Eigen::VectorXd& q() const = 0;
   /// Current joint velocities [rad/s], size n.
   virtual const Eigen::VectorXd& qd() const = 0;
+  /// Whether the plant's own solver keeps links out of obstacles and reports the contacts that
+  /// do it (Box2D). A plant that lets links pass through obstacles (rigid) returns false; its
+  /// contacts are overlaps a CollisionMonitor finds.
+  virtual bool reportsContacts() const { return false; }
+  /// The arm–obstacle contacts that acted during the last step() (normal force > 0), world
+  /// frame; empty after reset() and on plants that do not report contacts. Valid until the
+  /// next step() or reset().
+  virtual std::span<const ContactPoint> contacts() const { return {}; }
 };
 
 }  // namespace posturelab

@@ -33,6 +33,13 @@ int runawayJoint(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
   return -1;
 }
 
+/// The obstacle's name for messages: its own, or "obstacle <k>" (1-based).
+std::string obstacleName(const Scene& scene, int obstacle) {
+  const auto index = static_cast<std::size_t>(obstacle);
+  if (index < scene.obstacles.size() && !scene.obstacles[index].name.empty()) return scene.obstacles[index].name;
+  return "obstacle " + std::to_string(obstacle + 1);
+}
+
 int firstNonFinite(const Eigen::VectorXd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i])) return static_cast<int>(i);
@@ -140,6 +147,24 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(n);
   RunOutcome& outcome = run.outcome;
   bool collided = false;
+  // Contacts: the row's, and the plant's strongest step (largest total normal force) since
+  // the previous row (between rows the controller may step the plant several times).
+  const std::size_t contactCapacity = static_cast<std::size_t>(n) * 4 + 8;
+  std::vector<ContactPoint> rowContacts, stepContacts;
+  rowContacts.reserve(contactCapacity);
+  stepContacts.reserve(contactCapacity);
+  double stepForce = 0.0;
+  run.contacts.reserve(steps + 1);
+  auto noteStepContacts = [&] {
+    if (!plant->reportsContacts()) return;
+    const std::span<const ContactPoint> now = plant->contacts();
+    if (now.empty()) return;
+    const double force = totalNormalForce(now);
+    if (stepContacts.empty() || force > stepForce) {
+      stepContacts.assign(now.begin(), now.end());
+      stepForce = force;
+    }
+  };
 
   auto diverge = [&](int k, int joint, const std::string& what) {
     outcome.status = RunStatus::Diverged;
@@ -218,30 +243,50 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
       row[base + 5 * n + i] = tauFf[i];
       row[base + 6 * n + i] = tau[i];
     }
+    // Contacts of row k: what the plant's solver held (Box2D), or else overlaps at q.
+    rowContacts.swap(stepContacts);
+    stepContacts.clear();
+    std::optional<Collision> overlap;
     if (options.collisions != nullptr) {
-      if (auto contact = options.collisions->firstCollision(q)) {
-        row[run.trace.collisionColumn()] = 1.0;
-        if (!collided) {
-          collided = true;
-          outcome.step = k;
-          outcome.time = t;
-          outcome.message = "collision at step " + std::to_string(k) + " (t = " + number(t) +
-                            " s): link " + std::to_string(contact->link) + " touches " +
-                            contact->obstacle;
-          outcome.collision = std::move(contact);
+      overlap = options.collisions->firstCollision(q);
+      if (overlap && rowContacts.empty()) options.collisions->contacts(q, rowContacts);
+    }
+    run.contacts.appendRow(rowContacts);
+    if (overlap || !rowContacts.empty()) {
+      row[run.trace.collisionColumn()] = 1.0;
+      row[run.trace.contactForceColumn()] = totalNormalForce(rowContacts);
+      row[run.trace.contactLinksColumn()] = std::max(overlap ? 1 : 0, linksInContact(rowContacts));
+      if (!collided) {
+        collided = true;
+        outcome.step = k;
+        outcome.time = t;
+        std::string how;
+        if (plant->reportsContacts() && !rowContacts.empty()) {
+          // The first contact from the base, the lowest obstacle of that link.
+          const ContactPoint* first = &rowContacts.front();
+          for (const ContactPoint& c : rowContacts)
+            if (c.link < first->link || (c.link == first->link && c.obstacle < first->obstacle)) first = &c;
+          overlap = Collision{first->link + 1, obstacleName(scene, first->obstacle)};
+          how = " (" + run.plant + " contact, normal force " + number(totalNormalForce(rowContacts)) + " N)";
         }
-        if (options.stopAtCollision) break;
+        outcome.message = "collision at step " + std::to_string(k) + " (t = " + number(t) +
+                          " s): link " + std::to_string(overlap->link) + " touches " +
+                          overlap->obstacle + how;
+        outcome.collision = std::move(overlap);
       }
+      if (options.stopAtCollision) break;
     }
     if (options.progress && (k % kProgressInterval == 0)) options.progress(k, steps);
     if (k == steps) break;
     plant->step(tau, controlPeriod);
+    noteStepContacts();
     // Between rows (k > 1 only): the controller at t + j·h, on-line feedforward, one plant step.
     for (int j = 1; j < run.controlSubsteps; ++j) {
       trajectory.evaluate(t + j * controlPeriod, desired);
       if (controller.usesFeedforward()) feedforward.torque(desired, tauFf);
       controller.torque(desired, tauFf, plant->q(), plant->qd(), tau);
       plant->step(tau, controlPeriod);
+      noteStepContacts();
     }
   }
   const auto stop = std::chrono::steady_clock::now();

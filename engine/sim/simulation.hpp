@@ -12,6 +12,13 @@
 /// (|q_i| > kRunawayJointAngle or |q̇_i| > kRunawayJointSpeed, or a non-finite torque), with
 /// status diverged, the step, time, joint and a hint based on the stability estimate. The bad
 /// state is not written: every value in the trace is finite.
+///
+/// Contacts: on a plant that reports them (Box2D) a row's contacts are those of the plant step
+/// with the largest total normal force since the previous row (the row's state is where those
+/// forces left the arm); otherwise the CollisionMonitor's overlaps at the row's q. Either marks
+/// the row's collision column, fills contact_force and contact_links, goes into
+/// SimulationRun::contacts, and the first one makes the status collision with a message naming
+/// the link, the obstacle and the time.
 
 #include <atomic>
 #include <functional>
@@ -19,6 +26,7 @@
 #include <string>
 
 #include "engine/sim/collision_monitor.hpp"
+#include "engine/sim/contact.hpp"
 #include "engine/control/desired_trajectory.hpp"
 #include "engine/control/feedforward_torque.hpp"
 #include "engine/sim/plant.hpp"
@@ -47,7 +55,9 @@ struct SimulationOptions {
   const std::atomic<bool>* cancel = nullptr;
   /// Called every kProgressInterval control steps and at the end with (step, total steps).
   std::function<void(int step, int steps)> progress;
-  /// Asked once per trace row; a collision marks that row's `collision` column with 1.
+  /// Asked once per trace row for overlaps; a collision marks that row's `collision` column
+  /// with 1. A plant that reports contacts (Box2D, Plant::reportsContacts) marks its rows
+  /// itself, with or without a monitor: what its solver held is the contact.
   CollisionMonitor* collisions = nullptr;
   /// Stop the run at the first collision (status collision); otherwise the run goes on and the
   /// status is collision at the end if any row collided.
@@ -78,6 +88,8 @@ struct SimulationRun {
   int controlSubsteps = 1;    ///< controller evaluations per control step (SimulationOptions)
   int steps = 0;              ///< control steps taken (N when ok; the stopping step otherwise)
   Trace trace;
+  /// Every row's contact points (what the trace's contact columns sum up), for drawing.
+  ContactLog contacts;
   TraceSummary summary;
   RunOutcome outcome;
   /// ρ of the linearized closed loop at the start posture (engine/sim/stability_estimate.hpp);

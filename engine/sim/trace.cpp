@@ -8,7 +8,7 @@ namespace posturelab {
 
 Trace::Trace(int links, int capacity)
     : links_(links),
-      columns_(kTraceFixedColumns + kJointGroups * links + 1),
+      columns_(kTraceFixedColumns + kJointGroups * links + kTraceContactColumns),
       capacity_(capacity),
       data_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(columns_), 0.0) {}
 
@@ -22,6 +22,8 @@ std::vector<std::string> Trace::header() const {
   for (const char* group : groups)
     for (int i = 1; i <= links_; ++i) names.push_back(group + std::to_string(i));
   names.emplace_back("collision");
+  names.emplace_back("contact_force");
+  names.emplace_back("contact_links");
   return names;
 }
 
@@ -55,6 +57,7 @@ TraceSummary summarize(const Trace& trace) {
   double postureSquares = 0.0;
   double tipSquares = 0.0;
   const int firstTau = trace.column(JointGroup::Tau, 0);
+  int contactRows = 0;
   for (int k = 0; k < trace.rows(); ++k) {
     const double* row = trace.row(k);
     const double posture = row[kColPostureError];
@@ -65,7 +68,11 @@ TraceSummary summarize(const Trace& trace) {
     tipSquares += tip * tip;
     for (int i = 0; i < trace.links(); ++i)
       summary.maxAbsTorque = std::max(summary.maxAbsTorque, std::abs(row[firstTau + i]));
+    summary.maxContactForce = std::max(summary.maxContactForce, row[trace.contactForceColumn()]);
+    contactRows += row[trace.collisionColumn()] > 0.5;
   }
+  const double dt = trace.rows() > 1 ? trace.value(1, kColT) - trace.value(0, kColT) : 0.0;
+  summary.contactTime = dt * contactRows;
   summary.rmsPostureError = std::sqrt(postureSquares / trace.rows());
   summary.rmsTipError = std::sqrt(tipSquares / trace.rows());
   return summary;

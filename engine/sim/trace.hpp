@@ -4,7 +4,8 @@
 /// trace CSV (DESIGN.md section 4):
 ///   t, z, zdot, zddot, a1_des, a2_des, alpha0_des, a1, a2, alpha0, posture_error,
 ///   tip_x_des, tip_y_des, tip_x, tip_y, tip_error,
-///   q_des_1…n, qdot_des_1…n, qddot_des_1…n, q_1…n, qdot_1…n, tau_ff_1…n, tau_1…n, collision.
+///   q_des_1…n, qdot_des_1…n, qddot_des_1…n, q_1…n, qdot_1…n, tau_ff_1…n, tau_1…n, collision,
+///   contact_force, contact_links.
 ///
 /// Row k (k = 0 … N, N = number of control steps) is time t = k·dt: the desired and the actual
 /// state at t and the torque the controller computes at t, which is held over [t, t + dt).
@@ -12,6 +13,12 @@
 /// would apply next and is not applied. A complete run therefore has N + 1 rows.
 /// (a1, a2, alpha0) = Jλ⁺·q; posture_error = ‖η(z_d) − Jλ⁺·q‖ [rad];
 /// tip_error = ‖tip(q_d) − tip(q)‖ [m]; tau_ff is 0 for controllers without feedforward.
+/// collision is 1 when the arm touches an obstacle in that row (engine/sim/contact.hpp: on the
+/// Box2D plant a contact its solver held during the control step that ended at t, on the rigid
+/// plant an overlap at t); contact_force is the total normal force of the obstacles on the arm
+/// [N] (0 for an overlap on the rigid plant, which has no contact forces) and contact_links the
+/// number of links in contact. The last two were added after `collision`, so every earlier
+/// column keeps its index.
 /// Every value in a trace is finite: the simulation stops before writing a non-finite state.
 
 #include <optional>
@@ -34,6 +41,8 @@ enum TraceColumn : int {
 /// The per-joint column groups, in file order.
 enum class JointGroup : int { QDes = 0, QdotDes, QddotDes, Q, Qdot, TauFf, Tau };
 inline constexpr int kJointGroups = 7;
+/// Columns after the joint groups: collision, contact_force, contact_links.
+inline constexpr int kTraceContactColumns = 3;
 
 /// A table of rows × columns doubles, preallocated for a capacity of rows.
 class Trace {
@@ -50,8 +59,12 @@ class Trace {
   int column(JointGroup group, int joint) const {
     return kTraceFixedColumns + static_cast<int>(group) * links_ + joint;
   }
-  /// The last column, collision (0 or 1).
-  int collisionColumn() const { return columns_ - 1; }
+  /// The collision column (0 or 1), after the joint groups.
+  int collisionColumn() const { return kTraceFixedColumns + kJointGroups * links_; }
+  /// Total normal contact force on the arm [N].
+  int contactForceColumn() const { return collisionColumn() + 1; }
+  /// Number of links in contact.
+  int contactLinksColumn() const { return collisionColumn() + 2; }
   /// Column names exactly as in the CSV header.
   std::vector<std::string> header() const;
 
@@ -106,6 +119,9 @@ struct TraceSummary {
   double maxTipError = 0.0;      ///< max tip_error [m]
   double rmsTipError = 0.0;      ///< √(mean tip_error²) [m]
   double maxAbsTorque = 0.0;     ///< max |tau_i| over rows and joints [N·m]
+  double maxContactForce = 0.0;  ///< max contact_force over rows [N]
+  /// Time in contact [s]: dt (t of row 1 − t of row 0) × the number of rows with collision = 1.
+  double contactTime = 0.0;
 };
 
 /// Summary of a trace (all zero for an empty trace).

@@ -40,10 +40,12 @@ struct Box2dPlant::Impl {
   std::vector<b2Body*> bodies;           ///< link i, base to tip
   std::vector<b2RevoluteJoint*> joints;  ///< joint i: ground–link 1, then link i−1–link i
   Eigen::VectorXd q, qd, torque;
+  std::vector<ContactPoint> contacts;  ///< of the last Box2D step (see box2d_plant.hpp)
 
   Impl(ArmModel m) : model(std::move(m)) {}
   void build(const Eigen::Ref<const Eigen::VectorXd>& q0, const Eigen::Ref<const Eigen::VectorXd>& qd0);
   void readState();
+  void readContacts(double h);
 };
 
 void Box2dPlant::Impl::build(const Eigen::Ref<const Eigen::VectorXd>& q0,
@@ -52,6 +54,7 @@ void Box2dPlant::Impl::build(const Eigen::Ref<const Eigen::VectorXd>& q0,
   const int n = model.links();
   bodies.clear();
   joints.clear();
+  contacts.clear();
   world = std::make_unique<b2World>(b2Vec2(0.0f, static_cast<float>(-model.gravity() * s)));
   world->SetAllowSleeping(false);
   world->SetWarmStarting(options.warmStarting);
@@ -66,6 +69,7 @@ void Box2dPlant::Impl::build(const Eigen::Ref<const Eigen::VectorXd>& q0,
     b2FixtureDef fixture;
     fixture.filter.categoryBits = kObstacleCategory;
     fixture.filter.maskBits = kLinkCategory;
+    fixture.userData.pointer = static_cast<uintptr_t>(piece.obstacle) + 1;  // 0 would mean "none"
     if (piece.isCircle) {
       b2CircleShape circle;
       circle.m_p = toBox2d(piece.center - base, s);
@@ -104,6 +108,7 @@ void Box2dPlant::Impl::build(const Eigen::Ref<const Eigen::VectorXd>& q0,
     def.linearVelocity = toBox2d(jointVelocity + omega * com * normal, s);
     def.angularVelocity = static_cast<float>(omega);
     def.bullet = false;
+    def.userData.pointer = static_cast<uintptr_t>(i) + 1;  // link i + 1; the ground has 0
     b2Body* body = world->CreateBody(&def);
 
     b2FixtureDef fixture;
@@ -142,6 +147,38 @@ void Box2dPlant::Impl::build(const Eigen::Ref<const Eigen::VectorXd>& q0,
     previous = body;
   }
   readState();
+}
+
+void Box2dPlant::Impl::readContacts(double h) {
+  contacts.clear();
+  const double s = options.lengthScale;
+  for (b2Contact* c = world->GetContactList(); c; c = c->GetNext()) {
+    if (!c->IsTouching()) continue;
+    b2Fixture* fixtureA = c->GetFixtureA();
+    b2Fixture* fixtureB = c->GetFixtureB();
+    const bool obstacleIsA = fixtureA->GetBody() == obstacleBody;
+    const bool obstacleIsB = fixtureB->GetBody() == obstacleBody;
+    if (obstacleIsA == obstacleIsB) continue;  // link–link: internal to the arm
+    b2Fixture* obstacle = obstacleIsA ? fixtureA : fixtureB;
+    b2Body* link = (obstacleIsA ? fixtureB : fixtureA)->GetBody();
+    const b2Manifold* manifold = c->GetManifold();
+    b2WorldManifold worldManifold;
+    c->GetWorldManifold(&worldManifold);
+    // Box2D's normal points from A to B; the push on the link points away from the obstacle.
+    const double sign = obstacleIsA ? 1.0 : -1.0;
+    const Eigen::Vector2d normal(sign * worldManifold.normal.x, sign * worldManifold.normal.y);
+    for (int k = 0; k < manifold->pointCount; ++k) {
+      const double impulse = manifold->points[k].normalImpulse;  // p' = s·p [Box2D units]
+      if (!(impulse > 0.0)) continue;
+      ContactPoint point;
+      point.link = static_cast<int>(link->GetUserData().pointer) - 1;
+      point.obstacle = static_cast<int>(obstacle->GetUserData().pointer) - 1;
+      point.point = base + Eigen::Vector2d(worldManifold.points[k].x, worldManifold.points[k].y) / s;
+      point.normal = normal;
+      point.normalForce = impulse / (s * h);  // F = p/h = p'/(s·h) [N]
+      contacts.push_back(point);
+    }
+  }
 }
 
 void Box2dPlant::Impl::readState() {
@@ -185,6 +222,8 @@ Result<std::unique_ptr<Box2dPlant>> Box2dPlant::create(const ArmModel& model, co
   impl->q = Eigen::VectorXd::Zero(n);
   impl->qd = Eigen::VectorXd::Zero(n);
   impl->torque = Eigen::VectorXd::Zero(n);
+  // Each link touches few pieces with at most b2_maxManifoldPoints points each.
+  impl->contacts.reserve(static_cast<std::size_t>(n) * b2_maxManifoldPoints * 2);
   impl->build(impl->q, impl->qd);
   return std::unique_ptr<Box2dPlant>(new Box2dPlant(std::move(impl)));
 }
@@ -214,7 +253,10 @@ void Box2dPlant::step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dt) {
     p.world->Step(h, p.options.velocityIterations, p.options.positionIterations);
   }
   p.readState();
+  p.readContacts(h);
 }
+
+std::span<const ContactPoint> Box2dPlant::contacts() const { return impl_->contacts; }
 
 double Box2dPlant::maxJointGap() const {
   double gap = 0.0;

@@ -26,6 +26,13 @@
 /// Stepping: each step(τ, dt) takes `substeps` Box2D steps of dt/substeps with τ held
 /// (semi-implicit Euler with sequential-impulse joints); the velocity and position iteration
 /// counts and warm starting are settable. Box2D works in single precision.
+///
+/// Contacts (contacts()): after the last Box2D step of a step(), every touching arm–obstacle
+/// manifold point whose normal impulse p' is positive, read from Box2D's contact list. Box2D's
+/// impulse is in its units, p' = s·p [N·s] (velocities scale by s); over a Box2D step of h it
+/// is the normal force F = p'/(s·h) [N]. Points are Box2D's world manifold points (÷ s, plus
+/// the base), the normal points from the obstacle into the link. Self-contacts (link–link) are
+/// internal forces of the arm and are not reported.
 
 #include <memory>
 #include <string_view>
@@ -80,6 +87,8 @@ class Box2dPlant final : public Plant {
   void step(const Eigen::Ref<const Eigen::VectorXd>& tau, double dt) override;
   const Eigen::VectorXd& q() const override;
   const Eigen::VectorXd& qd() const override;
+  bool reportsContacts() const override { return true; }
+  std::span<const ContactPoint> contacts() const override;
 
   const Box2dPlantOptions& options() const;
   /// Largest distance [m] between the two bodies' anchor points of any joint, now (0 for a

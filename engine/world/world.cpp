@@ -277,3 +277,46 @@ std::optional<ObstacleContact> World::firstObstacleContact(const Eigen::Ref<cons
 }
 
 }  // namespace posturelab
+
+namespace posturelab {
+
+void World::obstacleContactPoints(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws,
+                                  std::vector<ContactPoint>& out) const {
+  const Impl& w = *impl_;
+  out.clear();
+  if (w.pieces.empty()) return;
+  w.place(q, ws);
+  const int n = links();
+  for (int i = 0; i < n; ++i) {
+    const std::array<b2Vec2, 2> link = w.segment(ws, i);
+    for (const Piece& p : w.pieces) {
+      if (boxGap(ws.linkBox_.col(i), p.box) > 0.0) continue;
+      b2DistanceInput input;
+      input.proxyA.Set(link.data(), 2, 0.0f);
+      input.proxyB.Set(p.vertices.data(), p.count, 0.0f);
+      input.transformA.SetIdentity();
+      input.transformB.SetIdentity();
+      input.useRadii = false;
+      b2SimplexCache cache;
+      cache.count = 0;
+      b2DistanceOutput output;
+      b2Distance(&output, &cache, &input);
+      const double core = output.distance / w.scale;
+      if (core - w.radius[i] - p.radius > 0.0) continue;
+      const Eigen::Vector2d a(output.pointA.x / w.scale, output.pointA.y / w.scale);
+      const Eigen::Vector2d b(output.pointB.x / w.scale, output.pointB.y / w.scale);
+      ContactPoint contact;
+      contact.link = i;
+      contact.obstacle = p.obstacle;
+      if (core > 0.0) {
+        contact.normal = (a - b) / (a - b).norm();
+        contact.point = w.base + b + p.radius * contact.normal;
+      } else {
+        contact.point = w.base + a;
+      }
+      out.push_back(contact);
+    }
+  }
+}
+
+}  // namespace posturelab

@@ -43,6 +43,7 @@
 #include "engine/core/posture.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/core/result.hpp"
+#include "engine/sim/contact.hpp"
 
 namespace posturelab {
 
@@ -139,6 +140,15 @@ class World {
   /// touches; nullopt if none. Stops at the first hit: what a collision monitor calls each step.
   std::optional<ObstacleContact> firstObstacleContact(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                       WorldWorkspace& ws) const;
+
+  /// Every touching or overlapping (link, convex piece) pair at q [rad] as a contact point,
+  /// replacing `out`'s contents, sorted by link: from the closest points a (on the link's
+  /// segment) and b (on the piece's core) of GJK, the normal n = (a − b)/|a − b| (from the
+  /// obstacle into the link) and the point b + r_piece·n on the obstacle's surface; when the
+  /// cores themselves intersect, the point is a and the normal zero. normalForce is 0 (a
+  /// geometric overlap has no force). Allocates only if `out` lacks capacity.
+  void obstacleContactPoints(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws,
+                             std::vector<ContactPoint>& out) const;
 
  private:
   struct Impl;

@@ -29,3 +29,11 @@ std::optional<Collision> WorldCollisionMonitor::firstCollision(const Eigen::Ref<
 }
 
 }  // namespace posturelab
+
+namespace posturelab {
+
+void WorldCollisionMonitor::contacts(const Eigen::Ref<const Eigen::VectorXd>& q, std::vector<ContactPoint>& out) {
+  world_.obstacleContactPoints(q, workspace_, out);
+}
+
+}  // namespace posturelab

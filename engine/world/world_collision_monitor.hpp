@@ -28,6 +28,8 @@ class WorldCollisionMonitor final : public CollisionMonitor {
 
   /// First contact at q [rad] (size n), link 1-based; allocates only when there is a contact.
   std::optional<Collision> firstCollision(const Eigen::Ref<const Eigen::VectorXd>& q) override;
+  /// World::obstacleContactPoints at q.
+  void contacts(const Eigen::Ref<const Eigen::VectorXd>& q, std::vector<ContactPoint>& out) override;
 
   const World& world() const { return world_; }
 

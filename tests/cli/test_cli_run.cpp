@@ -52,7 +52,7 @@ QString expectedHeader(int n) {
                        "alpha0", "posture_error", "tip_x_des", "tip_y_des", "tip_x", "tip_y", "tip_error"};
   for (const char* group : {"q_des_", "qdot_des_", "qddot_des_", "q_", "qdot_", "tau_ff_", "tau_"})
     for (int i = 1; i <= n; ++i) names << QString("%1%2").arg(group).arg(i);
-  names << "collision";
+  names << "collision" << "contact_force" << "contact_links";
   return names.join(',');
 }
 
@@ -80,7 +80,7 @@ class TestCliRun : public QObject {
       QCOMPARE(QString::fromUtf8(lines.front()), expectedHeader(10));
       QCOMPARE(lines.size(), 1 + 1601 + 1);  // header, rows k = 0 … 1600, empty after the last '\n'
       QVERIFY(lines.back().isEmpty());
-      QCOMPARE(lines[1].split(',').size(), 16 + 7 * 10 + 1);
+      QCOMPARE(lines[1].split(',').size(), 16 + 7 * 10 + 3);
       QCOMPARE(lines[1601].split(',').front(), QByteArray("8"));
     }
     QFile summaryFile(out + "/summary.json");
@@ -194,7 +194,8 @@ class TestCliRun : public QObject {
     QVERIFY(trace.open(QIODevice::ReadOnly));
     trace.readLine();
     const QByteArray firstRow = trace.readLine().trimmed();
-    QVERIFY2(firstRow.endsWith(",1"), firstRow.constData());
+    // collision 1, no force (the rigid arm overlaps), links 5 and 6 over the post
+    QVERIFY2(firstRow.endsWith(",1,0,2"), firstRow.constData());
   }
 };
 
