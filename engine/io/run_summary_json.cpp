@@ -28,6 +28,17 @@ std::string runSummaryToJson(const std::string& scene, const std::string& name,
     else
       entry["spectral_radius"] = nullptr;
     entry["integrator"] = std::string(toString(run->integrator));
+    if (run->spectralRadius)
+      entry["stability"] = std::string(toString(run->stabilityLabel));
+    else
+      entry["stability"] = nullptr;
+    if (run->pathStability) {
+      entry["path_spectral_radius"] = run->pathStability->spectralRadius;
+      entry["path_spectral_radius_time"] = run->pathStability->time;
+    } else {
+      entry["path_spectral_radius"] = nullptr;
+      entry["path_spectral_radius_time"] = nullptr;
+    }
     entry["dt"] = run->dt;
     entry["control_substeps"] = run->controlSubsteps;
     entry["max_contact_force"] = run->summary.maxContactForce;

@@ -5,7 +5,9 @@
 ///   {"scene": <scene file or name>, "name": <scene name>, "runs": [ {"controller", "plant",
 ///    "status" (ok | diverged | collision), "steps", "max_posture_error", "rms_posture_error",
 ///    "max_tip_error", "rms_tip_error", "max_abs_torque", "sim_seconds", "spectral_radius",
-///    plus "integrator", "dt", "control_substeps", "max_contact_force" (largest total normal
+///    plus "integrator", "stability" (the label of spectral_radius: stable | marginal | unstable),
+///    "path_spectral_radius" and "path_spectral_radius_time" (the largest ρ along the path and
+///    its t [s]; null when not estimated), "dt", "control_substeps", "max_contact_force" (largest total normal
 ///    force of the obstacles on the arm [N], 0 on the rigid plant), "contact_time" (time in
 ///    contact [s]: dt × rows in contact), and when there is something to say "message", "hint",
 ///    "stability_warning"}, … ]}

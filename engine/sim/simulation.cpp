@@ -11,6 +11,7 @@
 #include "engine/control/controller.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
 #include "engine/sim/rigid_plant.hpp"
+#include "engine/sim/path_stability.hpp"
 #include "engine/sim/stability_estimate.hpp"
 
 namespace posturelab {
@@ -135,12 +136,32 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   problem.integrator = run.plant == "box2d" ? IntegratorType::SemiImplicitEuler
                                             : scene.simulation.integrator;
   problem.substeps = scene.simulation.substeps;
+  // At the start the desired trajectory is at rest (q̇_d = 0) with its first acceleration.
+  problem.velocity = desired.qd;
+  problem.acceleration = desired.qdd;
   const auto stability = estimateStability(problem);
   if (stability) {
     run.spectralRadius = stability->spectralRadius;
+    run.stabilityLabel = stability->label;
     run.stabilityNote = stability->warning;
   } else {
     run.stabilityNote = stability.error();
+  }
+  // And along the path: the largest ρ over a few samples, named if it matters over the run.
+  if (stability && options.pathStabilitySamples > 0 && n <= kMaxPathStabilityLinks) {
+    auto along = estimatePathStability(problem, trajectory, steps, options.pathStabilitySamples);
+    if (along) {
+      run.pathStability = *along;
+      if (along->label == StabilityLabel::Unstable && along->growth >= kPathGrowthWarning &&
+          run.stabilityLabel != StabilityLabel::Unstable) {
+        const std::string growth = along->growth >= 1e6 ? std::string("more than a million-fold")
+                                                        : "about " + number(along->growth) + "-fold";
+        const std::string note = "unstable along the path: spectral radius " +
+                                 formatSpectralRadius(along->spectralRadius) + " at t = " + number(along->time) +
+                                 " s (errors can grow " + growth + " over the run)";
+        run.stabilityNote = run.stabilityNote.empty() ? note : run.stabilityNote + "; " + note;
+      }
+    }
   }
 
   plant->reset(desired.q, desired.qd);
@@ -174,11 +195,18 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     outcome.joint = joint + 1;
     outcome.message = "diverged at step " + std::to_string(k) + " (t = " + number(k * dt) +
                       " s): joint " + std::to_string(joint + 1) + " " + what;
-    if (run.spectralRadius && !run.stabilityNote.empty()) {
-      outcome.hint = "spectral radius " + number(*run.spectralRadius) + " > 1 at the start: Kv·dt and Kp·dt² are too large for the lightest mode; try a smaller dt or rk4";
+    if (run.spectralRadius && run.stabilityLabel == StabilityLabel::Unstable) {
+      outcome.hint = "spectral radius " + formatSpectralRadius(*run.spectralRadius) +
+                     " > 1 at the start: the sampled loop amplifies errors every step; try a smaller dt, rk4 or other gains";
+    } else if (run.pathStability && run.pathStability->label == StabilityLabel::Unstable) {
+      outcome.hint = "the loop turns unstable along the path (spectral radius " +
+                     formatSpectralRadius(run.pathStability->spectralRadius) + " at t = " +
+                     number(run.pathStability->time) + " s); try a smaller dt, rk4 or other gains";
     } else {
-      outcome.hint = "the linearized loop is stable at the start" +
-                     (run.spectralRadius ? " (spectral radius " + number(*run.spectralRadius) + ")" : std::string()) +
+      outcome.hint = "the linearized loop is " +
+                     (run.spectralRadius ? std::string(toString(run.stabilityLabel)) + " at the start (spectral radius " +
+                                               formatSpectralRadius(*run.spectralRadius) + ")"
+                                         : std::string("not estimated")) +
                      ", so the arm left its neighbourhood: check gains, dt and the plant model; try a smaller dt or rk4";
     }
   };

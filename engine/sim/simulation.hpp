@@ -28,6 +28,8 @@
 
 #include "engine/sim/collision_monitor.hpp"
 #include "engine/sim/contact.hpp"
+#include "engine/sim/path_stability.hpp"
+#include "engine/sim/stability_estimate.hpp"
 #include "engine/control/desired_trajectory.hpp"
 #include "engine/control/feedforward_torque.hpp"
 #include "engine/sim/plant.hpp"
@@ -72,6 +74,9 @@ struct SimulationOptions {
   /// at the paper's 5 ms every controller ends ≈ 1 rad off; at 1 ms feedforward stays within
   /// ≈ 2e-5 rad). The trace keeps one row per control step dt either way.
   int controlSubsteps = 0;
+  /// Samples of the stability estimate along the path beyond the start (path_stability.hpp);
+  /// 0: only the start.
+  int pathStabilitySamples = kPathStabilitySamples;
 };
 
 /// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].
@@ -93,10 +98,16 @@ struct SimulationRun {
   ContactLog contacts;
   TraceSummary summary;
   RunOutcome outcome;
-  /// ρ of the linearized closed loop at the start posture (engine/sim/stability_estimate.hpp);
-  /// empty when not estimated (arm too large), see stabilityNote.
+  /// ρ of the real one-step map at the start of the desired trajectory
+  /// (engine/sim/stability_estimate.hpp); empty when not estimated (arm too large), see stabilityNote.
   std::optional<double> spectralRadius;
-  /// The estimate's warning (ρ > 1), or why there is no estimate; empty otherwise.
+  /// The label of spectralRadius (stable, marginal, unstable).
+  StabilityLabel stabilityLabel = StabilityLabel::Stable;
+  /// The largest ρ along the path and where (engine/sim/path_stability.hpp); empty when not
+  /// estimated (no start estimate, n > kMaxPathStabilityLinks, or no samples asked for).
+  std::optional<PathStability> pathStability;
+  /// The warning (unstable at the start, or along the path by kPathGrowthWarning over the run),
+  /// or why there is no estimate; empty otherwise.
   std::string stabilityNote;
   double simSeconds = 0.0;    ///< wall time of the step loop alone [s] (steady_clock)
 };

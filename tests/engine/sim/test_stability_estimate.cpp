@@ -10,6 +10,7 @@
 #include "engine/dynamics/mass_matrix.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/simulation.hpp"
+#include "engine/sim/path_stability.hpp"
 #include "engine/sim/stability_estimate.hpp"
 
 using namespace posturelab;
@@ -30,6 +31,45 @@ StabilityProblem paperProblem(const ArmModel& model, const Eigen::VectorXd& q0, 
   p.kv = Eigen::VectorXd::Constant(model.links(), 0.02);
   p.dt = 0.005;
   p.integrator = integrator;
+  return p;
+}
+
+/// Issue 13's falling arm: 9 links of 0.1 m, 0.4 kg, g = 9.81, starting near upright at
+/// (0.2, 0.1, 1.2), feedforward kp 2, kv 0.05, RK4 at 2 ms.
+Scene gravityScene() {
+  Scene scene = Scene::paperDefaults();
+  scene.obstacles.clear();
+  scene.arm.definition.links.assign(9, LinkDefinition{});
+  for (LinkDefinition& link : scene.arm.definition.links) {
+    link.length = 0.1;
+    link.mass = 0.4;
+  }
+  scene.arm.definition.gravity = 9.81;
+  scene.path.waypoints = {Posture(0.2, 0.1, 1.2), Posture(0.3, 0.0, 1.0)};
+  scene.controller.type = ControllerType::Feedforward;
+  scene.controller.kp = 2.0;
+  scene.controller.kv = 0.05;
+  scene.simulation.integrator = IntegratorType::Rk4;
+  scene.simulation.dt = 0.002;
+  return scene;
+}
+
+/// The loop of a scene at time t of its desired trajectory, as simulate() poses it.
+StabilityProblem sceneProblem(const Scene& scene, const ArmModel& model, double t) {
+  const DesiredTrajectory trajectory = makeDesiredTrajectory(scene);
+  DesiredState s(trajectory.links());
+  trajectory.evaluate(t, s);
+  StabilityProblem p;
+  p.plant = &model;
+  p.controller = &model;
+  p.posture = s.q;
+  p.velocity = s.qd;
+  p.acceleration = s.qdd;
+  p.type = scene.controller.type;
+  p.kp = scene.controllerSettings()->kp;
+  p.kv = scene.controllerSettings()->kv;
+  p.dt = scene.simulation.dt;
+  p.integrator = scene.simulation.integrator;
   return p;
 }
 
@@ -109,7 +149,7 @@ class TestStabilityEstimate : public QObject {
       const auto estimate = estimateStability(p);
       QVERIFY(estimate.ok());
       QVERIFY(std::abs(estimate->spectralRadius - 1.0) < 1e-9);
-      QVERIFY(estimate->stable());
+      QCOMPARE(int(estimate->label), int(StabilityLabel::Marginal));
     }
   }
 
@@ -165,6 +205,101 @@ class TestStabilityEstimate : public QObject {
       QCOMPARE(statusName(run->outcome.status), statusName(RunStatus::Ok));
       QCOMPARE(run->steps, controlSteps(scene));
     }
+  }
+  void gravityCaseIsUnstable() {
+    // The gains against M alone said ρ = 0.999981 ("stable") and the arm fell over; the real
+    // step's Jacobian has gravity's stiffness ∂g/∂q in it: ρ ≈ 1.0163.
+    const Scene scene = gravityScene();
+    const auto run = simulate(scene, ControllerType::Feedforward);
+    QVERIFY(run.ok());
+    QVERIFY(run->spectralRadius.has_value());
+    qInfo("gravity case: rho %.6f (%s), max posture error %.3g rad; %s", *run->spectralRadius,
+          std::string(toString(run->stabilityLabel)).c_str(), run->summary.maxPostureError, run->stabilityNote.c_str());
+    QVERIFY(std::abs(*run->spectralRadius - 1.0163) < 1e-4);
+    QCOMPARE(int(run->stabilityLabel), int(StabilityLabel::Unstable));
+    QVERIFY(!run->stabilityNote.empty());
+    QVERIFY(run->summary.maxPostureError > 1.0);  // and it does fall
+    // Without gravity the same loop is stable.
+    Scene flat = scene;
+    flat.arm.definition.gravity = 0.0;
+    const auto level = simulate(flat, ControllerType::Feedforward);
+    QVERIFY(level.ok());
+    QVERIFY(*level->spectralRadius < 1.0);
+  }
+
+  void paperFeedforwardUnderEulerIsMarginal() {
+    // Kv = dt·Kp: the paper's own gains put every explicit-Euler mode on |λ| = 1; the real
+    // step at the start (at rest, first acceleration of the bang-bang profile) keeps that.
+    const Scene scene = Scene::paperDefaults();
+    const auto run = simulate(scene, ControllerType::Feedforward);
+    QVERIFY(run.ok());
+    qInfo("paper feedforward: rho - 1 = %.3g; along the path max %s at t = %.2f s (growth %.3g)",
+          *run->spectralRadius - 1.0, formatSpectralRadius(run->pathStability->spectralRadius).c_str(),
+          run->pathStability->time, run->pathStability->growth);
+    QCOMPARE(int(run->stabilityLabel), int(StabilityLabel::Marginal));
+    QVERIFY(run->stabilityNote.empty());  // no warning: it runs fine
+    QVERIFY(run->pathStability.has_value());
+    QCOMPARE(run->pathStability->samples, kPathStabilitySamples + 1);
+    QVERIFY(run->pathStability->time > 0.0);  // the moving arm is where ρ is largest
+    QVERIFY(run->pathStability->growth < kPathGrowthWarning);
+  }
+
+  void linearModelMatchesTheRealStep_data() {
+    QTest::addColumn<int>("scene");
+    QTest::addColumn<int>("integrator");
+    QTest::addColumn<int>("controller");
+    QTest::addColumn<double>("t");
+    for (int integrator : {int(IntegratorType::Euler), int(IntegratorType::SemiImplicitEuler), int(IntegratorType::Rk4)}) {
+      const QByteArray name = toString(static_cast<IntegratorType>(integrator)).data();
+      QTest::newRow("paper start " + name) << 0 << integrator << int(ControllerType::Feedforward) << 0.0;
+      QTest::newRow("paper t = 4 s " + name) << 0 << integrator << int(ControllerType::Feedforward) << 4.0;
+      QTest::newRow("gravity start " + name) << 1 << integrator << int(ControllerType::Feedforward) << 0.0;
+      QTest::newRow("gravity computed torque " + name) << 1 << integrator << int(ControllerType::ComputedTorque) << 0.0;
+      QTest::newRow("gravity pd t = 3 s " + name) << 1 << integrator << int(ControllerType::Pd) << 3.0;
+    }
+  }
+
+  void linearModelMatchesTheRealStep() {
+    // The map's analytic composition against finite differences of RigidPlant::step under the
+    // Controller: exact at rest up to the difference steps, O(h·|q̈_d|) while moving.
+    QFETCH(int, scene);
+    QFETCH(int, integrator);
+    QFETCH(int, controller);
+    QFETCH(double, t);
+    Scene s = scene == 0 ? Scene::paperDefaults() : gravityScene();
+    s.controller.type = static_cast<ControllerType>(controller);
+    if (s.controller.type == ControllerType::ComputedTorque) {
+      s.controller.kp = 100.0;
+      s.controller.kv = 25.0;  // not critically damped: a double root would be ill-conditioned
+    }
+    s.simulation.integrator = static_cast<IntegratorType>(integrator);
+    const ArmModel model = *s.armModel();
+    const StabilityProblem p = sceneProblem(s, model, t);
+    const Eigen::MatrixXd real = stepJacobian(p);
+    const Eigen::MatrixXd linear = closedLoopStepMatrix(p);
+    const double difference = (real - linear).cwiseAbs().maxCoeff() / real.cwiseAbs().maxCoeff();
+    const double rhoReal = spectralRadius(real), rhoLinear = spectralRadius(linear);
+    qInfo("relative matrix difference %.3g; rho real %.12f, linear %.12f", difference, rhoReal, rhoLinear);
+    // One Euler or semi-implicit step is linear in the state's Jacobian at its start: the two
+    // agree to the difference steps. RK4's later stages sit at states moved by h·q̇_d, where the
+    // arm's Jacobian differs: the linear model is exact at rest only (what the map uses).
+    const bool movingRk4 = t > 0.0 && s.simulation.integrator == IntegratorType::Rk4;
+    QVERIFY(difference < (movingRk4 ? 1e-3 : 1e-6));
+    QVERIFY(std::abs(rhoReal - rhoLinear) < (movingRk4 ? 1e-3 : 1e-6));
+  }
+
+  void labelsAndDigits() {
+    QCOMPARE(int(classifyStability(1.0 - 2e-9)), int(StabilityLabel::Stable));
+    QCOMPARE(int(classifyStability(1.0 - 5e-10)), int(StabilityLabel::Marginal));
+    QCOMPARE(int(classifyStability(1.0 + 5e-10)), int(StabilityLabel::Marginal));
+    QCOMPARE(int(classifyStability(1.0 + 2e-9)), int(StabilityLabel::Unstable));
+    QCOMPARE(int(classifyStability(std::nan(""))), int(StabilityLabel::Unstable));
+    QCOMPARE(formatSpectralRadius(1.0), std::string("1"));
+    QCOMPARE(formatSpectralRadius(1.0 - 2.7e-5, "-"), std::string("1 - 2.7e-5"));
+    QCOMPARE(formatSpectralRadius(1.0 + 0.0163), std::string("1 + 0.016"));
+    QCOMPARE(formatSpectralRadius(1.0 - 6.6e-14), std::string("1 \u2212 6.6e-14"));
+    QCOMPARE(formatSpectralRadius(3.0617), std::string("3.062"));
+    QCOMPARE(formatSpectralRadius(0.5), std::string("0.5"));
   }
 };
 

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// The stability map: ρ of the sampled loop (engine/sim/stability_estimate.hpp) over a grid of
+/// uniform gains Kp × Kv at the start of the scene's desired trajectory, per integrator — where
+/// the scene's own gains sit against the ρ = 1 edge. The loop is linearized once (gravity,
+/// inertia, the controller's model; gain-free) and Φ is composed analytically for each grid
+/// point (closedLoopStepMatrix), which at the start (the arm at rest) is the real step's Jacobian.
+/// The loop is the rigid plant's at the scene's dt and substeps, with the scene's controller.
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/core/result.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/stability_estimate.hpp"
+
+namespace posturelab {
+
+/// One axis of the grid: `count` values from `from` to `to` inclusive, evenly spaced, or
+/// evenly in log(value) when `logarithmic`.
+struct GainAxis {
+  double from = 0.0;
+  double to = 0.0;
+  int count = 1;  ///< ≥ 1; 1 gives `from` alone
+  bool logarithmic = false;
+};
+
+/// Largest number of values on one axis.
+inline constexpr int kMaxStabilityMapAxis = 1000;
+
+/// The axis' values; fails (naming `name`) on non-finite ends, a count outside [1, kMaxStabilityMapAxis],
+/// negative gains, or non-positive ends on a log axis.
+Result<std::vector<double>> axisValues(const GainAxis& axis, const std::string& name);
+
+/// ρ over the grid for one integrator.
+struct StabilityMap {
+  IntegratorType integrator = IntegratorType::Euler;
+  std::vector<double> kp;   ///< Kp values, the grid's rows [N·m/rad] (computed torque: [1/s²])
+  std::vector<double> kv;   ///< Kv values, the grid's columns [N·m·s/rad] (computed torque: [1/s])
+  std::vector<double> rho;  ///< ρ at (kp[i], kv[j]) = rho[i·kv.size() + j] [-]
+  double at(std::size_t i, std::size_t j) const { return rho[i * kv.size() + j]; }
+};
+
+/// Called after each grid row with (points done, points in all maps).
+using StabilityMapProgress = std::function<void(long long done, long long total)>;
+
+/// The maps of `integrators` over kp × kv at the scene's start. Fails on an invalid scene, an
+/// arm beyond kMaxStabilityEstimateLinks, or when cancelled ("cancelled").
+Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const std::vector<double>& kp,
+                                                       const std::vector<double>& kv,
+                                                       const std::vector<IntegratorType>& integrators,
+                                                       const std::atomic<bool>* cancel = nullptr,
+                                                       const StabilityMapProgress& progress = {});
+
+/// The suggestion "largest stable gains for this dt": the stable grid point (ρ < 1 − tolerance)
+/// of largest Kp, and of that Kp the Kv of smallest ρ. None when no point is stable.
+struct SuggestedGains {
+  double kp = 0.0;
+  double kv = 0.0;
+  double rho = 0.0;
+};
+std::optional<SuggestedGains> largestStableGains(const StabilityMap& map);
+
+}  // namespace posturelab
