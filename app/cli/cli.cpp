@@ -40,6 +40,13 @@ const std::vector<Subcommand>& subcommands() {
        "redundancy for tip goals); writes SCENE_OUT with the planned waypoints, or prints them; "
        "exit 1 if no path is found",
        commandPlan},
+      {"track-tip", "track-tip SCENE --tip-path PATH.csv [--clearance M] [--samples K] --out OUT.json",
+       "a posture path whose desired tip follows the polyline of PATH.csv (header x,y, >= 2 rows [m]) "
+       "through the arm's redundancy: through every point to 1e-6 m, within 2 mm between them, alpha0 "
+       "chosen for the largest clearance (>= M, default 0.005 m) from obstacles and itself, K alpha0 "
+       "samples per branch (default 64); writes OUT.json (the scene with its path replaced) and prints "
+       "a JSON summary; exit 1 naming the point or segment if it cannot be tracked",
+       commandTrackTip},
   };
   return table;
 }

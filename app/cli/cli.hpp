@@ -28,5 +28,8 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
 int commandValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 /// `plan SCENE --goal-tip X Y | --goal-posture A1 A2 ALPHA0 …`: a collision-free posture path.
 int commandPlan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// `track-tip SCENE --tip-path PATH.csv [--clearance M] [--samples K] --out OUT.json`: a posture
+/// path that makes the desired tip follow a polyline (engine/planning/tip_path_tracker.hpp).
+int commandTrackTip(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 }  // namespace posturelab::cli
