@@ -78,4 +78,10 @@ if(POSTURELAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# The Python module (after the tests: its pytest suite is registered with CTest).
+option(POSTURELAB_BUILD_PYTHON "Build the Python module posturelab (pybind11)" ON)
+if(POSTURELAB_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 include(cmake/Packaging.cmake)

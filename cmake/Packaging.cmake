@@ -44,6 +44,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends is computed from the linked libraries by dpkg-shlibdeps (dpkg-dev).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The Python module (python/CMakeLists.txt) adds its interpreter and NumPy.
+if(POSTURELAB_PYTHON_DEPENDS)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "${POSTURELAB_PYTHON_DEPENDS}")
+endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS hicolor-icon-theme)
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
   "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
@@ -51,6 +55,9 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
  curve, so that three numbers fix every joint angle. The workbench (posturelab)
  shows the arm following a posture-space path among obstacles under feedforward,
  PD, open-loop or computed-torque control, with torques and errors plotted live.
- posturelab-cli runs scenes headless, solves kinematics and validates scene files.
+ posturelab-cli runs scenes headless, solves kinematics, validates scene files,
+ runs parameter sweeps (sharded onto GNU parallel or Slurm) and exports the arm
+ as MJCF and URDF. The Python module posturelab (import posturelab) offers the
+ same engine with NumPy arrays.
  Example scenes are in /usr/share/posturelab/scenes.")
 include(CPack)

@@ -13,8 +13,10 @@ packages=(
   # GUI
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-svg-dev
   libqcustomplot-dev libgl-dev
-  # tests and benchmarks
-  libmujoco-dev libqhull-dev libgtest-dev libbenchmark-dev
+  # tests and benchmarks (urdfdom reads the URDF export back; parallel runs sweep shards)
+  libmujoco-dev libqhull-dev libgtest-dev libbenchmark-dev liburdfdom-dev parallel
+  # the Python module (pybind11, for Debian's python3) and its tests
+  pybind11-dev python3-dev python3-numpy python3-pytest
   # headless GUI runs, screenshots
   xvfb xauth imagemagick
   # the Debian package and its checks (tests/packaging)

@@ -63,6 +63,10 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
   endif()
 endforeach()
 
+# urdfdom (liburdfdom-dev) reads the URDF export back, in its test only.
+find_package(urdfdom REQUIRED)
+target_link_libraries(test_urdf_export PRIVATE urdfdom::urdfdom_model)
+
 if(POSTURELAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

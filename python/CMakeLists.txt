@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The Python module `posturelab` (pybind11) for Debian's python3, built into build/python/:
+#   PYTHONPATH=build/python /usr/bin/python3 -c "import posturelab"
+# The package installs it into /usr/lib/python3/dist-packages. Debian's interpreter is used
+# even when another python3 comes first on PATH (a pyenv one may lack NumPy): pass
+# -DPython3_EXECUTABLE=... to build for another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter the module is built for")
+endif()
+find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 REQUIRED CONFIG)
+
+pybind11_add_module(posturelab_python MODULE NO_EXTRAS
+  module.cpp scene_bindings.cpp simulation_bindings.cpp kinematics_bindings.cpp
+  planning_bindings.cpp sweep_bindings.cpp)
+set_target_properties(posturelab_python PROPERTIES
+  OUTPUT_NAME posturelab AUTOMOC OFF
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+target_include_directories(posturelab_python PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(posturelab_python PRIVATE POSTURELAB_VERSION="${PROJECT_VERSION}")
+target_link_libraries(posturelab_python PRIVATE posturelab_engine posturelab_warnings)
+
+install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages)
+
+if(POSTURELAB_BUILD_TESTS)
+  # pytest on python/tests with the module from the build tree, Debian's NumPy and pytest.
+  add_test(NAME test_python
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(test_python PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POSTURELAB_CLI=$<TARGET_FILE:posturelab-cli>;POSTURELAB_SCENES_DIR=${PROJECT_SOURCE_DIR}/scenes;PYTHONDONTWRITEBYTECODE=1")
+endif()
+
+# The module is built for one interpreter ABI (e.g. cpython-311): the package depends on that
+# python3 and on NumPy (the arrays it returns).
+math(EXPR _next_minor "${Python3_VERSION_MINOR} + 1")
+set(POSTURELAB_PYTHON_DEPENDS
+    "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_next_minor}), python3-numpy"
+    PARENT_SCOPE)

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// posturelab.Scene, load_scene, scene_from_dict: scene files as the command line reads them.
+#include <filesystem>
+
+#include <pybind11/stl/filesystem.h>
+
+#include "engine/io/scene_json.hpp"
+#include "python/bindings.hpp"
+
+namespace posturelab::python {
+
+void bindScene(py::module_& module) {
+  py::class_<Scene>(module, "Scene",
+                    "A validated scene (scene file format \"posturelab-scene\", version 1). Build one "
+                    "with load_scene(path) or scene_from_dict(d); to_dict() gives the file's content.")
+      .def("to_dict", [](const Scene& scene) { return jsonToPython(sceneToJson(scene)); },
+           "The scene as the dict of its file (defaults written out, unknown keys kept).")
+      .def("to_json", [](const Scene& scene) { return sceneToJson(scene); },
+           "The scene file's text (2-space indented JSON).")
+      .def(
+          "save",
+          [](const Scene& scene, const std::filesystem::path& path) {
+            if (auto valid = validateScene(scene); !valid) throw py::value_error(valid.error());
+            if (auto saved = saveSceneFile(scene, path.string()); !saved) throw py::value_error(saved.error());
+          },
+          py::arg("path"), "Writes the scene file atomically (old file kept on any failure).")
+      .def_property_readonly("name", [](const Scene& scene) { return scene.name; })
+      .def_property_readonly("links", &Scene::links, "number of links n")
+      .def("__eq__", [](const Scene& a, const Scene& b) { return a == b; })
+      .def("__copy__", [](const Scene& scene) { return Scene(scene); })
+      .def("__deepcopy__", [](const Scene& scene, const py::dict&) { return Scene(scene); }, py::arg("memo"))
+      .def("__repr__", [](const Scene& scene) {
+        return "<posturelab.Scene '" + scene.name + "': " + std::to_string(scene.links()) + " links, " +
+               std::to_string(scene.path.waypoints.size()) + " waypoints, " +
+               std::to_string(scene.obstacles.size()) + " obstacles>";
+      });
+
+  module.def(
+      "load_scene",
+      [](const std::filesystem::path& path) {
+        auto scene = loadSceneFile(path.string());
+        if (!scene) throw py::value_error(scene.error());
+        return std::move(scene.value());
+      },
+      py::arg("path"),
+      "Reads a scene file. ValueError names the key as a JSON pointer and the reason, as "
+      "posturelab-cli validate does.");
+  module.def(
+      "scene_from_dict",
+      [](const py::object& document) {
+        auto scene = parseScene(pythonToJson(document));
+        if (!scene) throw py::value_error(scene.error());
+        return std::move(scene.value());
+      },
+      py::arg("d"),
+      "A scene from the dict of a scene file (as json.load gives it; NumPy arrays allowed). "
+      "ValueError names the key as a JSON pointer and the reason.");
+}
+
+}  // namespace posturelab::python

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// posturelab.simulate, Run and stability: one run of a scene as `posturelab-cli run` does it.
+#include <optional>
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/io/run_summary_json.hpp"
+#include "engine/sim/scene_run.hpp"
+#include "engine/sim/scene_stability.hpp"
+#include "python/bindings.hpp"
+
+namespace posturelab::python {
+namespace {
+
+/// What posturelab.Run holds: the engine's run and the summary entry of summary.json.
+struct PythonRun {
+  SimulationRun run;
+  std::string summaryJson;  ///< the run's object in summary.json's "runs"
+};
+
+PythonRun makePythonRun(SimulationRun run, const Scene& scene) {
+  PythonRun result;
+  result.run = std::move(run);
+  const auto document = nlohmann::ordered_json::parse(runSummaryToJson("", scene.name, {&result.run}));
+  result.summaryJson = document.at("runs").at(0).dump();
+  return result;
+}
+
+/// The trace as a read-only rows × columns float64 view of the run's own buffer.
+py::array traceView(const py::object& self) {
+  const PythonRun& holder = self.cast<const PythonRun&>();
+  const Trace& trace = holder.run.trace;
+  const auto rows = static_cast<py::ssize_t>(trace.rows());
+  const auto columns = static_cast<py::ssize_t>(trace.columns());
+  const auto itemsize = static_cast<py::ssize_t>(sizeof(double));
+  py::array_t<double> view;
+  if (rows == 0)
+    view = py::array_t<double>(std::vector<py::ssize_t>{0, columns});
+  else
+    view = py::array_t<double>({rows, columns}, {columns * itemsize, itemsize}, trace.row(0), self);
+  view.attr("flags").attr("writeable") = false;
+  return view;
+}
+
+}  // namespace
+
+void bindSimulation(py::module_& module) {
+  py::class_<PythonRun>(module, "Run", "One simulation run (posturelab.simulate).")
+      .def_property_readonly("status", [](const PythonRun& r) { return std::string(toString(r.run.outcome.status)); },
+                             "ok, diverged, collision or cancelled")
+      .def_property_readonly("controller", [](const PythonRun& r) { return std::string(toString(r.run.controller)); })
+      .def_property_readonly("plant", [](const PythonRun& r) { return r.run.plant; })
+      .def_property_readonly("steps", [](const PythonRun& r) { return r.run.steps; })
+      .def_property_readonly("message", [](const PythonRun& r) { return r.run.outcome.message; },
+                             "what happened and where (empty when ok)")
+      .def_property_readonly("summary", [](const PythonRun& r) { return jsonToPython(r.summaryJson); },
+                             "the run's entry of summary.json as a dict (the same keys and numbers)")
+      .def_property_readonly("columns", [](const PythonRun& r) { return r.run.trace.header(); },
+                             "the trace CSV's header as a list of column names")
+      .def_property_readonly("trace", &traceView,
+                             "the trace as a read-only float64 array, one row per trace row "
+                             "(a view of the run's memory, no copy)")
+      .def("__repr__", [](const PythonRun& r) {
+        return "<posturelab.Run " + std::string(toString(r.run.controller)) + " on " + r.run.plant + ": " +
+               std::string(toString(r.run.outcome.status)) + ", " + std::to_string(r.run.steps) + " steps>";
+      });
+
+  module.def(
+      "simulate",
+      [](const Scene& scene, const std::string& controller, const std::optional<std::string>& plant,
+         const py::object& progress) {
+        const ControllerType type = controllerFromName(controller);
+        SimulationOptions options;
+        if (plant) options.plantType = plantFromName(*plant);
+        InterruptCheck interrupt(progress);
+        options.cancel = &interrupt.cancel();
+        options.progress = [&interrupt](int step, int steps) { interrupt.poll(step, steps); };
+        std::optional<Result<SimulationRun>> run;
+        {
+          py::gil_scoped_release release;
+          run.emplace(simulateAmongObstacles(scene, type, options));
+        }
+        interrupt.raiseIfInterrupted();
+        if (!*run) throw py::value_error(run->error());
+        return makePythonRun(std::move(run->value()), scene);
+      },
+      py::arg("scene"), py::arg("controller") = "feedforward", py::arg("plant") = py::none(),
+      py::arg("progress") = py::none(),
+      "Runs the scene under one controller (feedforward, pd, open-loop, computed-torque) on its "
+      "plant or on `plant` (rigid, box2d), with its obstacles watched for collisions, exactly as "
+      "posturelab-cli run does. The GIL is released; Ctrl+C cancels (KeyboardInterrupt). "
+      "`progress(step, steps)`, if given, is called every 256 control steps and at the end; an "
+      "exception it raises stops the run and is raised by simulate.");
+
+  module.def(
+      "stability",
+      [](const Scene& scene, const std::optional<std::string>& controller, const std::optional<std::string>& plant) {
+        const ControllerType type = controller ? controllerFromName(*controller) : scene.controller.type;
+        const std::optional<PlantType> plantType = plant ? std::optional(plantFromName(*plant)) : std::nullopt;
+        const auto estimate = estimateSceneStability(scene, type, plantType);
+        if (!estimate) throw py::value_error(estimate.error());
+        return estimate->spectralRadius;
+      },
+      py::arg("scene"), py::arg("controller") = py::none(), py::arg("plant") = py::none(),
+      "Spectral radius of the scene's sampled closed loop at the start posture (the run's "
+      "spectral_radius; > 1 means small errors grow every step). Default: the scene's controller.");
+}
+
+}  // namespace posturelab::python

@@ -1,0 +1,99 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Scenes from Python: the file reader's validation and messages, round trips, atomic saves."""
+import copy
+import json
+
+import numpy as np
+import pytest
+
+import posturelab
+
+
+def test_version_is_the_projects():
+    assert isinstance(posturelab.__version__, str)
+    assert posturelab.__version__.count(".") == 2
+
+
+def test_load_scene_reads_the_paper_scene(scenes_dir):
+    scene = posturelab.load_scene(scenes_dir / "paper.json")
+    assert scene.links == 10
+    assert scene.name == "Paper scenario"
+    d = scene.to_dict()
+    assert d["arm"]["link_length"] == 0.08
+    assert d["controller"]["kp"] == 4.0
+    assert len(d["obstacles"]) == 3
+
+
+def test_dict_round_trip_gives_an_equal_scene(scenes_dir):
+    for path in sorted(scenes_dir.glob("*.json")):
+        scene = posturelab.load_scene(path)
+        again = posturelab.scene_from_dict(scene.to_dict())
+        assert again == scene, path.name
+        assert again.to_dict() == scene.to_dict()
+
+
+def test_scene_from_dict_accepts_numpy_values(scenes_dir):
+    d = posturelab.load_scene(scenes_dir / "paper.json").to_dict()
+    d["path"]["waypoints"] = np.array(d["path"]["waypoints"])
+    d["controller"]["kp"] = np.float64(5.0)
+    scene = posturelab.scene_from_dict(d)
+    assert scene.to_dict()["controller"]["kp"] == 5.0
+
+
+def test_bad_values_are_refused_with_the_json_pointer_as_the_cli_does(tmp_path, scenes_dir, cli):
+    d = posturelab.load_scene(scenes_dir / "paper.json").to_dict()
+    bad = copy.deepcopy(d)
+    bad["obstacles"][0]["radius"] = -0.1
+    with pytest.raises(ValueError) as refused:
+        posturelab.scene_from_dict(bad)
+    assert str(refused.value).startswith("/obstacles/0/radius: ")
+    # The same message as posturelab-cli validate (which prefixes the path).
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(bad))
+    done = cli("validate", path)
+    assert done.returncode == 2
+    assert str(refused.value) in done.stderr
+    with pytest.raises(ValueError) as from_file:
+        posturelab.load_scene(path)
+    assert str(from_file.value) == f"{path}: {refused.value}"
+
+
+def test_missing_and_mistyped_keys_name_their_pointer(scenes_dir):
+    d = posturelab.load_scene(scenes_dir / "paper.json").to_dict()
+    no_waypoints = copy.deepcopy(d)
+    del no_waypoints["path"]["waypoints"]
+    with pytest.raises(ValueError, match=r"^/path(/waypoints)?: "):
+        posturelab.scene_from_dict(no_waypoints)
+    text_links = copy.deepcopy(d)
+    text_links["arm"]["links"] = "ten"
+    with pytest.raises(ValueError, match=r"^/arm/links: "):
+        posturelab.scene_from_dict(text_links)
+    with pytest.raises(ValueError):
+        posturelab.scene_from_dict({"format": "posturelab-scene", "version": 1, "arm": {}, "path": {"waypoints": [[0, 0, float("nan")]]}})
+
+
+def test_missing_file_is_a_value_error(tmp_path):
+    with pytest.raises(ValueError, match="nope.json"):
+        posturelab.load_scene(tmp_path / "nope.json")
+
+
+def test_save_writes_a_file_that_loads_back_equal(tmp_path, scenes_dir):
+    scene = posturelab.load_scene(scenes_dir / "snake-30.json")
+    path = tmp_path / "copy.plab.json"
+    scene.save(path)
+    assert posturelab.load_scene(path) == scene
+    assert json.loads(path.read_text()) == scene.to_dict()
+    assert [p.name for p in tmp_path.iterdir()] == ["copy.plab.json"]  # no temporary left
+
+
+def test_save_into_a_missing_folder_fails_and_writes_nothing(tmp_path, scenes_dir):
+    scene = posturelab.load_scene(scenes_dir / "paper.json")
+    with pytest.raises(ValueError):
+        scene.save(tmp_path / "missing" / "x.json")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_copy_gives_an_independent_equal_scene(scenes_dir):
+    scene = posturelab.load_scene(scenes_dir / "paper.json")
+    assert copy.deepcopy(scene) == scene
+    assert "Paper scenario" in repr(scene)

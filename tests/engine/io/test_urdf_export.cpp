@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The URDF export parses in urdfdom with the scene's links, joints, masses and inertias.
+#include <QtTest>
+
+#include <random>
+
+#include <urdf_parser/urdf_parser.h>
+
+#include "engine/io/urdf_export.hpp"
+#include "support/dynamics_test_arms.hpp"
+
+using namespace posturelab;
+
+namespace {
+
+Scene sceneWithArm(const ArmModel& arm) {
+  Scene scene = Scene::paperDefaults();
+  scene.arm.definition.links.clear();
+  for (int i = 0; i < arm.links(); ++i) {
+    LinkDefinition link;
+    link.length = arm.lengths()[i];
+    link.mass = arm.masses()[i];
+    link.comOffset = arm.comOffsets()[i];
+    link.inertia = arm.inertias()[i];
+    link.friction = arm.frictions()[i];
+    scene.arm.definition.links.push_back(link);
+  }
+  scene.arm.linksForm = LinksForm::PerLink;
+  scene.arm.base = Eigen::Vector2d(0.25, -0.5);
+  return scene;
+}
+
+}  // namespace
+
+class TestUrdfExport : public QObject {
+  Q_OBJECT
+ private slots:
+  void chainParsesWithTheScenesValues_data() {
+    QTest::addColumn<int>("links");
+    for (int n : {1, 2, 10, 80, 300}) QTest::addRow("n=%d", n) << n;
+  }
+  void chainParsesWithTheScenesValues() {
+    QFETCH(int, links);
+    std::mt19937 rng(static_cast<unsigned>(links));
+    const ArmModel arm = testing::randomArm(links, 0.0, rng);
+    const auto text = sceneToUrdf(sceneWithArm(arm));
+    QVERIFY2(text, text ? "" : text.error().c_str());
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(*text);
+    QVERIFY(model);
+    QCOMPARE(static_cast<int>(model->links_.size()), links + 1);
+    QCOMPARE(static_cast<int>(model->joints_.size()), links);
+    QCOMPARE(model->getRoot()->name, std::string("base_link"));
+    for (int i = 0; i < links; ++i) {
+      const std::string id = std::to_string(i + 1);
+      const urdf::LinkConstSharedPtr link = model->getLink("link_" + id);
+      QVERIFY(link && link->inertial);
+      // 17 significant digits: urdfdom reads back the scene's doubles exactly.
+      QCOMPARE(link->inertial->mass, arm.masses()[i]);
+      QCOMPARE(link->inertial->izz, arm.inertias()[i]);
+      QCOMPARE(link->inertial->ixx, arm.inertias()[i]);
+      QCOMPARE(link->inertial->ixy, 0.0);
+      QCOMPARE(link->inertial->origin.position.x, arm.comOffsets()[i]);
+      const urdf::JointConstSharedPtr joint = model->getJoint("joint_" + id);
+      QVERIFY(joint);
+      QCOMPARE(joint->type, static_cast<int>(urdf::Joint::REVOLUTE));
+      QCOMPARE(joint->axis.z, 1.0);
+      QCOMPARE(joint->axis.x, 0.0);
+      QCOMPARE(joint->parent_link_name, i == 0 ? std::string("base_link") : "link_" + std::to_string(i));
+      QCOMPARE(joint->child_link_name, "link_" + id);
+      const auto& origin = joint->parent_to_joint_origin_transform.position;
+      QCOMPARE(origin.x, i == 0 ? 0.25 : arm.lengths()[i - 1]);
+      QCOMPARE(origin.y, i == 0 ? -0.5 : 0.0);
+      QVERIFY(joint->dynamics);
+      QCOMPARE(joint->dynamics->damping, arm.frictions()[i]);
+      QVERIFY(joint->limits);
+      QCOMPARE(joint->limits->upper, M_PI);
+    }
+  }
+
+  void nameIsEscapedAndTheDocumentStillParses() {
+    Scene scene = Scene::paperDefaults();
+    scene.name = "arm <1> & \"two\" -- x";
+    const auto text = sceneToUrdf(scene);
+    QVERIFY(text);
+    const auto model = urdf::parseURDF(*text);
+    QVERIFY(model);
+    QCOMPARE(model->getName(), scene.name);
+  }
+
+  void invalidScenesAreRefused() {
+    Scene scene = Scene::paperDefaults();
+    scene.arm.definition.links[2].mass = -1.0;
+    const auto text = sceneToUrdf(scene);
+    QVERIFY(!text);
+    QVERIFY2(text.error().find("mass") != std::string::npos, text.error().c_str());
+  }
+};
+
+QTEST_APPLESS_MAIN(TestUrdfExport)
+#include "test_urdf_export.moc"
