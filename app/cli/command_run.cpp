@@ -54,6 +54,8 @@ void printTable(std::ostream& out, const std::vector<SimulationRun>& runs) {
   for (const SimulationRun& run : runs) {
     if (!run.stabilityNote.empty())
       out << "note (" << toString(run.controller) << "): " << run.stabilityNote << "\n";
+    if (!run.pathStabilityNote.empty())
+      out << "note (" << toString(run.controller) << "): " << run.pathStabilityNote << "\n";
   }
 }
 

@@ -45,7 +45,10 @@ std::string runSummaryToJson(const std::string& scene, const std::string& name,
     entry["contact_time"] = run->summary.contactTime;
     if (!run->outcome.message.empty()) entry["message"] = run->outcome.message;
     if (!run->outcome.hint.empty()) entry["hint"] = run->outcome.hint;
-    if (!run->stabilityNote.empty()) entry["stability_warning"] = run->stabilityNote;
+    if (!run->stabilityNote.empty() || !run->pathStabilityNote.empty()) {
+      const std::string separator = run->stabilityNote.empty() || run->pathStabilityNote.empty() ? "" : "; ";
+      entry["stability_warning"] = run->stabilityNote + separator + run->pathStabilityNote;
+    }
     document["runs"].push_back(std::move(entry));
   }
   return document.dump(2) + "\n";

@@ -159,7 +159,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
         const std::string note = "unstable along the path: spectral radius " +
                                  formatSpectralRadius(along->spectralRadius) + " at t = " + number(along->time) +
                                  " s (errors can grow " + growth + " over the run)";
-        run.stabilityNote = run.stabilityNote.empty() ? note : run.stabilityNote + "; " + note;
+        run.pathStabilityNote = note;
       }
     }
   }

@@ -106,9 +106,11 @@ struct SimulationRun {
   /// The largest ρ along the path and where (engine/sim/path_stability.hpp); empty when not
   /// estimated (no start estimate, n > kMaxPathStabilityLinks, or no samples asked for).
   std::optional<PathStability> pathStability;
-  /// The warning (unstable at the start, or along the path by kPathGrowthWarning over the run),
-  /// or why there is no estimate; empty otherwise.
+  /// The start estimate's warning (unstable), or why there is no estimate; empty otherwise.
   std::string stabilityNote;
+  /// The warning of the estimate along the path: unstable there with an error growth ρ^N of at
+  /// least kPathGrowthWarning over the run (and not already unstable at the start); empty otherwise.
+  std::string pathStabilityNote;
   double simSeconds = 0.0;    ///< wall time of the step loop alone [s] (steady_clock)
 };
 
