@@ -53,6 +53,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
 find_package(ompl 1.5 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)
 
 add_subdirectory(engine)
 # The plot widgets are needed by the workbench and by `posturelab-cli run --plots`, which

@@ -5,7 +5,8 @@ file(GLOB POSTURELAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c
 list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/cli_main\\.cpp$")
 add_library(posturelab_cli_lib STATIC ${POSTURELAB_CLI_SOURCES})
 target_include_directories(posturelab_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(posturelab_cli_lib PUBLIC posturelab_engine PRIVATE posturelab_widgets posturelab_warnings)
+target_link_libraries(posturelab_cli_lib PUBLIC posturelab_engine CLI11::CLI11 PRIVATE posturelab_widgets posturelab_warnings)
+target_compile_definitions(posturelab_cli_lib PRIVATE POSTURELAB_VERSION="${PROJECT_VERSION}")
 add_executable(posturelab-cli cli/cli_main.cpp)
 target_link_libraries(posturelab-cli PRIVATE posturelab_cli_lib posturelab_warnings)
 
@@ -17,7 +18,8 @@ if(POSTURELAB_BUILD_GUI)
   target_include_directories(posturelab_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_definitions(posturelab_gui_lib PUBLIC
     POSTURELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes" POSTURELAB_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PRIVATE posturelab_warnings)
+  # posturelab_cli_lib: the help layout (app/cli/help_formatter) shared by both programs.
+  target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PRIVATE posturelab_cli_lib posturelab_warnings)
   add_executable(posturelab gui/gui_main.cpp)
   target_link_libraries(posturelab PRIVATE posturelab_gui_lib posturelab_warnings)
 endif()

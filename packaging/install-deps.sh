@@ -11,6 +11,8 @@ packages=(
   # engine
   libeigen3-dev libboost-dev libbox2d-dev nlohmann-json3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  # command line (posturelab-cli and posturelab)
+  libcli11-dev
   # GUI
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-svg-dev
   libqcustomplot-dev libgl-dev

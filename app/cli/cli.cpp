@@ -1,79 +1,126 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/cli/cli.hpp"
 
-#include <functional>
-#include <ostream>
+#include <iostream>
+#include <memory>
+#include <utility>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli/command.hpp"
+#include "app/cli/help_formatter.hpp"
 
 namespace posturelab::cli {
 namespace {
 
-struct Subcommand {
-  const char* name;
-  const char* usage;
-  const char* summary;
-  std::function<int(const std::vector<std::string>&, std::ostream&, std::ostream&)> run;
+constexpr const char* kProgram = "posturelab-cli";
+
+/// The parser of the whole command line with every subcommand defined on it.
+struct CommandLine {
+  CLI::App app{"posturelab-cli — PostureLab without a window: kinematics, runs, validation "
+               "and planning of curve-constrained hyper-redundant arms",
+               kProgram};
+  std::vector<std::pair<CLI::App*, CommandAction>> actions;
+
+  CommandLine() {
+    app.formatter(std::make_shared<HelpFormatter>());
+    app.set_help_flag("-h,--help", "print this help and exit");
+    app.set_version_flag("--version", std::string(kProgram) + " " + POSTURELAB_VERSION,
+                         "print the version and exit");
+    app.require_subcommand(1);
+    app.footer(
+        "Lengths are in metres, angles in radians. Exit status: 0 ok (a collision is a run "
+        "status), 1 no answer (unreachable target, diverged run, no path found), 2 bad input "
+        "(an unknown option, a bad value, an invalid scene file).\n"
+        "posturelab-cli COMMAND --help shows the options of one command.");
+    for (const Command& command : commands()) {
+      CLI::App* sub = app.add_subcommand(std::string(command.name), std::string(command.summary));
+      sub->group("Commands");
+      sub->set_help_flag("-h,--help", "print this help and exit");
+      actions.emplace_back(sub, command.define(*sub));
+    }
+  }
+
+  /// The subcommand named on the command line, if any.
+  CLI::App* selected() const {
+    for (const auto& [sub, action] : actions)
+      if (sub->parsed()) return sub;
+    return nullptr;
+  }
+
+  const Command* find(const std::string& name) const {
+    for (const Command& command : commands())
+      if (command.name == name) return &command;
+    return nullptr;
+  }
 };
 
-const std::vector<Subcommand>& subcommands() {
-  static const std::vector<Subcommand> table = {
-      {"ik", "ik --links N --link-length L --x X --y Y --alpha0 A [--branch +|-] [--exact-tip]",
-       "inverse kinematics of the serpenoid arm (paper eq. 5, 6); JSON on stdout", commandIk},
-      {"fk", "fk --links N --link-length L --posture A1 A2 ALPHA0",
-       "forward kinematics of a posture: joint angles, joint positions, tip; JSON on stdout",
-       commandFk},
-      {"validate", "validate SCENE",
-       "check a scene file; one-line summary on stdout (exit 0) or the key and reason on stderr (exit 2)",
-       commandValidate},
-      {"run",
-       "run SCENE [--controller NAME|all] [--plant rigid|box2d] [--out DIR] "
-       "[--plots png,pdf,svg [--plot-size WxH] [--plot-dpi D] [--plot-joint J|all] [--plot-log]]",
-       "simulate a scene (default: its own controller; all = open-loop, pd, feedforward, "
-       "computed-torque) and print a table; only with --out are DIR/trace-<controller>.csv and "
-       "DIR/summary.json written; --plots adds the workbench's figures DIR/torques-<controller>.FMT "
-       "and DIR/errors.FMT (size in px at 96 dpi, default 1000x600; --plot-dpi scales PNG pixels "
-       "and sets the vector page size); a collision is reported as a status; exit 1 if a run diverged",
-       commandRun},
-      {"plan",
-       "plan SCENE --goal-tip X Y | --goal-posture A1 A2 ALPHA0 [--seed N] [--time-limit S] "
-       "[--planner NAME] [--margin M] [--out SCENE_OUT]",
-       "plan a collision-free posture path from the scene's first waypoint (OMPL, the arm's "
-       "redundancy for tip goals); writes SCENE_OUT with the planned waypoints, or prints them; "
-       "exit 1 if no path is found",
-       commandPlan},
-  };
-  return table;
-}
-
-void printHelp(std::ostream& out) {
-  out << "posturelab-cli — headless front of PostureLab (curve-constrained hyper-redundant arms)\n\n"
-         "usage: posturelab-cli <command> [options]\n\ncommands:\n";
-  for (const auto& command : subcommands())
-    out << "  " << command.usage << "\n      " << command.summary << "\n";
-  out << "\nLengths are in metres, angles in radians. Exit status: 0 ok, 1 no answer "
-         "(unreachable target, diverged run), 2 bad input.\n"
-         "posturelab-cli <command> --help shows the usage of one command.\n";
+/// One line for a parse error: unknown options and stray words named, CLI11's reason otherwise.
+std::string reason(const CLI::ParseError& error, const CLI::App* sub) {
+  if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr && sub != nullptr) {
+    const std::vector<std::string> extras = sub->remaining();
+    for (const std::string& word : extras)
+      if (word.size() > 1 && word.front() == '-') return "unknown option " + word;
+    if (!extras.empty()) return "unexpected argument '" + extras.front() + "'";
+  }
+  return error.what();
 }
 
 }  // namespace
 
-int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  if (args.empty() || args.front() == "--help" || args.front() == "-h" || args.front() == "help") {
-    printHelp(args.empty() ? err : out);
-    return args.empty() ? kExitBadInput : kExitOk;
+std::string cliHelp(const std::string& command) {
+  CommandLine line;
+  if (command.empty()) return line.app.help();
+  for (const auto& [sub, action] : line.actions)
+    if (sub->get_name() == command) return sub->help(kProgram);
+  return {};
+}
+
+int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+  CommandLine line;
+  if (args.empty()) {
+    err << line.app.help();
+    return kExitBadInput;
   }
-  for (const auto& command : subcommands()) {
-    if (args.front() != command.name) continue;
-    const std::vector<std::string> rest(args.begin() + 1, args.end());
-    for (const auto& word : rest) {
-      if (word == "--help" || word == "-h") {
-        out << "usage: posturelab-cli " << command.usage << "\n  " << command.summary << "\n";
-        return kExitOk;
-      }
+  if (args.front() == "help") {  // "posturelab-cli help [COMMAND]"
+    const std::string topic = args.size() > 1 ? args[1] : std::string();
+    if (!topic.empty() && line.find(topic) == nullptr) {
+      err << kProgram << ": unknown command '" << topic << "' (try --help)\n";
+      return kExitBadInput;
     }
-    return command.run(rest, out, err);
+    out << cliHelp(topic);
+    return kExitOk;
   }
-  err << "posturelab-cli: unknown command '" << args.front() << "' (try --help)\n";
+  if (args.front().front() != '-' && line.find(args.front()) == nullptr) {
+    err << kProgram << ": unknown command '" << args.front() << "' (try --help)\n";
+    return kExitBadInput;
+  }
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+  try {
+    line.app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    out << line.app.help();  // the selected subcommand's help, if one was named
+    return kExitOk;
+  } catch (const CLI::CallForAllHelp&) {
+    out << line.app.help("", CLI::AppFormatMode::All);
+    return kExitOk;
+  } catch (const CLI::CallForVersion& version) {
+    out << version.what() << "\n";
+    return kExitOk;
+  } catch (const CLI::ParseError& error) {
+    const CLI::App* sub = line.selected();
+    err << kProgram << (sub != nullptr ? " " + sub->get_name() : std::string()) << ": "
+        << reason(error, sub) << "\n";
+    return kExitBadInput;
+  }
+  for (const auto& [sub, action] : line.actions)
+    if (sub->parsed()) return action(CommandIo{in, out, err});
+  err << kProgram << ": no command given (try --help)\n";
   return kExitBadInput;
+}
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  return runCli(args, std::cin, out, err);
 }
 
 }  // namespace posturelab::cli

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// posturelab-cli: the headless front. Each subcommand lives in its own command_*.cpp.
+/// posturelab-cli: the headless front. The command line is parsed by CLI11; each subcommand
+/// lives in its own command_*.cpp (app/cli/command.hpp).
 
 #include <iosfwd>
 #include <string>
@@ -9,24 +10,21 @@
 
 namespace posturelab::cli {
 
-/// Exit codes shared by every subcommand.
+/// Exit codes shared by every subcommand (the README's "Command line" section).
 enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,   ///< the input was well formed but the answer is "no" (unreachable, diverged)
-  kExitBadInput = 2,  ///< bad arguments or an invalid file
+  kExitBadInput = 2,  ///< anything the user gave wrong: arguments, values, an invalid file
 };
 
-/// Runs `posturelab-cli <args…>` (args exclude the program name); writes results to `out`
-/// and one-line reasons to `err`; returns the process exit code.
+/// Runs `posturelab-cli <args…>` (args exclude the program name): reads standard input from
+/// `in` (SCENE "-"), writes results to `out` and notes and one-line reasons to `err`;
+/// returns the process exit code.
+int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);
+/// The same with std::cin as standard input.
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
-/// Subcommands: the words after the subcommand name.
-int commandIk(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int commandFk(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-/// `validate SCENE`: one-line summary on `out` and 0, or one line naming the key on `err` and 2.
-int commandValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-/// `plan SCENE --goal-tip X Y | --goal-posture A1 A2 ALPHA0 …`: a collision-free posture path.
-int commandPlan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+/// The help of `posturelab-cli` (empty `command`) or of one of its commands, as --help prints it.
+std::string cliHelp(const std::string& command = {});
 
 }  // namespace posturelab::cli

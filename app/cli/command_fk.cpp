@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// posturelab-cli fk: forward kinematics of a posture (JSON on stdout).
+#include <memory>
 #include <ostream>
 
-#include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
+#include "app/cli/cli_options.hpp"
+#include "app/cli/command.hpp"
 #include "app/cli/json_output.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
@@ -11,27 +14,14 @@
 namespace posturelab::cli {
 namespace {
 
-int badInput(std::ostream& err, const std::string& reason) {
-  err << "posturelab-cli fk: " << reason << "\n";
-  return kExitBadInput;
-}
+struct FkOptions {
+  EqualLinkArm arm;
+  std::vector<double> posture;  ///< λ = (a1, a2, α0) [rad]
+};
 
-}  // namespace
-
-int commandFk(const std::vector<std::string>& words, std::ostream& out, std::ostream& err) {
-  const auto args = Arguments::parse(words, {{"--links", 1}, {"--link-length", 1}, {"--posture", 3}});
-  if (!args) return badInput(err, args.error());
-  if (!args->positional().empty()) return badInput(err, "unexpected argument '" + args->positional().front() + "'");
-  const auto arm = equalLinkArm(*args);
-  if (!arm) return badInput(err, arm.error());
-  Posture lambda;
-  for (int k = 0; k < 3; ++k) {
-    const auto value = args->number("--posture", static_cast<std::size_t>(k));
-    if (!value) return badInput(err, value.error());
-    lambda[k] = *value;
-  }
-
-  const PostureJacobian map(arm->links, arm->linkLength);
+int runFk(const FkOptions& options, const CommandIo& io) {
+  const Posture lambda(options.posture[0], options.posture[1], options.posture[2]);
+  const PostureJacobian map(options.arm.links, options.arm.linkLength);
   const Eigen::VectorXd q = map.jointAngles(lambda);
   Eigen::Matrix2Xd joints;
   jointPositions(map.linkLengths(), q, Eigen::Vector2d::Zero(), joints);
@@ -40,8 +30,22 @@ int commandFk(const std::vector<std::string>& words, std::ostream& out, std::ost
   document["joints"] = pointsJson(joints);
   document["tip"] = pointJson(joints.col(joints.cols() - 1));
   document["curve_end"] = pointJson(serpenoidEndPoint(lambda, map.curveLength()));
-  printJson(out, document);
+  printJson(io.out, document);
   return kExitOk;
+}
+
+}  // namespace
+
+CommandAction defineFk(CLI::App& command) {
+  auto options = std::make_shared<FkOptions>();
+  addEqualLinkArmOptions(command, options->arm);
+  command.add_option("--posture", options->posture, "the posture λ = (a1, a2, α0) [rad]")
+      ->option_text("A1 A2 ALPHA0")
+      ->expected(3)
+      ->required()
+      ->check(finiteNumber());
+  command.footer("Prints {\"q\": [n], \"joints\": [[x, y], … n+1], \"tip\": [x, y], \"curve_end\": [x, y]}.");
+  return [options](const CommandIo& io) { return runFk(*options, io); };
 }
 
 }  // namespace posturelab::cli

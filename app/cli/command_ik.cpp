@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// posturelab-cli ik: inverse kinematics of the serpenoid arm (JSON on stdout).
+#include <memory>
 #include <ostream>
 
-#include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
+#include "app/cli/cli_options.hpp"
+#include "app/cli/command.hpp"
 #include "app/cli/json_output.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
 #include "engine/kinematics/inverse_kinematics.hpp"
@@ -12,47 +15,30 @@
 namespace posturelab::cli {
 namespace {
 
-int badInput(std::ostream& err, const std::string& reason) {
-  err << "posturelab-cli ik: " << reason << "\n";
-  return kExitBadInput;
-}
+struct IkOptions {
+  EqualLinkArm arm;
+  double x = 0.0;             ///< target tip x [m]
+  double y = 0.0;             ///< target tip y [m]
+  double alpha0 = 0.0;        ///< α0 held [rad]
+  std::string branch = "+";   ///< sign of a1: "+" or "-"
+  bool exactTip = false;      ///< refine (a1, a2) until the discrete arm's tip is on the target
+};
 
-}  // namespace
-
-int commandIk(const std::vector<std::string>& words, std::ostream& out, std::ostream& err) {
-  const auto args = Arguments::parse(words, {{"--links", 1}, {"--link-length", 1}, {"--x", 1},
-                                             {"--y", 1}, {"--alpha0", 1}, {"--branch", 1},
-                                             {"--exact-tip", 0}});
-  if (!args) return badInput(err, args.error());
-  if (!args->positional().empty()) return badInput(err, "unexpected argument '" + args->positional().front() + "'");
-  const auto arm = equalLinkArm(*args);
-  if (!arm) return badInput(err, arm.error());
-  const auto x = args->number("--x");
-  if (!x) return badInput(err, x.error());
-  const auto y = args->number("--y");
-  if (!y) return badInput(err, y.error());
-  const auto alpha0 = args->number("--alpha0");
-  if (!alpha0) return badInput(err, alpha0.error());
-  IkBranch branch = IkBranch::Plus;
-  if (args->has("--branch")) {
-    const std::string& word = args->values("--branch").front();
-    if (word == "-") branch = IkBranch::Minus;
-    else if (word != "+") return badInput(err, "--branch: expected + or -, got '" + word + "'");
-  }
-
-  const PostureJacobian map(arm->links, arm->linkLength);
-  const Eigen::Vector2d target(*x, *y);
+int runIk(const IkOptions& options, const CommandIo& io) {
+  const IkBranch branch = options.branch == "-" ? IkBranch::Minus : IkBranch::Plus;
+  const PostureJacobian map(options.arm.links, options.arm.linkLength);
+  const Eigen::Vector2d target(options.x, options.y);
   const auto range = reachableAlpha0(target, map.curveLength());
   if (!range) {
-    err << "posturelab-cli ik: " << range.error() << "\n";
+    io.err << "posturelab-cli ik: " << range.error() << "\n";
     return kExitFailure;
   }
   nlohmann::json document;
   Posture lambda;
-  if (args->has("--exact-tip")) {
-    const auto solution = inverseKinematicsTipExact(map, target, *alpha0, branch);
+  if (options.exactTip) {
+    const auto solution = inverseKinematicsTipExact(map, target, options.alpha0, branch);
     if (!solution) {
-      err << "posturelab-cli ik: " << solution.error() << "\n";
+      io.err << "posturelab-cli ik: " << solution.error() << "\n";
       return kExitFailure;
     }
     lambda = solution->posture;
@@ -60,9 +46,9 @@ int commandIk(const std::vector<std::string>& words, std::ostream& out, std::ost
     document["posture_shift"] = solution->postureShift;
     document["tip_error"] = solution->tipError;
   } else {
-    const auto closedForm = inverseKinematics(target, *alpha0, map.curveLength(), branch);
+    const auto closedForm = inverseKinematics(target, options.alpha0, map.curveLength(), branch);
     if (!closedForm) {
-      err << "posturelab-cli ik: " << closedForm.error() << "\n";
+      io.err << "posturelab-cli ik: " << closedForm.error() << "\n";
       return kExitFailure;
     }
     lambda = *closedForm;
@@ -75,8 +61,32 @@ int commandIk(const std::vector<std::string>& words, std::ostream& out, std::ost
   document["q"] = vectorJson(q);
   document["tip"] = pointJson(tipPosition(map.linkLengths(), q));
   document["curve_end"] = pointJson(serpenoidEndPoint(lambda, map.curveLength()));
-  printJson(out, document);
+  printJson(io.out, document);
   return kExitOk;
+}
+
+}  // namespace
+
+CommandAction defineIk(CLI::App& command) {
+  auto options = std::make_shared<IkOptions>();
+  addEqualLinkArmOptions(command, options->arm);
+  command.add_option("--x", options->x, "target tip x [m]")->option_text("X")->required()->check(finiteNumber());
+  command.add_option("--y", options->y, "target tip y [m]")->option_text("Y")->required()->check(finiteNumber());
+  command.add_option("--alpha0", options->alpha0, "base inclination α0 held [rad]")
+      ->option_text("A")
+      ->required()
+      ->check(finiteNumber());
+  command.add_option("--branch", options->branch, "sign of a1, + or - (the two mirror solutions)")
+      ->option_text("+|-")
+      ->default_str("+")
+      ->check(oneOf({"+", "-"}, "branch"));
+  command.add_flag("--exact-tip", options->exactTip,
+                   "refine (a1, a2), α0 held, so that the discrete arm's tip is on the target "
+                   "(without it: the paper's closed form (5), whose curve end is on the target)");
+  command.footer(
+      "Prints {\"a1\", \"a2\", \"alpha0\", \"alpha0_range\": [lo, hi], \"q\": [n], \"tip\": "
+      "[x, y], \"curve_end\": [x, y]}; exit 1 if the target is out of reach for this α0.");
+  return [options](const CommandIo& io) { return runIk(*options, io); };
 }
 
 }  // namespace posturelab::cli

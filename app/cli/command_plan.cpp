@@ -1,78 +1,51 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab-cli plan: a collision-free posture path into a scene's waypoints.
+#include <memory>
 #include <ostream>
 
-#include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
+#include "app/cli/cli_options.hpp"
+#include "app/cli/command.hpp"
 #include "app/cli/json_output.hpp"
-#include "engine/planning/posture_planner.hpp"
-#include "engine/model/scene.hpp"
 #include "engine/io/scene_json.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/planning/posture_planner.hpp"
 
 namespace posturelab::cli {
 namespace {
+
+const std::vector<std::string> kPlanners = {"rrt-connect", "rrt", "rrt-star", "prm", "kpiece"};
+
+struct PlanOptions {
+  std::string scenePath;
+  std::vector<double> goalTip;      ///< (x, y) [m], or empty
+  std::vector<double> goalPosture;  ///< (a1, a2, α0) [rad], or empty
+  PlanRequest request;              ///< seed, time limit, margin
+  std::string planner = std::string(toString(PlanRequest{}.algorithm));
+  std::string outPath;              ///< planned scene file, or empty: print only
+};
 
 int badInput(std::ostream& err, const std::string& message) {
   err << "posturelab-cli plan: " << message << "\n";
   return kExitBadInput;
 }
 
-}  // namespace
-
-int commandPlan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const auto parsed = Arguments::parse(args, {{"--goal-tip", 2},
-                                              {"--goal-posture", 3},
-                                              {"--seed", 1},
-                                              {"--time-limit", 1},
-                                              {"--planner", 1},
-                                              {"--margin", 1},
-                                              {"--out", 1}});
-  if (!parsed) return badInput(err, parsed.error());
-  if (parsed->positional().size() != 1) return badInput(err, "needs exactly one SCENE file");
-  if (parsed->has("--goal-tip") == parsed->has("--goal-posture"))
+int runPlan(const PlanOptions& options, const CommandIo& io) {
+  std::ostream& out = io.out;
+  std::ostream& err = io.err;
+  if (options.goalTip.empty() == options.goalPosture.empty())
     return badInput(err, "give exactly one of --goal-tip X Y and --goal-posture A1 A2 ALPHA0");
 
-  auto scene = loadSceneFile(parsed->positional().front());
+  auto scene = loadSceneArgument(options.scenePath, io.in);
   if (!scene) return badInput(err, scene.error());
 
-  PlanRequest request;
+  PlanRequest request = options.request;
   request.start = scene->path.waypoints.front();
-  if (parsed->has("--goal-tip")) {
-    const auto x = parsed->number("--goal-tip", 0);
-    const auto y = parsed->number("--goal-tip", 1);
-    if (!x || !y) return badInput(err, !x ? x.error() : y.error());
-    request.goal = Eigen::Vector2d(*x, *y);
-  } else {
-    Posture goal;
-    for (int i = 0; i < 3; ++i) {
-      const auto value = parsed->number("--goal-posture", static_cast<std::size_t>(i));
-      if (!value) return badInput(err, value.error());
-      goal[i] = *value;
-    }
-    request.goal = goal;
-  }
-  if (parsed->has("--seed")) {
-    const auto seed = parsed->integer("--seed", 0, 4294967295LL);
-    if (!seed) return badInput(err, seed.error());
-    request.seed = static_cast<std::uint64_t>(*seed);
-  }
-  if (parsed->has("--time-limit")) {
-    const auto limit = parsed->number("--time-limit");
-    if (!limit || *limit <= 0.0) return badInput(err, limit ? "--time-limit: must be > 0" : limit.error());
-    request.timeLimit = *limit;
-  }
-  if (parsed->has("--margin")) {
-    const auto margin = parsed->number("--margin");
-    if (!margin || *margin < 0.0) return badInput(err, margin ? "--margin: must be ≥ 0" : margin.error());
-    request.clearanceMargin = *margin;
-  }
-  if (parsed->has("--planner")) {
-    const auto algorithm = plannerAlgorithmFromString(parsed->values("--planner").front());
-    if (!algorithm)
-      return badInput(err, "--planner: unknown planner '" + parsed->values("--planner").front() +
-                               "' (accepted: rrt-connect, rrt, rrt-star, prm, kpiece)");
-    request.algorithm = *algorithm;
-  }
+  if (!options.goalTip.empty())
+    request.goal = Eigen::Vector2d(options.goalTip[0], options.goalTip[1]);
+  else
+    request.goal = Posture(options.goalPosture[0], options.goalPosture[1], options.goalPosture[2]);
+  request.algorithm = *plannerAlgorithmFromString(options.planner);  // checked by oneOf
   seedPlannerProcess(request.seed);
 
   const auto plan = planPosturePath(*scene, request);
@@ -91,20 +64,61 @@ int commandPlan(const std::vector<std::string>& args, std::ostream& out, std::os
       {"refinements", plan->refinements},
       {"plan_seconds", plan->planSeconds},
   };
-  if (parsed->has("--out")) {
+  if (!options.outPath.empty()) {
     Scene planned = *scene;
     planned.path.waypoints = plan->waypoints;
     planned.path.interpolation = plan->interpolation;
-    const std::string& path = parsed->values("--out").front();
-    const auto saved = saveSceneFile(planned, path);
+    const auto saved = saveSceneFile(planned, options.outPath);
     if (!saved) {
       err << "posturelab-cli plan: " << saved.error() << "\n";
       return kExitFailure;
     }
-    summary["out"] = path;
+    summary["out"] = options.outPath;
   }
   printJson(out, summary);
   return kExitOk;
+}
+
+}  // namespace
+
+CommandAction definePlan(CLI::App& command) {
+  auto options = std::make_shared<PlanOptions>();
+  addSceneArgument(command, options->scenePath);
+  command.add_option("--goal-tip", options->goalTip,
+                     "tip target [m]; the planner picks α0 in its reachable interval (the "
+                     "arm's redundancy)")
+      ->option_text("X Y")
+      ->expected(2)
+      ->check(finiteNumber());
+  command.add_option("--goal-posture", options->goalPosture, "goal posture (a1, a2, α0) [rad]")
+      ->option_text("A1 A2 ALPHA0")
+      ->expected(3)
+      ->check(finiteNumber());
+  command.add_option("--seed", options->request.seed, "random seed: the same seed, the same path")
+      ->option_text("N")
+      ->default_str(std::to_string(options->request.seed))
+      ->check(integerBetween(0, 4294967295LL));
+  command.add_option("--time-limit", options->request.timeLimit, "search time [s], > 0")
+      ->option_text("S")
+      ->default_str(CLI::detail::to_string(options->request.timeLimit))
+      ->check(positiveNumber());
+  command.add_option("--planner", options->planner, "OMPL planner: " + joinNames(kPlanners))
+      ->option_text("NAME")
+      ->default_str(options->planner)
+      ->check(oneOf(kPlanners, "planner"));
+  command.add_option("--margin", options->request.clearanceMargin,
+                     "least link–obstacle gap of a valid posture [m], ≥ 0")
+      ->option_text("M")
+      ->default_str(CLI::detail::to_string(options->request.clearanceMargin))
+      ->check(nonNegativeNumber());
+  command.add_option("--out", options->outPath,
+                     "write the scene with the planned waypoints to SCENE_OUT (atomically)")
+      ->option_text("SCENE_OUT");
+  command.footer(
+      "Give exactly one of --goal-tip and --goal-posture. Prints {\"waypoints\", "
+      "\"interpolation\", \"goal_posture\", \"min_clearance\", \"search_states\", "
+      "\"refinements\", \"plan_seconds\"[, \"out\"]}; exit 1 if no path is found.");
+  return [options](const CommandIo& io) { return runPlan(*options, io); };
 }
 
 }  // namespace posturelab::cli

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// posturelab-cli run: simulates a scene under one or all controllers.
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <vector>
 
-#include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
+#include "app/cli/cli_options.hpp"
+#include "app/cli/command.hpp"
 #include "app/cli/run_plots.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/run_summary_json.hpp"
@@ -21,6 +24,14 @@ namespace {
 constexpr ControllerType kAllControllers[] = {ControllerType::OpenLoop, ControllerType::Pd,
                                               ControllerType::Feedforward,
                                               ControllerType::ComputedTorque};
+
+struct RunOptions {
+  std::string scenePath;
+  std::string controller;  ///< a controller name, "all", or empty: the scene's own
+  std::string plant;       ///< a plant name, or empty: the scene's own
+  std::string outDir;      ///< empty: print the table only
+  RunPlotArguments plots;
+};
 
 int badInput(std::ostream& err, const std::string& reason) {
   err << "posturelab-cli run: " << reason << "\n";
@@ -57,29 +68,21 @@ void printTable(std::ostream& out, const std::vector<SimulationRun>& runs) {
   }
 }
 
-}  // namespace
-
-int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  std::map<std::string, int> optionCounts = {{"--controller", 1}, {"--plant", 1}, {"--out", 1}};
-  addRunPlotOptions(optionCounts);
-  auto parsed = Arguments::parse(args, optionCounts);
-  if (!parsed) return badInput(err, parsed.error());
-  if (parsed->positional().size() != 1)
-    return badInput(err, parsed->positional().empty() ? "missing SCENE file"
-                                                      : "expected one SCENE file, got " +
-                                                            std::to_string(parsed->positional().size()));
-  const std::string scenePath = parsed->positional().front();
-  auto scene = loadSceneFile(scenePath);
+int runScene(const RunOptions& parsed, const CommandIo& io) {
+  std::ostream& out = io.out;
+  std::ostream& err = io.err;
+  const std::string& scenePath = parsed.scenePath;
+  auto scene = loadSceneArgument(scenePath, io.in);
   if (!scene) return badInput(err, scene.error());
 
-  auto plots = readRunPlotRequest(*parsed, static_cast<int>(scene->linkLengths().size()));
+  auto plots = readRunPlotRequest(parsed.plots, static_cast<int>(scene->linkLengths().size()));
   if (!plots) return badInput(err, plots.error());
-  if (!plots->formats.empty() && !parsed->has("--out"))
+  if (!plots->formats.empty() && parsed.outDir.empty())
     return badInput(err, "--plots needs --out DIR (the figures are written beside the traces)");
 
   std::vector<ControllerType> controllers;
-  if (parsed->has("--controller")) {
-    const std::string& name = parsed->values("--controller").front();
+  if (!parsed.controller.empty()) {
+    const std::string& name = parsed.controller;
     if (name == "all") {
       controllers.assign(std::begin(kAllControllers), std::end(kAllControllers));
     } else if (auto type = controllerTypeFromString(name)) {
@@ -93,8 +96,8 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
   }
 
   SimulationOptions options;
-  if (parsed->has("--plant")) {
-    const std::string& name = parsed->values("--plant").front();
+  if (!parsed.plant.empty()) {
+    const std::string& name = parsed.plant;
     const auto type = plantTypeFromString(name);
     if (!type) return badInput(err, "--plant: unknown plant '" + name + "' (rigid or box2d)");
     options.plantType = *type;
@@ -116,8 +119,8 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
     runs.push_back(std::move(run.value()));
   }
 
-  if (parsed->has("--out")) {
-    const std::string directory = parsed->values("--out").front();
+  if (!parsed.outDir.empty()) {
+    const std::string& directory = parsed.outDir;
     std::error_code error;
     std::filesystem::create_directories(directory, error);
     if (error) return badInput(err, "--out: cannot create '" + directory + "' (" + error.message() + ")");
@@ -154,6 +157,33 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (run.outcome.status != RunStatus::Collision) code = kExitFailure;
   }
   return code;
+}
+
+}  // namespace
+
+CommandAction defineRun(CLI::App& command) {
+  auto options = std::make_shared<RunOptions>();
+  addSceneArgument(command, options->scenePath);
+  command.add_option("--controller", options->controller,
+                     "feedforward, pd, open-loop, computed-torque, or all (the four in that "
+                     "order: open-loop, pd, feedforward, computed-torque)")
+      ->option_text("NAME|all")
+      ->default_str("the scene's")
+      ->check(oneOf({"feedforward", "pd", "open-loop", "computed-torque", "all"}, "controller"));
+  command.add_option("--plant", options->plant, "the simulated arm: rigid (exact dynamics) or box2d")
+      ->option_text("NAME")
+      ->default_str("the scene's")
+      ->check(oneOf({"rigid", "box2d"}, "plant"));
+  command.add_option("--out", options->outDir,
+                     "write DIR/trace-<controller>.csv and DIR/summary.json (created if missing; "
+                     "all files or none)")
+      ->option_text("DIR");
+  addRunPlotOptions(command, options->plots);
+  command.footer(
+      "Prints one row per controller: status, max and rms posture error, max tip error, max "
+      "|tau|, spectral radius, simulation time. A collision is reported as a status; exit 1 if "
+      "a run diverged.");
+  return [options](const CommandIo& io) { return runScene(*options, io); };
 }
 
 }  // namespace posturelab::cli

@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// posturelab-cli validate: checks a scene file and sums it up in one line.
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <variant>
 
-#include "app/cli/arguments.hpp"
 #include "app/cli/cli.hpp"
+#include "app/cli/cli_options.hpp"
+#include "app/cli/command.hpp"
 #include "engine/io/scene_json.hpp"
 
 namespace posturelab::cli {
@@ -19,23 +22,10 @@ std::string gainText(const GainValue& gain) {
   return "per-joint[" + std::to_string(std::get<std::vector<double>>(gain).size()) + "]";
 }
 
-}  // namespace
-
-int commandValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const auto parsed = Arguments::parse(args, {});
-  if (!parsed) {
-    err << "posturelab-cli validate: " << parsed.error() << "\n";
-    return kExitBadInput;
-  }
-  if (parsed->positional().size() != 1) {
-    err << "posturelab-cli validate: expected one scene file, got " << parsed->positional().size()
-        << " (usage: posturelab-cli validate SCENE)\n";
-    return kExitBadInput;
-  }
-  const std::string& path = parsed->positional().front();
-  const auto scene = loadSceneFile(path);
+int runValidate(const std::string& path, const CommandIo& io) {
+  const auto scene = loadSceneArgument(path, io.in);
   if (!scene) {
-    err << "posturelab-cli validate: " << scene.error() << "\n";
+    io.err << "posturelab-cli validate: " << scene.error() << "\n";
     return kExitBadInput;
   }
   const Scene& s = *scene;
@@ -47,8 +37,18 @@ int commandValidate(const std::vector<std::string>& args, std::ostream& out, std
        << gainText(s.controller.kv) << ", " << toString(s.simulation.integrator) << " dt " << s.simulation.dt
        << " s, plant " << toString(s.simulation.plant) << ", gravity " << s.arm.definition.gravity << ", "
        << s.obstacles.size() << " obstacles";
-  out << line.str() << "\n";
+  io.out << line.str() << "\n";
   return kExitOk;
+}
+
+}  // namespace
+
+CommandAction defineValidate(CLI::App& command) {
+  auto path = std::make_shared<std::string>();
+  addSceneArgument(command, *path);
+  command.footer("Exit 0 with a one-line summary on stdout, or 2 with the key (a JSON pointer) "
+                 "and the reason on stderr.");
+  return [path](const CommandIo& io) { return runValidate(*path, io); };
 }
 
 }  // namespace posturelab::cli

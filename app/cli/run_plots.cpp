@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/cli/run_plots.hpp"
 
+#include "app/cli/cli_options.hpp"
+
 #include <QApplication>
 #include <QByteArray>
 
@@ -43,22 +45,38 @@ Result<std::pair<int, int>> parseSize(const std::string& text) {
 
 }  // namespace
 
-void addRunPlotOptions(std::map<std::string, int>& valueCounts) {
-  valueCounts.emplace("--plots", 1);
-  valueCounts.emplace("--plot-size", 1);
-  valueCounts.emplace("--plot-dpi", 1);
-  valueCounts.emplace("--plot-joint", 1);
-  valueCounts.emplace("--plot-log", 0);
+void addRunPlotOptions(CLI::App& command, RunPlotArguments& arguments) {
+  const widgets::FigureOptions defaults;
+  command.add_option("--plots", arguments.formats,
+                     "also write the workbench's figures DIR/torques-<controller>.FMT and "
+                     "DIR/errors.FMT in each format: png, pdf, svg (needs --out)")
+      ->option_text("FMT[,FMT…]");
+  command.add_option("--plot-size", arguments.size,
+                     "figure size in logical pixels at 96 per inch")
+      ->option_text("WxH")
+      ->default_str(std::to_string(defaults.page.width) + "x" + std::to_string(defaults.page.height));
+  command.add_option("--plot-dpi", arguments.dpi,
+                     "resolution: scales PNG pixels, sets the page size of PDF and SVG")
+      ->option_text("D")
+      ->default_str(CLI::detail::to_string(defaults.page.dotsPerInch));
+  command.add_option("--plot-joint", arguments.joint, "torque figures: one joint (1 … n) or all")
+      ->option_text("J|all")
+      ->default_str("all");
+  command.add_flag("--plot-log", arguments.log, "error figure: logarithmic value axes");
 }
 
-Result<RunPlotRequest> readRunPlotRequest(const Arguments& args, int links) {
+Result<RunPlotRequest> readRunPlotRequest(const RunPlotArguments& args, int links) {
   RunPlotRequest request;
-  if (!args.has("--plots")) {
-    for (const char* option : {"--plot-size", "--plot-dpi", "--plot-joint", "--plot-log"})
-      if (args.has(option)) return fail(std::string(option) + " needs --plots FORMATS");
+  if (args.formats.empty()) {
+    const std::pair<const char*, bool> given[] = {{"--plot-size", !args.size.empty()},
+                                                  {"--plot-dpi", !args.dpi.empty()},
+                                                  {"--plot-joint", !args.joint.empty()},
+                                                  {"--plot-log", args.log}};
+    for (const auto& [option, set] : given)
+      if (set) return fail(std::string(option) + " needs --plots FORMATS");
     return request;
   }
-  std::stringstream list(args.values("--plots").front());
+  std::stringstream list(args.formats);
   std::string name;
   while (std::getline(list, name, ',')) {
     const auto format = widgets::plotFormatFromName(name);
@@ -69,25 +87,26 @@ Result<RunPlotRequest> readRunPlotRequest(const Arguments& args, int links) {
   }
   if (request.formats.empty()) return fail("--plots: no format given (png, pdf, svg)");
 
-  if (args.has("--plot-size")) {
-    auto size = parseSize(args.values("--plot-size").front());
+  if (!args.size.empty()) {
+    auto size = parseSize(args.size);
     if (!size) return fail(size.error());
     request.figure.page.width = size->first;
     request.figure.page.height = size->second;
   }
-  if (args.has("--plot-dpi")) {
-    auto dpi = args.number("--plot-dpi");
+  if (!args.dpi.empty()) {
+    auto dpi = parseNumber(args.dpi, "--plot-dpi");
     if (!dpi) return fail(dpi.error());
     request.figure.page.dotsPerInch = *dpi;
   }
   if (auto problem = widgets::checkExportOptions(request.figure.page))
     return fail("--plots: " + *problem);
-  if (args.has("--plot-joint") && args.values("--plot-joint").front() != "all") {
-    auto joint = args.integer("--plot-joint", 1, links);
-    if (!joint) return fail(joint.error());
+  if (!args.joint.empty() && args.joint != "all") {
+    auto joint = parseNumber(args.joint, "--plot-joint");
+    if (!joint || *joint != static_cast<int>(*joint) || *joint < 1 || *joint > links)
+      return fail("--plot-joint: must be between 1 and " + std::to_string(links) + ", got " + args.joint);
     request.figure.joint = static_cast<int>(*joint) - 1;
   }
-  request.figure.logScale = args.has("--plot-log");
+  request.figure.logScale = args.log;
   return request;
 }
 

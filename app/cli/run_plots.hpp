@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/arguments.hpp"
+#include <CLI/CLI.hpp>
+
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/result.hpp"
 #include "engine/sim/simulation.hpp"
@@ -25,13 +26,21 @@ struct RunPlotRequest {
   widgets::FigureOptions figure;             ///< size, resolution, joint, log scale
 };
 
-/// The options `run` accepts for plots, with their value counts (Arguments::parse).
-void addRunPlotOptions(std::map<std::string, int>& valueCounts);
+/// The plot options of `run` as given on the command line (empty: not given).
+struct RunPlotArguments {
+  std::string formats;  ///< --plots png,pdf,svg
+  std::string size;     ///< --plot-size WxH [logical px]
+  std::string dpi;      ///< --plot-dpi D
+  std::string joint;    ///< --plot-joint J|all (1-based)
+  bool log = false;     ///< --plot-log
+};
 
-/// Reads --plots LIST, --plot-size WxH [logical px], --plot-dpi D, --plot-joint J|all,
-/// --plot-log; `links` bounds --plot-joint. Fails naming the option and the bad value; the
-/// other plot options without --plots also fail (they would do nothing).
-Result<RunPlotRequest> readRunPlotRequest(const Arguments& args, int links);
+/// Adds --plots, --plot-size, --plot-dpi, --plot-joint and --plot-log to `command`.
+void addRunPlotOptions(CLI::App& command, RunPlotArguments& arguments);
+
+/// Reads the plot options; `links` bounds --plot-joint. Fails naming the option and the bad
+/// value; the other plot options without --plots also fail (they would do nothing).
+Result<RunPlotRequest> readRunPlotRequest(const RunPlotArguments& arguments, int links);
 
 /// Renders every figure in every format and stages it into `files` under `directory`.
 /// Creates the offscreen QApplication on first use (QT_QPA_PLATFORM is set to "offscreen"

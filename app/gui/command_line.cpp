@@ -1,14 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/command_line.hpp"
 
+#include <cstdlib>
 #include <iostream>
+#include <memory>
+#include <vector>
 
-#include <QCommandLineParser>
+#include <CLI/CLI.hpp>
+
 #include <QCoreApplication>
 #include <QFile>
 #include <QFileInfo>
 #include <QPixmap>
 
+#include "app/cli/help_formatter.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
 #include "engine/io/scene_json.hpp"
@@ -20,34 +25,82 @@ namespace {
 /// How long --screenshot waits for the simulation and the obstacle map [ms].
 constexpr int kScreenshotWaitMilliseconds = 60000;
 
+/// The workbench's command line on CLI11, in the help layout of posturelab-cli.
+struct GuiCommandLine {
+  CLI::App app{"PostureLab — workbench for curve-constrained hyper-redundant manipulators. "
+               "Opens SCENE (default: the paper scene) in a window.",
+               "posturelab"};
+  std::string scene;
+  std::string screenshot;
+  CLI::Option* screenshotOption = nullptr;
+
+  GuiCommandLine() {
+    app.formatter(std::make_shared<cli::HelpFormatter>());
+    app.set_help_flag("-h,--help", "print this help and exit");
+    app.set_version_flag("--version", std::string("posturelab ") + POSTURELAB_VERSION,
+                         "print the version and exit");
+    app.add_option("SCENE", scene, "scene file (JSON; default: the paper scene)");
+    screenshotOption =
+        app.add_option("--screenshot", screenshot,
+                       "open the scene, run it to the end, save the window as FILE.png and exit "
+                       "(works with QT_QPA_PLATFORM=offscreen)")
+            ->option_text("FILE.png");
+    app.footer(
+        "Qt's own options (-platform NAME, -style NAME, -reverse, …) are accepted too. Without "
+        "a display (neither DISPLAY nor WAYLAND_DISPLAY set) the workbench says so and exits "
+        "1; run it under xvfb-run, or headless with QT_QPA_PLATFORM=offscreen. Exit status: 0 "
+        "ok, 1 no display, 2 bad arguments or an invalid scene file, 3 a screenshot that "
+        "could not be written.");
+  }
+};
+
 }  // namespace
 
+std::string commandLineHelp() { return GuiCommandLine().app.help(); }
+
+std::optional<int> answerHelpOrVersion(int argc, const char* const* argv) {
+  std::vector<std::string> words;
+  for (int i = argc - 1; i >= 1; --i) words.emplace_back(argv[i]);
+  GuiCommandLine line;
+  try {
+    line.app.parse(words);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << line.app.help();
+    return 0;
+  } catch (const CLI::CallForVersion& version) {
+    std::cout << version.what() << "\n";
+    return 0;
+  } catch (const CLI::ParseError&) {
+    // Qt's options are unknown here; QApplication takes them out, then parseCommandLine judges.
+  }
+  return std::nullopt;
+}
+
 Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
-  QCommandLineParser parser;
-  parser.setApplicationDescription(QCoreApplication::translate(
-      "CommandLine", "Workbench for curve-constrained hyper-redundant manipulators"));
-  parser.addHelpOption();
-  parser.addVersionOption();
-  const QCommandLineOption screenshot(
-      "screenshot",
-      QCoreApplication::translate("CommandLine",
-                                  "Open the scene, run it to the end, save the window as FILE.png "
-                                  "and exit (works with QT_QPA_PLATFORM=offscreen)."),
-      "FILE.png");
-  parser.addOption(screenshot);
-  parser.addPositionalArgument(
-      "SCENE", QCoreApplication::translate("CommandLine", "Scene file (default: the paper scene)."),
-      "[SCENE]");
-  if (!parser.parse(arguments)) return fail(parser.errorText().toStdString());
-  if (parser.isSet("help")) parser.showHelp(0);
-  if (parser.isSet("version")) parser.showVersion();
-  const QStringList scenes = parser.positionalArguments();
-  if (scenes.size() > 1)
-    return fail("expected at most one scene file, got " + std::to_string(scenes.size()));
+  std::vector<std::string> words;
+  for (qsizetype i = arguments.size() - 1; i >= 1; --i) words.push_back(arguments[i].toStdString());
+  GuiCommandLine line;
+  try {
+    line.app.parse(words);  // CLI11 takes the arguments last first
+  } catch (const CLI::CallForHelp&) {
+    std::cout << line.app.help();
+    std::exit(0);
+  } catch (const CLI::CallForVersion& version) {
+    std::cout << version.what() << "\n";
+    std::exit(0);
+  } catch (const CLI::ParseError& error) {
+    if (dynamic_cast<const CLI::ExtrasError*>(&error) != nullptr && !line.app.remaining().empty()) {
+      const std::string first = line.app.remaining().front();
+      return fail(first.size() > 1 && first.front() == '-'
+                      ? "unknown option " + first
+                      : "expected at most one scene file, got '" + first + "' as well");
+    }
+    return fail(error.what());
+  }
   CommandLineOptions options;
-  if (!scenes.isEmpty()) options.scenePath = scenes.front();
-  options.screenshotPath = parser.value(screenshot);
-  if (parser.isSet(screenshot) && options.screenshotPath.isEmpty())
+  options.scenePath = QString::fromStdString(line.scene);
+  options.screenshotPath = QString::fromStdString(line.screenshot);
+  if (line.screenshotOption->count() > 0 && options.screenshotPath.isEmpty())
     return fail("--screenshot: needs a file name");
   return options;
 }

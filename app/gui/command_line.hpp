@@ -4,6 +4,9 @@
 /// The workbench's command line: `posturelab [SCENE]` and
 /// `posturelab --screenshot FILE.png [SCENE]` (DESIGN.md section 4, "GUI from scripts").
 
+#include <optional>
+#include <string>
+
 #include <QString>
 #include <QStringList>
 
@@ -20,8 +23,16 @@ struct CommandLineOptions {
   QString screenshotPath;  ///< --screenshot FILE.png; empty: run interactively
 };
 
-/// Parses the arguments (argv[0] first) with QCommandLineParser; --help and --version print
-/// and exit as usual. Fails with one line on an unknown option or too many scenes.
+/// Answers `--help` / `-h` and `--version` on stdout before anything needs a display or a
+/// QApplication (help2man and shells call them anywhere): the exit code (0) when the command
+/// line asks for one of them, nothing otherwise. Qt's own options may be present.
+std::optional<int> answerHelpOrVersion(int argc, const char* const* argv);
+
+/// The text `posturelab --help` prints (CLI11, 80 columns).
+std::string commandLineHelp();
+
+/// Parses the arguments (argv[0] first, Qt's own options already taken out by QApplication)
+/// with CLI11. Fails with one line on an unknown option, a missing value or too many scenes.
 Result<CommandLineOptions> parseCommandLine(const QStringList& arguments);
 
 /// The scene the workbench starts with: the file `path`, or for an empty path the paper

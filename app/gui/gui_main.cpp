@@ -11,6 +11,8 @@
 
 int main(int argc, char** argv) {
   using namespace posturelab::gui;
+  // --help and --version need no display (help2man, shells on a headless machine).
+  if (const auto answered = answerHelpOrVersion(argc, argv)) return *answered;
   if (const std::string message = missingDisplayMessage(argc, argv); !message.empty()) {
     std::cerr << message << "\n";
     return 1;

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/cli/cli_options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <istream>
+
+#include "engine/io/scene_json.hpp"
+
+namespace posturelab::cli {
+namespace {
+
+/// Standard input read as a scene is refused beyond this size [bytes] (scene files: the same).
+constexpr std::size_t kMaxStandardInputBytes = 256u * 1024u * 1024u;
+
+}  // namespace
+
+Result<double> parseNumber(const std::string& text, const std::string& what) {
+  if (text.empty()) return fail(what + ": expected a number, got nothing");
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE)
+    return fail(what + ": expected a number, got '" + text + "'");
+  if (!std::isfinite(value)) return fail(what + ": must be finite, got '" + text + "'");
+  return value;
+}
+
+// A CLI11 validator returns the reason (empty: accepted); CLI11 prefixes the option's name.
+// The empty description keeps the value's name in the help as the option gives it.
+CLI::Validator finiteNumber() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const auto value = parseNumber(text, "");
+        return value ? std::string() : value.error().substr(2);  // drop the ": " of the empty name
+      },
+      "");
+}
+
+CLI::Validator positiveNumber() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const auto value = parseNumber(text, "");
+        if (!value) return value.error().substr(2);
+        return *value > 0.0 ? std::string() : "must be positive, got " + text;
+      },
+      "");
+}
+
+CLI::Validator nonNegativeNumber() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const auto value = parseNumber(text, "");
+        if (!value) return value.error().substr(2);
+        return *value >= 0.0 ? std::string() : "must be ≥ 0, got " + text;
+      },
+      "");
+}
+
+CLI::Validator integerBetween(long long lo, long long hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) {
+        errno = 0;
+        char* end = nullptr;
+        const long long value = std::strtoll(text.c_str(), &end, 10);
+        if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE)
+          return "expected an integer, got '" + text + "'";
+        if (value < lo || value > hi)
+          return "must be between " + std::to_string(lo) + " and " + std::to_string(hi) + ", got " + text;
+        return std::string();
+      },
+      "");
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
+  return joined;
+}
+
+CLI::Validator oneOf(std::vector<std::string> names, const std::string& what) {
+  return CLI::Validator(
+      [names = std::move(names), what](std::string& text) {
+        for (const std::string& name : names)
+          if (text == name) return std::string();
+        return "unknown " + what + " '" + text + "' (" + joinNames(names) + ")";
+      },
+      "");
+}
+
+void addEqualLinkArmOptions(CLI::App& command, EqualLinkArm& arm) {
+  command.add_option("--links", arm.links, "number of links n")
+      ->option_text("N")
+      ->required()
+      ->check(integerBetween(1, kMaxSceneLinks));
+  command.add_option("--link-length", arm.linkLength, "length of each link L [m], > 0")
+      ->option_text("L")
+      ->required()
+      ->check(positiveNumber());
+}
+
+CLI::Option* addSceneArgument(CLI::App& command, std::string& path) {
+  return command.add_option("SCENE", path, "scene file (JSON); - reads it from standard input")
+      ->required();
+}
+
+Result<Scene> loadSceneArgument(const std::string& path, std::istream& in) {
+  if (path != "-") return loadSceneFile(path);
+  const std::string name = "standard input";
+  std::string text;
+  char buffer[65536];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxStandardInputBytes)
+      return fail(name + ": more than " + std::to_string(kMaxStandardInputBytes) +
+                  " bytes, larger than any scene file");
+  }
+  if (in.bad()) return fail(name + ": read error");
+  auto scene = parseScene(text);
+  if (!scene) return fail(name + ": " + scene.error());
+  return scene;
+}
+
+}  // namespace posturelab::cli

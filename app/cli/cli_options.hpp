@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// Building blocks for posturelab-cli's subcommands on CLI11: value checks that give one-line
+/// reasons naming the option ("--links: must be between 1 and 100000, got 0"), the equal-link
+/// arm of the kinematics commands, and the SCENE argument (a file, or "-" for standard input).
+///
+/// Values may be negative numbers ("--x -0.3", "--posture 1 -2 0.3"): an option's values are
+/// taken whatever they look like. "--opt=value" works as well as "--opt value".
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/core/result.hpp"
+#include "engine/model/scene.hpp"
+
+namespace posturelab::cli {
+
+/// A finite number ("1e-3", "-0.5"); refuses "nan", "inf", "1.5x" and the empty string.
+CLI::Validator finiteNumber();
+/// A finite number > 0.
+CLI::Validator positiveNumber();
+/// A finite number ≥ 0.
+CLI::Validator nonNegativeNumber();
+/// A whole number in [lo, hi].
+CLI::Validator integerBetween(long long lo, long long hi);
+/// One of `names`; the reason lists them ("unknown plant 'water' (rigid, box2d)").
+/// `what` names the kind of value ("plant").
+CLI::Validator oneOf(std::vector<std::string> names, const std::string& what);
+
+/// "a, b, c" (for help texts and messages).
+std::string joinNames(const std::vector<std::string>& names);
+
+/// Parses a whole string as a finite double ("1e-3", "-0.5"); fails naming `what` on
+/// trailing junk, an empty string or a value that is not finite.
+Result<double> parseNumber(const std::string& text, const std::string& what);
+
+/// An arm of equal links, as the kinematics commands take it.
+struct EqualLinkArm {
+  int links = 0;            ///< n, 1 … kMaxSceneLinks
+  double linkLength = 0.0;  ///< L [m] > 0
+};
+
+/// Adds the required `--links N` and `--link-length L` to `command`, bound to `arm`.
+void addEqualLinkArmOptions(CLI::App& command, EqualLinkArm& arm);
+
+/// Adds the required positional SCENE (a scene file, or "-" for standard input) bound to `path`.
+CLI::Option* addSceneArgument(CLI::App& command, std::string& path);
+
+/// Loads the SCENE argument: the file at `path`, or for "-" the text read from `in` (messages
+/// then name "standard input"). Fails with the loader's one-line message.
+Result<Scene> loadSceneArgument(const std::string& path, std::istream& in);
+
+}  // namespace posturelab::cli

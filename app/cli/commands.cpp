@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The list of posturelab-cli's subcommands (command.hpp): add a line here for a new one.
+#include "app/cli/command.hpp"
+
+namespace posturelab::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"ik", "inverse kinematics of the serpenoid arm (paper eq. 5, 6); JSON on stdout", defineIk},
+      {"fk", "forward kinematics of a posture: joint angles, joint positions, tip; JSON on stdout",
+       defineFk},
+      {"validate", "check a scene file; a one-line summary on stdout, or the key and the reason",
+       defineValidate},
+      {"run", "simulate a scene and print a table; traces, summary and figures with --out",
+       defineRun},
+      {"plan", "plan a collision-free posture path from the scene's first waypoint (OMPL)",
+       definePlan},
+  };
+  return list;
+}
+
+}  // namespace posturelab::cli
