@@ -53,5 +53,6 @@ CommandAction defineFk(CLI::App& command);
 CommandAction defineValidate(CLI::App& command);
 CommandAction defineRun(CLI::App& command);
 CommandAction definePlan(CLI::App& command);
+CommandAction defineTrackTip(CLI::App& command);
 
 }  // namespace posturelab::cli

@@ -15,6 +15,8 @@ const std::vector<Command>& commands() {
        defineRun},
       {"plan", "plan a collision-free posture path from the scene's first waypoint (OMPL)",
        definePlan},
+      {"track-tip", "a posture path whose desired tip follows a polyline, through the redundancy",
+       defineTrackTip},
   };
   return list;
 }
