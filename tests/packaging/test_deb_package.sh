@@ -112,6 +112,32 @@ fi
   grep -q "$version" "$work/gui-version.txt" && pass "posturelab --version: $(cat "$work/gui-version.txt")" ||
   fail "posturelab --version: $(cat "$work/gui-version.txt")"
 
+# The Python module: in Debian's dist-packages, importable by Debian's python3 from the package,
+# its numbers those of the packaged command line; Depends names the interpreter and NumPy.
+module=$(grep -E '^/usr/lib/python3/dist-packages/posturelab\.cpython-[0-9]+-[^/]*\.so$' "$work/contents" || true)
+if [ -n "$module" ]; then
+  pass "$module"
+  for dependency in python3 python3-numpy; do
+    grep -Fq -e ", $dependency " -e ", $dependency," <<<", $depends," && pass "Depends names $dependency" ||
+      fail "Depends lacks $dependency: $depends"
+  done
+  if PYTHONPATH="$root/usr/lib/python3/dist-packages" /usr/bin/python3 -c "
+import json, sys, posturelab
+run = posturelab.simulate(posturelab.load_scene(sys.argv[1]), 'feedforward')
+cli = json.load(open(sys.argv[2]))['runs']
+assert posturelab.__version__ == sys.argv[3], posturelab.__version__
+assert posturelab.__file__.startswith(sys.argv[4]), posturelab.__file__
+assert run.summary['max_posture_error'] == cli[0]['max_posture_error'], (run.summary, cli[0])
+print(run.status, run.summary['max_posture_error'])
+" "$root$scenes/paper.json" "$work/run/summary.json" "$version" "$root" >"$work/python.txt" 2>&1; then
+    pass "import posturelab from the package: $(cat "$work/python.txt")"
+  else
+    fail "import posturelab from the package: $(cat "$work/python.txt")"
+  fi
+else
+  fail "the Python module is not in /usr/lib/python3/dist-packages"
+fi
+
 # 6. The packaged GUI starts without the source tree: it finds its default scene in
 # ../share/posturelab/scenes beside the binary, or in $POSTURELAB_SCENES_DIR (which comes first).
 # The binary still knows the source tree's scenes/ as a later fallback, so the package's own
