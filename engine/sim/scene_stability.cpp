@@ -36,6 +36,9 @@ Result<StabilityEstimate> estimateSceneStability(const Scene& scene, ControllerT
   problem.dt = dt / controlSubsteps;
   problem.integrator = box2d ? IntegratorType::SemiImplicitEuler : scene.simulation.integrator;
   problem.substeps = scene.simulation.substeps;
+  // At the start the desired trajectory is at rest (q̇_d = 0) with its first acceleration.
+  problem.velocity = desired.qd;
+  problem.acceleration = desired.qdd;
   return estimateStability(problem);
 }
 

@@ -3,8 +3,8 @@
 /// @file
 /// The stability estimate (engine/sim/stability_estimate.hpp) of a whole scene, without running
 /// it: the same problem simulate() sets up before its first step — the plant model
-/// (Scene::plantArmModel) and the controller's model, linearized at the path's start posture
-/// q_d(0), the scene's gains, integrator and substeps, the controller period dt/k (k = 1 on
+/// (Scene::plantArmModel) and the controller's model, linearized at the path's start
+/// (q_d, q̇_d, q̈_d at t = 0), the scene's gains, integrator and substeps, the controller period dt/k (k = 1 on
 /// the rigid plant, ⌈dt / kBox2dControlPeriod⌉ on Box2D, which steps semi-implicit Euler).
 /// Its spectral radius equals the `spectral_radius` of that run's summary.
 

@@ -63,7 +63,7 @@ class TestSceneRun : public QObject {
       QVERIFY(estimate);
       QVERIFY(run->spectralRadius);
       QCOMPARE(estimate->spectralRadius, *run->spectralRadius);
-      QCOMPARE(estimate->warning, run->stabilityNote);
+      QVERIFY(estimate->label == run->stabilityLabel);
     }
   }
 
