@@ -30,8 +30,6 @@ Result<StabilityEstimate> estimateSceneStability(const Scene& scene, ControllerT
   problem.plant = &plantModel.value();
   problem.controller = &model.value();
   problem.posture = desired.q;
-  problem.velocity = desired.qd;       // the trajectory's start, as simulate() linearizes it
-  problem.acceleration = desired.qdd;
   problem.type = controller;
   problem.kp = gains->kp;
   problem.kv = gains->kv;
