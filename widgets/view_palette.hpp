@@ -34,6 +34,7 @@ struct ViewPalette {
   QColor neutral{90, 90, 90};
   QColor mapObstacle{120, 124, 132, 150};
   QColor mapSelfIntersecting{255, 187, 120, 150};
+  QColor drawnTipPath{0, 150, 136};  ///< the tip path the user drew (Draw tip path)
 };
 
 /// The palette in use.

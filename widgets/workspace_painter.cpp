@@ -128,6 +128,8 @@ void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
   if (!f.curve.isEmpty()) entries.push_back({tr("serpenoid curve"), QPen(pal.curve, 1.5)});
   if (!f.desiredTrail.isEmpty()) entries.push_back({tr("desired tip"), QPen(pal.desiredTrail, 1.6, Qt::DashLine)});
   if (!f.actualTrail.isEmpty()) entries.push_back({tr("actual tip"), QPen(pal.actualTrail, 1.6)});
+  if (!f.drawnTipPath.isEmpty())
+    entries.push_back({tr("drawn tip path"), QPen(f.drawnTipPathFailed ? pal.contact : pal.drawnTipPath, 1.6, Qt::DotLine)});
   if (!f.contactObstacles.isEmpty()) entries.push_back({tr("contact"), QPen(pal.contact, 5.0)});
   if (entries.isEmpty()) return;
   const QFontMetrics fm = p.fontMetrics();
@@ -365,6 +367,17 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   };
   trail(f.desiredTrail, QPen(pal.desiredTrail, 1.6, Qt::DashLine, Qt::RoundCap));
   trail(f.actualTrail, QPen(pal.actualTrail, 1.6, Qt::SolidLine, Qt::RoundCap));
+  if (!f.drawnTipPath.isEmpty()) {
+    // The drawn tip path: a dotted polyline with a ring at every point.
+    const QColor colour = f.drawnTipPathFailed ? pal.contact : pal.drawnTipPath;
+    QPolygonF px(f.drawnTipPath.size());
+    for (int i = 0; i < f.drawnTipPath.size(); ++i) px[i] = toPixel(f.drawnTipPath[i]);
+    p.setBrush(Qt::NoBrush);
+    p.setPen(QPen(colour, 1.6, Qt::DotLine, Qt::RoundCap, Qt::RoundJoin));
+    p.drawPolyline(px);
+    p.setPen(QPen(colour, 1.6));
+    for (const QPointF& point : px) p.drawEllipse(point, 4.0, 4.0);
+  }
   if (f.curve.size() >= 2) {
     QPolygonF px(f.curve.size());
     for (int i = 0; i < f.curve.size(); ++i) px[i] = toPixel(f.curve[i]);

@@ -64,6 +64,8 @@ struct WorkspaceFrame {
   QVector<int> contactObstacles; ///< obstacles touching the arm (indices into `obstacles`)
   QVector<int> contactLinks;     ///< links touching them (0-based)
   QString overlayText;           ///< top-left status text; empty: none
+  QVector<QPointF> drawnTipPath; ///< the tip polyline the user drew [m], its points marked; empty: none
+  bool drawnTipPathFailed = false;  ///< the last tracking of drawnTipPath was refused: drawn in the contact colour
 };
 
 /// Interactive chrome drawn over a frame in the widget only (never in exports): the selected

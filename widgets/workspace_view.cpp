@@ -152,6 +152,12 @@ void WorkspaceView::clearUnreachableTarget() {
   update();
 }
 
+void WorkspaceView::setDrawnTipPath(const QVector<QPointF>& points, bool failed) {
+  frame_.drawnTipPath = points;
+  frame_.drawnTipPathFailed = failed;
+  update();
+}
+
 void WorkspaceView::setOverlayText(const QString& text) {
   frame_.overlayText = text;
   update();

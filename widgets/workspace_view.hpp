@@ -66,6 +66,9 @@ class WorkspaceView : public QWidget {
   /// clearUnreachableTarget() or by the next setWaypointGhost.
   void setUnreachableTarget(const QPointF& target, const QString& message = QString());
   void clearUnreachableTarget();
+  /// The tip polyline the user draws (app's Draw tip path tool) [m]; `failed`: its last
+  /// tracking was refused (drawn in the contact colour). Empty: not drawn.
+  void setDrawnTipPath(const QVector<QPointF>& points, bool failed);
   /// Optional status text drawn in the top-left corner (e.g. "t = 1.23 s  collision"). Empty: none.
   void setOverlayText(const QString& text);
 

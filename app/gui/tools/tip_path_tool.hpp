@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// "Draw tip path" in the workbench: the user gives the tip a polyline in the workspace and
+/// the arm finds the postures that follow it (engine/planning/tip_path_tracker.hpp).
+///
+/// With the tool on (checkable action, Ctrl+T):
+/// - left click on empty space: append a point; left drag: draw freehand — the stroke is
+///   simplified (Douglas–Peucker, kSimplifyPixels) and its points appended;
+/// - left drag of a drawn point (within kPointGrabPixels): move it, the path recomputes live;
+/// - Backspace: remove the last point; Delete: remove all; Escape: leave the tool (the drawn
+///   path stays visible);
+/// - wheel, middle and right drags still zoom and pan the view.
+/// Whenever there are ≥ 2 points the path is tracked on a worker thread (progress dialog after
+/// kProgressDelayMilliseconds, with Cancel); a change while it runs cancels it and starts again
+/// with the newest points. The result replaces the posture path as one undoable edit (all the
+/// results of one point drag merge into one). The drawn polyline is shown in the workspace
+/// beside the tip trails, in the contact colour when the last tracking was refused.
+
+#include <atomic>
+#include <optional>
+#include <vector>
+
+#include <QObject>
+#include <QPointF>
+#include <QString>
+
+#include <Eigen/Core>
+
+#include "engine/core/result.hpp"
+#include "engine/planning/tip_path_tracker.hpp"
+
+class QAction;
+class QProgressDialog;
+class QThread;
+class QWidget;
+
+namespace posturelab::widgets {
+class WorkspaceView;
+}
+
+namespace posturelab::gui {
+
+class SceneDocument;
+
+/// Douglas–Peucker: the points of `stroke` kept so that every dropped point lies within
+/// `tolerance` of the simplified polyline (same units as the points); first and last kept.
+std::vector<Eigen::Vector2d> simplifyPolyline(const std::vector<Eigen::Vector2d>& stroke, double tolerance);
+
+/// Owns the action, the drawn points, the worker thread and the progress dialog.
+class TipPathTool : public QObject {
+  Q_OBJECT
+ public:
+  static constexpr int kProgressDelayMilliseconds = 300;
+  /// How near the cursor must be to a drawn point to drag it [px].
+  static constexpr double kPointGrabPixels = 8.0;
+  /// A press that moves farther than this draws freehand instead of clicking [px].
+  static constexpr double kFreehandPixels = 6.0;
+  /// Douglas–Peucker tolerance of a freehand stroke [px].
+  static constexpr double kSimplifyPixels = 3.0;
+
+  TipPathTool(SceneDocument* document, widgets::WorkspaceView* workspace, QWidget* dialogParent);
+  ~TipPathTool() override;
+
+  /// "Draw tip path" (checkable).
+  QAction* drawAction() const { return draw_; }
+
+  /// The drawn tip positions, world coordinates [m].
+  const std::vector<Eigen::Vector2d>& points() const { return points_; }
+  /// Replaces the drawn points and tracks them (when there are ≥ 2).
+  void setPoints(std::vector<Eigen::Vector2d> points);
+  bool isRunning() const { return thread_ != nullptr; }
+  /// Asks the running tracking to stop.
+  void cancel() { cancel_ = true; }
+  /// Clearance, samples and bounds every tracking starts from.
+  TipPathRequest& settings() { return settings_; }
+
+ signals:
+  /// A tracking ended: applied (ok) or not, with a one-line message for the status bar.
+  void trackingFinished(bool ok, const QString& message);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void setDrawMode(bool on);
+  void pointsChanged();
+  void start();
+  void onThreadFinished();
+  void showPoints();
+  int pointNear(const QPointF& pixel) const;
+
+  SceneDocument* document_;
+  widgets::WorkspaceView* workspace_;
+  QWidget* dialogParent_;
+  QAction* draw_ = nullptr;
+  QProgressDialog* progress_ = nullptr;
+  QThread* thread_ = nullptr;
+  std::atomic<bool> cancel_{false};
+  TipPathRequest settings_;
+  std::vector<Eigen::Vector2d> points_;
+  bool failed_ = false;
+  bool pending_ = false;  ///< points changed while a tracking ran: start again when it ends
+
+  /// The mouse gesture in progress.
+  struct Gesture {
+    bool active = false;
+    int point = -1;              ///< the drawn point being dragged, −1: a click or a stroke
+    bool freehand = false;
+    QPointF pressPixel;
+    std::vector<Eigen::Vector2d> stroke;  ///< world points of a freehand stroke [m]
+  };
+  Gesture gesture_;
+  int dragId_ = 0;        ///< merge key of the results of one point drag (0: no merging)
+  int nextDragId_ = 1;
+  int runningDragId_ = 0; ///< the merge key of the tracking running now
+  /// Written by the worker thread, read on the GUI thread after it finished.
+  std::optional<Result<TipPathResult>> result_;
+};
+
+}  // namespace posturelab::gui
