@@ -53,6 +53,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
 find_package(ompl 1.5 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)
 
 add_subdirectory(engine)
 # The plot widgets are needed by the workbench and by `posturelab-cli run --plots`, which
@@ -77,6 +78,12 @@ endif()
 if(POSTURELAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The Python module (after the tests: its pytest suite is registered with CTest).
+option(POSTURELAB_BUILD_PYTHON "Build the Python module posturelab (pybind11)" ON)
+if(POSTURELAB_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(cmake/Packaging.cmake)
