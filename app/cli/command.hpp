@@ -54,5 +54,6 @@ CommandAction defineValidate(CLI::App& command);
 CommandAction defineRun(CLI::App& command);
 CommandAction definePlan(CLI::App& command);
 CommandAction defineTrackTip(CLI::App& command);
+CommandAction defineStability(CLI::App& command);
 
 }  // namespace posturelab::cli

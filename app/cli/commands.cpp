@@ -17,6 +17,8 @@ const std::vector<Command>& commands() {
        definePlan},
       {"track-tip", "a posture path whose desired tip follows a polyline, through the redundancy",
        defineTrackTip},
+      {"stability", "the stability map: spectral radius over a Kp x Kv grid per integrator, as CSV",
+       defineStability},
   };
   return list;
 }
