@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab-cli run: simulates a scene under one or all controllers.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -31,7 +32,30 @@ struct RunOptions {
   std::string plant;       ///< a plant name, or empty: the scene's own
   std::string outDir;      ///< empty: print the table only
   RunPlotArguments plots;
+  bool json = false;       ///< print the summary document instead of the table
+  bool quiet = false;      ///< neither table nor notes; only reasons for a failed run
+  int every = 0;           ///< write trace rows k = 0, K, 2K, … (0: not given)
+  double traceDt = 0.0;    ///< write one trace row every S seconds (0: not given)
 };
+
+/// Traces above this size get a note before they are written [bytes].
+constexpr double kLargeTraceBytes = 100e6;
+/// Characters of one trace value in the CSV, about (shortest round-trip decimals).
+constexpr double kTraceValueBytes = 20.0;
+
+/// Trace rows k with k mod K = 0 are written: K from --every or --trace-dt (a whole number
+/// of the scene's steps dt), 1 without either. Fails naming the option.
+Result<int> traceStride(const RunOptions& options, double dt) {
+  if (options.every > 0) return options.every;
+  if (options.traceDt <= 0.0) return 1;
+  const double steps = options.traceDt / dt;
+  const double whole = std::round(steps);
+  if (whole < 1.0 || std::abs(steps - whole) > 1e-9 * whole)
+    return fail("--trace-dt: " + CLI::detail::to_string(options.traceDt) +
+                " s is not a whole number of the scene's steps (dt = " + CLI::detail::to_string(dt) + " s)");
+  if (whole > 2e9) return fail("--trace-dt: longer than any run");
+  return static_cast<int>(whole);
+}
 
 int badInput(std::ostream& err, const std::string& reason) {
   err << "posturelab-cli run: " << reason << "\n";
@@ -62,9 +86,13 @@ void printTable(std::ostream& out, const std::vector<SimulationRun>& runs) {
                   radius.c_str(), run.simSeconds * 1e3);
     out << line;
   }
+}
+
+/// The stability notes of the runs, one line each (standard error: notes never go to stdout).
+void printNotes(std::ostream& err, const std::vector<SimulationRun>& runs) {
   for (const SimulationRun& run : runs) {
     if (!run.stabilityNote.empty())
-      out << "note (" << toString(run.controller) << "): " << run.stabilityNote << "\n";
+      err << "posturelab-cli run: note (" << toString(run.controller) << "): " << run.stabilityNote << "\n";
   }
 }
 
@@ -79,6 +107,11 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
   if (!plots) return badInput(err, plots.error());
   if (!plots->formats.empty() && parsed.outDir.empty())
     return badInput(err, "--plots needs --out DIR (the figures are written beside the traces)");
+  if ((parsed.every > 0 || parsed.traceDt > 0.0) && parsed.outDir.empty())
+    return badInput(err, std::string(parsed.every > 0 ? "--every" : "--trace-dt") +
+                             " needs --out DIR (it thins the trace files)");
+  const auto stride = traceStride(parsed, scene->simulation.dt);
+  if (!stride) return badInput(err, stride.error());
 
   std::vector<ControllerType> controllers;
   if (!parsed.controller.empty()) {
@@ -124,6 +157,18 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     std::error_code error;
     std::filesystem::create_directories(directory, error);
     if (error) return badInput(err, "--out: cannot create '" + directory + "' (" + error.message() + ")");
+    if (!parsed.quiet) {
+      double bytes = 0.0;
+      for (const SimulationRun& run : runs)
+        bytes += kTraceValueBytes * traceCsvRows(run.trace, *stride) * run.trace.columns();
+      if (bytes > kLargeTraceBytes) {
+        char size[32];
+        std::snprintf(size, sizeof size, bytes >= 1e9 ? "%.1f GB" : "%.0f MB", bytes >= 1e9 ? bytes / 1e9 : bytes / 1e6);
+        err << "posturelab-cli run: note: writing about " << size << " of traces to " << directory
+            << " (" << traceCsvRows(runs.front().trace, *stride) << " rows of " << runs.front().trace.columns()
+            << " columns each); --every K or --trace-dt S writes one row in K\n";
+      }
+    }
     // Stage every file first, then move them all into place.
     StagedFiles files;
     std::vector<const SimulationRun*> pointers;
@@ -131,7 +176,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
       const std::string path = (std::filesystem::path(directory) /
                                 ("trace-" + std::string(toString(run.controller)) + ".csv"))
                                    .string();
-      if (auto staged = files.stage(path, traceToCsv(run.trace)); !staged)
+      if (auto staged = files.stage(path, traceToCsv(run.trace, *stride)); !staged)
         return badInput(err, staged.error());
       pointers.push_back(&run);
     }
@@ -145,12 +190,20 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     if (auto committed = files.commit(); !committed) return badInput(err, committed.error());
   }
 
-  printTable(out, runs);
+  if (parsed.json) {
+    std::vector<const SimulationRun*> pointers;
+    for (const SimulationRun& run : runs) pointers.push_back(&run);
+    out << runSummaryToJson(scenePath, scene->name, pointers);
+  } else if (!parsed.quiet) {
+    printTable(out, runs);
+  }
+  if (!parsed.quiet) printNotes(err, runs);
   // A collision is a result (the status column and summary.json say so, one line here);
   // a run that diverged or was cancelled did not finish, and the exit status says that.
   int code = kExitOk;
   for (const SimulationRun& run : runs) {
     if (run.outcome.status == RunStatus::Ok) continue;
+    if (run.outcome.status == RunStatus::Collision && parsed.quiet) continue;
     err << "posturelab-cli run: " << toString(run.controller) << ": " << run.outcome.message;
     if (!run.outcome.hint.empty()) err << "; " << run.outcome.hint;
     err << "\n";
@@ -178,11 +231,25 @@ CommandAction defineRun(CLI::App& command) {
                      "write DIR/trace-<controller>.csv and DIR/summary.json (created if missing; "
                      "all files or none)")
       ->option_text("DIR");
+  CLI::Option* every =
+      command.add_option("--every", options->every, "write one trace row in K (rows k = 0, K, 2K, …)")
+          ->option_text("K")
+          ->default_str("1")
+          ->check(integerBetween(1, 2000000000));
+  command.add_option("--trace-dt", options->traceDt,
+                     "write one trace row every S seconds, a whole number of the scene's dt")
+      ->option_text("S")
+      ->check(positiveNumber())
+      ->excludes(every);
+  command.add_flag("--json", options->json,
+                   "print the summary (the document of DIR/summary.json) instead of the table");
+  command.add_flag("--quiet", options->quiet,
+                   "print neither the table nor notes; only a failed run's reason (stderr)");
   addRunPlotOptions(command, options->plots);
   command.footer(
       "Prints one row per controller: status, max and rms posture error, max tip error, max "
-      "|tau|, spectral radius, simulation time. A collision is reported as a status; exit 1 if "
-      "a run diverged.");
+      "|tau|, spectral radius, simulation time; notes go to stderr. A collision is reported as "
+      "a status; exit 1 if a run diverged.");
   return [options](const CommandIo& io) { return runScene(*options, io); };
 }
 

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <variant>
 
+#include <nlohmann/json.hpp>
+
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
@@ -22,13 +24,46 @@ std::string gainText(const GainValue& gain) {
   return "per-joint[" + std::to_string(std::get<std::vector<double>>(gain).size()) + "]";
 }
 
-int runValidate(const std::string& path, const CommandIo& io) {
+nlohmann::json gainJson(const GainValue& gain) {
+  if (const auto* number = std::get_if<double>(&gain)) return *number;
+  return std::get<std::vector<double>>(gain);
+}
+
+/// The --json document of a valid scene: what the one-line summary says, as numbers and names.
+nlohmann::ordered_json summaryJson(const std::string& path, const Scene& s) {
+  nlohmann::ordered_json document;
+  document["file"] = path;
+  document["valid"] = true;
+  document["name"] = s.name;
+  document["links"] = s.links();
+  document["arm_length"] = s.linkLengths().sum();
+  document["waypoints"] = s.path.waypoints.size();
+  document["interpolation"] = std::string(toString(s.path.interpolation));
+  document["profile"] = std::string(toString(s.timing.profile));
+  document["duration"] = s.timing.duration;
+  document["controller"] = std::string(toString(s.controller.type));
+  document["kp"] = gainJson(s.controller.kp);
+  document["kv"] = gainJson(s.controller.kv);
+  document["integrator"] = std::string(toString(s.simulation.integrator));
+  document["dt"] = s.simulation.dt;
+  document["plant"] = std::string(toString(s.simulation.plant));
+  document["gravity"] = s.arm.definition.gravity;
+  document["obstacles"] = s.obstacles.size();
+  return document;
+}
+
+int runValidate(const std::string& path, bool json, const CommandIo& io) {
   const auto scene = loadSceneArgument(path, io.in);
   if (!scene) {
+    if (json) io.out << nlohmann::ordered_json{{"file", path}, {"valid", false}, {"error", scene.error()}}.dump() << "\n";
     io.err << "posturelab-cli validate: " << scene.error() << "\n";
     return kExitBadInput;
   }
   const Scene& s = *scene;
+  if (json) {
+    io.out << summaryJson(path, s).dump() << "\n";
+    return kExitOk;
+  }
   std::ostringstream line;
   line << path << ": valid; name \"" << s.name << "\", " << s.links() << " links (length "
        << s.linkLengths().sum() << " m), " << s.path.waypoints.size() << " waypoints ("
@@ -44,11 +79,18 @@ int runValidate(const std::string& path, const CommandIo& io) {
 }  // namespace
 
 CommandAction defineValidate(CLI::App& command) {
-  auto path = std::make_shared<std::string>();
-  addSceneArgument(command, *path);
+  struct ValidateOptions {
+    std::string path;
+    bool json = false;
+  };
+  auto options = std::make_shared<ValidateOptions>();
+  addSceneArgument(command, options->path);
+  command.add_flag("--json", options->json,
+                   "print one JSON object instead: {\"file\", \"valid\": true, \"name\", \"links\", "
+                   "\"arm_length\", \"waypoints\", …}, or {\"file\", \"valid\": false, \"error\"}");
   command.footer("Exit 0 with a one-line summary on stdout, or 2 with the key (a JSON pointer) "
                  "and the reason on stderr.");
-  return [path](const CommandIo& io) { return runValidate(*path, io); };
+  return [options](const CommandIo& io) { return runValidate(options->path, options->json, io); };
 }
 
 }  // namespace posturelab::cli

@@ -11,7 +11,7 @@ const std::vector<Command>& commands() {
        defineFk},
       {"validate", "check a scene file; a one-line summary on stdout, or the key and the reason",
        defineValidate},
-      {"run", "simulate a scene and print a table; traces, summary and figures with --out",
+      {"run", "simulate a scene: a table, or JSON; traces, summary and figures with --out",
        defineRun},
       {"plan", "plan a collision-free posture path from the scene's first waypoint (OMPL)",
        definePlan},

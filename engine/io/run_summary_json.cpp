@@ -8,6 +8,8 @@ namespace posturelab {
 std::string runSummaryToJson(const std::string& scene, const std::string& name,
                              const std::vector<const SimulationRun*>& runs) {
   nlohmann::ordered_json document;
+  document["format"] = "posturelab-summary";
+  document["version"] = 1;
   document["scene"] = scene;
   document["name"] = name;
   document["runs"] = nlohmann::ordered_json::array();

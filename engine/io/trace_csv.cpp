@@ -7,29 +7,49 @@
 
 namespace posturelab {
 
-std::string traceToCsv(const Trace& trace) {
-  std::string text;
+namespace {
+
+/// Calls `sink(text, length)` for the header and every written row, in file order.
+template <class Sink>
+void writeTraceCsv(const Trace& trace, int every, Sink&& sink) {
+  std::string line;
   const auto names = trace.header();
   for (std::size_t c = 0; c < names.size(); ++c) {
-    if (c > 0) text += ',';
-    text += names[c];
+    if (c > 0) line += ',';
+    line += names[c];
   }
-  text += '\n';
-  text.reserve(text.size() + static_cast<std::size_t>(trace.rows()) *
-                                 static_cast<std::size_t>(trace.columns()) * 24);
+  line += '\n';
+  sink(line);
   char buffer[64];
-  for (int k = 0; k < trace.rows(); ++k) {
+  const int stride = every < 1 ? 1 : every;
+  for (int k = 0; k < trace.rows(); k += stride) {
+    line.clear();
     const double* row = trace.row(k);
     for (int c = 0; c < trace.columns(); ++c) {
-      if (c > 0) text += ',';
-      // 17 significant digits, shortest of fixed/scientific ("%.17g").
-      const auto written =
-          std::to_chars(buffer, buffer + sizeof buffer, row[c], std::chars_format::general, 17);
-      text.append(buffer, written.ptr);
+      if (c > 0) line += ',';
+      // Shortest decimal that reads back to the same double (round-trip exact).
+      const auto written = std::to_chars(buffer, buffer + sizeof buffer, row[c]);
+      line.append(buffer, written.ptr);
     }
-    text += '\n';
+    line += '\n';
+    sink(line);
   }
+}
+
+}  // namespace
+
+std::string traceToCsv(const Trace& trace, int every) {
+  std::string text;
+  // About 20 characters a value; the string grows if that is short.
+  text.reserve(static_cast<std::size_t>(traceCsvRows(trace, every) + 1) *
+               static_cast<std::size_t>(trace.columns()) * 20);
+  writeTraceCsv(trace, every, [&](const std::string& line) { text += line; });
   return text;
+}
+
+int traceCsvRows(const Trace& trace, int every) {
+  const int stride = every < 1 ? 1 : every;
+  return trace.rows() == 0 ? 0 : (trace.rows() - 1) / stride + 1;
 }
 
 Result<std::monostate> saveTraceCsv(const Trace& trace, const std::string& path) {

@@ -8,6 +8,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 namespace {
@@ -69,9 +70,12 @@ class TestCliRun : public QObject {
     const QString out = dir.filePath("out");
     const Outcome result = runCli({"run", paperScene(), "--controller", "all", "--out", out});
     QVERIFY2(result.code == 0, qPrintable(result.err));
-    // PD lags the path by ≈ 0.14 rad and its arm clips the overhead disc: the one line on
-    // stderr says so (a collision is a result; the run still completes).
-    QCOMPARE(result.err.count('\n'), 1);
+    // PD lags the path by ≈ 0.14 rad and its arm clips the overhead disc: one line on stderr
+    // says so (a collision is a result; the run still completes). The other lines there are
+    // the stability estimate's notes (open loop grows along the path).
+    const QStringList reasons = result.err.split('\n', Qt::SkipEmptyParts).filter(QRegularExpression("^(?!.*: note \\()"));
+    QCOMPARE(reasons.size(), 1);
+    QVERIFY2(!result.out.contains("note"), qPrintable(result.out));
     QVERIFY2(result.err.contains("pd: collision") && result.err.contains("overhead disc"), qPrintable(result.err));
     for (const char* name : {"open-loop", "pd", "feedforward", "computed-torque"}) {
       QVERIFY(result.out.contains(name));
@@ -168,8 +172,10 @@ class TestCliRun : public QObject {
     const Outcome result = runCli({"run", path, "--controller", "pd", "--out", dir.filePath("o")});
     QCOMPARE(result.code, 1);
     QVERIFY(result.out.contains("diverged"));
-    QCOMPARE(result.err.count('\n'), 1);
+    // The reason, and the stability estimate's note (notes go to stderr, never stdout).
+    QCOMPARE(result.err.count('\n'), 2);
     QVERIFY(result.err.contains("step"));
+    QVERIFY2(result.err.contains("note (pd): unstable") && !result.out.contains("note"), qPrintable(result.err));
     const QJsonObject entry = firstSummaryRun(dir.filePath("o/summary.json"));
     QCOMPARE(entry.value("status").toString(), QStringLiteral("diverged"));
     QVERIFY(entry.value("spectral_radius").toDouble() > 1.0);
