@@ -93,6 +93,8 @@ void printNotes(std::ostream& err, const std::vector<SimulationRun>& runs) {
   for (const SimulationRun& run : runs) {
     if (!run.stabilityNote.empty())
       err << "posturelab-cli run: note (" << toString(run.controller) << "): " << run.stabilityNote << "\n";
+    if (!run.pathStabilityNote.empty())
+      err << "posturelab-cli run: note (" << toString(run.controller) << "): " << run.pathStabilityNote << "\n";
   }
 }
 
