@@ -16,6 +16,7 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/sim/stability_estimate.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -316,8 +317,18 @@ void PropertiesPanel::setSpectralRadius(std::optional<double> rho) {
     label->setStyleSheet(QString());
     return;
   }
-  const bool unstable = *rho > 1.0;
-  label->setText(unstable ? tr("ρ = %1 — diverges").arg(*rho, 0, 'f', 6) : tr("ρ = %1 — stable").arg(*rho, 0, 'f', 6));
+  // Enough digits to see which side of 1 (engine/sim/stability_estimate.hpp).
+  const StabilityLabel verdict = classifyStability(*rho);
+  const QString value = QString::fromStdString(formatSpectralRadius(*rho));
+  const bool unstable = verdict == StabilityLabel::Unstable;
+  switch (verdict) {
+    case StabilityLabel::Stable: label->setText(tr("ρ = %1 — stable").arg(value)); break;
+    case StabilityLabel::Marginal:
+      label->setText(tr("ρ = %1 — marginal: errors neither grow nor decay").arg(value));
+      break;
+    case StabilityLabel::Unstable: label->setText(tr("ρ = %1 — unstable: errors grow").arg(value)); break;
+  }
+  label->setWordWrap(true);
   const QColor colour = unstable ? viewPalette().contact : viewPalette().feedforward.darker(130);
   label->setStyleSheet(QStringLiteral("QLabel { color: %1; font-weight: %2; }")
                            .arg(colour.name(), unstable ? QStringLiteral("bold") : QStringLiteral("normal")));

@@ -131,6 +131,15 @@ void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
   if (!f.drawnTipPath.isEmpty())
     entries.push_back({tr("drawn tip path"), QPen(f.drawnTipPathFailed ? pal.contact : pal.drawnTipPath, 1.6, Qt::DotLine)});
   if (!f.contactObstacles.isEmpty()) entries.push_back({tr("contact"), QPen(pal.contact, 5.0)});
+  bool forces = false;
+  for (const WorkspaceContact& c : f.contactPoints) forces = forces || c.force > 0.0;
+  if (forces) {
+    // the arrow scale as "1 cm on screen = F N" would change with the zoom; say it per 10 px
+    const double newtonsPer10px = 10.0 / (view.pixelsPerMetre * f.contactArrowScale);
+    entries.push_back({tr("normal force (10 px = %1 N)").arg(newtonsPer10px, 0, 'g', 2), QPen(pal.contact.darker(150), 2.0)});
+  } else if (!f.contactPoints.isEmpty()) {
+    entries.push_back({tr("overlap (no contact force)"), QPen(pal.contact.darker(150), 2.0, Qt::DotLine)});
+  }
   if (entries.isEmpty()) return;
   const QFontMetrics fm = p.fontMetrics();
   int textWidth = 0;
@@ -397,6 +406,28 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   paintArm(p, toPixels(f.waypointArm), widthPx, pal.waypointGhost, pal.computedTorque, {}, true);
   paintArm(p, toPixels(f.actualArm), widthPx, pal.arm, pal.armOutline, f.contactLinks, true);
 
+  // contact points, and the obstacles' normal forces on the arm as arrows
+  const QColor forceColour = pal.contact.darker(150);
+  for (const WorkspaceContact& c : f.contactPoints) {
+    const QPointF at = toPixel(c.point);
+    if (c.force > 0.0 && (c.normal.x() != 0.0 || c.normal.y() != 0.0)) {
+      const double length = std::max(4.0, c.force * f.contactArrowScale * s);  // [px]
+      // pixel direction: y flips
+      const QPointF direction(c.normal.x(), -c.normal.y());
+      const QPointF tip = at + length * direction;
+      const QPointF side(-direction.y(), direction.x());
+      p.setPen(QPen(forceColour, 2.0, Qt::SolidLine, Qt::RoundCap));
+      p.drawLine(at, tip);
+      p.setBrush(forceColour);
+      QPolygonF head;
+      head << tip + 6.0 * direction << tip - 3.5 * side << tip + 3.5 * side;
+      p.drawPolygon(head);
+    }
+    p.setPen(QPen(Qt::white, 1.0));
+    p.setBrush(forceColour);
+    p.drawEllipse(at, 3.0, 3.0);
+  }
+
   // base: a small ground symbol under joint 1
   if (!armForReach.isEmpty()) {
     const QPointF b = toPixel(armForReach.front());
@@ -440,6 +471,21 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     p.drawText(r, Qt::AlignLeft, f.overlayText);
   }
   paintLegend(p, f, view);
+  if (!f.bannerText.isEmpty()) {
+    // Full message, wrapped across the top, over everything else.
+    QFont bold = font;
+    bold.setBold(true);
+    p.setFont(bold);
+    const QRect area(12, 34, std::max(40, static_cast<int>(width) - 24), static_cast<int>(height) - 46);
+    const QRect r = p.fontMetrics().boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, f.bannerText);
+    p.setRenderHint(QPainter::Antialiasing, false);
+    p.setPen(QPen(pal.contact.darker(130), 1.5));
+    p.setBrush(QColor(255, 236, 236, 240));
+    p.drawRect(QRect(area.left() - 6, r.top() - 4, area.width() + 12, r.height() + 8));
+    p.setPen(pal.contact.darker(150));
+    p.drawText(QRect(area.left(), r.top(), area.width(), r.height()), Qt::AlignLeft | Qt::TextWordWrap, f.bannerText);
+    p.setFont(font);
+  }
 }
 
 }  // namespace posturelab::widgets

@@ -49,6 +49,15 @@ struct WorkspaceTransform {
   }
 };
 
+/// One contact point of the arm with an obstacle, as drawn: a dot at `point` and, when the
+/// plant reports a force, an arrow along `normal` (the obstacle's push on the link) of length
+/// force × WorkspaceFrame::contactArrowScale.
+struct WorkspaceContact {
+  QPointF point;   ///< [m]
+  QPointF normal;  ///< unit [-]; (0, 0) when unknown
+  double force = 0.0;  ///< normal force [N] ≥ 0; 0: an overlap without force (rigid plant)
+};
+
 /// Everything the workspace shows at one instant, in world metres. Plain data: copyable to a
 /// worker thread.
 struct WorkspaceFrame {
@@ -63,6 +72,11 @@ struct WorkspaceFrame {
   std::vector<Obstacle> obstacles;  ///< in scene order
   QVector<int> contactObstacles; ///< obstacles touching the arm (indices into `obstacles`)
   QVector<int> contactLinks;     ///< links touching them (0-based)
+  QVector<WorkspaceContact> contactPoints;  ///< contact points and forces (dots and arrows)
+  /// Arrow length per newton [m/N] (one scale for a whole run, so arrows compare); > 0.
+  double contactArrowScale = 0.01;
+  /// A persistent message drawn as a wrapped banner across the top (e.g. the divergence); empty: none.
+  QString bannerText;
   QString overlayText;           ///< top-left status text; empty: none
   QVector<QPointF> drawnTipPath; ///< the tip polyline the user drew [m], its points marked; empty: none
   bool drawnTipPathFailed = false;  ///< the last tracking of drawnTipPath was refused: drawn in the contact colour

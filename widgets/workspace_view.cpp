@@ -133,6 +133,17 @@ void WorkspaceView::setContacts(const QVector<int>& obstacleIndices, const QVect
   update();
 }
 
+void WorkspaceView::setContactPoints(const QVector<WorkspaceContact>& points, double arrowScale) {
+  frame_.contactPoints = points;
+  if (arrowScale > 0.0 && std::isfinite(arrowScale)) frame_.contactArrowScale = arrowScale;
+  update();
+}
+
+void WorkspaceView::setBanner(const QString& text) {
+  frame_.bannerText = text;
+  update();
+}
+
 void WorkspaceView::setWaypointGhost(int k, const QVector<QPointF>& joints) {
   chrome_.waypointIndex = joints.size() >= 2 ? k : -1;
   frame_.waypointArm = chrome_.waypointIndex >= 0 ? joints : QVector<QPointF>();

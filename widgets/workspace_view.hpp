@@ -58,6 +58,12 @@ class WorkspaceView : public QWidget {
   /// Obstacles in contact with the arm and the links (0-based, link 1 = 0) touching them,
   /// at the playback time: both drawn in the contact colour. Empty vectors: no contact.
   void setContacts(const QVector<int>& obstacleIndices, const QVector<int>& linkIndices);
+  /// The contact points at the playback time (dots; arrows of force × `arrowScale` [m/N] where
+  /// the plant reports a force). Empty: none.
+  void setContactPoints(const QVector<WorkspaceContact>& points, double arrowScale);
+  /// A persistent banner across the top with the whole message (e.g. why the run diverged);
+  /// empty: none.
+  void setBanner(const QString& text);
   /// The selected waypoint k (0-based) and its arm posture (n+1 joint positions [m]), drawn
   /// as a ghost with a draggable tip handle. k < 0 or empty joints: no waypoint selected.
   void setWaypointGhost(int k, const QVector<QPointF>& joints);

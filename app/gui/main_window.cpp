@@ -843,8 +843,17 @@ void MainWindow::onSimulationFinished(std::shared_ptr<const SimulationResult> re
   workspace_->setLinkWidth(scene.arm.effectiveWidth());
   properties_->setSpectralRadius(own.spectralRadius);
 
-  clock_.setTrace(scene.timing.duration, own.dt);
-  transport_->setDuration(scene.timing.duration);
+  // A diverged run ends where it diverged: playback stops there, the banner says why (until
+  // the next result, i.e. until the scene changes).
+  const bool diverged = own.outcome.status == RunStatus::Diverged;
+  const double shownDuration = diverged ? std::max(own.dt, own.outcome.time) : scene.timing.duration;
+  clock_.setTrace(shownDuration, own.dt);
+  transport_->setDuration(shownDuration);
+  workspace_->setBanner(diverged ? tr("%1 diverged: %2. %3")
+                                       .arg(controllerLabel(own.controller),
+                                            QString::fromStdString(own.outcome.message),
+                                            QString::fromStdString(own.outcome.hint))
+                                 : QString());
   if (own.outcome.status == RunStatus::Diverged)
     statusBar()->showMessage(tr("%1 diverged: %2 %3")
                                  .arg(controllerLabel(own.controller),
@@ -894,7 +903,15 @@ void MainWindow::showFrame(double t) {
 
   QVector<int> contactObstacles;
   QVector<int> contactLinks;
-  if (displayWorld_ && displayWorkspace_ && displayReport_) {
+  QVector<widgets::WorkspaceContact> contactPoints;
+  if (own.contacts.rows() == trace.rows()) {
+    // What the run recorded: Box2D's contacts with their forces, or the rigid arm's overlaps.
+    for (const ContactPoint& c : own.contacts.row(row)) {
+      if (!contactObstacles.contains(c.obstacle)) contactObstacles.push_back(c.obstacle);
+      if (!contactLinks.contains(c.link)) contactLinks.push_back(c.link);
+      contactPoints.push_back({QPointF(c.point.x(), c.point.y()), QPointF(c.normal.x(), c.normal.y()), c.normalForce});
+    }
+  } else if (displayWorld_ && displayWorkspace_ && displayReport_) {
     Eigen::VectorXd q(trace.links());
     for (int i = 0; i < trace.links(); ++i) q[i] = values[trace.column(JointGroup::Q, i)];
     displayWorld_->query(q, *displayWorkspace_, *displayReport_);
@@ -903,6 +920,8 @@ void MainWindow::showFrame(double t) {
       if (!contactLinks.contains(contact.link)) contactLinks.push_back(contact.link);
     }
   }
+  // One arrow scale for the run: its largest force 6 cm long.
+  workspace_->setContactPoints(contactPoints, own.summary.maxContactForce > 0.0 ? 0.06 / own.summary.maxContactForce : 0.0);
   workspace_->setContacts(contactObstacles, contactLinks);
 
   ++framesDrawn_;
@@ -937,16 +956,23 @@ void MainWindow::updateStatus(int row) {
     statusTip_->setText(
         tr("tip (%1, %2) m").arg(values[kColTipX], 0, 'f', 3).arg(values[kColTipY], 0, 'f', 3));
     const bool contact = values[own.trace.collisionColumn()] > 0.5;
-    statusContact_->setText(contact ? tr("⚠ contact") : tr("no contact"));
+    const double force = values[own.trace.contactForceColumn()];
+    const int links = static_cast<int>(values[own.trace.contactLinksColumn()]);
+    statusContact_->setText(!contact    ? tr("no contact")
+                            : force > 0 ? tr("⚠ contact: %n link(s), %1 N", nullptr, links).arg(force, 0, 'g', 3)
+                                        : tr("⚠ contact: %n link(s) overlap", nullptr, links));
     statusContact_->setStyleSheet(contact ? "color: #d62728; font-weight: bold;" : "");
   }
   if (own.spectralRadius) {
-    const bool unstable = *own.spectralRadius > 1.0 + kStabilityTolerance;
-    statusStability_->setText(tr("ρ = %1").arg(*own.spectralRadius, 0, 'f', 5));
+    const bool unstable = own.stabilityLabel == StabilityLabel::Unstable;
+    statusStability_->setText(tr("ρ = %1 (%2)")
+                                  .arg(QString::fromStdString(formatSpectralRadius(*own.spectralRadius)),
+                                       QString::fromUtf8(toString(own.stabilityLabel).data())));
     statusStability_->setStyleSheet(unstable ? "color: #d62728; font-weight: bold;" : "");
     statusStability_->setToolTip(unstable ? QString::fromStdString(own.stabilityNote)
-                                          : tr("Spectral radius of the linearized closed loop "
-                                               "at the start posture: ≤ 1 is stable"));
+                                          : tr("Spectral radius of the sampled loop's one-step map at "
+                                               "the start: below 1 stable, 1 marginal (errors neither "
+                                               "grow nor decay), above 1 unstable"));
   } else {
     statusStability_->setText(tr("ρ = —"));
     statusStability_->setToolTip(QString::fromStdString(own.stabilityNote));

@@ -43,7 +43,17 @@ widgets::WorkspaceFrame PlaybackFrameBuilder::frameAt(double t, const widgets::W
   for (const Eigen::Vector2d& p : sampleSerpenoid(desired, lengths_.sum(), kPlaybackCurveSamples))
     frame.curve.push_back(QPointF(p.x() + origin.x(), p.y() + origin.y()));
 
-  if (world_ && workspace_ && report_) {
+  if (run_.contacts.rows() == trace.rows()) {
+    // What the run recorded: Box2D's contacts with their forces, or the rigid arm's overlaps.
+    for (const ContactPoint& c : run_.contacts.row(row)) {
+      if (!frame.contactObstacles.contains(c.obstacle)) frame.contactObstacles.push_back(c.obstacle);
+      if (!frame.contactLinks.contains(c.link)) frame.contactLinks.push_back(c.link);
+      frame.contactPoints.push_back(
+          {QPointF(c.point.x(), c.point.y()), QPointF(c.normal.x(), c.normal.y()), c.normalForce});
+    }
+    // One arrow scale for the run: its largest force 6 cm long.
+    if (run_.summary.maxContactForce > 0.0) frame.contactArrowScale = 0.06 / run_.summary.maxContactForce;
+  } else if (world_ && workspace_ && report_) {
     Eigen::VectorXd q(trace.links());
     for (int i = 0; i < trace.links(); ++i) q[i] = values[trace.column(JointGroup::Q, i)];
     world_->query(q, *workspace_, *report_);
