@@ -54,5 +54,8 @@ CommandAction defineValidate(CLI::App& command);
 CommandAction defineRun(CLI::App& command);
 CommandAction definePlan(CLI::App& command);
 CommandAction defineTrackTip(CLI::App& command);
+CommandAction defineSweep(CLI::App& command);
+CommandAction defineSweepMerge(CLI::App& command);
+CommandAction defineExport(CLI::App& command);
 
 }  // namespace posturelab::cli

@@ -17,6 +17,12 @@ const std::vector<Command>& commands() {
        definePlan},
       {"track-tip", "a posture path whose desired tip follows a polyline, through the redundancy",
        defineTrackTip},
+      {"sweep", "run a parameter grid of a scene (or one shard of it) into DIR/sweep.csv",
+       defineSweep},
+      {"sweep-merge", "join the shards DIR/sweep-K-of-N.csv of a sweep into DIR/sweep.csv",
+       defineSweepMerge},
+      {"export", "write the scene's arm as a MuJoCo model (MJCF) and/or a URDF robot",
+       defineExport},
   };
   return list;
 }

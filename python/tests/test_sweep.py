@@ -1,11 +1,41 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """sweep() from Python: the table of posturelab-cli sweep as NumPy columns."""
 import _thread
+import csv
 
 import numpy as np
 import pytest
 
 import posturelab
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def test_sweep_equals_the_cli_table(tmp_path, scenes_dir, cli):
+    scene = posturelab.load_scene(scenes_dir / "paper.json")
+    table = posturelab.sweep(scene, {"/controller/kp": "1:8:3", "/controller/kv": [0.01, 0.02]},
+                             controller="all", jobs=2)
+    done = cli("sweep", scenes_dir / "paper.json", "--vary", "/controller/kp=1:8:3", "--vary",
+               "/controller/kv=0.01,0.02", "--controller", "all", "--jobs", 2, "--out", tmp_path)
+    assert done.returncode == 0, done.stderr
+    header, rows = read_csv(tmp_path / "sweep.csv")
+    assert list(table) == header
+    assert len(table["run"]) == len(rows) == 3 * 2 * 4
+    for c, name in enumerate(header):
+        if name == "sim_seconds":
+            continue
+        column = table[name]
+        for r, row in enumerate(rows):
+            cell = row[c]
+            if column.dtype.kind in "fi":
+                expected = float("nan") if cell == "" else float(cell)
+                assert column[r] == expected or (np.isnan(column[r]) and np.isnan(expected)), (name, r)
+            else:
+                assert column[r] == cell, (name, r)
 
 
 def test_grid_order_first_axis_slowest_controllers_fastest(scenes_dir):
