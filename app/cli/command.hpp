@@ -55,5 +55,8 @@ CommandAction defineRun(CLI::App& command);
 CommandAction definePlan(CLI::App& command);
 CommandAction defineTrackTip(CLI::App& command);
 CommandAction defineStability(CLI::App& command);
+CommandAction defineSweep(CLI::App& command);
+CommandAction defineSweepMerge(CLI::App& command);
+CommandAction defineExport(CLI::App& command);
 
 }  // namespace posturelab::cli
