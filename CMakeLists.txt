@@ -53,9 +53,13 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(box2d 2.4 REQUIRED)
 find_package(ompl 1.5 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)
 
 include(cmake/PrecompiledHeaders.cmake)
 include(GNUInstallDirs)
+# Every install rule without a component belongs to the application (Runtime, the Debian
+# package); the engine's headers, libraries and CMake package are Development.
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
 # The engine's headers install as <prefix>/include/posturelab/engine/<folder>/<file>.hpp.
 set(POSTURELAB_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/posturelab)
 add_subdirectory(engine)
@@ -95,6 +99,12 @@ endif()
 if(POSTURELAB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The Python module (after the tests: its pytest suite is registered with CTest).
+option(POSTURELAB_BUILD_PYTHON "Build the Python module posturelab (pybind11)" ON)
+if(POSTURELAB_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(cmake/EngineExport.cmake)

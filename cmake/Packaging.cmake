@@ -3,9 +3,8 @@
 # CMakeLists.txt, after the targets are defined. `cpack -G DEB` in the build tree writes
 # posturelab_<version>_<arch>.deb; tests/packaging/test_deb_package.sh checks what it holds.
 include(GNUInstallDirs)
-# What the application needs at run time is the Runtime component, the only one in the
-# package; the engine's headers, libraries and CMake package are Development (EngineExport.cmake).
-set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
+# The package holds the Runtime component (CMAKE_INSTALL_DEFAULT_COMPONENT_NAME, top-level
+# CMakeLists.txt); the engine's Development files (cmake/EngineExport.cmake) are not in it.
 
 # Reverse-DNS id of the application: the desktop entry, the AppStream metainfo and the icon
 # are all installed under this name.
@@ -49,6 +48,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends is computed from the linked libraries by dpkg-shlibdeps (dpkg-dev).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The Python module (python/CMakeLists.txt) adds its interpreter and NumPy.
+if(POSTURELAB_PYTHON_DEPENDS)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS "${POSTURELAB_PYTHON_DEPENDS}")
+endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS hicolor-icon-theme)
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
   "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
@@ -56,6 +59,9 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
  curve, so that three numbers fix every joint angle. The workbench (posturelab)
  shows the arm following a posture-space path among obstacles under feedforward,
  PD, open-loop or computed-torque control, with torques and errors plotted live.
- posturelab-cli runs scenes headless, solves kinematics and validates scene files.
+ posturelab-cli runs scenes headless, solves kinematics, validates scene files,
+ runs parameter sweeps (sharded onto GNU parallel or Slurm) and exports the arm
+ as MJCF and URDF. The Python module posturelab (import posturelab) offers the
+ same engine with NumPy arrays.
  Example scenes are in /usr/share/posturelab/scenes.")
 include(CPack)

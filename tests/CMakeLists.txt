@@ -21,6 +21,7 @@ function(posturelab_test_usage target gui)
                         posturelab_warnings)
   if(gui)
     target_link_libraries(${target} PRIVATE posturelab_widgets)
+    target_compile_definitions(${target} PRIVATE POSTURELAB_GUI_PATH="$<TARGET_FILE:posturelab>")
   endif()
   target_compile_definitions(${target} PRIVATE
     POSTURELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
@@ -92,6 +93,10 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
   if(_runs_cli)
     add_dependencies(${name} posturelab-cli)
   endif()
+  file(STRINGS ${source} _runs_gui REGEX "POSTURELAB_GUI_PATH" LIMIT_COUNT 1)
+  if(_runs_gui AND TARGET posturelab)
+    add_dependencies(${name} posturelab)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
   list(FIND _slow_tests ${name} _slow)
@@ -133,6 +138,10 @@ add_test(NAME engine_package_consumer
           -DLINKER_FLAGS=${_consumer_linker_flags}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(engine_package_consumer PROPERTIES TIMEOUT 300)
+
+# urdfdom (liburdfdom-dev) reads the URDF export back, in its test only.
+find_package(urdfdom REQUIRED)
+target_link_libraries(test_urdf_export PRIVATE urdfdom::urdfdom_model)
 
 if(POSTURELAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -133,6 +133,17 @@ void WorkspaceView::setContacts(const QVector<int>& obstacleIndices, const QVect
   update();
 }
 
+void WorkspaceView::setContactPoints(const QVector<WorkspaceContact>& points, double arrowScale) {
+  frame_.contactPoints = points;
+  if (arrowScale > 0.0 && std::isfinite(arrowScale)) frame_.contactArrowScale = arrowScale;
+  update();
+}
+
+void WorkspaceView::setBanner(const QString& text) {
+  frame_.bannerText = text;
+  update();
+}
+
 void WorkspaceView::setWaypointGhost(int k, const QVector<QPointF>& joints) {
   chrome_.waypointIndex = joints.size() >= 2 ? k : -1;
   frame_.waypointArm = chrome_.waypointIndex >= 0 ? joints : QVector<QPointF>();
@@ -149,6 +160,12 @@ void WorkspaceView::setUnreachableTarget(const QPointF& target, const QString& m
 
 void WorkspaceView::clearUnreachableTarget() {
   chrome_.unreachable = false;
+  update();
+}
+
+void WorkspaceView::setDrawnTipPath(const QVector<QPointF>& points, bool failed) {
+  frame_.drawnTipPath = points;
+  frame_.drawnTipPathFailed = failed;
   update();
 }
 

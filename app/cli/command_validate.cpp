@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+// posturelab-cli validate: checks a scene file and sums it up in one line.
+#include <memory>
 #include <ostream>
 #include <sstream>
 #include <variant>
 
-#include "app/cli/arguments.hpp"
+#include <nlohmann/json.hpp>
+
 #include "app/cli/cli.hpp"
+#include "app/cli/cli_options.hpp"
+#include "app/cli/command.hpp"
 #include "engine/io/scene_json.hpp"
 
 namespace posturelab::cli {
@@ -19,26 +24,46 @@ std::string gainText(const GainValue& gain) {
   return "per-joint[" + std::to_string(std::get<std::vector<double>>(gain).size()) + "]";
 }
 
-}  // namespace
+nlohmann::json gainJson(const GainValue& gain) {
+  if (const auto* number = std::get_if<double>(&gain)) return *number;
+  return std::get<std::vector<double>>(gain);
+}
 
-int commandValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const auto parsed = Arguments::parse(args, {});
-  if (!parsed) {
-    err << "posturelab-cli validate: " << parsed.error() << "\n";
-    return kExitBadInput;
-  }
-  if (parsed->positional().size() != 1) {
-    err << "posturelab-cli validate: expected one scene file, got " << parsed->positional().size()
-        << " (usage: posturelab-cli validate SCENE)\n";
-    return kExitBadInput;
-  }
-  const std::string& path = parsed->positional().front();
-  const auto scene = loadSceneFile(path);
+/// The --json document of a valid scene: what the one-line summary says, as numbers and names.
+nlohmann::ordered_json summaryJson(const std::string& path, const Scene& s) {
+  nlohmann::ordered_json document;
+  document["file"] = path;
+  document["valid"] = true;
+  document["name"] = s.name;
+  document["links"] = s.links();
+  document["arm_length"] = s.linkLengths().sum();
+  document["waypoints"] = s.path.waypoints.size();
+  document["interpolation"] = std::string(toString(s.path.interpolation));
+  document["profile"] = std::string(toString(s.timing.profile));
+  document["duration"] = s.timing.duration;
+  document["controller"] = std::string(toString(s.controller.type));
+  document["kp"] = gainJson(s.controller.kp);
+  document["kv"] = gainJson(s.controller.kv);
+  document["integrator"] = std::string(toString(s.simulation.integrator));
+  document["dt"] = s.simulation.dt;
+  document["plant"] = std::string(toString(s.simulation.plant));
+  document["gravity"] = s.arm.definition.gravity;
+  document["obstacles"] = s.obstacles.size();
+  return document;
+}
+
+int runValidate(const std::string& path, bool json, const CommandIo& io) {
+  const auto scene = loadSceneArgument(path, io.in);
   if (!scene) {
-    err << "posturelab-cli validate: " << scene.error() << "\n";
+    if (json) io.out << nlohmann::ordered_json{{"file", path}, {"valid", false}, {"error", scene.error()}}.dump() << "\n";
+    io.err << "posturelab-cli validate: " << scene.error() << "\n";
     return kExitBadInput;
   }
   const Scene& s = *scene;
+  if (json) {
+    io.out << summaryJson(path, s).dump() << "\n";
+    return kExitOk;
+  }
   std::ostringstream line;
   line << path << ": valid; name \"" << s.name << "\", " << s.links() << " links (length "
        << s.linkLengths().sum() << " m), " << s.path.waypoints.size() << " waypoints ("
@@ -47,8 +72,25 @@ int commandValidate(const std::vector<std::string>& args, std::ostream& out, std
        << gainText(s.controller.kv) << ", " << toString(s.simulation.integrator) << " dt " << s.simulation.dt
        << " s, plant " << toString(s.simulation.plant) << ", gravity " << s.arm.definition.gravity << ", "
        << s.obstacles.size() << " obstacles";
-  out << line.str() << "\n";
+  io.out << line.str() << "\n";
   return kExitOk;
+}
+
+}  // namespace
+
+CommandAction defineValidate(CLI::App& command) {
+  struct ValidateOptions {
+    std::string path;
+    bool json = false;
+  };
+  auto options = std::make_shared<ValidateOptions>();
+  addSceneArgument(command, options->path);
+  command.add_flag("--json", options->json,
+                   "print one JSON object instead: {\"file\", \"valid\": true, \"name\", \"links\", "
+                   "\"arm_length\", \"waypoints\", …}, or {\"file\", \"valid\": false, \"error\"}");
+  command.footer("Exit 0 with a one-line summary on stdout, or 2 with the key (a JSON pointer) "
+                 "and the reason on stderr.");
+  return [options](const CommandIo& io) { return runValidate(options->path, options->json, io); };
 }
 
 }  // namespace posturelab::cli

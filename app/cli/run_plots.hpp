@@ -8,12 +8,12 @@
 /// DIR/errors.<format> (the error dock's figure; with more than one controller, "compare" on,
 /// the scene's own controller first).
 
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "app/cli/arguments.hpp"
+#include <CLI/CLI.hpp>
+
 #include "engine/core/atomic_file.hpp"
 #include "engine/core/result.hpp"
 #include "engine/sim/simulation.hpp"
@@ -25,20 +25,23 @@ namespace posturelab::cli {
 /// (POSTURELAB_BUILD_GUI=OFF, run_plots_without_gui.cpp) has none.
 struct RunPlotRequest;
 
-/// The options `run` accepts for plots, with their value counts (Arguments::parse).
-inline void addRunPlotOptions(std::map<std::string, int>& valueCounts) {
-  valueCounts.emplace("--plots", 1);
-  valueCounts.emplace("--plot-size", 1);
-  valueCounts.emplace("--plot-dpi", 1);
-  valueCounts.emplace("--plot-joint", 1);
-  valueCounts.emplace("--plot-log", 0);
-}
+/// The plot options of `run` as given on the command line (empty: not given).
+struct RunPlotArguments {
+  std::string formats;  ///< --plots png,pdf,svg
+  std::string size;     ///< --plot-size WxH [logical px]
+  std::string dpi;      ///< --plot-dpi D
+  std::string joint;    ///< --plot-joint J|all (1-based)
+  bool log = false;     ///< --plot-log
+};
 
-/// Reads --plots LIST, --plot-size WxH [logical px], --plot-dpi D, --plot-joint J|all,
-/// --plot-log; `links` bounds --plot-joint. Null when no plots were asked for. Fails naming the
-/// option and the bad value; the other plot options without --plots also fail (they would do
-/// nothing); without the GUI libraries every plot option fails, saying so.
-Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const Arguments& args, int links);
+/// Adds --plots, --plot-size, --plot-dpi, --plot-joint and --plot-log to `command`.
+void addRunPlotOptions(CLI::App& command, RunPlotArguments& arguments);
+
+/// Reads the plot options; `links` bounds --plot-joint. Null when no plots were asked for.
+/// Fails naming the option and the bad value; the other plot options without --plots also fail
+/// (they would do nothing); without the GUI libraries every plot option fails, saying so.
+Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const RunPlotArguments& arguments,
+                                                                 int links);
 
 /// Renders every figure in every format and stages it into `files` under `directory`.
 /// Creates the offscreen QApplication on first use (QT_QPA_PLATFORM is set to "offscreen"

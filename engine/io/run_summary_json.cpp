@@ -8,6 +8,8 @@ namespace posturelab {
 std::string runSummaryToJson(const std::string& scene, const std::string& name,
                              const std::vector<const SimulationRun*>& runs) {
   nlohmann::ordered_json document;
+  document["format"] = "posturelab-summary";
+  document["version"] = 1;
   document["scene"] = scene;
   document["name"] = name;
   document["runs"] = nlohmann::ordered_json::array();
@@ -28,11 +30,27 @@ std::string runSummaryToJson(const std::string& scene, const std::string& name,
     else
       entry["spectral_radius"] = nullptr;
     entry["integrator"] = std::string(toString(run->integrator));
+    if (run->spectralRadius)
+      entry["stability"] = std::string(toString(run->stabilityLabel));
+    else
+      entry["stability"] = nullptr;
+    if (run->pathStability) {
+      entry["path_spectral_radius"] = run->pathStability->spectralRadius;
+      entry["path_spectral_radius_time"] = run->pathStability->time;
+    } else {
+      entry["path_spectral_radius"] = nullptr;
+      entry["path_spectral_radius_time"] = nullptr;
+    }
     entry["dt"] = run->dt;
     entry["control_substeps"] = run->controlSubsteps;
+    entry["max_contact_force"] = run->summary.maxContactForce;
+    entry["contact_time"] = run->summary.contactTime;
     if (!run->outcome.message.empty()) entry["message"] = run->outcome.message;
     if (!run->outcome.hint.empty()) entry["hint"] = run->outcome.hint;
-    if (!run->stabilityNote.empty()) entry["stability_warning"] = run->stabilityNote;
+    if (!run->stabilityNote.empty() || !run->pathStabilityNote.empty()) {
+      const std::string separator = run->stabilityNote.empty() || run->pathStabilityNote.empty() ? "" : "; ";
+      entry["stability_warning"] = run->stabilityNote + separator + run->pathStabilityNote;
+    }
     document["runs"].push_back(std::move(entry));
   }
   return document.dump(2) + "\n";

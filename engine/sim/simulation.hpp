@@ -13,6 +13,13 @@
 /// (|q_i| > kRunawayJointAngle or |q̇_i| > kRunawayJointSpeed, or a non-finite torque), with
 /// status diverged, the step, time, joint and a hint based on the stability estimate. The bad
 /// state is not written: every value in the trace is finite.
+///
+/// Contacts: on a plant that reports them (Box2D) a row's contacts are those of the plant step
+/// with the largest total normal force since the previous row (the row's state is where those
+/// forces left the arm); otherwise the CollisionMonitor's overlaps at the row's q. Either marks
+/// the row's collision column, fills contact_force and contact_links, goes into
+/// SimulationRun::contacts, and the first one makes the status collision with a message naming
+/// the link, the obstacle and the time.
 
 #include <atomic>
 #include <functional>
@@ -20,6 +27,9 @@
 #include <string>
 
 #include "engine/sim/collision_monitor.hpp"
+#include "engine/sim/contact.hpp"
+#include "engine/sim/path_stability.hpp"
+#include "engine/sim/stability_estimate.hpp"
 #include "engine/control/desired_trajectory.hpp"
 #include "engine/control/feedforward_torque.hpp"
 #include "engine/sim/plant.hpp"
@@ -48,7 +58,9 @@ struct SimulationOptions {
   const std::atomic<bool>* cancel = nullptr;
   /// Called every kProgressInterval control steps and at the end with (step, total steps).
   std::function<void(int step, int steps)> progress;
-  /// Asked once per trace row; a collision marks that row's `collision` column with 1.
+  /// Asked once per trace row for overlaps; a collision marks that row's `collision` column
+  /// with 1. A plant that reports contacts (Box2D, Plant::reportsContacts) marks its rows
+  /// itself, with or without a monitor: what its solver held is the contact.
   CollisionMonitor* collisions = nullptr;
   /// Stop the run at the first collision (status collision); otherwise the run goes on and the
   /// status is collision at the end if any row collided.
@@ -62,6 +74,9 @@ struct SimulationOptions {
   /// at the paper's 5 ms every controller ends ≈ 1 rad off; at 1 ms feedforward stays within
   /// ≈ 2e-5 rad). The trace keeps one row per control step dt either way.
   int controlSubsteps = 0;
+  /// Samples of the stability estimate along the path beyond the start (path_stability.hpp);
+  /// 0: only the start.
+  int pathStabilitySamples = kPathStabilitySamples;
 };
 
 /// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].
@@ -79,13 +94,23 @@ struct SimulationRun {
   int controlSubsteps = 1;    ///< controller evaluations per control step (SimulationOptions)
   int steps = 0;              ///< control steps taken (N when ok; the stopping step otherwise)
   Trace trace;
+  /// Every row's contact points (what the trace's contact columns sum up), for drawing.
+  ContactLog contacts;
   TraceSummary summary;
   RunOutcome outcome;
-  /// ρ of the linearized closed loop at the start posture (engine/sim/stability_estimate.hpp);
-  /// empty when not estimated (arm too large), see stabilityNote.
+  /// ρ of the real one-step map at the start of the desired trajectory
+  /// (engine/sim/stability_estimate.hpp); empty when not estimated (arm too large), see stabilityNote.
   std::optional<double> spectralRadius;
-  /// The estimate's warning (ρ > 1), or why there is no estimate; empty otherwise.
+  /// The label of spectralRadius (stable, marginal, unstable).
+  StabilityLabel stabilityLabel = StabilityLabel::Stable;
+  /// The largest ρ along the path and where (engine/sim/path_stability.hpp); empty when not
+  /// estimated (no start estimate, n > kMaxPathStabilityLinks, or no samples asked for).
+  std::optional<PathStability> pathStability;
+  /// The start estimate's warning (unstable), or why there is no estimate; empty otherwise.
   std::string stabilityNote;
+  /// The warning of the estimate along the path: unstable there with an error growth ρ^N of at
+  /// least kPathGrowthWarning over the run (and not already unstable at the start); empty otherwise.
+  std::string pathStabilityNote;
   double simSeconds = 0.0;    ///< wall time of the step loop alone [s] (steady_clock)
 };
 

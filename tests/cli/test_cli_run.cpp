@@ -9,6 +9,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 namespace {
@@ -56,7 +57,7 @@ QString expectedHeader(int n) {
                        "alpha0", "posture_error", "tip_x_des", "tip_y_des", "tip_x", "tip_y", "tip_error"};
   for (const char* group : {"q_des_", "qdot_des_", "qddot_des_", "q_", "qdot_", "tau_ff_", "tau_"})
     for (int i = 1; i <= n; ++i) names << QString("%1%2").arg(group).arg(i);
-  names << "collision";
+  names << "collision" << "contact_force" << "contact_links";
   return names.join(',');
 }
 
@@ -72,9 +73,12 @@ class TestCliRun : public QObject {
     const QString out = dir.filePath("out");
     const Outcome result = runCli({"run", paperScene(), "--controller", "all", "--out", out});
     QVERIFY2(result.code == 0, qPrintable(result.err));
-    // PD lags the path by ≈ 0.14 rad and its arm clips the overhead disc: the one line on
-    // stderr says so (a collision is a result; the run still completes).
-    QCOMPARE(result.err.count('\n'), 1);
+    // PD lags the path by ≈ 0.14 rad and its arm clips the overhead disc: one line on stderr
+    // says so (a collision is a result; the run still completes). The other lines there are
+    // the stability estimate's notes (open loop grows along the path).
+    const QStringList reasons = result.err.split('\n', Qt::SkipEmptyParts).filter(QRegularExpression("^(?!.*: note \\()"));
+    QCOMPARE(reasons.size(), 1);
+    QVERIFY2(!result.out.contains("note"), qPrintable(result.out));
     QVERIFY2(result.err.contains("pd: collision") && result.err.contains("overhead disc"), qPrintable(result.err));
     for (const char* name : {"open-loop", "pd", "feedforward", "computed-torque"}) {
       QVERIFY(result.out.contains(name));
@@ -84,7 +88,7 @@ class TestCliRun : public QObject {
       QCOMPARE(QString::fromUtf8(lines.front()), expectedHeader(10));
       QCOMPARE(lines.size(), 1 + 1601 + 1);  // header, rows k = 0 … 1600, empty after the last '\n'
       QVERIFY(lines.back().isEmpty());
-      QCOMPARE(lines[1].split(',').size(), 16 + 7 * 10 + 1);
+      QCOMPARE(lines[1].split(',').size(), 16 + 7 * 10 + 3);
       QCOMPARE(lines[1601].split(',').front(), QByteArray("8"));
     }
     QFile summaryFile(out + "/summary.json");
@@ -176,8 +180,10 @@ class TestCliRun : public QObject {
     const Outcome result = runCli({"run", path, "--controller", "pd", "--out", dir.filePath("o")});
     QCOMPARE(result.code, 1);
     QVERIFY(result.out.contains("diverged"));
-    QCOMPARE(result.err.count('\n'), 1);
+    // The reason, and the stability estimate's note (notes go to stderr, never stdout).
+    QCOMPARE(result.err.count('\n'), 2);
     QVERIFY(result.err.contains("step"));
+    QVERIFY2(result.err.contains("note (pd): unstable") && !result.out.contains("note"), qPrintable(result.err));
     const QJsonObject entry = firstSummaryRun(dir.filePath("o/summary.json"));
     QCOMPARE(entry.value("status").toString(), QStringLiteral("diverged"));
     QVERIFY(entry.value("spectral_radius").toDouble() > 1.0);
@@ -203,7 +209,8 @@ class TestCliRun : public QObject {
     QVERIFY(trace.open(QIODevice::ReadOnly));
     trace.readLine();
     const QByteArray firstRow = trace.readLine().trimmed();
-    QVERIFY2(firstRow.endsWith(",1"), firstRow.constData());
+    // collision 1, no force (the rigid arm overlaps), links 5 and 6 over the post
+    QVERIFY2(firstRow.endsWith(",1,0,2"), firstRow.constData());
   }
 };
 
