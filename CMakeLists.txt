@@ -34,6 +34,18 @@ if(POSTURELAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# Hardening, as Debian builds its packages (lintian checks the packaged binaries):
+# relocations read-only and bound at load (full RELRO) always; fortified libc calls where the
+# compiler knows buffer sizes (needs optimization: not in Debug) and the strong stack protector
+# with -DPOSTURELAB_HARDENING=ON (off by default for now: it recompiles everything, and the
+# whole tree has not yet been built with it under -Werror). The sanitizer build has its own
+# checks.
+add_link_options(-Wl,-z,relro -Wl,-z,now)
+option(POSTURELAB_HARDENING "Compile with _FORTIFY_SOURCE=2 and -fstack-protector-strong" OFF)
+if(POSTURELAB_HARDENING AND NOT POSTURELAB_SANITIZE)
+  add_compile_options(-fstack-protector-strong
+                      $<$<NOT:$<CONFIG:Debug>>:-U_FORTIFY_SOURCE> $<$<NOT:$<CONFIG:Debug>>:-D_FORTIFY_SOURCE=2>)
+endif()
 
 # lld links the ~45 executables about 3x faster than ld.bfd (an asan test executable: 1.7 s
 # against 5.0 s of CPU), which is most of a build's link time.

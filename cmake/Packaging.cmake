@@ -8,6 +8,11 @@ include(GNUInstallDirs)
 # are all installed under this name.
 set(POSTURELAB_APP_ID io.github.posturelab.PostureLab)
 set(POSTURELAB_ICON_SIZES 16 22 24 32 48 64 128 256)
+# Where the project lives and who answers for the package (Maintainer, changelog, copyright).
+set(POSTURELAB_HOMEPAGE "https://github.com/posturelab/posturelab" CACHE STRING
+    "Homepage of the project (package, AppStream, copyright)")
+set(POSTURELAB_MAINTAINER "PostureLab developers <posturelab@users.noreply.github.com>" CACHE STRING
+    "Maintainer of the Debian package: name <e-mail>")
 
 install(TARGETS posturelab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET posturelab)
@@ -17,6 +22,73 @@ endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/
         DESTINATION ${CMAKE_INSTALL_DATADIR}/posturelab/scenes
         FILES_MATCHING PATTERN "*.json")
+
+# The scene file type (shared-mime-info): application/x-posturelab-scene, a JSON sub-class.
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/${POSTURELAB_APP_ID}.mime.xml
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+        RENAME ${POSTURELAB_APP_ID}.xml)
+
+# Debian's documentation of the package: the copyright file (DEP-5) and the changelog
+# (Debian's format, gzip -9n: a native package's changelog.gz).
+set(_doc ${CMAKE_INSTALL_DATADIR}/doc/posturelab)
+configure_file(${PROJECT_SOURCE_DIR}/packaging/copyright.in ${PROJECT_BINARY_DIR}/packaging/copyright @ONLY)
+configure_file(${PROJECT_SOURCE_DIR}/packaging/changelog.in ${PROJECT_BINARY_DIR}/packaging/changelog @ONLY)
+find_program(POSTURELAB_GZIP gzip REQUIRED)
+find_program(POSTURELAB_HELP2MAN help2man DOC "help2man: the man pages from --help (packaging/install-deps.sh)")
+set(_changelog ${PROJECT_BINARY_DIR}/packaging/changelog.gz)
+add_custom_command(OUTPUT ${_changelog}
+  COMMAND ${POSTURELAB_GZIP} -9nc ${PROJECT_BINARY_DIR}/packaging/changelog > ${_changelog}
+  DEPENDS ${PROJECT_BINARY_DIR}/packaging/changelog VERBATIM)
+set(_package_docs ${_changelog})
+
+# Man pages posturelab-cli(1) and posturelab(1), written by help2man from the built programs'
+# --help (CLI11, 80 columns; posturelab-cli's --help-all adds every command's options) and
+# --version, and the bash and zsh completion scripts from their own CLI11 definitions.
+set(_generated ${PROJECT_BINARY_DIR}/packaging)
+set(_man_pages)
+set(_completions)
+function(posturelab_program_docs program target name)
+  if(POSTURELAB_HELP2MAN)
+    set(page ${_generated}/${program}.1)
+    set(includes --include ${PROJECT_SOURCE_DIR}/packaging/${program}.h2m)
+    set(depends ${target} ${PROJECT_SOURCE_DIR}/packaging/${program}.h2m)
+    if(ARGN)  # a script that writes more sections from the built program
+      set(extra ${_generated}/${program}-more.h2m)
+      add_custom_command(OUTPUT ${extra} COMMAND ${ARGN} $<TARGET_FILE:${target}> > ${extra}
+                         DEPENDS ${target} ${ARGN} VERBATIM)
+      list(APPEND includes --include ${extra})
+      list(APPEND depends ${extra})
+    endif()
+    add_custom_command(OUTPUT ${page}.gz
+      COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen LC_ALL=C.UTF-8
+              ${POSTURELAB_HELP2MAN} --no-info --no-discard-stderr --section 1 --locale C.UTF-8
+              --name ${name} --version-option --version ${includes}
+              --output ${page} $<TARGET_FILE:${target}>
+      COMMAND ${POSTURELAB_GZIP} -9nf ${page}
+      DEPENDS ${depends} VERBATIM)
+    set(_man_pages ${_man_pages} ${page}.gz PARENT_SCOPE)
+  endif()
+  add_custom_command(OUTPUT ${_generated}/${program}.bash ${_generated}/_${program}
+    COMMAND $<TARGET_FILE:${target}> --completion bash > ${_generated}/${program}.bash
+    COMMAND $<TARGET_FILE:${target}> --completion zsh > ${_generated}/_${program}
+    DEPENDS ${target} VERBATIM)
+  set(_completions ${_completions} ${_generated}/${program}.bash ${_generated}/_${program} PARENT_SCOPE)
+  install(FILES ${_generated}/${program}.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+          RENAME ${program})
+  install(FILES ${_generated}/_${program} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+endfunction()
+posturelab_program_docs(posturelab-cli posturelab-cli
+  "headless PostureLab: kinematics, runs, validation and planning"
+  ${PROJECT_SOURCE_DIR}/packaging/man-commands.sh)
+if(TARGET posturelab)
+  posturelab_program_docs(posturelab posturelab
+    "workbench for curve-constrained hyper-redundant manipulators")
+endif()
+add_custom_target(posturelab_package_docs ALL DEPENDS ${_package_docs} ${_man_pages} ${_completions})
+install(FILES ${PROJECT_BINARY_DIR}/packaging/copyright ${_changelog} DESTINATION ${_doc})
+if(_man_pages)
+  install(FILES ${_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+endif()
 
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/posturelab.desktop
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications
@@ -40,7 +112,8 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "workbench for curve-constrained hyper-red
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_MAINTAINER "PostureLab developers")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${POSTURELAB_MAINTAINER}")
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${POSTURELAB_HOMEPAGE}")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends is computed from the linked libraries by dpkg-shlibdeps (dpkg-dev).
@@ -50,15 +123,18 @@ if(POSTURELAB_PYTHON_DEPENDS)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS "${POSTURELAB_PYTHON_DEPENDS}")
 endif()
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS hicolor-icon-theme)
+# The synopsis (first line) is CPACK_PACKAGE_DESCRIPTION_SUMMARY, which CPack puts before
+# this extended description; CPack indents its lines by one space (at most 80 columns then)
+# and turns the empty line into " .".
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
-  "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
- PostureLab simulates planar arms of many links whose posture lies on a serpenoid
- curve, so that three numbers fix every joint angle. The workbench (posturelab)
- shows the arm following a posture-space path among obstacles under feedforward,
- PD, open-loop or computed-torque control, with torques and errors plotted live.
- posturelab-cli runs scenes headless, solves kinematics, validates scene files,
- runs parameter sweeps (sharded onto GNU parallel or Slurm) and exports the arm
- as MJCF and URDF. The Python module posturelab (import posturelab) offers the
- same engine with NumPy arrays.
- Example scenes are in /usr/share/posturelab/scenes.")
+  "PostureLab simulates planar arms of many links whose posture lies on a
+serpenoid curve, so that three numbers fix every joint angle. The workbench
+(posturelab) shows the arm following a posture-space path among obstacles
+under feedforward, PD, open-loop or computed-torque control, with torques and
+errors plotted live.
+
+posturelab-cli runs scenes headless, solves kinematics, validates scene files,
+runs parameter sweeps (sharded onto GNU parallel or Slurm) and exports the arm
+as MJCF and URDF. The Python module posturelab offers the same engine with
+NumPy arrays. Example scenes are in /usr/share/posturelab/scenes.")
 include(CPack)

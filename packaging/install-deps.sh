@@ -22,8 +22,9 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   # headless GUI runs, screenshots
   xvfb xauth imagemagick
-  # the Debian package and its checks (tests/packaging)
-  dpkg-dev desktop-file-utils appstream
+  # the Debian package and its checks (tests/packaging): man pages from --help, lintian,
+  # the MIME database tools (update-mime-database, gio) for the scene type
+  dpkg-dev desktop-file-utils appstream help2man lintian shared-mime-info libglib2.0-bin
 )
 
 missing=()

@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>io.github.posturelab.PostureLab</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>GPL-3.0-or-later</project_license>
   <name>PostureLab</name>
   <summary>Workbench for curve-constrained hyper-redundant manipulators</summary>
   <description>
@@ -19,6 +20,14 @@
       <li>posturelab-cli for headless runs, kinematics and scene validation</li>
     </ul>
   </description>
+  <url type="homepage">https://github.com/posturelab/posturelab</url>
+  <url type="bugtracker">https://github.com/posturelab/posturelab/issues</url>
+  <screenshots>
+    <screenshot type="default">
+      <caption>The workbench on the paper's scene: workspace, posture space and plots</caption>
+      <image>https://raw.githubusercontent.com/posturelab/posturelab/main/docs/screenshot.png</image>
+    </screenshot>
+  </screenshots>
   <launchable type="desktop-id">io.github.posturelab.PostureLab.desktop</launchable>
   <categories>
     <category>Science</category>
@@ -34,6 +43,7 @@
   <provides>
     <binary>posturelab</binary>
     <binary>posturelab-cli</binary>
+    <mediatype>application/x-posturelab-scene</mediatype>
   </provides>
   <developer_name>PostureLab developers</developer_name>
   <content_rating type="oars-1.1"/>

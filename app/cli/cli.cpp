@@ -9,6 +9,7 @@
 
 #include "app/cli/command.hpp"
 #include "app/cli/help_formatter.hpp"
+#include "app/cli/shell_completion.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -82,6 +83,15 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
     err << line.app.help();
     return kExitBadInput;
   }
+  if (args.size() == 2 && args.front() == "--completion") {  // for the build: not in --help
+    const auto shell = shellFromName(args[1]);
+    if (!shell) {
+      err << kProgram << ": --completion: unknown shell '" << args[1] << "' (bash, zsh)\n";
+      return kExitBadInput;
+    }
+    out << completionScript(line.app, kProgram, *shell);
+    return kExitOk;
+  }
   if (args.front() == "help") {  // "posturelab-cli help [COMMAND]"
     const std::string topic = args.size() > 1 ? args[1] : std::string();
     if (!topic.empty() && line.find(topic) == nullptr) {
@@ -100,9 +110,6 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
     line.app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
     out << line.app.help();  // the selected subcommand's help, if one was named
-    return kExitOk;
-  } catch (const CLI::CallForAllHelp&) {
-    out << line.app.help("", CLI::AppFormatMode::All);
     return kExitOk;
   } catch (const CLI::CallForVersion& version) {
     out << version.what() << "\n";

@@ -14,6 +14,7 @@
 #include <QPixmap>
 
 #include "app/cli/help_formatter.hpp"
+#include "app/cli/shell_completion.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
 #include "engine/io/scene_json.hpp"
@@ -59,6 +60,15 @@ struct GuiCommandLine {
 std::string commandLineHelp() { return GuiCommandLine().app.help(); }
 
 std::optional<int> answerHelpOrVersion(int argc, const char* const* argv) {
+  if (argc == 3 && std::string(argv[1]) == "--completion") {  // for the build: not in --help
+    const auto shell = cli::shellFromName(argv[2]);
+    if (!shell) {
+      std::cerr << "posturelab: --completion: unknown shell '" << argv[2] << "' (bash, zsh)\n";
+      return 2;
+    }
+    std::cout << cli::completionScript(GuiCommandLine().app, "posturelab", *shell);
+    return 0;
+  }
   std::vector<std::string> words;
   for (int i = argc - 1; i >= 1; --i) words.emplace_back(argv[i]);
   GuiCommandLine line;

@@ -26,6 +26,8 @@ struct CommandLineOptions {
 /// Answers `--help` / `-h` and `--version` on stdout before anything needs a display or a
 /// QApplication (help2man and shells call them anywhere): the exit code (0) when the command
 /// line asks for one of them, nothing otherwise. Qt's own options may be present.
+/// `posturelab --completion bash|zsh` (alone) prints the shell completion script the build
+/// installs (app/cli/shell_completion.hpp).
 std::optional<int> answerHelpOrVersion(int argc, const char* const* argv);
 
 /// The text `posturelab --help` prints (CLI11, 80 columns).

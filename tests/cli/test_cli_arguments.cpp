@@ -168,6 +168,24 @@ class TestCliArguments : public QObject {
     QVERIFY(version.out.find_first_of("0123456789") != std::string::npos);
   }
 
+  void completionScriptsKnowEveryCommand() {
+    const Outcome bash = cli({"--completion", "bash"});
+    QCOMPARE(bash.code, 0);
+    QVERIFY(bash.out.find("complete -o filenames -F _posturelab_cli posturelab-cli") != std::string::npos);
+    const Outcome zsh = cli({"--completion", "zsh"});
+    QCOMPARE(zsh.code, 0);
+    QVERIFY(zsh.out.rfind("#compdef posturelab-cli\n", 0) == 0);
+    for (const auto& command : posturelab::cli::commands()) {
+      const std::string name(command.name);
+      QVERIFY2(bash.out.find("|" + name) != std::string::npos || bash.out.find(name + "|") != std::string::npos,
+               name.c_str());
+      QVERIFY2(zsh.out.find("    '" + name + ":") != std::string::npos, name.c_str());
+    }
+    QVERIFY(bash.out.find("--controller") != std::string::npos);  // a command's options
+    QVERIFY(bash.out.find("folders='--out'") != std::string::npos);  // run --out DIR: folders
+    QVERIFY_REFUSED(cli({"--completion", "fish"}), "fish");
+  }
+
   void standardInputIsDash() {
     const std::string text = fileText(paperScene());
     QVERIFY(!text.empty());

@@ -3,6 +3,7 @@
 # Needs the build to be complete (cpack installs the built binaries); CI runs ctest after it.
 add_test(NAME packaging_deb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_deb_package.sh
-          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION})
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION}
+          $<IF:$<AND:$<BOOL:${POSTURELAB_HARDENING}>,$<NOT:$<BOOL:${POSTURELAB_SANITIZE}>>>,fortified,plain>)
 set_tests_properties(packaging_deb PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                      RUN_SERIAL ON)

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the Debian package from a complete build tree, unpacks it and checks what it holds:
-#   test_deb_package.sh BUILD_DIR SOURCE_DIR VERSION
+#   test_deb_package.sh BUILD_DIR SOURCE_DIR VERSION [fortified|plain]
 # Files (binaries, scenes, desktop entry, metainfo, icons), the control fields (Depends from
 # dpkg-shlibdeps), desktop-file-validate, appstreamcli validate, the packaged
-# posturelab-cli on the packaged scenes, and the packaged GUI's --screenshot with the scenes
-# of the package. Every failed check is printed; exit 1 if any failed.
+# posturelab-cli on the packaged scenes, the packaged GUI's --screenshot with the scenes
+# of the package, and what Debian asks (section 7: copyright, changelog, man pages,
+# completion, hardening, the scene MIME type, lintian). Every failed check is printed; exit 1
+# if any failed.
 set -euo pipefail
-build=$1 source=$2 version=$3
+build=$1 source=$2 version=$3 compiled=${4:-plain}
 app_id=io.github.posturelab.PostureLab
 icon_sizes=(16 22 24 32 48 64 128 256)
 
@@ -173,6 +175,94 @@ screenshot "$work/relocated/bin/posturelab" "$work/relocated.png" || status=$?
 [ "$status" -eq 2 ] && grep -Fq "$work/relocated/share/posturelab/scenes/paper.json" "$work/gui.txt" &&
   pass "the GUI reads its default scene from ../share/posturelab/scenes beside it" ||
   fail "relocated package with a broken paper.json: exit $status, $(cat "$work/gui.txt")"
+
+# 7. What Debian asks of a package (lintian's checks and more): copyright and changelog, a
+# Maintainer with an e-mail, a description whose synopsis is not repeated and whose lines fit,
+# hardened binaries, man pages and shell completion for both programs, the scene MIME type
+# registered and named by the desktop entry and the metainfo, and lintian itself when present.
+doc=/usr/share/doc/posturelab
+expect_file "$doc/copyright"
+grep -q '^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' "$root$doc/copyright" &&
+  grep -q '^License: GPL-3+' "$root$doc/copyright" && pass "copyright is DEP-5, GPL-3+" ||
+  fail "$doc/copyright is not a DEP-5 file naming GPL-3+"
+expect_file "$doc/changelog.gz"
+changelog_head=$(gzip -dc "$root$doc/changelog.gz" 2>/dev/null | head -1 || true)
+[[ $changelog_head == "posturelab ($version) "* ]] && pass "changelog.gz starts with $version" ||
+  fail "changelog.gz first line '$changelog_head', expected posturelab ($version) …"
+maintainer=$(field Maintainer)
+[[ $maintainer =~ ^[^\<]+\ \<[^@\>]+@[^\>]+\>$ ]] && pass "Maintainer: $maintainer" || fail "Maintainer without an e-mail: $maintainer"
+[ -n "$(field Homepage)" ] && pass "Homepage: $(field Homepage)" || fail "no Homepage field"
+mapfile -t description < <(field Description)
+[ "${#description[@]}" -ge 3 ] && [ "${description[1]# }" != "${description[0]}" ] &&
+  pass "Description synopsis not repeated" || fail "Description synopsis repeated or no extended text"
+long=$(printf '%s\n' "${description[@]}" | awk 'length($0) > 80' | head -1)
+[ -z "$long" ] && pass "Description lines ≤ 80" || fail "Description line over 80: $long"
+for binary in usr/bin/posturelab usr/bin/posturelab-cli; do
+  readelf -d "$root/$binary" | grep -E 'BIND_NOW|FLAGS.*NOW' >/dev/null && readelf -lW "$root/$binary" | grep GNU_RELRO >/dev/null &&
+    pass "$binary: full RELRO" || fail "$binary: not linked with -z relro -z now"
+  if [ "$compiled" = fortified ]; then
+    readelf --dyn-syms -W "$root/$binary" | grep '__[a-z_]*_chk' >/dev/null && pass "$binary: fortified calls" ||
+      fail "$binary: no _chk functions (not built with _FORTIFY_SOURCE)"
+  fi
+done
+for program in posturelab posturelab-cli; do
+  page=/usr/share/man/man1/$program.1.gz
+  expect_file "$page"
+  [ -f "$root$page" ] || continue
+  gzip -dc "$root$page" | grep -i "^\.TH \"\?$program" >/dev/null && pass "$page is a man page" || fail "$page has no .TH $program"
+  expect_file "/usr/share/bash-completion/completions/$program"
+  expect_file "/usr/share/zsh/vendor-completions/_$program"
+  bash -n "$root/usr/share/bash-completion/completions/$program" && pass "bash completion of $program parses" ||
+    fail "bash completion of $program does not parse"
+done
+# Every command of the packaged posturelab-cli is in its man page, and bash completes it.
+mapfile -t commands < <(sed -n '/^Commands:/,/^$/s/^  \([a-z][a-z-]*\) .*/\1/p' "$work/help.txt")
+[ "${#commands[@]}" -ge 5 ] || fail "no commands found in posturelab-cli --help"
+cli_page=$(gzip -dc "$root/usr/share/man/man1/posturelab-cli.1.gz" 2>/dev/null || true)
+completion_of() {  # completion_of SCRIPT WORD...: what bash offers for the last WORD
+  bash -c 'source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$((${#COMP_WORDS[@]} - 1));
+           _posturelab_cli; printf "%s\n" "${COMPREPLY[@]}"' _ "$@"
+}
+bash_cli=$root/usr/share/bash-completion/completions/posturelab-cli
+for command in "${commands[@]}"; do
+  grep -q -- "$command" <<<"$cli_page" || fail "man posturelab-cli does not mention $command"
+  completion_of "$bash_cli" posturelab-cli "${command:0:2}" | grep -x -- "$command" >/dev/null ||
+    fail "bash does not complete '${command:0:2}' to $command"
+done
+completion_of "$bash_cli" posturelab-cli run --contr | grep -x -- --controller >/dev/null &&
+  pass "bash completes run --contr to --controller" || fail "bash does not complete run --contr"
+mime=/usr/share/mime/packages/$app_id.xml
+expect_file "$mime"
+grep -qx 'MimeType=application/x-posturelab-scene;' "$root$desktop" && pass "desktop MimeType names the scene type" ||
+  fail "desktop entry has no MimeType=application/x-posturelab-scene;"
+grep -q '<mediatype>application/x-posturelab-scene</mediatype>' "$root$metainfo" &&
+  grep -q '<project_license>GPL-3.0-or-later</project_license>' "$root$metainfo" &&
+  grep -q '<metadata_license>CC0-1.0</metadata_license>' "$root$metainfo" &&
+  grep -q '<url type="homepage">' "$root$metainfo" && grep -q '<screenshot type="default">' "$root$metainfo" &&
+  pass "metainfo: licenses, homepage, screenshot, media type" || fail "metainfo lacks license, homepage, screenshot or media type"
+if command -v update-mime-database >/dev/null && command -v gio >/dev/null && [ -f /usr/share/mime/packages/freedesktop.org.xml ]; then
+  mkdir -p "$work/mime/mime/packages"
+  cp /usr/share/mime/packages/freedesktop.org.xml "$root$mime" "$work/mime/mime/packages/"
+  update-mime-database "$work/mime/mime" >/dev/null 2>&1
+  type_of() { XDG_DATA_DIRS="$work/mime" XDG_DATA_HOME="$work/none" gio info -a standard::content-type "$1" | sed -n 's/.*content-type: //p'; }
+  echo '{"format": "something-else", "version": 1}' >"$work/other.json"
+  [ "$(type_of "$root$scenes/paper.json")" = application/x-posturelab-scene ] && [ "$(type_of "$work/other.json")" = application/json ] &&
+    pass "paper.json is application/x-posturelab-scene by content, other JSON stays application/json" ||
+    fail "MIME type of paper.json: $(type_of "$root$scenes/paper.json"), of other JSON: $(type_of "$work/other.json")"
+else
+  echo "note: update-mime-database or gio missing; the scene type was not looked up"
+fi
+if command -v lintian >/dev/null; then
+  lintian --no-tag-display-limit "$deb" >"$work/lintian.txt" 2>&1 || true
+  if grep -Eq '^[EW]: ' "$work/lintian.txt"; then
+    fail "lintian: $(grep -Ec '^E: ' "$work/lintian.txt") error(s), $(grep -Ec '^W: ' "$work/lintian.txt") warning(s):"
+    grep -E '^[EW]: ' "$work/lintian.txt" >&2
+  else
+    pass "lintian: no errors, no warnings"
+  fi
+else
+  echo "note: lintian not installed; the package was not linted (packaging/install-deps.sh installs it)"
+fi
 
 echo "package contents:"
 grep -v '/$' "$work/contents" | sed 's/^/  /'
