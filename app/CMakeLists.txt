@@ -10,7 +10,7 @@ target_link_libraries(posturelab-cli PRIVATE posturelab_cli_lib posturelab_warni
 
 if(POSTURELAB_BUILD_GUI)
   # posturelab: the workbench. Everything but main() lives in a library the GUI tests link.
-  file(GLOB POSTURELAB_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+  file(GLOB_RECURSE POSTURELAB_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
   list(FILTER POSTURELAB_GUI_SOURCES EXCLUDE REGEX ".*/gui_main\\.cpp$")
   add_library(posturelab_gui_lib STATIC ${POSTURELAB_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/posturelab.qrc)
   target_include_directories(posturelab_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})

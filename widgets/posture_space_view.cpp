@@ -60,7 +60,7 @@ struct PostureSpaceView::Impl {
   std::vector<Posture> path;
   bool markersVisible = false;
   bool hasMap = false;
-  PostureSliceGrid grid;
+  PostureSliceSpec mapSpec;  ///< the grid of the map shown (when hasMap)
   // drag state
   int dragWaypoint = -1;
   int dragPanel = -1;
@@ -290,25 +290,26 @@ void PostureSpaceView::setPlaybackMarkersVisible(bool visible) {
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
-void PostureSpaceView::setObstacleMap(const PostureSliceGrid& grid) {
-  const bool valid = grid.width > 0 && grid.height > 0 &&
-                     grid.cells.size() == static_cast<std::size_t>(grid.width) * static_cast<std::size_t>(grid.height);
+void PostureSpaceView::setObstacleMap(const PostureSlice& slice) {
+  const PostureSliceSpec& grid = slice.spec;
+  const bool valid = grid.a1Count > 0 && grid.a2Count > 0 &&
+                     slice.cells.size() == static_cast<std::size_t>(grid.a1Count) * static_cast<std::size_t>(grid.a2Count);
   impl_->hasMap = valid;
   impl_->map->setVisible(valid);
   for (int panel = 1; panel < 3; ++panel)
     impl_->panels[static_cast<std::size_t>(panel)].slice->setVisible(valid);
   if (valid) {
-    impl_->grid = grid;
+    impl_->mapSpec = grid;
     auto* data = impl_->map->data();
-    data->setSize(grid.width, grid.height);
+    data->setSize(grid.a1Count, grid.a2Count);
     data->setRange(QCPRange(grid.a1Min, grid.a1Max), QCPRange(grid.a2Min, grid.a2Max));
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (int j = 0; j < grid.height; ++j) {
-      for (int i = 0; i < grid.width; ++i) {
-        // Obstacle → 1, SelfIntersecting → 2, Free and Unknown transparent
-        const PostureCellState s = grid.cells[static_cast<std::size_t>(j) * grid.width + i];
-        const double z = s == PostureCellState::Obstacle ? 1.0
-                         : s == PostureCellState::SelfIntersecting ? 2.0 : nan;
+    for (int j = 0; j < grid.a2Count; ++j) {
+      for (int i = 0; i < grid.a1Count; ++i) {
+        // ObstacleHit → 1, SelfIntersecting → 2, Free and NotComputed transparent
+        const PostureCell s = slice.cellAt(i, j);
+        const double z = s == PostureCell::ObstacleHit ? 1.0
+                         : s == PostureCell::SelfIntersecting ? 2.0 : nan;
         data->setCell(i, j, z);
       }
     }
@@ -367,8 +368,8 @@ void PostureSpaceView::resetView() {
   for (const Posture& p : waypoints_) include(p);
   for (const Posture& p : impl_->path) include(p);
   if (impl_->hasMap) {
-    include(Posture(impl_->grid.a1Min, impl_->grid.a2Min, impl_->grid.alpha0));
-    include(Posture(impl_->grid.a1Max, impl_->grid.a2Max, impl_->grid.alpha0));
+    include(Posture(impl_->mapSpec.a1Min, impl_->mapSpec.a2Min, impl_->mapSpec.alpha0));
+    include(Posture(impl_->mapSpec.a1Max, impl_->mapSpec.a2Max, impl_->mapSpec.alpha0));
   }
   std::array<QCPRange, 3> ranges;
   for (std::size_t c = 0; c < 3; ++c) {

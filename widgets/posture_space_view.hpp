@@ -15,31 +15,11 @@
 #include <vector>
 
 #include "engine/core/posture.hpp"
+#include "engine/planning/obstacle_map.hpp"
 
 class QCustomPlot;
 
 namespace posturelab::widgets {
-
-/// State of one cell of the posture-space obstacle map.
-enum class PostureCellState : std::uint8_t {
-  Free = 0,              ///< the arm at this posture touches nothing
-  Obstacle = 1,          ///< the arm overlaps an obstacle
-  SelfIntersecting = 2,  ///< the arm crosses itself
-  Unknown = 3,           ///< not computed (drawn transparent)
-};
-
-/// One α0 slice of the posture-space obstacle map: a regular grid over (a1, a2).
-struct PostureSliceGrid {
-  int width = 0;          ///< cells along a1, ≥ 1
-  int height = 0;         ///< cells along a2, ≥ 1
-  double a1Min = 0.0;     ///< a1 of the first cell centre [rad]
-  double a1Max = 0.0;     ///< a1 of the last cell centre [rad]
-  double a2Min = 0.0;     ///< a2 of the first cell centre [rad]
-  double a2Max = 0.0;     ///< a2 of the last cell centre [rad]
-  double alpha0 = 0.0;    ///< the slice's α0 [rad]
-  /// Row-major, size width·height: cells[j·width + i] is the cell at (a1_i, a2_j).
-  std::vector<PostureCellState> cells;
-};
 
 /// Three linked QCustomPlot panels of the posture space.
 ///
@@ -70,9 +50,11 @@ class PostureSpaceView : public QWidget {
   void setPlaybackPostures(const Posture& desired, const Posture& actual);
   /// Hides or shows the two playback markers (hidden until setPlaybackPostures is called).
   void setPlaybackMarkersVisible(bool visible);
-  /// The obstacle map of one α0 slice, drawn under the a1–a2 panel; the slice's α0 is marked
-  /// by a dashed line in the two α0 panels. An empty grid (width or height 0) removes the map.
-  void setObstacleMap(const PostureSliceGrid& grid);
+  /// The obstacle map of one α0 slice (engine/planning/obstacle_map.hpp), drawn under the a1–a2
+  /// panel: obstacle hits and self-intersections coloured, free and not computed cells clear;
+  /// the slice's α0 is marked by a dashed line in the two α0 panels. A slice without cells
+  /// (a count of 0, or cells not a1Count·a2Count) removes the map.
+  void setObstacleMap(const posturelab::PostureSlice& slice);
   /// Selects waypoint k (−1: none) without emitting waypointSelected.
   void setSelectedWaypoint(int k);
 

@@ -12,6 +12,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 
@@ -35,15 +36,17 @@ QDoubleSpinBox* makeDouble(QWidget* parent, double lo, double hi, int decimals, 
   return box;
 }
 
-QComboBox* makeChoice(QWidget* parent, const QList<std::pair<QString, QString>>& items) {
+template <class Enum>
+QComboBox* makeChoice(QWidget* parent, const QList<std::pair<Enum, QString>>& items) {
   auto* box = new QComboBox(parent);
-  for (const auto& [name, text] : items) box->addItem(text, name);
+  for (const auto& [value, text] : items) box->addItem(text, static_cast<int>(value));
   return box;
 }
 
-void selectData(QComboBox* box, const QString& name) {
+template <class Enum>
+void selectData(QComboBox* box, Enum value) {
   const QSignalBlocker block(box);
-  const int i = box->findData(name);
+  const int i = box->findData(static_cast<int>(value));
   box->setCurrentIndex(i >= 0 ? i : 0);
 }
 
@@ -75,6 +78,26 @@ struct PropertiesPanel::Impl {
   std::array<QDoubleSpinBox*, 3> waypointBoxes{};
   int waypointIndex = -1;
   Posture waypoint = Posture::Zero();
+  /// The spin box being turned and the merge key of its steps (0: none).
+  QAbstractSpinBox* turning = nullptr;
+  int turnKey = 0;
+  int nextTurnKey = 1;
+
+  /// The merge key for a step of `box`: the current turn's, or a new one.
+  int turnStep(QAbstractSpinBox* box) {
+    if (turning != box || turnKey == 0) {
+      turning = box;
+      turnKey = nextTurnKey++;
+    }
+    return turnKey;
+  }
+  /// Return or focus out ends the turn of `box`.
+  void endTurn(QAbstractSpinBox* box) {
+    if (turning == box) {
+      turning = nullptr;
+      turnKey = 0;
+    }
+  }
 };
 
 PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -97,40 +120,43 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
     column->addWidget(box);
     return form;
   };
-  // each editor emits editRequested(key, value) on a finished user edit
+  // Each editor emits editRequested(edit, mergeKey) when the user sets a value.
   auto addDouble = [&](QFormLayout* form, const QString& label, const QString& key, double lo, double hi,
-                       int decimals, double step, const QString& suffix) {
+                       int decimals, double step, const QString& suffix, std::function<SceneEdit(double)> makeEdit) {
     auto* box = makeDouble(content, lo, hi, decimals, step, suffix);
     form->addRow(label, box);
     impl_->editors.insert(key, box);
-    connect(box, &QDoubleSpinBox::editingFinished, this, [this, box, key] {
-      if (box->isReadOnly()) return;
-      const double last = box->property("shown").toDouble();
-      if (box->value() != last) {
-        box->setProperty("shown", box->value());
-        emit editRequested(key, box->value());
-      }
+    connect(box, &QDoubleSpinBox::valueChanged, this, [this, box, makeEdit](double value) {
+      if (box->isReadOnly() || value == box->property("shown").toDouble()) return;
+      box->setProperty("shown", value);
+      emit editRequested(makeEdit(value), impl_->turnStep(box));
     });
+    connect(box, &QDoubleSpinBox::editingFinished, this, [this, box] { impl_->endTurn(box); });
     return box;
   };
-  auto addChoice = [&](QFormLayout* form, const QString& label, const QString& key,
-                       const QList<std::pair<QString, QString>>& items) {
+  auto addChoice = [&](QFormLayout* form, const QString& label, const QString& key, auto items, auto makeEdit) {
     auto* box = makeChoice(content, items);
     form->addRow(label, box);
     impl_->editors.insert(key, box);
-    connect(box, &QComboBox::activated, this,
-            [this, box, key](int index) { emit editRequested(key, box->itemData(index).toString()); });
+    connect(box, &QComboBox::activated, this, [this, box, makeEdit](int index) {
+      using Enum = typename decltype(items)::value_type::first_type;
+      emit editRequested(makeEdit(static_cast<Enum>(box->itemData(index).toInt())), 0);
+    });
     return box;
   };
 
   QFormLayout* control = group(tr("Controller"));
   addChoice(control, tr("Type"), QStringLiteral("/controller/type"),
-            {{QStringLiteral("feedforward"), tr("Feedforward (τ_ff + PD)")},
-             {QStringLiteral("pd"), tr("PD only")},
-             {QStringLiteral("open-loop"), tr("Open loop (τ_ff)")},
-             {QStringLiteral("computed-torque"), tr("Computed torque")}});
-  addDouble(control, tr("Kp"), QStringLiteral("/controller/kp"), 0.0, 1e6, 4, 0.1, tr(" N·m/rad"));
-  addDouble(control, tr("Kv"), QStringLiteral("/controller/kv"), 0.0, 1e6, 4, 0.01, tr(" N·m·s/rad"));
+            QList<std::pair<ControllerType, QString>>{
+                {ControllerType::Feedforward, tr("Feedforward (τ_ff + PD)")},
+                {ControllerType::Pd, tr("PD only")},
+                {ControllerType::OpenLoop, tr("Open loop (τ_ff)")},
+                {ControllerType::ComputedTorque, tr("Computed torque")}},
+            [](ControllerType type) -> SceneEdit { return edit::SetControllerType{type}; });
+  addDouble(control, tr("Kp"), QStringLiteral("/controller/kp"), 0.0, 1e6, 4, 0.1, tr(" N·m/rad"),
+            [](double v) -> SceneEdit { return edit::SetGain{Gain::Kp, v}; });
+  addDouble(control, tr("Kv"), QStringLiteral("/controller/kv"), 0.0, 1e6, 4, 0.01, tr(" N·m·s/rad"),
+            [](double v) -> SceneEdit { return edit::SetGain{Gain::Kv, v}; });
   impl_->stability = new QLabel(QStringLiteral("—"), content);
   impl_->stability->setToolTip(
       tr("Spectral radius ρ of the linearized closed loop's one-step matrix at the start posture; "
@@ -139,21 +165,29 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
 
   QFormLayout* timing = group(tr("Timing"));
   addChoice(timing, tr("Profile"), QStringLiteral("/timing/profile"),
-            {{QStringLiteral("bang-bang"), tr("Bang-bang")},
-             {QStringLiteral("trapezoidal"), tr("Trapezoidal")},
-             {QStringLiteral("quintic"), tr("Quintic")}});
-  addDouble(timing, tr("Duration T"), QStringLiteral("/timing/duration"), 1e-3, 1e5, 3, 0.5, tr(" s"));
+            QList<std::pair<TimingProfile, QString>>{{TimingProfile::BangBang, tr("Bang-bang")},
+                                                     {TimingProfile::Trapezoidal, tr("Trapezoidal")},
+                                                     {TimingProfile::Quintic, tr("Quintic")}},
+            [](TimingProfile profile) -> SceneEdit { return edit::SetTimingProfile{profile}; });
+  addDouble(timing, tr("Duration T"), QStringLiteral("/timing/duration"), 1e-3, 1e5, 3, 0.5, tr(" s"),
+            [](double v) -> SceneEdit { return edit::SetDuration{v}; });
   addChoice(timing, tr("Path"), QStringLiteral("/path/interpolation"),
-            {{QStringLiteral("cubic-spline"), tr("Cubic spline")}, {QStringLiteral("linear"), tr("Linear")}});
+            QList<std::pair<PathInterpolation, QString>>{{PathInterpolation::CubicSpline, tr("Cubic spline")},
+                                                         {PathInterpolation::Linear, tr("Linear")}},
+            [](PathInterpolation interpolation) -> SceneEdit { return edit::SetInterpolation{interpolation}; });
 
   QFormLayout* simulation = group(tr("Simulation"));
-  addDouble(simulation, tr("Step dt"), QStringLiteral("/simulation/dt"), 1e-6, 10.0, 6, 0.001, tr(" s"));
+  addDouble(simulation, tr("Step dt"), QStringLiteral("/simulation/dt"), 1e-6, 10.0, 6, 0.001, tr(" s"),
+            [](double v) -> SceneEdit { return edit::SetTimeStep{v}; });
   addChoice(simulation, tr("Integrator"), QStringLiteral("/simulation/integrator"),
-            {{QStringLiteral("euler"), tr("Explicit Euler")},
-             {QStringLiteral("semi-implicit-euler"), tr("Semi-implicit Euler")},
-             {QStringLiteral("rk4"), tr("Runge–Kutta 4")}});
+            QList<std::pair<IntegratorType, QString>>{{IntegratorType::Euler, tr("Explicit Euler")},
+                                                      {IntegratorType::SemiImplicitEuler, tr("Semi-implicit Euler")},
+                                                      {IntegratorType::Rk4, tr("Runge–Kutta 4")}},
+            [](IntegratorType integrator) -> SceneEdit { return edit::SetIntegrator{integrator}; });
   addChoice(simulation, tr("Plant"), QStringLiteral("/simulation/plant"),
-            {{QStringLiteral("rigid"), tr("Rigid body (exact)")}, {QStringLiteral("box2d"), tr("Box2D")}});
+            QList<std::pair<PlantType, QString>>{{PlantType::Rigid, tr("Rigid body (exact)")},
+                                                 {PlantType::Box2d, tr("Box2D")}},
+            [](PlantType plant) -> SceneEdit { return edit::SetPlant{plant}; });
 
   QFormLayout* arm = group(tr("Arm"));
   auto* links = new QSpinBox(content);
@@ -162,16 +196,18 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   links->setAlignment(Qt::AlignRight);
   arm->addRow(tr("Links n"), links);
   impl_->editors.insert(QStringLiteral("/arm/links"), links);
-  connect(links, &QSpinBox::editingFinished, this, [this, links] {
-    if (links->isReadOnly()) return;
-    if (links->value() != links->property("shown").toInt()) {
-      links->setProperty("shown", links->value());
-      emit editRequested(QStringLiteral("/arm/links"), links->value());
-    }
+  connect(links, &QSpinBox::valueChanged, this, [this, links](int value) {
+    if (links->isReadOnly() || value == links->property("shown").toInt()) return;
+    links->setProperty("shown", value);
+    emit editRequested(edit::SetLinkCount{value}, impl_->turnStep(links));
   });
-  addDouble(arm, tr("Link length L"), QStringLiteral("/arm/link_length"), 1e-4, 100.0, 4, 0.01, tr(" m"));
-  addDouble(arm, tr("Link mass m"), QStringLiteral("/arm/link_mass"), 1e-6, 1e4, 4, 0.05, tr(" kg"));
-  addDouble(arm, tr("Gravity g"), QStringLiteral("/arm/gravity"), 0.0, 100.0, 3, 0.5, tr(" m/s²"));
+  connect(links, &QSpinBox::editingFinished, this, [this, links] { impl_->endTurn(links); });
+  addDouble(arm, tr("Link length L"), QStringLiteral("/arm/link_length"), 1e-4, 100.0, 4, 0.01, tr(" m"),
+            [](double v) -> SceneEdit { return edit::SetLinkLength{v}; });
+  addDouble(arm, tr("Link mass m"), QStringLiteral("/arm/link_mass"), 1e-6, 1e4, 4, 0.05, tr(" kg"),
+            [](double v) -> SceneEdit { return edit::SetLinkMass{v}; });
+  addDouble(arm, tr("Gravity g"), QStringLiteral("/arm/gravity"), 0.0, 100.0, 3, 0.5, tr(" m/s²"),
+            [](double v) -> SceneEdit { return edit::SetGravity{v}; });
 
   // ---- the selected obstacle
   impl_->obstacleGroup = new QGroupBox(tr("Obstacle"), content);
@@ -286,7 +322,7 @@ void PropertiesPanel::setValues(const PropertiesValues& values) {
   const QString perJoint = tr("per-joint gains in the scene file: joint 1 shown");
   spin("/controller/kp")->setToolTip(values.gainsPerJoint ? perJoint : QString());
   spin("/controller/kv")->setToolTip(values.gainsPerJoint ? perJoint : QString());
-  const bool computedTorque = values.controller == QLatin1String("computed-torque");
+  const bool computedTorque = values.controller == ControllerType::ComputedTorque;
   spin("/controller/kp")->setSuffix(computedTorque ? tr(" 1/s²") : tr(" N·m/rad"));
   spin("/controller/kv")->setSuffix(computedTorque ? tr(" 1/s") : tr(" N·m·s/rad"));
   selectData(combo("/timing/profile"), values.profile);

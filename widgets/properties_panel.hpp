@@ -6,7 +6,6 @@
 /// result back).
 
 #include <QString>
-#include <QVariant>
 #include <QWidget>
 
 #include <memory>
@@ -14,23 +13,25 @@
 
 #include "engine/model/obstacle.hpp"
 #include "engine/core/posture.hpp"
+#include "engine/model/scene_edit.hpp"
+#include "engine/model/simulation_settings.hpp"
 
 class QScrollArea;
 
 namespace posturelab::widgets {
 
-/// Everything the form shows of a scene (names are the scene file's, DESIGN.md section 4).
+/// Everything the form shows of a scene.
 struct PropertiesValues {
-  QString controller = QStringLiteral("feedforward");  ///< feedforward | pd | open-loop | computed-torque
+  ControllerType controller = ControllerType::Feedforward;
   double kp = 4.0;                                     ///< Kp [N·m/rad] (computed torque: [1/s²])
   double kv = 0.02;                                    ///< Kv [N·m·s/rad] (computed torque: [1/s])
   bool gainsPerJoint = false;  ///< the scene gives per-joint gains: kp/kv show joint 1, read-only
-  QString profile = QStringLiteral("bang-bang");      ///< bang-bang | trapezoidal | quintic
+  TimingProfile profile = TimingProfile::BangBang;
   double duration = 8.0;                              ///< T [s]
-  QString interpolation = QStringLiteral("cubic-spline");  ///< cubic-spline | linear
+  PathInterpolation interpolation = PathInterpolation::CubicSpline;
   double dt = 0.005;                                  ///< control step [s]
-  QString integrator = QStringLiteral("euler");       ///< euler | semi-implicit-euler | rk4
-  QString plant = QStringLiteral("rigid");            ///< rigid | box2d
+  IntegratorType integrator = IntegratorType::Euler;
+  PlantType plant = PlantType::Rigid;
   int links = 10;                                     ///< n
   double linkLength = 0.08;                           ///< L [m]
   double linkMass = 0.3;                              ///< m [kg]
@@ -40,11 +41,10 @@ struct PropertiesValues {
 
 /// A QScrollArea holding a QFormLayout.
 ///
-/// editRequested keys (JSON pointers of the scene file) and value types:
-/// "/controller/type" QString, "/controller/kp" double, "/controller/kv" double,
-/// "/timing/profile" QString, "/timing/duration" double, "/path/interpolation" QString,
-/// "/simulation/dt" double, "/simulation/integrator" QString, "/simulation/plant" QString,
-/// "/arm/links" int, "/arm/link_length" double, "/arm/link_mass" double, "/arm/gravity" double.
+/// Each finished edit of a setting emits editRequested with the typed edit (SceneEdit). The
+/// steps of one spin-box turn (arrows, wheel, Page keys, until the box loses focus or Return)
+/// carry the same non-zero merge key, so that they can become one undo step; choices carry 0.
+/// The editors are found by the JSON pointer of their key (editorFor("/controller/kp")).
 class PropertiesPanel : public QWidget {
   Q_OBJECT
  public:
@@ -69,8 +69,8 @@ class PropertiesPanel : public QWidget {
   QWidget* editorFor(const QString& key) const;
 
  signals:
-  /// The user finished editing one value (see the class comment for keys and types).
-  void editRequested(const QString& key, const QVariant& value);
+  /// The user set one value (see the class comment for the merge key).
+  void editRequested(const posturelab::SceneEdit& edit, int mergeKey);
   /// The user edited a field of the selected obstacle: `before` as shown, `after` edited.
   void obstacleEdited(int index, const posturelab::Obstacle& before,
                       const posturelab::Obstacle& after);

@@ -151,6 +151,18 @@ void WorkspaceView::clearUnreachableTarget() {
   update();
 }
 
+void WorkspaceView::setPlaybackFrame(const WorkspaceFrame& frame) {
+  frame_.actualArm = frame.actualArm;
+  frame_.desiredArm = frame.desiredArm;
+  frame_.curve = frame.curve;
+  frame_.desiredTrail = frame.desiredTrail;
+  frame_.actualTrail = frame.actualTrail;
+  frame_.trailShownCount = frame.trailShownCount;
+  frame_.contactObstacles = frame.contactObstacles;
+  frame_.contactLinks = frame.contactLinks;
+  update();
+}
+
 void WorkspaceView::setOverlayText(const QString& text) {
   frame_.overlayText = text;
   update();

@@ -65,6 +65,10 @@ class WorkspaceView : public QWidget {
   /// clearUnreachableTarget() or by the next setWaypointGhost.
   void setUnreachableTarget(const QPointF& target, const QString& message = QString());
   void clearUnreachableTarget();
+  /// The playback parts of `frame` (actual and desired arm, curve, tip trails and how many of
+  /// their points are drawn, contacts); obstacles, link width, the waypoint ghost and the
+  /// overlay text stay as they are. One repaint.
+  void setPlaybackFrame(const WorkspaceFrame& frame);
   /// Optional status text drawn in the top-left corner (e.g. "t = 1.23 s  collision"). Empty: none.
   void setOverlayText(const QString& text);
 

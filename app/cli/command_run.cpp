@@ -1,6 +1,5 @@
 #include <cstdio>
 #include <filesystem>
-#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -10,9 +9,8 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/run_summary_json.hpp"
 #include "engine/io/scene_json.hpp"
-#include "engine/sim/simulation.hpp"
+#include "engine/sim/run_scene.hpp"
 #include "engine/io/trace_csv.hpp"
-#include "engine/world/world_collision_monitor.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -91,7 +89,7 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
     controllers.push_back(scene->controller.type);
   }
 
-  SimulationOptions options;
+  RunSceneOptions options;
   if (parsed->has("--plant")) {
     const std::string& name = parsed->values("--plant").front();
     const auto type = plantTypeFromString(name);
@@ -100,20 +98,10 @@ int commandRun(const std::vector<std::string>& args, std::ostream& out, std::ost
   }
   // Every row's `collision` column comes from the actual arm against the scene's obstacles;
   // a run that touches one ends with status collision (first time, link and obstacle).
-  std::optional<WorldCollisionMonitor> monitor;
-  if (!scene->obstacles.empty()) {
-    auto made = WorldCollisionMonitor::fromScene(*scene);
-    if (!made) return badInput(err, made.error());
-    monitor.emplace(std::move(made.value()));
-    options.collisions = &*monitor;
-  }
-
-  std::vector<SimulationRun> runs;
-  for (ControllerType controller : controllers) {
-    auto run = simulate(*scene, controller, options);
-    if (!run) return badInput(err, run.error());
-    runs.push_back(std::move(run.value()));
-  }
+  auto ran = runScene(*scene, controllers, options);
+  if (!ran) return badInput(err, ran.error());
+  if (!ran->failures.empty()) return badInput(err, ran->failures.front().reason);
+  const std::vector<SimulationRun>& runs = ran->runs;
 
   if (parsed->has("--out")) {
     const std::string directory = parsed->values("--out").front();

@@ -39,13 +39,13 @@
 #include <memory>
 #include <sys/resource.h>
 
-#include "app/gui/animation_exporter.hpp"
-#include "app/gui/export_dialogs.hpp"
+#include "app/gui/export/animation_exporter.hpp"
+#include "app/gui/export/export_dialogs.hpp"
 #include "app/gui/main_window.hpp"
-#include "app/gui/playback_frame.hpp"
-#include "app/gui/trace_export.hpp"
-#include "app/gui/view_export_controller.hpp"
-#include "app/gui/workspace_image_export.hpp"
+#include "app/gui/presenters/playback_frame.hpp"
+#include "app/gui/export/trace_export.hpp"
+#include "app/gui/export/view_export_controller.hpp"
+#include "app/gui/export/workspace_image_export.hpp"
 #include "engine/io/trace_csv.hpp"
 #include "widgets/trace_series.hpp"
 #include "widgets/view_palette.hpp"

@@ -14,7 +14,7 @@
 #include <memory>
 
 #include "app/gui/main_window.hpp"
-#include "app/gui/path_planning_controller.hpp"
+#include "app/gui/tools/path_planning_controller.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/control/posture_path.hpp"

@@ -32,7 +32,7 @@
 #include <sys/resource.h>
 
 #include "app/gui/main_window.hpp"
-#include "app/gui/plot_exporter.hpp"
+#include "app/gui/export/plot_exporter.hpp"
 #include "engine/io/scene_json.hpp"
 #include "engine/sim/simulation.hpp"
 #include "widgets/error_plot.hpp"

@@ -24,7 +24,7 @@
 
 #include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
-#include "app/gui/scene_commands.hpp"
+#include "app/gui/document/scene_commands.hpp"
 #include "engine/io/scene_json.hpp"
 
 using namespace posturelab;

@@ -6,9 +6,9 @@
 #include <QSignalSpy>
 #include <QTest>
 
-#include "app/gui/scene_commands.hpp"
-#include "app/gui/scene_document.hpp"
-#include "app/gui/playback_clock.hpp"
+#include "app/gui/document/scene_commands.hpp"
+#include "app/gui/document/scene_document.hpp"
+#include "app/gui/presenters/playback_clock.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -22,6 +22,7 @@ class TestGuiSceneCommands : public QObject {
   void addDeleteDuplicateUndo();
   void waypointCommandsUndo();
   void propertyEditValidates();
+  void spinBoxTurnMergesIntoOneStep();
   void modifiedFollowsCleanState();
   void playbackClockClampsAndSteps();
 };
@@ -122,25 +123,63 @@ void TestGuiSceneCommands::propertyEditValidates() {
   SceneDocument document;
   document.reset(Scene::paperDefaults(), {});
   const Scene original = document.scene();
-  auto edit = PropertyEditCommand::create(&document, "/controller/kp", "5.5");
+  auto edit = SceneEditCommand::create(&document, edit::SetGain{Gain::Kp, 5.5});
   QVERIFY2(edit.ok(), edit.error().c_str());
   document.undoStack()->push(*edit);
   QCOMPARE(std::get<double>(document.scene().controller.kp), 5.5);
-  auto type = PropertyEditCommand::create(&document, "/controller/type", "\"pd\"");
+  QCOMPARE(document.undoStack()->text(0), QStringLiteral("Set Kp to 5.5"));
+  auto type = SceneEditCommand::create(&document, edit::SetControllerType{ControllerType::Pd});
   QVERIFY2(type.ok(), type.error().c_str());
   document.undoStack()->push(*type);
   QVERIFY(document.scene().controller.type == ControllerType::Pd);
 
   const Scene edited = document.scene();
-  auto bad = PropertyEditCommand::create(&document, "/timing/duration", "-1");
+  auto bad = SceneEditCommand::create(&document, edit::SetDuration{-1.0});
   QVERIFY(!bad.ok());
   QVERIFY2(bad.error().find("/timing/duration") != std::string::npos, bad.error().c_str());
-  auto unknown = PropertyEditCommand::create(&document, "/controller/type", "\"bang\"");
-  QVERIFY(!unknown.ok());
+  auto tooFine = SceneEditCommand::create(&document, edit::SetTimeStep{20.0});  // dt > T
+  QVERIFY(!tooFine.ok());
+  QVERIFY2(tooFine.error().find("/simulation/dt") != std::string::npos, tooFine.error().c_str());
+  auto noLinks = SceneEditCommand::create(&document, edit::SetLinkCount{0});
+  QVERIFY(!noLinks.ok());
+  QVERIFY2(noLinks.error().find("/arm/links") != std::string::npos, noLinks.error().c_str());
   QVERIFY(document.scene() == edited);  // refused edits change nothing
+  QCOMPARE(document.undoStack()->count(), 2);
 
   document.undoStack()->undo();
   document.undoStack()->undo();
+  QVERIFY(document.scene() == original);
+}
+
+void TestGuiSceneCommands::spinBoxTurnMergesIntoOneStep() {
+  SceneDocument document;
+  document.reset(Scene::paperDefaults(), {});
+  const Scene original = document.scene();
+  auto* stack = document.undoStack();
+  // One turn of the Kp box (merge key 5): three steps, one undo step named after the last value.
+  for (double kp : {4.1, 4.2, 4.5}) {
+    auto step = SceneEditCommand::create(&document, edit::SetGain{Gain::Kp, kp}, 5);
+    QVERIFY2(step.ok(), step.error().c_str());
+    stack->push(*step);
+  }
+  QCOMPARE(stack->count(), 1);
+  QCOMPARE(stack->text(0), QStringLiteral("Set Kp to 4.5"));
+  QCOMPARE(std::get<double>(document.scene().controller.kp), 4.5);
+  // Another setting with the same key, and the same setting with another key, are new steps.
+  stack->push(*SceneEditCommand::create(&document, edit::SetGain{Gain::Kv, 0.03}, 5));
+  stack->push(*SceneEditCommand::create(&document, edit::SetGain{Gain::Kv, 0.04}, 6));
+  stack->push(*SceneEditCommand::create(&document, edit::SetGain{Gain::Kv, 0.05}, 0));
+  stack->push(*SceneEditCommand::create(&document, edit::SetGain{Gain::Kv, 0.06}, 0));
+  QCOMPARE(stack->count(), 5);
+  QCOMPARE(stack->text(4), QStringLiteral("Set Kv to 0.06"));
+  while (stack->canUndo()) stack->undo();
+  QVERIFY(document.scene() == original);
+
+  // A turn that ends where it started leaves nothing to undo.
+  stack->clear();
+  stack->push(*SceneEditCommand::create(&document, edit::SetDuration{9.0}, 8));
+  stack->push(*SceneEditCommand::create(&document, edit::SetDuration{8.0}, 8));
+  QCOMPARE(stack->count(), 0);
   QVERIFY(document.scene() == original);
 }
 

@@ -10,7 +10,6 @@
 #include "widgets/posture_space_view.hpp"
 
 using posturelab::Posture;
-using posturelab::widgets::PostureSliceGrid;
 using posturelab::widgets::PostureSpaceView;
 
 namespace {
@@ -137,17 +136,18 @@ class TestGuiWidgetsPostureSpace : public QObject {
   }
 
   void obstacleMapAcceptsGrid() {
-    PostureSliceGrid grid;
-    grid.width = 4;
-    grid.height = 3;
-    grid.a1Min = -1.0;
-    grid.a1Max = 1.0;
-    grid.a2Min = -1.0;
-    grid.a2Max = 1.0;
-    grid.alpha0 = 0.25;
-    grid.cells.assign(12, posturelab::widgets::PostureCellState::Free);
-    grid.cells[5] = posturelab::widgets::PostureCellState::Obstacle;
-    grid.cells[6] = posturelab::widgets::PostureCellState::SelfIntersecting;
+    posturelab::PostureSlice grid;
+    grid.spec.a1Count = 4;
+    grid.spec.a2Count = 3;
+    grid.spec.a1Min = -1.0;
+    grid.spec.a1Max = 1.0;
+    grid.spec.a2Min = -1.0;
+    grid.spec.a2Max = 1.0;
+    grid.spec.alpha0 = 0.25;
+    grid.cells.assign(12, posturelab::PostureCell::Free);
+    grid.cells[5] = posturelab::PostureCell::ObstacleHit;
+    grid.cells[6] = posturelab::PostureCell::SelfIntersecting;
+    grid.cells[7] = posturelab::PostureCell::NotComputed;
     view_->setObstacleMap(grid);
     QCPColorMap* map = nullptr;
     for (int i = 0; i < view_->plot()->plottableCount(); ++i)
@@ -158,7 +158,8 @@ class TestGuiWidgetsPostureSpace : public QObject {
     QCOMPARE(map->data()->cell(1, 1), 1.0);  // cells[1·4 + 1]
     QCOMPARE(map->data()->cell(2, 1), 2.0);
     QVERIFY(std::isnan(map->data()->cell(0, 0)));  // free: transparent
-    grid.width = 0;
+    QVERIFY(std::isnan(map->data()->cell(3, 1)));  // not computed: transparent
+    grid.spec.a1Count = 0;
     view_->setObstacleMap(grid);
     QVERIFY(!map->visible());
   }

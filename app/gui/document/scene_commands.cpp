@@ -1,0 +1,195 @@
+#include "app/gui/document/scene_commands.hpp"
+
+#include <string_view>
+#include <type_traits>
+#include <utility>
+#include <variant>
+
+#include <QCoreApplication>
+
+#include "app/gui/document/scene_document.hpp"
+
+namespace posturelab::gui {
+
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("SceneCommands", text); }
+
+QString obstacleEditText(ObstacleEditKind kind) {
+  switch (kind) {
+    case ObstacleEditKind::Move: return tr("Move obstacle");
+    case ObstacleEditKind::Resize: return tr("Resize obstacle");
+    case ObstacleEditKind::Rotate: return tr("Rotate obstacle");
+    case ObstacleEditKind::MoveVertex: return tr("Move polygon vertex");
+  }
+  return tr("Edit obstacle");
+}
+
+/// Which part of the scene an edit touches.
+SceneChanges changeOf(const SceneEdit& edit) {
+  return editsPath(edit) ? SceneChanges(SceneChange::Path) : SceneChanges(SceneChange::Other);
+}
+
+}  // namespace
+
+ObstacleEditCommand::ObstacleEditCommand(SceneDocument* document, int index, Obstacle before,
+                                         Obstacle after, ObstacleEditKind kind, int dragId)
+    : QUndoCommand(obstacleEditText(kind)),
+      document_(document),
+      index_(index),
+      before_(std::move(before)),
+      after_(std::move(after)),
+      kind_(kind),
+      dragId_(dragId) {}
+
+void ObstacleEditCommand::undo() { document_->setObstacle(index_, before_); }
+void ObstacleEditCommand::redo() { document_->setObstacle(index_, after_); }
+
+bool ObstacleEditCommand::mergeWith(const QUndoCommand* other) {
+  const auto* next = dynamic_cast<const ObstacleEditCommand*>(other);
+  if (next == nullptr || dragId_ == 0 || next->dragId_ != dragId_ || next->index_ != index_ ||
+      next->kind_ != kind_)
+    return false;
+  after_ = next->after_;
+  return true;
+}
+
+AddObstacleCommand::AddObstacleCommand(SceneDocument* document, int index, Obstacle obstacle,
+                                       const QString& text)
+    : QUndoCommand(text), document_(document), index_(index), obstacle_(std::move(obstacle)) {}
+
+void AddObstacleCommand::undo() { document_->removeObstacle(index_); }
+void AddObstacleCommand::redo() { document_->insertObstacle(index_, obstacle_); }
+
+DeleteObstacleCommand::DeleteObstacleCommand(SceneDocument* document, int index)
+    : QUndoCommand(tr("Delete obstacle")), document_(document), index_(index) {
+  const Scene& scene = document->scene();
+  obstacle_ = scene.obstacles.at(static_cast<std::size_t>(index));
+  if (index < static_cast<int>(scene.obstacleExtra.size()))
+    extra_ = scene.obstacleExtra[static_cast<std::size_t>(index)];
+}
+
+void DeleteObstacleCommand::undo() {
+  // The unknown keys of the obstacle come back with it.
+  if (extra_.has_value()) {
+    Scene scene = document_->scene();
+    scene.obstacles.insert(scene.obstacles.begin() + index_, obstacle_);
+    if (index_ <= static_cast<int>(scene.obstacleExtra.size()))
+      scene.obstacleExtra.insert(scene.obstacleExtra.begin() + index_, *extra_);
+    document_->replaceScene(scene, SceneChange::Obstacles);
+    return;
+  }
+  document_->insertObstacle(index_, obstacle_);
+}
+
+void DeleteObstacleCommand::redo() { document_->removeObstacle(index_); }
+
+WaypointMoveCommand::WaypointMoveCommand(SceneDocument* document, int k, const Posture& before,
+                                         const Posture& after, int dragId)
+    : QUndoCommand(tr("Move waypoint %1").arg(k + 1)),
+      document_(document),
+      k_(k),
+      before_(before),
+      after_(after),
+      dragId_(dragId) {}
+
+void WaypointMoveCommand::undo() { document_->setWaypoint(k_, before_); }
+void WaypointMoveCommand::redo() { document_->setWaypoint(k_, after_); }
+
+bool WaypointMoveCommand::mergeWith(const QUndoCommand* other) {
+  const auto* next = dynamic_cast<const WaypointMoveCommand*>(other);
+  if (next == nullptr || dragId_ == 0 || next->dragId_ != dragId_ || next->k_ != k_) return false;
+  after_ = next->after_;
+  return true;
+}
+
+InsertWaypointCommand::InsertWaypointCommand(SceneDocument* document, int k,
+                                             const Posture& waypoint)
+    : QUndoCommand(tr("Insert waypoint")), document_(document), k_(k), waypoint_(waypoint) {}
+
+void InsertWaypointCommand::undo() { document_->removeWaypoint(k_); }
+void InsertWaypointCommand::redo() { document_->insertWaypoint(k_, waypoint_); }
+
+DeleteWaypointCommand::DeleteWaypointCommand(SceneDocument* document, int k)
+    : QUndoCommand(tr("Delete waypoint %1").arg(k + 1)),
+      document_(document),
+      k_(k),
+      waypoint_(document->scene().path.waypoints.at(static_cast<std::size_t>(k))) {}
+
+void DeleteWaypointCommand::undo() { document_->insertWaypoint(k_, waypoint_); }
+void DeleteWaypointCommand::redo() { document_->removeWaypoint(k_); }
+
+ReorderWaypointCommand::ReorderWaypointCommand(SceneDocument* document, int from, int to)
+    : QUndoCommand(tr("Reorder waypoints")), document_(document), from_(from), to_(to) {}
+
+void ReorderWaypointCommand::undo() { document_->moveWaypoint(to_, from_); }
+void ReorderWaypointCommand::redo() { document_->moveWaypoint(from_, to_); }
+
+QString sceneEditText(const SceneEdit& edit) {
+  const auto name = [](std::string_view text) {
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+  };
+  const auto number = [](double value) { return QString::number(value, 'g', 6); };
+  return std::visit(
+      [&](const auto& e) -> QString {
+        using Edit = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<Edit, edit::SetControllerType>)
+          return tr("Set controller to %1").arg(name(toString(e.type)));
+        else if constexpr (std::is_same_v<Edit, edit::SetGain>)
+          return (e.gain == Gain::Kp ? tr("Set Kp to %1") : tr("Set Kv to %1")).arg(number(e.value));
+        else if constexpr (std::is_same_v<Edit, edit::SetTimingProfile>)
+          return tr("Set timing profile to %1").arg(name(toString(e.profile)));
+        else if constexpr (std::is_same_v<Edit, edit::SetDuration>)
+          return tr("Set duration to %1 s").arg(number(e.seconds));
+        else if constexpr (std::is_same_v<Edit, edit::SetInterpolation>)
+          return tr("Set path interpolation to %1").arg(name(toString(e.interpolation)));
+        else if constexpr (std::is_same_v<Edit, edit::SetTimeStep>)
+          return tr("Set time step to %1 s").arg(number(e.seconds));
+        else if constexpr (std::is_same_v<Edit, edit::SetIntegrator>)
+          return tr("Set integrator to %1").arg(name(toString(e.integrator)));
+        else if constexpr (std::is_same_v<Edit, edit::SetPlant>)
+          return tr("Set plant to %1").arg(name(toString(e.plant)));
+        else if constexpr (std::is_same_v<Edit, edit::SetLinkCount>)
+          return tr("Set number of links to %1").arg(e.links);
+        else if constexpr (std::is_same_v<Edit, edit::SetLinkLength>)
+          return tr("Set link length to %1 m").arg(number(e.metres));
+        else if constexpr (std::is_same_v<Edit, edit::SetLinkMass>)
+          return tr("Set link mass to %1 kg").arg(number(e.kilograms));
+        else
+          return tr("Set gravity to %1 m/s²").arg(number(e.acceleration));
+      },
+      edit);
+}
+
+Result<QUndoCommand*> SceneEditCommand::create(SceneDocument* document, const SceneEdit& edit, int mergeKey) {
+  Result<Scene> edited = applySceneEdit(document->scene(), edit);
+  if (!edited) return fail(edited.error());
+  QUndoCommand* command = new SceneEditCommand(document, edit, document->scene(), std::move(edited).value(), mergeKey);
+  return command;
+}
+
+SceneEditCommand::SceneEditCommand(SceneDocument* document, SceneEdit edit, Scene before, Scene after,
+                                   int mergeKey)
+    : QUndoCommand(sceneEditText(edit)),
+      document_(document),
+      edit_(std::move(edit)),
+      before_(std::move(before)),
+      after_(std::move(after)),
+      mergeKey_(mergeKey) {}
+
+void SceneEditCommand::undo() { document_->replaceScene(before_, changeOf(edit_)); }
+void SceneEditCommand::redo() { document_->replaceScene(after_, changeOf(edit_)); }
+
+bool SceneEditCommand::mergeWith(const QUndoCommand* other) {
+  const auto* next = dynamic_cast<const SceneEditCommand*>(other);
+  if (next == nullptr || mergeKey_ == 0 || next->mergeKey_ != mergeKey_ || !sameSetting(edit_, next->edit_))
+    return false;
+  edit_ = next->edit_;
+  after_ = next->after_;
+  setText(next->text());
+  // Turned back to where it started: the step does nothing and leaves the stack.
+  if (after_ == before_) setObsolete(true);
+  return true;
+}
+
+}  // namespace posturelab::gui

@@ -1,0 +1,175 @@
+#include "app/gui/export/animation_exporter.hpp"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryFile>
+#include <QThread>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "app/gui/presenters/playback_frame.hpp"
+
+namespace posturelab::gui {
+
+namespace {
+
+/// Tolerance on T·fps before flooring, so 8 s × 30 fps is 240 and not 239.99… [frames].
+constexpr double kFrameCountSlack = 1e-9;
+/// How often the worker looks at the cancel flag while convert runs [ms].
+constexpr int kProcessPollMilliseconds = 100;
+/// Longest convert may take before the export gives up [ms] (a hang, not a time limit).
+constexpr int kConvertTimeoutMilliseconds = 10 * 60 * 1000;
+
+QString tr(const char* text) { return QCoreApplication::translate("posturelab::gui::AnimationExporter", text); }
+
+/// Makes <folder>/animation.gif from the frames with convert; the error names the reason.
+QString makeGif(const QString& convert, const QString& folder, const QStringList& frames, double fps,
+                const std::atomic<bool>& cancel, QString& gifPath) {
+  const QString target = QDir(folder).filePath(QStringLiteral("animation.gif"));
+  QTemporaryFile temporary(QDir(folder).filePath(QStringLiteral(".animation-XXXXXX.gif")));
+  if (!temporary.open()) return tr("cannot write %1: %2").arg(temporary.fileTemplate(), temporary.errorString());
+  temporary.close();
+  // GIF delays are in centiseconds: 100/fps, rounded.
+  const int delay = std::max(1, static_cast<int>(std::lround(100.0 / fps)));
+  QStringList arguments{QStringLiteral("-delay"), QString::number(delay), QStringLiteral("-loop"),
+                        QStringLiteral("0")};
+  arguments += frames;
+  arguments << temporary.fileName();
+  QProcess process;
+  process.setProcessChannelMode(QProcess::MergedChannels);
+  process.start(convert, arguments);
+  if (!process.waitForStarted()) return tr("%1 did not start: %2").arg(convert, process.errorString());
+  QElapsedTimer timer;
+  timer.start();
+  while (!process.waitForFinished(kProcessPollMilliseconds)) {
+    if (cancel || timer.elapsed() > kConvertTimeoutMilliseconds) {
+      process.kill();
+      process.waitForFinished();
+      return cancel ? QString() : tr("%1 took longer than %2 min").arg(convert).arg(kConvertTimeoutMilliseconds / 60000);
+    }
+  }
+  if (process.exitStatus() != QProcess::NormalExit || process.exitCode() != 0)
+    return tr("%1 failed (exit %2): %3")
+        .arg(convert)
+        .arg(process.exitCode())
+        .arg(QString::fromLocal8Bit(process.readAll()).trimmed());
+  std::error_code error;
+  std::filesystem::rename(temporary.fileName().toStdString(), target.toStdString(), error);
+  if (error) return tr("cannot write %1: %2").arg(target, QString::fromStdString(error.message()));
+  temporary.setAutoRemove(false);
+  gifPath = target;
+  return {};
+}
+
+}  // namespace
+
+int animationFrameCount(double duration, double fps) {
+  if (!(duration > 0.0) || !(fps > 0.0)) return 1;
+  return static_cast<int>(std::floor(duration * fps + kFrameCountSlack)) + 1;
+}
+
+QString animationFrameName(int k, int frames) {
+  const int digits = std::max(4, static_cast<int>(QString::number(frames).size()));
+  return QStringLiteral("frame-%1.png").arg(k + 1, digits, 10, QLatin1Char('0'));
+}
+
+QStringList existingFrames(const QString& folder) {
+  return QDir(folder).entryList({QStringLiteral("frame-*.png")}, QDir::Files, QDir::Name);
+}
+
+QString convertExecutable() { return QStandardPaths::findExecutable(QStringLiteral("convert")); }
+
+AnimationExporter::AnimationExporter(QObject* parent) : QObject(parent) {}
+
+AnimationExporter::~AnimationExporter() {
+  if (thread_ != nullptr) {
+    cancel_ = true;
+    thread_->wait();
+  }
+}
+
+bool AnimationExporter::start(const QString& folder, const AnimationSource& source,
+                              const AnimationOptions& options) {
+  lastError_.clear();
+  auto refuse = [this](const QString& message) {
+    lastError_ = message;
+    return false;
+  };
+  if (thread_ != nullptr) return refuse(tr("an animation export is already running"));
+  if (!source.result || source.run < 0 || source.run >= static_cast<int>(source.result->runs.size()) ||
+      source.result->runs[static_cast<std::size_t>(source.run)].trace.rows() == 0)
+    return refuse(tr("there is no simulated run to animate"));
+  if (options.size.width() < 1 || options.size.height() < 1 || options.size.width() > kMaxExportSide ||
+      options.size.height() > kMaxExportSide)
+    return refuse(tr("frame size %1 × %2 px: each side must be 1 … %3")
+                      .arg(options.size.width())
+                      .arg(options.size.height())
+                      .arg(kMaxExportSide));
+  if (!(options.fps >= kMinFps && options.fps <= kMaxFps))
+    return refuse(tr("frame rate %1 fps: must be %2 … %3").arg(options.fps).arg(kMinFps).arg(kMaxFps));
+  const QString convert = options.gif ? convertExecutable() : QString();
+  if (options.gif && convert.isEmpty()) return refuse(tr("a GIF needs ImageMagick's convert on PATH"));
+  if (folder.isEmpty() || !QDir().mkpath(folder)) return refuse(tr("cannot create folder %1").arg(folder));
+  const QStringList old = existingFrames(folder);
+  if (!old.isEmpty() && !options.overwrite)
+    return refuse(tr("%1 already holds %2 frame-*.png files").arg(folder).arg(old.size()));
+  for (const QString& name : old)
+    if (!QFile::remove(QDir(folder).filePath(name)))
+      return refuse(tr("cannot remove the old frame %1").arg(QDir(folder).filePath(name)));
+
+  const SimulationRun& run = source.result->runs[static_cast<std::size_t>(source.run)];
+  const double duration = (run.trace.rows() - 1) * run.dt;
+  const int frames = animationFrameCount(duration, options.fps);
+  const widgets::WorkspaceTransform view = exportTransform(source.snapshot, options.size, options.view);
+
+  cancel_ = false;
+  outcome_ = AnimationOutcome{};
+  outcome_.frames = frames;
+  outcome_.folder = folder;
+  thread_ = QThread::create([this, folder, source, options, frames, view, convert] {
+    QElapsedTimer timer;
+    timer.start();
+    const SimulationRun& shown = source.result->runs[static_cast<std::size_t>(source.run)];
+    PlaybackFrameBuilder builder(source.result->scene, shown, source.result->world);
+    WorkspaceSnapshot snapshot = source.snapshot;
+    QStringList written;
+    for (int k = 0; k < frames && !cancel_; ++k) {
+      snapshot.frame = builder.frameAt(k / options.fps, source.snapshot.frame);
+      const QString path = QDir(folder).filePath(animationFrameName(k, frames));
+      if (auto saved = savePngAtomically(renderWorkspaceImage(snapshot, view), path); !saved) {
+        outcome_.error = QString::fromStdString(saved.error());
+        break;
+      }
+      written << path;
+      outcome_.framesWritten = static_cast<int>(written.size());
+      QMetaObject::invokeMethod(this, [this, done = outcome_.framesWritten, frames] { emit progress(done, frames); },
+                                Qt::QueuedConnection);
+    }
+    outcome_.cancelled = cancel_;
+    if (outcome_.error.isEmpty() && !cancel_ && options.gif) {
+      QMetaObject::invokeMethod(this, [this] { emit makingGif(); }, Qt::QueuedConnection);
+      outcome_.error = makeGif(convert, folder, written, options.fps, cancel_, outcome_.gifPath);
+      outcome_.cancelled = cancel_;
+    }
+    outcome_.ok = outcome_.error.isEmpty() && !outcome_.cancelled && outcome_.framesWritten == frames;
+    outcome_.seconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+  });
+  connect(thread_, &QThread::finished, this, &AnimationExporter::onThreadFinished);
+  thread_->start();
+  return true;
+}
+
+void AnimationExporter::onThreadFinished() {
+  thread_->wait();
+  thread_->deleteLater();
+  thread_ = nullptr;
+  emit finished(outcome_);
+}
+
+}  // namespace posturelab::gui

@@ -1,0 +1,103 @@
+#pragma once
+/// @file
+/// A run as a numbered PNG frame sequence (frame-0001.png, …) and optionally a GIF made by
+/// ImageMagick's `convert`, rendered on a worker thread with the workspace painter.
+///
+/// Frames: frame k (k = 0 … N−1, file number k+1) shows the run at t = k/fps through
+/// PlaybackFrameBuilder (trace row round(t/dt)); N = ⌊T·fps⌋ + 1 with T = (rows − 1)·dt the
+/// run's simulated duration, so both t = 0 and, when T·fps is whole, t = T are included
+/// (the paper run: 8 s × 30 fps → 241 frames). Each frame is written with QSaveFile, so a
+/// cancelled or failed export leaves only whole frames. The GIF's frame delay is 100/fps
+/// rounded to whole centiseconds (GIF's unit), looping forever.
+
+#include <atomic>
+#include <memory>
+
+#include <QObject>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+#include "app/gui/runners/simulation_runner.hpp"
+#include "app/gui/export/workspace_image_export.hpp"
+
+class QThread;
+
+namespace posturelab::gui {
+
+struct AnimationOptions {
+  QSize size{640, 480};      ///< frame size [px]
+  double fps = 30.0;         ///< frames per second of run time, kMinFps … kMaxFps
+  ExportView view = ExportView::Current;
+  bool gif = false;          ///< also make <folder>/animation.gif (needs convert)
+  bool overwrite = false;    ///< allowed to replace existing frame-*.png in the folder
+};
+
+inline constexpr double kMinFps = 1.0;
+inline constexpr double kMaxFps = 120.0;
+
+/// What the run and its look are.
+struct AnimationSource {
+  std::shared_ptr<const SimulationResult> result;
+  int run = 0;                 ///< index into result->runs
+  WorkspaceSnapshot snapshot;  ///< obstacles, link width, view, font (arm parts are replaced)
+};
+
+/// How an export ended.
+struct AnimationOutcome {
+  bool ok = false;          ///< every frame (and the GIF, if asked for) written
+  bool cancelled = false;
+  int framesWritten = 0;
+  int frames = 0;           ///< N
+  QString folder;
+  QString gifPath;          ///< empty when no GIF was made
+  QString error;            ///< names the file and the reason; empty when ok or cancelled
+  double seconds = 0.0;     ///< wall time of the whole export [s]
+};
+
+/// N = ⌊T·fps⌋ + 1 frames for a duration T [s] (1 when T ≤ 0).
+int animationFrameCount(double duration, double fps);
+/// "frame-0001.png" for k = 0 (at least four digits, more when N needs them).
+QString animationFrameName(int k, int frames);
+/// The frame-*.png files in `folder`.
+QStringList existingFrames(const QString& folder);
+/// ImageMagick's convert on PATH, empty when there is none.
+QString convertExecutable();
+
+/// Runs one export at a time on a worker thread.
+class AnimationExporter : public QObject {
+  Q_OBJECT
+ public:
+  explicit AnimationExporter(QObject* parent = nullptr);
+  /// Cancels a running export and waits for it.
+  ~AnimationExporter() override;
+
+  /// Starts exporting into `folder` (made if missing). False (and lastError()) when refused:
+  /// an export is running, the folder holds frame-*.png and !options.overwrite (with
+  /// overwrite, those frames are removed first), bad options, no run, GIF without convert.
+  bool start(const QString& folder, const AnimationSource& source, const AnimationOptions& options);
+  bool isRunning() const { return thread_ != nullptr; }
+  /// Stops after the frame being written (or kills convert).
+  void cancel() { cancel_ = true; }
+  QString lastError() const { return lastError_; }
+  /// The last finished export.
+  const AnimationOutcome& outcome() const { return outcome_; }
+
+ signals:
+  /// Frame `written` of `frames` is on disk (GUI thread, queued).
+  void progress(int written, int frames);
+  /// The frames are written and the GIF is being made.
+  void makingGif();
+  /// The export ended (GUI thread).
+  void finished(const posturelab::gui::AnimationOutcome& outcome);
+
+ private:
+  void onThreadFinished();
+
+  QThread* thread_ = nullptr;
+  std::atomic<bool> cancel_{false};
+  QString lastError_;
+  AnimationOutcome outcome_;
+};
+
+}  // namespace posturelab::gui

@@ -1,0 +1,64 @@
+#pragma once
+/// @file
+/// File ▸ Export for the workspace: "Workspace image…" (PNG / SVG), "Trace as CSV…" and
+/// "Animation…" (PNG frames, optional GIF, on a worker thread with a progress dialog and
+/// Cancel). Owns the actions and the animation exporter; the dialogs are window-modal and
+/// opened without blocking (found by objectName in tests). Failures show a message box
+/// (objectName "exportErrorBox") and a status bar message naming the file and the reason.
+
+#include <QObject>
+#include <QString>
+
+#include "app/gui/export/animation_exporter.hpp"
+
+class QAction;
+class QProgressDialog;
+
+namespace posturelab::gui {
+
+class MainWindow;
+
+class ViewExportController : public QObject {
+  Q_OBJECT
+ public:
+  /// Adds the three actions to window->exportMenu().
+  explicit ViewExportController(MainWindow* window);
+
+  QAction* workspaceImageAction() const { return image_; }
+  QAction* traceCsvAction() const { return trace_; }
+  QAction* animationAction() const { return animation_; }
+  AnimationExporter* animationExporter() { return &exporter_; }
+
+  /// Exports the workspace as shown (no chrome); reports as the menu action does.
+  bool exportImage(const QString& path, const WorkspaceImageOptions& options);
+  /// Exports run `run` of the result on display to the file `path`, or every run (run < 0)
+  /// into the folder `path`; reports as the menu action does.
+  bool exportTrace(int run, const QString& path);
+  /// Starts the animation of the run on display (runs[0]) into `folder`. When the folder holds
+  /// frame-*.png and !options.overwrite, asks first (message box "overwriteFramesBox", opened
+  /// without blocking) and starts on Yes. False when refused or asking.
+  bool exportAnimation(const QString& folder, const AnimationOptions& options);
+
+ signals:
+  /// An export ended (for the animation: when the worker finished), with the status line.
+  void exported(bool ok, const QString& message);
+
+ private:
+  void showImageDialog();
+  void showTraceDialog();
+  void showAnimationDialog();
+  void onAnimationFinished(const AnimationOutcome& outcome);
+  /// Status bar message; on failure also a non-blocking warning box.
+  void report(bool ok, const QString& message);
+  /// Where dialogs start: the scene file's folder, else the home folder.
+  QString defaultFolder() const;
+
+  MainWindow* window_;
+  QAction* image_ = nullptr;
+  QAction* trace_ = nullptr;
+  QAction* animation_ = nullptr;
+  AnimationExporter exporter_;
+  QProgressDialog* progress_ = nullptr;
+};
+
+}  // namespace posturelab::gui

@@ -1,0 +1,71 @@
+#include "app/gui/presenters/playback_frame.hpp"
+
+#include <QCoreApplication>
+
+#include "engine/kinematics/serpenoid_curve.hpp"
+#include "widgets/trace_series.hpp"
+
+namespace posturelab::gui {
+
+PlaybackFrameBuilder::PlaybackFrameBuilder(const Scene& scene, const SimulationRun& run,
+                                           std::shared_ptr<const World> world)
+    : scene_(scene), run_(run), lengths_(scene.linkLengths()), world_(std::move(world)) {
+  desiredTrail_ = widgets::tipTrail(run.trace, true);
+  actualTrail_ = widgets::tipTrail(run.trace, false);
+  if (!world_ && !scene.obstacles.empty()) {
+    if (Result<World> built = World::fromScene(scene))
+      world_ = std::make_shared<const World>(std::move(built).value());
+  }
+  if (world_) {
+    workspace_ = std::make_unique<WorldWorkspace>(*world_);
+    report_.emplace(world_->makeReport());
+  }
+}
+
+int PlaybackFrameBuilder::rowAt(double t) const { return widgets::rowAt(run_.trace, t, run_.dt); }
+
+widgets::WorkspaceFrame PlaybackFrameBuilder::frameAt(double t, const widgets::WorkspaceFrame& base) {
+  widgets::WorkspaceFrame frame;
+  frame.obstacles = base.obstacles;
+  frame.linkWidth = base.linkWidth;
+  fillFrame(t, frame);
+  return frame;
+}
+
+int PlaybackFrameBuilder::fillFrame(double t, widgets::WorkspaceFrame& frame) {
+  const Trace& trace = run_.trace;
+  if (trace.rows() == 0) return -1;
+  const int row = rowAt(t);
+  const Eigen::Vector2d& origin = scene_.arm.base;
+  frame.actualArm = widgets::armJoints(trace, row, JointGroup::Q, lengths_, origin);
+  frame.desiredArm = widgets::armJoints(trace, row, JointGroup::QDes, lengths_, origin);
+  frame.desiredTrail = desiredTrail_;
+  frame.actualTrail = actualTrail_;
+  frame.trailShownCount = row + 1;
+
+  const double* values = trace.row(row);
+  const Posture desired(values[kColA1Des], values[kColA2Des], values[kColAlpha0Des]);
+  frame.curve.clear();
+  frame.curve.reserve(kPlaybackCurveSamples);
+  for (const Eigen::Vector2d& p : sampleSerpenoid(desired, lengths_.sum(), kPlaybackCurveSamples))
+    frame.curve.push_back(QPointF(p.x() + origin.x(), p.y() + origin.y()));
+
+  frame.contactObstacles.clear();
+  frame.contactLinks.clear();
+  if (world_ && workspace_ && report_) {
+    Eigen::VectorXd q(trace.links());
+    for (int i = 0; i < trace.links(); ++i) q[i] = values[trace.column(JointGroup::Q, i)];
+    world_->query(q, *workspace_, *report_);
+    for (const ObstacleContact& contact : report_->obstacleContacts) {
+      if (!frame.contactObstacles.contains(contact.obstacle)) frame.contactObstacles.push_back(contact.obstacle);
+      if (!frame.contactLinks.contains(contact.link)) frame.contactLinks.push_back(contact.link);
+    }
+  }
+  const std::string_view controller = toString(run_.controller);
+  frame.overlayText = QCoreApplication::translate("posturelab::gui::PlaybackFrame", "t = %1 s · %2")
+                          .arg(values[kColT], 0, 'f', 3)
+                          .arg(QString::fromUtf8(controller.data(), static_cast<qsizetype>(controller.size())));
+  return row;
+}
+
+}  // namespace posturelab::gui

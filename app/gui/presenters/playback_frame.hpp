@@ -1,0 +1,52 @@
+#pragma once
+/// @file
+/// The workspace frame (widgets/workspace_painter.hpp) of a run at playback time t, as the
+/// workspace view shows it (its only frame builder): actual arm and desired ghost of trace row round(t/dt) (rowAt), the
+/// serpenoid curve of the desired posture, the tip trails up to that row, the obstacles in
+/// contact with the actual arm, and an overlay "t = … s · controller". Plain engine and Qt GUI
+/// types only (no QWidget): one builder per worker thread.
+
+#include <memory>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "engine/model/scene.hpp"
+#include "engine/sim/simulation.hpp"
+#include "engine/world/world.hpp"
+#include "widgets/workspace_painter.hpp"
+
+namespace posturelab::gui {
+
+/// Points drawn along the serpenoid curve.
+inline constexpr int kPlaybackCurveSamples = 64;
+
+class PlaybackFrameBuilder {
+ public:
+  /// `scene` and `run` must outlive the builder (the run's trace is read, not copied).
+  /// `world`: the scene's collision world for the contacts (SimulationResult::world, shared);
+  /// null: built here from the scene when it has obstacles.
+  PlaybackFrameBuilder(const Scene& scene, const SimulationRun& run,
+                       std::shared_ptr<const World> world = nullptr);
+
+  /// The trace row shown at t [s].
+  int rowAt(double t) const;
+  /// The frame at t [s]: the arm parts of `base` are replaced, its obstacles and link width kept.
+  widgets::WorkspaceFrame frameAt(double t, const widgets::WorkspaceFrame& base);
+  /// Writes the playback parts of the frame at t [s] into `frame` (actual and desired arm,
+  /// curve, trails and their shown count, contacts, overlay text); nothing else is touched.
+  /// Returns the trace row shown, −1 (frame untouched) for an empty trace.
+  int fillFrame(double t, widgets::WorkspaceFrame& frame);
+
+ private:
+  const Scene& scene_;
+  const SimulationRun& run_;
+  Eigen::VectorXd lengths_;
+  QVector<QPointF> desiredTrail_;
+  QVector<QPointF> actualTrail_;
+  std::shared_ptr<const World> world_;
+  std::unique_ptr<WorldWorkspace> workspace_;
+  std::optional<WorldReport> report_;
+};
+
+}  // namespace posturelab::gui

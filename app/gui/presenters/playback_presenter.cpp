@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/gui/presenters/playback_presenter.hpp"
+
+#include <vector>
+
+#include <QDateTime>
+
+#include "app/gui/presenters/playback_clock.hpp"
+#include "widgets/error_plot.hpp"
+#include "widgets/posture_space_view.hpp"
+#include "widgets/run_figures.hpp"
+#include "widgets/torque_plot.hpp"
+#include "widgets/transport_bar.hpp"
+#include "widgets/workspace_view.hpp"
+
+namespace posturelab::gui {
+
+PlaybackPresenter::PlaybackPresenter(PlaybackClock* clock, const PlaybackViews& views, QObject* parent)
+    : QObject(parent), clock_(clock), views_(views) {
+  using widgets::TransportBar;
+  connect(clock_, &PlaybackClock::timeChanged, this, &PlaybackPresenter::showFrame);
+  connect(clock_, &PlaybackClock::playingChanged, views_.transport, &TransportBar::setPlaying);
+  connect(clock_, &PlaybackClock::speedChanged, views_.transport, &TransportBar::setSpeed);
+  connect(views_.transport, &TransportBar::playPauseRequested, clock_, &PlaybackClock::togglePlay);
+  connect(views_.transport, &TransportBar::stepForwardRequested, clock_, [this] { clock_->step(1); });
+  connect(views_.transport, &TransportBar::stepBackwardRequested, clock_, [this] { clock_->step(-1); });
+  connect(views_.transport, &TransportBar::resetRequested, clock_, &PlaybackClock::reset);
+  connect(views_.transport, &TransportBar::scrubbed, clock_, &PlaybackClock::setTime);
+  connect(views_.transport, &TransportBar::speedChanged, clock_, &PlaybackClock::setSpeed);
+}
+
+PlaybackPresenter::~PlaybackPresenter() = default;
+
+void PlaybackPresenter::startOver() {
+  fitPending_ = true;
+  clock_->reset();
+}
+
+void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> result) {
+  if (!result->error.empty() || result->runs.empty()) {
+    emit resultRefused(QString::fromStdString(result->error));
+    return;
+  }
+  frames_.reset();
+  result_ = std::move(result);
+  const Scene& scene = result_->scene;
+  const SimulationRun& own = result_->runs.front();
+  frames_ = std::make_unique<PlaybackFrameBuilder>(scene, own, result_->world);
+
+  widgets::showRunTorques(*views_.torquePlot, own);
+  std::vector<const SimulationRun*> runs;
+  for (const SimulationRun& run : result_->runs) runs.push_back(&run);
+  widgets::showRunErrors(*views_.errorPlot, runs);
+  views_.workspace->setLinkWidth(scene.arm.effectiveWidth());
+  emit resultShown(*result_);
+
+  clock_->setTrace(scene.timing.duration, own.dt);
+  views_.transport->setDuration(scene.timing.duration);
+  showFrame(clock_->time());
+  if (fitPending_) {
+    fitPending_ = false;
+    views_.workspace->fitToScene();
+    views_.postureSpace->resetView();
+    views_.torquePlot->resetView();
+    views_.errorPlot->resetView();
+  }
+}
+
+void PlaybackPresenter::showFrame(double t) {
+  views_.transport->setTime(t);
+  views_.torquePlot->setPlaybackTime(t);
+  views_.errorPlot->setPlaybackTime(t);
+  if (!result_ || !frames_) return;
+  const int row = frames_->fillFrame(t, frame_);
+  if (row < 0) return;
+  views_.workspace->setPlaybackFrame(frame_);
+  const Trace& trace = result_->runs.front().trace;
+
+  const double* values = trace.row(row);
+  views_.postureSpace->setPlaybackPostures(Posture(values[kColA1Des], values[kColA2Des], values[kColAlpha0Des]),
+                                           Posture(values[kColA1], values[kColA2], values[kColAlpha0]));
+  views_.postureSpace->setPlaybackMarkersVisible(true);
+
+  ++framesDrawn_;
+  const qint64 now = QDateTime::currentMSecsSinceEpoch();
+  frameTimes_.push_back(now);
+  while (!frameTimes_.empty() && frameTimes_.front() < now - 1000) frameTimes_.pop_front();
+  emit frameShown(row);
+}
+
+double PlaybackPresenter::framesPerSecond() const {
+  if (frameTimes_.size() < 2) return 0.0;
+  const double span = static_cast<double>(frameTimes_.back() - frameTimes_.front()) / 1000.0;
+  return span > 0.0 ? static_cast<double>(frameTimes_.size() - 1) / span : 0.0;
+}
+
+}  // namespace posturelab::gui

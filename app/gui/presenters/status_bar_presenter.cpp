@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/gui/presenters/status_bar_presenter.hpp"
+
+#include <algorithm>
+
+#include <QLabel>
+#include <QProgressBar>
+#include <QStatusBar>
+
+#include "app/gui/presenters/playback_clock.hpp"
+#include "app/gui/presenters/playback_presenter.hpp"
+#include "app/gui/presenters/properties_presenter.hpp"
+#include "engine/sim/stability_estimate.hpp"
+#include "widgets/trace_series.hpp"
+
+namespace posturelab::gui {
+
+QString formatPosture(const Posture& lambda) {
+  return QObject::tr("λ = (%1, %2, %3) rad")
+      .arg(lambda[kA1], 0, 'f', 3)
+      .arg(lambda[kA2], 0, 'f', 3)
+      .arg(lambda[kAlpha0], 0, 'f', 3);
+}
+
+StatusBarPresenter::StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clock,
+                                       const PlaybackPresenter* playback, QObject* parent)
+    : QObject(parent), bar_(bar), clock_(clock), playback_(playback) {
+  const auto makeLabel = [this](const QString& name, int minimumWidth) {
+    auto* label = new QLabel(bar_);
+    label->setObjectName(name);
+    label->setMinimumWidth(minimumWidth);
+    label->setContentsMargins(6, 0, 6, 0);
+    bar_->addPermanentWidget(label);
+    return label;
+  };
+  progress_ = new QProgressBar(bar_);
+  progress_->setObjectName("simulationProgress");
+  progress_->setMaximumWidth(120);
+  progress_->setMaximumHeight(14);
+  progress_->setTextVisible(false);
+  progress_->setVisible(false);
+  bar_->addPermanentWidget(progress_);
+  time_ = makeLabel("statusTime", 150);
+  speed_ = makeLabel("statusSpeed", 170);
+  fps_ = makeLabel("statusFps", 70);
+  posture_ = makeLabel("statusPosture", 230);
+  tip_ = makeLabel("statusTip", 150);
+  contact_ = makeLabel("statusContact", 150);
+  stability_ = makeLabel("statusStability", 110);
+}
+
+void StatusBarPresenter::showMessage(const QString& message) {
+  bar_->showMessage(message, kMessageMilliseconds);
+}
+
+void StatusBarPresenter::showCursor(QPointF world) {
+  bar_->showMessage(tr("x = %1 m, y = %2 m").arg(world.x(), 0, 'f', 3).arg(world.y(), 0, 'f', 3));
+}
+
+void StatusBarPresenter::showPlayback(int row) {
+  speed_->setText(tr("%1× real time").arg(clock_->speed(), 0, 'g', 3));
+  const auto result = playback_->result();
+  if (!result || result->runs.empty()) return;
+  const SimulationRun& own = result->runs.front();
+  time_->setText(tr("t = %1 / %2 s").arg(clock_->time(), 0, 'f', 3).arg(clock_->duration(), 0, 'f', 3));
+  if (own.simSeconds > 0.0)
+    speed_->setText(tr("%1× · sim %2× real time")
+                        .arg(clock_->speed(), 0, 'g', 3)
+                        .arg(result->scene.timing.duration / own.simSeconds, 0, 'f', 0));
+  fps_->setText(tr("%1 fps").arg(playback_->framesPerSecond(), 0, 'f', 0));
+  if (row < 0) row = widgets::rowAt(own.trace, clock_->time(), own.dt);
+  if (row < own.trace.rows()) {
+    const double* values = own.trace.row(row);
+    posture_->setText(formatPosture(Posture(values[kColA1], values[kColA2], values[kColAlpha0])));
+    tip_->setText(tr("tip (%1, %2) m").arg(values[kColTipX], 0, 'f', 3).arg(values[kColTipY], 0, 'f', 3));
+    const bool contact = values[own.trace.collisionColumn()] > 0.5;
+    contact_->setText(contact ? tr("⚠ contact") : tr("no contact"));
+    contact_->setStyleSheet(contact ? "color: #d62728; font-weight: bold;" : "");
+  }
+  if (own.spectralRadius) {
+    const bool unstable = *own.spectralRadius > 1.0 + kStabilityTolerance;
+    stability_->setText(tr("ρ = %1").arg(*own.spectralRadius, 0, 'f', 5));
+    stability_->setStyleSheet(unstable ? "color: #d62728; font-weight: bold;" : "");
+    stability_->setToolTip(unstable ? QString::fromStdString(own.stabilityNote)
+                                    : tr("Spectral radius of the linearized closed loop "
+                                         "at the start posture: ≤ 1 is stable"));
+  } else {
+    stability_->setText(tr("ρ = —"));
+    stability_->setToolTip(QString::fromStdString(own.stabilityNote));
+  }
+}
+
+void StatusBarPresenter::showRunMessages(const SimulationResult& result) {
+  const SimulationRun& own = result.runs.front();
+  if (own.outcome.status == RunStatus::Diverged)
+    showMessage(tr("%1 diverged: %2 %3")
+                    .arg(controllerLabel(own.controller), QString::fromStdString(own.outcome.message),
+                         QString::fromStdString(own.outcome.hint)));
+  else if (!own.stabilityNote.empty())
+    showMessage(QString::fromStdString(own.stabilityNote));
+  for (const std::string& note : result.notes) showMessage(QString::fromStdString(note));
+}
+
+void StatusBarPresenter::showNotSimulated(const QString& reason) {
+  showMessage(tr("Not simulated: %1").arg(reason));
+  contact_->setText(tr("invalid scene"));
+}
+
+void StatusBarPresenter::showSimulationProgress(int done, int total) {
+  progress_->setRange(0, std::max(total, 1));
+  progress_->setValue(done);
+  // Only long runs show the bar: a drag re-simulates in milliseconds.
+  if (done < total) progress_->setVisible(true);
+}
+
+void StatusBarPresenter::setSimulationBusy(bool busy) {
+  if (!busy) progress_->setVisible(false);
+}
+
+}  // namespace posturelab::gui

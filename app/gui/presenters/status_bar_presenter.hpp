@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// The status bar: time, real-time factor, frames per second, λ, tip, contact and stability
+/// labels of the frame on display, the simulation's progress bar (long runs only), and the
+/// one-line messages every part of the workbench reports (kept kMessageMilliseconds).
+
+#include <QObject>
+#include <QPointF>
+#include <QString>
+
+#include "engine/core/posture.hpp"
+
+class QLabel;
+class QProgressBar;
+class QStatusBar;
+
+namespace posturelab::gui {
+
+class PlaybackClock;
+class PlaybackPresenter;
+struct SimulationResult;
+
+/// Owns the status bar's permanent widgets and writes its messages.
+class StatusBarPresenter : public QObject {
+  Q_OBJECT
+ public:
+  /// How long a message stays [ms].
+  static constexpr int kMessageMilliseconds = 8000;
+
+  /// Adds the labels and the progress bar to `bar`.
+  StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clock, const PlaybackPresenter* playback,
+                     QObject* parent = nullptr);
+
+ public slots:
+  /// A one-line message for kMessageMilliseconds.
+  void showMessage(const QString& message);
+  /// The labels of the frame at trace row `row` of the run on display (−1: the clock's row).
+  void showPlayback(int row);
+  /// What a new result says beside its numbers: divergence, the stability warning, notes.
+  void showRunMessages(const posturelab::gui::SimulationResult& result);
+  /// The scene could not be simulated: the engine's reason.
+  void showNotSimulated(const QString& reason);
+  /// Progress of the simulation in flight (the bar shows only for runs not done at once).
+  void showSimulationProgress(int done, int total);
+  /// The simulation runner became idle or busy.
+  void setSimulationBusy(bool busy);
+  /// The world position [m] under the workspace cursor (until the next message).
+  void showCursor(QPointF world);
+
+ private:
+  QStatusBar* bar_;
+  const PlaybackClock* clock_;
+  const PlaybackPresenter* playback_;
+  QLabel* time_ = nullptr;
+  QLabel* speed_ = nullptr;
+  QLabel* fps_ = nullptr;
+  QLabel* posture_ = nullptr;
+  QLabel* tip_ = nullptr;
+  QLabel* contact_ = nullptr;
+  QLabel* stability_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+};
+
+/// "λ = (a1, a2, α0) rad" with three decimals.
+QString formatPosture(const Posture& lambda);
+
+}  // namespace posturelab::gui

@@ -1,0 +1,67 @@
+#include "app/gui/runners/simulation_runner.hpp"
+
+#include <chrono>
+#include <utility>
+
+#include "engine/sim/run_scene.hpp"
+
+namespace posturelab::gui {
+
+SimulationRunner::SimulationRunner(QObject* parent) : QObject(parent) {
+  connect(&job_, &DebouncedJob::progress, this, &SimulationRunner::progress);
+  connect(&job_, &DebouncedJob::busyChanged, this, &SimulationRunner::busyChanged);
+}
+
+void SimulationRunner::request(const Scene& scene) {
+  requested_ = scene;
+  haveRequest_ = true;
+  job_.request([this, scene, compare = compare_](const JobContext& context) -> std::function<void()> {
+    std::shared_ptr<SimulationResult> result = run(scene, compare, context);
+    return [this, result] {
+      last_ = result;
+      emit finished(last_);
+    };
+  });
+}
+
+void SimulationRunner::setCompare(bool on) {
+  if (compare_ == on) return;
+  compare_ = on;
+  if (haveRequest_) request(requested_);
+}
+
+std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool compare,
+                                                        const JobContext& context) {
+  auto result = std::make_shared<SimulationResult>();
+  result->generation = context.generation;
+  result->scene = scene;
+  if (context.cancel->load()) return result;
+  const auto started = std::chrono::steady_clock::now();
+
+  std::vector<ControllerType> controllers{scene.controller.type};
+  if (compare)
+    for (ControllerType other : comparedControllers(scene.controller.type)) controllers.push_back(other);
+  RunSceneOptions options;
+  options.cancel = context.cancel;
+  options.progress = context.progress;
+  Result<SceneRuns> runs = runScene(scene, controllers, options);
+  if (!runs) {
+    result->error = runs.error();
+  } else {
+    result->world = std::move(runs->world);
+    result->runs = std::move(runs->runs);
+    for (const ControllerFailure& failure : runs->failures) {
+      if (failure.controller == scene.controller.type) {
+        result->error = failure.reason;
+        result->runs.clear();
+        break;
+      }
+      result->notes.push_back(std::string(toString(failure.controller)) + ": " + failure.reason);
+    }
+  }
+  result->wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+}  // namespace posturelab::gui

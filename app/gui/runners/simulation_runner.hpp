@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// Re-simulates the scene whenever it changes, off the GUI thread, through the engine's
+/// runScene (engine/sim/run_scene.hpp, the same pipeline as posturelab-cli run). Requests go
+/// through a DebouncedJob: debounced by a few milliseconds (a drag sends one per mouse move),
+/// a new run cancels the one in flight, and only the newest run is announced with `finished`.
+/// With "compare" on, one request runs the scene's own controller first and then the others
+/// (feedforward, PD, open loop, computed torque).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <QObject>
+
+#include "app/gui/runners/debounced_job.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/simulation.hpp"
+#include "engine/world/world.hpp"
+
+namespace posturelab::gui {
+
+/// What one request produced.
+struct SimulationResult {
+  int generation = 0;  ///< the request it answers (increasing)
+  Scene scene;         ///< the scene that was run
+  /// runs[0] is the scene's own controller; with compare on, the other controllers follow.
+  std::vector<SimulationRun> runs;
+  /// The scene's collision world as the runs used it (null without obstacles); the views ask
+  /// it for the contacts at the playback time.
+  std::shared_ptr<const World> world;
+  /// Non-empty when the scene's own controller could not run at all (invalid scene, or a
+  /// collision world that cannot be built): the engine's one-line reason. Failures of
+  /// compared controllers are in `notes`.
+  std::string error;
+  /// One line per problem that did not stop the run (a compared controller that failed).
+  std::vector<std::string> notes;
+  double wallSeconds = 0.0;  ///< wall time of the whole request on the worker [s]
+};
+
+/// Debounced, cancellable, off-thread simulation of the current scene.
+class SimulationRunner : public QObject {
+  Q_OBJECT
+ public:
+  /// Delay between the last request and the start of the run [ms].
+  static constexpr int kDebounceMilliseconds = 4;
+
+  explicit SimulationRunner(QObject* parent = nullptr);
+
+  /// Whether the other controllers are run too.
+  bool compare() const { return compare_; }
+  /// True from a request until its result (or the failure) has been delivered.
+  bool isBusy() const { return job_.isBusy(); }
+  /// The last delivered result; null before the first.
+  std::shared_ptr<const SimulationResult> lastResult() const { return last_; }
+
+ public slots:
+  /// Runs `scene` soon (after the debounce), superseding anything requested before.
+  void request(const posturelab::Scene& scene);
+  /// Turns compare on or off and re-runs the last requested scene.
+  void setCompare(bool on);
+
+ signals:
+  /// A request finished (not emitted for superseded requests). On the GUI thread.
+  void finished(std::shared_ptr<const posturelab::gui::SimulationResult> result);
+  /// Progress of the run in flight: control steps done of total (all controllers together).
+  void progress(int done, int total);
+  /// isBusy() changed.
+  void busyChanged(bool busy);
+
+ private:
+  /// The whole request on the worker: runScene over the controllers to run.
+  static std::shared_ptr<SimulationResult> run(const Scene& scene, bool compare,
+                                               const JobContext& context);
+
+  Scene requested_;
+  bool haveRequest_ = false;
+  bool compare_ = false;
+  std::shared_ptr<const SimulationResult> last_;
+  DebouncedJob job_{kDebounceMilliseconds};
+};
+
+}  // namespace posturelab::gui
