@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/world/world_collision_monitor.hpp"
 
 #include "engine/model/scene.hpp"
@@ -26,6 +27,14 @@ std::optional<Collision> WorldCollisionMonitor::firstCollision(const Eigen::Ref<
   const std::optional<ObstacleContact> contact = world_.firstObstacleContact(q, workspace_);
   if (!contact) return std::nullopt;
   return Collision{contact->link + 1, names_[static_cast<std::size_t>(contact->obstacle)]};
+}
+
+}  // namespace posturelab
+
+namespace posturelab {
+
+void WorldCollisionMonitor::contacts(const Eigen::Ref<const Eigen::VectorXd>& q, std::vector<ContactPoint>& out) {
+  world_.obstacleContactPoints(q, workspace_, out);
 }
 
 }  // namespace posturelab

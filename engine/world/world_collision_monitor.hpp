@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
 /// The simulation's CollisionMonitor seam answered by the Box2D World: each trace row the
@@ -28,6 +29,8 @@ class WorldCollisionMonitor final : public CollisionMonitor {
 
   /// First contact at q [rad] (size n), link 1-based; allocates only when there is a contact.
   std::optional<Collision> firstCollision(const Eigen::Ref<const Eigen::VectorXd>& q) override;
+  /// World::obstacleContactPoints at q.
+  void contacts(const Eigen::Ref<const Eigen::VectorXd>& q, std::vector<ContactPoint>& out) override;
 
   const World& world() const { return world_; }
 

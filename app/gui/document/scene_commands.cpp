@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/document/scene_commands.hpp"
 
 #include <string_view>
