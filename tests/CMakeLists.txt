@@ -14,6 +14,7 @@ function(posturelab_test_usage target gui)
                         mujoco::mujoco posturelab_warnings)
   if(gui)
     target_link_libraries(${target} PRIVATE posturelab_gui_lib)
+    target_compile_definitions(${target} PRIVATE POSTURELAB_GUI_PATH="$<TARGET_FILE:posturelab>")
   endif()
   target_compile_definitions(${target} PRIVATE
     POSTURELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
@@ -54,6 +55,9 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
     posturelab_reuse_precompiled_headers(${name} posturelab_test_pch)
   endif()
   add_dependencies(${name} posturelab-cli)
+  if(name MATCHES "^test_gui_" AND TARGET posturelab)
+    add_dependencies(${name} posturelab)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
   list(FIND _slow_tests ${name} _slow)
@@ -63,6 +67,10 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
     set_tests_properties(${name} PROPERTIES COST ${_cost})
   endif()
 endforeach()
+
+# urdfdom (liburdfdom-dev) reads the URDF export back, in its test only.
+find_package(urdfdom REQUIRED)
+target_link_libraries(test_urdf_export PRIVATE urdfdom::urdfdom_model)
 
 if(POSTURELAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
