@@ -164,6 +164,12 @@ void WorkspaceView::setPlaybackFrame(const WorkspaceFrame& frame) {
   update();
 }
 
+void WorkspaceView::setDrawnTipPath(const QVector<QPointF>& points, bool failed) {
+  frame_.drawnTipPath = points;
+  frame_.drawnTipPathFailed = failed;
+  update();
+}
+
 void WorkspaceView::setOverlayText(const QString& text) {
   frame_.overlayText = text;
   update();

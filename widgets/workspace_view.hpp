@@ -70,6 +70,9 @@ class WorkspaceView : public QWidget {
   /// their points are drawn, contacts); obstacles, link width, the waypoint ghost and the
   /// overlay text stay as they are. One repaint.
   void setPlaybackFrame(const WorkspaceFrame& frame);
+  /// The tip polyline the user draws (app's Draw tip path tool) [m]; `failed`: its last
+  /// tracking was refused (drawn in the contact colour). Empty: not drawn.
+  void setDrawnTipPath(const QVector<QPointF>& points, bool failed);
   /// Optional status text drawn in the top-left corner (e.g. "t = 1.23 s  collision"). Empty: none.
   void setOverlayText(const QString& text);
 
