@@ -53,7 +53,18 @@ int PlaybackFrameBuilder::fillFrame(double t, widgets::WorkspaceFrame& frame) {
 
   frame.contactObstacles.clear();
   frame.contactLinks.clear();
-  if (world_ && workspace_ && report_) {
+  frame.contactPoints.clear();
+  if (run_.contacts.rows() == trace.rows()) {
+    // What the run recorded: Box2D's contacts with their forces, or the rigid arm's overlaps.
+    for (const ContactPoint& c : run_.contacts.row(row)) {
+      if (!frame.contactObstacles.contains(c.obstacle)) frame.contactObstacles.push_back(c.obstacle);
+      if (!frame.contactLinks.contains(c.link)) frame.contactLinks.push_back(c.link);
+      frame.contactPoints.push_back(
+          {QPointF(c.point.x(), c.point.y()), QPointF(c.normal.x(), c.normal.y()), c.normalForce});
+    }
+    // One arrow scale for the run: its largest force 6 cm long.
+    if (run_.summary.maxContactForce > 0.0) frame.contactArrowScale = 0.06 / run_.summary.maxContactForce;
+  } else if (world_ && workspace_ && report_) {
     Eigen::VectorXd q(trace.links());
     for (int i = 0; i < trace.links(); ++i) q[i] = values[trace.column(JointGroup::Q, i)];
     world_->query(q, *workspace_, *report_);

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/presenters/playback_presenter.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include <QDateTime>
 
 #include "app/gui/presenters/playback_clock.hpp"
+#include "app/gui/presenters/properties_presenter.hpp"
 #include "widgets/error_plot.hpp"
 #include "widgets/posture_space_view.hpp"
 #include "widgets/run_figures.hpp"
@@ -54,8 +56,17 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
   views_.workspace->setLinkWidth(scene.arm.effectiveWidth());
   emit resultShown(*result_);
 
-  clock_->setTrace(scene.timing.duration, own.dt);
-  views_.transport->setDuration(scene.timing.duration);
+  // A diverged run ends where it diverged: playback stops there, the banner says why (until
+  // the next result, i.e. until the scene changes).
+  const bool diverged = own.outcome.status == RunStatus::Diverged;
+  const double shownDuration = diverged ? std::max(own.dt, own.outcome.time) : scene.timing.duration;
+  clock_->setTrace(shownDuration, own.dt);
+  views_.transport->setDuration(shownDuration);
+  views_.workspace->setBanner(diverged ? tr("%1 diverged: %2. %3")
+                                             .arg(controllerLabel(own.controller),
+                                                  QString::fromStdString(own.outcome.message),
+                                                  QString::fromStdString(own.outcome.hint))
+                                       : QString());
   showFrame(clock_->time());
   if (fitPending_) {
     fitPending_ = false;

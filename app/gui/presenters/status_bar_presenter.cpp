@@ -74,16 +74,23 @@ void StatusBarPresenter::showPlayback(int row) {
     posture_->setText(formatPosture(Posture(values[kColA1], values[kColA2], values[kColAlpha0])));
     tip_->setText(tr("tip (%1, %2) m").arg(values[kColTipX], 0, 'f', 3).arg(values[kColTipY], 0, 'f', 3));
     const bool contact = values[own.trace.collisionColumn()] > 0.5;
-    contact_->setText(contact ? tr("⚠ contact") : tr("no contact"));
+    const double force = values[own.trace.contactForceColumn()];
+    const int links = static_cast<int>(values[own.trace.contactLinksColumn()]);
+    contact_->setText(!contact    ? tr("no contact")
+                      : force > 0 ? tr("⚠ contact: %n link(s), %1 N", nullptr, links).arg(force, 0, 'g', 3)
+                                  : tr("⚠ contact: %n link(s) overlap", nullptr, links));
     contact_->setStyleSheet(contact ? "color: #d62728; font-weight: bold;" : "");
   }
   if (own.spectralRadius) {
-    const bool unstable = *own.spectralRadius > 1.0 + kStabilityTolerance;
-    stability_->setText(tr("ρ = %1").arg(*own.spectralRadius, 0, 'f', 5));
+    const bool unstable = own.stabilityLabel == StabilityLabel::Unstable;
+    stability_->setText(tr("ρ = %1 (%2)")
+                            .arg(QString::fromStdString(formatSpectralRadius(*own.spectralRadius)),
+                                 QString::fromUtf8(toString(own.stabilityLabel).data())));
     stability_->setStyleSheet(unstable ? "color: #d62728; font-weight: bold;" : "");
     stability_->setToolTip(unstable ? QString::fromStdString(own.stabilityNote)
-                                    : tr("Spectral radius of the linearized closed loop "
-                                         "at the start posture: ≤ 1 is stable"));
+                                    : tr("Spectral radius of the sampled loop's one-step map at "
+                                         "the start: below 1 stable, 1 marginal (errors neither "
+                                         "grow nor decay), above 1 unstable"));
   } else {
     stability_->setText(tr("ρ = —"));
     stability_->setToolTip(QString::fromStdString(own.stabilityNote));
