@@ -36,6 +36,7 @@
 #include "app/gui/scene_locations.hpp"
 #include "app/gui/scene_commands.hpp"
 #include "app/gui/tool_icons.hpp"
+#include "app/gui/model_export_controller.hpp"
 #include "app/gui/view_export_controller.hpp"
 #include "widgets/atomic_save.hpp"
 #include "widgets/run_figures.hpp"
@@ -398,6 +399,7 @@ void MainWindow::createExporters() {
   plotExporter_ = new PlotExporter(this);
   exportMenu_->addAction(plotExporter_->action());
   new ViewExportController(this);
+  new ModelExportController(this);
 }
 
 void MainWindow::createToolBar() {
