@@ -11,8 +11,13 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
+#include "app/cli/run_plots.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/sim/stability_map.hpp"
+#include "widgets/plot_export.hpp"
+#include "widgets/stability_map_plot.hpp"
+
+#include <qcustomplot.h>
 
 namespace posturelab::cli {
 namespace {
@@ -27,6 +32,7 @@ struct StabilityOptions {
   bool log = false;        ///< log-spaced axes
   std::string integrator;  ///< a name, "all", or empty: the scene's
   std::string outDir;
+  std::string plots;       ///< png,pdf,svg
 };
 
 int badInput(std::ostream& err, const std::string& reason) {
@@ -76,6 +82,19 @@ int runStability(const StabilityOptions& parsed, const CommandIo& io) {
   else
     return badInput(io.err, "--integrator: unknown integrator '" + parsed.integrator + "'");
 
+  std::vector<widgets::PlotFormat> formats;
+  if (!parsed.plots.empty()) {
+    std::size_t start = 0;
+    while (start <= parsed.plots.size()) {
+      const std::size_t comma = std::min(parsed.plots.find(',', start), parsed.plots.size());
+      const std::string name = parsed.plots.substr(start, comma - start);
+      const auto format = widgets::plotFormatFromName(name);
+      if (!format) return badInput(io.err, "--plots: unknown format '" + name + "' (png, pdf, svg)");
+      formats.push_back(*format);
+      start = comma + 1;
+    }
+  }
+
   auto maps = computeStabilityMaps(*scene, *kp, *kv, integrators);
   if (!maps) return badInput(io.err, maps.error());
 
@@ -97,8 +116,46 @@ int runStability(const StabilityOptions& parsed, const CommandIo& io) {
   std::error_code error;
   std::filesystem::create_directories(parsed.outDir, error);
   if (error) return badInput(io.err, "--out: cannot create '" + parsed.outDir + "' (" + error.message() + ")");
+  StagedFiles files;
   const std::string path = (std::filesystem::path(parsed.outDir) / "stability.csv").string();
-  if (auto written = writeFileAtomically(path, csv); !written) return badInput(io.err, written.error());
+  if (auto staged = files.stage(path, csv); !staged) return badInput(io.err, staged.error());
+  if (!formats.empty()) {
+    ensureApplication();
+    // The scene's gains are marked when they are uniform (the map's gains are).
+    auto gains = scene->controllerSettings();
+    std::optional<QPointF> own;
+    if (gains && gains->kp.size() > 0 && (gains->kp.array() == gains->kp[0]).all() &&
+        (gains->kv.array() == gains->kv[0]).all())
+      own = QPointF(gains->kp[0], gains->kv[0]);
+    for (const StabilityMap& map : *maps) {
+      QCustomPlot plot;
+      widgets::StabilityMapMarks marks;
+      marks.sceneGains = own;
+      marks.suggestion = largestStableGains(map);
+      marks.logarithmic = parsed.log;
+      marks.title = QStringLiteral("%1 · %2, dt = %3 s")
+                        .arg(QString::fromUtf8(toString(map.integrator).data()),
+                             QString::fromUtf8(toString(scene->controller.type).data()))
+                        .arg(scene->simulation.dt);
+      widgets::showStabilityMap(plot, map, marks);
+      widgets::PlotExportOptions options;
+      options.width = 900;
+      options.height = 700;
+      options.title = marks.title;
+      for (widgets::PlotFormat format : formats) {
+        auto bytes = widgets::renderPlot(plot, format, options);
+        if (!bytes) return badInput(io.err, bytes.error());
+        const std::string file = (std::filesystem::path(parsed.outDir) /
+                                  ("stability-" + std::string(toString(map.integrator)) + "." +
+                                   widgets::toSuffix(format).toStdString()))
+                                     .string();
+        if (auto staged = files.stage(file, std::string(bytes->constData(), static_cast<std::size_t>(bytes->size())));
+            !staged)
+          return badInput(io.err, staged.error());
+      }
+    }
+  }
+  if (auto committed = files.commit(); !committed) return badInput(io.err, committed.error());
 
   // One line per integrator: where the scene's gains sit and the suggestion.
   for (const StabilityMap& map : *maps) {
@@ -133,6 +190,10 @@ CommandAction defineStability(CLI::App& command) {
   command.add_option("--out", options->outDir, "write DIR/stability.csv (created if missing)")
       ->option_text("DIR")
       ->required();
+  command.add_option("--plots", options->plots,
+                     "also a heat map per integrator, DIR/stability-<integrator>.FMT: the rho = 1 "
+                     "contour, the scene's gains (circle) and the largest stable gains (diamond)")
+      ->option_text("FMT[,FMT…]");
   command.footer(
       "Spectral radius of the scene's sampled loop (its controller, the rigid plant at its dt) at the "
       "start of the path for every Kp × Kv on the grid, uniform over the joints: "

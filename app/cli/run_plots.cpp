@@ -14,8 +14,8 @@
 namespace posturelab::cli {
 namespace {
 
-/// The process's QApplication: the plot widgets need one. Created once, on the offscreen
-/// platform unless QT_QPA_PLATFORM says otherwise, and kept until exit.
+}  // namespace
+
 void ensureApplication() {
   if (QCoreApplication::instance()) return;
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -30,6 +30,8 @@ void ensureApplication() {
   });
   static QApplication application(argc, argv);
 }
+
+namespace {
 
 Result<std::pair<int, int>> parseSize(const std::string& text) {
   const auto x = text.find_first_of("xX");

@@ -35,6 +35,10 @@ struct RunPlotArguments {
   bool log = false;     ///< --plot-log
 };
 
+/// The process's QApplication: the plot widgets need one. Created once, on the offscreen
+/// platform unless QT_QPA_PLATFORM says otherwise, and kept until exit.
+void ensureApplication();
+
 /// Adds --plots, --plot-size, --plot-dpi, --plot-joint and --plot-log to `command`.
 void addRunPlotOptions(CLI::App& command, RunPlotArguments& arguments);
 

@@ -84,6 +84,28 @@ class TestCliStability : public QObject {
     QVERIFY(lines[4].startsWith("euler,1,"));  // the middle of 0.1 … 10 on a log axis
   }
 
+  void plotsAHeatMapPerIntegrator() {
+    QTemporaryDir dir;
+    const Outcome result = runCli({"stability", paperScene(), "--kp", "0.5:8:9", "--kv", "0.0025:0.04:9",
+                                   "--integrator", "all", "--out", dir.path(), "--plots", "png,svg"});
+    QVERIFY2(result.code == 0, qPrintable(result.err));
+    for (const char* integrator : {"euler", "semi-implicit-euler", "rk4"}) {
+      QFile png(dir.filePath(QStringLiteral("stability-%1.png").arg(integrator)));
+      QVERIFY2(png.open(QIODevice::ReadOnly), integrator);
+      QVERIFY(png.read(8) == QByteArray("\x89PNG\r\n\x1a\n", 8));
+      QFile svg(dir.filePath(QStringLiteral("stability-%1.svg").arg(integrator)));
+      QVERIFY2(svg.open(QIODevice::ReadOnly), integrator);
+      QVERIFY(svg.readAll().contains("<svg"));
+    }
+    // A bad format is refused before anything is written.
+    QTemporaryDir other;
+    const Outcome bad = runCli({"stability", paperScene(), "--kp", "1:2:2", "--kv", "0.01:0.02:2", "--out",
+                                other.filePath("o"), "--plots", "gif"});
+    QCOMPARE(bad.code, 2);
+    QVERIFY(bad.err.contains("--plots"));
+    QVERIFY(!QFile::exists(other.filePath("o/stability.csv")));
+  }
+
   void badInputIsOneLineAndExitTwo_data() {
     QTest::addColumn<QStringList>("arguments");
     QTest::addColumn<QString>("names");
