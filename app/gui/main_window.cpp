@@ -20,6 +20,7 @@
 #include <QVBoxLayout>
 
 #include "app/gui/document/scene_file_controller.hpp"
+#include "app/gui/export/model_export_controller.hpp"
 #include "app/gui/export/plot_exporter.hpp"
 #include "app/gui/export/view_export_controller.hpp"
 #include "app/gui/presenters/playback_presenter.hpp"
@@ -55,6 +56,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   plotExporter_ = new PlotExporter(this);
   exportMenu_->addAction(plotExporter_->action());
   new ViewExportController(this);
+  new ModelExportController(this);
   createToolBar();
   connectParts();
   resize(1600, 1000);
