@@ -58,6 +58,12 @@ class WorkspaceView : public QWidget {
   /// Obstacles in contact with the arm and the links (0-based, link 1 = 0) touching them,
   /// at the playback time: both drawn in the contact colour. Empty vectors: no contact.
   void setContacts(const QVector<int>& obstacleIndices, const QVector<int>& linkIndices);
+  /// The contact points at the playback time (dots; arrows of force × `arrowScale` [m/N] where
+  /// the plant reports a force). Empty: none.
+  void setContactPoints(const QVector<WorkspaceContact>& points, double arrowScale);
+  /// A persistent banner across the top with the whole message (e.g. why the run diverged);
+  /// empty: none.
+  void setBanner(const QString& text);
   /// The selected waypoint k (0-based) and its arm posture (n+1 joint positions [m]), drawn
   /// as a ghost with a draggable tip handle. k < 0 or empty joints: no waypoint selected.
   void setWaypointGhost(int k, const QVector<QPointF>& joints);
@@ -66,6 +72,10 @@ class WorkspaceView : public QWidget {
   /// clearUnreachableTarget() or by the next setWaypointGhost.
   void setUnreachableTarget(const QPointF& target, const QString& message = QString());
   void clearUnreachableTarget();
+  /// The playback parts of `frame` (actual and desired arm, curve, tip trails and how many of
+  /// their points are drawn, contacts, contact points and their arrow scale); obstacles, link
+  /// width, the waypoint ghost, the banner and the overlay text stay as they are. One repaint.
+  void setPlaybackFrame(const WorkspaceFrame& frame);
   /// The tip polyline the user draws (app's Draw tip path tool) [m]; `failed`: its last
   /// tracking was refused (drawn in the contact colour). Empty: not drawn.
   void setDrawnTipPath(const QVector<QPointF>& points, bool failed);
