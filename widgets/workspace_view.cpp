@@ -163,6 +163,21 @@ void WorkspaceView::clearUnreachableTarget() {
   update();
 }
 
+void WorkspaceView::setPlaybackFrame(const WorkspaceFrame& frame) {
+  frame_.actualArm = frame.actualArm;
+  frame_.desiredArm = frame.desiredArm;
+  frame_.curve = frame.curve;
+  frame_.desiredTrail = frame.desiredTrail;
+  frame_.actualTrail = frame.actualTrail;
+  frame_.trailShownCount = frame.trailShownCount;
+  frame_.contactObstacles = frame.contactObstacles;
+  frame_.contactLinks = frame.contactLinks;
+  frame_.contactPoints = frame.contactPoints;
+  if (frame.contactArrowScale > 0.0 && std::isfinite(frame.contactArrowScale))
+    frame_.contactArrowScale = frame.contactArrowScale;
+  update();
+}
+
 void WorkspaceView::setDrawnTipPath(const QVector<QPointF>& points, bool failed) {
   frame_.drawnTipPath = points;
   frame_.drawnTipPathFailed = failed;
