@@ -189,7 +189,7 @@ void TestGuiSaveFailure::fullDiskKeepsOldFile() {
   }
   // Qt 6.4's QSaveFile::commit() ignores a failed flush of its write buffer and would rename
   // the truncated temporary over the old file (a 1500-byte write under a 16-byte limit); the
-  // save goes through widgets::commitSaveFile, which flushes first and keeps the old file.
+  // save goes through the engine's atomic writer (widgets/atomic_save), which keeps the old file.
   QVERIFY(!saved);
   QCOMPARE(readBytes(path), before);
   QCOMPARE(entriesOf(folder), QStringList{"scene.plab.json"});

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The paper run's numbers, bit for bit: scenes/paper.json under feedforward on the rigid plant,
-// its trace as CSV (17 significant digits, what `posturelab-cli run` writes), hashed with
+// its trace as CSV (what `posturelab-cli run` writes: the shortest digits that read back exactly), hashed with
 // 64-bit FNV-1a and compared with a checked-in constant. The engine is built with
 // -ffp-contract=off (engine/CMakeLists.txt), so no compiler or optimisation level may fuse
 // a·b + c differently: the release and the sanitizer builds give the same bytes.
 //
-// Updating the constant: only when a change is meant to change the paper run's numbers. Run
+// Updating the constant: only when a change is meant to change the paper run's numbers (or the
+// trace CSV format, which the hash covers too). Run
 // build/tests/engine/sim/test_golden_trace; it prints the hash it got ("trace hash 0x…"). Put that
 // into kPaperFeedforwardTraceHash and say in the commit message why the numbers moved (and
 // that the paper's figures, README "The paper's experiment", still hold).
@@ -33,7 +34,7 @@ std::uint64_t fnv1a64(const std::string& bytes) {
 }
 
 /// fnv1a64(traceToCsv(trace of scenes/paper.json under feedforward)).
-constexpr std::uint64_t kPaperFeedforwardTraceHash = 0x99b9348273a11945ULL;
+constexpr std::uint64_t kPaperFeedforwardTraceHash = 0xca4ead297e159093ULL;
 
 }  // namespace
 

@@ -84,7 +84,7 @@ class TestSimulationContacts : public QObject {
     const std::string obstacle = scene == 0 ? "wall" : "bar";
     const SimulationRun run = runOn(s, static_cast<PlantType>(plant));
     qInfo("%s: status %s, max tip error %.3g m, max contact force %.3g N, %.3g s in contact; %s",
-          run.plant.c_str(), std::string(toString(run.outcome.status)).c_str(), run.summary.maxTipError,
+          std::string(toString(run.plant)).c_str(), std::string(toString(run.outcome.status)).c_str(), run.summary.maxTipError,
           run.summary.maxContactForce, run.summary.contactTime, run.outcome.message.c_str());
     QCOMPARE(statusName(run.outcome.status), statusName(RunStatus::Collision));
     QCOMPARE(run.steps, controlSteps(s));  // a collision is a result: the run goes on
