@@ -16,7 +16,12 @@ if(POSTURELAB_BUILD_GUI)
   target_include_directories(posturelab_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_definitions(posturelab_gui_lib PUBLIC
     POSTURELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes" POSTURELAB_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PRIVATE posturelab_warnings)
+  # Animated GIFs (app/gui/gif_writer.cpp): giflib and libimagequant, both with pkg-config files.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(POSTURELAB_GIFLIB REQUIRED IMPORTED_TARGET libgif)
+  pkg_check_modules(POSTURELAB_IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
+  target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PkgConfig::POSTURELAB_GIFLIB
+                        PRIVATE PkgConfig::POSTURELAB_IMAGEQUANT posturelab_warnings)
   add_executable(posturelab gui/gui_main.cpp)
   target_link_libraries(posturelab PRIVATE posturelab_gui_lib posturelab_warnings)
 endif()

@@ -13,6 +13,8 @@ packages=(
   # GUI
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-svg-dev
   libqcustomplot-dev libgl-dev
+  # animated GIF export (in-process: giflib writes, libimagequant makes each frame's palette)
+  libgif-dev libimagequant-dev
   # tests and benchmarks
   libmujoco-dev libqhull-dev libgtest-dev libbenchmark-dev
   # headless GUI runs, screenshots

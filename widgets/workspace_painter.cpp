@@ -31,6 +31,42 @@ Eigen::Vector2d rotate(const Eigen::Vector2d& v, double angle) {
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 
+/// Pixels beyond the view's edges that still count as inside it (pen widths, labels) [px].
+constexpr double kViewMargin = 64.0;
+/// Most grid lines drawn along one axis (a view is a few thousand pixels; lines are ≥ 8 px apart).
+constexpr long long kMaxGridLines = 2000;
+
+/// Calls draw(k·spacing) for every multiple of `spacing` in [lo, hi], counting k as an integer
+/// (x += spacing stops moving once x is 2^53 spacings from 0) and at most kMaxGridLines times.
+template <class Draw>
+void forEachGridLine(double lo, double hi, double spacing, Draw draw) {
+  if (!(spacing > 0.0) || !std::isfinite(lo) || !std::isfinite(hi) || hi < lo) return;
+  const double first = std::ceil(lo / spacing);
+  const double last = std::floor(hi / spacing);
+  if (!std::isfinite(first) || !std::isfinite(last) || last - first > kMaxGridLines) return;
+  for (double k = first; k <= last; k += 1.0) draw(k * spacing);
+}
+
+/// Bounding box of an obstacle in pixels, from its geometry (no outline polygon built).
+QRectF obstacleBounds(const Obstacle& o, const WorkspaceTransform& view) {
+  if (const auto* c = std::get_if<CircleObstacle>(&o.shape)) {
+    const QPointF centre = view.toPixel(QPointF(c->center.x(), c->center.y()));
+    const double r = c->radius * view.pixelsPerMetre;
+    return QRectF(centre - QPointF(r, r), centre + QPointF(r, r));
+  }
+  QRectF bounds;
+  auto add = [&](const Eigen::Vector2d& q) {
+    const QPointF px = view.toPixel(QPointF(q.x(), q.y()));
+    bounds = bounds.isNull() ? QRectF(px, QSizeF(1e-9, 1e-9)) : bounds.united(QRectF(px, QSizeF(1e-9, 1e-9)));
+  };
+  if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) {
+    for (const auto& q : boxCornerPoints(*b)) add(q);
+  } else if (const auto* g = std::get_if<PolygonObstacle>(&o.shape)) {
+    for (const auto& q : g->points) add(q);
+  }
+  return bounds;
+}
+
 /// A "nice" grid spacing (1, 2 or 5 × 10^k) [m] at least `minimum` [m].
 double niceStep(double minimum) {
   const double decade = std::pow(10.0, std::floor(std::log10(minimum)));
@@ -295,14 +331,14 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   const double minor = step / 5.0;
   auto drawLines = [&](double spacing, const QColor& colour) {
     p.setPen(QPen(colour, 1.0));
-    for (double x = std::ceil(topLeft.x() / spacing) * spacing; x <= bottomRight.x(); x += spacing) {
+    forEachGridLine(topLeft.x(), bottomRight.x(), spacing, [&](double x) {
       const double px = std::round(toPixel({x, 0}).x()) + 0.5;
       p.drawLine(QPointF(px, 0), QPointF(px, height));
-    }
-    for (double y = std::ceil(bottomRight.y() / spacing) * spacing; y <= topLeft.y(); y += spacing) {
+    });
+    forEachGridLine(bottomRight.y(), topLeft.y(), spacing, [&](double y) {
       const double py = std::round(toPixel({0, y}).y()) + 0.5;
       p.drawLine(QPointF(0, py), QPointF(width, py));
-    }
+    });
   };
   if (minor * s >= 8.0) drawLines(minor, pal.gridMinor);
   drawLines(step, pal.grid);
@@ -323,9 +359,12 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     p.drawEllipse(toPixel(armForReach.front()), reach, reach);
   }
 
-  // ---- obstacles
+  // ---- obstacles (those outside the view are not drawn: a far one would cost the rasterizer
+  // its whole size in pixels)
+  const QRectF viewRect(-kViewMargin, -kViewMargin, width + 2 * kViewMargin, height + 2 * kViewMargin);
   for (int i = 0; i < static_cast<int>(f.obstacles.size()); ++i) {
     const Obstacle& o = f.obstacles[static_cast<std::size_t>(i)];
+    if (!obstacleBounds(o, view).intersects(viewRect)) continue;
     const bool hit = f.contactObstacles.contains(i);
     QColor fill = hit ? pal.contact : pal.obstacle;
     fill.setAlpha(hit ? 110 : 90);
@@ -405,16 +444,14 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   small.setPointSizeF(std::max(6.0, font.pointSizeF() - 1.0));
   p.setFont(small);
   p.setPen(pal.text);
-  for (double x = std::ceil(topLeft.x() / step) * step; x <= bottomRight.x(); x += step) {
+  forEachGridLine(topLeft.x(), bottomRight.x(), step, [&](double x) {
     const double px = toPixel({x, 0}).x();
-    if (px < 34) continue;
-    p.drawText(QPointF(px + 3, height - 4), tickLabel(x, step));
-  }
-  for (double y = std::ceil(bottomRight.y() / step) * step; y <= topLeft.y(); y += step) {
+    if (px >= 34) p.drawText(QPointF(px + 3, height - 4), tickLabel(x, step));
+  });
+  forEachGridLine(bottomRight.y(), topLeft.y(), step, [&](double y) {
     const double py = toPixel({0, y}).y();
-    if (py > height - 18) continue;
-    p.drawText(QPointF(3, py - 3), tickLabel(y, step));
-  }
+    if (py <= height - 18) p.drawText(QPointF(3, py - 3), tickLabel(y, step));
+  });
   p.drawText(QPointF(3, height - 4), tr("[m]"));
 
   // ---- overlay text and legend

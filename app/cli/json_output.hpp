@@ -4,9 +4,12 @@
 /// round-trip representation of every double: no precision is lost).
 
 #include <iosfwd>
+#include <variant>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+
+#include "engine/core/result.hpp"
 
 namespace posturelab::cli {
 
@@ -18,5 +21,8 @@ nlohmann::json vectorJson(const Eigen::Ref<const Eigen::VectorXd>& values);
 nlohmann::json pointsJson(const Eigen::Ref<const Eigen::Matrix2Xd>& points);
 /// Writes `document` on one line followed by a newline.
 void printJson(std::ostream& out, const nlohmann::json& document);
+/// Ok when every number in `document` is finite (nlohmann would print NaN and ±∞ as null);
+/// otherwise names the first non-finite value by its JSON pointer, e.g. "/tip/0 is inf".
+Result<std::monostate> checkFiniteJson(const nlohmann::json& document);
 
 }  // namespace posturelab::cli

@@ -4,15 +4,13 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
-#include <QProcess>
-#include <QStandardPaths>
-#include <QTemporaryFile>
 #include <QThread>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "app/gui/gif_writer.hpp"
 #include "app/gui/playback_frame.hpp"
 
 namespace posturelab::gui {
@@ -21,51 +19,10 @@ namespace {
 
 /// Tolerance on T·fps before flooring, so 8 s × 30 fps is 240 and not 239.99… [frames].
 constexpr double kFrameCountSlack = 1e-9;
-/// How often the worker looks at the cancel flag while convert runs [ms].
-constexpr int kProcessPollMilliseconds = 100;
-/// Longest convert may take before the export gives up [ms] (a hang, not a time limit).
-constexpr int kConvertTimeoutMilliseconds = 10 * 60 * 1000;
-
 QString tr(const char* text) { return QCoreApplication::translate("posturelab::gui::AnimationExporter", text); }
 
-/// Makes <folder>/animation.gif from the frames with convert; the error names the reason.
-QString makeGif(const QString& convert, const QString& folder, const QStringList& frames, double fps,
-                const std::atomic<bool>& cancel, QString& gifPath) {
-  const QString target = QDir(folder).filePath(QStringLiteral("animation.gif"));
-  QTemporaryFile temporary(QDir(folder).filePath(QStringLiteral(".animation-XXXXXX.gif")));
-  if (!temporary.open()) return tr("cannot write %1: %2").arg(temporary.fileTemplate(), temporary.errorString());
-  temporary.close();
-  // GIF delays are in centiseconds: 100/fps, rounded.
-  const int delay = std::max(1, static_cast<int>(std::lround(100.0 / fps)));
-  QStringList arguments{QStringLiteral("-delay"), QString::number(delay), QStringLiteral("-loop"),
-                        QStringLiteral("0")};
-  arguments += frames;
-  arguments << temporary.fileName();
-  QProcess process;
-  process.setProcessChannelMode(QProcess::MergedChannels);
-  process.start(convert, arguments);
-  if (!process.waitForStarted()) return tr("%1 did not start: %2").arg(convert, process.errorString());
-  QElapsedTimer timer;
-  timer.start();
-  while (!process.waitForFinished(kProcessPollMilliseconds)) {
-    if (cancel || timer.elapsed() > kConvertTimeoutMilliseconds) {
-      process.kill();
-      process.waitForFinished();
-      return cancel ? QString() : tr("%1 took longer than %2 min").arg(convert).arg(kConvertTimeoutMilliseconds / 60000);
-    }
-  }
-  if (process.exitStatus() != QProcess::NormalExit || process.exitCode() != 0)
-    return tr("%1 failed (exit %2): %3")
-        .arg(convert)
-        .arg(process.exitCode())
-        .arg(QString::fromLocal8Bit(process.readAll()).trimmed());
-  std::error_code error;
-  std::filesystem::rename(temporary.fileName().toStdString(), target.toStdString(), error);
-  if (error) return tr("cannot write %1: %2").arg(target, QString::fromStdString(error.message()));
-  temporary.setAutoRemove(false);
-  gifPath = target;
-  return {};
-}
+/// GIF delays are in centiseconds: 100/fps, rounded (at least 1).
+int gifDelay(double fps) { return std::max(1, static_cast<int>(std::lround(100.0 / fps))); }
 
 }  // namespace
 
@@ -82,8 +39,6 @@ QString animationFrameName(int k, int frames) {
 QStringList existingFrames(const QString& folder) {
   return QDir(folder).entryList({QStringLiteral("frame-*.png")}, QDir::Files, QDir::Name);
 }
-
-QString convertExecutable() { return QStandardPaths::findExecutable(QStringLiteral("convert")); }
 
 AnimationExporter::AnimationExporter(QObject* parent) : QObject(parent) {}
 
@@ -113,8 +68,6 @@ bool AnimationExporter::start(const QString& folder, const AnimationSource& sour
                       .arg(kMaxExportSide));
   if (!(options.fps >= kMinFps && options.fps <= kMaxFps))
     return refuse(tr("frame rate %1 fps: must be %2 … %3").arg(options.fps).arg(kMinFps).arg(kMaxFps));
-  const QString convert = options.gif ? convertExecutable() : QString();
-  if (options.gif && convert.isEmpty()) return refuse(tr("a GIF needs ImageMagick's convert on PATH"));
   if (folder.isEmpty() || !QDir().mkpath(folder)) return refuse(tr("cannot create folder %1").arg(folder));
   const QStringList old = existingFrames(folder);
   if (!old.isEmpty() && !options.overwrite)
@@ -132,30 +85,46 @@ bool AnimationExporter::start(const QString& folder, const AnimationSource& sour
   outcome_ = AnimationOutcome{};
   outcome_.frames = frames;
   outcome_.folder = folder;
-  thread_ = QThread::create([this, folder, source, options, frames, view, convert] {
+  thread_ = QThread::create([this, folder, source, options, frames, view] {
     QElapsedTimer timer;
     timer.start();
     const SimulationRun& shown = source.result->runs[static_cast<std::size_t>(source.run)];
     PlaybackFrameBuilder builder(source.result->scene, shown);
     WorkspaceSnapshot snapshot = source.snapshot;
-    QStringList written;
-    for (int k = 0; k < frames && !cancel_; ++k) {
+    // The GIF grows frame by frame beside the PNGs: one frame in memory at a time.
+    GifWriter gif;
+    const QString gifPath = QDir(folder).filePath(QStringLiteral("animation.gif"));
+    if (options.gif) {
+      if (auto opened = gif.open(gifPath.toStdString(), view.size.width(), view.size.height(), gifDelay(options.fps));
+          !opened)
+        outcome_.error = QString::fromStdString(opened.error());
+    }
+    for (int k = 0; k < frames && !cancel_ && outcome_.error.isEmpty(); ++k) {
       snapshot.frame = builder.frameAt(k / options.fps, source.snapshot.frame);
       const QString path = QDir(folder).filePath(animationFrameName(k, frames));
-      if (auto saved = savePngAtomically(renderWorkspaceImage(snapshot, view), path); !saved) {
+      const QImage image = renderWorkspaceImage(snapshot, view);
+      if (auto saved = savePngAtomically(image, path); !saved) {
         outcome_.error = QString::fromStdString(saved.error());
         break;
       }
-      written << path;
-      outcome_.framesWritten = static_cast<int>(written.size());
+      if (options.gif) {
+        const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
+        if (auto added = gif.addFrame(rgba.constBits(), static_cast<int>(rgba.bytesPerLine())); !added) {
+          outcome_.error = QString::fromStdString(added.error());
+          break;
+        }
+      }
+      outcome_.framesWritten = k + 1;
       QMetaObject::invokeMethod(this, [this, done = outcome_.framesWritten, frames] { emit progress(done, frames); },
                                 Qt::QueuedConnection);
     }
     outcome_.cancelled = cancel_;
     if (outcome_.error.isEmpty() && !cancel_ && options.gif) {
       QMetaObject::invokeMethod(this, [this] { emit makingGif(); }, Qt::QueuedConnection);
-      outcome_.error = makeGif(convert, folder, written, options.fps, cancel_, outcome_.gifPath);
-      outcome_.cancelled = cancel_;
+      if (auto finished = gif.finish(); !finished)
+        outcome_.error = QString::fromStdString(finished.error());
+      else
+        outcome_.gifPath = gifPath;
     }
     outcome_.ok = outcome_.error.isEmpty() && !outcome_.cancelled && outcome_.framesWritten == frames;
     outcome_.seconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;

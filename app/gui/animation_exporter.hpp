@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// A run as a numbered PNG frame sequence (frame-0001.png, …) and optionally a GIF made by
-/// ImageMagick's `convert`, rendered on a worker thread with the workspace painter.
+/// A run as a numbered PNG frame sequence (frame-0001.png, …) and optionally an animated GIF
+/// (app/gui/gif_writer.hpp: giflib + libimagequant, in-process, one frame in memory at a time),
+/// rendered on a worker thread with the workspace painter.
 ///
 /// Frames: frame k (k = 0 … N−1, file number k+1) shows the run at t = k/fps through
 /// PlaybackFrameBuilder (trace row round(t/dt)); N = ⌊T·fps⌋ + 1 with T = (rows − 1)·dt the
@@ -29,7 +30,7 @@ struct AnimationOptions {
   QSize size{640, 480};      ///< frame size [px]
   double fps = 30.0;         ///< frames per second of run time, kMinFps … kMaxFps
   ExportView view = ExportView::Current;
-  bool gif = false;          ///< also make <folder>/animation.gif (needs convert)
+  bool gif = false;          ///< also make <folder>/animation.gif
   bool overwrite = false;    ///< allowed to replace existing frame-*.png in the folder
 };
 
@@ -61,8 +62,6 @@ int animationFrameCount(double duration, double fps);
 QString animationFrameName(int k, int frames);
 /// The frame-*.png files in `folder`.
 QStringList existingFrames(const QString& folder);
-/// ImageMagick's convert on PATH, empty when there is none.
-QString convertExecutable();
 
 /// Runs one export at a time on a worker thread.
 class AnimationExporter : public QObject {
@@ -74,10 +73,10 @@ class AnimationExporter : public QObject {
 
   /// Starts exporting into `folder` (made if missing). False (and lastError()) when refused:
   /// an export is running, the folder holds frame-*.png and !options.overwrite (with
-  /// overwrite, those frames are removed first), bad options, no run, GIF without convert.
+  /// overwrite, those frames are removed first), bad options, no run.
   bool start(const QString& folder, const AnimationSource& source, const AnimationOptions& options);
   bool isRunning() const { return thread_ != nullptr; }
-  /// Stops after the frame being written (or kills convert).
+  /// Stops after the frame being written (a GIF begun is removed).
   void cancel() { cancel_ = true; }
   QString lastError() const { return lastError_; }
   /// The last finished export.
@@ -86,7 +85,7 @@ class AnimationExporter : public QObject {
  signals:
   /// Frame `written` of `frames` is on disk (GUI thread, queued).
   void progress(int written, int frames);
-  /// The frames are written and the GIF is being made.
+  /// The frames are written and the GIF is being closed.
   void makingGif();
   /// The export ended (GUI thread).
   void finished(const posturelab::gui::AnimationOutcome& outcome);

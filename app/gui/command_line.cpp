@@ -10,6 +10,7 @@
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
+#include "app/gui/simulation_runner.hpp"
 #include "engine/io/scene_json.hpp"
 
 namespace posturelab::gui {
@@ -52,7 +53,14 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
 }
 
 Result<Scene> loadStartupScene(const QString& path) {
-  if (!path.isEmpty()) return loadSceneFile(QFileInfo(path).absoluteFilePath().toStdString());
+  if (!path.isEmpty()) {
+    const std::string file = QFileInfo(path).absoluteFilePath().toStdString();
+    Result<Scene> scene = loadSceneFile(file);
+    if (scene) {
+      if (auto fits = checkWorkbenchMemory(*scene); !fits) return fail(file + ": " + fits.error());
+    }
+    return scene;
+  }
   const QString file = defaultScenePath();
   if (!file.startsWith(':')) return loadSceneFile(file.toStdString());
   QFile embedded(file);
@@ -67,16 +75,27 @@ int takeScreenshot(MainWindow& window, const QString& file) {
   if (!window.waitUntilIdle(kScreenshotWaitMilliseconds)) {
     std::cerr << "posturelab: --screenshot: the simulation did not finish within "
               << kScreenshotWaitMilliseconds / 1000 << " s\n";
-    return kExitScreenshotFailed;
+    return kExitNoAnswer;
   }
   window.showPlaybackEnd();
   QCoreApplication::processEvents();
   const QPixmap shot = window.grab();
   if (shot.isNull() || !shot.save(file, "PNG")) {
     std::cerr << "posturelab: --screenshot: cannot write " << file.toStdString() << "\n";
-    return kExitScreenshotFailed;
+    return kExitBadScene;
   }
   return 0;
+}
+
+Result<std::monostate> checkScreenshotPath(const QString& file) {
+  const QFileInfo info(file);
+  const QFileInfo folder(info.absolutePath());
+  const std::string name = file.toStdString();
+  if (!folder.isDir()) return fail("--screenshot: " + name + ": the folder " + folder.filePath().toStdString() + " does not exist");
+  if (!folder.isWritable()) return fail("--screenshot: " + name + ": the folder is not writable");
+  if (info.exists() && (!info.isFile() || !info.isWritable()))
+    return fail("--screenshot: " + name + ": exists and is not a writable file");
+  return std::monostate{};
 }
 
 }  // namespace posturelab::gui

@@ -30,15 +30,21 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments);
 /// paper.json is reported, not replaced by the embedded copy.
 Result<Scene> loadStartupScene(const QString& path);
 
-/// Exit code of a scene that cannot be loaded.
+/// Exit codes, as posturelab-cli's (0 ok, 1 no answer, 2 bad input).
+/// A scene, an option or a --screenshot path that cannot be used (the user's to fix).
 inline constexpr int kExitBadScene = 2;
-/// Exit code of a screenshot that cannot be written or a simulation that never finished.
-inline constexpr int kExitScreenshotFailed = 3;
+/// A simulation that never finished, or the machine ran out of memory.
+inline constexpr int kExitNoAnswer = 1;
+
+/// The --screenshot path can be written: its folder exists and is writable, and the file, if
+/// it exists, is a writable regular file. Fails with one line naming the path.
+Result<std::monostate> checkScreenshotPath(const QString& file);
 
 /// The --screenshot run on a shown window with its scene loaded: waits for the simulation
 /// (and the posture-space map), sets playback to the end, renders the window with
 /// QWidget::grab() and saves it as a PNG at `file`. Returns 0 on success, otherwise prints
-/// one line on stderr and returns kExitScreenshotFailed.
+/// one line on stderr and returns kExitNoAnswer (never finished) or kExitBadScene (the
+/// file cannot be written).
 int takeScreenshot(MainWindow& window, const QString& file);
 
 }  // namespace posturelab::gui

@@ -222,13 +222,8 @@ AnimationExportDialog::AnimationExportDialog(const QSize& viewSize, double durat
   fit_ = viewChoice(form, this);
   gif_ = new QCheckBox(tr("Also make animation.gif"), this);
   gif_->setObjectName("gifCheck");
-  if (convertExecutable().isEmpty()) {
-    gif_->setEnabled(false);
-    gif_->setToolTip(tr("Needs ImageMagick's convert, which is not on PATH"));
-  } else {
-    gif_->setToolTip(tr("Made by %1 from the frames (frame delay in whole 1/100 s, as GIF stores it)")
-                         .arg(convertExecutable()));
-  }
+  gif_->setToolTip(tr("Written with the frames, 256 colours per frame (frame delay in whole 1/100 s, as GIF "
+                      "stores it)"));
   form->addRow(QString(), gif_);
   path_ = pathRow(form, tr("Folder:"), defaultFolder, this, nullptr, [this](const QString& current) {
     return QFileDialog::getExistingDirectory(this, tr("Folder for the frames"), current);

@@ -7,6 +7,7 @@
 #include "app/gui/display_check.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/resources.hpp"
+#include "app/gui/runtime_directory.hpp"
 
 int main(int argc, char** argv) {
   using namespace posturelab::gui;
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
     std::cerr << message << "\n";
     return 1;
   }
+  ensureRuntimeDirectory();
   QApplication app(argc, argv);
   QApplication::setApplicationName("PostureLab");
   QApplication::setOrganizationName("PostureLab");
@@ -28,6 +30,12 @@ int main(int argc, char** argv) {
   if (!options) {
     std::cerr << "posturelab: " << options.error() << "\n";
     return kExitBadScene;
+  }
+  if (!options->screenshotPath.isEmpty()) {
+    if (auto writable = checkScreenshotPath(options->screenshotPath); !writable) {
+      std::cerr << "posturelab: " << writable.error() << "\n";
+      return kExitBadScene;
+    }
   }
   const auto scene = loadStartupScene(options->scenePath);
   if (!scene) {

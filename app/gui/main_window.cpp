@@ -588,6 +588,9 @@ void MainWindow::setScene(const Scene& scene, const QString& filePath) {
 bool MainWindow::openFile(const QString& path) {
   const QString absolute = QFileInfo(path).absoluteFilePath();
   Result<Scene> scene = loadSceneFile(absolute.toStdString());
+  if (scene) {
+    if (auto fits = checkWorkbenchMemory(*scene); !fits) scene = fail(absolute.toStdString() + ": " + fits.error());
+  }
   if (!scene) {
     showLoadError(QString::fromStdString(scene.error()));
     return false;
@@ -711,6 +714,15 @@ void MainWindow::showLoadError(const QString& message) {
   box->open();
 }
 
+void MainWindow::showSimulationMemoryError(const QString& message) {
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Not simulated"),
+                              tr("The scene needs more memory than a run may use."), QMessageBox::Ok, this);
+  box->setInformativeText(message);
+  box->setObjectName("memoryErrorBox");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!maybeSave()) {
     event->ignore();
@@ -815,6 +827,7 @@ void MainWindow::onSimulationFinished(std::shared_ptr<const SimulationResult> re
   if (!result->error.empty() || result->runs.empty()) {
     statusBar()->showMessage(tr("Not simulated: %1").arg(QString::fromStdString(result->error)),
                              kMessageMilliseconds);
+    if (result->memoryError) showSimulationMemoryError(QString::fromStdString(result->error));
     statusContact_->setText(tr("invalid scene"));
     return;
   }

@@ -132,6 +132,7 @@ class MainWindow : public QMainWindow {
   void addRecentFile(const QString& path);
   void rebuildRecentMenu();
   void updateTitle();
+  void showSimulationMemoryError(const QString& message);
   void showLoadError(const QString& message);
 
   void onSceneChanged(SceneChanges what);

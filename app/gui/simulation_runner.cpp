@@ -1,6 +1,8 @@
 #include "app/gui/simulation_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <new>
 #include <optional>
 #include <utility>
 
@@ -70,38 +72,63 @@ void SimulationRunner::start() {
     for (std::size_t k = 0; k < scene.obstacles.size(); ++k) names.push_back(scene.obstacles[k].name);
     const int stepsPerRun = controlSteps(scene);
     const int total = stepsPerRun * static_cast<int>(controllers.size());
+    // Every run's trace is kept: the budget is shared by the runs of this request.
+    const std::uint64_t perRun = estimateRunMemory(scene).total();
+    std::uint64_t budget = kWorkbenchMemoryLimit;
 
-    for (std::size_t c = 0; c < controllers.size(); ++c) {
-      if (cancel->load()) break;
-      std::optional<WorldCollisionMonitor> monitor;
-      if (world) monitor.emplace(*world, names);
-      SimulationOptions options;
-      options.cancel = cancel.get();
-      options.collisions = monitor ? &*monitor : nullptr;
-      const int offset = static_cast<int>(c) * stepsPerRun;
-      options.progress = [this, offset, total, generation](int step, int) {
-        QMetaObject::invokeMethod(
-            this,
-            [this, done = offset + step, total, generation] {
-              if (generation == generation_) emit progress(done, total);
-            },
-            Qt::QueuedConnection);
-      };
-      Result<SimulationRun> run = simulate(scene, controllers[c], options);
-      if (!run) {
-        if (c == 0) {
-          result->error = run.error();
+    try {
+      for (std::size_t c = 0; c < controllers.size(); ++c) {
+        if (cancel->load()) break;
+        if (c > 0 && perRun > budget) {
+          result->notes.push_back("compare: " + std::string(toString(controllers[c])) +
+                                  " and later controllers not run: each run needs ≈ " + formatBytes(perRun) +
+                                  ", more than is left of the " + formatBinaryBytes(kWorkbenchMemoryLimit) + " budget");
           break;
         }
-        result->notes.push_back(std::string(toString(controllers[c])) + ": " + run.error());
-        continue;
+        std::optional<WorldCollisionMonitor> monitor;
+        if (world) monitor.emplace(*world, names);
+        SimulationOptions options;
+        options.memoryLimit = budget;
+        options.cancel = cancel.get();
+        options.collisions = monitor ? &*monitor : nullptr;
+        const int offset = static_cast<int>(c) * stepsPerRun;
+        options.progress = [this, offset, total, generation](int step, int) {
+          QMetaObject::invokeMethod(
+              this,
+              [this, done = offset + step, total, generation] {
+                if (generation == generation_) emit progress(done, total);
+              },
+              Qt::QueuedConnection);
+        };
+        Result<SimulationRun> run = simulate(scene, controllers[c], options);
+        if (!run) {
+          if (c == 0) {
+            result->error = run.error();
+            result->memoryError = perRun > budget;
+            break;
+          }
+          result->notes.push_back(std::string(toString(controllers[c])) + ": " + run.error());
+          continue;
+        }
+        result->runs.push_back(std::move(run).value());
+        budget -= std::min(budget, perRun);
       }
-      result->runs.push_back(std::move(run).value());
+    } catch (const std::bad_alloc&) {
+      // The estimate is generous, but the machine may have less than the budget free.
+      result->runs.clear();
+      result->error = "out of memory while simulating (the run needs ≈ " + formatBytes(perRun) +
+                      "): use a larger dt, a shorter duration or fewer links";
+      result->memoryError = true;
     }
     result->wallSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     QMetaObject::invokeMethod(this, [this, result] { deliver(result); }, Qt::QueuedConnection);
   });
+}
+
+Result<std::monostate> checkWorkbenchMemory(const Scene& scene) {
+  return checkRunMemory(estimateRunMemory(scene), kWorkbenchMemoryLimit,
+                        "the limit (posturelab-cli run --memory-limit runs it headless)");
 }
 
 void SimulationRunner::deliver(std::shared_ptr<SimulationResult> result) {

@@ -17,6 +17,7 @@
 #include <QTimer>
 
 #include "engine/model/scene.hpp"
+#include "engine/sim/run_memory.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace posturelab::gui {
@@ -30,11 +31,20 @@ struct SimulationResult {
   /// Non-empty when the scene's own controller could not run at all (invalid scene): the
   /// engine's one-line reason. Failures of compared controllers are in `notes`.
   std::string error;
+  /// The error is about memory (over the budget, or the machine ran out): shown in a dialog.
+  bool memoryError = false;
   /// One line per problem that did not stop the run (a compared controller that failed, an
   /// obstacle the collision world refused).
   std::vector<std::string> notes;
   double wallSeconds = 0.0;  ///< wall time of the whole request on the worker [s]
 };
+
+/// The workbench's memory budget for one request (engine/sim/run_memory.hpp) [bytes].
+inline constexpr std::uint64_t kWorkbenchMemoryLimit = kDefaultMemoryLimit;
+
+/// Ok when one run of `scene` fits kWorkbenchMemoryLimit; else the estimate in one line
+/// ("needs ≈ 7.1 GB for the trace …"). Scenes are checked with it when they are opened.
+Result<std::monostate> checkWorkbenchMemory(const Scene& scene);
 
 /// Debounced, cancellable, off-thread simulation of the current scene.
 class SimulationRunner : public QObject {

@@ -183,7 +183,7 @@ bool ViewExportController::exportAnimation(const QString& folder, const Animatio
     progress_->setValue(written);
   });
   connect(&exporter_, &AnimationExporter::makingGif, progress_,
-          [this] { progress_->setLabelText(tr("Making animation.gif with convert…")); });
+          [this] { progress_->setLabelText(tr("Closing animation.gif…")); });
   progress_->show();
   return true;
 }

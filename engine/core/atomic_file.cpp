@@ -1,5 +1,7 @@
 #include "engine/core/atomic_file.hpp"
 
+#include "engine/core/temporary_files.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -13,6 +15,7 @@ StagedFiles::~StagedFiles() {
   for (const Entry& entry : entries_) {
     std::error_code ignored;
     std::filesystem::remove(entry.temporary, ignored);
+    forgetTemporaryFile(entry.temporary);
   }
 }
 
@@ -23,15 +26,32 @@ Result<std::monostate> StagedFiles::stage(const std::string& path, const std::st
   std::string name(1, '.');
   name.append(target.filename().string()).append(".tmp-").append(std::to_string(seed()));
   const std::string temporary = (target.parent_path() / name).string();
+  rememberTemporaryFile(temporary);  // before it exists: an interrupt from here on removes it
   {
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) return fail(path + ": cannot write (" + std::strerror(errno) + ")");
+    if (!file) {
+      const std::string reason = std::strerror(errno);
+      forgetTemporaryFile(temporary);
+      return fail(path + ": cannot write (" + reason + ")");
+    }
     file.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     file.flush();
     if (!file) {
+      // errno of the failed write (ENOSPC, EFBIG under ulimit -f with SIGXFSZ ignored)
+      const std::string reason = std::strerror(errno);
+      file.close();
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
-      return fail(path + ": write failed (" + std::strerror(errno) + ")");
+      forgetTemporaryFile(temporary);
+      return fail(path + ": write failed (" + reason + ")");
+    }
+    file.close();
+    if (!file) {
+      const std::string reason = std::strerror(errno);
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      forgetTemporaryFile(temporary);
+      return fail(path + ": write failed (" + reason + ")");
     }
   }
   entries_.push_back({temporary, path});
@@ -44,6 +64,7 @@ Result<std::monostate> StagedFiles::commit() {
     std::error_code error;
     std::filesystem::rename(entry.temporary, entry.target, error);
     if (error) return fail(entry.target + ": cannot move into place (" + error.message() + ")");
+    forgetTemporaryFile(entry.temporary);
     entries_.erase(entries_.begin());
   }
   return std::monostate{};

@@ -1,5 +1,7 @@
 #include "engine/io/scene_json.hpp"
 
+#include "engine/core/temporary_files.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -9,6 +11,8 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include <unordered_set>
+#include <vector>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -21,22 +25,43 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-/// Largest scene file read [bytes]; anything bigger is refused before reading.
-constexpr std::uintmax_t kMaxSceneFileBytes = 256u * 1024u * 1024u;
+/// Largest scene file read [bytes]; anything bigger is refused before reading. The largest
+/// valid scene (100 000 per-link objects or waypoints) is under 10 MB.
+constexpr std::uintmax_t kMaxSceneFileBytes = 64u * 1024u * 1024u;
 
 /// The one reason a document is refused; thrown inside the reader, caught at its entry.
 struct Refusal {
   std::string message;
 };
 
+/// JSON nesting deeper than this is refused while parsing [levels]. A scene needs 4
+/// (document → obstacles → polygon → points → point); unknown keys get room to spare.
+/// The limit keeps every later walk over the document (dump, copy) far from the stack's end.
+constexpr int kMaxJsonDepth = 256;
+/// A document with more JSON values than this is refused while parsing. The largest valid
+/// scene (100 000 per-link objects, 100 000 waypoints, obstacles) has about 10⁶; a parsed value
+/// costs ≈ 16–64 bytes, so this bounds the parse at a few hundred MB.
+constexpr std::size_t kMaxJsonValues = 8'000'000;
+
 [[noreturn]] void refuse(const std::string& pointer, const std::string& reason) {
   throw Refusal{pointer + ": " + reason};
 }
 
+/// A short preview of a value for messages, built without recursion: a scalar as written
+/// (strings cut to kPreviewCharacters at a UTF-8 character boundary), a container by its size.
+/// (dump() of a whole value recurses once per nesting level and can be megabytes long.)
 std::string describe(const Json& value) {
-  std::string text = value.dump();
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
-  return std::string(value.type_name()) + " " + text;
+  constexpr std::size_t kPreviewCharacters = 37;
+  if (value.is_array()) return "array of " + std::to_string(value.size()) + (value.size() == 1 ? " entry" : " entries");
+  if (value.is_object()) return "object of " + std::to_string(value.size()) + (value.size() == 1 ? " key" : " keys");
+  if (value.is_string()) {
+    const std::string& text = value.get_ref<const std::string&>();
+    if (text.size() <= kPreviewCharacters) return "string " + Json(text).dump();
+    std::size_t cut = kPreviewCharacters;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0u) == 0x80u) --cut;
+    return "string " + Json(text.substr(0, cut)).dump() + "...";
+  }
+  return std::string(value.type_name()) + " " + value.dump();
 }
 
 std::string child(const std::string& pointer, const std::string& key) {
@@ -78,7 +103,7 @@ double number(const Json& value, const std::string& pointer) {
 long long integer(const Json& value, const std::string& pointer) {
   if (value.is_number_unsigned()) {
     const auto x = value.get<std::uint64_t>();
-    if (x > static_cast<std::uint64_t>(1) << 62) refuse(pointer, "integer out of range (" + value.dump() + ")");
+    if (x > static_cast<std::uint64_t>(1) << 62) refuse(pointer, "integer out of range (" + describe(value) + ")");
     return static_cast<long long>(x);
   }
   if (!value.is_number_integer()) refuse(pointer, "expected an integer, got " + describe(value));
@@ -301,7 +326,8 @@ Scene readScene(const Json& document) {
     refuse("/format", "unsupported format '" + format.get<std::string>() + "' (expected \"posturelab-scene\")");
   const Json& version = required(document, "version", "", " (expected 1)");
   if (!version.is_number_integer() || integer(version, "/version") != kSceneVersion)
-    refuse("/version", "unsupported version " + version.dump() + " (this build reads version " +
+    refuse("/version", "unsupported version " + (version.is_number() ? version.dump() : describe(version)) +
+                           " (this build reads version " +
                            std::to_string(kSceneVersion) + ")");
   Scene scene;
   if (const Json* v = member(document, "name")) scene.name = string(*v, "/name");
@@ -312,7 +338,7 @@ Scene readScene(const Json& document) {
   if (const Json* v = member(document, "simulation")) readSimulation(*v, scene.simulation);
   if (const Json* v = member(document, "plant_model")) readPlantModel(*v, scene.plantModel);
   if (const Json* v = member(document, "obstacles")) {
-    const Json& obstacles = array(*v, "/obstacles", 100000);
+    const Json& obstacles = array(*v, "/obstacles", static_cast<std::size_t>(kMaxSceneObstacles));
     for (std::size_t k = 0; k < obstacles.size(); ++k) {
       ExtraKeys extra;
       scene.obstacles.push_back(readObstacle(obstacles[k], child("/obstacles", k), extra));
@@ -513,6 +539,84 @@ void print(const Json& value, std::string& out, int indent) {
 
 std::string errnoText() { return std::strerror(errno); }
 
+/// Watches nlohmann's parser event by event (its parser callback): refuses nesting deeper
+/// than kMaxJsonDepth, more than kMaxJsonValues values and a key given twice in one object,
+/// each with the JSON pointer of where it happened. The parser itself keeps no recursion.
+class ParseGuard {
+ public:
+  bool operator()(int /*depth*/, nlohmann::detail::parse_event_t event, Json& parsed) {
+    using Event = nlohmann::detail::parse_event_t;
+    switch (event) {
+      case Event::object_start:
+      case Event::array_start:
+        countValue();
+        if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
+          throw Refusal{pointer(frames_.size()) + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                        " levels (a scene needs 4)"};
+        frames_.push_back(Frame{event == Event::object_start, 0, {}, {}});
+        break;
+      case Event::object_end:
+      case Event::array_end:
+        if (!frames_.empty()) frames_.pop_back();
+        break;
+      case Event::key: {
+        Frame& object = frames_.back();
+        std::string key = parsed.get<std::string>();
+        if (!object.keys.insert(key).second)
+          throw Refusal{child(pointer(frames_.size()), key) + ": duplicate key (given twice in one object)"};
+        object.key = std::move(key);
+        break;
+      }
+      case Event::value:
+        countValue();
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Frame {
+    bool isObject = false;
+    std::size_t entries = 0;  ///< array: entries opened so far (the current one is entries − 1)
+    std::string key;          ///< object: the current member's key
+    std::unordered_set<std::string> keys;
+  };
+
+  /// A value starts: the enclosing array has one more entry.
+  void countValue() {
+    if (++values_ > kMaxJsonValues)
+      throw Refusal{pointer(frames_.size()) + ": more than " + std::to_string(kMaxJsonValues) +
+                    " JSON values, far more than any scene has"};
+    if (!frames_.empty() && !frames_.back().isObject) ++frames_.back().entries;
+  }
+
+  /// JSON pointer of the value the first `levels` open containers lead to.
+  std::string pointer(std::size_t levels) const {
+    std::string result;
+    for (std::size_t k = 0; k < levels && k < frames_.size(); ++k) {
+      const Frame& frame = frames_[k];
+      result = frame.isObject ? child(result, frame.key) : child(result, frame.entries == 0 ? 0 : frame.entries - 1);
+    }
+    return result.empty() ? "(document)" : result;
+  }
+
+  std::vector<Frame> frames_;
+  std::size_t values_ = 0;
+};
+
+/// The encoding of text that is not UTF-8 JSON, recognised by its byte-order mark or by the
+/// zero bytes of UTF-16/32 around ASCII; nullptr when it may be UTF-8.
+const char* foreignEncoding(std::string_view text) {
+  auto byte = [&](std::size_t k) { return k < text.size() ? static_cast<unsigned char>(text[k]) : 0x100u; };
+  if (byte(0) == 0x00 && byte(1) == 0x00 && byte(2) == 0xFE && byte(3) == 0xFF) return "UTF-32";
+  if (byte(0) == 0xFF && byte(1) == 0xFE && byte(2) == 0x00 && byte(3) == 0x00) return "UTF-32";
+  if ((byte(0) == 0xFE && byte(1) == 0xFF) || (byte(0) == 0xFF && byte(1) == 0xFE)) return "UTF-16";
+  if (text.size() >= 4 && byte(0) != 0 && byte(1) == 0 && byte(2) == 0 && byte(3) == 0) return "UTF-32";
+  if (text.size() >= 4 && byte(0) == 0 && byte(1) == 0 && byte(2) == 0 && byte(3) != 0) return "UTF-32";
+  if (text.size() >= 2 && ((byte(0) == 0) != (byte(1) == 0))) return "UTF-16";
+  return nullptr;
+}
+
 }  // namespace
 
 Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document) {
@@ -528,9 +632,13 @@ Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document) {
 }
 
 Result<Scene> parseScene(std::string_view text) {
+  if (const char* encoding = foreignEncoding(text))
+    return fail(std::string("the file is ") + encoding + "; save it as UTF-8");
   Json document;
   try {
-    document = Json::parse(text.begin(), text.end());
+    document = Json::parse(text.begin(), text.end(), ParseGuard{});
+  } catch (const Refusal& refusal) {
+    return fail(refusal.message);
   } catch (const nlohmann::json::parse_error& error) {
     // nlohmann: "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error …"
     std::string message = error.what();
@@ -571,10 +679,13 @@ Result<Scene> loadSceneFile(const std::string& path) {
                 std::to_string(kMaxSceneFileBytes) + ")");
   std::ifstream file(path, std::ios::binary);
   if (!file) return fail(path + ": cannot open (" + errnoText() + ")");
-  std::ostringstream text;
-  text << file.rdbuf();
+  // Read straight into one buffer of the file's size (no stream copies); a file that grows
+  // while it is read is cut at the limit and then refused as malformed.
+  std::string text(static_cast<std::size_t>(size), '\0');
+  file.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (file.bad()) return fail(path + ": read error (" + errnoText() + ")");
-  auto scene = parseScene(text.str());
+  text.resize(static_cast<std::size_t>(file.gcount()));
+  auto scene = parseScene(text);
   if (!scene) return fail(path + ": " + scene.error());
   return scene;
 }
@@ -593,10 +704,12 @@ Result<std::monostate> saveSceneFile(const Scene& scene, const std::string& path
   std::string temporary = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
   const int fd = ::mkstemp(temporary.data());
   if (fd < 0) return fail(path + ": cannot create a temporary file in " + folder.string() + " (" + errnoText() + ")");
+  rememberTemporaryFile(temporary);
   auto abandon = [&](const std::string& what) {
     const std::string reason = errnoText();
     ::close(fd);
     ::unlink(temporary.c_str());
+    forgetTemporaryFile(temporary);
     return fail(path + ": " + what + " (" + reason + "); the file was not changed");
   };
   // Keep the permissions of the file being replaced; a new file gets rw-r--r--.
@@ -614,13 +727,16 @@ Result<std::monostate> saveSceneFile(const Scene& scene, const std::string& path
   if (::close(fd) != 0) {
     const std::string reason = errnoText();
     ::unlink(temporary.c_str());
+    forgetTemporaryFile(temporary);
     return fail(path + ": cannot close (" + reason + "); the file was not changed");
   }
   if (::rename(temporary.c_str(), path.c_str()) != 0) {
     const std::string reason = errnoText();
     ::unlink(temporary.c_str());
+    forgetTemporaryFile(temporary);
     return fail(path + ": cannot replace (" + reason + "); the file was not changed");
   }
+  forgetTemporaryFile(temporary);
   // Make the rename itself durable.
   const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
   if (dir >= 0) {

@@ -1,16 +1,17 @@
 #include "engine/model/scene.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
 namespace posturelab {
 namespace {
 
+/// The shortest text that reads back as `value` ("0.1", "1e-06", "1e+300").
 std::string describe(double value) {
-  std::ostringstream text;
-  text.precision(17);
-  text << value;
-  return text.str();
+  char text[64];
+  const auto written = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, written.ptr);
 }
 
 bool finite(double value) { return std::isfinite(value); }
@@ -104,6 +105,27 @@ Result<std::monostate> checkFinite(const Eigen::Vector2d& value, const std::stri
   return std::monostate{};
 }
 
+/// value in [lo, hi] (finite); the message gives the range and the unit.
+Result<std::monostate> checkRange(double value, double lo, double hi, const std::string& pointer, const char* unit) {
+  if (!finite(value) || value < lo || value > hi)
+    return fail(pointer + ": must be between " + describe(lo) + " and " + describe(hi) +
+                (*unit ? std::string(" ") + unit : std::string()) + " (got " + describe(value) + ")");
+  return std::monostate{};
+}
+
+Result<std::monostate> checkLength(double value, const std::string& pointer) {
+  if (auto positive = checkPositive(value, pointer); !positive) return positive;
+  return checkRange(value, kMinSceneLength, kMaxSceneExtent, pointer, "m");
+}
+
+Result<std::monostate> checkPoint(const Eigen::Vector2d& value, const std::string& pointer) {
+  if (auto ok = checkFinite(value, pointer); !ok) return ok;
+  for (int j = 0; j < 2; ++j)
+    if (auto ok = checkRange(value[j], -kMaxSceneExtent, kMaxSceneExtent, pointer + "/" + std::to_string(j), "m"); !ok)
+      return ok;
+  return std::monostate{};
+}
+
 #define POSTURELAB_CHECK(expression)             \
   do {                                           \
     if (auto checked = (expression); !checked)   \
@@ -117,20 +139,35 @@ Result<std::monostate> validateArm(const SceneArm& arm) {
     return fail("/arm/links: the number of links must be between 1 and " + std::to_string(kMaxSceneLinks) +
                 " (got " + std::to_string(n) + ")");
   const bool uniform = writtenUniform(arm);
-  for (std::size_t i = 0; i < (uniform ? 1 : n); ++i) {
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
     const LinkDefinition& link = links[i];
+    total += link.length;
+    if (uniform && i > 0) continue;
     const std::string at = "/arm/links/" + std::to_string(i) + "/";
-    POSTURELAB_CHECK(checkPositive(link.length, uniform ? "/arm/link_length" : at + "length"));
-    POSTURELAB_CHECK(checkPositive(link.mass, uniform ? "/arm/link_mass" : at + "mass"));
-    if (link.inertia) POSTURELAB_CHECK(checkPositive(*link.inertia, uniform ? "/arm/inertia" : at + "inertia"));
-    POSTURELAB_CHECK(checkNonNegative(link.friction, uniform ? "/arm/friction" : at + "friction"));
+    POSTURELAB_CHECK(checkLength(link.length, uniform ? "/arm/link_length" : at + "length"));
+    const std::string massAt = uniform ? "/arm/link_mass" : at + "mass";
+    POSTURELAB_CHECK(checkPositive(link.mass, massAt));
+    POSTURELAB_CHECK(checkRange(link.mass, kMinLinkMass, kMaxSceneMass, massAt, "kg"));
+    if (link.inertia) {
+      const std::string inertiaAt = uniform ? "/arm/inertia" : at + "inertia";
+      POSTURELAB_CHECK(checkPositive(*link.inertia, inertiaAt));
+      POSTURELAB_CHECK(checkRange(*link.inertia, kMinLinkInertia, kMaxLinkInertia, inertiaAt, "kg*m^2"));
+    }
+    const std::string frictionAt = uniform ? "/arm/friction" : at + "friction";
+    POSTURELAB_CHECK(checkNonNegative(link.friction, frictionAt));
+    POSTURELAB_CHECK(checkRange(link.friction, 0.0, kMaxFriction, frictionAt, "N*m*s/rad"));
     if (link.comOffset && (!finite(*link.comOffset) || *link.comOffset < 0.0 || *link.comOffset > link.length))
       return fail(at + "com_offset: must lie on the link, in [0, length " + describe(link.length) + "] (got " +
                   describe(*link.comOffset) + ")");
   }
+  if (total > kMaxSceneExtent)
+    return fail(std::string(uniform ? "/arm/link_length" : "/arm/links") + ": the arm is " + describe(total) +
+                " m long, longer than " + describe(kMaxSceneExtent) + " m");
   POSTURELAB_CHECK(checkNonNegative(arm.definition.gravity, "/arm/gravity"));
-  POSTURELAB_CHECK(checkFinite(arm.base, "/arm/base"));
-  if (arm.width) POSTURELAB_CHECK(checkPositive(*arm.width, "/arm/width"));
+  POSTURELAB_CHECK(checkRange(arm.definition.gravity, 0.0, kMaxGravity, "/arm/gravity", "m/s^2"));
+  POSTURELAB_CHECK(checkPoint(arm.base, "/arm/base"));
+  if (arm.width) POSTURELAB_CHECK(checkLength(*arm.width, "/arm/width"));
   return std::monostate{};
 }
 
@@ -142,10 +179,11 @@ Result<std::monostate> validatePath(const ScenePath& path) {
     return fail("/path/waypoints: at most " + std::to_string(kMaxSceneLinks) + " waypoints (got " +
                 std::to_string(waypoints.size()) + ")");
   for (std::size_t k = 0; k < waypoints.size(); ++k) {
-    for (int j = 0; j < 3; ++j)
-      if (!finite(waypoints[k][j]))
-        return fail("/path/waypoints/" + std::to_string(k) + "/" + std::to_string(j) + ": must be finite (got " +
-                    describe(waypoints[k][j]) + ")");
+    for (int j = 0; j < 3; ++j) {
+      const std::string at = "/path/waypoints/" + std::to_string(k) + "/" + std::to_string(j);
+      if (!finite(waypoints[k][j])) return fail(at + ": must be finite (got " + describe(waypoints[k][j]) + ")");
+      POSTURELAB_CHECK(checkRange(waypoints[k][j], -kMaxPostureMagnitude, kMaxPostureMagnitude, at, "rad"));
+    }
     if (k > 0 && (waypoints[k] - waypoints[k - 1]).norm() < kMinWaypointSpacing)
       return fail("/path/waypoints/" + std::to_string(k) + ": same posture as waypoint " + std::to_string(k - 1) +
                   " (consecutive waypoints must differ by at least " + describe(kMinWaypointSpacing) + " rad)");
@@ -154,26 +192,30 @@ Result<std::monostate> validatePath(const ScenePath& path) {
 }
 
 Result<std::monostate> validateGain(const GainValue& gain, std::size_t n, const std::string& pointer) {
-  if (const auto* number = std::get_if<double>(&gain)) return checkNonNegative(*number, pointer);
+  auto check = [](double value, const std::string& at) -> Result<std::monostate> {
+    POSTURELAB_CHECK(checkNonNegative(value, at));
+    return checkRange(value, 0.0, kMaxGain, at, "");
+  };
+  if (const auto* number = std::get_if<double>(&gain)) return check(*number, pointer);
   const auto& values = std::get<std::vector<double>>(gain);
   if (values.size() != n)
     return fail(pointer + ": expected " + std::to_string(n) + " numbers (one per link), got " +
                 std::to_string(values.size()));
-  for (std::size_t i = 0; i < values.size(); ++i)
-    POSTURELAB_CHECK(checkNonNegative(values[i], pointer + "/" + std::to_string(i)));
+  for (std::size_t i = 0; i < values.size(); ++i) POSTURELAB_CHECK(check(values[i], pointer + "/" + std::to_string(i)));
   return std::monostate{};
 }
 
 Result<std::monostate> validateObstacle(const Obstacle& obstacle, const std::string& at) {
   if (const auto* circle = std::get_if<CircleObstacle>(&obstacle.shape)) {
-    POSTURELAB_CHECK(checkFinite(circle->center, at + "/center"));
-    return checkPositive(circle->radius, at + "/radius");
+    POSTURELAB_CHECK(checkPoint(circle->center, at + "/center"));
+    return checkLength(circle->radius, at + "/radius");
   }
   if (const auto* box = std::get_if<BoxObstacle>(&obstacle.shape)) {
-    POSTURELAB_CHECK(checkFinite(box->center, at + "/center"));
-    POSTURELAB_CHECK(checkPositive(box->size.x(), at + "/size/0"));
-    POSTURELAB_CHECK(checkPositive(box->size.y(), at + "/size/1"));
+    POSTURELAB_CHECK(checkPoint(box->center, at + "/center"));
+    POSTURELAB_CHECK(checkLength(box->size.x(), at + "/size/0"));
+    POSTURELAB_CHECK(checkLength(box->size.y(), at + "/size/1"));
     if (!finite(box->angle)) return fail(at + "/angle: must be finite (got " + describe(box->angle) + ")");
+    POSTURELAB_CHECK(checkRange(box->angle, -kMaxPostureMagnitude, kMaxPostureMagnitude, at + "/angle", "rad"));
     return std::monostate{};
   }
   const auto& points = std::get<PolygonObstacle>(obstacle.shape).points;
@@ -182,7 +224,7 @@ Result<std::monostate> validateObstacle(const Obstacle& obstacle, const std::str
   if (points.size() > static_cast<std::size_t>(kMaxPolygonPoints))
     return fail(at + "/points: at most " + std::to_string(kMaxPolygonPoints) + " points (got " +
                 std::to_string(points.size()) + ")");
-  for (std::size_t k = 0; k < points.size(); ++k) POSTURELAB_CHECK(checkFinite(points[k], at + "/points/" + std::to_string(k)));
+  for (std::size_t k = 0; k < points.size(); ++k) POSTURELAB_CHECK(checkPoint(points[k], at + "/points/" + std::to_string(k)));
   // Simple polygon: no two non-adjacent edges touch, no adjacent edges fold back on each other.
   const std::size_t m = points.size();
   for (std::size_t i = 0; i < m; ++i) {
@@ -335,6 +377,7 @@ Result<std::monostate> validateScene(const Scene& scene) {
   POSTURELAB_CHECK(validateArm(scene.arm));
   POSTURELAB_CHECK(validatePath(scene.path));
   POSTURELAB_CHECK(checkPositive(scene.timing.duration, "/timing/duration"));
+  POSTURELAB_CHECK(checkRange(scene.timing.duration, 0.0, kMaxSceneDuration, "/timing/duration", "s"));
   if (!finite(scene.timing.accelFraction) || scene.timing.accelFraction <= 0.0 || scene.timing.accelFraction > 0.5)
     return fail("/timing/accel_fraction: must be in (0, 0.5] (got " + describe(scene.timing.accelFraction) + ")");
   const auto n = scene.arm.definition.links.size();
@@ -351,10 +394,38 @@ Result<std::monostate> validateScene(const Scene& scene) {
     return fail("/simulation/substeps: must be between 1 and " + std::to_string(kMaxSubsteps) + " (got " +
                 std::to_string(scene.simulation.substeps) + ")");
   POSTURELAB_CHECK(checkPositive(scene.plantModel.massScale, "/plant_model/mass_scale"));
+  POSTURELAB_CHECK(checkRange(scene.plantModel.massScale, 1.0 / kMaxMassScale, kMaxMassScale,
+                              "/plant_model/mass_scale", ""));
   POSTURELAB_CHECK(checkNonNegative(scene.plantModel.tipPayload, "/plant_model/tip_payload"));
+  POSTURELAB_CHECK(checkRange(scene.plantModel.tipPayload, 0.0, kMaxSceneMass, "/plant_model/tip_payload", "kg"));
+  if (scene.obstacles.size() > static_cast<std::size_t>(kMaxSceneObstacles))
+    return fail("/obstacles: at most " + std::to_string(kMaxSceneObstacles) + " obstacles (got " +
+                std::to_string(scene.obstacles.size()) + ")");
   for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
     POSTURELAB_CHECK(validateObstacle(scene.obstacles[k], "/obstacles/" + std::to_string(k)));
+  // What a run builds from the scene must build: the bounds above make these hold; checking
+  // them here keeps validation the one place that says no ("every check lives in validation").
+  if (auto model = scene.armModel(); !model) return fail("/arm: " + model.error());
+  if (auto model = scene.plantArmModel(); !model) return fail("/plant_model: " + model.error());
   return std::monostate{};
+}
+
+Result<std::monostate> checkPostureMagnitude(const Posture& lambda, const std::string& what) {
+  static constexpr const char* kNames[] = {"a1", "a2", "alpha0"};
+  for (int j = 0; j < 3; ++j)
+    if (auto ok = checkRange(lambda[j], -kMaxPostureMagnitude, kMaxPostureMagnitude,
+                             what + " " + kNames[j], "rad");
+        !ok)
+      return ok;
+  return std::monostate{};
+}
+
+Result<std::monostate> checkSceneLength(double length, const std::string& what) {
+  return checkRange(length, kMinSceneLength, kMaxSceneExtent, what, "m");
+}
+
+Result<std::monostate> checkSceneCoordinate(double x, const std::string& what) {
+  return checkRange(x, -kMaxSceneExtent, kMaxSceneExtent, what, "m");
 }
 
 }  // namespace posturelab

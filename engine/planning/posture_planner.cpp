@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <random>
 #include <sstream>
 
@@ -82,15 +83,25 @@ class PostureStateSpace : public ob::RealVectorStateSpace {
   }
 };
 
+/// Thrown out of a validity check once the time limit has passed or the caller cancelled;
+/// caught by planPosturePath, which then fails naming the phase it was in.
+struct PlanStopped {};
+
 /// The validity test of @file, with its own scratch buffers (one checker per planning call).
+/// Every check first asks `stop` (time limit, cancel): the limit covers the whole plan, not
+/// only OMPL's search.
 class PostureValidity {
  public:
-  PostureValidity(const World& world, const PostureJacobian& map, double margin)
-      : world_(world), map_(map), margin_(margin), ws_(world) {}
+  PostureValidity(const World& world, const PostureJacobian& map, double margin, std::function<bool()> stop)
+      : world_(world), map_(map), margin_(margin), ws_(world), stop_(std::move(stop)) {}
 
-  WorldSummary summary(const Posture& lambda) const { return world_.summarize(map_, lambda, ws_); }
-  bool valid(const Posture& lambda) const {
-    const WorldSummary s = summary(lambda);
+  bool stopRequested() const { return stop_ && stop_(); }
+  WorldSummary summary(const Posture& lambda) const {
+    if (stopRequested()) throw PlanStopped{};
+    return world_.summarize(map_, lambda, ws_);
+  }
+  bool valid(const Posture& lambda) const { return validSummary(summary(lambda)); }
+  bool validSummary(const WorldSummary& s) const {
     return !s.obstacleHit && !s.selfContact && s.clearance >= margin_;
   }
   /// Every posture of the straight segment a → b at a step ≤ `step` [rad] is valid.
@@ -122,6 +133,7 @@ class PostureValidity {
   const PostureJacobian& map_;
   double margin_;
   mutable WorldWorkspace ws_;
+  std::function<bool()> stop_;
 };
 
 class ValidityChecker : public ob::StateValidityChecker {
@@ -129,6 +141,9 @@ class ValidityChecker : public ob::StateValidityChecker {
   ValidityChecker(const ob::SpaceInformationPtr& si, const PostureValidity& validity)
       : ob::StateValidityChecker(si), validity_(validity) {}
   bool isValid(const ob::State* state) const override {
+    // Past the limit every state is invalid (no exception through OMPL); its termination
+    // condition ends the search at the next iteration.
+    if (validity_.stopRequested()) return false;
     return si_->satisfiesBounds(state) && validity_.valid(postureOf(state));
   }
 
@@ -271,9 +286,9 @@ std::pair<double, double> firstInvalid(const PosturePath& path, const PostureVal
   double minClearance = std::numeric_limits<double>::infinity();
   for (int s = 0; s < samples; ++s) {
     const double z = static_cast<double>(s) / (samples - 1);
-    const Posture lambda = path.eta(z);
-    minClearance = std::min(minClearance, validity.summary(lambda).clearance);
-    if (!validity.valid(lambda)) return {z, minClearance};
+    const WorldSummary summary = validity.summary(path.eta(z));
+    minClearance = std::min(minClearance, summary.clearance);
+    if (!validity.validSummary(summary)) return {z, minClearance};
   }
   return {-1.0, minClearance};
 }
@@ -302,24 +317,51 @@ void seedPlannerProcess(std::uint64_t seed) {
   ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
 }
 
+namespace {
+
+Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Clock::time_point started,
+                              const std::function<bool()>& stop, std::string& phase);
+
+}  // namespace
+
 Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& request) {
   const auto started = Clock::now();
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
     return fail("plan: the time limit must be a positive number of seconds");
+  const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                                      std::min(request.timeLimit, 1e9)));
+  auto cancelled = [&] { return request.cancel != nullptr && request.cancel->load(); };
+  const std::function<bool()> stop = [&] { return cancelled() || Clock::now() >= deadline; };
+  std::string phase = "setting up";
+  try {
+    return planWithin(scene, request, started, stop, phase);
+  } catch (const PlanStopped&) {
+    if (cancelled()) return fail("plan: cancelled");
+    return fail("plan: stopped at the time limit of " + formatNumber(request.timeLimit) + " s while " + phase +
+                "; try a longer --time-limit" + (scene.links() > 1000 ? " or fewer links" : ""));
+  }
+}
+
+namespace {
+
+Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Clock::time_point started,
+                              const std::function<bool()>& stop, std::string& phase) {
   if (!(request.checkStep > 0.0) || !(request.clearanceMargin >= 0.0))
     return fail("plan: the check step must be > 0 and the clearance margin ≥ 0");
   if (!request.start.allFinite()) return fail("plan: the start posture is not finite");
+  if (auto bounded = checkPostureMagnitude(request.start, "plan: start posture"); !bounded) return fail(bounded.error());
 
   auto world = World::fromScene(scene);
   if (!world) return fail("plan: " + world.error());
   const PostureJacobian map(scene.linkLengths());
-  const PostureValidity validity(*world, map, request.clearanceMargin);
+  const PostureValidity validity(*world, map, request.clearanceMargin, stop);
   auto report = [&](double fraction) {
     if (request.progress) request.progress(fraction);
   };
   auto cancelled = [&] { return request.cancel != nullptr && request.cancel->load(); };
 
+  phase = "checking the start posture";
   if (!validity.valid(request.start))
     return fail("plan: the start posture " + formatPosture(request.start) + " is not free: " +
                 validity.reason(request.start, scene.obstacles));
@@ -330,8 +372,13 @@ Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& reques
   widened.bounds = bounds;
 
   std::vector<Posture> goals;
+  phase = "checking the goal";
   if (const auto* goalPosture = std::get_if<Posture>(&request.goal)) {
     if (!goalPosture->allFinite()) return fail("plan: the goal posture is not finite");
+    if (auto bounded = checkPostureMagnitude(*goalPosture, "plan: goal posture"); !bounded) return fail(bounded.error());
+    if ((*goalPosture - request.start).norm() < kMinWaypointSpacing)
+      return fail("plan: the goal posture " + formatPosture(*goalPosture) +
+                  " is the start posture (the scene's first waypoint): nothing to plan");
     if (!validity.valid(*goalPosture))
       return fail("plan: the goal posture " + formatPosture(*goalPosture) + " is not free: " +
                   validity.reason(*goalPosture, scene.obstacles));
@@ -372,8 +419,13 @@ Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& reques
     return (a - request.start).norm() < (b - request.start).norm();
   });
 
+  // A goal (of a tip goal's family) at the start: the arm is there already.
+  if ((goals.front() - request.start).norm() < kMinWaypointSpacing)
+    return fail("plan: the start posture " + formatPosture(request.start) + " already reaches the goal: nothing to plan");
+
   std::vector<Posture> searchPath;
   Posture goalPosture = goals.front();
+  phase = "searching";
   if (validity.segmentValid(request.start, goalPosture, request.checkStep)) {
     searchPath = {request.start, goalPosture};
   } else {
@@ -401,9 +453,8 @@ Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& reques
     const ob::PlannerPtr planner = makePlanner(request.algorithm, si);
     planner->setProblemDefinition(problem);
     planner->setup();
-    const auto deadline = started + std::chrono::duration<double>(request.timeLimit);
-    const ob::PlannerTerminationCondition stop([&] { return cancelled() || Clock::now() >= deadline; });
-    const ob::PlannerStatus status = planner->solve(stop);
+    const ob::PlannerTerminationCondition terminate([&] { return stop(); });
+    const ob::PlannerStatus status = planner->solve(terminate);
     if (cancelled()) return fail("plan: cancelled");
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !problem->hasExactSolution())
       return fail("plan: no collision-free path found within the time limit of " +
@@ -419,8 +470,10 @@ Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& reques
   result.goalPosture = goalPosture;
   result.searchStates = static_cast<int>(searchPath.size());
   result.validGoalPostures = static_cast<int>(goals.size());
+  phase = "shortening the path";
   result.waypoints = shortcut(searchPath, validity, request.checkStep);
   report(0.8);
+  phase = "checking the spline";
 
   // Make the spline free: split the straight segment under the first invalid spline sample.
   for (;;) {
@@ -450,5 +503,7 @@ Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& reques
   result.planSeconds = std::chrono::duration<double>(Clock::now() - started).count();
   return result;
 }
+
+}  // namespace
 
 }  // namespace posturelab

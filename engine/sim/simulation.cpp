@@ -58,6 +58,7 @@ DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
 Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType,
                                const SimulationOptions& options) {
   if (auto valid = validateScene(scene); !valid) return fail(valid.error());
+  if (auto fits = checkRunMemory(estimateRunMemory(scene), options.memoryLimit); !fits) return fail(fits.error());
   auto model = scene.armModel();
   if (!model) return fail(model.error());
   auto plantModel = scene.plantArmModel();

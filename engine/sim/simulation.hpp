@@ -22,6 +22,7 @@
 #include "engine/control/desired_trajectory.hpp"
 #include "engine/control/feedforward_torque.hpp"
 #include "engine/sim/plant.hpp"
+#include "engine/sim/run_memory.hpp"
 #include "engine/core/result.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/simulation_settings.hpp"
@@ -61,6 +62,9 @@ struct SimulationOptions {
   /// at the paper's 5 ms every controller ends ≈ 1 rad off; at 1 ms feedforward stays within
   /// ≈ 2e-5 rad). The trace keeps one row per control step dt either way.
   int controlSubsteps = 0;
+  /// The run is refused before anything is allocated when its estimate
+  /// (engine/sim/run_memory.hpp) exceeds this [bytes].
+  std::uint64_t memoryLimit = kDefaultMemoryLimit;
 };
 
 /// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].

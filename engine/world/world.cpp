@@ -78,7 +78,41 @@ struct World::Impl {
     return std::max(0.0, core - radius[i] - p.radius);
   }
   bool selfTouch(const WorldWorkspace& ws, int i, int j) const;
+  // Any two non-adjacent links touch (ws placed): sweep and prune along the axis the link
+  // boxes spread most on, so an arm that does not fold on itself costs O(n log n), not O(n²).
+  bool anySelfTouch(WorldWorkspace& ws) const;
 };
+
+bool World::Impl::anySelfTouch(WorldWorkspace& ws) const {
+  const int n = static_cast<int>(lengths.size());
+  if (n < 3) return false;
+  const Eigen::Matrix4Xd& box = ws.linkBox_;
+  const double spreadX = box.row(2).maxCoeff() - box.row(0).minCoeff();
+  const double spreadY = box.row(3).maxCoeff() - box.row(1).minCoeff();
+  const int lo = spreadX >= spreadY ? 0 : 1;  // row of the box's low end on the sweep axis
+  const int hi = lo + 2;
+  std::vector<int>& order = ws.sweepOrder_;
+  std::vector<int>& active = ws.sweepActive_;
+  order.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return box(lo, a) < box(lo, b); });
+  active.clear();
+  for (const int link : order) {
+    const double start = box(lo, link);
+    for (std::size_t k = 0; k < active.size();) {
+      const int other = active[k];
+      if (box(hi, other) < start) {  // ends before this link starts: done with it
+        active[k] = active.back();
+        active.pop_back();
+        continue;
+      }
+      if (std::abs(other - link) >= 2 && selfTouch(ws, std::min(link, other), std::max(link, other))) return true;
+      ++k;
+    }
+    active.push_back(link);
+  }
+  return false;
+}
 
 void World::Impl::place(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws) const {
   jointPositions(lengths, q, Eigen::Vector2d::Zero(), ws.joints_);
@@ -105,7 +139,10 @@ bool World::Impl::selfTouch(const WorldWorkspace& ws, int i, int j) const {
 }
 
 WorldWorkspace::WorldWorkspace(const World& world)
-    : q_(world.links()), joints_(2, world.links() + 1), linkBox_(4, world.links()) {}
+    : q_(world.links()), joints_(2, world.links() + 1), linkBox_(4, world.links()) {
+  sweepOrder_.reserve(static_cast<std::size_t>(world.links()));
+  sweepActive_.reserve(static_cast<std::size_t>(world.links()));
+}
 
 World::World(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
 
@@ -241,14 +278,7 @@ WorldSummary World::summarize(const Eigen::Ref<const Eigen::VectorXd>& q, WorldW
   }
   summary.clearance = best;
   summary.obstacleHit = !w.pieces.empty() && best == 0.0;
-  for (int i = 0; i < n && !summary.selfContact; ++i) {
-    for (int j = i + 2; j < n; ++j) {
-      if (w.selfTouch(ws, i, j)) {
-        summary.selfContact = true;
-        break;
-      }
-    }
-  }
+  summary.selfContact = w.anySelfTouch(ws);
   return summary;
 }
 

@@ -103,6 +103,8 @@ class WorldWorkspace {
   Eigen::VectorXd q_;         ///< q = Jλ·λ for posture queries [rad]
   Eigen::Matrix2Xd joints_;   ///< joint positions relative to the base [m]
   Eigen::Matrix4Xd linkBox_;  ///< per link: min x, min y, max x, max y of the capsule [m]
+  std::vector<int> sweepOrder_;   ///< links sorted along the sweep axis (self-contact test)
+  std::vector<int> sweepActive_;  ///< links whose box still overlaps the sweep position
 };
 
 /// Obstacles and link shapes of one scene; see @file.

@@ -28,6 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto scene = posturelab::parseScene(text);
   if (!scene) {
     if (scene.error().empty()) violated("rejected a scene without a message", std::string(text));
+    if (scene.error().find('\n') != std::string::npos) violated("a refusal of more than one line", scene.error());
     return 0;
   }
   const std::string saved = posturelab::sceneToJson(*scene);

@@ -39,6 +39,11 @@
 #include <memory>
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <cstring>
+
+#include <gif_lib.h>
+
 #include "app/gui/animation_exporter.hpp"
 #include "app/gui/export_dialogs.hpp"
 #include "app/gui/main_window.hpp"
@@ -612,7 +617,7 @@ void TestGuiExportView::animationAsksBeforeOverwritingFrames() {
 }
 
 void TestGuiExportView::animationGifHasFrameCount() {
-  if (convertExecutable().isEmpty()) QSKIP("ImageMagick's convert is not on PATH");
+  // In-process GIF (giflib + libimagequant), read back with giflib: frame count, size, delay, loop.
   const QString folder = files_.filePath("gif");
   AnimationOptions options;
   options.size = QSize(120, 90);
@@ -625,22 +630,42 @@ void TestGuiExportView::animationGifHasFrameCount() {
   QVERIFY2(outcome.ok, qPrintable(outcome.error));
   QCOMPARE(outcome.frames, 41);
   QCOMPARE(outcome.gifPath, QDir(folder).filePath("animation.gif"));
-  QImageReader reader(outcome.gifPath);
-  QVERIFY(reader.canRead());
-  QCOMPARE(reader.imageCount(), 41);
-  QCOMPARE(reader.size(), options.size);
-  QVERIFY(!reader.read().isNull());
-  // 100/5 = 20 centiseconds per frame
-  QCOMPARE(reader.nextImageDelay(), 200);
-  QCOMPARE(reader.loopCount(), -1);  // Qt: −1 = forever (NETSCAPE loop 0)
+  int error = 0;
+  GifFileType* gif = DGifOpenFileName(outcome.gifPath.toLocal8Bit().constData(), &error);
+  QVERIFY2(gif != nullptr, GifErrorString(error));
+  QCOMPARE(DGifSlurp(gif), GIF_OK);
+  QCOMPARE(gif->ImageCount, 41);
+  QCOMPARE(gif->SWidth, options.size.width());
+  QCOMPARE(gif->SHeight, options.size.height());
+  bool loops = false;
+  for (int k = 0; k < gif->ImageCount; ++k) {
+    const SavedImage& frame = gif->SavedImages[k];
+    QCOMPARE(frame.ImageDesc.Width, options.size.width());
+    QCOMPARE(frame.ImageDesc.Height, options.size.height());
+    QVERIFY(frame.ImageDesc.ColorMap != nullptr);  // each frame brings its palette
+    GraphicsControlBlock control{};
+    QCOMPARE(DGifSavedExtensionToGCB(gif, k, &control), GIF_OK);
+    QCOMPARE(control.DelayTime, 20);  // 100/5 = 20 centiseconds per frame
+    for (int e = 0; e < frame.ExtensionBlockCount; ++e) {
+      const ExtensionBlock& block = frame.ExtensionBlocks[e];
+      if (block.Function == APPLICATION_EXT_FUNC_CODE && block.ByteCount == 11 &&
+          std::memcmp(block.Bytes, "NETSCAPE2.0", 11) == 0)
+        loops = true;
+    }
+  }
+  // The first frame is not all one colour: the arm and the obstacles were drawn.
+  const SavedImage& first = gif->SavedImages[0];
+  const auto pixels = static_cast<std::size_t>(first.ImageDesc.Width) * static_cast<std::size_t>(first.ImageDesc.Height);
+  QVERIFY(std::any_of(first.RasterBits, first.RasterBits + pixels, [&](GifByteType b) { return b != first.RasterBits[0]; }));
+  DGifCloseFile(gif, &error);
+  QVERIFY(loops);
   // no temporary left behind
-  QCOMPARE(QDir(folder).entryList({".animation-*"}, QDir::Files | QDir::Hidden).size(), 0);
+  QCOMPARE(QDir(folder).entryList({".animation.gif.tmp-*"}, QDir::Files | QDir::Hidden).size(), 0);
 }
 
 void TestGuiExportView::animationThroughMenuDialogAndTiming() {
   // The paper run at 640 × 480, 30 fps, through File ▸ Export ▸ Animation…; the time is printed.
-  // No GIF here: convert needs ≈ 0.5 s per 640 × 480 frame on this machine (2 min for 241),
-  // animationGifHasFrameCount checks the GIF on small frames.
+  // No GIF here: animationGifHasFrameCount checks the GIF on small frames.
   // POSTURELAB_ANIMATION_DIR keeps the frames for a look (or a GIF by hand) after the test.
   const QString kept = qEnvironmentVariable("POSTURELAB_ANIMATION_DIR");
   const QString folder = kept.isEmpty() ? files_.filePath("paper-animation") : kept;
@@ -649,8 +674,8 @@ void TestGuiExportView::animationThroughMenuDialogAndTiming() {
   QVERIFY(dialog != nullptr);
   auto* gif = dialog->findChild<QCheckBox*>("gifCheck");
   QVERIFY(gif != nullptr);
-  QCOMPARE(gif->isEnabled(), !convertExecutable().isEmpty());
-  QVERIFY(gif->toolTip().contains("convert"));
+  QVERIFY(gif->isEnabled());
+  QVERIFY(gif->toolTip().contains("256 colours"));
   gif->setChecked(false);
   QCOMPARE(dialog->findChild<QDoubleSpinBox*>("fpsSpin")->value(), 30.0);
   QVERIFY(dialog->findChild<QLabel*>("frameCountLabel")->text().startsWith("241"));
