@@ -20,8 +20,6 @@ namespace {
 
 /// Tolerance on T·fps before flooring, so 8 s × 30 fps is 240 and not 239.99… [frames].
 constexpr double kFrameCountSlack = 1e-9;
-QString tr(const char* text) { return QCoreApplication::translate("posturelab::gui::AnimationExporter", text); }
-
 /// GIF delays are in centiseconds: 100/fps, rounded (at least 1).
 int gifDelay(double fps) { return std::max(1, static_cast<int>(std::lround(100.0 / fps))); }
 

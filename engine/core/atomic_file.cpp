@@ -21,6 +21,12 @@ StagedFiles::~StagedFiles() {
 }
 
 Result<std::monostate> StagedFiles::stage(const std::string& path, const std::string& contents) {
+  return stage(path, [&contents](std::ostream& file) {
+    file.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+  });
+}
+
+Result<std::monostate> StagedFiles::stage(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path target(path);
   std::random_device seed;
   // A hidden sibling: ".<name>.tmp-<random>" (built by append: GCC 12 misreports operator+ here).
@@ -35,7 +41,8 @@ Result<std::monostate> StagedFiles::stage(const std::string& path, const std::st
       forgetTemporaryFile(temporary);
       return fail(path + ": cannot write (" + reason + ")");
     }
-    file.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+    errno = 0;
+    write(file);
     file.flush();
     if (!file) {
       // errno of the failed write (ENOSPC, EFBIG under ulimit -f with SIGXFSZ ignored)

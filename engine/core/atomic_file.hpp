@@ -5,6 +5,8 @@
 /// to a temporary file in the same folder, are flushed, and the temporary is renamed over the
 /// target. Several files can be staged first and moved into place together at the end.
 
+#include <functional>
+#include <iosfwd>
 #include <string>
 #include <variant>
 #include <vector>
@@ -23,6 +25,9 @@ class StagedFiles {
 
   /// Writes `contents` to a temporary next to `path`; fails naming the path and the reason.
   Result<std::monostate> stage(const std::string& path, const std::string& contents);
+  /// Same, the contents written by `write` straight into the temporary's stream (nothing of
+  /// the file's size is held in memory).
+  Result<std::monostate> stage(const std::string& path, const std::function<void(std::ostream&)>& write);
   /// Renames every staged temporary over its target, in staging order.
   Result<std::monostate> commit();
 

@@ -564,7 +564,7 @@ class ParseGuard {
         Frame& object = frames_.back();
         std::string key = parsed.get<std::string>();
         if (!object.keys.insert(key).second)
-          throw Refusal{child(pointer(frames_.size()), key) + ": duplicate key (given twice in one object)"};
+          throw Refusal{child(path(frames_.size() - 1), key) + ": duplicate key (given twice in one object)"};
         object.key = std::move(key);
         break;
       }
@@ -591,13 +591,18 @@ class ParseGuard {
     if (!frames_.empty() && !frames_.back().isObject) ++frames_.back().entries;
   }
 
-  /// JSON pointer of the value the first `levels` open containers lead to.
-  std::string pointer(std::size_t levels) const {
+  /// JSON pointer of the value the first `levels` open containers lead to ("" for the document).
+  std::string path(std::size_t levels) const {
     std::string result;
     for (std::size_t k = 0; k < levels && k < frames_.size(); ++k) {
       const Frame& frame = frames_[k];
       result = frame.isObject ? child(result, frame.key) : child(result, frame.entries == 0 ? 0 : frame.entries - 1);
     }
+    return result;
+  }
+  /// The same for messages: "(document)" for the document itself.
+  std::string pointer(std::size_t levels) const {
+    std::string result = path(levels);
     return result.empty() ? "(document)" : result;
   }
 

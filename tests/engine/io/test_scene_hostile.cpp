@@ -175,7 +175,8 @@ class TestSceneHostile : public QObject {
     for (int k = 1; k <= 8'000'000; ++k) zeros += ",0";
     zeros += "]";
     const QString message = refusal(parseScene(withMember("padding", zeros)));
-    QVERIFY2(message.startsWith("/padding: more than 8000000 JSON values"), qPrintable(message));
+    QVERIFY2(message.startsWith("/padding/"), qPrintable(message));
+    QVERIFY2(message.contains(": more than 8000000 JSON values"), qPrintable(message));
   }
 
   void magnitudesBeyondPhysicalBoundsAreRefused_data() {
@@ -206,7 +207,7 @@ class TestSceneHostile : public QObject {
     row("radius 1e300", "/obstacles/0/radius: must be between", [](Json& d) { d["obstacles"][0]["radius"] = 1e300; });
     row("base at 1e300", "/arm/base/1: must be between", [](Json& d) { d["arm"]["base"] = {0.0, 1e300}; });
     row("gravity 1e300", "/arm/gravity: must be between 0 and 1000 m/s^2", [](Json& d) { d["arm"]["gravity"] = 1e300; });
-    row("kp 1e300", "/controller/kp: must be between 0 and 1000000000", [](Json& d) { d["controller"] = {{"kp", 1e300}}; });
+    row("kp 1e300", "/controller/kp: must be between 0 and 1e+09 (got 1e+300)", [](Json& d) { d["controller"] = {{"kp", 1e300}}; });
     row("mass scale 1e-300", "/plant_model/mass_scale: must be between", [](Json& d) { d["plant_model"] = {{"mass_scale", 1e-300}}; });
     row("box angle 1e300", "/obstacles/0/angle: must be between -1000 and 1000 rad", [](Json& d) {
       d["obstacles"][0] = Json::parse(R"({"type": "box", "center": [0.5, 0.5], "size": [0.1, 0.1], "angle": 1e300})");

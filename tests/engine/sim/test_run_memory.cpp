@@ -36,7 +36,7 @@ class TestRunMemory : public QObject {
     const auto fits = checkRunMemory(estimateRunMemory(scene), kDefaultMemoryLimit);
     QVERIFY(!fits.ok());
     QCOMPARE(QString::fromStdString(fits.error()),
-             QString("needs ≈ 7.0 GB for the trace (10000001 rows × 87 columns); the limit is 2 GiB: raise "
+             QString("needs ≈ 7 GB for the trace (10000001 rows × 87 columns); the limit is 2 GiB: raise "
                      "--memory-limit, or use a larger /simulation/dt, a shorter /timing/duration or fewer links"));
     // simulate() refuses before allocating anything, with the same words.
     const auto run = simulate(scene, ControllerType::Pd);
@@ -53,7 +53,7 @@ class TestRunMemory : public QObject {
     QVERIFY(validateScene(scene).ok());
     const auto fits = checkRunMemory(estimateRunMemory(scene), kDefaultMemoryLimit);
     QVERIFY(!fits.ok());
-    QVERIFY2(QString::fromStdString(fits.error()).startsWith("needs ≈ 9.0 GB for the trace (1601 rows × 700017 columns)"),
+    QVERIFY2(QString::fromStdString(fits.error()).startsWith("needs ≈ 9.4 GB for the trace (1601 rows × 700017 columns)"),
              fits.error().c_str());
   }
 
