@@ -50,7 +50,7 @@ RunMemoryEstimate estimateRunMemory(const Scene& scene, int controllers) {
   const double steps = std::isfinite(ratio) ? std::max(1.0, std::round(ratio)) : 1e19;
   estimate.traceRows = steps >= 1e19 ? kSaturated : static_cast<std::uint64_t>(steps) + 1;
   const auto n = static_cast<std::uint64_t>(scene.arm.definition.links.size());
-  estimate.traceColumns = plus(times(kJointGroups, n), kTraceFixedColumns + 1);
+  estimate.traceColumns = plus(times(kJointGroups, n), kTraceFixedColumns + kTraceContactColumns);
   const std::uint64_t oneTrace = times(times(estimate.traceRows, estimate.traceColumns), sizeof(double));
   estimate.trace = times(oneTrace, static_cast<std::uint64_t>(std::max(1, controllers)));
   estimate.workspace = plus(times(times(n, kWorkspaceBytesPerLink), static_cast<std::uint64_t>(std::max(1, controllers))),

@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// The memory a run of a scene needs, estimated before anything is allocated, and the budget
-/// it is held to. A run keeps its whole trace: (N + 1) rows × (16 + 7n + 1) doubles per
+/// it is held to. A run keeps its whole trace: (N + 1) rows × (16 + 7n + 3) doubles per
 /// controller (engine/sim/trace.hpp), plus O(n) workspaces. Whatever validation accepts must
 /// either fit the budget or be refused up front with the estimate — never a std::bad_alloc
 /// half way through the run.
@@ -23,7 +23,7 @@ inline constexpr std::uint64_t kDefaultMemoryLimit = std::uint64_t{2} << 30;
 struct RunMemoryEstimate {
   int runs = 1;                    ///< traces kept side by side (controllers)
   std::uint64_t traceRows = 0;     ///< N + 1 per controller
-  std::uint64_t traceColumns = 0;  ///< 16 + 7n + 1
+  std::uint64_t traceColumns = 0;  ///< 16 + 7n + 3
   std::uint64_t trace = 0;         ///< all traces: controllers × rows × columns × 8
   std::uint64_t workspace = 0;     ///< models, plant, controller, trajectory: O(n)
   std::uint64_t total() const { return trace + workspace; }
@@ -35,7 +35,7 @@ struct RunMemoryEstimate {
 RunMemoryEstimate estimateRunMemory(const Scene& scene, int controllers = 1);
 
 /// Ok when `estimate.total() ≤ limit`; otherwise one line with the estimate and the limit,
-/// e.g. "needs ≈ 7.1 GB for the trace (10000001 rows × 87 columns); the limit is 2 GiB:
+/// e.g. "needs ≈ 7.2 GB for the trace (10000001 rows × 89 columns); the limit is 2 GiB:
 /// raise --memory-limit, or use a larger /simulation/dt, a shorter /timing/duration or
 /// fewer links". `raise` is what to tell the user to raise (e.g. "--memory-limit").
 Result<std::monostate> checkRunMemory(const RunMemoryEstimate& estimate, std::uint64_t limit,

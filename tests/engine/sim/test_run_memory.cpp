@@ -15,8 +15,8 @@ class TestRunMemory : public QObject {
     const Scene paper = Scene::paperDefaults();
     const RunMemoryEstimate one = estimateRunMemory(paper);
     QCOMPARE(one.traceRows, std::uint64_t{1601});            // 8 s / 5 ms + 1
-    QCOMPARE(one.traceColumns, std::uint64_t{16 + 7 * 10 + 1});
-    QCOMPARE(one.trace, std::uint64_t{1601} * 87 * 8);
+    QCOMPARE(one.traceColumns, std::uint64_t{16 + 7 * 10 + 3});  // … collision, contact_force, contact_links
+    QCOMPARE(one.trace, std::uint64_t{1601} * 89 * 8);
     QVERIFY(checkRunMemory(one, kDefaultMemoryLimit).ok());
     const RunMemoryEstimate four = estimateRunMemory(paper, 4);
     QCOMPARE(four.trace, 4 * one.trace);
@@ -31,12 +31,12 @@ class TestRunMemory : public QObject {
   void tenMillionStepsAreRefusedWithTheEstimate() {
     Scene scene = Scene::paperDefaults();
     scene.timing.duration = 1e4;
-    scene.simulation.dt = 1e-3;  // 10 000 000 steps: ≈ 7 GB of trace
+    scene.simulation.dt = 1e-3;  // 10 000 000 steps: ≈ 7.1 GB of trace
     QVERIFY(validateScene(scene).ok());
     const auto fits = checkRunMemory(estimateRunMemory(scene), kDefaultMemoryLimit);
     QVERIFY(!fits.ok());
     QCOMPARE(QString::fromStdString(fits.error()),
-             QString("needs ≈ 7 GB for the trace (10000001 rows × 87 columns); the limit is 2 GiB: raise "
+             QString("needs ≈ 7.2 GB for the trace (10000001 rows × 89 columns); the limit is 2 GiB: raise "
                      "--memory-limit, or use a larger /simulation/dt, a shorter /timing/duration or fewer links"));
     // simulate() refuses before allocating anything, with the same words.
     const auto run = simulate(scene, ControllerType::Pd);
@@ -53,7 +53,7 @@ class TestRunMemory : public QObject {
     QVERIFY(validateScene(scene).ok());
     const auto fits = checkRunMemory(estimateRunMemory(scene), kDefaultMemoryLimit);
     QVERIFY(!fits.ok());
-    QVERIFY2(QString::fromStdString(fits.error()).startsWith("needs ≈ 9.4 GB for the trace (1601 rows × 700017 columns)"),
+    QVERIFY2(QString::fromStdString(fits.error()).startsWith("needs ≈ 9.4 GB for the trace (1601 rows × 700019 columns)"),
              fits.error().c_str());
   }
 
