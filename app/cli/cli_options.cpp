@@ -2,11 +2,13 @@
 #include "app/cli/cli_options.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <istream>
 
 #include "engine/io/scene_json.hpp"
+#include "engine/sim/run_memory.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -73,6 +75,46 @@ CLI::Validator integerBetween(long long lo, long long hi) {
       "");
 }
 
+CLI::Validator numberBetween(double lo, double hi, const std::string& unit) {
+  return CLI::Validator(
+      [lo, hi, unit](std::string& text) {
+        const auto value = parseNumber(text, "");
+        if (!value) return value.error().substr(2);
+        if (*value >= lo && *value <= hi) return std::string();
+        auto shortest = [](double x) {
+          char buffer[32];
+          return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+        };
+        return "must be between " + shortest(lo) + " and " + shortest(hi) + (unit.empty() ? "" : " " + unit) +
+               ", got " + text;
+      },
+      "");
+}
+
+CLI::Validator memorySize() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const auto bytes = parseMemorySize(text);
+        return bytes ? std::string() : bytes.error();
+      },
+      "");
+}
+
+void addMemoryLimitOption(CLI::App& command, std::string& limit) {
+  command.add_option("--memory-limit", limit,
+                     "memory a run may use, e.g. 8G, 1.5GiB, 500MB; the run's estimate (its traces) is "
+                     "checked against it before anything runs")
+      ->option_text("SIZE")
+      ->default_str("2G")
+      ->check(memorySize());
+}
+
+std::uint64_t memoryLimitOf(const std::string& limit) {
+  if (limit.empty()) return kDefaultMemoryLimit;
+  const auto bytes = parseMemorySize(limit);
+  return bytes ? *bytes : kDefaultMemoryLimit;
+}
+
 std::string joinNames(const std::vector<std::string>& names) {
   std::string joined;
   for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
@@ -94,10 +136,18 @@ void addEqualLinkArmOptions(CLI::App& command, EqualLinkArm& arm) {
       ->option_text("N")
       ->required()
       ->check(integerBetween(1, kMaxSceneLinks));
-  command.add_option("--link-length", arm.linkLength, "length of each link L [m], > 0")
+  command.add_option("--link-length", arm.linkLength, "length of each link L [m], 1e-6 … 1e4")
       ->option_text("L")
       ->required()
-      ->check(positiveNumber());
+      ->check(numberBetween(kMinSceneLength, kMaxSceneExtent, "m"));
+}
+
+Result<std::monostate> checkEqualLinkArm(const EqualLinkArm& arm) {
+  const double length = arm.links * arm.linkLength;
+  if (!(length <= kMaxSceneExtent))
+    return fail("--link-length: the arm is " + std::to_string(length) + " m long (" + std::to_string(arm.links) +
+                " links), longer than " + std::to_string(static_cast<int>(kMaxSceneExtent)) + " m");
+  return std::monostate{};
 }
 
 CLI::Option* addSceneArgument(CLI::App& command, std::string& path) {

@@ -8,6 +8,7 @@
 /// Values may be negative numbers ("--x -0.3", "--posture 1 -2 0.3"): an option's values are
 /// taken whatever they look like. "--opt=value" works as well as "--opt value".
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -25,6 +26,14 @@ CLI::Validator finiteNumber();
 CLI::Validator positiveNumber();
 /// A finite number ≥ 0.
 CLI::Validator nonNegativeNumber();
+/// A finite number in [lo, hi]; the reason names the range and `unit`.
+CLI::Validator numberBetween(double lo, double hi, const std::string& unit);
+/// A memory size as parseMemorySize reads it ("2G", "1.5GiB", "500MB").
+CLI::Validator memorySize();
+/// Adds `--memory-limit SIZE` (default 2 GiB, engine/sim/run_memory.hpp) bound to `limit`.
+void addMemoryLimitOption(CLI::App& command, std::string& limit);
+/// The limit given (already checked by memorySize), or kDefaultMemoryLimit when empty [bytes].
+std::uint64_t memoryLimitOf(const std::string& limit);
 /// A whole number in [lo, hi].
 CLI::Validator integerBetween(long long lo, long long hi);
 /// One of `names`; the reason lists them ("unknown plant 'water' (rigid, box2d)").
@@ -44,6 +53,8 @@ struct EqualLinkArm {
   double linkLength = 0.0;  ///< L [m] > 0
 };
 
+/// The whole arm n·L within kMaxSceneExtent; fails naming --link-length.
+Result<std::monostate> checkEqualLinkArm(const EqualLinkArm& arm);
 /// Adds the required `--links N` and `--link-length L` to `command`, bound to `arm`.
 void addEqualLinkArmOptions(CLI::App& command, EqualLinkArm& arm);
 

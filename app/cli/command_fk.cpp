@@ -20,6 +20,10 @@ struct FkOptions {
 };
 
 int runFk(const FkOptions& options, const CommandIo& io) {
+  if (auto arm = checkEqualLinkArm(options.arm); !arm) {
+    io.err << "posturelab-cli fk: " << arm.error() << "\n";
+    return kExitBadInput;
+  }
   const Posture lambda(options.posture[0], options.posture[1], options.posture[2]);
   const PostureJacobian map(options.arm.links, options.arm.linkLength);
   const Eigen::VectorXd q = map.jointAngles(lambda);
@@ -30,6 +34,10 @@ int runFk(const FkOptions& options, const CommandIo& io) {
   document["joints"] = pointsJson(joints);
   document["tip"] = pointJson(joints.col(joints.cols() - 1));
   document["curve_end"] = pointJson(serpenoidEndPoint(lambda, map.curveLength()));
+  if (auto finite = checkFiniteJson(document); !finite) {
+    io.err << "posturelab-cli fk: the answer is not finite (" << finite.error() << ")\n";
+    return kExitFailure;
+  }
   printJson(io.out, document);
   return kExitOk;
 }
@@ -43,7 +51,7 @@ CommandAction defineFk(CLI::App& command) {
       ->option_text("A1 A2 ALPHA0")
       ->expected(3)
       ->required()
-      ->check(finiteNumber());
+      ->check(numberBetween(-kMaxPostureMagnitude, kMaxPostureMagnitude, "rad"));
   command.footer("Prints {\"q\": [n], \"joints\": [[x, y], … n+1], \"tip\": [x, y], \"curve_end\": [x, y]}.");
   return [options](const CommandIo& io) { return runFk(*options, io); };
 }

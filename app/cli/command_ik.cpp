@@ -25,6 +25,10 @@ struct IkOptions {
 };
 
 int runIk(const IkOptions& options, const CommandIo& io) {
+  if (auto arm = checkEqualLinkArm(options.arm); !arm) {
+    io.err << "posturelab-cli ik: " << arm.error() << "\n";
+    return kExitBadInput;
+  }
   const IkBranch branch = options.branch == "-" ? IkBranch::Minus : IkBranch::Plus;
   const PostureJacobian map(options.arm.links, options.arm.linkLength);
   const Eigen::Vector2d target(options.x, options.y);
@@ -61,6 +65,10 @@ int runIk(const IkOptions& options, const CommandIo& io) {
   document["q"] = vectorJson(q);
   document["tip"] = pointJson(tipPosition(map.linkLengths(), q));
   document["curve_end"] = pointJson(serpenoidEndPoint(lambda, map.curveLength()));
+  if (auto finite = checkFiniteJson(document); !finite) {
+    io.err << "posturelab-cli ik: the answer is not finite (" << finite.error() << ")\n";
+    return kExitFailure;
+  }
   printJson(io.out, document);
   return kExitOk;
 }
@@ -70,12 +78,18 @@ int runIk(const IkOptions& options, const CommandIo& io) {
 CommandAction defineIk(CLI::App& command) {
   auto options = std::make_shared<IkOptions>();
   addEqualLinkArmOptions(command, options->arm);
-  command.add_option("--x", options->x, "target tip x [m]")->option_text("X")->required()->check(finiteNumber());
-  command.add_option("--y", options->y, "target tip y [m]")->option_text("Y")->required()->check(finiteNumber());
+  command.add_option("--x", options->x, "target tip x [m]")
+      ->option_text("X")
+      ->required()
+      ->check(numberBetween(-kMaxSceneExtent, kMaxSceneExtent, "m"));
+  command.add_option("--y", options->y, "target tip y [m]")
+      ->option_text("Y")
+      ->required()
+      ->check(numberBetween(-kMaxSceneExtent, kMaxSceneExtent, "m"));
   command.add_option("--alpha0", options->alpha0, "base inclination α0 held [rad]")
       ->option_text("A")
       ->required()
-      ->check(finiteNumber());
+      ->check(numberBetween(-kMaxPostureMagnitude, kMaxPostureMagnitude, "rad"));
   command.add_option("--branch", options->branch, "sign of a1, + or - (the two mirror solutions)")
       ->option_text("+|-")
       ->default_str("+")

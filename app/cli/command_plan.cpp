@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab-cli plan: a collision-free posture path into a scene's waypoints.
+#include <filesystem>
 #include <memory>
 #include <ostream>
 
@@ -45,6 +46,16 @@ int runPlan(const PlanOptions& options, const CommandIo& io) {
     request.goal = Eigen::Vector2d(options.goalTip[0], options.goalTip[1]);
   else
     request.goal = Posture(options.goalPosture[0], options.goalPosture[1], options.goalPosture[2]);
+  // A goal at the start has nothing to plan; the planned scene would repeat its waypoint.
+  if (const auto* goal = std::get_if<Posture>(&request.goal); goal && (*goal - request.start).norm() < kMinWaypointSpacing)
+    return badInput(err, "--goal-posture: the goal is the start posture (the scene's first waypoint): nothing to plan");
+  // --out is checked before the search: its folder must exist.
+  if (!options.outPath.empty()) {
+    const std::filesystem::path folder = std::filesystem::path(options.outPath).parent_path();
+    std::error_code ignored;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, ignored))
+      return badInput(err, "--out: " + options.outPath + ": the folder " + folder.string() + " does not exist");
+  }
   request.algorithm = *plannerAlgorithmFromString(options.planner);  // checked by oneOf
   seedPlannerProcess(request.seed);
 
@@ -68,12 +79,18 @@ int runPlan(const PlanOptions& options, const CommandIo& io) {
     Scene planned = *scene;
     planned.path.waypoints = plan->waypoints;
     planned.path.interpolation = plan->interpolation;
-    const auto saved = saveSceneFile(planned, options.outPath);
-    if (!saved) {
-      err << "posturelab-cli plan: " << saved.error() << "\n";
+    // Whatever plan writes must validate: check the very text that would be written.
+    if (auto valid = parseScene(sceneToJson(planned)); !valid) {
+      err << "posturelab-cli plan: the planned scene does not validate, not written: " << valid.error() << "\n";
       return kExitFailure;
     }
+    const auto saved = saveSceneFile(planned, options.outPath);
+    if (!saved) return badInput(err, "--out: " + saved.error());
     summary["out"] = options.outPath;
+  }
+  if (auto finite = checkFiniteJson(summary); !finite) {
+    err << "posturelab-cli plan: the answer is not finite (" << finite.error() << ")\n";
+    return kExitFailure;
   }
   printJson(out, summary);
   return kExitOk;
@@ -89,11 +106,11 @@ CommandAction definePlan(CLI::App& command) {
                      "arm's redundancy)")
       ->option_text("X Y")
       ->expected(2)
-      ->check(finiteNumber());
+      ->check(numberBetween(-kMaxSceneExtent, kMaxSceneExtent, "m"));
   command.add_option("--goal-posture", options->goalPosture, "goal posture (a1, a2, α0) [rad]")
       ->option_text("A1 A2 ALPHA0")
       ->expected(3)
-      ->check(finiteNumber());
+      ->check(numberBetween(-kMaxPostureMagnitude, kMaxPostureMagnitude, "rad"));
   command.add_option("--seed", options->request.seed, "random seed: the same seed, the same path")
       ->option_text("N")
       ->default_str(std::to_string(options->request.seed))

@@ -4,19 +4,23 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <ostream>
 #include <vector>
 
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
+#include "app/cli/run_output_folder.hpp"
 #include "app/cli/run_plots.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/run_summary_json.hpp"
 #include "engine/io/scene_json.hpp"
+#include "engine/sim/run_memory.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/io/trace_csv.hpp"
 #include "engine/world/world_collision_monitor.hpp"
+#include "widgets/plot_export.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -31,6 +35,7 @@ struct RunOptions {
   std::string plant;       ///< a plant name, or empty: the scene's own
   std::string outDir;      ///< empty: print the table only
   RunPlotArguments plots;
+  std::string memoryLimit;  ///< empty: the default budget
 };
 
 int badInput(std::ostream& err, const std::string& reason) {
@@ -95,7 +100,14 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     controllers.push_back(scene->controller.type);
   }
 
+  // Every run's trace is kept until the end (table, summary, plots): refuse up front what
+  // cannot be held, with the estimate, before anything is allocated.
+  const std::uint64_t memoryLimit = memoryLimitOf(parsed.memoryLimit);
+  if (auto fits = checkRunMemory(estimateRunMemory(*scene, static_cast<int>(controllers.size())), memoryLimit); !fits)
+    return badInput(err, (scenePath == "-" ? std::string("standard input") : scenePath) + ": " + fits.error());
+
   SimulationOptions options;
+  options.memoryLimit = memoryLimit;
   if (!parsed.plant.empty()) {
     const std::string& name = parsed.plant;
     const auto type = plantTypeFromString(name);
@@ -126,14 +138,21 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     if (error) return badInput(err, "--out: cannot create '" + directory + "' (" + error.message() + ")");
     // Stage every file first, then move them all into place.
     StagedFiles files;
+    std::set<std::string> written{"summary.json"};
     std::vector<const SimulationRun*> pointers;
     for (const SimulationRun& run : runs) {
-      const std::string path = (std::filesystem::path(directory) /
-                                ("trace-" + std::string(toString(run.controller)) + ".csv"))
-                                   .string();
-      if (auto staged = files.stage(path, traceToCsv(run.trace)); !staged)
+      const std::string name = "trace-" + std::string(toString(run.controller)) + ".csv";
+      const std::string path = (std::filesystem::path(directory) / name).string();
+      // Streamed into the temporary: no second copy of the trace as text in memory.
+      if (auto staged = files.stage(path, [&run](std::ostream& file) { writeTraceCsv(run.trace, file); }); !staged)
         return badInput(err, staged.error());
+      written.insert(name);
       pointers.push_back(&run);
+    }
+    for (const auto format : plots->formats) {
+      const std::string extension = widgets::toSuffix(format).toStdString();
+      written.insert("errors." + extension);
+      for (const SimulationRun& run : runs) written.insert("torques-" + std::string(toString(run.controller)) + "." + extension);
     }
     const std::string summaryPath = (std::filesystem::path(directory) / "summary.json").string();
     if (auto staged = files.stage(summaryPath, runSummaryToJson(scenePath, scene->name, pointers));
@@ -143,6 +162,19 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
         !staged)
       return badInput(err, staged.error());
     if (auto committed = files.commit(); !committed) return badInput(err, committed.error());
+    // The folder reflects this run: files of an earlier run under our names go.
+    std::vector<std::string> failed;
+    const auto removed = removeStaleRunOutputs(directory, written, &failed);
+    if (!removed.empty()) {
+      err << "posturelab-cli run: removed files of an earlier run:";
+      for (std::size_t k = 0; k < removed.size(); ++k) err << (k ? ", " : " ") << removed[k];
+      err << "\n";
+    }
+    if (!failed.empty()) {
+      err << "posturelab-cli run: could not remove files of an earlier run:";
+      for (std::size_t k = 0; k < failed.size(); ++k) err << (k ? ", " : " ") << failed[k];
+      err << "\n";
+    }
   }
 
   printTable(out, runs);
@@ -179,6 +211,7 @@ CommandAction defineRun(CLI::App& command) {
                      "all files or none)")
       ->option_text("DIR");
   addRunPlotOptions(command, options->plots);
+  addMemoryLimitOption(command, options->memoryLimit);
   command.footer(
       "Prints one row per controller: status, max and rms posture error, max tip error, max "
       "|tau|, spectral radius, simulation time. A collision is reported as a status; exit 1 if "

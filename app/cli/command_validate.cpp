@@ -9,6 +9,7 @@
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
 #include "engine/io/scene_json.hpp"
+#include "engine/sim/run_memory.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -22,10 +23,21 @@ std::string gainText(const GainValue& gain) {
   return "per-joint[" + std::to_string(std::get<std::vector<double>>(gain).size()) + "]";
 }
 
-int runValidate(const std::string& path, const CommandIo& io) {
+struct ValidateOptions {
+  std::string path;
+  std::string memoryLimit;  ///< empty: the default budget
+};
+
+int runValidate(const ValidateOptions& options, const CommandIo& io) {
+  const std::string& path = options.path;
   const auto scene = loadSceneArgument(path, io.in);
   if (!scene) {
     io.err << "posturelab-cli validate: " << scene.error() << "\n";
+    return kExitBadInput;
+  }
+  // What validate accepts, run (with the scene's controller) can hold in memory.
+  if (auto fits = checkRunMemory(estimateRunMemory(*scene), memoryLimitOf(options.memoryLimit)); !fits) {
+    io.err << "posturelab-cli validate: " << (path == "-" ? "standard input" : path) << ": " << fits.error() << "\n";
     return kExitBadInput;
   }
   const Scene& s = *scene;
@@ -44,11 +56,13 @@ int runValidate(const std::string& path, const CommandIo& io) {
 }  // namespace
 
 CommandAction defineValidate(CLI::App& command) {
-  auto path = std::make_shared<std::string>();
-  addSceneArgument(command, *path);
+  auto options = std::make_shared<ValidateOptions>();
+  addSceneArgument(command, options->path);
+  addMemoryLimitOption(command, options->memoryLimit);
   command.footer("Exit 0 with a one-line summary on stdout, or 2 with the key (a JSON pointer) "
-                 "and the reason on stderr.");
-  return [path](const CommandIo& io) { return runValidate(*path, io); };
+                 "and the reason on stderr; a scene whose run would not fit --memory-limit is refused "
+                 "with the estimate.");
+  return [options](const CommandIo& io) { return runValidate(*options, io); };
 }
 
 }  // namespace posturelab::cli

@@ -60,13 +60,9 @@ RunMemoryEstimate estimateRunMemory(const Scene& scene, int controllers) {
 
 Result<std::monostate> checkRunMemory(const RunMemoryEstimate& estimate, std::uint64_t limit, const std::string& raise) {
   if (estimate.total() <= limit) return std::monostate{};
-  const bool traceDominates = estimate.trace >= estimate.workspace;
   std::string message = "needs ≈ " + formatBytes(estimate.total());
-  if (traceDominates)
-    message += std::string(estimate.runs > 1 ? " for the traces (" + std::to_string(estimate.runs) + " × " : " for the trace (") +
-               std::to_string(estimate.traceRows) + " rows × " + std::to_string(estimate.traceColumns) + " columns)";
-  else
-    message += " for the arm's workspaces";
+  message += std::string(estimate.runs > 1 ? " for the traces (" + std::to_string(estimate.runs) + " × " : " for the trace (") +
+             std::to_string(estimate.traceRows) + " rows × " + std::to_string(estimate.traceColumns) + " columns)";
   message += "; the limit is " + formatBinaryBytes(limit) + ": raise " + raise +
              ", or use a larger /simulation/dt, a shorter /timing/duration or fewer links";
   return fail(message);

@@ -93,7 +93,7 @@ class TestCliArguments : public QObject {
     QVERIFY_REFUSED(cli({"fk", "--links", "2.5", "--link-length", "1", "--posture", "0", "0", "0"}),
                     "--links: expected an integer");
     QVERIFY_REFUSED(cli({"fk", "--links", "2", "--link-length", "-1", "--posture", "0", "0", "0"}),
-                    "--link-length: must be positive");
+                    "--link-length: must be between 1e-06 and 10000 m");
   }
 
   void namesAreChecked() {
