@@ -11,12 +11,14 @@ const std::vector<Command>& commands() {
        defineFk},
       {"validate", "check a scene file; a one-line summary on stdout, or the key and the reason",
        defineValidate},
-      {"run", "simulate a scene and print a table; traces, summary and figures with --out",
+      {"run", "simulate a scene: a table, or JSON; traces, summary and figures with --out",
        defineRun},
       {"plan", "plan a collision-free posture path from the scene's first waypoint (OMPL)",
        definePlan},
       {"track-tip", "a posture path whose desired tip follows a polyline, through the redundancy",
        defineTrackTip},
+      {"stability", "the stability map: spectral radius over a Kp x Kv grid per integrator, as CSV",
+       defineStability},
   };
   return list;
 }

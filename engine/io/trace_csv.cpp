@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/io/trace_csv.hpp"
 
-#include <charconv>
 #include <ostream>
+#include <charconv>
 
 #include "engine/core/atomic_file.hpp"
 
@@ -10,51 +10,60 @@ namespace posturelab {
 
 namespace {
 
-/// Appends the header line (names joined by ',' and '\n') to `text`.
-void appendHeader(const Trace& trace, std::string& text) {
+/// Calls `sink(text, length)` for the header and every written row, in file order.
+template <class Sink>
+void writeTraceCsv(const Trace& trace, int every, Sink&& sink) {
+  std::string line;
   const auto names = trace.header();
   for (std::size_t c = 0; c < names.size(); ++c) {
-    if (c > 0) text += ',';
-    text += names[c];
+    if (c > 0) line += ',';
+    line += names[c];
   }
-  text += '\n';
-}
-
-/// Appends row k: 17 significant digits, shortest of fixed/scientific ("%.17g").
-void appendRow(const Trace& trace, int k, std::string& text) {
+  line += '\n';
+  sink(line);
   char buffer[64];
-  const double* row = trace.row(k);
-  for (int c = 0; c < trace.columns(); ++c) {
-    if (c > 0) text += ',';
-    const auto written = std::to_chars(buffer, buffer + sizeof buffer, row[c], std::chars_format::general, 17);
-    text.append(buffer, written.ptr);
+  const int stride = every < 1 ? 1 : every;
+  for (int k = 0; k < trace.rows(); k += stride) {
+    line.clear();
+    const double* row = trace.row(k);
+    for (int c = 0; c < trace.columns(); ++c) {
+      if (c > 0) line += ',';
+      // Shortest decimal that reads back to the same double (round-trip exact).
+      const auto written = std::to_chars(buffer, buffer + sizeof buffer, row[c]);
+      line.append(buffer, written.ptr);
+    }
+    line += '\n';
+    sink(line);
   }
-  text += '\n';
 }
 
 }  // namespace
 
-std::string traceToCsv(const Trace& trace) {
+std::string traceToCsv(const Trace& trace, int every) {
   std::string text;
-  appendHeader(trace, text);
-  text.reserve(text.size() + static_cast<std::size_t>(trace.rows()) *
-                                 static_cast<std::size_t>(trace.columns()) * 24);
-  for (int k = 0; k < trace.rows(); ++k) appendRow(trace, k, text);
+  // About 20 characters a value; the string grows if that is short.
+  text.reserve(static_cast<std::size_t>(traceCsvRows(trace, every) + 1) *
+               static_cast<std::size_t>(trace.columns()) * 20);
+  writeTraceCsv(trace, every, [&](const std::string& line) { text += line; });
   return text;
 }
 
-void writeTraceCsv(const Trace& trace, std::ostream& out) {
-  std::string text;
-  appendHeader(trace, text);
-  for (int k = 0; k < trace.rows() && out; ++k) {
-    appendRow(trace, k, text);
-    // Write in blocks of about 1 MB: few stream calls, bounded memory.
-    if (text.size() >= (std::size_t{1} << 20)) {
-      out.write(text.data(), static_cast<std::streamsize>(text.size()));
-      text.clear();
+void streamTraceCsv(const Trace& trace, std::ostream& out, int every) {
+  // Written in blocks of about 1 MB: few stream calls, memory of one block, not of the file.
+  std::string block;
+  writeTraceCsv(trace, every, [&](const std::string& line) {
+    block += line;
+    if (block.size() >= (std::size_t{1} << 20)) {
+      out.write(block.data(), static_cast<std::streamsize>(block.size()));
+      block.clear();
     }
-  }
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  });
+  out.write(block.data(), static_cast<std::streamsize>(block.size()));
+}
+
+int traceCsvRows(const Trace& trace, int every) {
+  const int stride = every < 1 ? 1 : every;
+  return trace.rows() == 0 ? 0 : (trace.rows() - 1) / stride + 1;
 }
 
 Result<std::monostate> saveTraceCsv(const Trace& trace, const std::string& path) {
