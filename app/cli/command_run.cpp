@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <set>
 #include <ostream>
 #include <vector>
@@ -18,9 +17,8 @@
 #include "engine/io/run_summary_json.hpp"
 #include "engine/io/scene_json.hpp"
 #include "engine/sim/run_memory.hpp"
-#include "engine/sim/simulation.hpp"
+#include "engine/sim/run_scene.hpp"
 #include "engine/io/trace_csv.hpp"
-#include "engine/world/world_collision_monitor.hpp"
 #include "widgets/plot_export.hpp"
 
 namespace posturelab::cli {
@@ -141,7 +139,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
   if (auto fits = checkRunMemory(estimateRunMemory(*scene, static_cast<int>(controllers.size())), memoryLimit); !fits)
     return badInput(err, (scenePath == "-" ? std::string("standard input") : scenePath) + ": " + fits.error());
 
-  SimulationOptions options;
+  RunSceneOptions options;
   options.memoryLimit = memoryLimit;
   if (!parsed.plant.empty()) {
     const std::string& name = parsed.plant;
@@ -151,20 +149,10 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
   }
   // Every row's `collision` column comes from the actual arm against the scene's obstacles;
   // a run that touches one ends with status collision (first time, link and obstacle).
-  std::optional<WorldCollisionMonitor> monitor;
-  if (!scene->obstacles.empty()) {
-    auto made = WorldCollisionMonitor::fromScene(*scene);
-    if (!made) return badInput(err, made.error());
-    monitor.emplace(std::move(made.value()));
-    options.collisions = &*monitor;
-  }
-
-  std::vector<SimulationRun> runs;
-  for (ControllerType controller : controllers) {
-    auto run = simulate(*scene, controller, options);
-    if (!run) return badInput(err, run.error());
-    runs.push_back(std::move(run.value()));
-  }
+  auto ran = posturelab::runScene(*scene, controllers, options);
+  if (!ran) return badInput(err, ran.error());
+  if (!ran->failures.empty()) return badInput(err, ran->failures.front().reason);
+  const std::vector<SimulationRun>& runs = ran->runs;
 
   if (!parsed.outDir.empty()) {
     const std::string& directory = parsed.outDir;

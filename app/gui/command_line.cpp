@@ -16,7 +16,7 @@
 #include "app/cli/help_formatter.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
-#include "app/gui/simulation_runner.hpp"
+#include "app/gui/runners/simulation_runner.hpp"
 #include "engine/io/scene_json.hpp"
 
 namespace posturelab::gui {
