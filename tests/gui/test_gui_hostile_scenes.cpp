@@ -21,7 +21,7 @@
 
 #include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
-#include "app/gui/scene_document.hpp"
+#include "app/gui/document/scene_document.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
