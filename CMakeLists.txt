@@ -80,9 +80,11 @@ if(POSTURELAB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# The Python module (after the tests: its pytest suite is registered with CTest).
+# The Python module (after the tests: its pytest suite is registered with CTest). Not in the
+# sanitizer build: an ASan-instrumented extension cannot load into the uninstrumented python3
+# unless the sanitizer runtimes are preloaded into the interpreter (the release build tests it).
 option(POSTURELAB_BUILD_PYTHON "Build the Python module posturelab (pybind11)" ON)
-if(POSTURELAB_BUILD_PYTHON)
+if(POSTURELAB_BUILD_PYTHON AND NOT POSTURELAB_SANITIZE)
   add_subdirectory(python)
 endif()
 
