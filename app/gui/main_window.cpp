@@ -35,6 +35,7 @@
 #include "app/gui/resources.hpp"
 #include "app/gui/scene_locations.hpp"
 #include "app/gui/scene_commands.hpp"
+#include "app/gui/stability_dock.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/view_export_controller.hpp"
 #include "widgets/atomic_save.hpp"
@@ -242,13 +243,35 @@ void MainWindow::createViews() {
   torqueDock_ = makeDock(tr("Joint torques"), "torqueDock", torquePlot_);
   errorDock_ = makeDock(tr("Tracking errors"), "errorDock", errorPlot_);
   propertiesDock_ = makeDock(tr("Properties"), "propertiesDock", properties_);
+  stability_ = new StabilityDock;
+  stability_->setObjectName("stabilityView");
+  stabilityDock_ = makeDock(tr("Stability"), "stabilityDock", stability_);
+  // The map's marker sets Kp and Kv together: one undo step.
+  connect(stability_, &StabilityDock::gainsChosen, this, [this](double kp, double kv) {
+    auto setKp = PropertyEditCommand::create(&document_, "/controller/kp", QString::number(kp, 'g', 17).toStdString());
+    auto setKv = PropertyEditCommand::create(&document_, "/controller/kv", QString::number(kv, 'g', 17).toStdString());
+    if (!setKp || !setKv) {
+      statusBar()->showMessage(QString::fromStdString(setKp ? setKv.error() : setKp.error()), kMessageMilliseconds);
+      delete (setKp ? *setKp : nullptr);
+      return;
+    }
+    // The second edit is made on the scene the first one leaves: create it after pushing.
+    delete *setKv;
+    document_.undoStack()->beginMacro(tr("Set gains Kp %1, Kv %2").arg(kp, 0, 'g', 4).arg(kv, 0, 'g', 4));
+    document_.undoStack()->push(*setKp);
+    if (auto second = PropertyEditCommand::create(&document_, "/controller/kv", QString::number(kv, 'g', 17).toStdString()))
+      document_.undoStack()->push(*second);
+    document_.undoStack()->endMacro();
+  });
 
   addDockWidget(Qt::RightDockWidgetArea, postureDock_);
   addDockWidget(Qt::RightDockWidgetArea, propertiesDock_);
+  addDockWidget(Qt::RightDockWidgetArea, stabilityDock_);
   addDockWidget(Qt::BottomDockWidgetArea, torqueDock_);
   addDockWidget(Qt::BottomDockWidgetArea, errorDock_);
   splitDockWidget(torqueDock_, errorDock_, Qt::Horizontal);
   tabifyDockWidget(postureDock_, propertiesDock_);
+  tabifyDockWidget(propertiesDock_, stabilityDock_);
   postureDock_->raise();
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   resizeDocks({postureDock_}, {480}, Qt::Horizontal);
@@ -374,7 +397,7 @@ void MainWindow::createMenus() {
   edit->addAction(duplicateAction_);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* dock : {postureDock_, torqueDock_, errorDock_, propertiesDock_})
+  for (QDockWidget* dock : {postureDock_, torqueDock_, errorDock_, propertiesDock_, stabilityDock_})
     view->addAction(dock->toggleViewAction());
   view->addSeparator();
   view->addAction(fitAction_);
@@ -739,6 +762,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 void MainWindow::onSceneChanged(SceneChanges what) {
   const Scene& scene = document_.scene();
+  stability_->setScene(scene);
   workspace_->setObstacles(scene.obstacles);
   workspace_->setLinkWidth(scene.arm.effectiveWidth());
   const int obstacle = workspace_->selectedObstacle();

@@ -169,6 +169,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* torqueDock_ = nullptr;
   QDockWidget* errorDock_ = nullptr;
   QDockWidget* propertiesDock_ = nullptr;
+  QDockWidget* stabilityDock_ = nullptr;
+  class StabilityDock* stability_ = nullptr;  ///< the Stability dock's map (app/gui/stability_dock.hpp)
 
   QAction* newAction_ = nullptr;
   QAction* openAction_ = nullptr;

@@ -1,0 +1,247 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "app/gui/stability_dock.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include <qcustomplot.h>
+
+#include "widgets/stability_map_plot.hpp"
+
+namespace posturelab::gui {
+namespace {
+
+constexpr int kDebounceMilliseconds = 150;
+/// How near the cursor must be to the marker to grab it [px].
+constexpr double kMarkerGrab = 12.0;
+
+constexpr IntegratorType kIntegrators[] = {IntegratorType::Euler, IntegratorType::SemiImplicitEuler,
+                                           IntegratorType::Rk4};
+
+/// The scene's gains when they are the same for every joint.
+std::optional<QPointF> uniformGains(const Scene& scene) {
+  auto gains = scene.controllerSettings();
+  if (!gains || gains->kp.size() == 0) return std::nullopt;
+  if (!(gains->kp.array() == gains->kp[0]).all() || !(gains->kv.array() == gains->kv[0]).all()) return std::nullopt;
+  return QPointF(gains->kp[0], gains->kv[0]);
+}
+
+QCPGraph* markerGraph(QCustomPlot* plot) {
+  for (int k = 0; k < plot->graphCount(); ++k)
+    if (plot->graph(k)->name() == QCoreApplication::translate("posturelab::widgets::StabilityMapPlot", "scene gains"))
+      return plot->graph(k);
+  return nullptr;
+}
+
+}  // namespace
+
+StabilityDock::StabilityDock(QWidget* parent) : QWidget(parent) {
+  pool_.setMaxThreadCount(1);
+  debounce_.setSingleShot(true);
+  debounce_.setInterval(kDebounceMilliseconds);
+  connect(&debounce_, &QTimer::timeout, this, &StabilityDock::start);
+
+  auto* layout = new QVBoxLayout(this);
+  auto* top = new QHBoxLayout;
+  top->addWidget(new QLabel(tr("Integrator:")));
+  integrator_ = new QComboBox;
+  integrator_->setObjectName("stabilityIntegrator");
+  integrator_->addItem(tr("the scene's"));
+  for (IntegratorType type : kIntegrators) integrator_->addItem(QString::fromUtf8(toString(type).data()));
+  top->addWidget(integrator_, 1);
+  progress_ = new QProgressBar;
+  progress_->setObjectName("stabilityProgress");
+  progress_->setRange(0, 1000);
+  progress_->setVisible(false);
+  top->addWidget(progress_, 1);
+  cancelButton_ = new QPushButton(tr("Cancel"));
+  cancelButton_->setObjectName("stabilityCancel");
+  cancelButton_->setVisible(false);
+  top->addWidget(cancelButton_);
+  layout->addLayout(top);
+  plot_ = new QCustomPlot;
+  plot_->setObjectName("stabilityPlot");
+  plot_->setMinimumSize(260, 220);
+  plot_->installEventFilter(this);
+  layout->addWidget(plot_, 1);
+  auto* bottom = new QHBoxLayout;
+  suggestionLabel_ = new QLabel;
+  suggestionLabel_->setObjectName("stabilitySuggestion");
+  suggestionLabel_->setWordWrap(true);
+  bottom->addWidget(suggestionLabel_, 1);
+  useSuggestion_ = new QPushButton(tr("Use"));
+  useSuggestion_->setObjectName("stabilityUseSuggestion");
+  useSuggestion_->setEnabled(false);
+  bottom->addWidget(useSuggestion_);
+  layout->addLayout(bottom);
+  note_ = new QLabel(tr("Drag the circle to set Kp and Kv (one undoable edit). Rigid plant at the scene's dt, "
+                        "gains equal on every joint, linearized at the start of the path."));
+  note_->setWordWrap(true);
+  note_->setStyleSheet("color: gray;");
+  layout->addWidget(note_);
+
+  connect(integrator_, &QComboBox::currentIndexChanged, this, [this] {
+    if (scene_) debounce_.start();
+  });
+  connect(cancelButton_, &QPushButton::clicked, this, [this] {
+    cancel();
+    debounce_.stop();
+    suggestionLabel_->setText(tr("Cancelled."));
+  });
+  connect(useSuggestion_, &QPushButton::clicked, this, [this] {
+    if (suggestion_) emit gainsChosen(suggestion_->kp, suggestion_->kv);
+  });
+}
+
+StabilityDock::~StabilityDock() {
+  cancel();
+  pool_.waitForDone();
+}
+
+void StabilityDock::setScene(const Scene& scene) {
+  scene_ = scene;
+  gains_ = uniformGains(scene);
+  debounce_.start();
+}
+
+void StabilityDock::cancel() {
+  if (cancel_) cancel_->store(true);
+  computing_ = false;
+  progress_->setVisible(false);
+  cancelButton_->setVisible(false);
+}
+
+void StabilityDock::start() {
+  if (!scene_) return;
+  cancel();
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  const std::uint64_t generation = ++generation_;
+  computing_ = true;
+  progress_->setValue(0);
+  progress_->setVisible(true);
+  cancelButton_->setVisible(true);
+
+  // Axes: a tenth to ten times the scene's gains (their mean for per-joint gains), log-spaced.
+  Scene scene = *scene_;
+  auto gains = scene.controllerSettings();
+  const double kp0 = gains && gains->kp.size() ? std::max(1e-6, gains->kp.mean()) : 1.0;
+  const double kv0 = gains && gains->kv.size() ? std::max(1e-6, gains->kv.mean()) : 0.01;
+  const int choice = integrator_->currentIndex();
+  const IntegratorType integrator = choice <= 0 ? scene.simulation.integrator : kIntegrators[choice - 1];
+  auto kp = axisValues({kp0 / 10.0, kp0 * 10.0, kStabilityDockGrid, true}, "kp");
+  auto kv = axisValues({kv0 / 10.0, kv0 * 10.0, kStabilityDockGrid, true}, "kv");
+  if (!kp || !kv) return;
+  pool_.start([this, scene = std::move(scene), kp = *kp, kv = *kv, integrator, cancel = cancel_, generation] {
+    auto maps = computeStabilityMaps(
+        scene, kp, kv, {integrator}, cancel.get(), [this, generation](long long done, long long total) {
+          QMetaObject::invokeMethod(
+              this,
+              [this, generation, value = static_cast<int>(1000 * done / std::max(1LL, total))] {
+                if (generation == generation_) progress_->setValue(value);
+              },
+              Qt::QueuedConnection);
+        });
+    if (!maps) {
+      if (!cancel->load())
+        QMetaObject::invokeMethod(
+            this,
+            [this, generation, message = QString::fromStdString(maps.error())] {
+              if (generation != generation_) return;
+              this->cancel();
+              suggestionLabel_->setText(message);
+            },
+            Qt::QueuedConnection);
+      return;
+    }
+    QMetaObject::invokeMethod(
+        this, [this, generation, map = std::move(maps->front())] { display(map, generation); }, Qt::QueuedConnection);
+  });
+}
+
+void StabilityDock::display(const StabilityMap& map, std::uint64_t generation) {
+  if (generation != generation_) return;
+  computing_ = false;
+  progress_->setVisible(false);
+  cancelButton_->setVisible(false);
+  map_ = map;
+  suggestion_ = largestStableGains(map);
+  widgets::StabilityMapMarks marks;
+  marks.sceneGains = gains_;
+  marks.suggestion = suggestion_;
+  marks.logarithmic = true;
+  marks.title = tr("%1, dt = %2 s").arg(QString::fromUtf8(toString(map.integrator).data())).arg(scene_->simulation.dt);
+  widgets::showStabilityMap(*plot_, map, marks);
+  if (suggestion_)
+    suggestionLabel_->setText(tr("Largest stable gains for this dt: Kp %1, Kv %2 (ρ = %3)")
+                                  .arg(suggestion_->kp, 0, 'g', 4)
+                                  .arg(suggestion_->kv, 0, 'g', 4)
+                                  .arg(QString::fromStdString(formatSpectralRadius(suggestion_->rho))));
+  else
+    suggestionLabel_->setText(tr("No stable gains on this map for this dt."));
+  useSuggestion_->setEnabled(suggestion_.has_value());
+}
+
+std::optional<QPointF> StabilityDock::markerPixel() const {
+  if (!gains_ || !map_ || !plot_->xAxis) return std::nullopt;
+  return QPointF(plot_->xAxis->coordToPixel(gains_->x()), plot_->yAxis->coordToPixel(gains_->y()));
+}
+
+void StabilityDock::setMarker(double kp, double kv) {
+  gains_ = QPointF(kp, kv);
+  if (QCPGraph* marker = markerGraph(plot_)) {
+    marker->setData({kp}, {kv});
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+  }
+}
+
+bool StabilityDock::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != plot_ || !map_) return QWidget::eventFilter(watched, event);
+  auto* mouse = dynamic_cast<QMouseEvent*>(event);
+  if (mouse == nullptr) return QWidget::eventFilter(watched, event);
+  const QPointF at = mouse->position();
+  auto gainsAt = [&] {
+    const double kp = std::clamp(plot_->xAxis->pixelToCoord(at.x()), map_->kp.front(), map_->kp.back());
+    const double kv = std::clamp(plot_->yAxis->pixelToCoord(at.y()), map_->kv.front(), map_->kv.back());
+    return QPointF(kp, kv);
+  };
+  switch (event->type()) {
+    case QEvent::MouseButtonPress:
+      if (mouse->button() == Qt::LeftButton) {
+        const auto marker = markerPixel();
+        if (marker && std::hypot(marker->x() - at.x(), marker->y() - at.y()) <= kMarkerGrab) {
+          dragging_ = true;
+          return true;
+        }
+      }
+      break;
+    case QEvent::MouseMove:
+      if (dragging_) {
+        const QPointF g = gainsAt();
+        setMarker(g.x(), g.y());
+        return true;
+      }
+      break;
+    case QEvent::MouseButtonRelease:
+      if (dragging_ && mouse->button() == Qt::LeftButton) {
+        dragging_ = false;
+        const QPointF g = gainsAt();
+        setMarker(g.x(), g.y());
+        emit gainsChosen(g.x(), g.y());
+        return true;
+      }
+      break;
+    default:
+      break;
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+}  // namespace posturelab::gui
