@@ -72,6 +72,10 @@ class WorkspaceView : public QWidget {
   /// clearUnreachableTarget() or by the next setWaypointGhost.
   void setUnreachableTarget(const QPointF& target, const QString& message = QString());
   void clearUnreachableTarget();
+  /// The playback parts of `frame` (actual and desired arm, curve, tip trails and how many of
+  /// their points are drawn, contacts, contact points and their arrow scale); obstacles, link
+  /// width, the waypoint ghost, the banner and the overlay text stay as they are. One repaint.
+  void setPlaybackFrame(const WorkspaceFrame& frame);
   /// The tip polyline the user draws (app's Draw tip path tool) [m]; `failed`: its last
   /// tracking was refused (drawn in the contact colour). Empty: not drawn.
   void setDrawnTipPath(const QVector<QPointF>& points, bool failed);
