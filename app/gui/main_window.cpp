@@ -248,7 +248,7 @@ void MainWindow::connectParts() {
   // The map's marker sets Kp and Kv together: one undo step of two property edits (the second
   // made on the scene the first leaves).
   connect(stability_, &StabilityDock::gainsChosen, this, [this](double kp, double kv) {
-    auto setKp = PropertyEditCommand::create(&document_, "/controller/kp", QString::number(kp, 'g', 17).toStdString());
+    auto setKp = SceneEditCommand::create(&document_, edit::SetGain{Gain::Kp, kp});
     if (!setKp) {
       status_->showMessage(QString::fromStdString(setKp.error()));
       return;
@@ -256,7 +256,7 @@ void MainWindow::connectParts() {
     QUndoStack* stack = document_.undoStack();
     stack->beginMacro(tr("Set gains Kp %1, Kv %2").arg(kp, 0, 'g', 4).arg(kv, 0, 'g', 4));
     stack->push(*setKp);
-    auto setKv = PropertyEditCommand::create(&document_, "/controller/kv", QString::number(kv, 'g', 17).toStdString());
+    auto setKv = SceneEditCommand::create(&document_, edit::SetGain{Gain::Kv, kv});
     if (setKv) stack->push(*setKv);
     stack->endMacro();
     if (!setKv) status_->showMessage(QString::fromStdString(setKv.error()));

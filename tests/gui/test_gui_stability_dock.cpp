@@ -10,6 +10,13 @@
 
 #include <qcustomplot.h>
 
+#include <QDockWidget>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+
+#include "app/gui/document/scene_document.hpp"
+#include "app/gui/main_window.hpp"
 #include "app/gui/stability_dock.hpp"
 
 using namespace posturelab;
@@ -56,6 +63,39 @@ class TestGuiStabilityDock : public QObject {
     // "Use" emits the suggestion.
     QTest::mouseClick(dock.findChild<QPushButton*>("stabilityUseSuggestion"), Qt::LeftButton);
     QCOMPARE(chosen.count(), 2);
+  }
+
+  void droppedGainsAreOneUndoStep() {
+    // In the workbench: the dock follows the scene, a drop sets Kp and Kv, one Undo restores both.
+    QStandardPaths::setTestModeEnabled(true);
+    QTemporaryDir settings;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+    MainWindow window;
+    window.setScene(Scene::paperDefaults(), QString());
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    auto* dock = window.findChild<StabilityDock*>("stabilityView");
+    QVERIFY(dock != nullptr);
+    QVERIFY(window.findChild<QDockWidget*>("stabilityDock") != nullptr);
+    window.findChild<QDockWidget*>("stabilityDock")->raise();
+    QTRY_VERIFY_WITH_TIMEOUT(!dock->isComputing() && dock->map().has_value(), 60000);
+    QUndoStack* stack = window.document()->undoStack();
+    const int before = stack->count();
+    emit dock->gainsChosen(5.0, 0.03);
+    QCOMPARE(stack->count(), before + 1);
+    auto gains = window.document()->scene().controllerSettings();
+    QCOMPARE(gains->kp[0], 5.0);
+    QCOMPARE(gains->kv[0], 0.03);
+    stack->undo();
+    gains = window.document()->scene().controllerSettings();
+    QCOMPARE(gains->kp[0], 4.0);
+    QCOMPARE(gains->kv[0], 0.02);
+    if (const QByteArray dir = qgetenv("POSTURELAB_SCREENSHOT_DIR"); !dir.isEmpty()) {
+      QVERIFY(window.waitUntilIdle(30000));
+      QTRY_VERIFY_WITH_TIMEOUT(!dock->isComputing(), 60000);
+      window.grab().save(QString::fromLocal8Bit(dir) + "/stability-window.png");
+    }
   }
 
   void cancelStopsTheComputation() {
