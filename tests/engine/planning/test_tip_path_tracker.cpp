@@ -15,6 +15,7 @@
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/planning/tip_path_tracker.hpp"
+#include "engine/sim/scene_run.hpp"
 #include "engine/world/self_clearance.hpp"
 #include "engine/world/world.hpp"
 
@@ -188,6 +189,21 @@ class TestTipPathTracker : public QObject {
           swung->alpha0Range.lo, swung->alpha0Range.hi, free->alpha0Range.lo, free->alpha0Range.hi, largestShift,
           swung->waypoints.size(), swung->branchChanges.size(), swung->planSeconds);
     QVERIFY(largestShift > 0.2);
+
+    // The tracked scene runs: feedforward keeps the actual tip near the drawn path, PD does not.
+    Scene tracked = blocked;
+    tracked.path.waypoints = swung->waypoints;
+    tracked.path.interpolation = swung->interpolation;
+    QVERIFY(validateScene(tracked).ok());
+    const auto feedforward = simulateAmongObstacles(tracked, ControllerType::Feedforward);
+    const auto pd = simulateAmongObstacles(tracked, ControllerType::Pd);
+    QVERIFY2(feedforward.ok() && pd.ok(), feedforward.ok() ? pd.error().c_str() : feedforward.error().c_str());
+    qInfo("swing run: max tip error feedforward %.3g m (%s), pd %.3g m (%s)", feedforward->summary.maxTipError,
+          std::string(toString(feedforward->outcome.status)).c_str(), pd->summary.maxTipError,
+          std::string(toString(pd->outcome.status)).c_str());
+    QVERIFY(feedforward->outcome.status == RunStatus::Ok);
+    QVERIFY(feedforward->summary.maxTipError < 1e-3);
+    QVERIFY(feedforward->summary.maxTipError < 0.2 * pd->summary.maxTipError);
   }
 
   void refusesAPointOutOfReach() {
