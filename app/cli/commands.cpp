@@ -11,12 +11,20 @@ const std::vector<Command>& commands() {
        defineFk},
       {"validate", "check a scene file; a one-line summary on stdout, or the key and the reason",
        defineValidate},
-      {"run", "simulate a scene and print a table; traces, summary and figures with --out",
+      {"run", "simulate a scene: a table, or JSON; traces, summary and figures with --out",
        defineRun},
       {"plan", "plan a collision-free posture path from the scene's first waypoint (OMPL)",
        definePlan},
       {"track-tip", "a posture path whose desired tip follows a polyline, through the redundancy",
        defineTrackTip},
+      {"stability", "the stability map: spectral radius over a Kp x Kv grid per integrator, as CSV",
+       defineStability},
+      {"sweep", "run a parameter grid of a scene (or one shard of it) into DIR/sweep.csv",
+       defineSweep},
+      {"sweep-merge", "join the shards DIR/sweep-K-of-N.csv of a sweep into DIR/sweep.csv",
+       defineSweepMerge},
+      {"export", "write the scene's arm as a MuJoCo model (MJCF) and/or a URDF robot",
+       defineExport},
   };
   return list;
 }
