@@ -9,7 +9,7 @@
 #include <QUndoCommand>
 #include <QUndoStack>
 
-#include "app/gui/scene_document.hpp"
+#include "app/gui/document/scene_document.hpp"
 #include "engine/model/scene.hpp"
 #include "widgets/workspace_view.hpp"
 
