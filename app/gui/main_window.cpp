@@ -31,6 +31,7 @@
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/tools/obstacle_tool.hpp"
 #include "app/gui/tools/path_planning_controller.hpp"
+#include "app/gui/tools/tip_path_tool.hpp"
 #include "app/gui/tools/waypoint_tip_tool.hpp"
 #include "app/gui/tools/waypoint_tool.hpp"
 #include "widgets/error_plot.hpp"
@@ -125,6 +126,7 @@ void MainWindow::createParts() {
   waypointTool_ = new WaypointTool(&document_, &selection_, postureView_, this);
   tipTool_ = new WaypointTipTool(&document_, workspace_, this);
   planning_ = new PathPlanningController(&document_, workspace_, this);
+  tipPath_ = new TipPathTool(&document_, workspace_, this);
 }
 
 void MainWindow::createActions() {
@@ -202,6 +204,7 @@ void MainWindow::createMenus() {
   simulation->addSeparator();
   simulation->addAction(planning_->planToLastWaypointAction());
   simulation->addAction(planning_->planToTipAction());
+  simulation->addAction(tipPath_->drawAction());
   simulation->addSeparator();
   simulation->addAction(transport_->playPauseAction());
   simulation->addAction(transport_->stepBackwardAction());
@@ -226,6 +229,7 @@ void MainWindow::createToolBar() {
   tools->addSeparator();
   tools->addAction(compareAction_);
   tools->addAction(planning_->planToTipAction());
+  tools->addAction(tipPath_->drawAction());
   tools->addAction(fitAction_);
   tools->addAction(transport_->playPauseAction());
   for (QAction* action : {deleteAction_, duplicateAction_, undoAction_, redoAction_, fitAction_})
@@ -267,6 +271,10 @@ void MainWindow::connectParts() {
   connect(tipTool_, &WaypointTipTool::message, status_, &StatusBarPresenter::showMessage);
   connect(planning_, &PathPlanningController::planFinished, status_,
           [this](bool, const QString& message) { status_->showMessage(message); });
+  connect(tipPath_, &TipPathTool::trackingFinished, status_, [this](bool ok, const QString& message) {
+    status_->showMessage(message);
+    if (ok) postureView_->resetView();  // show the whole new η(z): how the redundancy was used
+  });
 
   connect(errorPlot_, &widgets::ErrorPlot::compareToggled, this, &MainWindow::setCompare);
 }

@@ -37,6 +37,7 @@ namespace posturelab::gui {
 
 class ObstacleTool;
 class PathPlanningController;
+class TipPathTool;
 class PlaybackPresenter;
 class PlotExporter;
 class PropertiesPresenter;
@@ -87,6 +88,8 @@ class MainWindow : public QMainWindow {
   QAction* compareAction() const { return compareAction_; }
   /// "Plan path" (to the last waypoint, or to a clicked tip target).
   PathPlanningController* pathPlanning() const { return planning_; }
+  /// "Draw tip path" (app/gui/tools/tip_path_tool.hpp).
+  TipPathTool* tipPathTool() const { return tipPath_; }
   /// File ▸ Export: the export controllers add their actions here.
   QMenu* exportMenu() const { return exportMenu_; }
   /// File ▸ Export ▸ Plots (torque and error figures to PNG, PDF, SVG).
@@ -148,6 +151,7 @@ class MainWindow : public QMainWindow {
   WaypointTool* waypointTool_ = nullptr;
   WaypointTipTool* tipTool_ = nullptr;
   PathPlanningController* planning_ = nullptr;
+  TipPathTool* tipPath_ = nullptr;
   PlotExporter* plotExporter_ = nullptr;
 
   QAction* quitAction_ = nullptr;
