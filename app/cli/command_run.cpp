@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -15,9 +14,8 @@
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/run_summary_json.hpp"
 #include "engine/io/scene_json.hpp"
-#include "engine/sim/simulation.hpp"
+#include "engine/sim/run_scene.hpp"
 #include "engine/io/trace_csv.hpp"
-#include "engine/world/world_collision_monitor.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -130,7 +128,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     controllers.push_back(scene->controller.type);
   }
 
-  SimulationOptions options;
+  RunSceneOptions options;
   if (!parsed.plant.empty()) {
     const std::string& name = parsed.plant;
     const auto type = plantTypeFromString(name);
@@ -139,20 +137,10 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
   }
   // Every row's `collision` column comes from the actual arm against the scene's obstacles;
   // a run that touches one ends with status collision (first time, link and obstacle).
-  std::optional<WorldCollisionMonitor> monitor;
-  if (!scene->obstacles.empty()) {
-    auto made = WorldCollisionMonitor::fromScene(*scene);
-    if (!made) return badInput(err, made.error());
-    monitor.emplace(std::move(made.value()));
-    options.collisions = &*monitor;
-  }
-
-  std::vector<SimulationRun> runs;
-  for (ControllerType controller : controllers) {
-    auto run = simulate(*scene, controller, options);
-    if (!run) return badInput(err, run.error());
-    runs.push_back(std::move(run.value()));
-  }
+  auto ran = posturelab::runScene(*scene, controllers, options);
+  if (!ran) return badInput(err, ran.error());
+  if (!ran->failures.empty()) return badInput(err, ran->failures.front().reason);
+  const std::vector<SimulationRun>& runs = ran->runs;
 
   if (!parsed.outDir.empty()) {
     const std::string& directory = parsed.outDir;

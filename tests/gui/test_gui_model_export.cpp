@@ -20,7 +20,7 @@
 #include <memory>
 
 #include "app/gui/main_window.hpp"
-#include "app/gui/model_export_controller.hpp"
+#include "app/gui/export/model_export_controller.hpp"
 #include "engine/io/mjcf_export.hpp"
 #include "engine/io/urdf_export.hpp"
 
