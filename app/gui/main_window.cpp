@@ -20,6 +20,7 @@
 #include <QUrl>
 #include <QVBoxLayout>
 
+#include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_file_controller.hpp"
 #include "app/gui/export/model_export_controller.hpp"
 #include "app/gui/export/plot_exporter.hpp"
@@ -29,9 +30,11 @@
 #include "app/gui/presenters/scene_presenter.hpp"
 #include "app/gui/presenters/status_bar_presenter.hpp"
 #include "app/gui/resources.hpp"
+#include "app/gui/stability_dock.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/tools/obstacle_tool.hpp"
 #include "app/gui/tools/path_planning_controller.hpp"
+#include "app/gui/tools/tip_path_tool.hpp"
 #include "app/gui/tools/waypoint_tip_tool.hpp"
 #include "app/gui/tools/waypoint_tool.hpp"
 #include "widgets/error_plot.hpp"
@@ -102,13 +105,18 @@ void MainWindow::createViews() {
   torqueDock_ = makeDock(tr("Joint torques"), "torqueDock", torquePlot_);
   errorDock_ = makeDock(tr("Tracking errors"), "errorDock", errorPlot_);
   propertiesDock_ = makeDock(tr("Properties"), "propertiesDock", properties_);
+  stability_ = new StabilityDock;
+  stability_->setObjectName("stabilityView");
+  stabilityDock_ = makeDock(tr("Stability"), "stabilityDock", stability_);
 
   addDockWidget(Qt::RightDockWidgetArea, postureDock_);
   addDockWidget(Qt::RightDockWidgetArea, propertiesDock_);
+  addDockWidget(Qt::RightDockWidgetArea, stabilityDock_);
   addDockWidget(Qt::BottomDockWidgetArea, torqueDock_);
   addDockWidget(Qt::BottomDockWidgetArea, errorDock_);
   splitDockWidget(torqueDock_, errorDock_, Qt::Horizontal);
   tabifyDockWidget(postureDock_, propertiesDock_);
+  tabifyDockWidget(propertiesDock_, stabilityDock_);
   postureDock_->raise();
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   resizeDocks({postureDock_}, {480}, Qt::Horizontal);
@@ -126,6 +134,7 @@ void MainWindow::createParts() {
   waypointTool_ = new WaypointTool(&document_, &selection_, postureView_, this);
   tipTool_ = new WaypointTipTool(&document_, workspace_, this);
   planning_ = new PathPlanningController(&document_, workspace_, this);
+  tipPath_ = new TipPathTool(&document_, workspace_, this);
 }
 
 void MainWindow::createActions() {
@@ -191,7 +200,7 @@ void MainWindow::createMenus() {
   edit->addAction(duplicateAction_);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* dock : {postureDock_, torqueDock_, errorDock_, propertiesDock_})
+  for (QDockWidget* dock : {postureDock_, torqueDock_, errorDock_, propertiesDock_, stabilityDock_})
     view->addAction(dock->toggleViewAction());
   view->addSeparator();
   view->addAction(fitAction_);
@@ -203,6 +212,7 @@ void MainWindow::createMenus() {
   simulation->addSeparator();
   simulation->addAction(planning_->planToLastWaypointAction());
   simulation->addAction(planning_->planToTipAction());
+  simulation->addAction(tipPath_->drawAction());
   simulation->addSeparator();
   simulation->addAction(transport_->playPauseAction());
   simulation->addAction(transport_->stepBackwardAction());
@@ -227,6 +237,7 @@ void MainWindow::createToolBar() {
   tools->addSeparator();
   tools->addAction(compareAction_);
   tools->addAction(planning_->planToTipAction());
+  tools->addAction(tipPath_->drawAction());
   tools->addAction(fitAction_);
   tools->addAction(transport_->playPauseAction());
   for (QAction* action : {deleteAction_, duplicateAction_, undoAction_, redoAction_, fitAction_})
@@ -238,6 +249,23 @@ void MainWindow::connectParts() {
   connect(&document_, &SceneDocument::sceneChanged, scenePresenter_, &ScenePresenter::showScene);
   connect(&document_, &SceneDocument::sceneChanged, propertiesPresenter_, &PropertiesPresenter::showScene);
   connect(&document_, &SceneDocument::sceneChanged, this, [this] { simulation_.request(document_.scene()); });
+  connect(&document_, &SceneDocument::sceneChanged, stability_, [this] { stability_->setScene(document_.scene()); });
+  // The map's marker sets Kp and Kv together: one undo step of two property edits (the second
+  // made on the scene the first leaves).
+  connect(stability_, &StabilityDock::gainsChosen, this, [this](double kp, double kv) {
+    auto setKp = SceneEditCommand::create(&document_, edit::SetGain{Gain::Kp, kp});
+    if (!setKp) {
+      status_->showMessage(QString::fromStdString(setKp.error()));
+      return;
+    }
+    QUndoStack* stack = document_.undoStack();
+    stack->beginMacro(tr("Set gains Kp %1, Kv %2").arg(kp, 0, 'g', 4).arg(kv, 0, 'g', 4));
+    stack->push(*setKp);
+    auto setKv = SceneEditCommand::create(&document_, edit::SetGain{Gain::Kv, kv});
+    if (setKv) stack->push(*setKv);
+    stack->endMacro();
+    if (!setKv) status_->showMessage(QString::fromStdString(setKv.error()));
+  });
   connect(&document_, &SceneDocument::sceneReplaced, this, [this] {
     playback_->startOver();
     workspace_->setSelectedObstacle(-1);
@@ -278,6 +306,10 @@ void MainWindow::connectParts() {
   connect(tipTool_, &WaypointTipTool::message, status_, &StatusBarPresenter::showMessage);
   connect(planning_, &PathPlanningController::planFinished, status_,
           [this](bool, const QString& message) { status_->showMessage(message); });
+  connect(tipPath_, &TipPathTool::trackingFinished, status_, [this](bool ok, const QString& message) {
+    status_->showMessage(message);
+    if (ok) postureView_->resetView();  // show the whole new η(z): how the redundancy was used
+  });
 
   connect(errorPlot_, &widgets::ErrorPlot::compareToggled, this, &MainWindow::setCompare);
 }
