@@ -14,10 +14,22 @@ if(POSTURELAB_BUILD_GUI)
   # posturelab: the workbench. Everything but main() lives in a library the GUI tests link.
   file(GLOB_RECURSE POSTURELAB_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
   list(FILTER POSTURELAB_GUI_SOURCES EXCLUDE REGEX ".*/gui_main\\.cpp$")
-  add_library(posturelab_gui_lib STATIC ${POSTURELAB_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/posturelab.qrc)
+  # Help ▸ User guide: the README's "What the window shows", cut out at configure time and
+  # built into the resources as :/help/user_guide.md.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+  file(READ ${PROJECT_SOURCE_DIR}/README.md _readme)
+  string(REGEX MATCH "## What the window shows\n[^#]*(\n###[^\n]*\n[^#]*)*" _guide "${_readme}")
+  string(REGEX REPLACE "^## What the window shows" "# What the window shows" _guide "${_guide}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/help/user_guide.md "${_guide}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/help/user_guide.qrc
+       "<RCC><qresource prefix=\"/help\"><file>user_guide.md</file></qresource></RCC>\n")
+  add_library(posturelab_gui_lib STATIC ${POSTURELAB_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/posturelab.qrc
+              ${CMAKE_CURRENT_BINARY_DIR}/help/user_guide.qrc)
   target_include_directories(posturelab_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_definitions(posturelab_gui_lib PUBLIC
     POSTURELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes" POSTURELAB_VERSION="${PROJECT_VERSION}")
+  target_compile_definitions(posturelab_gui_lib PRIVATE  # Help ▸ About lists them
+    POSTURELAB_BOX2D_VERSION="${box2d_VERSION}" POSTURELAB_OMPL_VERSION="${ompl_VERSION}")
   # posturelab_cli_lib: the help layout (app/cli/help_formatter) shared by both programs.
   target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PRIVATE posturelab_cli_lib posturelab_warnings)
   add_executable(posturelab gui/gui_main.cpp)

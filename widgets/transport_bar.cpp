@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QProxyStyle>
 #include <QSlider>
 #include <QStyle>
 #include <QToolButton>
@@ -34,6 +35,17 @@ QAction* makeAction(QWidget* owner, QStyle::StandardPixmap icon, const QString& 
   return action;
 }
 
+/// The application's style, except that a left click on a slider's groove moves the handle
+/// there (and starts a drag) instead of paging towards the click.
+class ClickToSeekStyle : public QProxyStyle {
+ public:
+  int styleHint(StyleHint hint, const QStyleOption* option, const QWidget* widget,
+                QStyleHintReturn* returned) const override {
+    if (hint == SH_Slider_AbsoluteSetButtons) return Qt::LeftButton;
+    return QProxyStyle::styleHint(hint, option, widget, returned);
+  }
+};
+
 }  // namespace
 
 TransportBar::TransportBar(QWidget* parent) : QWidget(parent) {
@@ -44,6 +56,9 @@ TransportBar::TransportBar(QWidget* parent) : QWidget(parent) {
                                   QKeySequence(Qt::Key_Right));
   resetAction_ =
       makeAction(this, QStyle::SP_MediaSkipBackward, tr("Reset to t = 0"), QKeySequence(Qt::Key_Home));
+  endAction_ = makeAction(this, QStyle::SP_MediaSkipForward, tr("Jump to the end"), QKeySequence(Qt::Key_End));
+  // End seeks to t = T, as the timeline's own End key does.
+  connect(endAction_, &QAction::triggered, this, [this] { emit scrubbed(duration_); });
 
   connect(playAction_, &QAction::triggered, this, &TransportBar::playPauseRequested);
   connect(stepBackAction_, &QAction::triggered, this, &TransportBar::stepBackwardRequested);
@@ -58,18 +73,27 @@ TransportBar::TransportBar(QWidget* parent) : QWidget(parent) {
   playButton_ = makeButton(playAction_, this);
   layout->addWidget(playButton_);
   layout->addWidget(makeButton(stepForwardAction_, this));
+  layout->addWidget(makeButton(endAction_, this));
 
   slider_ = new QSlider(Qt::Horizontal, this);
   slider_->setRange(0, 0);
-  slider_->setFocusPolicy(Qt::ClickFocus);
-  slider_->setToolTip(tr("Timeline: drag to scrub"));
+  slider_->setFocusPolicy(Qt::StrongFocus);
+  auto* seekStyle = new ClickToSeekStyle;
+  seekStyle->setParent(slider_);
+  slider_->setStyle(seekStyle);
+  slider_->setToolTip(tr("Timeline: click or drag to seek"));
+  slider_->setAccessibleName(tr("Timeline"));
+  slider_->setAccessibleDescription(tr("Playback time; click or drag to seek, Home and End jump"));
   layout->addWidget(slider_, 1);
   connect(slider_, &QSlider::sliderMoved, this, [this](int value) {
     emit scrubbed(static_cast<double>(value) / kSliderStepsPerSecond);
   });
-  // A click on the groove jumps (actionTriggered without sliderMoved); keyboard paging too.
+  // Keyboard paging and stepping arrive as actionTriggered without sliderMoved.
+  // A click on the groove moves the handle there first (SliderMove before the slider is down,
+  // ClickToSeekStyle); a drag then reports through sliderMoved.
   connect(slider_, &QSlider::actionTriggered, this, [this](int action) {
-    if (action == QAbstractSlider::SliderMove || action == QAbstractSlider::SliderNoAction) return;
+    if (action == QAbstractSlider::SliderNoAction) return;
+    if (action == QAbstractSlider::SliderMove && slider_->isSliderDown()) return;
     emit scrubbed(static_cast<double>(slider_->sliderPosition()) / kSliderStepsPerSecond);
   });
 
@@ -82,7 +106,8 @@ TransportBar::TransportBar(QWidget* parent) : QWidget(parent) {
   speedBox_ = new QComboBox(this);
   for (double factor : kSpeeds) speedBox_->addItem(QStringLiteral("%1×").arg(factor), factor);
   speedBox_->setToolTip(tr("Playback speed"));
-  speedBox_->setFocusPolicy(Qt::ClickFocus);
+  speedBox_->setFocusPolicy(Qt::StrongFocus);
+  speedBox_->setAccessibleName(tr("Playback speed"));
   setSpeed(1.0);
   layout->addWidget(speedBox_);
   connect(speedBox_, &QComboBox::activated, this,

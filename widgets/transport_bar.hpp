@@ -15,7 +15,8 @@ class QToolButton;
 namespace posturelab::widgets {
 
 /// A horizontal transport bar. Keyboard shortcuts (while its window is active and no text
-/// field takes the key): Space play/pause, Left/Right step, Home reset. The actions are public
+/// field takes the key): Space play/pause, Left/Right step, Home reset, End jump to the end.
+/// A click on the timeline's groove seeks there; the timeline and the speed box take focus. The actions are public
 /// so the app can also put them in a menu.
 class TransportBar : public QWidget {
   Q_OBJECT
@@ -40,6 +41,7 @@ class TransportBar : public QWidget {
   QAction* stepBackwardAction() const { return stepBackAction_; }
   QAction* stepForwardAction() const { return stepForwardAction_; }
   QAction* resetAction() const { return resetAction_; }
+  QAction* endAction() const { return endAction_; }
   QSlider* timelineSlider() const { return slider_; }
   QComboBox* speedSelector() const { return speedBox_; }
   /// Time label text, "t / T" e.g. "1.235 / 8.000 s".
@@ -58,7 +60,7 @@ class TransportBar : public QWidget {
   void stepForwardRequested();
   /// Back to t = 0 (Home or button).
   void resetRequested();
-  /// The user dragged or clicked the timeline to time t [s].
+  /// The user dragged or clicked the timeline to time t [s], or pressed End (t = T).
   void scrubbed(double t);
   /// The user picked a speed factor (0.1 … 10).
   void speedChanged(double factor);
@@ -72,6 +74,7 @@ class TransportBar : public QWidget {
   QAction* stepBackAction_ = nullptr;
   QAction* stepForwardAction_ = nullptr;
   QAction* resetAction_ = nullptr;
+  QAction* endAction_ = nullptr;
   QToolButton* playButton_ = nullptr;
   QSlider* slider_ = nullptr;
   QComboBox* speedBox_ = nullptr;

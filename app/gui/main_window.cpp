@@ -20,6 +20,7 @@
 #include <QVBoxLayout>
 
 #include "app/gui/document/scene_file_controller.hpp"
+#include "app/gui/help_menu.hpp"
 #include "app/gui/export/model_export_controller.hpp"
 #include "app/gui/export/plot_exporter.hpp"
 #include "app/gui/export/view_export_controller.hpp"
@@ -137,7 +138,10 @@ void MainWindow::createActions() {
   undoAction_->setShortcut(QKeySequence::Undo);
   undoAction_->setIcon(QIcon::fromTheme("edit-undo"));
   redoAction_ = document_.undoStack()->createRedoAction(this, tr("&Redo"));
-  redoAction_->setShortcut(QKeySequence::Redo);
+  // Ctrl+Shift+Z (the platform's Redo) and Ctrl+Y, the other common one.
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y))) redoKeys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+  redoAction_->setShortcuts(redoKeys);
   redoAction_->setIcon(QIcon::fromTheme("edit-redo"));
 
   deleteAction_ = new QAction(toolIcon(ToolIcon::Delete), tr("&Delete"), this);
@@ -207,6 +211,9 @@ void MainWindow::createMenus() {
   simulation->addAction(transport_->stepBackwardAction());
   simulation->addAction(transport_->stepForwardAction());
   simulation->addAction(transport_->resetAction());
+  simulation->addAction(transport_->endAction());
+
+  helpMenu_ = new HelpMenu(this);
 }
 
 void MainWindow::createToolBar() {

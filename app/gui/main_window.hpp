@@ -35,6 +35,7 @@ class WorkspaceView;
 
 namespace posturelab::gui {
 
+class HelpMenu;
 class ObstacleTool;
 class PathPlanningController;
 class PlaybackPresenter;
@@ -148,6 +149,7 @@ class MainWindow : public QMainWindow {
   WaypointTool* waypointTool_ = nullptr;
   WaypointTipTool* tipTool_ = nullptr;
   PathPlanningController* planning_ = nullptr;
+  HelpMenu* helpMenu_ = nullptr;
   PlotExporter* plotExporter_ = nullptr;
 
   QAction* quitAction_ = nullptr;

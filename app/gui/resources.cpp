@@ -4,7 +4,10 @@
 #include <QtGlobal>
 
 // Q_INIT_RESOURCE must be expanded outside any namespace (also an anonymous one).
-static void initPostureLabResources() { Q_INIT_RESOURCE(posturelab); }
+static void initPostureLabResources() {
+  Q_INIT_RESOURCE(posturelab);
+  Q_INIT_RESOURCE(user_guide);  // app/CMakeLists.txt: the README's "What the window shows"
+}
 
 namespace posturelab::gui {
 

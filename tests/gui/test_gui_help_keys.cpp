@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Help menu and standard keys, with real key and mouse events: F1 lists every shortcut,
+// About names the version, license and paper, the user guide is the README's section,
+// Ctrl+Y and Ctrl+Shift+Z redo, End jumps to the end, a click on the timeline's groove seeks
+// there, the timeline and the speed box take keyboard focus. With POSTURELAB_SCREENSHOT_DIR
+// set, the About box and the shortcuts list are saved there as PNGs (docs/).
+#include <QtTest>
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QSettings>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTextBrowser>
+
+#include <memory>
+
+#include "app/gui/command_line.hpp"
+#include "app/gui/help_menu.hpp"
+#include "app/gui/main_window.hpp"
+#include "widgets/transport_bar.hpp"
+
+using namespace posturelab::gui;
+
+namespace {
+
+constexpr int kIdleWait = 60000;
+
+/// The visible top-level dialog named `name`, waiting up to 5 s for it to show (or nullptr).
+QDialog* waitForDialog(const char* name) {
+  for (int waited = 0; waited < 5000; waited += 20) {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (w->objectName() == QLatin1String(name) && w->isVisible()) return qobject_cast<QDialog*>(w);
+    QTest::qWait(20);
+  }
+  return nullptr;
+}
+
+void saveShot(QWidget* widget, const QString& file) {
+  const QString dir = qEnvironmentVariable("POSTURELAB_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  QCoreApplication::processEvents();
+  widget->grab().save(dir + "/" + file, "PNG");
+}
+
+}  // namespace
+
+class TestGuiHelpKeys : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("PostureLabTests");
+    QCoreApplication::setApplicationName("test_gui_help_keys");
+    QVERIFY(settings_.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+  }
+
+  void init() {
+    window_ = std::make_unique<MainWindow>();
+    const auto scene = loadStartupScene(QString());
+    QVERIFY2(scene.ok(), scene.error().c_str());
+    window_->setScene(*scene, QString());
+    window_->resize(1280, 720);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    window_->activateWindow();
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+  }
+
+  void cleanup() {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (qobject_cast<QDialog*>(w) != nullptr) w->close();
+    window_.reset();
+  }
+
+  void f1ListsEveryShortcut() {
+    QTest::keyClick(window_.get(), Qt::Key_F1);
+    QDialog* dialog = waitForDialog("shortcutsDialog");
+    QVERIFY(dialog != nullptr);
+    auto* table = dialog->findChild<QTableWidget*>("shortcutsTable");
+    QVERIFY(table != nullptr);
+    QStringList keys;
+    for (int r = 0; r < table->rowCount(); ++r) keys << table->item(r, 1)->text();
+    // Every action of the window that has a shortcut is in the list, with all its keys.
+    int actions = 0;
+    for (const QAction* action : window_->findChildren<QAction*>()) {
+      if (action->shortcuts().isEmpty() || action->text().isEmpty()) continue;
+      ++actions;
+      QStringList own;
+      for (const QKeySequence& key : action->shortcuts()) own << key.toString(QKeySequence::NativeText);
+      QVERIFY2(keys.contains(own.join(", ")), qPrintable(action->text() + ": " + own.join(", ")));
+    }
+    QVERIFY(actions >= 15);
+    QVERIFY(keys.join(' ').contains("Ctrl+Y"));
+    QVERIFY(keys.contains("F1"));
+    QVERIFY(keys.contains("End"));
+    saveShot(dialog, "shortcuts.png");
+  }
+
+  void aboutNamesVersionLicenseAndPaper() {
+    auto* help = window_->menuBar()->findChild<QMenu*>("helpMenu");
+    QVERIFY(help != nullptr);
+    // Open the menu with the keyboard (Alt+H) and pick About with its mnemonic (A).
+    QTest::keyClick(window_.get(), Qt::Key_H, Qt::AltModifier);
+    QTRY_VERIFY(help->isVisible());
+    QTest::keyClick(help, Qt::Key_A);
+    QDialog* about = waitForDialog("aboutDialog");
+    QVERIFY(about != nullptr);
+    const QString text = about->findChild<QLabel*>("aboutText")->text();
+    QVERIFY(text.contains(QStringLiteral(POSTURELAB_VERSION)));
+    QVERIFY(text.contains("GPL-3.0-or-later"));
+    QVERIFY(text.contains("Dynamic Control of Curve-constrained Hyper-Redundant"));
+    for (const char* library : {"Qt ", "QCustomPlot", "Eigen", "Boost", "Box2D", "OMPL", "nlohmann-json", "CLI11"})
+      QVERIFY2(text.contains(library), library);
+    saveShot(about, "about.png");
+  }
+
+  void userGuideIsTheReadmeSection() {
+    window_->findChild<QAction*>("userGuideAction")->trigger();
+    QDialog* guide = waitForDialog("userGuideDialog");
+    QVERIFY(guide != nullptr);
+    const QString text = guide->findChild<QTextBrowser*>("userGuideText")->toPlainText();
+    QVERIFY2(text.startsWith("What the window shows"), qPrintable(text.left(80)));
+    QVERIFY(text.contains("Posture space"));
+    QVERIFY(text.contains("Properties"));
+    QVERIFY(!text.contains("Scene files"));  // the next README section is not part of it
+  }
+
+  void ctrlYAndCtrlShiftZRedo() {
+    QAction* undo = nullptr;
+    QAction* redo = nullptr;
+    QAction* addCircle = nullptr;
+    for (QAction* action : window_->findChildren<QAction*>()) {
+      if (action->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::Key_Y))) redo = action;
+      if (action->shortcuts().contains(QKeySequence(QKeySequence::Undo))) undo = action;
+      if (action->text().remove('&') == QLatin1String("Add circle")) addCircle = action;
+    }
+    QVERIFY(undo != nullptr && redo != nullptr && addCircle != nullptr);
+    QVERIFY(redo->shortcuts().contains(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z)));
+    addCircle->trigger();  // an undoable edit
+    QTRY_VERIFY(undo->isEnabled() && !redo->isEnabled());
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QTRY_VERIFY(redo->isEnabled());
+    QTest::keyClick(window_.get(), Qt::Key_Y, Qt::ControlModifier);
+    QTRY_VERIFY(!redo->isEnabled());
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QTRY_VERIFY(redo->isEnabled());
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QTRY_VERIFY(!redo->isEnabled());
+  }
+
+  void endJumpsAndGrooveClickSeeks() {
+    auto* bar = window_->findChild<posturelab::widgets::TransportBar*>("transportBar");
+    QVERIFY(bar != nullptr && bar->duration() > 1.0);
+    QTest::keyClick(window_.get(), Qt::Key_Home);
+    QTRY_COMPARE(bar->time(), 0.0);
+    QTest::keyClick(window_.get(), Qt::Key_End);
+    QTRY_COMPARE(bar->time(), bar->duration());
+    QTest::keyClick(window_.get(), Qt::Key_Home);
+    QTRY_COMPARE(bar->time(), 0.0);
+    // A click at three quarters of the groove seeks to about three quarters of T.
+    QSlider* slider = bar->timelineSlider();
+    const QPoint at(slider->width() * 3 / 4, slider->height() / 2);
+    QTest::mouseClick(slider, Qt::LeftButton, Qt::NoModifier, at);
+    QTRY_VERIFY(std::abs(bar->time() - 0.75 * bar->duration()) < 0.1 * bar->duration());
+  }
+
+  void timelineAndSpeedTakeFocus() {
+    auto* bar = window_->findChild<posturelab::widgets::TransportBar*>("transportBar");
+    QCOMPARE(bar->timelineSlider()->focusPolicy(), Qt::StrongFocus);
+    QCOMPARE(bar->speedSelector()->focusPolicy(), Qt::StrongFocus);
+    bar->speedSelector()->setFocus(Qt::TabFocusReason);
+    QTRY_VERIFY(bar->speedSelector()->hasFocus());
+    QVERIFY(!bar->timelineSlider()->accessibleName().isEmpty());
+    QVERIFY(!bar->speedSelector()->accessibleName().isEmpty());
+  }
+
+ private:
+  QTemporaryDir settings_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(TestGuiHelpKeys)
+#include "test_gui_help_keys.moc"
