@@ -38,6 +38,7 @@ namespace posturelab::gui {
 class HelpMenu;
 class ObstacleTool;
 class PathPlanningController;
+class TipPathTool;
 class PlaybackPresenter;
 class PlotExporter;
 class PropertiesPresenter;
@@ -88,6 +89,8 @@ class MainWindow : public QMainWindow {
   QAction* compareAction() const { return compareAction_; }
   /// "Plan path" (to the last waypoint, or to a clicked tip target).
   PathPlanningController* pathPlanning() const { return planning_; }
+  /// "Draw tip path" (app/gui/tools/tip_path_tool.hpp).
+  TipPathTool* tipPathTool() const { return tipPath_; }
   /// File ▸ Export: the export controllers add their actions here.
   QMenu* exportMenu() const { return exportMenu_; }
   /// File ▸ Export ▸ Plots (torque and error figures to PNG, PDF, SVG).
@@ -139,6 +142,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* torqueDock_ = nullptr;
   QDockWidget* errorDock_ = nullptr;
   QDockWidget* propertiesDock_ = nullptr;
+  QDockWidget* stabilityDock_ = nullptr;
+  class StabilityDock* stability_ = nullptr;  ///< the Stability dock's map (app/gui/stability_dock.hpp)
 
   SceneFileController* files_ = nullptr;
   PlaybackPresenter* playback_ = nullptr;
@@ -150,6 +155,7 @@ class MainWindow : public QMainWindow {
   WaypointTipTool* tipTool_ = nullptr;
   PathPlanningController* planning_ = nullptr;
   HelpMenu* helpMenu_ = nullptr;
+  TipPathTool* tipPath_ = nullptr;
   PlotExporter* plotExporter_ = nullptr;
 
   QAction* quitAction_ = nullptr;
