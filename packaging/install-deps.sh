@@ -16,6 +16,8 @@ packages=(
   # GUI
   qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-svg-dev
   libqcustomplot-dev libgl-dev
+  # animated GIF export (in-process: giflib writes, libimagequant makes each frame's palette)
+  libgif-dev libimagequant-dev
   # tests and benchmarks (urdfdom reads the URDF export back; parallel runs sweep shards)
   libmujoco-dev libqhull-dev libgtest-dev libbenchmark-dev liburdfdom-dev parallel
   # the Python module (pybind11, for Debian's python3) and its tests

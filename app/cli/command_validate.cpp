@@ -11,6 +11,7 @@
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
 #include "engine/io/scene_json.hpp"
+#include "engine/sim/run_memory.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -52,11 +53,18 @@ nlohmann::ordered_json summaryJson(const std::string& path, const Scene& s) {
   return document;
 }
 
-int runValidate(const std::string& path, bool json, const CommandIo& io) {
+int runValidate(const std::string& path, bool json, const std::string& memoryLimit, const CommandIo& io) {
   const auto scene = loadSceneArgument(path, io.in);
   if (!scene) {
     if (json) io.out << nlohmann::ordered_json{{"file", path}, {"valid", false}, {"error", scene.error()}}.dump() << "\n";
     io.err << "posturelab-cli validate: " << scene.error() << "\n";
+    return kExitBadInput;
+  }
+  // What validate accepts, run (with the scene's controller) can hold in memory.
+  if (auto fits = checkRunMemory(estimateRunMemory(*scene), memoryLimitOf(memoryLimit)); !fits) {
+    const std::string message = (path == "-" ? "standard input" : path) + ": " + fits.error();
+    if (json) io.out << nlohmann::ordered_json{{"file", path}, {"valid", false}, {"error", message}}.dump() << "\n";
+    io.err << "posturelab-cli validate: " << message << "\n";
     return kExitBadInput;
   }
   const Scene& s = *scene;
@@ -82,15 +90,18 @@ CommandAction defineValidate(CLI::App& command) {
   struct ValidateOptions {
     std::string path;
     bool json = false;
+    std::string memoryLimit;  ///< empty: the default budget
   };
   auto options = std::make_shared<ValidateOptions>();
   addSceneArgument(command, options->path);
   command.add_flag("--json", options->json,
                    "print one JSON object instead: {\"file\", \"valid\": true, \"name\", \"links\", "
                    "\"arm_length\", \"waypoints\", …}, or {\"file\", \"valid\": false, \"error\"}");
+  addMemoryLimitOption(command, options->memoryLimit);
   command.footer("Exit 0 with a one-line summary on stdout, or 2 with the key (a JSON pointer) "
-                 "and the reason on stderr.");
-  return [options](const CommandIo& io) { return runValidate(options->path, options->json, io); };
+                 "and the reason on stderr; a scene whose run would not fit --memory-limit is refused "
+                 "with the estimate.");
+  return [options](const CommandIo& io) { return runValidate(options->path, options->json, options->memoryLimit, io); };
 }
 
 }  // namespace posturelab::cli

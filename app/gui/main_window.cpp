@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/main_window.hpp"
 
+#include <QMessageBox>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -19,7 +20,9 @@
 #include <QUrl>
 #include <QVBoxLayout>
 
+#include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_file_controller.hpp"
+#include "app/gui/help_menu.hpp"
 #include "app/gui/export/model_export_controller.hpp"
 #include "app/gui/export/plot_exporter.hpp"
 #include "app/gui/export/view_export_controller.hpp"
@@ -28,9 +31,11 @@
 #include "app/gui/presenters/scene_presenter.hpp"
 #include "app/gui/presenters/status_bar_presenter.hpp"
 #include "app/gui/resources.hpp"
+#include "app/gui/stability_dock.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/tools/obstacle_tool.hpp"
 #include "app/gui/tools/path_planning_controller.hpp"
+#include "app/gui/tools/tip_path_tool.hpp"
 #include "app/gui/tools/waypoint_tip_tool.hpp"
 #include "app/gui/tools/waypoint_tool.hpp"
 #include "widgets/error_plot.hpp"
@@ -101,13 +106,18 @@ void MainWindow::createViews() {
   torqueDock_ = makeDock(tr("Joint torques"), "torqueDock", torquePlot_);
   errorDock_ = makeDock(tr("Tracking errors"), "errorDock", errorPlot_);
   propertiesDock_ = makeDock(tr("Properties"), "propertiesDock", properties_);
+  stability_ = new StabilityDock;
+  stability_->setObjectName("stabilityView");
+  stabilityDock_ = makeDock(tr("Stability"), "stabilityDock", stability_);
 
   addDockWidget(Qt::RightDockWidgetArea, postureDock_);
   addDockWidget(Qt::RightDockWidgetArea, propertiesDock_);
+  addDockWidget(Qt::RightDockWidgetArea, stabilityDock_);
   addDockWidget(Qt::BottomDockWidgetArea, torqueDock_);
   addDockWidget(Qt::BottomDockWidgetArea, errorDock_);
   splitDockWidget(torqueDock_, errorDock_, Qt::Horizontal);
   tabifyDockWidget(postureDock_, propertiesDock_);
+  tabifyDockWidget(propertiesDock_, stabilityDock_);
   postureDock_->raise();
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   resizeDocks({postureDock_}, {480}, Qt::Horizontal);
@@ -125,6 +135,7 @@ void MainWindow::createParts() {
   waypointTool_ = new WaypointTool(&document_, &selection_, postureView_, this);
   tipTool_ = new WaypointTipTool(&document_, workspace_, this);
   planning_ = new PathPlanningController(&document_, workspace_, this);
+  tipPath_ = new TipPathTool(&document_, workspace_, this);
 }
 
 void MainWindow::createActions() {
@@ -137,7 +148,10 @@ void MainWindow::createActions() {
   undoAction_->setShortcut(QKeySequence::Undo);
   undoAction_->setIcon(QIcon::fromTheme("edit-undo"));
   redoAction_ = document_.undoStack()->createRedoAction(this, tr("&Redo"));
-  redoAction_->setShortcut(QKeySequence::Redo);
+  // Ctrl+Shift+Z (the platform's Redo) and Ctrl+Y, the other common one.
+  QList<QKeySequence> redoKeys = QKeySequence::keyBindings(QKeySequence::Redo);
+  if (!redoKeys.contains(QKeySequence(Qt::CTRL | Qt::Key_Y))) redoKeys << QKeySequence(Qt::CTRL | Qt::Key_Y);
+  redoAction_->setShortcuts(redoKeys);
   redoAction_->setIcon(QIcon::fromTheme("edit-redo"));
 
   deleteAction_ = new QAction(toolIcon(ToolIcon::Delete), tr("&Delete"), this);
@@ -190,7 +204,7 @@ void MainWindow::createMenus() {
   edit->addAction(duplicateAction_);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* dock : {postureDock_, torqueDock_, errorDock_, propertiesDock_})
+  for (QDockWidget* dock : {postureDock_, torqueDock_, errorDock_, propertiesDock_, stabilityDock_})
     view->addAction(dock->toggleViewAction());
   view->addSeparator();
   view->addAction(fitAction_);
@@ -202,11 +216,15 @@ void MainWindow::createMenus() {
   simulation->addSeparator();
   simulation->addAction(planning_->planToLastWaypointAction());
   simulation->addAction(planning_->planToTipAction());
+  simulation->addAction(tipPath_->drawAction());
   simulation->addSeparator();
   simulation->addAction(transport_->playPauseAction());
   simulation->addAction(transport_->stepBackwardAction());
   simulation->addAction(transport_->stepForwardAction());
   simulation->addAction(transport_->resetAction());
+  simulation->addAction(transport_->endAction());
+
+  helpMenu_ = new HelpMenu(this);
 }
 
 void MainWindow::createToolBar() {
@@ -226,6 +244,7 @@ void MainWindow::createToolBar() {
   tools->addSeparator();
   tools->addAction(compareAction_);
   tools->addAction(planning_->planToTipAction());
+  tools->addAction(tipPath_->drawAction());
   tools->addAction(fitAction_);
   tools->addAction(transport_->playPauseAction());
   for (QAction* action : {deleteAction_, duplicateAction_, undoAction_, redoAction_, fitAction_})
@@ -237,6 +256,23 @@ void MainWindow::connectParts() {
   connect(&document_, &SceneDocument::sceneChanged, scenePresenter_, &ScenePresenter::showScene);
   connect(&document_, &SceneDocument::sceneChanged, propertiesPresenter_, &PropertiesPresenter::showScene);
   connect(&document_, &SceneDocument::sceneChanged, this, [this] { simulation_.request(document_.scene()); });
+  connect(&document_, &SceneDocument::sceneChanged, stability_, [this] { stability_->setScene(document_.scene()); });
+  // The map's marker sets Kp and Kv together: one undo step of two property edits (the second
+  // made on the scene the first leaves).
+  connect(stability_, &StabilityDock::gainsChosen, this, [this](double kp, double kv) {
+    auto setKp = SceneEditCommand::create(&document_, edit::SetGain{Gain::Kp, kp});
+    if (!setKp) {
+      status_->showMessage(QString::fromStdString(setKp.error()));
+      return;
+    }
+    QUndoStack* stack = document_.undoStack();
+    stack->beginMacro(tr("Set gains Kp %1, Kv %2").arg(kp, 0, 'g', 4).arg(kv, 0, 'g', 4));
+    stack->push(*setKp);
+    auto setKv = SceneEditCommand::create(&document_, edit::SetGain{Gain::Kv, kv});
+    if (setKv) stack->push(*setKv);
+    stack->endMacro();
+    if (!setKv) status_->showMessage(QString::fromStdString(setKv.error()));
+  });
   connect(&document_, &SceneDocument::sceneReplaced, this, [this] {
     playback_->startOver();
     workspace_->setSelectedObstacle(-1);
@@ -255,6 +291,16 @@ void MainWindow::connectParts() {
   connect(playback_, &PlaybackPresenter::resultShown, propertiesPresenter_, &PropertiesPresenter::showResult);
   connect(playback_, &PlaybackPresenter::resultShown, status_, &StatusBarPresenter::showRunMessages);
   connect(playback_, &PlaybackPresenter::resultRefused, status_, &StatusBarPresenter::showNotSimulated);
+  // A run over the memory budget (or out of memory) is said in a dialog, not only a status line.
+  connect(&simulation_, &SimulationRunner::finished, this, [this](std::shared_ptr<const SimulationResult> result) {
+    if (!result->memoryError) return;
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Not simulated"),
+                                tr("The scene needs more memory than a run may use."), QMessageBox::Ok, this);
+    box->setInformativeText(QString::fromStdString(result->error));
+    box->setObjectName("memoryErrorBox");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+  });
   connect(playback_, &PlaybackPresenter::frameShown, status_, &StatusBarPresenter::showPlayback);
   connect(&clock_, &PlaybackClock::speedChanged, status_, [this] { status_->showPlayback(-1); });
   connect(workspace_, &widgets::WorkspaceView::cursorMoved, status_, &StatusBarPresenter::showCursor);
@@ -267,6 +313,10 @@ void MainWindow::connectParts() {
   connect(tipTool_, &WaypointTipTool::message, status_, &StatusBarPresenter::showMessage);
   connect(planning_, &PathPlanningController::planFinished, status_,
           [this](bool, const QString& message) { status_->showMessage(message); });
+  connect(tipPath_, &TipPathTool::trackingFinished, status_, [this](bool ok, const QString& message) {
+    status_->showMessage(message);
+    if (ok) postureView_->resetView();  // show the whole new η(z): how the redundancy was used
+  });
 
   connect(errorPlot_, &widgets::ErrorPlot::compareToggled, this, &MainWindow::setCompare);
 }

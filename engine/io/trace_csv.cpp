@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/io/trace_csv.hpp"
 
+#include <ostream>
 #include <charconv>
 
 #include "engine/core/atomic_file.hpp"
@@ -45,6 +46,19 @@ std::string traceToCsv(const Trace& trace, int every) {
                static_cast<std::size_t>(trace.columns()) * 20);
   writeTraceCsv(trace, every, [&](const std::string& line) { text += line; });
   return text;
+}
+
+void streamTraceCsv(const Trace& trace, std::ostream& out, int every) {
+  // Written in blocks of about 1 MB: few stream calls, memory of one block, not of the file.
+  std::string block;
+  writeTraceCsv(trace, every, [&](const std::string& line) {
+    block += line;
+    if (block.size() >= (std::size_t{1} << 20)) {
+      out.write(block.data(), static_cast<std::streamsize>(block.size()));
+      block.clear();
+    }
+  });
+  out.write(block.data(), static_cast<std::streamsize>(block.size()));
 }
 
 int traceCsvRows(const Trace& trace, int every) {

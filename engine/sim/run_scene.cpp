@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/sim/run_scene.hpp"
 
+#include <algorithm>
+#include <new>
+
 #include <utility>
 
 #include "engine/world/world_collision_monitor.hpp"
@@ -20,8 +23,15 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
   }
   const int stepsPerRun = controlSteps(scene);
   const int total = stepsPerRun * static_cast<int>(controllers.size());
+  const std::uint64_t perRun = estimateRunMemory(scene).total();
+  std::uint64_t budget = options.memoryLimit;
   for (std::size_t c = 0; c < controllers.size(); ++c) {
     if (options.cancel != nullptr && options.cancel->load()) break;
+    if (perRun > budget) {
+      const auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(c) + 1), options.memoryLimit);
+      result.failures.push_back({controllers[c], fits ? "out of memory budget" : fits.error()});
+      continue;
+    }
     // One monitor per run: it owns a workspace; the World itself is shared (a cheap handle).
     std::optional<WorldCollisionMonitor> monitor;
     if (result.world) monitor.emplace(*result.world, names);
@@ -33,12 +43,20 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
       const int offset = static_cast<int>(c) * stepsPerRun;
       run.progress = [&options, offset, total](int step, int) { options.progress(offset + step, total); };
     }
-    Result<SimulationRun> simulated = simulate(scene, controllers[c], run);
-    if (!simulated) {
-      result.failures.push_back({controllers[c], simulated.error()});
-      continue;
+    run.memoryLimit = budget;
+    try {
+      Result<SimulationRun> simulated = simulate(scene, controllers[c], run);
+      if (!simulated) {
+        result.failures.push_back({controllers[c], simulated.error()});
+        continue;
+      }
+      result.runs.push_back(std::move(simulated).value());
+      budget -= std::min(budget, perRun);
+    } catch (const std::bad_alloc&) {
+      // The estimate is generous, but the machine may have less than the budget free.
+      result.failures.push_back({controllers[c], "out of memory while simulating (the run needs ≈ " +
+                                                     formatBytes(perRun) + "): use a larger dt, a shorter duration or fewer links"});
     }
-    result.runs.push_back(std::move(simulated).value());
   }
   return result;
 }

@@ -17,6 +17,7 @@
 #include "engine/core/result.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/simulation_settings.hpp"
+#include "engine/sim/run_memory.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world.hpp"
 
@@ -31,6 +32,10 @@ struct RunSceneOptions {
   const std::atomic<bool>* cancel = nullptr;
   /// Called with (control steps done, total) over all controllers together.
   std::function<void(int done, int total)> progress;
+  /// Memory budget of all runs together (each keeps its trace) [bytes]: a controller whose run
+  /// would not fit what is left is not started and listed in `failures` with the estimate
+  /// (engine/sim/run_memory.hpp). A std::bad_alloc in a run becomes a failure too.
+  std::uint64_t memoryLimit = kDefaultMemoryLimit;
 };
 
 /// A controller that could not run (nothing simulated), with the engine's one-line reason.

@@ -33,6 +33,7 @@
 #include "engine/control/desired_trajectory.hpp"
 #include "engine/control/feedforward_torque.hpp"
 #include "engine/sim/plant.hpp"
+#include "engine/sim/run_memory.hpp"
 #include "engine/core/result.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/simulation_settings.hpp"
@@ -77,6 +78,9 @@ struct SimulationOptions {
   /// Samples of the stability estimate along the path beyond the start (path_stability.hpp);
   /// 0: only the start.
   int pathStabilitySamples = kPathStabilitySamples;
+  /// The run is refused before anything is allocated when its estimate
+  /// (engine/sim/run_memory.hpp) exceeds this [bytes].
+  std::uint64_t memoryLimit = kDefaultMemoryLimit;
 };
 
 /// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].

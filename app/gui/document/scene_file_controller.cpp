@@ -12,6 +12,7 @@
 #include <QSettings>
 
 #include "app/gui/document/scene_document.hpp"
+#include "app/gui/runners/simulation_runner.hpp"
 #include "app/gui/scene_locations.hpp"
 #include "engine/io/scene_json.hpp"
 #include "widgets/atomic_save.hpp"
@@ -67,6 +68,10 @@ void SceneFileController::setScene(const Scene& scene, const QString& filePath) 
 bool SceneFileController::openFile(const QString& path) {
   const QString absolute = QFileInfo(path).absoluteFilePath();
   Result<Scene> scene = loadSceneFile(absolute.toStdString());
+  if (scene) {
+    // The workbench runs what it opens: a scene over the memory budget is refused here.
+    if (auto fits = checkWorkbenchMemory(*scene); !fits) scene = fail(absolute.toStdString() + ": " + fits.error());
+  }
   if (!scene) {
     showLoadError(QString::fromStdString(scene.error()));
     return false;

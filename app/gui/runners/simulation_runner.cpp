@@ -45,6 +45,7 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
   RunSceneOptions options;
   options.cancel = context.cancel;
   options.progress = context.progress;
+  options.memoryLimit = kWorkbenchMemoryLimit;
   Result<SceneRuns> runs = runScene(scene, controllers, options);
   if (!runs) {
     result->error = runs.error();
@@ -54,6 +55,7 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
     for (const ControllerFailure& failure : runs->failures) {
       if (failure.controller == scene.controller.type) {
         result->error = failure.reason;
+        result->memoryError = failure.reason.rfind("needs ≈", 0) == 0 || failure.reason.rfind("out of memory", 0) == 0;
         result->runs.clear();
         break;
       }
@@ -63,6 +65,11 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
   result->wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
+}
+
+Result<std::monostate> checkWorkbenchMemory(const Scene& scene) {
+  return checkRunMemory(estimateRunMemory(scene), kWorkbenchMemoryLimit,
+                        "the limit (posturelab-cli run --memory-limit runs it headless)");
 }
 
 }  // namespace posturelab::gui
