@@ -182,8 +182,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
       written.insert(name);
       pointers.push_back(&run);
     }
-    for (const auto format : plots->formats) {
-      const std::string extension = widgets::toSuffix(format).toStdString();
+    for (const std::string& extension : *plots ? plotFileSuffixes(**plots) : std::vector<std::string>{}) {
       written.insert("errors." + extension);
       for (const SimulationRun& run : runs) written.insert("torques-" + std::string(toString(run.controller)) + "." + extension);
     }

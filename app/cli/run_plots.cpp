@@ -121,6 +121,12 @@ Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const RunPlotAr
   return std::shared_ptr<const RunPlotRequest>(std::make_shared<RunPlotRequest>(std::move(request)));
 }
 
+std::vector<std::string> plotFileSuffixes(const RunPlotRequest& request) {
+  std::vector<std::string> suffixes;
+  for (widgets::PlotFormat format : request.formats) suffixes.push_back(widgets::toSuffix(format).toStdString());
+  return suffixes;
+}
+
 Result<std::monostate> stageRunPlots(const RunPlotRequest& request,
                                      const std::vector<SimulationRun>& runs, ControllerType own,
                                      const std::string& sceneName, const std::string& directory,

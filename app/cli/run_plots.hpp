@@ -47,6 +47,9 @@ void addRunPlotOptions(CLI::App& command, RunPlotArguments& arguments);
 Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const RunPlotArguments& arguments,
                                                                  int links);
 
+/// The file name suffixes of the request's formats ("png", "pdf", "svg"), in its order.
+std::vector<std::string> plotFileSuffixes(const RunPlotRequest& request);
+
 /// Renders every figure in every format and stages it into `files` under `directory`.
 /// Creates the offscreen QApplication on first use (QT_QPA_PLATFORM is set to "offscreen"
 /// unless the caller chose a platform). `own` is the scene's controller (first in "compare").

@@ -35,6 +35,8 @@ Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const RunPlotAr
   return std::shared_ptr<const RunPlotRequest>();
 }
 
+std::vector<std::string> plotFileSuffixes(const RunPlotRequest&) { return {}; }
+
 Result<std::monostate> stageRunPlots(const RunPlotRequest&, const std::vector<SimulationRun>&,
                                      ControllerType, const std::string&, const std::string&,
                                      StagedFiles&) {
