@@ -19,7 +19,6 @@
 #include "engine/sim/run_memory.hpp"
 #include "engine/sim/run_scene.hpp"
 #include "engine/io/trace_csv.hpp"
-#include "widgets/plot_export.hpp"
 
 namespace posturelab::cli {
 namespace {
