@@ -4,10 +4,11 @@
 # the GUI libraries (POSTURELAB_BUILD_GUI=OFF) the CLI has no Qt and --plots says so.
 file(GLOB POSTURELAB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/cli_main\\.cpp$")
+# Each figure file X.cpp has a stand-in X_without_gui.cpp that refuses plots.
 if(POSTURELAB_BUILD_GUI)
-  list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/run_plots_without_gui\\.cpp$")
+  list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*_without_gui\\.cpp$")
 else()
-  list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/run_plots\\.cpp$")
+  list(FILTER POSTURELAB_CLI_SOURCES EXCLUDE REGEX ".*/(run_plots|stability_plots)\\.cpp$")
 endif()
 add_library(posturelab_cli_lib STATIC ${POSTURELAB_CLI_SOURCES})
 target_include_directories(posturelab_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,13 +11,9 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
-#include "app/cli/run_plots.hpp"
+#include "app/cli/stability_plots.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/sim/stability_map.hpp"
-#include "widgets/plot_export.hpp"
-#include "widgets/stability_map_plot.hpp"
-
-#include <qcustomplot.h>
 
 namespace posturelab::cli {
 namespace {
@@ -82,18 +78,8 @@ int runStability(const StabilityOptions& parsed, const CommandIo& io) {
   else
     return badInput(io.err, "--integrator: unknown integrator '" + parsed.integrator + "'");
 
-  std::vector<widgets::PlotFormat> formats;
-  if (!parsed.plots.empty()) {
-    std::size_t start = 0;
-    while (start <= parsed.plots.size()) {
-      const std::size_t comma = std::min(parsed.plots.find(',', start), parsed.plots.size());
-      const std::string name = parsed.plots.substr(start, comma - start);
-      const auto format = widgets::plotFormatFromName(name);
-      if (!format) return badInput(io.err, "--plots: unknown format '" + name + "' (png, pdf, svg)");
-      formats.push_back(*format);
-      start = comma + 1;
-    }
-  }
+  auto formats = readStabilityPlotFormats(parsed.plots);
+  if (!formats) return badInput(io.err, formats.error());
 
   auto maps = computeStabilityMaps(*scene, *kp, *kv, integrators);
   if (!maps) return badInput(io.err, maps.error());
@@ -119,41 +105,9 @@ int runStability(const StabilityOptions& parsed, const CommandIo& io) {
   StagedFiles files;
   const std::string path = (std::filesystem::path(parsed.outDir) / "stability.csv").string();
   if (auto staged = files.stage(path, csv); !staged) return badInput(io.err, staged.error());
-  if (!formats.empty()) {
-    ensureApplication();
-    // The scene's gains are marked when they are uniform (the map's gains are).
-    auto gains = scene->controllerSettings();
-    std::optional<QPointF> own;
-    if (gains && gains->kp.size() > 0 && (gains->kp.array() == gains->kp[0]).all() &&
-        (gains->kv.array() == gains->kv[0]).all())
-      own = QPointF(gains->kp[0], gains->kv[0]);
-    for (const StabilityMap& map : *maps) {
-      QCustomPlot plot;
-      widgets::StabilityMapMarks marks;
-      marks.sceneGains = own;
-      marks.suggestion = largestStableGains(map);
-      marks.logarithmic = parsed.log;
-      marks.title = QStringLiteral("%1 · %2, dt = %3 s")
-                        .arg(QString::fromUtf8(toString(map.integrator).data()),
-                             QString::fromUtf8(toString(scene->controller.type).data()))
-                        .arg(scene->simulation.dt);
-      widgets::showStabilityMap(plot, map, marks);
-      widgets::PlotExportOptions options;
-      options.width = 900;
-      options.height = 700;
-      options.title = marks.title;
-      for (widgets::PlotFormat format : formats) {
-        auto bytes = widgets::renderPlot(plot, format, options);
-        if (!bytes) return badInput(io.err, bytes.error());
-        const std::string file = (std::filesystem::path(parsed.outDir) /
-                                  ("stability-" + std::string(toString(map.integrator)) + "." +
-                                   widgets::toSuffix(format).toStdString()))
-                                     .string();
-        if (auto staged = files.stage(file, std::string(bytes->constData(), static_cast<std::size_t>(bytes->size())));
-            !staged)
-          return badInput(io.err, staged.error());
-      }
-    }
+  if (!formats->empty()) {
+    if (auto staged = stageStabilityPlots(*maps, *scene, *formats, parsed.log, parsed.outDir, files); !staged)
+      return badInput(io.err, staged.error());
   }
   if (auto committed = files.commit(); !committed) return badInput(io.err, committed.error());
 
