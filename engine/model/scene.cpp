@@ -335,16 +335,6 @@ Result<ControllerSettings> Scene::controllerSettings() const {
   return settings;
 }
 
-StepSettings Scene::stepSettings() const {
-  StepSettings settings;
-  settings.duration = timing.duration;
-  settings.dt = simulation.dt;
-  settings.integrator = simulation.integrator;
-  settings.plant = simulation.plant;
-  settings.substeps = simulation.substeps;
-  return settings;
-}
-
 bool operator==(const Scene& a, const Scene& b) {
   const auto& la = a.arm.definition.links;
   const auto& lb = b.arm.definition.links;

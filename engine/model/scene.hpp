@@ -127,8 +127,6 @@ struct Scene {
   Result<ArmModel> plantArmModel() const;
   /// Controller type and gains resolved to size-n vectors; fails if an array has the wrong length.
   Result<ControllerSettings> controllerSettings() const;
-  /// Duration, dt, integrator, plant, substeps.
-  StepSettings stepSettings() const;
 };
 
 /// Same scene: every value and every kept unknown key equal (doubles compared exactly).

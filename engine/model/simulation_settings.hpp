@@ -90,13 +90,4 @@ struct ControllerSettings {
   Eigen::VectorXd kv;  ///< velocity gains [N·m·s/rad], size n (paper: 0.02 each)
 };
 
-/// Time stepping and plant.
-struct StepSettings {
-  double duration = 8.0;  ///< motion time T [s] (paper: 8)
-  double dt = 0.005;      ///< control step [s] (paper: 5 ms)
-  IntegratorType integrator = IntegratorType::Euler;
-  PlantType plant = PlantType::Rigid;
-  int substeps = 1;       ///< plant steps per control step, torque held (≥ 1)
-};
-
 }  // namespace posturelab

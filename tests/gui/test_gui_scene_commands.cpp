@@ -133,6 +133,7 @@ void TestGuiSceneCommands::propertyEditValidates() {
   QVERIFY2(type.ok(), type.error().c_str());
   document.undoStack()->push(*type);
   QVERIFY(document.scene().controller.type == ControllerType::Pd);
+  QCOMPARE(document.undoStack()->text(1), QStringLiteral("Set controller to PD"));
 
   const Scene edited = document.scene();
   auto bad = SceneEditCommand::create(&document, edit::SetDuration{-1.0});

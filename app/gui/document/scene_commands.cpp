@@ -135,7 +135,7 @@ QString sceneEditText(const SceneEdit& edit) {
       [&](const auto& e) -> QString {
         using Edit = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<Edit, edit::SetControllerType>)
-          return tr("Set controller to %1").arg(name(toString(e.type)));
+          return tr("Set controller to %1").arg(name(displayName(e.type)));
         else if constexpr (std::is_same_v<Edit, edit::SetGain>)
           return (e.gain == Gain::Kp ? tr("Set Kp to %1") : tr("Set Kv to %1")).arg(number(e.value));
         else if constexpr (std::is_same_v<Edit, edit::SetTimingProfile>)
@@ -149,7 +149,7 @@ QString sceneEditText(const SceneEdit& edit) {
         else if constexpr (std::is_same_v<Edit, edit::SetIntegrator>)
           return tr("Set integrator to %1").arg(name(toString(e.integrator)));
         else if constexpr (std::is_same_v<Edit, edit::SetPlant>)
-          return tr("Set plant to %1").arg(name(toString(e.plant)));
+          return tr("Set plant to %1").arg(name(displayName(e.plant)));
         else if constexpr (std::is_same_v<Edit, edit::SetLinkCount>)
           return tr("Set number of links to %1").arg(e.links);
         else if constexpr (std::is_same_v<Edit, edit::SetLinkLength>)

@@ -356,9 +356,6 @@ class TestSceneJson : public QObject {
     QCOMPARE(s.plantModel.massScale, 1.0);
     QCOMPARE(s.plantModel.tipPayload, 0.0);
     QVERIFY(s.obstacles.empty());
-    const StepSettings step = s.stepSettings();
-    QCOMPARE(step.duration, 8.0);
-    QCOMPARE(step.dt, 0.005);
     const auto model = s.armModel();
     QVERIFY(model.ok());
     QCOMPARE(model->inertias()[0], 0.3 * 0.08 * 0.08 / 12.0);
