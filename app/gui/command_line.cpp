@@ -35,6 +35,10 @@ struct GuiCommandLine {
   std::string scene;
   std::string screenshot;
   CLI::Option* screenshotOption = nullptr;
+  std::string measureScene;
+  CLI::Option* measureOption = nullptr;
+  bool compare = false;
+  double seconds = 5.0;
 
   GuiCommandLine() {
     app.formatter(std::make_shared<cli::HelpFormatter>());
@@ -47,6 +51,17 @@ struct GuiCommandLine {
                        "open the scene, run it to the end, save the window as FILE.png and exit "
                        "(works with QT_QPA_PLATFORM=offscreen)")
             ->option_text("FILE.png");
+    measureOption =
+        app.add_option("--measure-drag", measureScene,
+                       "drag the first obstacle of SCENE along a circle with mouse events, "
+                       "print frames per second and latency as JSON and exit")
+            ->option_text("SCENE")
+            ->excludes(screenshotOption);
+    app.add_flag("--compare", compare, "with --measure-drag: compare all controllers")->needs(measureOption);
+    app.add_option("--seconds", seconds, "with --measure-drag: length of the drag (default 5)")
+        ->option_text("S")
+        ->check(CLI::PositiveNumber)
+        ->needs(measureOption);
     app.footer(
         "Qt's own options (-platform NAME, -style NAME, -reverse, …) are accepted too. Without "
         "a display (neither DISPLAY nor WAYLAND_DISPLAY set) the workbench says so and exits "
@@ -113,6 +128,14 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
   options.screenshotPath = QString::fromStdString(line.screenshot);
   if (line.screenshotOption->count() > 0 && options.screenshotPath.isEmpty())
     return fail("--screenshot: needs a file name");
+  if (line.measureOption->count() > 0) {
+    if (line.measureScene.empty()) return fail("--measure-drag: needs a scene file");
+    if (!line.scene.empty()) return fail("--measure-drag takes the scene as its value, not a second scene '" + line.scene + "'");
+    options.measureDrag = true;
+    options.scenePath = QString::fromStdString(line.measureScene);
+    options.compare = line.compare;
+    options.dragSeconds = line.seconds;
+  }
   return options;
 }
 

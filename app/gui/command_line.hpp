@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// The workbench's command line: `posturelab [SCENE]` and
-/// `posturelab --screenshot FILE.png [SCENE]` (DESIGN.md section 4, "GUI from scripts").
+/// The workbench's command line: `posturelab [SCENE]`,
+/// `posturelab --screenshot FILE.png [SCENE]` (DESIGN.md section 4, "GUI from scripts") and
+/// `posturelab --measure-drag SCENE [--compare] [--seconds S]` (app/gui/drag_measurement.hpp).
 
 #include <optional>
 #include <string>
@@ -21,6 +22,10 @@ class MainWindow;
 struct CommandLineOptions {
   QString scenePath;       ///< scene file to open; empty: the paper scene
   QString screenshotPath;  ///< --screenshot FILE.png; empty: run interactively
+  /// --measure-drag SCENE: measure the drag loop on SCENE (then scenePath is SCENE too).
+  bool measureDrag = false;
+  bool compare = false;        ///< --compare (with --measure-drag)
+  double dragSeconds = 5.0;    ///< --seconds S (with --measure-drag) [s]
 };
 
 /// Answers `--help` / `-h` and `--version` on stdout before anything needs a display or a

@@ -6,6 +6,7 @@
 
 #include "app/gui/command_line.hpp"
 #include "app/gui/display_check.hpp"
+#include "app/gui/drag_measurement.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/resources.hpp"
 #include "app/gui/runtime_directory.hpp"
@@ -48,6 +49,21 @@ int main(int argc, char** argv) {
 
   MainWindow window;
   window.setScene(*scene, options->scenePath);
+  if (options->measureDrag) {
+    window.resize(1600, 1000);
+    window.show();
+    DragMeasureOptions measure;
+    measure.seconds = options->dragSeconds;
+    measure.compare = options->compare;
+    DragMeasurement measured;
+    measured.scene = options->scenePath.toStdString();
+    if (auto done = measureDrag(window, measure, measured); !done) {
+      std::cerr << "posturelab: --measure-drag: " << done.error() << "\n";
+      return kExitNoAnswer;
+    }
+    std::cout << toJson(measured) << std::endl;
+    return measured.frames > 0 ? 0 : kExitNoAnswer;
+  }
   if (!options->screenshotPath.isEmpty()) {
     window.resize(1600, 1000);
     window.show();

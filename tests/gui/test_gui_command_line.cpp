@@ -3,6 +3,11 @@
 // help within 80 columns, --opt=value, one scene at most, unknown options refused.
 #include <QtTest>
 
+#include <QDir>
+#include <QFile>
+
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QProcessEnvironment>
 
@@ -28,6 +33,18 @@ Outcome runHeadless(const QStringList& arguments) {
   process.setProcessEnvironment(environment);
   process.start(QStringLiteral(POSTURELAB_GUI_PATH), arguments);
   if (!process.waitForFinished(60000)) return {};
+  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+          QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
+}
+
+/// The real binary on the offscreen platform.
+Outcome runOffscreen(const QStringList& arguments) {
+  QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+  environment.insert("QT_QPA_PLATFORM", "offscreen");
+  QProcess process;
+  process.setProcessEnvironment(environment);
+  process.start(QStringLiteral(POSTURELAB_GUI_PATH), arguments);
+  if (!process.waitForFinished(300000)) return {};
   return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
           QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
 }
@@ -81,6 +98,60 @@ class TestGuiCommandLine : public QObject {
     QCOMPARE(spaced->screenshotPath, QStringLiteral("shot.png"));
     const auto none = parseCommandLine({"posturelab"});
     QVERIFY(none.ok() && none->scenePath.isEmpty() && none->screenshotPath.isEmpty());
+  }
+
+  void parsesMeasureDrag() {
+    const auto plain = parseCommandLine({"posturelab", "--measure-drag", "a.json"});
+    QVERIFY2(plain.ok(), plain.error().c_str());
+    QVERIFY(plain->measureDrag && !plain->compare);
+    QCOMPARE(plain->scenePath, QStringLiteral("a.json"));
+    QCOMPARE(plain->dragSeconds, 5.0);
+    const auto all = parseCommandLine({"posturelab", "--measure-drag=a.json", "--compare", "--seconds", "2.5"});
+    QVERIFY2(all.ok(), all.error().c_str());
+    QVERIFY(all->measureDrag && all->compare);
+    QCOMPARE(all->dragSeconds, 2.5);
+    QVERIFY(!parseCommandLine({"posturelab"})->measureDrag);
+    // --compare and --seconds belong to --measure-drag; one scene only; no screenshot beside it.
+    QVERIFY(!parseCommandLine({"posturelab", "--compare"}).ok());
+    QVERIFY(!parseCommandLine({"posturelab", "--seconds", "2"}).ok());
+    QVERIFY(!parseCommandLine({"posturelab", "--measure-drag", "a.json", "--seconds", "0"}).ok());
+    QVERIFY(!parseCommandLine({"posturelab", "--measure-drag", "a.json", "--seconds", "-1"}).ok());
+    QVERIFY(!parseCommandLine({"posturelab", "--measure-drag", "a.json", "b.json"}).ok());
+    QVERIFY(!parseCommandLine({"posturelab", "--measure-drag", "a.json", "--screenshot", "x.png"}).ok());
+  }
+
+  void measureDragPrintsJson() {
+    const QString scene = QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json");
+    const Outcome run = runOffscreen({"--measure-drag", scene, "--compare", "--seconds", "0.5"});
+    QVERIFY2(run.code == 0, qPrintable(run.err));
+    const QStringList lines = run.out.split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(lines.size(), 1);  // one JSON object on stdout, nothing else
+    QJsonParseError error;
+    const QJsonDocument json = QJsonDocument::fromJson(lines.front().toUtf8(), &error);
+    QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
+    const QJsonObject object = json.object();
+    for (const char* key : {"scene", "compare", "frames", "seconds", "fps", "median_latency_ms", "p95_latency_ms"})
+      QVERIFY2(object.contains(key), key);
+    QCOMPARE(object["scene"].toString(), scene);
+    QCOMPARE(object["compare"].toBool(), true);
+    QVERIFY(object["frames"].toInt() >= 1);
+    QVERIFY(object["seconds"].toDouble() > 0.0);
+    QVERIFY(object["fps"].toDouble() > 0.0);
+    QVERIFY(object["median_latency_ms"].toDouble() > 0.0);
+    QVERIFY(object["p95_latency_ms"].toDouble() >= object["median_latency_ms"].toDouble());
+    // A scene without obstacles has nothing to drag: one line on stderr, exit 1.
+    const QString empty = QDir::temp().filePath("posturelab-measure-no-obstacle.json");
+    QFile file(empty);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(R"({"format": "posturelab-scene", "version": 1,
+                  "arm": {"links": 4, "link_length": 0.1, "link_mass": 0.1},
+                  "path": {"waypoints": [[0, 0, 0], [0.3, 0.1, 0.2]]}})");
+    file.close();
+    const Outcome none = runOffscreen({"--measure-drag", empty, "--seconds", "0.2"});
+    QFile::remove(empty);
+    QCOMPARE(none.code, 1);
+    QVERIFY(none.out.isEmpty());
+    QVERIFY2(none.err.contains("no obstacle"), qPrintable(none.err));
   }
 
   void refusesWhatItDoesNotKnow() {

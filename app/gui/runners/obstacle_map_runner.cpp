@@ -43,9 +43,10 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    return [this, done, failure, seconds] {
+    return [this, done, failure, seconds, scene] {
       if (done) {
         lastSeconds_ = seconds;
+        lastScene_ = scene;
         emit finished(*done);
       } else if (!failure.isEmpty()) {
         emit failed(failure);

@@ -29,6 +29,8 @@ class ObstacleMapRunner : public QObject {
   bool isBusy() const { return job_.isBusy(); }
   /// Wall time of the last finished map [s].
   double lastSeconds() const { return lastSeconds_; }
+  /// The scene the last finished map was computed for (valid while `finished` is emitted).
+  const Scene& lastScene() const { return lastScene_; }
 
  public slots:
   /// Maps `scene`'s obstacles over a1, a2 ∈ [−extent, extent] [rad] at `alpha0` [rad].
@@ -45,6 +47,7 @@ class ObstacleMapRunner : public QObject {
 
  private:
   double lastSeconds_ = 0.0;
+  Scene lastScene_;
   DebouncedJob job_{kDebounceMilliseconds};
 };
 
