@@ -4,6 +4,7 @@
 #include <chrono>
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <sstream>
 
@@ -40,6 +41,13 @@ std::string obstacleName(const Scene& scene, int obstacle) {
   const auto index = static_cast<std::size_t>(obstacle);
   if (index < scene.obstacles.size() && !scene.obstacles[index].name.empty()) return scene.obstacles[index].name;
   return "obstacle " + std::to_string(obstacle + 1);
+}
+
+/// CPU time of the calling thread [s].
+double threadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 int firstNonFinite(const Eigen::VectorXd& v) {
@@ -213,6 +221,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   };
 
   const auto start = std::chrono::steady_clock::now();
+  const double startCpu = threadCpuSeconds();
   for (int k = 0; k <= steps; ++k) {
     if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
       outcome.status = RunStatus::Cancelled;
@@ -320,6 +329,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     }
   }
   const auto stop = std::chrono::steady_clock::now();
+  run.simCpuSeconds = threadCpuSeconds() - startCpu;
   run.simSeconds = std::chrono::duration<double>(stop - start).count();
 
   if (outcome.status == RunStatus::Ok && collided) outcome.status = RunStatus::Collision;

@@ -116,6 +116,9 @@ struct SimulationRun {
   /// least kPathGrowthWarning over the run (and not already unstable at the start); empty otherwise.
   std::string pathStabilityNote;
   double simSeconds = 0.0;    ///< wall time of the step loop alone [s] (steady_clock)
+  /// CPU time of the calling thread over the same loop [s] (what a benchmark on a shared
+  /// machine compares: it does not count the time other processes held the core).
+  double simCpuSeconds = 0.0;
 };
 
 /// N = round(T/dt) control steps of the scene (at least 1).

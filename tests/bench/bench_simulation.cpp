@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The paper scene end to end (1600 control steps, rigid plant): DESIGN.md section 5 asks for
-// ≤ 1 ms for feedforward. The wall time reported is simulate() as a whole; the counter
-// "loop_ms" is the step loop alone (SimulationRun::simSeconds).
+// ≤ 0.6 ms for feedforward. The time reported is simulate() as a whole; the counter
+// "loop_ms" is the step loop alone (SimulationRun::simSeconds, wall time), "loop_cpu_ms" the
+// same loop in thread CPU time (SimulationRun::simCpuSeconds: steadier on a shared machine).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -24,13 +25,15 @@ void runScene(benchmark::State& state, ControllerType controller, bool table) {
   const FeedforwardTable offline(*scene.armModel(), trajectory, scene.simulation.dt, controlSteps(scene));
   SimulationOptions options;
   if (table) options.feedforwardTable = &offline;
-  double loop = 0.0;
+  double loop = 0.0, loopCpu = 0.0;
   for (auto _ : state) {
     auto run = simulate(scene, controller, options);
     benchmark::DoNotOptimize(run);
     loop += run->simSeconds;
+    loopCpu += run->simCpuSeconds;
   }
   state.counters["loop_ms"] = benchmark::Counter(loop * 1e3 / static_cast<double>(state.iterations()));
+  state.counters["loop_cpu_ms"] = benchmark::Counter(loopCpu * 1e3 / static_cast<double>(state.iterations()));
   state.counters["steps"] = controlSteps(scene);
 }
 
