@@ -12,6 +12,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include "engine/io/scene_file.hpp"
 #include "engine/model/scene.hpp"
 
 namespace posturelab::python {

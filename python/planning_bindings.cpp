@@ -13,8 +13,9 @@ namespace posturelab::python {
 void bindPlanning(py::module_& module) {
   module.def(
       "plan",
-      [](const Scene& scene, const std::optional<Eigen::Vector2d>& goalTip,
+      [](const SceneFile& file, const std::optional<Eigen::Vector2d>& goalTip,
          const std::optional<Eigen::Vector3d>& goalPosture, long long seed, double timeLimit) {
+        const Scene& scene = file.scene;
         if (goalTip.has_value() == goalPosture.has_value())
           throw py::value_error("plan: give exactly one of goal_tip=(x, y) and goal_posture=(a1, a2, alpha0)");
         if (seed < 0 || seed > 4294967295LL) throw py::value_error("seed: must be in 0 … 4294967295");
@@ -33,9 +34,9 @@ void bindPlanning(py::module_& module) {
           plan.emplace(planPosturePath(scene, cancellable));
         });
         if (!*plan) throw py::value_error(plan->error());
-        Scene planned = scene;
-        planned.path.waypoints = (*plan)->waypoints;
-        planned.path.interpolation = (*plan)->interpolation;
+        SceneFile planned = file;  // the unknown keys go along, as plan --out writes them
+        planned.scene.path.waypoints = (*plan)->waypoints;
+        planned.scene.path.interpolation = (*plan)->interpolation;
         return planned;
       },
       py::arg("scene"), py::arg("goal_tip") = py::none(), py::arg("goal_posture") = py::none(),

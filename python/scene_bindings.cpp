@@ -10,26 +10,29 @@
 namespace posturelab::python {
 
 void bindScene(py::module_& module) {
-  py::class_<Scene>(module, "Scene",
-                    "A validated scene (scene file format \"posturelab-scene\", version 1). Build one "
-                    "with load_scene(path) or scene_from_dict(d); to_dict() gives the file's content.")
-      .def("to_dict", [](const Scene& scene) { return jsonToPython(sceneToJson(scene)); },
+  // A Python Scene is the scene with the unknown keys of its file (engine/io/scene_file.hpp):
+  // to_dict, to_json and save write them back.
+  py::class_<SceneFile>(module, "Scene",
+                        "A validated scene (scene file format \"posturelab-scene\", version 1). Build one "
+                        "with load_scene(path) or scene_from_dict(d); to_dict() gives the file's content.")
+      .def("to_dict", [](const SceneFile& file) { return jsonToPython(sceneToJson(file)); },
            "The scene as the dict of its file (defaults written out, unknown keys kept).")
-      .def("to_json", [](const Scene& scene) { return sceneToJson(scene); },
+      .def("to_json", [](const SceneFile& file) { return sceneToJson(file); },
            "The scene file's text (2-space indented JSON).")
       .def(
           "save",
-          [](const Scene& scene, const std::filesystem::path& path) {
-            if (auto valid = validateScene(scene); !valid) throw py::value_error(valid.error());
-            if (auto saved = saveSceneFile(scene, path.string()); !saved) throw py::value_error(saved.error());
+          [](const SceneFile& file, const std::filesystem::path& path) {
+            if (auto valid = validateScene(file.scene); !valid) throw py::value_error(valid.error());
+            if (auto saved = saveSceneFile(file, path.string()); !saved) throw py::value_error(saved.error());
           },
           py::arg("path"), "Writes the scene file atomically (old file kept on any failure).")
-      .def_property_readonly("name", [](const Scene& scene) { return scene.name; })
-      .def_property_readonly("links", &Scene::links, "number of links n")
-      .def("__eq__", [](const Scene& a, const Scene& b) { return a == b; })
-      .def("__copy__", [](const Scene& scene) { return Scene(scene); })
-      .def("__deepcopy__", [](const Scene& scene, const py::dict&) { return Scene(scene); }, py::arg("memo"))
-      .def("__repr__", [](const Scene& scene) {
+      .def_property_readonly("name", [](const SceneFile& file) { return file.scene.name; })
+      .def_property_readonly("links", [](const SceneFile& file) { return file.scene.links(); }, "number of links n")
+      .def("__eq__", [](const SceneFile& a, const SceneFile& b) { return a == b; })
+      .def("__copy__", [](const SceneFile& file) { return SceneFile(file); })
+      .def("__deepcopy__", [](const SceneFile& file, const py::dict&) { return SceneFile(file); }, py::arg("memo"))
+      .def("__repr__", [](const SceneFile& file) {
+        const Scene& scene = file.scene;
         return "<posturelab.Scene '" + scene.name + "': " + std::to_string(scene.links()) + " links, " +
                std::to_string(scene.path.waypoints.size()) + " waypoints, " +
                std::to_string(scene.obstacles.size()) + " obstacles>";
@@ -38,7 +41,7 @@ void bindScene(py::module_& module) {
   module.def(
       "load_scene",
       [](const std::filesystem::path& path) {
-        auto scene = loadSceneFile(path.string());
+        auto scene = readSceneFile(path.string());
         if (!scene) throw py::value_error(scene.error());
         return std::move(scene.value());
       },
@@ -48,7 +51,7 @@ void bindScene(py::module_& module) {
   module.def(
       "scene_from_dict",
       [](const py::object& document) {
-        auto scene = parseScene(pythonToJson(document));
+        auto scene = parseSceneFile(pythonToJson(document));
         if (!scene) throw py::value_error(scene.error());
         return std::move(scene.value());
       },

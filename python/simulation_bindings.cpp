@@ -70,8 +70,9 @@ void bindSimulation(py::module_& module) {
 
   module.def(
       "simulate",
-      [](const Scene& scene, const std::string& controller, const std::optional<std::string>& plant,
+      [](const SceneFile& file, const std::string& controller, const std::optional<std::string>& plant,
          const py::object& progress) {
+        const Scene& scene = file.scene;
         const ControllerType type = controllerFromName(controller);
         SimulationOptions options;
         if (plant) options.plantType = plantFromName(*plant);
@@ -97,7 +98,8 @@ void bindSimulation(py::module_& module) {
 
   module.def(
       "stability",
-      [](const Scene& scene, const std::optional<std::string>& controller, const std::optional<std::string>& plant) {
+      [](const SceneFile& file, const std::optional<std::string>& controller, const std::optional<std::string>& plant) {
+        const Scene& scene = file.scene;
         const ControllerType type = controller ? controllerFromName(*controller) : scene.controller.type;
         const std::optional<PlantType> plantType = plant ? std::optional(plantFromName(*plant)) : std::nullopt;
         const auto estimate = estimateSceneStability(scene, type, plantType);

@@ -99,9 +99,10 @@ py::array wordColumn(const std::vector<SweepRow>& rows, Field field) {
 void bindSweep(py::module_& module) {
   module.def(
       "sweep",
-      [](const Scene& scene, const py::object& vary, const py::object& controller,
+      [](const SceneFile& file, const py::object& vary, const py::object& controller,
          const std::optional<std::string>& plant, int jobs, const std::optional<std::string>& shard,
          const py::object& progress) {
+        const Scene& scene = file.scene;
         SweepDefinition definition;
         definition.base = scene;
         definition.sceneLabel = scene.name;

@@ -156,7 +156,13 @@ CLI::Option* addSceneArgument(CLI::App& command, std::string& path) {
 }
 
 Result<Scene> loadSceneArgument(const std::string& path, std::istream& in) {
-  if (path != "-") return loadSceneFile(path);
+  auto file = loadSceneFileArgument(path, in);
+  if (!file) return fail(file.error());
+  return std::move(file->scene);
+}
+
+Result<SceneFile> loadSceneFileArgument(const std::string& path, std::istream& in) {
+  if (path != "-") return readSceneFile(path);
   const std::string name = "standard input";
   std::string text;
   char buffer[65536];
@@ -167,7 +173,7 @@ Result<Scene> loadSceneArgument(const std::string& path, std::istream& in) {
                   " bytes, larger than any scene file");
   }
   if (in.bad()) return fail(name + ": read error");
-  auto scene = parseScene(text);
+  auto scene = parseSceneFile(text);
   if (!scene) return fail(name + ": " + scene.error());
   return scene;
 }

@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include "engine/core/result.hpp"
+#include "engine/io/scene_file.hpp"
 #include "engine/model/scene.hpp"
 
 namespace posturelab::cli {
@@ -64,5 +65,7 @@ CLI::Option* addSceneArgument(CLI::App& command, std::string& path);
 /// Loads the SCENE argument: the file at `path`, or for "-" the text read from `in` (messages
 /// then name "standard input"). Fails with the loader's one-line message.
 Result<Scene> loadSceneArgument(const std::string& path, std::istream& in);
+/// Same, with the unknown keys of the file, for commands that write the scene back out.
+Result<SceneFile> loadSceneFileArgument(const std::string& path, std::istream& in);
 
 }  // namespace posturelab::cli

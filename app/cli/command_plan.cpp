@@ -37,8 +37,9 @@ int runPlan(const PlanOptions& options, const CommandIo& io) {
   if (options.goalTip.empty() == options.goalPosture.empty())
     return badInput(err, "give exactly one of --goal-tip X Y and --goal-posture A1 A2 ALPHA0");
 
-  auto scene = loadSceneArgument(options.scenePath, io.in);
-  if (!scene) return badInput(err, scene.error());
+  auto file = loadSceneFileArgument(options.scenePath, io.in);
+  if (!file) return badInput(err, file.error());
+  const Scene* scene = &file->scene;
 
   PlanRequest request = options.request;
   request.start = scene->path.waypoints.front();
@@ -76,9 +77,9 @@ int runPlan(const PlanOptions& options, const CommandIo& io) {
       {"plan_seconds", plan->planSeconds},
   };
   if (!options.outPath.empty()) {
-    Scene planned = *scene;
-    planned.path.waypoints = plan->waypoints;
-    planned.path.interpolation = plan->interpolation;
+    SceneFile planned = *file;  // the input's unknown keys are written back with the plan
+    planned.scene.path.waypoints = plan->waypoints;
+    planned.scene.path.interpolation = plan->interpolation;
     // Whatever plan writes must validate: check the very text that would be written.
     if (auto valid = parseScene(sceneToJson(planned)); !valid) {
       err << "posturelab-cli plan: the planned scene does not validate, not written: " << valid.error() << "\n";

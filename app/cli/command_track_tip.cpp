@@ -34,8 +34,9 @@ nlohmann::json finiteOrNull(double value) { return std::isfinite(value) ? nlohma
 int runTrackTip(const TrackTipOptions& options, const CommandIo& io) {
   std::ostream& out = io.out;
   std::ostream& err = io.err;
-  auto scene = loadSceneArgument(options.scenePath, io.in);
-  if (!scene) return badInput(err, scene.error());
+  auto file = loadSceneFileArgument(options.scenePath, io.in);
+  if (!file) return badInput(err, file.error());
+  const Scene* scene = &file->scene;
   const auto points = loadTipPathCsv(options.tipPath);
   if (!points) return badInput(err, points.error());
 
@@ -46,10 +47,10 @@ int runTrackTip(const TrackTipOptions& options, const CommandIo& io) {
     err << "posturelab-cli " << tracked.error() << "\n";
     return kExitFailure;
   }
-  Scene output = *scene;
-  output.path.waypoints = tracked->waypoints;
-  output.path.interpolation = tracked->interpolation;
-  if (const auto valid = validateScene(output); !valid) {
+  SceneFile output = *file;  // the input's unknown keys are written back with the path
+  output.scene.path.waypoints = tracked->waypoints;
+  output.scene.path.interpolation = tracked->interpolation;
+  if (const auto valid = validateScene(output.scene); !valid) {
     err << "posturelab-cli track-tip: the tracked scene does not validate: " << valid.error() << "\n";
     return kExitFailure;
   }

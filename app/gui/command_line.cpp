@@ -139,23 +139,23 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
   return options;
 }
 
-Result<Scene> loadStartupScene(const QString& path) {
+Result<SceneFile> loadStartupScene(const QString& path) {
   if (!path.isEmpty()) {
     const std::string file = QFileInfo(path).absoluteFilePath().toStdString();
-    Result<Scene> scene = loadSceneFile(file);
+    Result<SceneFile> scene = readSceneFile(file);
     if (scene) {
-      if (auto fits = checkWorkbenchMemory(*scene); !fits) return fail(file + ": " + fits.error());
+      if (auto fits = checkWorkbenchMemory(scene->scene); !fits) return fail(file + ": " + fits.error());
     }
     return scene;
   }
   const QString file = defaultScenePath();
-  if (!file.startsWith(':')) return loadSceneFile(file.toStdString());
+  if (!file.startsWith(':')) return readSceneFile(file.toStdString());
   QFile embedded(file);
   if (embedded.open(QIODevice::ReadOnly)) {
     const QByteArray text = embedded.readAll();
-    return parseScene(std::string_view(text.constData(), static_cast<std::size_t>(text.size())));
+    return parseSceneFile(std::string_view(text.constData(), static_cast<std::size_t>(text.size())));
   }
-  return Scene::paperDefaults();
+  return SceneFile(Scene::paperDefaults());
 }
 
 int takeScreenshot(MainWindow& window, const QString& file) {

@@ -12,6 +12,7 @@
 #include <QStringList>
 
 #include "engine/core/result.hpp"
+#include "engine/io/scene_file.hpp"
 #include "engine/model/scene.hpp"
 
 namespace posturelab::gui {
@@ -47,7 +48,7 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments);
 /// share/posturelab/scenes beside the executable, the source tree's scenes/, else the copy
 /// built into the resources). Fails with the loader's one-line message; a broken installed
 /// paper.json is reported, not replaced by the embedded copy.
-Result<Scene> loadStartupScene(const QString& path);
+Result<SceneFile> loadStartupScene(const QString& path);
 
 /// Exit codes, as posturelab-cli's (0 ok, 1 no answer, 2 bad input).
 /// A scene, an option or a --screenshot path that cannot be used (the user's to fix).

@@ -341,7 +341,7 @@ void MainWindow::saveSettings() const {
 
 // ---------------------------------------------------------------- documents and state
 
-void MainWindow::setScene(const Scene& scene, const QString& filePath) { files_->setScene(scene, filePath); }
+void MainWindow::setScene(const SceneFile& file, const QString& filePath) { files_->setScene(file, filePath); }
 bool MainWindow::openFile(const QString& path) { return files_->openFile(path); }
 bool MainWindow::saveFileAs(const QString& path) { return files_->saveFileAs(path); }
 bool MainWindow::save() { return files_->save(); }

@@ -57,8 +57,9 @@ class MainWindow : public QMainWindow {
 
   // ---- documents (the dialogs call these; tests too) ----
 
-  /// Shows `scene` as an unmodified document from `filePath` (empty: untitled).
-  void setScene(const Scene& scene, const QString& filePath);
+  /// Shows `file` (a scene, with the unknown keys of its file) as an unmodified document from
+  /// `filePath` (empty: untitled).
+  void setScene(const SceneFile& file, const QString& filePath);
   /// Loads a scene file. On failure the current scene stays, a message box (non-blocking) and
   /// the status bar say why, and false is returned. Does not ask about unsaved changes.
   bool openFile(const QString& path);

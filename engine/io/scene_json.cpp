@@ -179,7 +179,7 @@ GainValue gainOf(const Json& value, const std::string& pointer) {
   return number(value, pointer);
 }
 
-void readArm(const Json& object, SceneArm& arm) {
+void readArm(const Json& object, SceneArm& arm, SceneExtras& extra) {
   const std::string at = "/arm";
   requireObject(object, at);
   const Json& links = required(object, "links", at, " (a number of links or an array of link objects)");
@@ -201,9 +201,9 @@ void readArm(const Json& object, SceneArm& arm) {
       if (const Json* v = member(link, "com_offset")) definition.comOffset = number(*v, li + "/com_offset");
       if (const Json* v = member(link, "friction")) definition.friction = number(*v, li + "/friction");
       arm.definition.links.push_back(definition);
-      arm.linkExtra.push_back(extras(link, {"length", "mass", "inertia", "com_offset", "friction"}));
+      extra.links.push_back(extras(link, {"length", "mass", "inertia", "com_offset", "friction"}));
     }
-    while (!arm.linkExtra.empty() && arm.linkExtra.back().empty()) arm.linkExtra.pop_back();
+    while (!extra.links.empty() && extra.links.back().empty()) extra.links.pop_back();
   } else {
     arm.linksForm = LinksForm::Uniform;
     if (!links.is_number_integer() && !links.is_number_unsigned())
@@ -223,10 +223,10 @@ void readArm(const Json& object, SceneArm& arm) {
   if (const Json* v = member(object, "base")) arm.base = numbers<2>(*v, at + "/base");
   if (const Json* v = member(object, "gravity")) arm.definition.gravity = number(*v, at + "/gravity");
   if (const Json* v = member(object, "width")) arm.width = number(*v, at + "/width");
-  arm.extra = extras(object, {"links", "link_length", "link_mass", "inertia", "friction", "base", "gravity", "width"});
+  extra.arm = extras(object, {"links", "link_length", "link_mass", "inertia", "friction", "base", "gravity", "width"});
 }
 
-void readPath(const Json& object, ScenePath& path) {
+void readPath(const Json& object, ScenePath& path, ExtraKeys& extra) {
   const std::string at = "/path";
   requireObject(object, at);
   const Json& waypoints = array(required(object, "waypoints", at), at + "/waypoints", static_cast<std::size_t>(kMaxSceneLinks));
@@ -235,10 +235,10 @@ void readPath(const Json& object, ScenePath& path) {
   if (const Json* v = member(object, "interpolation"))
     path.interpolation = named(*v, at + "/interpolation", "interpolation", pathInterpolationFromString,
                                {PathInterpolation::CubicSpline, PathInterpolation::Linear});
-  path.extra = extras(object, {"waypoints", "interpolation"});
+  extra = extras(object, {"waypoints", "interpolation"});
 }
 
-void readTiming(const Json& object, SceneTiming& timing) {
+void readTiming(const Json& object, SceneTiming& timing, ExtraKeys& extra) {
   const std::string at = "/timing";
   requireObject(object, at);
   if (const Json* v = member(object, "profile"))
@@ -246,10 +246,10 @@ void readTiming(const Json& object, SceneTiming& timing) {
                            {TimingProfile::BangBang, TimingProfile::Trapezoidal, TimingProfile::Quintic});
   if (const Json* v = member(object, "duration")) timing.duration = number(*v, at + "/duration");
   if (const Json* v = member(object, "accel_fraction")) timing.accelFraction = number(*v, at + "/accel_fraction");
-  timing.extra = extras(object, {"profile", "duration", "accel_fraction"});
+  extra = extras(object, {"profile", "duration", "accel_fraction"});
 }
 
-void readController(const Json& object, SceneController& controller) {
+void readController(const Json& object, SceneController& controller, ExtraKeys& extra) {
   const std::string at = "/controller";
   requireObject(object, at);
   if (const Json* v = member(object, "type"))
@@ -258,10 +258,10 @@ void readController(const Json& object, SceneController& controller) {
                              ControllerType::ComputedTorque});
   if (const Json* v = member(object, "kp")) controller.kp = gainOf(*v, at + "/kp");
   if (const Json* v = member(object, "kv")) controller.kv = gainOf(*v, at + "/kv");
-  controller.extra = extras(object, {"type", "kp", "kv"});
+  extra = extras(object, {"type", "kp", "kv"});
 }
 
-void readSimulation(const Json& object, SceneSimulation& simulation) {
+void readSimulation(const Json& object, SceneSimulation& simulation, ExtraKeys& extra) {
   const std::string at = "/simulation";
   requireObject(object, at);
   if (const Json* v = member(object, "dt")) simulation.dt = number(*v, at + "/dt");
@@ -277,16 +277,16 @@ void readSimulation(const Json& object, SceneSimulation& simulation) {
                                    std::to_string(substeps) + ")");
     simulation.substeps = static_cast<int>(substeps);
   }
-  simulation.extra = extras(object, {"dt", "integrator", "plant", "substeps"});
+  extra = extras(object, {"dt", "integrator", "plant", "substeps"});
 }
 
-void readPlantModel(const Json& object, ScenePlantModel& plant) {
+void readPlantModel(const Json& object, ScenePlantModel& plant, ExtraKeys& extra) {
   const std::string at = "/plant_model";
   requireObject(object, at);
   plant.present = true;
   if (const Json* v = member(object, "mass_scale")) plant.massScale = number(*v, at + "/mass_scale");
   if (const Json* v = member(object, "tip_payload")) plant.tipPayload = number(*v, at + "/tip_payload");
-  plant.extra = extras(object, {"mass_scale", "tip_payload"});
+  extra = extras(object, {"mass_scale", "tip_payload"});
 }
 
 Obstacle readObstacle(const Json& object, const std::string& at, ExtraKeys& extra) {
@@ -320,7 +320,7 @@ Obstacle readObstacle(const Json& object, const std::string& at, ExtraKeys& extr
   return obstacle;
 }
 
-Scene readScene(const Json& document) {
+SceneFile readScene(const Json& document) {
   requireObject(document, "");
   const Json& format = required(document, "format", "", " (expected \"posturelab-scene\")");
   if (string(format, "/format") != kSceneFormat)
@@ -330,26 +330,30 @@ Scene readScene(const Json& document) {
     refuse("/version", "unsupported version " + (version.is_number() ? version.dump() : describe(version)) +
                            " (this build reads version " +
                            std::to_string(kSceneVersion) + ")");
-  Scene scene;
+  SceneFile file;
+  Scene& scene = file.scene;
+  SceneExtras& extra = file.extras;
   if (const Json* v = member(document, "name")) scene.name = string(*v, "/name");
-  readArm(required(document, "arm", ""), scene.arm);
-  readPath(required(document, "path", "", " (with \"waypoints\")"), scene.path);
-  if (const Json* v = member(document, "timing")) readTiming(*v, scene.timing);
-  if (const Json* v = member(document, "controller")) readController(*v, scene.controller);
-  if (const Json* v = member(document, "simulation")) readSimulation(*v, scene.simulation);
-  if (const Json* v = member(document, "plant_model")) readPlantModel(*v, scene.plantModel);
+  readArm(required(document, "arm", ""), scene.arm, extra);
+  readPath(required(document, "path", "", " (with \"waypoints\")"), scene.path, extra.path);
+  if (const Json* v = member(document, "timing")) readTiming(*v, scene.timing, extra.timing);
+  if (const Json* v = member(document, "controller")) readController(*v, scene.controller, extra.controller);
+  if (const Json* v = member(document, "simulation")) readSimulation(*v, scene.simulation, extra.simulation);
+  if (const Json* v = member(document, "plant_model")) readPlantModel(*v, scene.plantModel, extra.plantModel);
   if (const Json* v = member(document, "obstacles")) {
     const Json& obstacles = array(*v, "/obstacles", static_cast<std::size_t>(kMaxSceneObstacles));
     for (std::size_t k = 0; k < obstacles.size(); ++k) {
-      ExtraKeys extra;
-      scene.obstacles.push_back(readObstacle(obstacles[k], child("/obstacles", k), extra));
-      scene.obstacleExtra.push_back(std::move(extra));
+      // Obstacle k of the file is obstacle id k + 1; its unknown keys are kept under that id.
+      ExtraKeys keys;
+      Obstacle obstacle = readObstacle(obstacles[k], child("/obstacles", k), keys);
+      obstacle.id = static_cast<ObstacleId>(k + 1);
+      if (!keys.empty()) extra.obstacles.emplace(obstacle.id, std::move(keys));
+      scene.obstacles.push_back(std::move(obstacle));
     }
-    while (!scene.obstacleExtra.empty() && scene.obstacleExtra.back().empty()) scene.obstacleExtra.pop_back();
   }
-  scene.extra = extras(document, {"format", "version", "name", "arm", "path", "timing", "controller", "simulation",
+  extra.document = extras(document, {"format", "version", "name", "arm", "path", "timing", "controller", "simulation",
                                   "plant_model", "obstacles"});
-  return scene;
+  return file;
 }
 
 // ----- writing -----
@@ -384,7 +388,7 @@ bool allLinksEqual(const SceneArm& arm) {
   return true;
 }
 
-Json armJson(const SceneArm& arm) {
+Json armJson(const SceneArm& arm, const SceneExtras& extra) {
   Json object = Json::object();
   const auto& links = arm.definition.links;
   if (arm.linksForm == LinksForm::Uniform && allLinksEqual(arm)) {
@@ -404,7 +408,7 @@ Json armJson(const SceneArm& arm) {
       entry["inertia"] = inertiaJson(link.inertia);
       if (link.comOffset) entry["com_offset"] = *link.comOffset;
       if (link.friction != 0.0) entry["friction"] = link.friction;
-      if (i < arm.linkExtra.size()) appendExtras(entry, arm.linkExtra[i]);
+      if (const ExtraKeys* keys = extra.link(i)) appendExtras(entry, *keys);
       array.push_back(std::move(entry));
     }
     object["links"] = std::move(array);
@@ -412,7 +416,7 @@ Json armJson(const SceneArm& arm) {
   object["base"] = vector2(arm.base);
   object["gravity"] = arm.definition.gravity;
   if (arm.width) object["width"] = *arm.width;
-  appendExtras(object, arm.extra);
+  appendExtras(object, extra.arm);
   return object;
 }
 
@@ -440,19 +444,19 @@ Json obstacleJson(const Obstacle& obstacle, const ExtraKeys* extra) {
   return object;
 }
 
-Json sceneDocument(const Scene& scene) {
+Json sceneDocument(const Scene& scene, const SceneExtras& extra) {
   Json document = Json::object();
   document["format"] = kSceneFormat;
   document["version"] = kSceneVersion;
   document["name"] = scene.name;
-  document["arm"] = armJson(scene.arm);
+  document["arm"] = armJson(scene.arm, extra);
 
   Json path = Json::object();
   Json waypoints = Json::array();
   for (const auto& w : scene.path.waypoints) waypoints.push_back(Json::array({w[0], w[1], w[2]}));
   path["waypoints"] = std::move(waypoints);
   path["interpolation"] = toString(scene.path.interpolation);
-  appendExtras(path, scene.path.extra);
+  appendExtras(path, extra.path);
   document["path"] = std::move(path);
 
   Json timing = Json::object();
@@ -460,14 +464,14 @@ Json sceneDocument(const Scene& scene) {
   timing["duration"] = scene.timing.duration;
   if (scene.timing.profile == TimingProfile::Trapezoidal || scene.timing.accelFraction != SceneTiming{}.accelFraction)
     timing["accel_fraction"] = scene.timing.accelFraction;
-  appendExtras(timing, scene.timing.extra);
+  appendExtras(timing, extra.timing);
   document["timing"] = std::move(timing);
 
   Json controller = Json::object();
   controller["type"] = toString(scene.controller.type);
   controller["kp"] = gainJson(scene.controller.kp);
   controller["kv"] = gainJson(scene.controller.kv);
-  appendExtras(controller, scene.controller.extra);
+  appendExtras(controller, extra.controller);
   document["controller"] = std::move(controller);
 
   Json simulation = Json::object();
@@ -475,23 +479,22 @@ Json sceneDocument(const Scene& scene) {
   simulation["integrator"] = toString(scene.simulation.integrator);
   simulation["plant"] = toString(scene.simulation.plant);
   simulation["substeps"] = scene.simulation.substeps;
-  appendExtras(simulation, scene.simulation.extra);
+  appendExtras(simulation, extra.simulation);
   document["simulation"] = std::move(simulation);
 
   const ScenePlantModel& plant = scene.plantModel;
-  if (plant.present || plant.massScale != 1.0 || plant.tipPayload != 0.0 || !plant.extra.empty()) {
+  if (plant.present || plant.massScale != 1.0 || plant.tipPayload != 0.0 || !extra.plantModel.empty()) {
     Json object = Json::object();
     object["mass_scale"] = plant.massScale;
     object["tip_payload"] = plant.tipPayload;
-    appendExtras(object, plant.extra);
+    appendExtras(object, extra.plantModel);
     document["plant_model"] = std::move(object);
   }
 
   Json obstacles = Json::array();
-  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
-    obstacles.push_back(obstacleJson(scene.obstacles[k], k < scene.obstacleExtra.size() ? &scene.obstacleExtra[k] : nullptr));
+  for (const Obstacle& obstacle : scene.obstacles) obstacles.push_back(obstacleJson(obstacle, extra.obstacle(obstacle.id)));
   document["obstacles"] = std::move(obstacles);
-  appendExtras(document, scene.extra);
+  appendExtras(document, extra.document);
   return document;
 }
 
@@ -623,13 +626,19 @@ const char* foreignEncoding(std::string_view text) {
   return nullptr;
 }
 
+/// The scene of a read file, its unknown keys dropped.
+Result<Scene> sceneOf(Result<SceneFile> file) {
+  if (!file) return fail(file.error());
+  return std::move(file->scene);
+}
+
 }  // namespace
 
-Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document) {
+Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document) {
   try {
-    Scene scene = readScene(document);
-    if (auto valid = validateScene(scene); !valid) return fail(valid.error());
-    return scene;
+    SceneFile file = readScene(document);
+    if (auto valid = validateScene(file.scene); !valid) return fail(valid.error());
+    return file;
   } catch (const Refusal& refusal) {
     return fail(refusal.message);
   } catch (const std::exception& error) {
@@ -637,7 +646,7 @@ Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document) {
   }
 }
 
-Result<Scene> parseScene(std::string_view text) {
+Result<SceneFile> parseSceneFile(std::string_view text) {
   if (const char* encoding = foreignEncoding(text))
     return fail(std::string("the file is ") + encoding + "; save it as UTF-8");
   Json document;
@@ -672,10 +681,10 @@ Result<Scene> parseScene(std::string_view text) {
     }
     return fail("malformed JSON: " + message);
   }
-  return parseSceneDocument(document);
+  return parseSceneFileDocument(document);
 }
 
-Result<Scene> loadSceneFile(const std::string& path) {
+Result<SceneFile> readSceneFile(const std::string& path) {
   std::error_code code;
   if (std::filesystem::is_directory(path, code)) return fail(path + ": is a directory, not a scene file");
   const auto size = std::filesystem::file_size(path, code);
@@ -691,20 +700,30 @@ Result<Scene> loadSceneFile(const std::string& path) {
   file.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (file.bad()) return fail(path + ": read error (" + errnoText() + ")");
   text.resize(static_cast<std::size_t>(file.gcount()));
-  auto scene = parseScene(text);
+  auto scene = parseSceneFile(text);
   if (!scene) return fail(path + ": " + scene.error());
   return scene;
 }
 
-std::string sceneToJson(const Scene& scene) {
+Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document) { return sceneOf(parseSceneFileDocument(document)); }
+Result<Scene> parseScene(std::string_view text) { return sceneOf(parseSceneFile(text)); }
+Result<Scene> loadSceneFile(const std::string& path) { return sceneOf(readSceneFile(path)); }
+
+std::string sceneToJson(const Scene& scene, const SceneExtras& extras) {
   std::string out;
-  print(sceneDocument(scene), out, 0);
+  print(sceneDocument(scene, extras), out, 0);
   out += "\n";
   return out;
 }
 
+std::string sceneToJson(const SceneFile& file) { return sceneToJson(file.scene, file.extras); }
+
 Result<std::monostate> saveSceneFile(const Scene& scene, const std::string& path) {
-  const std::string text = sceneToJson(scene);
+  return saveSceneFile(SceneFile(scene), path);
+}
+
+Result<std::monostate> saveSceneFile(const SceneFile& file, const std::string& path) {
+  const std::string text = sceneToJson(file);
   const std::filesystem::path target(path);
   const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
   std::string temporary = (folder / ("." + target.filename().string() + ".XXXXXX")).string();

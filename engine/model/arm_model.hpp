@@ -21,12 +21,14 @@ struct LinkDefinition {
   std::optional<double> comOffset;    ///< centre of mass along the link from its joint [m]; default L_i/2
   std::optional<double> inertia;      ///< about the centre of mass [kg·m²] > 0; default m_i·L_i²/12
   double friction = 0.0;              ///< viscous joint friction b_i [N·m·s/rad] ≥ 0
+  bool operator==(const LinkDefinition&) const = default;
 };
 
 /// What a user gives for a whole arm.
 struct ArmDefinition {
   std::vector<LinkDefinition> links;  ///< base to tip, n ≥ 1
   double gravity = 0.0;               ///< acceleration of gravity along −y [m/s²] ≥ 0 (paper: 0)
+  bool operator==(const ArmDefinition&) const = default;
 };
 
 /// The validated, immutable arm. All vectors have size n.

@@ -17,39 +17,6 @@ std::string describe(double value) {
 
 bool finite(double value) { return std::isfinite(value); }
 
-bool sameLink(const LinkDefinition& a, const LinkDefinition& b) {
-  return a.length == b.length && a.mass == b.mass && a.comOffset == b.comOffset &&
-         a.inertia == b.inertia && a.friction == b.friction;
-}
-
-bool sameShape(const Obstacle& a, const Obstacle& b) {
-  if (a.name != b.name || a.shape.index() != b.shape.index()) return false;
-  if (const auto* circle = std::get_if<CircleObstacle>(&a.shape)) {
-    const auto& other = std::get<CircleObstacle>(b.shape);
-    return circle->center == other.center && circle->radius == other.radius;
-  }
-  if (const auto* box = std::get_if<BoxObstacle>(&a.shape)) {
-    const auto& other = std::get<BoxObstacle>(b.shape);
-    return box->center == other.center && box->size == other.size && box->angle == other.angle;
-  }
-  const auto& polygon = std::get<PolygonObstacle>(a.shape);
-  const auto& other = std::get<PolygonObstacle>(b.shape);
-  if (polygon.points.size() != other.points.size()) return false;
-  for (std::size_t k = 0; k < polygon.points.size(); ++k)
-    if (polygon.points[k] != other.points[k]) return false;
-  return true;
-}
-
-/// Extras lists compare equal when one is a prefix of the other padded with empty entries.
-bool sameExtras(const std::vector<ExtraKeys>& a, const std::vector<ExtraKeys>& b) {
-  const std::size_t n = std::max(a.size(), b.size());
-  for (std::size_t k = 0; k < n; ++k) {
-    const ExtraKeys none;
-    if ((k < a.size() ? a[k] : none) != (k < b.size() ? b[k] : none)) return false;
-  }
-  return true;
-}
-
 /// Twice the signed area of a polygon (shoelace) [m²].
 double twiceSignedArea(const std::vector<Eigen::Vector2d>& p) {
   double sum = 0.0;
@@ -86,7 +53,7 @@ bool writtenUniform(const SceneArm& arm) {
   if (arm.linksForm != LinksForm::Uniform || links.empty()) return false;
   if (links.front().comOffset) return false;
   for (const auto& link : links)
-    if (!sameLink(link, links.front())) return false;
+    if (link != links.front()) return false;
   return true;
 }
 
@@ -279,6 +246,9 @@ Scene Scene::paperDefaults() {
       Obstacle{PolygonObstacle{{Eigen::Vector2d(0.24, -0.3), Eigen::Vector2d(0.46, -0.3), Eigen::Vector2d(0.36, -0.17)}},
                "pocket floor"},
   };
+  // As the reader numbers the obstacles of scenes/paper.json.
+  for (std::size_t k = 0; k < scene.obstacles.size(); ++k)
+    scene.obstacles[k].id = static_cast<ObstacleId>(k + 1);
   return scene;
 }
 
@@ -333,35 +303,6 @@ Result<ControllerSettings> Scene::controllerSettings() const {
   settings.kp = std::move(*kp);
   settings.kv = std::move(*kv);
   return settings;
-}
-
-bool operator==(const Scene& a, const Scene& b) {
-  const auto& la = a.arm.definition.links;
-  const auto& lb = b.arm.definition.links;
-  if (la.size() != lb.size()) return false;
-  for (std::size_t i = 0; i < la.size(); ++i)
-    if (!sameLink(la[i], lb[i])) return false;
-  if (a.arm.definition.gravity != b.arm.definition.gravity || a.arm.base != b.arm.base ||
-      a.arm.width != b.arm.width || writtenUniform(a.arm) != writtenUniform(b.arm) || a.arm.extra != b.arm.extra ||
-      !sameExtras(a.arm.linkExtra, b.arm.linkExtra))
-    return false;
-  if (a.path.waypoints.size() != b.path.waypoints.size()) return false;
-  for (std::size_t k = 0; k < a.path.waypoints.size(); ++k)
-    if (a.path.waypoints[k] != b.path.waypoints[k]) return false;
-  if (a.obstacles.size() != b.obstacles.size()) return false;
-  for (std::size_t k = 0; k < a.obstacles.size(); ++k)
-    if (!sameShape(a.obstacles[k], b.obstacles[k])) return false;
-  const bool plantSame = a.plantModel.massScale == b.plantModel.massScale &&
-                         a.plantModel.tipPayload == b.plantModel.tipPayload && a.plantModel.extra == b.plantModel.extra;
-  return a.name == b.name && a.path.interpolation == b.path.interpolation && a.path.extra == b.path.extra &&
-         a.timing.profile == b.timing.profile && a.timing.duration == b.timing.duration &&
-         a.timing.accelFraction == b.timing.accelFraction && a.timing.extra == b.timing.extra &&
-         a.controller.type == b.controller.type && a.controller.kp == b.controller.kp &&
-         a.controller.kv == b.controller.kv && a.controller.extra == b.controller.extra &&
-         a.simulation.dt == b.simulation.dt && a.simulation.integrator == b.simulation.integrator &&
-         a.simulation.plant == b.simulation.plant && a.simulation.substeps == b.simulation.substeps &&
-         a.simulation.extra == b.simulation.extra && plantSame && sameExtras(a.obstacleExtra, b.obstacleExtra) &&
-         a.extra == b.extra;
 }
 
 Result<std::monostate> validateScene(const Scene& scene) {

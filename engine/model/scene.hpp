@@ -3,9 +3,9 @@
 /// @file
 /// The scene: everything a user sets up for one experiment (arm, posture path, timing,
 /// controller, simulation, obstacles), as the scene file (DESIGN.md section 4, version 1)
-/// describes it. The scene also remembers *how* the file wrote things (links as a count or
-/// per link, gains as one number or per joint) and every key it did not recognise, so that
-/// saving writes the file back as it was given. Reading and writing: engine/io/scene_json.hpp.
+/// describes it. The scene also remembers how the file gave links (a count or per link) and
+/// gains (one number or per joint). Keys of the file it does not know live with the file
+/// format, not here: engine/io/scene_file.hpp; reading and writing: engine/io/scene_json.hpp.
 
 #include <optional>
 #include <string>
@@ -23,14 +23,6 @@
 
 namespace posturelab {
 
-/// Members of one JSON object that version 1 does not know, kept in file order as
-/// (key, JSON text of the value) and written back unchanged on save.
-struct ExtraKeys {
-  std::vector<std::pair<std::string, std::string>> members;
-  bool empty() const { return members.empty(); }
-  bool operator==(const ExtraKeys&) const = default;
-};
-
 /// How `arm.links` was written: a count with `link_length`/`link_mass`/`inertia`, or an
 /// array of per-link objects `{ "length", "mass", "inertia", "com_offset", "friction" }`.
 enum class LinksForm {
@@ -46,18 +38,17 @@ struct SceneArm {
   std::optional<double> width;  ///< drawn / collision width of every link [m] > 0; default L_1/4
   /// How `links` is written back. Uniform is written per link anyway if the links differ.
   LinksForm linksForm = LinksForm::Uniform;
-  ExtraKeys extra;                     ///< unknown keys of "arm"
-  std::vector<ExtraKeys> linkExtra;    ///< unknown keys of each per-link object (may be shorter than n)
 
   /// The width used for drawing and contacts [m]: `width`, or a quarter of link 1's length.
   double effectiveWidth() const;
+  bool operator==(const SceneArm&) const = default;
 };
 
 /// The posture path: waypoints in posture space and how they are joined.
 struct ScenePath {
   std::vector<Posture> waypoints;  ///< ≥ 2, consecutive ones distinct [rad]
   PathInterpolation interpolation = PathInterpolation::CubicSpline;
-  ExtraKeys extra;
+  bool operator==(const ScenePath&) const = default;
 };
 
 /// The time scaling z(t) of the path.
@@ -67,7 +58,7 @@ struct SceneTiming {
   /// Trapezoidal profile only: fraction of T spent accelerating (and as much decelerating),
   /// in (0, 0.5]; file key "accel_fraction", default 0.25.
   double accelFraction = 0.25;
-  ExtraKeys extra;
+  bool operator==(const SceneTiming&) const = default;
 };
 
 /// A gain as the file gives it: one number for every joint, or one number per joint.
@@ -78,7 +69,7 @@ struct SceneController {
   ControllerType type = ControllerType::Feedforward;
   GainValue kp = 4.0;   ///< [N·m/rad] (paper: 4.0); for computed torque, [1/s²] of ë + Kv ė + Kp e = 0
   GainValue kv = 0.02;  ///< [N·m·s/rad] (paper: 0.02); for computed torque, [1/s]
-  ExtraKeys extra;
+  bool operator==(const SceneController&) const = default;
 };
 
 /// Stepping and plant.
@@ -87,7 +78,7 @@ struct SceneSimulation {
   IntegratorType integrator = IntegratorType::Euler;
   PlantType plant = PlantType::Rigid;
   int substeps = 1;   ///< plant steps per control step, torque held, in [1, 10000]
-  ExtraKeys extra;
+  bool operator==(const SceneSimulation&) const = default;
 };
 
 /// How the plant differs from the controller's model (file key "plant_model", optional):
@@ -96,7 +87,7 @@ struct ScenePlantModel {
   double massScale = 1.0;   ///< plant mass / model mass, per link, > 0
   double tipPayload = 0.0;  ///< point mass at the tip of link n [kg] ≥ 0
   bool present = false;     ///< the file had "plant_model" (written back only then or if non-default)
-  ExtraKeys extra;
+  bool operator==(const ScenePlantModel&) const = default;
 };
 
 /// One whole scene (scene file version 1).
@@ -109,8 +100,6 @@ struct Scene {
   SceneSimulation simulation;
   ScenePlantModel plantModel;
   std::vector<Obstacle> obstacles;
-  std::vector<ExtraKeys> obstacleExtra;  ///< unknown keys of each obstacle object (may be shorter)
-  ExtraKeys extra;                       ///< unknown top-level keys
 
   /// The paper's scene (DESIGN.md section 1) with the example path and obstacles of
   /// scenes/paper.json: n = 10, L = 0.08 m, m = 0.3 kg, T = 8 s bang-bang, Euler at 5 ms,
@@ -127,10 +116,10 @@ struct Scene {
   Result<ArmModel> plantArmModel() const;
   /// Controller type and gains resolved to size-n vectors; fails if an array has the wrong length.
   Result<ControllerSettings> controllerSettings() const;
-};
 
-/// Same scene: every value and every kept unknown key equal (doubles compared exactly).
-bool operator==(const Scene& a, const Scene& b);
+  /// Same scene: every value equal, doubles compared exactly, obstacles' ids included.
+  bool operator==(const Scene&) const = default;
+};
 
 /// Resolves a gain to n joints: a number is repeated, an array must have exactly n entries.
 /// @param pointer the JSON pointer named in the message, e.g. "/controller/kp".

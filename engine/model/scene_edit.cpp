@@ -39,8 +39,6 @@ Result<Scene> applySceneEdit(const Scene& scene, const SceneEdit& change) {
                  [&](const edit::SetLinkCount& e) {
                    const LinkDefinition first = links.front();
                    links.assign(static_cast<std::size_t>(e.links), first);
-                   auto& linkExtra = edited.arm.linkExtra;
-                   if (linkExtra.size() > links.size()) linkExtra.resize(links.size());
                  },
                  [&](const edit::SetLinkLength& e) {
                    for (LinkDefinition& link : links) link.length = e.metres;

@@ -32,6 +32,23 @@ def test_dict_round_trip_gives_an_equal_scene(scenes_dir):
         assert again.to_dict() == scene.to_dict()
 
 
+def test_unknown_keys_survive_dict_and_file_round_trips(tmp_path, scenes_dir):
+    d = posturelab.load_scene(scenes_dir / "paper.json").to_dict()
+    d["x-editor"] = {"zoom": 2}
+    d["obstacles"][1]["x-colour"] = "blue"
+    scene = posturelab.scene_from_dict(d)
+    assert scene.to_dict()["x-editor"] == {"zoom": 2}
+    assert scene.to_dict()["obstacles"][1]["x-colour"] == "blue"
+    path = tmp_path / "kept.plab.json"
+    scene.save(path)
+    again = posturelab.load_scene(path)
+    assert again == scene
+    assert again.to_dict()["obstacles"][1]["x-colour"] == "blue"
+    # The same scene without the keys is a different file.
+    del d["x-editor"]
+    assert posturelab.scene_from_dict(d) != scene
+
+
 def test_scene_from_dict_accepts_numpy_values(scenes_dir):
     d = posturelab.load_scene(scenes_dir / "paper.json").to_dict()
     d["path"]["waypoints"] = np.array(d["path"]["waypoints"])

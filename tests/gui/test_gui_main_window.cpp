@@ -29,6 +29,7 @@
 #include "widgets/torque_plot.hpp"
 #include "widgets/workspace_view.hpp"
 
+#include <nlohmann/json.hpp>
 #include <qcustomplot.h>
 
 using namespace posturelab;
@@ -104,6 +105,7 @@ class TestGuiMainWindow : public QObject {
   void spacePlaysAndPlotsAdvance();
   void failedLoadKeepsScene();
   void saveOpenRoundTrip();
+  void saveKeepsUnknownKeysOfTheRemainingObstacles();
   void dragFrameRateWithCompare();
   void screenshotWritesPng();
 
@@ -319,6 +321,68 @@ void TestGuiMainWindow::saveOpenRoundTrip() {
   const auto reloaded = loadSceneFile(path.toStdString());
   QVERIFY2(reloaded.ok(), reloaded.error().c_str());
   QVERIFY(*reloaded == edited);
+}
+
+void TestGuiMainWindow::saveKeepsUnknownKeysOfTheRemainingObstacles() {
+  // A file with keys this version does not know, on the document and on each obstacle.
+  nlohmann::ordered_json document = nlohmann::ordered_json::parse(sceneToJson(Scene::paperDefaults()));
+  document["x-editor"] = {{"zoom", 2}};
+  const char* colours[] = {"red", "blue", "green"};  // overhead disc, wall, pocket floor
+  QCOMPARE(document["obstacles"].size(), std::size_t{3});
+  for (std::size_t k = 0; k < 3; ++k) document["obstacles"][k]["x-colour"] = colours[k];
+  const QString path = files_.filePath("unknown-keys.plab.json");
+  {
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QByteArray::fromStdString(document.dump(2)));
+  }
+  QVERIFY(window_->openFile(path));
+  QVERIFY(waitIdle());
+  const Scene opened = window_->document()->scene();
+  widgets::WorkspaceView* view = window_->workspaceView();
+
+  // Drag the disc (obstacle 0) with the mouse, then click the wall (obstacle 1) and delete it.
+  const Eigen::Vector2d disc = centreOf(opened.obstacles[0]);
+  const QPointF from = view->mapFromWorld(QPointF(disc.x(), disc.y()));
+  drag(view, from, from + QPointF(20, 10));
+  QVERIFY(waitIdle());
+  const Eigen::Vector2d movedDisc = centreOf(window_->document()->scene().obstacles[0]);
+  QVERIFY((movedDisc - disc).norm() > pixelMetres(view));
+  const Eigen::Vector2d wall = centreOf(opened.obstacles[1]);
+  const QPointF wallPixel = view->mapFromWorld(QPointF(wall.x(), wall.y()));
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, wallPixel.toPoint());
+  QCOMPARE(view->selectedObstacle(), 1);
+  view->setFocus();
+  QTest::keyClick(view, Qt::Key_Delete);
+  QVERIFY(waitIdle());
+  QCOMPARE(window_->document()->scene().obstacles.size(), std::size_t{2});
+
+  // Ctrl+S writes to the opened file.
+  QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+  QVERIFY(!window_->isWindowModified());
+  const auto readSaved = [&] {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return nlohmann::ordered_json();
+    return nlohmann::ordered_json::parse(file.readAll().toStdString());
+  };
+  nlohmann::ordered_json saved = readSaved();
+  QCOMPARE(saved["x-editor"]["zoom"], nlohmann::ordered_json(2));
+  QCOMPARE(saved["obstacles"].size(), std::size_t{2});
+  QCOMPARE(saved["obstacles"][0]["name"], nlohmann::ordered_json("overhead disc"));
+  QCOMPARE(saved["obstacles"][0]["x-colour"], nlohmann::ordered_json("red"));
+  QCOMPARE(saved["obstacles"][0]["center"][0].get<double>(), movedDisc.x());
+  QCOMPARE(saved["obstacles"][1]["name"], nlohmann::ordered_json("pocket floor"));
+  QCOMPARE(saved["obstacles"][1]["x-colour"], nlohmann::ordered_json("green"));
+  QVERIFY(saved.dump().find("blue") == std::string::npos);
+
+  // Undo the deletion and save again: the wall is back with its key.
+  QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+  QVERIFY(waitIdle());
+  QTest::keyClick(window_.get(), Qt::Key_S, Qt::ControlModifier);
+  saved = readSaved();
+  QCOMPARE(saved["obstacles"].size(), std::size_t{3});
+  QCOMPARE(saved["obstacles"][1]["name"], nlohmann::ordered_json("wall"));
+  QCOMPARE(saved["obstacles"][1]["x-colour"], nlohmann::ordered_json("blue"));
 }
 
 void TestGuiMainWindow::dragFrameRateWithCompare() {

@@ -9,6 +9,7 @@
 
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_document.hpp"
+#include "engine/io/scene_json.hpp"
 #include "app/gui/presenters/playback_clock.hpp"
 
 using namespace posturelab;
@@ -80,20 +81,34 @@ void TestGuiSceneCommands::differentDragsDoNotMerge() {
 
 void TestGuiSceneCommands::addDeleteDuplicateUndo() {
   SceneDocument document;
-  Scene scene = Scene::paperDefaults();
-  scene.obstacles = {circleAt(0.3, 0.2, 0.05), Obstacle{BoxObstacle{}, "box"}};
-  scene.obstacleExtra = {ExtraKeys{}, ExtraKeys{{{"colour", "\"red\""}}}};
-  document.reset(scene, {});
+  SceneFile file(Scene::paperDefaults());
+  Obstacle box{BoxObstacle{}, "box"};
+  box.id = ObstacleId{2};
+  file.scene.obstacles = {circleAt(0.3, 0.2, 0.05), box};
+  file.extras.obstacles[ObstacleId{2}] = ExtraKeys{{{"colour", "\"red\""}}};
+  document.reset(file, {});
   const Scene original = document.scene();
+  const auto savedColours = [&] {
+    const std::string text = sceneToJson(document.file());
+    int count = 0;
+    for (auto at = text.find("\"colour\""); at != std::string::npos; at = text.find("\"colour\"", at + 1)) ++count;
+    return count;
+  };
+  QCOMPARE(savedColours(), 1);
   auto* stack = document.undoStack();
   stack->push(new AddObstacleCommand(&document, 2, circleAt(0.1, 0.1, 0.02), "Add circle"));
   QCOMPARE(document.scene().obstacles.size(), std::size_t{3});
   stack->push(new DeleteObstacleCommand(&document, 1));
   QCOMPARE(document.scene().obstacles.size(), std::size_t{2});
-  QCOMPARE(document.scene().obstacleExtra.size(), std::size_t{1});  // the box took its keys along
+  QCOMPARE(savedColours(), 0);  // the box took its keys along
   stack->undo();
-  QVERIFY(document.scene().obstacleExtra.at(1) == original.obstacleExtra.at(1));
   QCOMPARE(document.scene().obstacles.at(1).name, std::string("box"));
+  QCOMPARE(savedColours(), 1);  // and brought them back
+  // A duplicate is a new obstacle: the box's keys stay the box's.
+  stack->push(new AddObstacleCommand(&document, 3, document.scene().obstacles.at(1), "Duplicate obstacle"));
+  QVERIFY(document.scene().obstacles.at(3).id == ObstacleId::None);
+  QCOMPARE(savedColours(), 1);
+  stack->undo();
   stack->undo();
   QVERIFY(document.scene() == original);
 }

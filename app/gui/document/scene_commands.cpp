@@ -63,26 +63,12 @@ void AddObstacleCommand::undo() { document_->removeObstacle(index_); }
 void AddObstacleCommand::redo() { document_->insertObstacle(index_, obstacle_); }
 
 DeleteObstacleCommand::DeleteObstacleCommand(SceneDocument* document, int index)
-    : QUndoCommand(tr("Delete obstacle")), document_(document), index_(index) {
-  const Scene& scene = document->scene();
-  obstacle_ = scene.obstacles.at(static_cast<std::size_t>(index));
-  if (index < static_cast<int>(scene.obstacleExtra.size()))
-    extra_ = scene.obstacleExtra[static_cast<std::size_t>(index)];
-}
+    : QUndoCommand(tr("Delete obstacle")),
+      document_(document),
+      index_(index),
+      obstacle_(document->scene().obstacles.at(static_cast<std::size_t>(index))) {}
 
-void DeleteObstacleCommand::undo() {
-  // The unknown keys of the obstacle come back with it.
-  if (extra_.has_value()) {
-    Scene scene = document_->scene();
-    scene.obstacles.insert(scene.obstacles.begin() + index_, obstacle_);
-    if (index_ <= static_cast<int>(scene.obstacleExtra.size()))
-      scene.obstacleExtra.insert(scene.obstacleExtra.begin() + index_, *extra_);
-    document_->replaceScene(scene, SceneChange::Obstacles);
-    return;
-  }
-  document_->insertObstacle(index_, obstacle_);
-}
-
+void DeleteObstacleCommand::undo() { document_->insertObstacle(index_, obstacle_); }
 void DeleteObstacleCommand::redo() { document_->removeObstacle(index_); }
 
 WaypointMoveCommand::WaypointMoveCommand(SceneDocument* document, int k, const Posture& before,

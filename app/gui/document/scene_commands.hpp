@@ -5,7 +5,6 @@
 /// the action and apply them through SceneDocument's mutators. The steps of one mouse drag
 /// carry the same drag id and merge (mergeWith) into one undo step; drag id 0 never merges.
 
-#include <optional>
 #include <string>
 
 #include <QString>
@@ -76,8 +75,7 @@ class DeleteObstacleCommand : public QUndoCommand {
  private:
   SceneDocument* document_;
   int index_;
-  Obstacle obstacle_;
-  std::optional<ExtraKeys> extra_;
+  Obstacle obstacle_;  ///< with its id: undo brings back its unknown keys too
 };
 
 /// Move waypoint k in posture space (a drag in either view).

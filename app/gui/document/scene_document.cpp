@@ -6,13 +6,13 @@
 
 namespace posturelab::gui {
 
-SceneDocument::SceneDocument(QObject* parent) : QObject(parent), scene_(Scene::paperDefaults()) {
+SceneDocument::SceneDocument(QObject* parent) : QObject(parent), file_(Scene::paperDefaults()) {
   connect(&undoStack_, &QUndoStack::cleanChanged, this,
           [this](bool clean) { emit modifiedChanged(!clean); });
 }
 
-void SceneDocument::reset(const Scene& scene, const QString& filePath) {
-  scene_ = scene;
+void SceneDocument::reset(const SceneFile& file, const QString& filePath) {
+  file_ = file;
   undoStack_.clear();
   undoStack_.setClean();
   const bool pathChanged = filePath != filePath_;
@@ -31,51 +31,57 @@ void SceneDocument::markSaved(const QString& filePath) {
 }
 
 void SceneDocument::setObstacle(int index, const Obstacle& obstacle) {
-  if (index < 0 || index >= static_cast<int>(scene_.obstacles.size())) return;
-  scene_.obstacles[static_cast<std::size_t>(index)] = obstacle;
+  auto& obstacles = file_.scene.obstacles;
+  if (index < 0 || index >= static_cast<int>(obstacles.size())) return;
+  Obstacle& replaced = obstacles[static_cast<std::size_t>(index)];
+  const ObstacleId id = replaced.id;
+  replaced = obstacle;
+  replaced.id = id;
   emit sceneChanged(SceneChange::Obstacles);
 }
 
 void SceneDocument::insertObstacle(int index, const Obstacle& obstacle) {
-  const int count = static_cast<int>(scene_.obstacles.size());
-  index = std::clamp(index, 0, count);
-  scene_.obstacles.insert(scene_.obstacles.begin() + index, obstacle);
-  // Unknown keys stay with their obstacle: the extras list shifts with it.
-  if (index < static_cast<int>(scene_.obstacleExtra.size()))
-    scene_.obstacleExtra.insert(scene_.obstacleExtra.begin() + index, ExtraKeys{});
+  auto& obstacles = file_.scene.obstacles;
+  index = std::clamp(index, 0, static_cast<int>(obstacles.size()));
+  Obstacle inserted = obstacle;
+  // An id is one obstacle's (and its unknown keys are): a copy of one in the scene is new.
+  const auto taken = [&](const Obstacle& other) { return other.id == inserted.id; };
+  if (inserted.id != ObstacleId::None && std::any_of(obstacles.begin(), obstacles.end(), taken))
+    inserted.id = ObstacleId::None;
+  obstacles.insert(obstacles.begin() + index, std::move(inserted));
   emit sceneChanged(SceneChange::Obstacles);
 }
 
 void SceneDocument::removeObstacle(int index) {
-  if (index < 0 || index >= static_cast<int>(scene_.obstacles.size())) return;
-  scene_.obstacles.erase(scene_.obstacles.begin() + index);
-  if (index < static_cast<int>(scene_.obstacleExtra.size()))
-    scene_.obstacleExtra.erase(scene_.obstacleExtra.begin() + index);
+  auto& obstacles = file_.scene.obstacles;
+  if (index < 0 || index >= static_cast<int>(obstacles.size())) return;
+  // Its unknown keys stay in file_.extras under its id: undo brings the obstacle back with them.
+  obstacles.erase(obstacles.begin() + index);
   emit sceneChanged(SceneChange::Obstacles);
 }
 
 void SceneDocument::setWaypoint(int k, const Posture& waypoint) {
-  if (k < 0 || k >= static_cast<int>(scene_.path.waypoints.size())) return;
-  scene_.path.waypoints[static_cast<std::size_t>(k)] = waypoint;
+  if (k < 0 || k >= static_cast<int>(file_.scene.path.waypoints.size())) return;
+  file_.scene.path.waypoints[static_cast<std::size_t>(k)] = waypoint;
   emit sceneChanged(SceneChange::Path);
 }
 
 void SceneDocument::insertWaypoint(int k, const Posture& waypoint) {
-  auto& waypoints = scene_.path.waypoints;
+  auto& waypoints = file_.scene.path.waypoints;
   k = std::clamp(k, 0, static_cast<int>(waypoints.size()));
   waypoints.insert(waypoints.begin() + k, waypoint);
   emit sceneChanged(SceneChange::Path);
 }
 
 void SceneDocument::removeWaypoint(int k) {
-  auto& waypoints = scene_.path.waypoints;
+  auto& waypoints = file_.scene.path.waypoints;
   if (k < 0 || k >= static_cast<int>(waypoints.size())) return;
   waypoints.erase(waypoints.begin() + k);
   emit sceneChanged(SceneChange::Path);
 }
 
 void SceneDocument::moveWaypoint(int from, int to) {
-  auto& waypoints = scene_.path.waypoints;
+  auto& waypoints = file_.scene.path.waypoints;
   const int count = static_cast<int>(waypoints.size());
   if (from < 0 || from >= count || to < 0 || to >= count || from == to) return;
   const Posture moved = waypoints[static_cast<std::size_t>(from)];
@@ -85,7 +91,7 @@ void SceneDocument::moveWaypoint(int from, int to) {
 }
 
 void SceneDocument::replaceScene(const Scene& scene, SceneChanges what) {
-  scene_ = scene;
+  file_.scene = scene;
   emit sceneChanged(what);
 }
 

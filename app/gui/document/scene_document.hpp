@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// The open scene of the workbench: the Scene itself, the file it came from, whether it has
-/// unsaved changes, and the undo stack of the edits made to it. Every change goes through a
+/// The open scene of the workbench: the Scene itself with the unknown keys of its file (kept for
+/// saving, engine/io/scene_file.hpp), the file it came from, whether it has unsaved changes, and
+/// the undo stack of the edits made to it. Every change goes through a
 /// QUndoCommand (app/gui/document/scene_commands.hpp) that calls the mutators below; views never
 /// change the scene.
 
@@ -13,6 +14,7 @@
 
 #include "engine/model/obstacle.hpp"
 #include "engine/core/posture.hpp"
+#include "engine/io/scene_file.hpp"
 #include "engine/model/scene.hpp"
 
 namespace posturelab::gui {
@@ -33,7 +35,9 @@ class SceneDocument : public QObject {
  public:
   explicit SceneDocument(QObject* parent = nullptr);
 
-  const Scene& scene() const { return scene_; }
+  const Scene& scene() const { return file_.scene; }
+  /// The scene with the unknown keys of its file: what saving writes.
+  const SceneFile& file() const { return file_; }
   /// Absolute path of the file the scene was read from or last saved to; empty for a new scene.
   const QString& filePath() const { return filePath_; }
   /// True when the scene differs from what was last loaded or saved.
@@ -41,14 +45,15 @@ class SceneDocument : public QObject {
   QUndoStack* undoStack() { return &undoStack_; }
 
   /// Replaces the whole scene (New, Open): clears the undo history, the scene is unmodified.
-  void reset(const Scene& scene, const QString& filePath);
+  void reset(const SceneFile& file, const QString& filePath);
   /// Records that the scene now lives in `filePath` and is saved there (undo stack clean).
   void markSaved(const QString& filePath);
 
   // Mutators, for the undo commands only. Indices are 0-based; each emits sceneChanged.
-  /// Replaces obstacle `index`.
+  /// Replaces obstacle `index`; it stays the same obstacle (its id, and so its unknown keys, kept).
   void setObstacle(int index, const Obstacle& obstacle);
-  /// Inserts `obstacle` before position `index` (index == count appends).
+  /// Inserts `obstacle` before position `index` (index == count appends). One whose id another
+  /// obstacle of the scene has (a duplicate) is inserted as a new obstacle (ObstacleId::None).
   void insertObstacle(int index, const Obstacle& obstacle);
   /// Removes obstacle `index`.
   void removeObstacle(int index);
@@ -60,7 +65,8 @@ class SceneDocument : public QObject {
   void removeWaypoint(int k);
   /// Moves waypoint `from` so that it ends up at position `to`.
   void moveWaypoint(int from, int to);
-  /// Replaces everything (a property edit), keeping file path and undo history.
+  /// Replaces the whole Scene (a property edit), keeping the file's unknown keys, file path
+  /// and undo history.
   void replaceScene(const Scene& scene, SceneChanges what);
 
  signals:
@@ -74,7 +80,7 @@ class SceneDocument : public QObject {
   void sceneReplaced();
 
  private:
-  Scene scene_;
+  SceneFile file_;
   QString filePath_;
   QUndoStack undoStack_;
 };

@@ -59,18 +59,19 @@ void SceneFileController::attachRecentMenu(QMenu* menu) {
   connect(menu, &QMenu::aboutToShow, this, [this, menu] { rebuildRecentMenu(menu); });
 }
 
-void SceneFileController::setScene(const Scene& scene, const QString& filePath) {
+void SceneFileController::setScene(const SceneFile& file, const QString& filePath) {
   const QString absolute = filePath.isEmpty() ? QString() : QFileInfo(filePath).absoluteFilePath();
-  document_->reset(scene, absolute);
+  document_->reset(file, absolute);
   updateTitle();
 }
 
 bool SceneFileController::openFile(const QString& path) {
   const QString absolute = QFileInfo(path).absoluteFilePath();
-  Result<Scene> scene = loadSceneFile(absolute.toStdString());
+  Result<SceneFile> scene = readSceneFile(absolute.toStdString());
   if (scene) {
     // The workbench runs what it opens: a scene over the memory budget is refused here.
-    if (auto fits = checkWorkbenchMemory(*scene); !fits) scene = fail(absolute.toStdString() + ": " + fits.error());
+    if (auto fits = checkWorkbenchMemory(scene->scene); !fits)
+      scene = fail(absolute.toStdString() + ": " + fits.error());
   }
   if (!scene) {
     showLoadError(QString::fromStdString(scene.error()));
@@ -85,7 +86,7 @@ bool SceneFileController::openFile(const QString& path) {
 bool SceneFileController::saveFileAs(const QString& path) {
   const QString absolute = QFileInfo(path).absoluteFilePath();
   const Result<std::monostate> written =
-      widgets::saveBytesAtomically(absolute, QByteArray::fromStdString(sceneToJson(document_->scene())));
+      widgets::saveBytesAtomically(absolute, QByteArray::fromStdString(sceneToJson(document_->file())));
   if (!written) {
     // "cannot write <path>: <reason>"; the old file is as it was
     const QString text = tr("Not saved: %1").arg(QString::fromStdString(written.error()));

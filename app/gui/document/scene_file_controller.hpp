@@ -9,6 +9,7 @@
 #include <QObject>
 #include <QString>
 
+#include "engine/io/scene_file.hpp"
 #include "engine/model/scene.hpp"
 
 class QAction;
@@ -36,8 +37,9 @@ class SceneFileController : public QObject {
   /// Fills `menu` with the recent files each time it is about to show.
   void attachRecentMenu(QMenu* menu);
 
-  /// Shows `scene` as an unmodified document from `filePath` (empty: untitled).
-  void setScene(const Scene& scene, const QString& filePath);
+  /// Shows `file` (a scene, with the unknown keys of its file) as an unmodified document from
+  /// `filePath` (empty: untitled).
+  void setScene(const SceneFile& file, const QString& filePath);
   /// Loads a scene file; on failure the scene stays, a message box and the status bar say why.
   bool openFile(const QString& path);
   /// Writes the scene atomically to `path` and makes it the document's file.

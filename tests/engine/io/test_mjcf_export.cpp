@@ -73,7 +73,6 @@ Scene sceneWithArm(const ArmModel& arm, bool obstacles) {
   scene.arm.base = Eigen::Vector2d(0.1, -0.2);
   if (!obstacles) {
     scene.obstacles.clear();
-    scene.obstacleExtra.clear();
   }
   return scene;
 }

@@ -416,25 +416,59 @@ class TestSceneJson : public QObject {
     document["obstacles"][0]["name"] = "disc";
     document["obstacles"][1]["x-colour"] = "red";
     const std::string text = document.dump(2);
-    const auto first = parseScene(text);
+    const auto first = parseSceneFile(text);
     QVERIFY2(first.ok(), first.error().c_str());
-    QVERIFY(first->arm.linksForm == LinksForm::PerLink);
-    QCOMPARE(first->arm.extra.members.size(), std::size_t{1});
-    QVERIFY(std::holds_alternative<std::vector<double>>(first->controller.kp));
+    QVERIFY(first->scene.arm.linksForm == LinksForm::PerLink);
+    QCOMPARE(first->extras.arm.members.size(), std::size_t{1});
+    QCOMPARE(first->extras.obstacles.size(), std::size_t{1});
+    QVERIFY(first->extras.obstacle(first->scene.obstacles[1].id) != nullptr);
+    QVERIFY(std::holds_alternative<std::vector<double>>(first->scene.controller.kp));
     const std::string saved = sceneToJson(*first);
     std::string where;
     QVERIFY2(keptIn(document, Json::parse(saved), where), where.c_str());
-    const auto second = parseScene(saved);
+    const auto second = parseSceneFile(saved);
     QVERIFY2(second.ok(), second.error().c_str());
     QVERIFY(*second == *first);
     QCOMPARE(sceneToJson(*second), saved);
+    // The Scene alone carries none of them: written bare, the unknown keys are gone.
+    QVERIFY(second->scene == *parseScene(saved));
+    QVERIFY(!Json::parse(sceneToJson(second->scene)).contains("x-editor"));
+    QVERIFY(!Json::parse(sceneToJson(second->scene))["obstacles"][1].contains("x-colour"));
     // The per-link form stays per-link, the uniform form stays a count.
     QVERIFY(Json::parse(saved)["arm"]["links"].is_array());
     QVERIFY(Json::parse(sceneToJson(Scene::paperDefaults()))["arm"]["links"].is_number_integer());
     // A changed value is noticed by the equality (the test above cannot pass trivially).
-    Scene changed = *second;
+    Scene changed = second->scene;
     changed.path.waypoints[2][1] = 0.0;
-    QVERIFY(!(changed == *second));
+    QVERIFY(!(changed == second->scene));
+  }
+
+  void obstacleKeysFollowTheirObstacle() {
+    Json document = goodDocument();
+    document["obstacles"] = Json::parse(R"([
+      {"type": "circle", "center": [0.3, 0.4], "radius": 0.05, "x-colour": "red"},
+      {"type": "circle", "center": [0.6, 0.4], "radius": 0.05},
+      {"type": "box", "center": [0.5, -0.2], "size": [0.1, 0.06], "x-colour": "blue", "x-layer": 2}])");
+    auto file = parseSceneFile(document.dump());
+    QVERIFY2(file.ok(), file.error().c_str());
+    auto& obstacles = file->scene.obstacles;
+    QCOMPARE(obstacles.size(), std::size_t{3});
+    QVERIFY(obstacles[0].id == ObstacleId{1} && obstacles[2].id == ObstacleId{3});
+    // Delete the red disc, move the box in front of the other disc, edit the box.
+    obstacles.erase(obstacles.begin());
+    std::swap(obstacles[0], obstacles[1]);
+    std::get<BoxObstacle>(obstacles[0].shape).center.x() = 0.45;
+    const Json saved = Json::parse(sceneToJson(*file));
+    QCOMPARE(saved["obstacles"].size(), std::size_t{2});
+    QCOMPARE(saved["obstacles"][0]["type"], Json("box"));
+    QCOMPARE(saved["obstacles"][0]["center"][0], Json(0.45));
+    QCOMPARE(saved["obstacles"][0]["x-colour"], Json("blue"));
+    QCOMPARE(saved["obstacles"][0]["x-layer"], Json(2));
+    QCOMPARE(saved["obstacles"][1].size(), std::size_t{3});  // the plain disc: type, center, radius
+    QVERIFY(saved.dump().find("red") == std::string::npos);
+    // A new obstacle has no id and so no keys.
+    obstacles.push_back(Obstacle{CircleObstacle{}, "new"});
+    QVERIFY(!Json::parse(sceneToJson(*file))["obstacles"][2].contains("x-colour"));
   }
 
   void editedUniformArmIsWrittenPerLink() {

@@ -38,7 +38,6 @@ Scene smallScene() {
   scene.arm.definition.links.resize(4);
   scene.timing.duration = 0.5;
   scene.obstacles.clear();
-  scene.obstacleExtra.clear();
   return scene;
 }
 

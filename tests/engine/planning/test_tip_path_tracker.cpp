@@ -156,7 +156,6 @@ class TestTipPathTracker : public QObject {
     // Without the disc the arm goes the easy way; with it α0 has to swing round the disc.
     Scene open = loadScene("paper.json");
     open.obstacles.clear();
-    open.obstacleExtra.clear();
     const std::vector<Eigen::Vector2d> points{{0.45, 0.35}, {0.45, 0.0}, {0.45, -0.35}};
     TipPathRequest request;
     request.points = points;
@@ -276,7 +275,6 @@ class TestTipPathTracker : public QObject {
     // An open scene: no reason to change the branch.
     Scene scene = loadScene("paper.json");
     scene.obstacles.clear();
-    scene.obstacleExtra.clear();
     TipPathRequest request;
     request.points = {{0.3, 0.4}, {0.6, 0.2}, {0.5, -0.3}};
     const auto result = trackTipPath(scene, request);

@@ -71,7 +71,6 @@ class TestSceneRun : public QObject {
     Scene scene = Scene::paperDefaults();
     scene.arm.definition.links.resize(kMaxStabilityEstimateLinks + 1);
     scene.obstacles.clear();
-    scene.obstacleExtra.clear();
     QVERIFY(!estimateSceneStability(scene, ControllerType::Pd));
   }
 };
