@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <map>
 #include <utility>
 #include <vector>
@@ -38,6 +39,13 @@ void sendMouse(QWidget* widget, QEvent::Type type, const QPointF& pixel, Qt::Mou
                Qt::MouseButtons buttons) {
   QMouseEvent event(type, pixel, widget->mapToGlobal(pixel), button, buttons, Qt::NoModifier);
   QApplication::sendEvent(widget, &event);
+}
+
+/// CPU time of `clock` (CLOCK_PROCESS_CPUTIME_ID or CLOCK_THREAD_CPUTIME_ID) [s].
+double cpuSeconds(clockid_t clock) {
+  timespec now{};
+  clock_gettime(clock, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
 /// Value at fraction p ∈ [0, 1] of sorted values (nearest rank).
@@ -146,6 +154,8 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
   sendMouse(view, QEvent::MouseButtonPress, pressAt, Qt::LeftButton, Qt::LeftButton);
   QApplication::processEvents();
   dragging = true;
+  const double processStart = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID);
+  const double guiStart = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
   clock.start();
   const qint64 endNs = static_cast<qint64>(options.seconds * 1e9);
   QTimer mouse;
@@ -182,6 +192,8 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
   // The frames still in flight for the last moves count: wait for them.
   window.waitUntilIdle(kSettleMilliseconds);
   dragging = false;
+  const double processCpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - processStart;
+  const double guiCpu = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - guiStart;
   if (!moved || watch.moves() == 0) return fail("pressing on the first obstacle did not start a drag");
 
   out.compare = options.compare;
@@ -190,6 +202,10 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
   out.simulationFrames = watch.simulationFrames();
   out.seconds = static_cast<double>(watch.frames() > 0 ? watch.lastFrameNs() : clock.nsecsElapsed()) * 1e-9;
   out.fps = out.seconds > 0.0 ? out.frames / out.seconds : 0.0;
+  if (out.frames > 0) {
+    out.cpuMsPerFrame = 1e3 * processCpu / out.frames;
+    out.guiCpuMsPerFrame = 1e3 * guiCpu / out.frames;
+  }
   const std::vector<double> latencies = watch.latencies();
   if (!latencies.empty()) {
     out.medianLatencyMs = percentile(latencies, 0.5);
@@ -209,6 +225,8 @@ std::string toJson(const DragMeasurement& m) {
   json["p95_latency_ms"] = m.p95LatencyMs ? nlohmann::ordered_json(*m.p95LatencyMs) : nullptr;
   json["moves"] = m.moves;
   json["simulation_frames"] = m.simulationFrames;
+  json["cpu_ms_per_frame"] = m.cpuMsPerFrame ? nlohmann::ordered_json(*m.cpuMsPerFrame) : nullptr;
+  json["gui_cpu_ms_per_frame"] = m.guiCpuMsPerFrame ? nlohmann::ordered_json(*m.guiCpuMsPerFrame) : nullptr;
   return json.dump();
 }
 

@@ -51,6 +51,11 @@ struct DragMeasurement {
   /// Median and 95th percentile of move → frame latency over the moves that reached a frame [ms].
   std::optional<double> medianLatencyMs;
   std::optional<double> p95LatencyMs;
+  /// CPU time of the whole process (all threads) and of the GUI thread alone per frame over
+  /// the drag [ms]: what a frame costs whatever else the machine runs (on 2 free cores,
+  /// 60 frames/s needs ≤ 33 ms of the first and ≤ 16.7 ms of the second).
+  std::optional<double> cpuMsPerFrame;
+  std::optional<double> guiCpuMsPerFrame;
 };
 
 /// Runs the drag on `window` (shown, with its scene loaded and idle) and fills `out`. Fails
@@ -60,8 +65,8 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
                                    DragMeasurement& out);
 
 /// The measurement as one JSON object: {"scene", "compare", "frames", "seconds", "fps",
-/// "median_latency_ms", "p95_latency_ms"} (latencies null when no frame arrived), plus "moves"
-/// and "simulation_frames".
+/// "median_latency_ms", "p95_latency_ms"} (latencies null when no frame arrived), plus "moves",
+/// "simulation_frames", "cpu_ms_per_frame" and "gui_cpu_ms_per_frame".
 std::string toJson(const DragMeasurement& measurement);
 
 }  // namespace posturelab::gui

@@ -2,61 +2,163 @@
 #include "engine/sim/run_scene.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <mutex>
 #include <new>
-
+#include <thread>
 #include <utility>
 
+#include "engine/sim/collision_replay.hpp"
 #include "engine/world/world_collision_monitor.hpp"
 
 namespace posturelab {
+namespace {
+
+/// What one controller's slot ends with: a run, a failure, or neither (not started: cancelled).
+struct ControllerSlot {
+  std::optional<SimulationRun> run;
+  std::optional<std::string> failure;
+  std::uint64_t motionId = 0;  ///< RunSceneCache::Motion::id of the run (0: not kept)
+};
+
+/// Progress over all controllers: each reports its own step count; the sum goes to the caller
+/// under a lock, never decreasing.
+class SharedProgress {
+ public:
+  SharedProgress(const std::function<void(int, int)>& report, std::size_t controllers, int total)
+      : report_(report), done_(controllers, 0), total_(total) {}
+  void update(std::size_t controller, int steps) {
+    if (!report_) return;
+    const std::lock_guard lock(mutex_);
+    done_[controller] = std::max(done_[controller], steps);
+    int sum = 0;
+    for (int d : done_) sum += d;
+    if (sum < reported_) return;
+    reported_ = sum;
+    report_(sum, total_);
+  }
+
+ private:
+  const std::function<void(int, int)>& report_;
+  std::mutex mutex_;
+  std::vector<int> done_;
+  int total_ = 0;
+  int reported_ = 0;
+};
+
+}  // namespace
 
 Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> controllers,
                            const RunSceneOptions& options) {
   SceneRuns result;
   std::vector<std::string> names;
   if (!scene.obstacles.empty()) {
-    Result<World> world = World::fromScene(scene);
-    if (!world) return fail(world.error());
-    result.world = std::make_shared<const World>(std::move(world).value());
+    if (options.cache != nullptr) {
+      auto world = options.cache->world(scene);
+      if (!world) return fail(world.error());
+      result.world = std::move(world).value();
+    } else {
+      Result<World> world = World::fromScene(scene);
+      if (!world) return fail(world.error());
+      result.world = std::make_shared<const World>(std::move(world).value());
+    }
     names.reserve(scene.obstacles.size());
     for (const Obstacle& obstacle : scene.obstacles) names.push_back(obstacle.name);
   }
   const int stepsPerRun = controlSteps(scene);
-  const int total = stepsPerRun * static_cast<int>(controllers.size());
+  const std::size_t count = controllers.size();
+  const int total = stepsPerRun * static_cast<int>(count);
   const std::uint64_t perRun = estimateRunMemory(scene).total();
-  std::uint64_t budget = options.memoryLimit;
-  for (std::size_t c = 0; c < controllers.size(); ++c) {
-    if (options.cancel != nullptr && options.cancel->load()) break;
-    if (perRun > budget) {
-      const auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(c) + 1), options.memoryLimit);
-      result.failures.push_back({controllers[c], fits ? "out of memory budget" : fits.error()});
-      continue;
-    }
+  SharedProgress progress(options.progress, count, total);
+  std::vector<ControllerSlot> slots(count);
+  const PlantType plantType = options.plantType.value_or(scene.simulation.plant);
+
+  // Controller c, given the budget left for it: a replayed motion, a simulated run or a failure.
+  auto runOne = [&](std::size_t c, std::uint64_t budget) {
+    ControllerSlot& slot = slots[c];
     // One monitor per run: it owns a workspace; the World itself is shared (a cheap handle).
     std::optional<WorldCollisionMonitor> monitor;
     if (result.world) monitor.emplace(*result.world, names);
+    CollisionMonitor* watching = monitor ? &*monitor : nullptr;
+    const auto report = [&progress, c](int step, int) { progress.update(c, step); };
+    if (options.cache != nullptr) {
+      if (auto kept = options.cache->motion(scene, controllers[c], plantType);
+          kept.run && motionIgnoresObstacles(*kept.run)) {
+        // Cancelled part-way: nothing is kept, as for a controller that never started.
+        slot.run = replayCollisions(*kept.run, watching, options.cancel, report);
+        if (slot.run) {
+          options.cache->countReplayed();
+          slot.motionId = kept.id;
+        }
+        return;
+      }
+    }
     SimulationOptions run;
     run.plantType = options.plantType;
     run.cancel = options.cancel;
-    run.collisions = monitor ? &*monitor : nullptr;
-    if (options.progress) {
-      const int offset = static_cast<int>(c) * stepsPerRun;
-      run.progress = [&options, offset, total](int step, int) { options.progress(offset + step, total); };
-    }
+    run.collisions = watching;
+    if (options.progress) run.progress = report;
     run.memoryLimit = budget;
     try {
       Result<SimulationRun> simulated = simulate(scene, controllers[c], run);
       if (!simulated) {
-        result.failures.push_back({controllers[c], simulated.error()});
-        continue;
+        slot.failure = simulated.error();
+        return;
       }
-      result.runs.push_back(std::move(simulated).value());
-      budget -= std::min(budget, perRun);
+      if (options.cache != nullptr) {
+        options.cache->countSimulated();
+        if (motionIgnoresObstacles(*simulated) && perRun <= RunSceneCache::kMaxCachedRunBytes)
+          slot.motionId = options.cache->keepMotion(scene, controllers[c], plantType, *simulated);
+      }
+      slot.run = std::move(simulated).value();
     } catch (const std::bad_alloc&) {
       // The estimate is generous, but the machine may have less than the budget free.
-      result.failures.push_back({controllers[c], "out of memory while simulating (the run needs ≈ " +
-                                                     formatBytes(perRun) + "): use a larger dt, a shorter duration or fewer links"});
+      slot.failure = "out of memory while simulating (the run needs ≈ " + formatBytes(perRun) +
+                     "): use a larger dt, a shorter duration or fewer links";
     }
+  };
+  const auto cancelled = [&options] { return options.cancel != nullptr && options.cancel->load(); };
+
+  const std::uint64_t allRuns = perRun * static_cast<std::uint64_t>(count);
+  const bool allFit = count == 0 || (perRun > 0 && allRuns / count == perRun && allRuns <= options.memoryLimit);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t threads =
+      std::min<std::size_t>(count, options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores);
+  if (allFit && threads > 1) {
+    // Every run fits: run c gets the budget the sequential order would leave it.
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (;;) {
+        if (cancelled()) return;
+        const std::size_t c = next.fetch_add(1);
+        if (c >= count) return;
+        runOne(c, options.memoryLimit - perRun * c);
+      }
+    };
+    std::vector<std::thread> helpers;
+    helpers.reserve(threads - 1);
+    for (std::size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+    for (std::thread& helper : helpers) helper.join();
+  } else {
+    std::uint64_t budget = options.memoryLimit;
+    for (std::size_t c = 0; c < count; ++c) {
+      if (cancelled()) break;
+      if (perRun > budget) {
+        const auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(c) + 1), options.memoryLimit);
+        slots[c].failure = fits ? "out of memory budget" : fits.error();
+        continue;
+      }
+      runOne(c, budget);
+      if (slots[c].run) budget -= std::min(budget, perRun);
+    }
+  }
+  for (std::size_t c = 0; c < count; ++c) {
+    if (slots[c].run) {
+      result.runs.push_back(std::move(*slots[c].run));
+      if (options.cache != nullptr) result.motionIds.push_back(slots[c].motionId);
+    }
+    if (slots[c].failure) result.failures.push_back({controllers[c], std::move(*slots[c].failure)});
   }
   return result;
 }

@@ -3,8 +3,17 @@
 /// @file
 /// The one entry point both fronts call to run a scene (posturelab-cli run and the workbench's
 /// simulation runner): the scene's collision World is built once and shared (every trace row's
-/// `collision` column comes from the actual arm against it), then each controller is simulated
-/// in the order asked, with one progress count over all of them.
+/// `collision` column comes from the actual arm against it), then the controllers are
+/// simulated on up to `threads` threads at once (each run is independent: its own plant,
+/// Box2D world and collision workspace; the shared World is only read), with one progress
+/// count over all of them. The runs come back in the order asked and are the same numbers as
+/// one after another. With a RunSceneCache (engine/sim/run_scene_cache.hpp) what the scene
+/// shares with the previous call is reused instead of recomputed.
+///
+/// Box2D keeps a few global statistics counters (b2_gjkCalls, b2_gjkIters, b2_gjkMaxIters in
+/// b2Distance, b2_toi* in b2TimeOfImpact) that it only ever increments and never reads: two
+/// worlds stepping at once may lose counts there and nothing else; every other piece of Box2D
+/// state lives in the b2World each plant owns.
 
 #include <atomic>
 #include <functional>
@@ -18,6 +27,7 @@
 #include "engine/model/scene.hpp"
 #include "engine/model/simulation_settings.hpp"
 #include "engine/sim/run_memory.hpp"
+#include "engine/sim/run_scene_cache.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world.hpp"
 
@@ -27,11 +37,17 @@ namespace posturelab {
 struct RunSceneOptions {
   /// Override the scene's `simulation.plant` (SimulationOptions::plantType).
   std::optional<PlantType> plantType;
-  /// Checked once per control step; when it reads true the run in progress stops (status
+  /// Checked once per control step; when it reads true the runs in progress stop (status
   /// cancelled) and no further controller is started.
   const std::atomic<bool>* cancel = nullptr;
-  /// Called with (control steps done, total) over all controllers together.
+  /// Called with (control steps done, total) over all controllers together; never from two
+  /// threads at once, and `done` never decreases.
   std::function<void(int done, int total)> progress;
+  /// Controllers simulated at once (≥ 1; 0: one per available core). The results do not
+  /// depend on it.
+  int threads = 0;
+  /// Reuse what an earlier call with this cache computed (null: compute everything). Not owned.
+  RunSceneCache* cache = nullptr;
   /// Memory budget of all runs together (each keeps its trace) [bytes]: a controller whose run
   /// would not fit what is left is not started and listed in `failures` with the estimate
   /// (engine/sim/run_memory.hpp). A std::bad_alloc in a run becomes a failure too.
@@ -51,13 +67,19 @@ struct SceneRuns {
   std::shared_ptr<const World> world;
   /// One run per controller that ran, in the order asked (runs[k].controller says which).
   std::vector<SimulationRun> runs;
+  /// With a cache: per run, the id of the kept motion it was replayed from or kept as
+  /// (RunSceneCache::Motion::id; 0: not kept). Two runs with the same non-zero id have the
+  /// same motion — every column but the contact ones. Empty without a cache.
+  std::vector<std::uint64_t> motionIds;
   /// Controllers that could not run, in the order asked.
   std::vector<ControllerFailure> failures;
 };
 
 /// Runs `scene` under each of `controllers`. Fails (nothing run) when the scene has obstacles
 /// and its collision World cannot be built: the World's message. A controller whose
-/// simulate() fails is listed in `failures` and the others still run.
+/// simulate() fails is listed in `failures` and the others still run. When all runs together
+/// would exceed the memory budget, they run one after another so that the budget decides in
+/// the order asked.
 Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> controllers,
                            const RunSceneOptions& options = {});
 

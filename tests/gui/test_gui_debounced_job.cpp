@@ -3,12 +3,15 @@
 // the debounce coalesce into one job, a new job cancels the one in flight and supersedes it
 // (neither its progress nor its result is delivered), generations increase, busyChanged flips
 // once per burst, and the destructor cancels and waits. The runners built on it are checked
-// end to end: a superseded simulation request is not announced, the last one is.
+// end to end: a superseded simulation request is not announced, the last one is; the map
+// comes coarse first; a gain edit keeps the World and the map, an obstacle edit the motions.
+// A job that superseded another runs to its end while newer requests wait (only the newest).
 
 #include <QSignalSpy>
 #include <QTest>
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <thread>
 
@@ -86,6 +89,8 @@ class TestGuiDebouncedJob : public QObject {
 
     auto newDeliveries = std::make_shared<int>(0);
     job.request([newDeliveries](const JobContext& context) -> std::function<void()> {
+      context.progress(3, 10);  // too early: a short job shows no progress
+      std::this_thread::sleep_for(std::chrono::milliseconds(DebouncedJob::kProgressDelayMilliseconds + 20));
       context.progress(7, 10);
       return [newDeliveries] { ++*newDeliveries; };
     });
@@ -148,7 +153,7 @@ class TestGuiDebouncedJob : public QObject {
     QVERIFY(result->world != nullptr);  // the paper scene has obstacles: its world is shared
   }
 
-  void obstacleMapDeliversTheLastSlice() {
+  void obstacleMapDeliversTheLastSliceCoarseFirst() {
     ObstacleMapRunner runner;
     std::vector<PostureSlice> finished;
     connect(&runner, &ObstacleMapRunner::finished, this,
@@ -157,10 +162,136 @@ class TestGuiDebouncedJob : public QObject {
     runner.request(scene, 0.1, 1.5);
     runner.request(scene, 0.2, 1.5);
     QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
-    QCOMPARE(finished.size(), std::size_t{1});
-    const PostureSlice& slice = finished.front();
-    QCOMPARE(slice.spec.alpha0, 0.2);
-    QCOMPARE(static_cast<int>(slice.cells.size()), ObstacleMapRunner::kGridNodes * ObstacleMapRunner::kGridNodes);
+    QCOMPARE(runner.jobsStarted(), 1);  // the two requests coalesced
+    // The coarse grid first, then the full one, both of the last request.
+    QCOMPARE(finished.size(), std::size_t{2});
+    QCOMPARE(finished[0].spec.a1Count, ObstacleMapRunner::kCoarseNodes);
+    QCOMPARE(static_cast<int>(finished[0].cells.size()), ObstacleMapRunner::kCoarseNodes * ObstacleMapRunner::kCoarseNodes);
+    QCOMPARE(finished[1].spec.a1Count, ObstacleMapRunner::kGridNodes);
+    QCOMPARE(static_cast<int>(finished[1].cells.size()), ObstacleMapRunner::kGridNodes * ObstacleMapRunner::kGridNodes);
+    for (const PostureSlice& slice : finished) QCOMPARE(slice.spec.alpha0, 0.2);
+    // The coarse map agrees with the full one where their nodes coincide (the corners).
+    QCOMPARE(finished[0].cellAt(0, 0), finished[1].cellAt(0, 0));
+    QCOMPARE(finished[0].cellAt(ObstacleMapRunner::kCoarseNodes - 1, ObstacleMapRunner::kCoarseNodes - 1),
+             finished[1].cellAt(ObstacleMapRunner::kGridNodes - 1, ObstacleMapRunner::kGridNodes - 1));
+  }
+
+  void obstacleMapKeepsItsMapForAGainEdit() {
+    ObstacleMapRunner runner;
+    int finished = 0;
+    connect(&runner, &ObstacleMapRunner::finished, this, [&finished] { ++finished; });
+    Scene scene = Scene::paperDefaults();
+    runner.request(scene, 0.1, 1.5);
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    QCOMPARE(runner.jobsStarted(), 1);
+    scene.controller.kp = 2.5;
+    scene.timing.duration = 5.0;
+    runner.request(scene, 0.1, 1.5);  // same obstacles, arm and slice: nothing to do
+    QVERIFY(!runner.isBusy());
+    QCOMPARE(runner.jobsStarted(), 1);
+    std::get<CircleObstacle>(scene.obstacles[0].shape).center.x() += 0.01;
+    runner.request(scene, 0.1, 1.5);  // an obstacle moved: a new map
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    QCOMPARE(runner.jobsStarted(), 2);
+    QCOMPARE(finished, 4);
+  }
+
+  void simulationRunnerRecomputesOnlyWhatAnEditTouches() {
+    SimulationRunner runner;
+    runner.setCompare(true);
+    Scene scene = Scene::paperDefaults();
+    runner.request(scene);
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    QCOMPARE(runner.cache().worldsBuilt(), 1);
+    QCOMPARE(runner.cache().runsSimulated(), 4);
+    const auto first = runner.lastResult();
+    // A gain edit: the same World, every controller simulated again.
+    scene.controller.kv = 0.03;
+    runner.request(scene);
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    QCOMPARE(runner.cache().worldsBuilt(), 1);
+    QCOMPARE(runner.cache().runsSimulated(), 8);
+    QVERIFY(runner.lastResult()->world == first->world);
+    // An obstacle moved (rigid plant): a new World; the motions that reached the end are
+    // replayed, only a diverged one is simulated again.
+    int reachedEnd = 0;
+    for (const SimulationRun& run : runner.lastResult()->runs)
+      reachedEnd += run.outcome.status == RunStatus::Ok || run.outcome.status == RunStatus::Collision;
+    QVERIFY(reachedEnd >= 2);
+    std::get<CircleObstacle>(scene.obstacles[0].shape).center.y() -= 0.02;
+    runner.request(scene);
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    QCOMPARE(runner.cache().worldsBuilt(), 2);
+    QCOMPARE(runner.cache().runsReplayed(), reachedEnd);
+    QCOMPARE(runner.cache().runsSimulated(), 8 + 4 - reachedEnd);
+    QCOMPARE(runner.lastResult()->runs.size(), std::size_t{4});
+    QCOMPARE(runner.lastResult()->scene.obstacles[0].name, scene.obstacles[0].name);
+  }
+
+  void aSupersedingJobRunsToItsEnd() {
+    DebouncedJob job(0);
+    auto started = std::make_shared<std::atomic<bool>>(false);
+    auto sawCancel = std::make_shared<std::atomic<bool>>(false);
+    auto firstDeliveries = std::make_shared<int>(0);
+    job.request(blockingWork(started, sawCancel, firstDeliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(started->load(), kHangGuard);
+    // Job 2 supersedes job 1 and then holds the worker until released.
+    auto release = std::make_shared<std::atomic<bool>>(false);
+    auto secondStarted = std::make_shared<std::atomic<bool>>(false);
+    auto secondCancelled = std::make_shared<std::atomic<bool>>(false);
+    std::vector<int> delivered;
+    job.request([release, secondStarted, secondCancelled, &delivered](const JobContext& context) -> std::function<void()> {
+      secondStarted->store(true);
+      while (!release->load() && !context.cancel->load()) std::this_thread::yield();
+      secondCancelled->store(context.cancel->load());
+      return [&delivered] { delivered.push_back(2); };
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(secondStarted->load(), kHangGuard);
+    QVERIFY(sawCancel->load());
+    // Requests 3 and 4 arrive while job 2 runs: it is not cancelled, only 4 waits for it.
+    auto thirdRuns = std::make_shared<std::atomic<int>>(0);
+    auto thirdDeliveries = std::make_shared<int>(0);
+    job.request(countingWork(thirdRuns, thirdDeliveries));
+    QTest::qWait(20);
+    job.request([&delivered](const JobContext&) -> std::function<void()> {
+      return [&delivered] { delivered.push_back(4); };
+    });
+    QTest::qWait(20);
+    QVERIFY(!secondCancelled->load());
+    QCOMPARE(job.generation(), 2);
+    release->store(true);
+    QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
+    QCOMPARE(delivered, (std::vector<int>{2, 4}));
+    QCOMPARE(thirdRuns->load(), 0);
+    QCOMPARE(*firstDeliveries, 0);
+    QCOMPARE(job.superseded(), 1);
+    QCOMPARE(job.generation(), 3);
+  }
+
+  void aJobThatShowedAPartialResultIsSupersededAtOnce() {
+    DebouncedJob job(0);
+    auto started = std::make_shared<std::atomic<bool>>(false);
+    auto sawCancel = std::make_shared<std::atomic<bool>>(false);
+    auto firstDeliveries = std::make_shared<int>(0);
+    job.request(blockingWork(started, sawCancel, firstDeliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(started->load(), kHangGuard);
+    // Job 2 (superseding job 1) shows a coarse result, then works until cancelled.
+    std::vector<QString> shown;
+    auto secondCancelled = std::make_shared<std::atomic<bool>>(false);
+    job.request([&shown, secondCancelled](const JobContext& context) -> std::function<void()> {
+      context.deliverPartial([&shown] { shown.push_back("coarse 2"); });
+      while (!context.cancel->load()) std::this_thread::yield();
+      secondCancelled->store(true);
+      return [&shown] { shown.push_back("fine 2"); };
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(!shown.empty(), kHangGuard);
+    job.request([&shown](const JobContext&) -> std::function<void()> {
+      return [&shown] { shown.push_back("fine 3"); };
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
+    QVERIFY(secondCancelled->load());
+    QCOMPARE(shown, (std::vector<QString>{"coarse 2", "fine 3"}));
+    QCOMPARE(job.superseded(), 2);
   }
 };
 

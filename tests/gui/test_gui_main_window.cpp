@@ -4,6 +4,7 @@
 // Frame rates are measured and printed (qInfo), never asserted.
 
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -26,6 +27,7 @@
 #include "engine/kinematics/serpenoid_curve.hpp"
 #include "widgets/error_plot.hpp"
 #include "widgets/posture_space_view.hpp"
+#include "widgets/properties_panel.hpp"
 #include "widgets/torque_plot.hpp"
 #include "widgets/workspace_view.hpp"
 
@@ -105,6 +107,9 @@ class TestGuiMainWindow : public QObject {
   void failedLoadKeepsScene();
   void saveOpenRoundTrip();
   void dragFrameRateWithCompare();
+  void gainEditKeepsWorldAndObstacleMap();
+  void obstacleDragShowsCoarseMapsFirstAndReplaysMotions();
+  void supersededResultsNeverReachTheScreen();
   void screenshotWritesPng();
 
  private:
@@ -354,6 +359,110 @@ void TestGuiMainWindow::dragFrameRateWithCompare() {
         kFrames, seconds, kFrames / seconds);
   QCOMPARE(window_->document()->undoStack()->count(), 1);
   QCOMPARE(window_->result()->runs.size(), std::size_t{4});
+}
+
+void TestGuiMainWindow::gainEditKeepsWorldAndObstacleMap() {
+  window_->setCompare(true);
+  QVERIFY(waitIdle());
+  const RunSceneCache& cache = window_->simulationRunner()->cache();
+  const int worlds = cache.worldsBuilt();
+  const int simulated = cache.runsSimulated();
+  const int maps = window_->obstacleMapRunner()->jobsStarted();
+  const auto before = window_->result();
+  auto* kp = qobject_cast<QDoubleSpinBox*>(window_->propertiesPanel()->editorFor("/controller/kp"));
+  QVERIFY(kp != nullptr);
+  const double oldKp = kp->value();
+  kp->setFocus();
+  QTest::keyClick(kp, Qt::Key_Up);  // one step up: a gain edit
+  QVERIFY(waitIdle());
+  QVERIFY(std::get<double>(window_->document()->scene().controller.kp) > oldKp);
+  QVERIFY(window_->result() != before);
+  QCOMPARE(window_->result()->scene.controller.kp, window_->document()->scene().controller.kp);
+  // A new simulation of every controller, on the World and obstacle map it had.
+  QCOMPARE(cache.worldsBuilt(), worlds);
+  QCOMPARE(cache.runsSimulated(), simulated + 4);
+  QVERIFY(window_->result()->world == before->world);
+  QCOMPARE(window_->obstacleMapRunner()->jobsStarted(), maps);
+}
+
+void TestGuiMainWindow::obstacleDragShowsCoarseMapsFirstAndReplaysMotions() {
+  window_->setCompare(true);
+  QVERIFY(waitIdle());
+  const RunSceneCache& cache = window_->simulationRunner()->cache();
+  const int simulated = cache.runsSimulated();
+  const int replayed = cache.runsReplayed();
+  std::vector<int> mapSizes;  // nodes per axis of each map that reached the posture view
+  connect(window_->obstacleMapRunner(), &ObstacleMapRunner::finished, this,
+          [&mapSizes](const PostureSlice& slice) { mapSizes.push_back(slice.spec.a1Count); });
+  const auto mapShowsTheDocument = [this] {
+    const Scene& mapped = window_->obstacleMapRunner()->lastScene();
+    const Scene& shown = window_->document()->scene();
+    return !mapped.obstacles.empty() && centreOf(mapped.obstacles[0]) == centreOf(shown.obstacles[0]);
+  };
+  const Scene& scene = window_->document()->scene();
+  widgets::WorkspaceView* view = window_->workspaceView();
+  const Eigen::Vector2d centre = centreOf(scene.obstacles[0]);
+  QPointF at = view->mapFromWorld(QPointF(centre.x(), centre.y()));
+  sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  constexpr int kMoves = 12;
+  for (int move = 0; move < kMoves; ++move) {
+    at += QPointF(2.0, 1.0);
+    sendMouse(view, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
+    // Wait for this position's coarse map and simulation before the next move.
+    QTRY_VERIFY_WITH_TIMEOUT(mapShowsTheDocument(), kIdleWait);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->simulationRunner()->isBusy() ||
+                                 window_->simulationRunner()->lastResult()->scene == window_->document()->scene(),
+                             kIdleWait);
+  }
+  sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+  QVERIFY(waitIdle());
+  // Every map during the drag was a coarse one; the full map came last, after a coarse one of
+  // the same (final) position.
+  QVERIFY2(mapSizes.size() >= 2, "at least a coarse and a full map");
+  QCOMPARE(mapSizes.back(), ObstacleMapRunner::kGridNodes);
+  QCOMPARE(mapSizes[mapSizes.size() - 2], ObstacleMapRunner::kCoarseNodes);
+  const long coarse = std::count(mapSizes.begin(), mapSizes.end(), ObstacleMapRunner::kCoarseNodes);
+  QVERIFY2(coarse >= kMoves / 2, qPrintable(QString("only %1 coarse maps for %2 moves").arg(coarse).arg(kMoves)));
+  QVERIFY(mapShowsTheDocument());
+  // The rigid arm's motions did not change: replayed against the moved obstacle, never simulated.
+  QCOMPARE(cache.runsSimulated(), simulated);
+  QVERIFY(cache.runsReplayed() >= replayed + 4);
+  QVERIFY(window_->result()->scene == window_->document()->scene());
+  QCOMPARE(window_->result()->runs.size(), std::size_t{4});
+}
+
+void TestGuiMainWindow::supersededResultsNeverReachTheScreen() {
+  // On the Box2D plant every move simulates again (the obstacles push the arm), so that moves
+  // sent without waiting overtake the runs in flight.
+  Scene scene = window_->document()->scene();
+  scene.simulation.plant = PlantType::Box2d;
+  window_->setScene(scene, QString());
+  QVERIFY(waitIdle());
+  std::vector<std::shared_ptr<const SimulationResult>> announced;
+  connect(window_->simulationRunner(), &SimulationRunner::finished, this,
+          [&announced](std::shared_ptr<const SimulationResult> result) { announced.push_back(result); });
+  const int superseded = window_->simulationRunner()->jobsSuperseded();
+  widgets::WorkspaceView* view = window_->workspaceView();
+  const Eigen::Vector2d centre = centreOf(scene.obstacles[0]);
+  QPointF at = view->mapFromWorld(QPointF(centre.x(), centre.y()));
+  sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  for (int move = 0; move < 40; ++move) {
+    at += QPointF(1.0, 0.5);
+    sendMouse(view, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
+    QTest::qWait(1);
+  }
+  sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+  QVERIFY(waitIdle());
+  QVERIFY2(window_->simulationRunner()->jobsSuperseded() > superseded, "some run was superseded");
+  QVERIFY(!announced.empty());
+  for (std::size_t k = 0; k < announced.size(); ++k) {
+    QVERIFY2(!announced[k]->cancelled, "a cancelled run reached the screen");
+    if (k > 0) QVERIFY(announced[k]->generation > announced[k - 1]->generation);
+  }
+  // What is on screen is the newest scene's run.
+  QVERIFY(window_->result() == announced.back());
+  QVERIFY(window_->result()->scene == window_->document()->scene());
+  QVERIFY(!window_->result()->cancelled);
 }
 
 void TestGuiMainWindow::screenshotWritesPng() {

@@ -2,6 +2,7 @@
 #include "app/gui/presenters/playback_presenter.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include <QDateTime>
@@ -44,15 +45,23 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
     return;
   }
   frames_.reset();
+  // The same motions as on display (an obstacle moved, the arm's runs replayed): the torque
+  // and error curves are the same numbers, so the plots keep theirs.
+  const bool sameMotions = result_ && !result->motionIds.empty() && result->motionIds == result_->motionIds &&
+                           std::find(result->motionIds.begin(), result->motionIds.end(), 0) == result->motionIds.end();
   result_ = std::move(result);
   const Scene& scene = result_->scene;
   const SimulationRun& own = result_->runs.front();
   frames_ = std::make_unique<PlaybackFrameBuilder>(scene, own, result_->world);
 
-  widgets::showRunTorques(*views_.torquePlot, own);
-  std::vector<const SimulationRun*> runs;
-  for (const SimulationRun& run : result_->runs) runs.push_back(&run);
-  widgets::showRunErrors(*views_.errorPlot, runs);
+  if (!sameMotions) {
+    plotTime_ = std::numeric_limits<double>::quiet_NaN();
+    markerRow_ = -1;
+    widgets::showRunTorques(*views_.torquePlot, own);
+    std::vector<const SimulationRun*> runs;
+    for (const SimulationRun& run : result_->runs) runs.push_back(&run);
+    widgets::showRunErrors(*views_.errorPlot, runs);
+  }
   views_.workspace->setLinkWidth(scene.arm.effectiveWidth());
   emit resultShown(*result_);
 
@@ -79,18 +88,24 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
 
 void PlaybackPresenter::showFrame(double t) {
   views_.transport->setTime(t);
-  views_.torquePlot->setPlaybackTime(t);
-  views_.errorPlot->setPlaybackTime(t);
+  if (t != plotTime_) {
+    views_.torquePlot->setPlaybackTime(t);
+    views_.errorPlot->setPlaybackTime(t);
+    plotTime_ = t;
+  }
   if (!result_ || !frames_) return;
   const int row = frames_->fillFrame(t, frame_);
   if (row < 0) return;
   views_.workspace->setPlaybackFrame(frame_);
   const Trace& trace = result_->runs.front().trace;
 
-  const double* values = trace.row(row);
-  views_.postureSpace->setPlaybackPostures(Posture(values[kColA1Des], values[kColA2Des], values[kColAlpha0Des]),
-                                           Posture(values[kColA1], values[kColA2], values[kColAlpha0]));
-  views_.postureSpace->setPlaybackMarkersVisible(true);
+  if (row != markerRow_) {
+    const double* values = trace.row(row);
+    views_.postureSpace->setPlaybackPostures(Posture(values[kColA1Des], values[kColA2Des], values[kColAlpha0Des]),
+                                             Posture(values[kColA1], values[kColA2], values[kColAlpha0]));
+    views_.postureSpace->setPlaybackMarkersVisible(true);
+    markerRow_ = row;
+  }
 
   ++framesDrawn_;
   const qint64 now = QDateTime::currentMSecsSinceEpoch();

@@ -8,6 +8,7 @@
 /// frames drawn for the status bar.
 
 #include <deque>
+#include <limits>
 #include <memory>
 
 #include <QObject>
@@ -79,6 +80,10 @@ class PlaybackPresenter : public QObject {
   widgets::WorkspaceFrame frame_;
   bool fitPending_ = true;
   long framesDrawn_ = 0;
+  /// What the plots' cursors and the posture markers last showed: while a drag replays the
+  /// same motions, an unchanged time and row need no replot (NaN / −1: nothing yet).
+  double plotTime_ = std::numeric_limits<double>::quiet_NaN();
+  int markerRow_ = -1;
   std::deque<qint64> frameTimes_;  ///< ms timestamps of the frames of the last second
 };
 

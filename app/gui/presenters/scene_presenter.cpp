@@ -33,13 +33,16 @@ void ScenePresenter::showScene(SceneChanges what) {
   if (workspace_->selectedObstacle() >= static_cast<int>(scene.obstacles.size()))
     workspace_->setSelectedObstacle(-1);
 
-  postureSpace_->setWaypoints(scene.path.waypoints);
-  const PosturePath path(scene.path.waypoints, scene.path.interpolation);
-  std::vector<Posture> samples(kPathSamples);
-  for (int k = 0; k < kPathSamples; ++k)
-    samples[static_cast<std::size_t>(k)] = path.eta(k / (kPathSamples - 1.0));
-  postureSpace_->setPath(samples);
-  selection_->refresh();
+  // The posture space shows the path: an obstacle edit leaves it as it is.
+  if (what != SceneChanges(SceneChange::Obstacles)) {
+    postureSpace_->setWaypoints(scene.path.waypoints);
+    const PosturePath path(scene.path.waypoints, scene.path.interpolation);
+    std::vector<Posture> samples(kPathSamples);
+    for (int k = 0; k < kPathSamples; ++k)
+      samples[static_cast<std::size_t>(k)] = path.eta(k / (kPathSamples - 1.0));
+    postureSpace_->setPath(samples);
+    selection_->refresh();
+  }
   requestObstacleMap(what & (SceneChange::Obstacles | SceneChange::Other));
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/runners/debounced_job.hpp"
 
+#include <chrono>
 #include <utility>
 
 namespace posturelab::gui {
@@ -27,19 +28,46 @@ void DebouncedJob::request(JobWork work) {
 
 void DebouncedJob::start() {
   if (!work_) return;
+  if (pending_ == 0) {
+    launch(false);
+    return;
+  }
+  // A job is in flight (the newest started one): supersede it unless it superseded another
+  // and has shown nothing yet; then the request waits for it (finish starts it).
+  if (newestSupersedes_ && partialGeneration_ != generation_) return;
   if (cancel_) cancel_->store(true);
+  ++superseded_;
+  launch(true);
+}
+
+void DebouncedJob::launch(bool supersedes) {
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   const int generation = ++generation_;
+  newestSupersedes_ = supersedes;
   ++pending_;
   pool_.start([this, work = std::move(work_), cancel = cancel_, alive = alive_, generation] {
     JobContext context;
     context.generation = generation;
     context.cancel = cancel.get();
-    context.progress = [this, alive, generation](int done, int total) {
+    // Progress only from jobs that last: a short job's bar would only flicker, and each
+    // report costs the GUI thread a status-bar update.
+    const auto startedAt = std::chrono::steady_clock::now();
+    context.progress = [this, alive, generation, startedAt](int done, int total) {
+      if (std::chrono::steady_clock::now() - startedAt < std::chrono::milliseconds(kProgressDelayMilliseconds)) return;
       QMetaObject::invokeMethod(
           this,
           [this, alive, generation, done, total] {
             if (alive->load() && generation == generation_) emit progress(done, total);
+          },
+          Qt::QueuedConnection);
+    };
+    context.deliverPartial = [this, alive, generation](std::function<void()> deliver) {
+      QMetaObject::invokeMethod(
+          this,
+          [this, alive, generation, deliver = std::move(deliver)] {
+            if (!alive->load() || generation != generation_) return;
+            partialGeneration_ = generation;
+            if (deliver) deliver();
           },
           Qt::QueuedConnection);
     };
@@ -56,12 +84,14 @@ void DebouncedJob::start() {
 
 void DebouncedJob::finish(int generation, const std::function<void()>& deliver) {
   --pending_;
-  // The newest job started is delivered even while a newer request waits out its debounce:
-  // a drag then shows the result of the previous mouse position instead of nothing.
+  // The newest job started is delivered even while a newer request waits (out its debounce,
+  // or for this job): a drag then shows the result of a recent mouse position, not nothing.
   if (generation == generation_) {
     ++delivered_;
     if (deliver) deliver();
   }
+  // A request that waited for this job starts now.
+  if (pending_ == 0 && work_ && !debounce_.isActive()) start();
   if (!isBusy()) emit busyChanged(false);
 }
 

@@ -2,10 +2,19 @@
 #pragma once
 /// @file
 /// The one job class the workbench's background runners share (simulation, obstacle map):
-/// requests are debounced (a drag sends one per mouse move), each started job gets a new
-/// generation number and its own cancel flag, starting a job cancels the one in flight, and
-/// only the newest started job's progress and result reach the GUI thread. One worker thread:
-/// a superseded job stops at its next cancel check, so the queue stays short.
+/// requests are debounced (requests within one pass of the event loop, e.g. a burst of mouse
+/// moves, coalesce into one job), each started job gets a new generation number and its own
+/// cancel flag, and only the newest started job's progress and results reach the GUI thread.
+/// One worker thread.
+///
+/// Superseding: a newer request cancels the job in flight at once (it stops at its next
+/// cancel check, its result is dropped) and starts in its place — except when the job in
+/// flight itself superseded another and has delivered nothing yet: then it runs to the end
+/// and only the newest request waits for it (older waiting ones are dropped). So a stream of
+/// edits faster than one job (a drag on a big arm) still gets a new frame every job plus one
+/// edit interval instead of none, and each frame wastes at most one edit interval of work.
+/// A job that has delivered a partial result (JobContext::deliverPartial, e.g. a coarse map
+/// before the fine one) is always superseded at once.
 
 #include <atomic>
 #include <functional>
@@ -20,9 +29,13 @@ namespace posturelab::gui {
 /// What a job's work sees on the worker thread.
 struct JobContext {
   int generation = 0;                        ///< the job's generation (increasing from 1)
-  const std::atomic<bool>* cancel = nullptr; ///< set when a newer job starts or on destruction
-  /// Reports progress (done of total); thread-safe. Dropped unless the job is still the newest.
+  const std::atomic<bool>* cancel = nullptr; ///< set when a newer job supersedes it or on destruction
+  /// Reports progress (done of total); thread-safe. Dropped unless the job is still the newest
+  /// and has run for DebouncedJob::kProgressDelayMilliseconds.
   std::function<void(int done, int total)> progress;
+  /// Runs `deliver` on the GUI thread soon, if the job is then still the newest started: an
+  /// intermediate result. Thread-safe.
+  std::function<void(std::function<void()> deliver)> deliverPartial;
 };
 
 /// Runs on the worker thread and returns what to do with its result on the GUI thread (called
@@ -33,19 +46,26 @@ using JobWork = std::function<std::function<void()>(const JobContext& context)>;
 class DebouncedJob : public QObject {
   Q_OBJECT
  public:
-  /// @param debounceMilliseconds delay between the last request and the start of its job.
+  /// A job's progress reports reach the GUI only once it has run this long [ms].
+  static constexpr int kProgressDelayMilliseconds = 100;
+
+  /// @param debounceMilliseconds delay between the last request and the start of its job
+  /// (0: the next pass of the event loop).
   explicit DebouncedJob(int debounceMilliseconds, QObject* parent = nullptr);
   /// Cancels the job in flight and waits for the worker (no delivery happens afterwards).
   ~DebouncedJob() override;
 
   /// Replaces the pending work with `work` and restarts the debounce.
   void request(JobWork work);
-  /// True from a request until the last started job has been delivered (or dropped).
-  bool isBusy() const { return pending_ > 0 || debounce_.isActive(); }
+  /// True from a request until the last started job has been delivered (or dropped) and no
+  /// request waits.
+  bool isBusy() const { return pending_ > 0 || debounce_.isActive() || static_cast<bool>(work_); }
   /// Generation of the newest started job (0 before the first).
   int generation() const { return generation_; }
   /// Jobs started so far whose result was delivered, i.e. not superseded.
   int delivered() const { return delivered_; }
+  /// Jobs cancelled by a newer request so far.
+  int superseded() const { return superseded_; }
 
  signals:
   /// Progress of the newest job (done of total). On the GUI thread.
@@ -55,14 +75,18 @@ class DebouncedJob : public QObject {
 
  private:
   void start();
+  void launch(bool supersedes);
   void finish(int generation, const std::function<void()>& deliver);
 
   QThreadPool pool_;
   QTimer debounce_;
-  JobWork work_;
+  JobWork work_;               ///< the newest request not started yet
   int generation_ = 0;
-  int pending_ = 0;
+  int pending_ = 0;            ///< started jobs not finished (the cancelled ones included)
   int delivered_ = 0;
+  int superseded_ = 0;
+  bool newestSupersedes_ = false;  ///< the newest started job cancelled another to start
+  int partialGeneration_ = 0;      ///< the newest generation that delivered a partial result
   std::shared_ptr<std::atomic<bool>> cancel_;
   /// Cleared by the destructor so that queued deliveries of a dying job do nothing.
   std::shared_ptr<std::atomic<bool>> alive_ = std::make_shared<std::atomic<bool>>(true);

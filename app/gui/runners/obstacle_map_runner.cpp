@@ -4,10 +4,27 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "engine/world/world.hpp"
 
 namespace posturelab::gui {
+namespace {
+
+bool sameSpec(const PostureSliceSpec& a, const PostureSliceSpec& b) {
+  return a.alpha0 == b.alpha0 && a.a1Min == b.a1Min && a.a1Max == b.a1Max && a.a2Min == b.a2Min &&
+         a.a2Max == b.a2Max && a.a1Count == b.a1Count && a.a2Count == b.a2Count;
+}
+
+/// What the map is computed from besides the slice: the arm and the obstacles.
+Scene mapInputs(const Scene& scene) {
+  Scene inputs;
+  inputs.arm = scene.arm;
+  inputs.obstacles = scene.obstacles;
+  return inputs;
+}
+
+}  // namespace
 
 ObstacleMapRunner::ObstacleMapRunner(QObject* parent) : QObject(parent) {
   connect(&job_, &DebouncedJob::progress, this, &ObstacleMapRunner::progress);
@@ -20,37 +37,57 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
   spec.a1Min = spec.a2Min = -extent;
   spec.a1Max = spec.a2Max = extent;
   spec.a1Count = spec.a2Count = kGridNodes;
+  Scene inputs = mapInputs(scene);
+  if (requested_ && requested_->first == inputs && sameSpec(requested_->second, spec)) return;
+  requested_.emplace(std::move(inputs), spec);
   job_.request([this, scene, spec](const JobContext& context) -> std::function<void()> {
     const auto started = std::chrono::steady_clock::now();
-    // Shared so that the delivery (a std::function, copyable) does not copy the grid.
-    std::shared_ptr<const PostureSlice> done;
     QString failure;
-    if (!context.cancel->load()) {
-      Result<World> world = World::fromScene(scene);
-      if (!world) {
-        failure = QString::fromStdString(world.error());
-      } else {
-        PostureSliceOptions options;
-        options.cancel = context.cancel;
-        options.progress = context.progress;
-        Result<PostureSlice> slice =
-            computePostureSlice(*world, PostureJacobian(scene.linkLengths()), spec, options);
-        if (!slice)
-          failure = QString::fromStdString(slice.error());
-        else if (!slice->cancelled)
-          done = std::make_shared<const PostureSlice>(std::move(slice).value());
-      }
+    if (context.cancel->load()) return {};
+    Result<World> world = World::fromScene(scene);
+    if (!world) {
+      failure = QString::fromStdString(world.error());
+      return [this, failure] { emit failed(failure); };
     }
+    const PostureJacobian map(scene.linkLengths());
+    PostureSliceOptions options;
+    options.cancel = context.cancel;
+    // The coarse grid first, delivered at once.
+    PostureSliceSpec coarseSpec = spec;
+    coarseSpec.a1Count = coarseSpec.a2Count = kCoarseNodes;
+    Result<PostureSlice> coarse = computePostureSlice(*world, map, coarseSpec, options);
+    if (!coarse) {
+      failure = QString::fromStdString(coarse.error());
+      return [this, failure] { emit failed(failure); };
+    }
+    if (coarse->cancelled) return {};
+    // Shared so that the delivery (a std::function, copyable) does not copy the grid.
+    auto coarseDone = std::make_shared<const PostureSlice>(std::move(coarse).value());
+    context.deliverPartial([this, coarseDone, scene] {
+      lastScene_ = scene;
+      emit finished(*coarseDone);
+    });
+    // The full grid once the edits pause: during a drag the next request cancels this wait,
+    // so the cores go to the next coarse map and simulation instead of a map soon stale.
+    const auto refineAt = std::chrono::steady_clock::now() + std::chrono::milliseconds(kRefineDelayMilliseconds);
+    while (std::chrono::steady_clock::now() < refineAt) {
+      if (context.cancel->load()) return {};
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    options.progress = context.progress;
+    Result<PostureSlice> slice = computePostureSlice(*world, map, spec, options);
+    if (!slice) {
+      failure = QString::fromStdString(slice.error());
+      return [this, failure] { emit failed(failure); };
+    }
+    if (slice->cancelled) return {};
+    auto done = std::make_shared<const PostureSlice>(std::move(slice).value());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    return [this, done, failure, seconds, scene] {
-      if (done) {
-        lastSeconds_ = seconds;
-        lastScene_ = scene;
-        emit finished(*done);
-      } else if (!failure.isEmpty()) {
-        emit failed(failure);
-      }
+    return [this, done, seconds, scene] {
+      lastSeconds_ = seconds;
+      lastScene_ = scene;
+      emit finished(*done);
     };
   });
 }

@@ -2,9 +2,16 @@
 #pragma once
 /// @file
 /// Recomputes the posture-space obstacle map of one α0 slice (engine/planning/obstacle_map.hpp)
-/// off the GUI thread whenever the obstacles, the arm or the slice change, through a
-/// DebouncedJob: a new request cancels the one in flight; progress and the finished slice
-/// arrive on the GUI thread.
+/// off the GUI thread whenever the obstacles, the arm's geometry or the slice change, through a
+/// DebouncedJob: a new request supersedes the one in flight; progress and the finished slices
+/// arrive on the GUI thread. The map refines progressively: a coarse grid first
+/// (kCoarseNodes per axis, a few milliseconds), then — once the edits pause for
+/// kRefineDelayMilliseconds — the full one (kGridNodes), so that during a drag the coarse map
+/// of the newest obstacle position is always on display. A request whose
+/// inputs (obstacles, links, width, base, slice) equal the newest request's starts nothing: a
+/// gain or timing edit keeps the map.
+
+#include <optional>
 
 #include <QObject>
 #include <QString>
@@ -19,27 +26,36 @@ namespace posturelab::gui {
 class ObstacleMapRunner : public QObject {
   Q_OBJECT
  public:
-  /// Nodes per axis of the map (DESIGN.md section 5: 200 × 200 in ≤ 100 ms).
+  /// Nodes per axis of the full map (DESIGN.md section 5: 200 × 200 in ≤ 100 ms).
   static constexpr int kGridNodes = 200;
-  /// Delay between the last request and the start [ms].
-  static constexpr int kDebounceMilliseconds = 30;
+  /// Nodes per axis of the coarse map shown first.
+  static constexpr int kCoarseNodes = 50;
+  /// Pause after the coarse map before the full one starts [ms]: a newer request within it
+  /// (the next mouse move of a drag) supersedes the job before the full map costs anything.
+  static constexpr int kRefineDelayMilliseconds = 100;
+  /// Delay between the last request and the start [ms] (0: the next pass of the event loop).
+  static constexpr int kDebounceMilliseconds = 0;
 
   explicit ObstacleMapRunner(QObject* parent = nullptr);
 
   bool isBusy() const { return job_.isBusy(); }
-  /// Wall time of the last finished map [s].
+  /// Wall time of the last finished full map [s].
   double lastSeconds() const { return lastSeconds_; }
-  /// The scene the last finished map was computed for (valid while `finished` is emitted).
+  /// The scene the last delivered map (coarse or full) was computed for (valid while
+  /// `finished` is emitted).
   const Scene& lastScene() const { return lastScene_; }
+  /// Map jobs started so far (a request with unchanged inputs starts none).
+  int jobsStarted() const { return job_.generation(); }
 
  public slots:
   /// Maps `scene`'s obstacles over a1, a2 ∈ [−extent, extent] [rad] at `alpha0` [rad].
   void request(const posturelab::Scene& scene, double alpha0, double extent);
 
  signals:
-  /// The finished map (never a cancelled one).
+  /// A finished map (never a cancelled one): the coarse one first, then the full one
+  /// (slice.spec.a1Count tells which).
   void finished(const posturelab::PostureSlice& slice);
-  /// Rows done of total, for a progress bar.
+  /// Rows of the full map done of total, for a progress bar.
   void progress(int done, int total);
   /// The map could not be computed (e.g. an obstacle the world refuses): one line.
   void failed(const QString& message);
@@ -48,6 +64,8 @@ class ObstacleMapRunner : public QObject {
  private:
   double lastSeconds_ = 0.0;
   Scene lastScene_;
+  /// The inputs of the newest request: the arm and obstacles (as a Scene) and the slice.
+  std::optional<std::pair<Scene, PostureSliceSpec>> requested_;
   DebouncedJob job_{kDebounceMilliseconds};
 };
 

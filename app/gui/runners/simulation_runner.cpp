@@ -16,8 +16,8 @@ SimulationRunner::SimulationRunner(QObject* parent) : QObject(parent) {
 void SimulationRunner::request(const Scene& scene) {
   requested_ = scene;
   haveRequest_ = true;
-  job_.request([this, scene, compare = compare_](const JobContext& context) -> std::function<void()> {
-    std::shared_ptr<SimulationResult> result = run(scene, compare, context);
+  job_.request([this, scene, compare = compare_, cache = cache_.get()](const JobContext& context) -> std::function<void()> {
+    std::shared_ptr<SimulationResult> result = run(scene, compare, cache, context);
     return [this, result] {
       last_ = result;
       emit finished(last_);
@@ -31,7 +31,7 @@ void SimulationRunner::setCompare(bool on) {
   if (haveRequest_) request(requested_);
 }
 
-std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool compare,
+std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool compare, RunSceneCache* cache,
                                                         const JobContext& context) {
   auto result = std::make_shared<SimulationResult>();
   result->generation = context.generation;
@@ -46,22 +46,26 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
   options.cancel = context.cancel;
   options.progress = context.progress;
   options.memoryLimit = kWorkbenchMemoryLimit;
+  options.cache = cache;
   Result<SceneRuns> runs = runScene(scene, controllers, options);
   if (!runs) {
     result->error = runs.error();
   } else {
     result->world = std::move(runs->world);
     result->runs = std::move(runs->runs);
+    result->motionIds = std::move(runs->motionIds);
     for (const ControllerFailure& failure : runs->failures) {
       if (failure.controller == scene.controller.type) {
         result->error = failure.reason;
         result->memoryError = failure.reason.rfind("needs ≈", 0) == 0 || failure.reason.rfind("out of memory", 0) == 0;
         result->runs.clear();
+        result->motionIds.clear();
         break;
       }
       result->notes.push_back(std::string(toString(failure.controller)) + ": " + failure.reason);
     }
   }
+  result->cancelled = context.cancel->load();
   result->wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -3,10 +3,14 @@
 /// @file
 /// Re-simulates the scene whenever it changes, off the GUI thread, through the engine's
 /// runScene (engine/sim/run_scene.hpp, the same pipeline as posturelab-cli run). Requests go
-/// through a DebouncedJob: debounced by a few milliseconds (a drag sends one per mouse move),
-/// a new run cancels the one in flight, and only the newest run is announced with `finished`.
-/// With "compare" on, one request runs the scene's own controller first and then the others
-/// (feedforward, PD, open loop, computed torque).
+/// through a DebouncedJob: requests within one pass of the event loop coalesce (a drag sends
+/// one per mouse move), a new run supersedes the one in flight (app/gui/runners/debounced_job.hpp),
+/// and only the newest run is announced with `finished`. With "compare" on, one request runs
+/// the scene's own controller and the others (feedforward, PD, open loop, computed torque), in
+/// parallel on the available cores. A RunSceneCache kept across requests recomputes only what
+/// an edit touches: a gain edit keeps the collision World, an obstacle edit on the rigid plant
+/// keeps every controller's motion and redoes only the collision checks
+/// (engine/sim/run_scene_cache.hpp).
 
 #include <memory>
 #include <string>
@@ -17,6 +21,7 @@
 #include "app/gui/runners/debounced_job.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/run_memory.hpp"
+#include "engine/sim/run_scene_cache.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world.hpp"
 
@@ -28,6 +33,9 @@ struct SimulationResult {
   Scene scene;         ///< the scene that was run
   /// runs[0] is the scene's own controller; with compare on, the other controllers follow.
   std::vector<SimulationRun> runs;
+  /// Per run, the identity of its motion (SceneRuns::motionIds): two results with the same
+  /// non-zero ids have the same states, torques and errors, only other contacts.
+  std::vector<std::uint64_t> motionIds;
   /// The scene's collision world as the runs used it (null without obstacles); the views ask
   /// it for the contacts at the playback time.
   std::shared_ptr<const World> world;
@@ -40,6 +48,8 @@ struct SimulationResult {
   /// One line per problem that did not stop the run (a compared controller that failed).
   std::vector<std::string> notes;
   double wallSeconds = 0.0;  ///< wall time of the whole request on the worker [s]
+  /// A newer request cancelled this one while it ran (such a result is never announced).
+  bool cancelled = false;
 };
 
 /// The workbench's memory budget for one request (engine/sim/run_memory.hpp) [bytes].
@@ -53,8 +63,9 @@ Result<std::monostate> checkWorkbenchMemory(const Scene& scene);
 class SimulationRunner : public QObject {
   Q_OBJECT
  public:
-  /// Delay between the last request and the start of the run [ms].
-  static constexpr int kDebounceMilliseconds = 4;
+  /// Delay between the last request and the start of the run [ms] (0: the next pass of the
+  /// event loop, which coalesces the requests of one burst).
+  static constexpr int kDebounceMilliseconds = 0;
 
   explicit SimulationRunner(QObject* parent = nullptr);
 
@@ -64,6 +75,12 @@ class SimulationRunner : public QObject {
   bool isBusy() const { return job_.isBusy(); }
   /// The last delivered result; null before the first.
   std::shared_ptr<const SimulationResult> lastResult() const { return last_; }
+  /// What the runs reuse from one request to the next; its counters say how much was rebuilt.
+  const RunSceneCache& cache() const { return *cache_; }
+  /// Runs started so far (superseded ones included).
+  int jobsStarted() const { return job_.generation(); }
+  /// Runs cancelled by a newer request so far.
+  int jobsSuperseded() const { return job_.superseded(); }
 
  public slots:
   /// Runs `scene` soon (after the debounce), superseding anything requested before.
@@ -81,13 +98,15 @@ class SimulationRunner : public QObject {
 
  private:
   /// The whole request on the worker: runScene over the controllers to run.
-  static std::shared_ptr<SimulationResult> run(const Scene& scene, bool compare,
+  static std::shared_ptr<SimulationResult> run(const Scene& scene, bool compare, RunSceneCache* cache,
                                                const JobContext& context);
 
   Scene requested_;
   bool haveRequest_ = false;
   bool compare_ = false;
   std::shared_ptr<const SimulationResult> last_;
+  /// Before job_: the worker (stopped by job_'s destructor) uses it until then.
+  std::unique_ptr<RunSceneCache> cache_ = std::make_unique<RunSceneCache>();
   DebouncedJob job_{kDebounceMilliseconds};
 };
 

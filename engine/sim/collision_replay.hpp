@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// A run's collision record redone for other obstacles, without simulating again.
+///
+/// On the rigid plant the obstacles are only watched: the CollisionMonitor is asked once per
+/// trace row whether the arm at that row's q overlaps something, and nothing it answers feeds
+/// back into the motion (runScene never stops at a collision). So when only the obstacles of a
+/// scene change, every state, torque and error of a run stays the same number, and what
+/// simulate() would give is the old trace with its collision, contact_force and contact_links
+/// columns, the contact log and the outcome recomputed from the trace's own q — exactly the
+/// per-row rule of engine/sim/simulation.cpp (the first collision names the step, the time,
+/// the link and the obstacle). A drag of an obstacle then costs the collision queries alone.
+
+#include <atomic>
+#include <optional>
+
+#include "engine/sim/collision_monitor.hpp"
+#include "engine/sim/simulation.hpp"
+
+namespace posturelab {
+
+/// True when `run`'s motion does not depend on the obstacles: driven on the rigid plant, one
+/// controller evaluation per row, and ended at t = T (status ok or collision), so every row is there.
+bool motionIgnoresObstacles(const SimulationRun& run);
+
+/// `run` as simulate() would have produced it with `monitor` watching instead (null: no
+/// obstacles): the same trace with the contact columns, contacts and outcome recomputed row
+/// by row from the trace's q. Precondition: motionIgnoresObstacles(run). Checks `cancel`
+/// every few rows and returns nothing when it reads true. `progress` (optional) is called at
+/// the end with (steps, steps).
+std::optional<SimulationRun> replayCollisions(const SimulationRun& run, CollisionMonitor* monitor,
+                                              const std::atomic<bool>* cancel = nullptr,
+                                              const std::function<void(int, int)>& progress = {});
+
+}  // namespace posturelab
