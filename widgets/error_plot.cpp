@@ -78,8 +78,8 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   impl_->logTicker = QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog);
 
   plot_->legend->setVisible(true);
-  plot_->legend->setBrush(QColor(255, 255, 255, 215));
-  plot_->legend->setBorderPen(QPen(viewPalette().grid.darker(110)));
+  plot_->legend->setBrush(viewPaletteFor(plot_->palette()).legendFill);
+  plot_->legend->setBorderPen(QPen(viewPaletteFor(plot_->palette()).grid));
   // the legend right of the posture-error panel, at its top, never over the data
   auto* side = new QCPLayoutGrid;
   plot_->plotLayout()->addElement(0, 1, side);

@@ -2,6 +2,7 @@
 #include "widgets/live_plot.hpp"
 
 #include <QMouseEvent>
+#include <QPointer>
 
 #include <algorithm>
 #include <cmath>
@@ -101,8 +102,13 @@ TimeCursor::TimeCursor(QCustomPlot* plot, QCPAxisRect* rect) : line_(new QCPItem
   }
   line_->point1->setCoords(0.0, 0.0);
   line_->point2->setCoords(0.0, 1.0);
-  line_->setPen(QPen(QColor(40, 40, 40, 160), 1.2));
   line_->setSelectable(false);
+  QPointer<QCPItemStraightLine> line = line_;
+  auto colour = [plot, line] {
+    if (line) line->setPen(QPen(viewPaletteFor(plot->palette()).cursor, 1.2));
+  };
+  colour();
+  followPalette(plot, colour);
 }
 
 void TimeCursor::setTime(double t) {
@@ -117,8 +123,7 @@ HoverReadout::HoverReadout(QCustomPlot* plot, Formatter format)
       label_(new QCPItemText(plot)) {
   tracer_->setStyle(QCPItemTracer::tsCircle);
   tracer_->setSize(7);
-  tracer_->setPen(QPen(QColor(30, 30, 30), 1.2));
-  tracer_->setBrush(Qt::white);
+  tracer_->setPen(QPen(viewPaletteFor(plot->palette()).text, 1.2));
   tracer_->setInterpolating(false);
   tracer_->setVisible(false);
   tracer_->setSelectable(false);
@@ -127,9 +132,16 @@ HoverReadout::HoverReadout(QCustomPlot* plot, Formatter format)
   label_->position->setParentAnchor(tracer_->position);
   label_->position->setCoords(8, -6);
   label_->setPadding(QMargins(4, 2, 4, 2));
-  label_->setBrush(QColor(255, 255, 255, 225));
-  label_->setPen(QPen(QColor(160, 160, 160)));
   label_->setSelectable(false);
+  auto colour = [this] {
+    const ViewPalette pal = viewPaletteFor(plot_->palette());
+    tracer_->setBrush(pal.paper);
+    label_->setBrush(pal.legendFill);
+    label_->setPen(QPen(pal.axis));
+    label_->setColor(pal.text);
+  };
+  colour();
+  followPalette(plot, colour);
   plot_->setMouseTracking(true);
   plot_->installEventFilter(this);
 }
@@ -186,7 +198,7 @@ void HoverReadout::track(const QPointF& pixel) {
   tracer_->position->setAxisRect(best->keyAxis()->axisRect());
   tracer_->position->setAxes(best->keyAxis(), best->valueAxis());
   tracer_->position->setCoords(bestKey, bestValue);
-  tracer_->setPen(QPen(best->pen().color().darker(120), 1.5));
+  tracer_->setPen(QPen(viewPaletteFor(plot_->palette()).emphasised(best->pen().color(), 120), 1.5));
   label_->setText(format_(best, bestKey, bestValue));
   // keep the label inside the rect: flip it left of the tracer near the right edge
   const bool flip = pixel.x() > best->keyAxis()->axisRect()->rect().center().x();
@@ -201,20 +213,43 @@ void styleTimePlot(QCustomPlot* plot) {
   plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot->setAntialiasedElements(QCP::aePlottables | QCP::aeItems);
   plot->setNoAntialiasingOnDrag(true);
-  plot->setBackground(Qt::white);
   plot->setMinimumSize(260, 160);
+  stylePlotColours(plot);
+  followPalette(plot, [plot] {
+    stylePlotColours(plot);
+    plot->replot(QCustomPlot::rpQueuedReplot);
+  });
 }
 
 void styleAxisRect(QCPAxisRect* rect) {
-  const ViewPalette& pal = viewPalette();
-  for (QCPAxis* a : {rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft)}) {
-    a->grid()->setPen(QPen(pal.grid, 1.0));
-    a->grid()->setSubGridVisible(true);
-    a->grid()->setSubGridPen(QPen(pal.gridMinor, 1.0));
-    a->grid()->setZeroLinePen(QPen(pal.axis, 1.0));
-  }
+  for (QCPAxis* a : {rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft)}) a->grid()->setSubGridVisible(true);
   rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
   rect->setRangeZoom(Qt::Horizontal | Qt::Vertical);
+  stylePlotColours(rect->parentPlot());
+}
+
+void stylePlotColours(QCustomPlot* plot) {
+  const ViewPalette pal = viewPaletteFor(plot->palette());
+  plot->setBackground(pal.background);
+  for (QCPAxisRect* rect : plot->axisRects()) {
+    rect->setBackground(pal.background);
+    for (QCPAxis* a : rect->axes()) {
+      a->setBasePen(a->basePen().style() == Qt::NoPen ? QPen(Qt::NoPen) : QPen(pal.axis, 1.0));
+      a->setTickPen(QPen(pal.axis, 1.0));
+      a->setSubTickPen(QPen(pal.axis, 1.0));
+      a->setTickLabelColor(pal.text);
+      a->setLabelColor(pal.text);
+      a->grid()->setPen(QPen(pal.grid, 1.0));
+      a->grid()->setSubGridPen(QPen(pal.gridMinor, 1.0));
+      a->grid()->setZeroLinePen(QPen(pal.axis, 1.0));
+    }
+  }
+  QCPLegend* legend = plot->legend;
+  if (legend) {
+    legend->setTextColor(pal.text);
+    if (legend->brush().style() != Qt::NoBrush) legend->setBrush(pal.legendFill);
+    if (legend->borderPen().style() != Qt::NoPen) legend->setBorderPen(QPen(pal.grid, 1.0));
+  }
 }
 
 }  // namespace posturelab::widgets

@@ -82,8 +82,13 @@ class HoverReadout : public QObject {
   QCPItemText* label_;
 };
 
-/// Shared look of the PostureLab time plots (fonts, grids, margins, interactions).
+/// Shared look of the PostureLab time plots (fonts, grids, margins, interactions); the colours
+/// follow the plot's palette (stylePlotColours now and on every palette change).
 void styleTimePlot(QCustomPlot* plot);
 void styleAxisRect(QCPAxisRect* rect);
+
+/// Colours every axis rect (background, axes, ticks, labels, grids), the legend (text; fill and
+/// border unless they are none) and the plot's background from viewPaletteFor(plot->palette()).
+void stylePlotColours(QCustomPlot* plot);
 
 }  // namespace posturelab::widgets

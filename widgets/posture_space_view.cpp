@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 
+#include "widgets/live_plot.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -58,6 +59,7 @@ struct PanelItems {
 struct PostureSpaceView::Impl {
   std::array<PanelItems, 3> panels;
   QCPColorMap* map = nullptr;
+  std::array<QCPGraph*, 3> swatches{};  ///< legend entries: free, obstacle, self-intersecting
   std::vector<Posture> path;
   bool markersVisible = false;
   bool hasMap = false;
@@ -76,7 +78,6 @@ struct PostureSpaceView::Impl {
 
 PostureSpaceView::PostureSpaceView(QWidget* parent)
     : QWidget(parent), impl_(std::make_unique<Impl>()) {
-  const ViewPalette& pal = viewPalette();
   plot_ = new QCustomPlot(this);
   plot_->setFocusPolicy(Qt::StrongFocus);
   plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
@@ -116,12 +117,7 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
     QCPAxis* y = items.rect->axis(QCPAxis::atLeft);
     x->setLabel(coordinateLabel(kPanelCoords[static_cast<std::size_t>(panel)][0]));
     y->setLabel(coordinateLabel(kPanelCoords[static_cast<std::size_t>(panel)][1]));
-    for (QCPAxis* a : {x, y}) {
-      a->grid()->setPen(QPen(pal.grid, 1.0));
-      a->grid()->setZeroLinePen(QPen(pal.axis, 1.0));
-      a->setRange(-1.0, 1.0);
-    }
-    items.rect->setBackground(QBrush(Qt::white));
+    for (QCPAxis* a : {x, y}) a->setRange(-1.0, 1.0);
   }
   // the α₀ × a₂ panel is the narrow one: three ticks across keep its labels apart
   right->axis(QCPAxis::atBottom)->ticker()->setTickCount(3);
@@ -140,13 +136,6 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
   impl_->map = new QCPColorMap(top->axis(QCPAxis::atBottom), top->axis(QCPAxis::atLeft));
   impl_->map->setInterpolate(false);
   impl_->map->setTightBoundary(false);
-  QCPColorGradient gradient;
-  gradient.clearColorStops();
-  gradient.setColorStopAt(0.0, pal.mapObstacle);
-  gradient.setColorStopAt(1.0, pal.mapSelfIntersecting);
-  gradient.setLevelCount(2);
-  gradient.setNanHandling(QCPColorGradient::nhTransparent);
-  impl_->map->setGradient(gradient);
   impl_->map->setDataRange(QCPRange(1.0, 2.0));
   impl_->map->setVisible(false);
   impl_->map->removeFromLegend();
@@ -156,33 +145,19 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
     PanelItems& items = impl_->panels[static_cast<std::size_t>(panel)];
     QCPAxis* x = items.rect->axis(QCPAxis::atBottom);
     QCPAxis* y = items.rect->axis(QCPAxis::atLeft);
-    auto curve = [&](const QString& name, const QPen& pen, const QCPScatterStyle& scatter,
-                     QCPCurve::LineStyle line) {
+    auto curve = [&](const QString& name, QCPCurve::LineStyle line) {
       auto* c = new QCPCurve(x, y);
       c->setName(name);
-      c->setPen(pen);
-      c->setScatterStyle(scatter);
       c->setLineStyle(line);
       if (panel != 0) c->removeFromLegend();
       return c;
     };
-    items.path = curve(tr("path η(z)"), QPen(pal.curve, 2.0), QCPScatterStyle(QCPScatterStyle::ssNone),
-                       QCPCurve::lsLine);
-    items.waypoints = curve(tr("waypoints"), QPen(pal.computedTorque.darker(110), 1.5),
-                            QCPScatterStyle(QCPScatterStyle::ssCircle, pal.computedTorque.darker(130),
-                                            QColor(255, 255, 255), 10),
-                            QCPCurve::lsNone);
-    items.selected = curve(tr("selected"), QPen(pal.selection, 2.0),
-                           QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(pal.selection, 2.5),
-                                           QBrush(pal.selection.lighter(170)), 14),
-                           QCPCurve::lsNone);
+    items.path = curve(tr("path η(z)"), QCPCurve::lsLine);
+    items.waypoints = curve(tr("waypoints"), QCPCurve::lsNone);
+    items.selected = curve(tr("selected"), QCPCurve::lsNone);
     items.selected->removeFromLegend();
-    items.desired = curve(tr("desired λ_d(t)"), QPen(pal.curve.darker(130), 2.0),
-                          QCPScatterStyle(QCPScatterStyle::ssCrossCircle, QPen(pal.curve.darker(140), 2.0),
-                                          QBrush(Qt::white), 12),
-                          QCPCurve::lsNone);
-    items.actual = curve(tr("actual λ(t)"), QPen(pal.arm, 2.0),
-                         QCPScatterStyle(QCPScatterStyle::ssDisc, pal.arm, 8), QCPCurve::lsNone);
+    items.desired = curve(tr("desired λ_d(t)"), QCPCurve::lsNone);
+    items.actual = curve(tr("actual λ(t)"), QCPCurve::lsNone);
     items.desired->setVisible(false);
     items.actual->setVisible(false);
     if (panel != 0) {
@@ -192,26 +167,63 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
         position->setAxisRect(items.rect);
         position->setAxes(x, y);
       }
-      items.slice->setPen(QPen(pal.obstacle, 1.2, Qt::DashLine));
       items.slice->setVisible(false);
     }
   }
   // legend entries for the map states: empty graphs that only carry a swatch
-  auto swatch = [&](const QString& name, const QColor& colour) {
+  auto swatch = [&](const QString& name) {
     auto* g = plot_->addGraph(top->axis(QCPAxis::atBottom), top->axis(QCPAxis::atLeft));
     g->setName(name);
     g->setPen(Qt::NoPen);
     g->setLineStyle(QCPGraph::lsNone);
-    g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, colour.darker(115), colour, 10));
     return g;
   };
-  swatch(tr("free"), Qt::white);
-  swatch(tr("obstacle"), pal.mapObstacle);
-  swatch(tr("self-intersecting"), pal.mapSelfIntersecting);
+  impl_->swatches = {swatch(tr("free")), swatch(tr("obstacle")), swatch(tr("self-intersecting"))};
   plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst);
 
+  applyColours();
+  followPalette(plot_, [this] {
+    applyColours();
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+  });
   plot_->installEventFilter(this);
   resetView();
+}
+
+void PostureSpaceView::applyColours() {
+  const ViewPalette pal = viewPaletteFor(plot_->palette());
+  stylePlotColours(plot_);
+  QCPColorGradient gradient;
+  gradient.clearColorStops();
+  gradient.setColorStopAt(0.0, pal.mapObstacle);
+  gradient.setColorStopAt(1.0, pal.mapSelfIntersecting);
+  gradient.setLevelCount(2);
+  gradient.setNanHandling(QCPColorGradient::nhTransparent);
+  impl_->map->setGradient(gradient);
+  for (PanelItems& items : impl_->panels) {
+    items.path->setPen(QPen(pal.curve, 2.0));
+    items.path->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssNone));
+    items.waypoints->setPen(QPen(pal.emphasised(pal.computedTorque, 110), 1.5));
+    items.waypoints->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle,
+                                                     pal.emphasised(pal.computedTorque, 130), pal.paper, 10));
+    items.selected->setPen(QPen(pal.selection, 2.0));
+    items.selected->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(pal.selection, 2.5),
+                                                    QBrush(pal.dark ? pal.selection.darker(170)
+                                                                    : pal.selection.lighter(170)),
+                                                    14));
+    items.desired->setPen(QPen(pal.emphasised(pal.curve, 130), 2.0));
+    items.desired->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCrossCircle,
+                                                   QPen(pal.emphasised(pal.curve), 2.0), QBrush(pal.paper), 12));
+    items.actual->setPen(QPen(pal.arm, 2.0));
+    items.actual->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, pal.arm, 8));
+    if (items.slice) items.slice->setPen(QPen(pal.neutral, 1.2, Qt::DashLine));
+    for (QCPItemText* label : items.labels) label->setColor(pal.emphasised(pal.computedTorque, 150));
+  }
+  const std::array<QColor, 3> swatchColours{pal.paper, pal.mapObstacle, pal.mapSelfIntersecting};
+  for (std::size_t k = 0; k < impl_->swatches.size(); ++k)
+    impl_->swatches[k]->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare,
+                                                        k == 0 ? pal.axis : pal.emphasised(swatchColours[k], 115),
+                                                        swatchColours[k], 10));
 }
 
 PostureSpaceView::~PostureSpaceView() = default;
@@ -219,7 +231,7 @@ PostureSpaceView::~PostureSpaceView() = default;
 void PostureSpaceView::setWaypoints(const std::vector<Posture>& waypoints) {
   waypoints_ = waypoints;
   if (selected_ >= static_cast<int>(waypoints_.size())) selected_ = -1;
-  const ViewPalette& pal = viewPalette();
+  const ViewPalette pal = viewPaletteFor(plot_->palette());
   for (int panel = 0; panel < 3; ++panel) {
     PanelItems& items = impl_->panels[static_cast<std::size_t>(panel)];
     const auto [cx, cy] = kPanelCoords[static_cast<std::size_t>(panel)];
@@ -242,7 +254,7 @@ void PostureSpaceView::setWaypoints(const std::vector<Posture>& waypoints) {
       label->position->setAxes(items.rect->axis(QCPAxis::atBottom), items.rect->axis(QCPAxis::atLeft));
       label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
       label->setPadding(QMargins(7, 0, 0, 4));
-      label->setColor(pal.computedTorque.darker(150));
+      label->setColor(pal.emphasised(pal.computedTorque, 150));
       items.labels.push_back(label);
     }
     for (int k = 0; k < items.labels.size(); ++k) {

@@ -95,6 +95,8 @@ class PostureSpaceView : public QWidget {
 
  private:
   struct Impl;
+  /// Pens, brushes and backgrounds from the palette (at construction and on a palette change).
+  void applyColours();
   /// Panel under a pixel of plot(), −1 for none.
   int panelAt(const QPointF& pixel) const;
   /// Waypoint marker within grab distance of a pixel in `panel`, −1 for none.

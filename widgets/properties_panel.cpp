@@ -365,7 +365,8 @@ void PropertiesPanel::setSpectralRadius(std::optional<double> rho) {
     case StabilityLabel::Unstable: label->setText(tr("ρ = %1 — unstable: errors grow").arg(value)); break;
   }
   label->setWordWrap(true);
-  const QColor colour = unstable ? viewPalette().contact : viewPalette().feedforward.darker(130);
+  const ViewPalette pal = viewPaletteFor(palette());
+  const QColor colour = unstable ? pal.contact : pal.emphasised(pal.feedforward, 130);
   label->setStyleSheet(QStringLiteral("QLabel { color: %1; font-weight: %2; }")
                            .arg(colour.name(), unstable ? QStringLiteral("bold") : QStringLiteral("normal")));
 }

@@ -7,6 +7,7 @@
 
 #include <qcustomplot.h>
 
+#include "widgets/live_plot.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -65,6 +66,7 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   plot.clearPlottables();
   plot.clearItems();
   plot.plotLayout()->clear();
+  const ViewPalette pal = viewPaletteFor(plot.palette());
   QCPAxisRect* rect = new QCPAxisRect(&plot);
   plot.plotLayout()->addElement(0, 0, rect);
   plot.xAxis = rect->axis(QCPAxis::atBottom);
@@ -73,7 +75,9 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   plot.yAxis2 = rect->axis(QCPAxis::atRight);
   if (!marks.title.isEmpty()) {
     plot.plotLayout()->insertRow(0);
-    plot.plotLayout()->addElement(0, 0, new QCPTextElement(&plot, marks.title));
+    auto* title = new QCPTextElement(&plot, marks.title);
+    title->setTextColor(pal.text);
+    plot.plotLayout()->addElement(0, 0, title);
   }
   QCPAxis* x = rect->axis(QCPAxis::atBottom);
   QCPAxis* y = rect->axis(QCPAxis::atLeft);
@@ -140,21 +144,21 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
     cy << p.y();
   }
   edge->setData(cx, cy);
-  edge->setPen(QPen(Qt::black, 1.6));
+  edge->setPen(QPen(pal.text, 1.6));
 
   if (marks.suggestion) {
     auto* best = new QCPGraph(x, y);
     best->setName(tr("largest stable gains"));
     best->setData({marks.suggestion->kp}, {marks.suggestion->kv});
     best->setLineStyle(QCPGraph::lsNone);
-    best->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(Qt::black, 1.5), QColor(255, 255, 255), 10));
+    best->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(pal.text, 1.5), pal.paper, 10));
   }
   if (marks.sceneGains) {
     auto* own = new QCPGraph(x, y);
     own->setName(tr("scene gains"));
     own->setData({marks.sceneGains->x()}, {marks.sceneGains->y()});
     own->setLineStyle(QCPGraph::lsNone);
-    own->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 2.0), viewPalette().feedforward, 12));
+    own->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(pal.text, 2.0), pal.feedforward, 12));
   }
   x->setRange(QCPRange(map.kp.front(), map.kp.back()));
   y->setRange(QCPRange(map.kv.front(), map.kv.back()));
@@ -162,9 +166,19 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   rect->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
   auto* legend = new QCPLegend;
   rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignLeft);
-  legend->setBrush(QColor(255, 255, 255, 220));
+  legend->setBrush(pal.legendFill);
+  legend->setBorderPen(QPen(pal.axis));
+  legend->setTextColor(pal.text);
   for (int k = 0; k < plot.plottableCount(); ++k)
     if (plot.plottable(k) != heat) plot.plottable(k)->addToLegend(legend);
+  stylePlotColours(&plot);
+  for (QCPAxis* axis : scale->axis()->axisRect()->axes()) {
+    axis->setBasePen(QPen(pal.axis));
+    axis->setTickPen(QPen(pal.axis));
+    axis->setSubTickPen(QPen(pal.axis));
+    axis->setTickLabelColor(pal.text);
+    axis->setLabelColor(pal.text);
+  }
   plot.replot();
 }
 

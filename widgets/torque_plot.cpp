@@ -47,8 +47,8 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   plot_->xAxis->setLabel(tr("t [s]"));
   plot_->yAxis->setLabel(tr("τ [N·m]"));
   plot_->legend->setVisible(true);
-  plot_->legend->setBrush(QColor(255, 255, 255, 215));
-  plot_->legend->setBorderPen(QPen(viewPalette().grid.darker(110)));
+  plot_->legend->setBrush(viewPaletteFor(plot_->palette()).legendFill);
+  plot_->legend->setBorderPen(QPen(viewPaletteFor(plot_->palette()).grid));
   // Legend and line-style note to the right of the axis rect, never over the data:
   // column 1 of the plot layout holds [legend, note, filler] from the top.
   auto* side = new QCPLayoutGrid;
@@ -59,7 +59,8 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   QFont noteFont = plot_->font();
   noteFont.setPointSizeF(noteFont.pointSizeF() - 1.0);
   impl_->styleNote = new QCPTextElement(plot_, QString(), noteFont);
-  impl_->styleNote->setTextColor(viewPalette().text);
+  impl_->styleNote->setTextColor(viewPaletteFor(plot_->palette()).text);
+  followPalette(plot_, [this] { impl_->styleNote->setTextColor(viewPaletteFor(plot_->palette()).text); });
   impl_->styleNote->setTextFlags(Qt::AlignLeft | Qt::AlignTop);
   side->addElement(1, 0, impl_->styleNote);
   side->addElement(2, 0, new QCPLayoutElement(plot_));

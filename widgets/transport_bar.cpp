@@ -5,6 +5,9 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QPainter>
+#include <QPixmap>
+#include <QPolygonF>
 #include <QProxyStyle>
 #include <QSlider>
 #include <QStyle>
@@ -12,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+
+#include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
 
@@ -25,9 +30,45 @@ QToolButton* makeButton(QAction* action, QWidget* parent) {
   return button;
 }
 
-QAction* makeAction(QWidget* owner, QStyle::StandardPixmap icon, const QString& text,
-                    const QKeySequence& key) {
-  auto* action = new QAction(owner->style()->standardIcon(icon), text, owner);
+/// The transport glyphs, drawn in the palette's button text colour (the style's media icons are
+/// fixed dark pixmaps, invisible on a dark palette).
+enum class Glyph { Play, Pause, StepBack, StepForward, ToStart, ToEnd };
+
+QIcon glyphIcon(Glyph glyph, const QColor& colour) {
+  QIcon icon;
+  for (int size : {16, 20, 24, 32, 40}) {
+    QPixmap pixmap(size, size);
+    pixmap.fill(Qt::transparent);
+    QPainter p(&pixmap);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.scale(size / 32.0, size / 32.0);
+    p.setPen(Qt::NoPen);
+    p.setBrush(colour);
+    auto right = [&p](double x0, double x1) {  // a triangle pointing right from x0 to x1
+      p.drawPolygon(QPolygonF({QPointF(x0, 7), QPointF(x1, 16), QPointF(x0, 25)}));
+    };
+    auto left = [&p](double x0, double x1) {  // a triangle pointing left from x1 to x0
+      p.drawPolygon(QPolygonF({QPointF(x1, 7), QPointF(x0, 16), QPointF(x1, 25)}));
+    };
+    switch (glyph) {
+      case Glyph::Play: right(9, 25); break;
+      case Glyph::Pause:
+        p.drawRect(QRectF(9, 7, 5, 18));
+        p.drawRect(QRectF(18, 7, 5, 18));
+        break;
+      case Glyph::StepBack: left(4, 16); left(16, 28); break;
+      case Glyph::StepForward: right(4, 16); right(16, 28); break;
+      case Glyph::ToStart: p.drawRect(QRectF(6, 7, 4, 18)); left(10, 26); break;
+      case Glyph::ToEnd: right(6, 22); p.drawRect(QRectF(22, 7, 4, 18)); break;
+    }
+    p.end();
+    icon.addPixmap(pixmap);
+  }
+  return icon;
+}
+
+QAction* makeAction(QWidget* owner, const QString& text, const QKeySequence& key) {
+  auto* action = new QAction(text, owner);
   action->setShortcut(key);
   action->setShortcutContext(Qt::WindowShortcut);
   action->setToolTip(QStringLiteral("%1 (%2)").arg(text, key.toString(QKeySequence::NativeText)));
@@ -49,14 +90,13 @@ class ClickToSeekStyle : public QProxyStyle {
 }  // namespace
 
 TransportBar::TransportBar(QWidget* parent) : QWidget(parent) {
-  playAction_ = makeAction(this, QStyle::SP_MediaPlay, tr("Play"), QKeySequence(Qt::Key_Space));
-  stepBackAction_ =
-      makeAction(this, QStyle::SP_MediaSeekBackward, tr("Step back"), QKeySequence(Qt::Key_Left));
-  stepForwardAction_ = makeAction(this, QStyle::SP_MediaSeekForward, tr("Step forward"),
-                                  QKeySequence(Qt::Key_Right));
-  resetAction_ =
-      makeAction(this, QStyle::SP_MediaSkipBackward, tr("Reset to t = 0"), QKeySequence(Qt::Key_Home));
-  endAction_ = makeAction(this, QStyle::SP_MediaSkipForward, tr("Jump to the end"), QKeySequence(Qt::Key_End));
+  playAction_ = makeAction(this, tr("Play"), QKeySequence(Qt::Key_Space));
+  stepBackAction_ = makeAction(this, tr("Step back"), QKeySequence(Qt::Key_Left));
+  stepForwardAction_ = makeAction(this, tr("Step forward"), QKeySequence(Qt::Key_Right));
+  resetAction_ = makeAction(this, tr("Reset to t = 0"), QKeySequence(Qt::Key_Home));
+  endAction_ = makeAction(this, tr("Jump to the end"), QKeySequence(Qt::Key_End));
+  updateIcons();
+  followPalette(this, [this] { updateIcons(); });
   // End seeks to t = T, as the timeline's own End key does.
   connect(endAction_, &QAction::triggered, this, [this] { emit scrubbed(duration_); });
 
@@ -137,7 +177,7 @@ void TransportBar::setTime(double t) {
 void TransportBar::setPlaying(bool playing) {
   playing_ = playing;
   playAction_->setText(playing ? tr("Pause") : tr("Play"));
-  playAction_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  updateIcons();
   playAction_->setToolTip(QStringLiteral("%1 (%2)").arg(
       playAction_->text(), playAction_->shortcut().toString(QKeySequence::NativeText)));
 }
@@ -158,6 +198,15 @@ double TransportBar::speed() const { return speedBox_->currentData().toDouble();
 
 QString TransportBar::timeText() const {
   return QStringLiteral("%1 / %2 s").arg(time_, 0, 'f', 3).arg(duration_, 0, 'f', 3);
+}
+
+void TransportBar::updateIcons() {
+  const QColor colour = palette().color(QPalette::ButtonText);
+  playAction_->setIcon(glyphIcon(playing_ ? Glyph::Pause : Glyph::Play, colour));
+  stepBackAction_->setIcon(glyphIcon(Glyph::StepBack, colour));
+  stepForwardAction_->setIcon(glyphIcon(Glyph::StepForward, colour));
+  resetAction_->setIcon(glyphIcon(Glyph::ToStart, colour));
+  endAction_->setIcon(glyphIcon(Glyph::ToEnd, colour));
 }
 
 void TransportBar::updateLabel() { timeLabel_->setText(timeText()); }

@@ -66,6 +66,8 @@ class TransportBar : public QWidget {
   void speedChanged(double factor);
 
  private:
+  /// Transport icons in the palette's button text colour.
+  void updateIcons();
   void updateLabel();
   double duration_ = 0.0;
   double time_ = 0.0;

@@ -2,18 +2,24 @@
 #pragma once
 /// @file
 /// Colours shared by every PostureLab view, so the arm, ghosts and obstacles look alike
-/// in the workspace, the posture space and the plots.
+/// in the workspace, the posture space and the plots. The neutral colours (background, grid,
+/// axes, text, fills) come from the widget's QPalette, so a dark desktop gives dark views; the
+/// hues (arm, curve, controllers, contact) stay, brightened where a dark background needs it.
 
 #include <QColor>
+#include <QPalette>
 #include <QString>
 
+#include <functional>
 #include <optional>
 
 #include "engine/model/simulation_settings.hpp"
 
+class QWidget;
+
 namespace posturelab::widgets {
 
-/// The workbench's colour scheme.
+/// The workbench's colour scheme. Default-constructed: the light scheme.
 struct ViewPalette {
   QColor background{250, 250, 252};
   QColor grid{225, 228, 234};
@@ -39,10 +45,35 @@ struct ViewPalette {
   QColor mapObstacle{120, 124, 132, 150};
   QColor mapSelfIntersecting{255, 187, 120, 150};
   QColor drawnTipPath{0, 150, 136};  ///< the tip path the user drew (Draw tip path)
+  QColor paper{255, 255, 255};       ///< fill of handles, joint dots and hollow markers
+  QColor legendFill{255, 255, 255, 215};  ///< translucent box behind legends and labels
+  QColor cursor{40, 40, 40, 160};    ///< the plots' time cursor
+  QColor bannerFill{255, 236, 236, 240};  ///< behind the divergence banner
+  bool dark = false;                 ///< the background is darker than the text
+
+  /// `colour` with more contrast against the background: darker on light, lighter on dark
+  /// (`factor` as in QColor::darker, 100 = unchanged).
+  QColor emphasised(const QColor& colour, int factor = 140) const {
+    return dark ? colour.lighter(factor) : colour.darker(factor);
+  }
 };
 
-/// The palette in use.
-const ViewPalette& viewPalette();
+/// The scheme for `palette`: neutrals mixed from its Base (background) and Text colours.
+ViewPalette viewPaletteFor(const QPalette& palette);
+
+/// The scheme for the application's palette (the light scheme without a QGuiApplication).
+/// Only on the GUI thread; workers take a ViewPalette copied into their data.
+ViewPalette viewPalette();
+
+/// True if `palette`'s Base is darker than its Text.
+bool isDarkPalette(const QPalette& palette);
+
+/// A dark palette for the Fusion style (`posturelab --palette dark`, and the tests).
+QPalette darkPalette();
+
+/// Calls `apply` whenever `widget`'s palette or style changes (QEvent::PaletteChange,
+/// ApplicationPaletteChange, StyleChange). `apply` runs on the GUI thread, after the change.
+void followPalette(QWidget* widget, std::function<void()> apply);
 
 /// The colour of a controller; `neutral` for none.
 QColor controllerColor(std::optional<ControllerType> controller);

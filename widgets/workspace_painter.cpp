@@ -105,10 +105,10 @@ double polylineLength(const QVector<QPointF>& points) {
 }
 
 /// Draws an arm as capsules (round-capped thick segments) with joint dots.
-void paintArm(QPainter& p, const QVector<QPointF>& px, double widthPx, const QColor& fill,
-              const QColor& outline, const QVector<int>& redLinks, bool joints) {
+void paintArm(QPainter& p, const ViewPalette& pal, const QVector<QPointF>& px, double widthPx,
+              const QColor& fill, const QColor& outline, const QVector<int>& redLinks, bool joints) {
   if (px.size() < 2) return;
-  const QColor red = viewPalette().contact;
+  const QColor red = pal.contact;
   const bool ghost = fill.alpha() < 255;
   if (!ghost) {
     QPen pen(outline, widthPx + 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
@@ -129,13 +129,15 @@ void paintArm(QPainter& p, const QVector<QPointF>& px, double widthPx, const QCo
   if (!joints) return;
   const double r = std::clamp(0.22 * widthPx, 1.5, 4.0);
   p.setPen(QPen(outline, 1.0));
-  p.setBrush(ghost ? QColor(255, 255, 255, 140) : QColor(255, 255, 255));
+  QColor dot = pal.paper;
+  if (ghost) dot.setAlpha(140);
+  p.setBrush(dot);
   for (int i = 1; i + 1 < px.size(); ++i) p.drawEllipse(px[i], r, r);
 }
 
-void drawHandle(QPainter& p, const QPointF& at, bool round = false) {
-  p.setPen(QPen(viewPalette().selection.darker(130), 1.2));
-  p.setBrush(Qt::white);
+void drawHandle(QPainter& p, const ViewPalette& pal, const QPointF& at, bool round = false) {
+  p.setPen(QPen(pal.emphasised(pal.selection, 130), 1.2));
+  p.setBrush(pal.paper);
   const QRectF r(at - QPointF(kHandleHalf, kHandleHalf), QSizeF(2 * kHandleHalf, 2 * kHandleHalf));
   if (round)
     p.drawEllipse(r);
@@ -150,7 +152,7 @@ QString tickLabel(double value, double step) {
 }
 
 void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view) {
-  const ViewPalette& pal = viewPalette();
+  const ViewPalette& pal = f.colours;
   struct Entry {
     QString text;
     QPen pen;
@@ -172,9 +174,9 @@ void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
   if (forces) {
     // the arrow scale as "1 cm on screen = F N" would change with the zoom; say it per 10 px
     const double newtonsPer10px = 10.0 / (view.pixelsPerMetre * f.contactArrowScale);
-    entries.push_back({tr("normal force (10 px = %1 N)").arg(newtonsPer10px, 0, 'g', 2), QPen(pal.contact.darker(150), 2.0)});
+    entries.push_back({tr("normal force (10 px = %1 N)").arg(newtonsPer10px, 0, 'g', 2), QPen(pal.emphasised(pal.contact, 150), 2.0)});
   } else if (!f.contactPoints.isEmpty()) {
-    entries.push_back({tr("overlap (no contact force)"), QPen(pal.contact.darker(150), 2.0, Qt::DotLine)});
+    entries.push_back({tr("overlap (no contact force)"), QPen(pal.emphasised(pal.contact, 150), 2.0, Qt::DotLine)});
   }
   if (entries.isEmpty()) return;
   const QFontMetrics fm = p.fontMetrics();
@@ -184,8 +186,8 @@ void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
   const QRectF box(static_cast<int>(view.size.width()) - textWidth - 48, 8, textWidth + 40,
                    rowH * entries.size() + 8);
   p.setRenderHint(QPainter::Antialiasing, false);
-  p.setPen(QPen(pal.grid.darker(110), 1.0));
-  p.setBrush(QColor(255, 255, 255, 215));
+  p.setPen(QPen(pal.emphasised(pal.grid, 110), 1.0));
+  p.setBrush(pal.legendFill);
   p.drawRect(box);
   p.setRenderHint(QPainter::Antialiasing, true);
   for (int i = 0; i < entries.size(); ++i) {
@@ -200,13 +202,13 @@ void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
 /// The selection outline and handles, the waypoint tip handle and the unreachable target.
 void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view,
                  const QFont& font, const WorkspaceChrome& chrome) {
-  const ViewPalette& pal = viewPalette();
+  const ViewPalette& pal = f.colours;
   if (f.waypointArm.size() >= 2 && chrome.waypointIndex >= 0) {
     const QPointF tip = view.toPixel(f.waypointArm.back());
-    p.setPen(QPen(pal.computedTorque.darker(120), 1.5));
-    p.setBrush(QColor(255, 255, 255, 220));
+    p.setPen(QPen(pal.emphasised(pal.computedTorque, 120), 1.5));
+    p.setBrush(pal.legendFill);
     p.drawEllipse(tip, kHandleGrab - 1.0, kHandleGrab - 1.0);
-    p.setPen(pal.computedTorque.darker(140));
+    p.setPen(pal.emphasised(pal.computedTorque));
     p.drawText(tip + QPointF(kHandleGrab + 2, -kHandleGrab), tr("waypoint %1").arg(chrome.waypointIndex + 1));
     if (chrome.unreachable) {
       const QPointF target = view.toPixel(chrome.unreachableTarget);
@@ -237,8 +239,8 @@ void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
       p.setPen(QPen(pal.selection, 1.0));
       p.drawLine(top, boxRotateHandle(*b, view));
     }
-    for (const QPointF& h : obstacleHandles(o, view)) drawHandle(p, h);
-    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) drawHandle(p, boxRotateHandle(*b, view), true);
+    for (const QPointF& h : obstacleHandles(o, view)) drawHandle(p, pal, h);
+    if (const auto* b = std::get_if<BoxObstacle>(&o.shape)) drawHandle(p, pal, boxRotateHandle(*b, view), true);
   }
 }
 
@@ -327,7 +329,7 @@ WorkspaceTransform fitWorkspace(const QRectF& boundsIn, const QSizeF& size) {
 
 void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view,
                     const QFont& font, const WorkspaceChrome* chrome) {
-  const ViewPalette& pal = viewPalette();
+  const ViewPalette& pal = f.colours;
   const double width = static_cast<int>(view.size.width());
   const double height = static_cast<int>(view.size.height());
   const double s = view.pixelsPerMetre;
@@ -381,7 +383,7 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     QColor fill = hit ? pal.contact : pal.obstacle;
     fill.setAlpha(hit ? 110 : 90);
     p.setBrush(fill);
-    p.setPen(QPen(hit ? pal.contact.darker(120) : pal.obstacle.darker(130), 1.4));
+    p.setPen(QPen(hit ? pal.emphasised(pal.contact, 120) : pal.emphasised(pal.obstacle, 130), 1.4));
     if (const auto* c = std::get_if<CircleObstacle>(&o.shape)) {
       const double r = c->radius * s;
       p.drawEllipse(toPixel(toQ(c->center)), r, r);
@@ -441,12 +443,12 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     for (int i = 0; i < world.size(); ++i) px[i] = toPixel(world[i]);
     return px;
   };
-  paintArm(p, toPixels(f.desiredArm), widthPx, pal.desiredGhost, pal.arm, {}, false);
-  paintArm(p, toPixels(f.waypointArm), widthPx, pal.waypointGhost, pal.computedTorque, {}, true);
-  paintArm(p, toPixels(f.actualArm), widthPx, pal.arm, pal.armOutline, f.contactLinks, true);
+  paintArm(p, pal, toPixels(f.desiredArm), widthPx, pal.desiredGhost, pal.arm, {}, false);
+  paintArm(p, pal, toPixels(f.waypointArm), widthPx, pal.waypointGhost, pal.computedTorque, {}, true);
+  paintArm(p, pal, toPixels(f.actualArm), widthPx, pal.arm, pal.armOutline, f.contactLinks, true);
 
   // contact points, and the obstacles' normal forces on the arm as arrows
-  const QColor forceColour = pal.contact.darker(150);
+  const QColor forceColour = pal.emphasised(pal.contact, 150);
   for (const WorkspaceContact& c : f.contactPoints) {
     const QPointF at = toPixel(c.point);
     if (c.force > 0.0 && (c.normal.x() != 0.0 || c.normal.y() != 0.0)) {
@@ -462,7 +464,7 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
       head << tip + 6.0 * direction << tip - 3.5 * side << tip + 3.5 * side;
       p.drawPolygon(head);
     }
-    p.setPen(QPen(Qt::white, 1.0));
+    p.setPen(QPen(pal.paper, 1.0));
     p.setBrush(forceColour);
     p.drawEllipse(at, 3.0, 3.0);
   }
@@ -477,7 +479,7 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     p.drawPolygon(tri);
     for (int i = -2; i <= 2; ++i)
       p.drawLine(b + QPointF(4.0 * i + 2, 13), b + QPointF(4.0 * i - 2, 18));
-    p.setBrush(Qt::white);
+    p.setBrush(pal.paper);
     p.drawEllipse(b, 3.5, 3.5);
   }
 
@@ -504,7 +506,7 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   if (!f.overlayText.isEmpty()) {
     const QRect r = p.fontMetrics().boundingRect(
         QRect(8, 8, static_cast<int>(width) - 16, static_cast<int>(height)), Qt::AlignLeft, f.overlayText);
-    p.fillRect(r.adjusted(-4, -2, 4, 2), QColor(255, 255, 255, 200));
+    p.fillRect(r.adjusted(-4, -2, 4, 2), pal.legendFill);
     p.drawText(r, Qt::AlignLeft, f.overlayText);
   }
   paintLegend(p, f, view);
@@ -516,10 +518,10 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     const QRect area(12, 34, std::max(40, static_cast<int>(width) - 24), static_cast<int>(height) - 46);
     const QRect r = p.fontMetrics().boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, f.bannerText);
     p.setRenderHint(QPainter::Antialiasing, false);
-    p.setPen(QPen(pal.contact.darker(130), 1.5));
-    p.setBrush(QColor(255, 236, 236, 240));
+    p.setPen(QPen(pal.emphasised(pal.contact, 130), 1.5));
+    p.setBrush(pal.bannerFill);
     p.drawRect(QRect(area.left() - 6, r.top() - 4, area.width() + 12, r.height() + 8));
-    p.setPen(pal.contact.darker(150));
+    p.setPen(pal.emphasised(pal.contact, 150));
     p.drawText(QRect(area.left(), r.top(), area.width(), r.height()), Qt::AlignLeft | Qt::TextWordWrap, f.bannerText);
     p.setFont(font);
   }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/model/obstacle.hpp"
+#include "widgets/view_palette.hpp"
 
 class QPainter;
 
@@ -80,6 +81,8 @@ struct WorkspaceFrame {
   QString overlayText;           ///< top-left status text; empty: none
   QVector<QPointF> drawnTipPath; ///< the tip polyline the user drew [m], its points marked; empty: none
   bool drawnTipPathFailed = false;  ///< the last tracking of drawnTipPath was refused: drawn in the contact colour
+  /// The colours to paint with (the view's palette, so exports look like the screen).
+  ViewPalette colours;
 };
 
 /// Interactive chrome drawn over a frame in the widget only (never in exports): the selected

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "widgets/view_palette.hpp"
 #include "widgets/workspace_painter.hpp"
 
 namespace posturelab::widgets {
@@ -85,6 +86,11 @@ WorkspaceView::WorkspaceView(QWidget* parent)
   setMouseTracking(true);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setContextMenuPolicy(Qt::PreventContextMenu);  // right drag pans
+  frame_.colours = viewPaletteFor(palette());
+  followPalette(this, [this] {
+    frame_.colours = viewPaletteFor(palette());
+    update();
+  });
 }
 
 WorkspaceView::~WorkspaceView() = default;

@@ -8,7 +8,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <QApplication>
 #include <QCoreApplication>
+#include <QStyle>
 #include <QFile>
 #include <QFileInfo>
 #include <QPixmap>
@@ -19,6 +21,7 @@
 #include "app/gui/scene_locations.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
 #include "engine/io/scene_json.hpp"
+#include "widgets/view_palette.hpp"
 
 namespace posturelab::gui {
 
@@ -35,6 +38,8 @@ struct GuiCommandLine {
   std::string scene;
   std::string screenshot;
   CLI::Option* screenshotOption = nullptr;
+  std::string palette = "system";
+  std::string size = "1600x1000";
 
   GuiCommandLine() {
     app.formatter(std::make_shared<cli::HelpFormatter>());
@@ -47,6 +52,14 @@ struct GuiCommandLine {
                        "open the scene, run it to the end, save the window as FILE.png and exit "
                        "(works with QT_QPA_PLATFORM=offscreen)")
             ->option_text("FILE.png");
+    app.add_option("--palette", palette,
+                   "colours: the desktop's (system), or light or dark on the Fusion style")
+        ->check(CLI::IsMember({"system", "light", "dark"}))
+        ->option_text("system|light|dark")
+        ->capture_default_str();
+    app.add_option("--size", size, "window size of --screenshot, WIDTHxHEIGHT pixels")
+        ->option_text("WxH")
+        ->capture_default_str();
     app.footer(
         "Qt's own options (-platform NAME, -style NAME, -reverse, …) are accepted too. Without "
         "a display (neither DISPLAY nor WAYLAND_DISPLAY set) the workbench says so and exits "
@@ -113,7 +126,24 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
   options.screenshotPath = QString::fromStdString(line.screenshot);
   if (line.screenshotOption->count() > 0 && options.screenshotPath.isEmpty())
     return fail("--screenshot: needs a file name");
+  options.palette = line.palette == "dark"    ? PaletteChoice::Dark
+                    : line.palette == "light" ? PaletteChoice::Light
+                                              : PaletteChoice::System;
+  const QStringList sides = QString::fromStdString(line.size).split(QLatin1Char('x'));
+  bool wide = false, high = false;
+  const int width = sides.size() == 2 ? sides[0].toInt(&wide) : 0;
+  const int height = sides.size() == 2 ? sides[1].toInt(&high) : 0;
+  if (!wide || !high || width < 320 || height < 240 || width > 8192 || height > 8192)
+    return fail("--size: expected WIDTHxHEIGHT between 320x240 and 8192x8192, got '" + line.size + "'");
+  options.windowSize = QSize(width, height);
   return options;
+}
+
+void applyPaletteChoice(PaletteChoice choice) {
+  if (choice == PaletteChoice::System) return;
+  QApplication::setStyle(QStringLiteral("Fusion"));
+  QApplication::setPalette(choice == PaletteChoice::Dark ? widgets::darkPalette()
+                                                         : QApplication::style()->standardPalette());
 }
 
 Result<Scene> loadStartupScene(const QString& path) {

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include <QSize>
 #include <QString>
 #include <QStringList>
 
@@ -18,10 +19,19 @@ namespace posturelab::gui {
 class MainWindow;
 
 /// What the command line asks for.
+/// --palette: the desktop's colours, or a fixed light or dark scheme on the Fusion style.
+enum class PaletteChoice { System, Light, Dark };
+
 struct CommandLineOptions {
   QString scenePath;       ///< scene file to open; empty: the paper scene
   QString screenshotPath;  ///< --screenshot FILE.png; empty: run interactively
+  PaletteChoice palette = PaletteChoice::System;  ///< --palette system|light|dark
+  QSize windowSize{1600, 1000};  ///< --size WxH [px] of the --screenshot window
 };
+
+/// Applies --palette to the application (Fusion style and darkPalette() for Dark, Fusion and
+/// its standard palette for Light; nothing for System).
+void applyPaletteChoice(PaletteChoice choice);
 
 /// Answers `--help` / `-h` and `--version` on stdout before anything needs a display or a
 /// QApplication (help2man and shells call them anywhere): the exit code (0) when the command

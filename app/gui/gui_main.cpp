@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
       return kExitBadScene;
     }
   }
+  applyPaletteChoice(options->palette);
   const auto scene = loadStartupScene(options->scenePath);
   if (!scene) {
     std::cerr << "posturelab: " << scene.error() << "\n";
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   MainWindow window;
   window.setScene(*scene, options->scenePath);
   if (!options->screenshotPath.isEmpty()) {
-    window.resize(1600, 1000);
+    window.resize(options->windowSize);
     window.show();
     return takeScreenshot(window, options->screenshotPath);
   }

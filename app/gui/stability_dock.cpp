@@ -14,7 +14,9 @@
 
 #include <qcustomplot.h>
 
+#include "widgets/live_plot.hpp"
 #include "widgets/stability_map_plot.hpp"
+#include "widgets/view_palette.hpp"
 
 namespace posturelab::gui {
 namespace {
@@ -68,6 +70,11 @@ StabilityDock::StabilityDock(QWidget* parent) : QWidget(parent) {
   top->addWidget(cancelButton_);
   layout->addLayout(top);
   plot_ = new QCustomPlot;
+  widgets::stylePlotColours(plot_);
+  widgets::followPalette(plot_, [this] {
+    widgets::stylePlotColours(plot_);
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+  });
   plot_->setObjectName("stabilityPlot");
   plot_->setMinimumSize(260, 220);
   plot_->installEventFilter(this);

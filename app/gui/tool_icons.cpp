@@ -13,10 +13,10 @@ namespace posturelab::gui {
 namespace {
 
 void drawIcon(QPainter& painter, ToolIcon kind) {
-  const widgets::ViewPalette& palette = widgets::viewPalette();
+  const widgets::ViewPalette palette = widgets::viewPalette();
   QColor fill = palette.obstacle;
   fill.setAlpha(170);
-  const QPen outline(palette.obstacle.darker(150), 1.6);
+  const QPen outline(palette.emphasised(palette.obstacle, 150), 1.6);
   painter.setPen(outline);
   painter.setBrush(fill);
   switch (kind) {
