@@ -40,6 +40,10 @@ struct GuiCommandLine {
   CLI::Option* screenshotOption = nullptr;
   std::string palette = "system";
   std::string size = "1600x1000";
+  std::string measureScene;
+  CLI::Option* measureOption = nullptr;
+  bool compare = false;
+  double seconds = 5.0;
 
   GuiCommandLine() {
     app.formatter(std::make_shared<cli::HelpFormatter>());
@@ -60,6 +64,17 @@ struct GuiCommandLine {
     app.add_option("--size", size, "window size of --screenshot, WIDTHxHEIGHT pixels")
         ->option_text("WxH")
         ->capture_default_str();
+    measureOption =
+        app.add_option("--measure-drag", measureScene,
+                       "drag the first obstacle of SCENE along a circle with mouse events, "
+                       "print frames per second and latency as JSON and exit")
+            ->option_text("SCENE")
+            ->excludes(screenshotOption);
+    app.add_flag("--compare", compare, "with --measure-drag: compare all controllers")->needs(measureOption);
+    app.add_option("--seconds", seconds, "with --measure-drag: length of the drag (default 5)")
+        ->option_text("S")
+        ->check(CLI::PositiveNumber)
+        ->needs(measureOption);
     app.footer(
         "Qt's own options (-platform NAME, -style NAME, -reverse, …) are accepted too. Without "
         "a display (neither DISPLAY nor WAYLAND_DISPLAY set) the workbench says so and exits "
@@ -136,6 +151,14 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
   if (!wide || !high || width < 320 || height < 240 || width > 8192 || height > 8192)
     return fail("--size: expected WIDTHxHEIGHT between 320x240 and 8192x8192, got '" + line.size + "'");
   options.windowSize = QSize(width, height);
+  if (line.measureOption->count() > 0) {
+    if (line.measureScene.empty()) return fail("--measure-drag: needs a scene file");
+    if (!line.scene.empty()) return fail("--measure-drag takes the scene as its value, not a second scene '" + line.scene + "'");
+    options.measureDrag = true;
+    options.scenePath = QString::fromStdString(line.measureScene);
+    options.compare = line.compare;
+    options.dragSeconds = line.seconds;
+  }
   return options;
 }
 
