@@ -33,6 +33,23 @@ class CollisionMonitor {
     static_cast<void>(q);
     out.clear();
   }
+
+  /// What the simulation asks every trace row, for an arm already placed: whether some link
+  /// touches an obstacle at q [rad] (size n), given also its joint positions relative to the
+  /// base `joints` [m], 2×(n+1) (engine/sim/arm_pose.hpp), so that a monitor need not redo the
+  /// forward kinematics. Must equal firstCollision(q).has_value(); must not allocate.
+  /// Default: firstCollision(q).
+  virtual bool collidesAt(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::Matrix2Xd>& joints) {
+    static_cast<void>(joints);
+    return firstCollision(q).has_value();
+  }
+  /// contacts(q, out) for an arm already placed (as collidesAt); allocates only if `out`
+  /// lacks capacity. Default: contacts(q, out).
+  virtual void contactsAt(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::Matrix2Xd>& joints,
+                          std::vector<ContactPoint>& out) {
+    static_cast<void>(joints);
+    contacts(q, out);
+  }
 };
 
 }  // namespace posturelab

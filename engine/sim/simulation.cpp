@@ -11,6 +11,7 @@
 #include "engine/world/box2d_plant.hpp"
 #include "engine/control/controller.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/sim/arm_pose.hpp"
 #include "engine/sim/rigid_plant.hpp"
 #include "engine/sim/path_stability.hpp"
 #include "engine/sim/stability_estimate.hpp"
@@ -130,6 +131,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
 
   DesiredState desired(n);
   trajectory.evaluate(0.0, desired);
+  ArmPose pose(n);
 
   // Stability of the sampled loop at the start posture (plant model: the scene's, even when a
   // plant override is given).
@@ -251,11 +253,13 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
       break;
     }
 
-    // Row k: the state at t and the torque held from t.
-    double* row = run.trace.appendRow();
+    // Row k: the state at t and the torque held from t. Every column is written (no zeroing).
+    double* row = run.trace.appendRowUnset();
     Posture lambda;
     lambda.noalias() = pseudoInverse * q;
-    const Eigen::Vector2d tip = tipPosition(lengths, q, trajectory.base());
+    // One forward kinematics for the tip error and the collision checks.
+    computeArmPose(lengths, q, trajectory.base(), pose);
+    const Eigen::Vector2d& tip = pose.tip;
     row[kColT] = t;
     row[kColZ] = desired.z;
     row[kColZdot] = desired.zdot;
@@ -282,23 +286,26 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
       row[base + 5 * n + i] = tauFf[i];
       row[base + 6 * n + i] = tau[i];
     }
+    row[run.trace.collisionColumn()] = 0.0;
+    row[run.trace.contactForceColumn()] = 0.0;
+    row[run.trace.contactLinksColumn()] = 0.0;
     // Contacts of row k: what the plant's solver held (Box2D), or else overlaps at q.
     rowContacts.swap(stepContacts);
     stepContacts.clear();
-    std::optional<Collision> overlap;
-    if (options.collisions != nullptr) {
-      overlap = options.collisions->firstCollision(q);
-      if (overlap && rowContacts.empty()) options.collisions->contacts(q, rowContacts);
-    }
+    const bool overlaps = options.collisions != nullptr && options.collisions->collidesAt(q, pose.joints);
+    if (overlaps && rowContacts.empty()) options.collisions->contactsAt(q, pose.joints, rowContacts);
     run.contacts.appendRow(rowContacts);
-    if (overlap || !rowContacts.empty()) {
+    if (overlaps || !rowContacts.empty()) {
       row[run.trace.collisionColumn()] = 1.0;
       row[run.trace.contactForceColumn()] = totalNormalForce(rowContacts);
-      row[run.trace.contactLinksColumn()] = std::max(overlap ? 1 : 0, linksInContact(rowContacts));
+      row[run.trace.contactLinksColumn()] = std::max(overlaps ? 1 : 0, linksInContact(rowContacts));
       if (!collided) {
         collided = true;
         outcome.step = k;
         outcome.time = t;
+        // The first collision is named once (this allocates; the rows after it do not).
+        std::optional<Collision> overlap;
+        if (overlaps) overlap = options.collisions->firstCollision(q);
         std::string how;
         if (plant->reportsContacts() && !rowContacts.empty()) {
           // The first contact from the base, the lowest obstacle of that link.

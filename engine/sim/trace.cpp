@@ -42,6 +42,13 @@ double* Trace::appendRow() {
   return row;
 }
 
+double* Trace::appendRowUnset() {
+  assert(rows_ < capacity_);
+  double* row = data_.data() + index(rows_, 0);
+  ++rows_;
+  return row;
+}
+
 std::string_view toString(RunStatus status) {
   switch (status) {
     case RunStatus::Ok: return "ok";

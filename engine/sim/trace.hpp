@@ -77,6 +77,9 @@ class Trace {
 
   /// Opens the next row (zeroed) and returns it for writing; precondition rows() < capacity().
   double* appendRow();
+  /// Opens the next row without zeroing it: the caller writes every one of its columns()
+  /// values (the simulation's row loop); precondition rows() < capacity().
+  double* appendRowUnset();
   /// Drops the last row (used when a row turns out to be invalid before it is complete).
   void dropLastRow() { if (rows_ > 0) --rows_; }
 

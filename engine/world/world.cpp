@@ -37,6 +37,11 @@ double boxGap(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
   return std::hypot(dx, dy);
 }
 
+// The boxes are apart (boxGap(a, b) > 0) — without the square root: apart on x or on y.
+bool boxesApart(const Eigen::Vector4d& a, const Eigen::Vector4d& b) {
+  return b[0] > a[2] || a[0] > b[2] || b[1] > a[3] || a[1] > b[3];
+}
+
 // Distance between the cores (radius-free convex hulls) of two vertex sets [Box2D units].
 double coreDistance(const b2Vec2* a, int countA, const b2Vec2* b, int countB) {
   b2DistanceInput input;
@@ -79,6 +84,18 @@ struct World::Impl {
     return std::max(0.0, core - radius[i] - p.radius);
   }
   bool selfTouch(const WorldWorkspace& ws, int i, int j) const;
+  // ws.joints_ = joints; ws.nearPieces_ = the pieces whose box meets the arm's box (the union
+  // of the link boxes: every link box lies inside it, so a piece outside meets no link box).
+  // Returns false when no piece is near.
+  bool placeAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, WorldWorkspace& ws) const;
+  // The box of link i's capsule (ws.joints_ placed): min x, min y, max x, max y [m].
+  Eigen::Vector4d linkBox(const WorldWorkspace& ws, Eigen::Index i) const {
+    const Eigen::Vector2d lo = ws.joints_.col(i).cwiseMin(ws.joints_.col(i + 1)).array() - radius[i];
+    const Eigen::Vector2d hi = ws.joints_.col(i).cwiseMax(ws.joints_.col(i + 1)).array() + radius[i];
+    Eigen::Vector4d box;
+    box << lo, hi;
+    return box;
+  }
   // Any two non-adjacent links touch (ws placed): sweep and prune along the axis the link
   // boxes spread most on, so an arm that does not fold on itself costs O(n log n), not O(n²).
   bool anySelfTouch(WorldWorkspace& ws) const;
@@ -143,6 +160,20 @@ WorldWorkspace::WorldWorkspace(const World& world)
     : q_(world.links()), joints_(2, world.links() + 1), linkBox_(4, world.links()) {
   sweepOrder_.reserve(static_cast<std::size_t>(world.links()));
   sweepActive_.reserve(static_cast<std::size_t>(world.links()));
+  nearPieces_.reserve(world.pieces().size());
+}
+
+bool World::Impl::placeAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, WorldWorkspace& ws) const {
+  if (joints.data() != ws.joints_.data()) ws.joints_ = joints;
+  ws.nearPieces_.clear();
+  if (pieces.empty()) return false;
+  // Arm box: the joints' extent widened by the largest capsule radius.
+  const double r = radius.maxCoeff();
+  Eigen::Vector4d arm;
+  arm << ws.joints_.rowwise().minCoeff().array() - r, ws.joints_.rowwise().maxCoeff().array() + r;
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    if (!boxesApart(arm, pieces[k].box)) ws.nearPieces_.push_back(static_cast<int>(k));
+  return !ws.nearPieces_.empty();
 }
 
 World::World(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
@@ -290,14 +321,22 @@ WorldSummary World::summarize(const PostureJacobian& map, const Posture& lambda,
 
 std::optional<ObstacleContact> World::firstObstacleContact(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                            WorldWorkspace& ws) const {
+  if (impl_->pieces.empty()) return std::nullopt;
+  jointPositions(impl_->lengths, q, Eigen::Vector2d::Zero(), ws.joints_);
+  return firstObstacleContactAt(ws.joints_, ws);
+}
+
+std::optional<ObstacleContact> World::firstObstacleContactAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints,
+                                                             WorldWorkspace& ws) const {
   const Impl& w = *impl_;
-  if (w.pieces.empty()) return std::nullopt;
-  w.place(q, ws);
+  if (!w.placeAt(joints, ws)) return std::nullopt;
   const int n = links();
   for (int i = 0; i < n; ++i) {
+    const Eigen::Vector4d box = w.linkBox(ws, i);
     std::optional<ObstacleContact> first;
-    for (const Piece& p : w.pieces) {
-      if (boxGap(ws.linkBox_.col(i), p.box) > 0.0) continue;
+    for (const int k : ws.nearPieces_) {
+      const Piece& p = w.pieces[static_cast<std::size_t>(k)];
+      if (boxesApart(box, p.box)) continue;
       if (first && p.obstacle >= first->obstacle) continue;
       const std::array<b2Vec2, 2> link = w.segment(ws, i);
       if (w.gap(link, i, p) == 0.0) first = ObstacleContact{i, p.obstacle};
@@ -313,15 +352,24 @@ namespace posturelab {
 
 void World::obstacleContactPoints(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws,
                                   std::vector<ContactPoint>& out) const {
+  out.clear();
+  if (impl_->pieces.empty()) return;
+  jointPositions(impl_->lengths, q, Eigen::Vector2d::Zero(), ws.joints_);
+  obstacleContactPointsAt(ws.joints_, ws, out);
+}
+
+void World::obstacleContactPointsAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, WorldWorkspace& ws,
+                                    std::vector<ContactPoint>& out) const {
   const Impl& w = *impl_;
   out.clear();
-  if (w.pieces.empty()) return;
-  w.place(q, ws);
+  if (!w.placeAt(joints, ws)) return;
   const int n = links();
   for (int i = 0; i < n; ++i) {
+    const Eigen::Vector4d box = w.linkBox(ws, i);
     const std::array<b2Vec2, 2> link = w.segment(ws, i);
-    for (const Piece& p : w.pieces) {
-      if (boxGap(ws.linkBox_.col(i), p.box) > 0.0) continue;
+    for (const int k : ws.nearPieces_) {
+      const Piece& p = w.pieces[static_cast<std::size_t>(k)];
+      if (boxesApart(box, p.box)) continue;
       b2DistanceInput input;
       input.proxyA.Set(link.data(), 2, 0.0f);
       input.proxyB.Set(p.vertices.data(), p.count, 0.0f);

@@ -107,6 +107,7 @@ class WorldWorkspace {
   Eigen::Matrix4Xd linkBox_;  ///< per link: min x, min y, max x, max y of the capsule [m]
   std::vector<int> sweepOrder_;   ///< links sorted along the sweep axis (self-contact test)
   std::vector<int> sweepActive_;  ///< links whose box still overlaps the sweep position
+  std::vector<int> nearPieces_;   ///< pieces whose box meets the whole arm's box (contact queries)
 };
 
 /// Obstacles and link shapes of one scene; see @file.
@@ -144,6 +145,14 @@ class World {
   std::optional<ObstacleContact> firstObstacleContact(const Eigen::Ref<const Eigen::VectorXd>& q,
                                                       WorldWorkspace& ws) const;
 
+  /// The same for an arm already placed: `joints` are its joint positions relative to the base
+  /// [m], 2×(n+1), column 0 zero (jointPositions(L, q, 0), or ArmPose::joints, which shares them
+  /// with the tip error). The answer is firstObstacleContact's for that q; no allocation.
+  /// Culled by bounds before Box2D is asked: a piece whose box misses the box of the whole arm
+  /// is never looked at, and link i meets b2Distance only where its capsule's box meets a piece's.
+  std::optional<ObstacleContact> firstObstacleContactAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints,
+                                                        WorldWorkspace& ws) const;
+
   /// Every touching or overlapping (link, convex piece) pair at q [rad] as a contact point,
   /// replacing `out`'s contents, sorted by link: from the closest points a (on the link's
   /// segment) and b (on the piece's core) of GJK, the normal n = (a − b)/|a − b| (from the
@@ -152,6 +161,9 @@ class World {
   /// geometric overlap has no force). Allocates only if `out` lacks capacity.
   void obstacleContactPoints(const Eigen::Ref<const Eigen::VectorXd>& q, WorldWorkspace& ws,
                              std::vector<ContactPoint>& out) const;
+  /// The same for an arm already placed (`joints` as for firstObstacleContactAt).
+  void obstacleContactPointsAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, WorldWorkspace& ws,
+                               std::vector<ContactPoint>& out) const;
 
  private:
   struct Impl;

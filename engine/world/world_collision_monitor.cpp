@@ -37,4 +37,16 @@ void WorldCollisionMonitor::contacts(const Eigen::Ref<const Eigen::VectorXd>& q,
   world_.obstacleContactPoints(q, workspace_, out);
 }
 
+bool WorldCollisionMonitor::collidesAt(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::Matrix2Xd>& joints) {
+  static_cast<void>(q);
+  return world_.firstObstacleContactAt(joints, workspace_).has_value();
+}
+
+void WorldCollisionMonitor::contactsAt(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                       const Eigen::Ref<const Eigen::Matrix2Xd>& joints, std::vector<ContactPoint>& out) {
+  static_cast<void>(q);
+  world_.obstacleContactPointsAt(joints, workspace_, out);
+}
+
 }  // namespace posturelab

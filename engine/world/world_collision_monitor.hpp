@@ -31,6 +31,11 @@ class WorldCollisionMonitor final : public CollisionMonitor {
   std::optional<Collision> firstCollision(const Eigen::Ref<const Eigen::VectorXd>& q) override;
   /// World::obstacleContactPoints at q.
   void contacts(const Eigen::Ref<const Eigen::VectorXd>& q, std::vector<ContactPoint>& out) override;
+  /// World::firstObstacleContactAt(joints) found one (q unused); no allocation.
+  bool collidesAt(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::Matrix2Xd>& joints) override;
+  /// World::obstacleContactPointsAt(joints) (q unused).
+  void contactsAt(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::Matrix2Xd>& joints,
+                  std::vector<ContactPoint>& out) override;
 
   const World& world() const { return world_; }
 
