@@ -41,13 +41,41 @@ void FeedforwardTorque::nu(double z, double zdot, Eigen::Ref<Eigen::VectorXd> ou
 
 FeedforwardTable::FeedforwardTable(const ArmModel& model, const DesiredTrajectory& trajectory,
                                    double dt, int steps)
-    : dt_(dt), torques_(model.links(), steps + 1) {
+    : dt_(dt),
+      torques_(model.links(), steps + 1),
+      joints_(3 * model.links(), steps + 1),
+      scalars_(8, steps + 1) {
+  const int n = model.links();
   FeedforwardTorque feedforward(model, trajectory);
-  DesiredState desired(model.links());
+  DesiredState desired(n);
   for (int k = 0; k <= steps; ++k) {
     trajectory.evaluate(k * dt, desired);
     feedforward.torque(desired, torques_.col(k));
+    joints_.col(k).segment(0, n) = desired.q;
+    joints_.col(k).segment(n, n) = desired.qd;
+    joints_.col(k).segment(2 * n, n) = desired.qdd;
+    scalars_.col(k) << desired.z, desired.zdot, desired.zddot, desired.lambda, desired.tip;
   }
+}
+
+void FeedforwardTable::desired(int k, DesiredState& out) const {
+  const int n = links();
+  const auto scalars = scalars_.col(k);
+  out.t = k * dt_;
+  out.z = scalars[0];
+  out.zdot = scalars[1];
+  out.zddot = scalars[2];
+  out.lambda = scalars.segment<3>(3);
+  out.tip = scalars.segment<2>(6);
+  out.q = joints_.col(k).segment(0, n);
+  out.qd = joints_.col(k).segment(n, n);
+  out.qdd = joints_.col(k).segment(2 * n, n);
+}
+
+std::uint64_t FeedforwardTable::bytes(int links, int steps) {
+  const auto rows = static_cast<std::uint64_t>(steps < 0 ? 0 : steps) + 1;
+  const auto n = static_cast<std::uint64_t>(links < 0 ? 0 : links);
+  return rows * (4 * n + 8) * sizeof(double);
 }
 
 }  // namespace posturelab

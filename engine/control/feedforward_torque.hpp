@@ -6,7 +6,11 @@
 ///   μ(z) = M(q_d)·Jλ·η′(z),   ν(z, ż) = M(q_d)·Jλ·η″(z)·ż² + c(q_d, q̇_d) + g(q_d) + b∘q̇_d,
 /// evaluated through inverse dynamics (RNEA) at (q_d, q̇_d, q̈_d) of (11): no M is formed.
 /// FeedforwardTable holds τ_ff for every control step of a fixed path and time scaling,
-/// computed off-line, as the paper notes the feedforward terms may be.
+/// computed off-line, as the paper notes the feedforward terms may be — and with it the desired
+/// state of every step, so that a run along a fixed path evaluates neither the path, nor
+/// q_d = Jλ·η, nor the desired tip, nor RNEA on-line.
+
+#include <cstdint>
 
 #include <Eigen/Core>
 
@@ -41,20 +45,30 @@ class FeedforwardTorque {
   Eigen::VectorXd other_;
 };
 
-/// τ_ff at t_k = k·dt for k = 0 … steps (steps + 1 rows), computed once before a run.
+/// τ_ff and the desired state at t_k = k·dt for k = 0 … steps (steps + 1 rows), computed once
+/// before a run. Each row is what trajectory.evaluate(k·dt) and FeedforwardTorque::torque give
+/// on-line, bit for bit (the same calls, made earlier).
 class FeedforwardTable {
  public:
-  /// Fills the table: row k = τ_ff at the desired state of time k·dt [s].
+  /// Fills the table: row k = the desired state of time k·dt [s] and its τ_ff.
   FeedforwardTable(const ArmModel& model, const DesiredTrajectory& trajectory, double dt, int steps);
 
   int rows() const { return static_cast<int>(torques_.cols()); }
+  int links() const { return static_cast<int>(torques_.rows()); }
   double dt() const { return dt_; }
   /// τ_ff of step k [N·m], size n, 0 ≤ k < rows().
   Eigen::Ref<const Eigen::VectorXd> torque(int k) const { return torques_.col(k); }
+  /// The desired state of step k (t = k·dt), into `out` built for n links; no allocation.
+  void desired(int k, DesiredState& out) const;
+
+  /// What a table of `links` links and `steps` steps holds [bytes]: (steps + 1)·(4n + 8) doubles.
+  static std::uint64_t bytes(int links, int steps);
 
  private:
   double dt_;
-  Eigen::MatrixXd torques_;  ///< n × (steps + 1), one column per step
+  Eigen::MatrixXd torques_;  ///< n × (steps + 1): τ_ff, one column per step
+  Eigen::MatrixXd joints_;   ///< 3n × (steps + 1): q_d, q̇_d, q̈_d stacked, one column per step
+  Eigen::Matrix<double, 8, Eigen::Dynamic> scalars_;  ///< z, ż, z̈, λ_d (3), tip_d (2) per step
 };
 
 }  // namespace posturelab

@@ -22,6 +22,11 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     for (const Obstacle& obstacle : scene.obstacles) names.push_back(obstacle.name);
   }
   const int stepsPerRun = controlSteps(scene);
+  // The path is the same for every controller: its rows (desired states, τ_ff) off-line, once.
+  std::optional<FeedforwardTable> table;
+  if (validateScene(scene) && FeedforwardTable::bytes(scene.links(), stepsPerRun) <= kAutomaticTableBytes)
+    if (auto model = scene.armModel())
+      table.emplace(*model, makeDesiredTrajectory(scene), scene.simulation.dt, stepsPerRun);
   const int total = stepsPerRun * static_cast<int>(controllers.size());
   const std::uint64_t perRun = estimateRunMemory(scene).total();
   std::uint64_t budget = options.memoryLimit;
@@ -39,6 +44,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     run.plantType = options.plantType;
     run.cancel = options.cancel;
     run.collisions = monitor ? &*monitor : nullptr;
+    run.feedforwardTable = table ? &*table : nullptr;
     if (options.progress) {
       const int offset = static_cast<int>(c) * stepsPerRun;
       run.progress = [&options, offset, total](int step, int) { options.progress(offset + step, total); };

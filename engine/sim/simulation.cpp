@@ -133,6 +133,16 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   trajectory.evaluate(0.0, desired);
   ArmPose pose(n);
 
+  // The rows of a fixed path, off-line: the caller's table, or one built here when it is small.
+  std::optional<FeedforwardTable> ownTable;
+  const FeedforwardTable* table = options.feedforwardTable;
+  if (table == nullptr && options.automaticTable && FeedforwardTable::bytes(n, steps) <= kAutomaticTableBytes) {
+    const auto begin = std::chrono::steady_clock::now();
+    ownTable.emplace(*model, trajectory, dt, steps);
+    table = &*ownTable;
+    run.tableSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  }
+
   // Stability of the sampled loop at the start posture (plant model: the scene's, even when a
   // plant override is given).
   StabilityProblem problem;
@@ -240,10 +250,13 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
       diverge(k, joint, finite ? "ran away (|q| > 1e3 rad or |q̇| > 1e4 rad/s)" : "is not finite");
       break;
     }
-    trajectory.evaluate(t, desired);
+    if (table != nullptr)
+      table->desired(k, desired);
+    else
+      trajectory.evaluate(t, desired);
     if (controller.usesFeedforward()) {
-      if (options.feedforwardTable != nullptr)
-        tauFf = options.feedforwardTable->torque(k);
+      if (table != nullptr)
+        tauFf = table->torque(k);
       else
         feedforward.torque(desired, tauFf);
     }
@@ -276,16 +289,14 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     row[kColTipX] = tip.x();
     row[kColTipY] = tip.y();
     row[kColTipError] = (desired.tip - tip).norm();
-    const int base = kTraceFixedColumns;
-    for (int i = 0; i < n; ++i) {
-      row[base + i] = desired.q[i];
-      row[base + n + i] = desired.qd[i];
-      row[base + 2 * n + i] = desired.qdd[i];
-      row[base + 3 * n + i] = q[i];
-      row[base + 4 * n + i] = qd[i];
-      row[base + 5 * n + i] = tauFf[i];
-      row[base + 6 * n + i] = tau[i];
-    }
+    // The joint groups, each a contiguous run of n columns.
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QDes, 0), n) = desired.q;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QdotDes, 0), n) = desired.qd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QddotDes, 0), n) = desired.qdd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Q, 0), n) = q;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Qdot, 0), n) = qd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::TauFf, 0), n) = tauFf;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Tau, 0), n) = tau;
     row[run.trace.collisionColumn()] = 0.0;
     row[run.trace.contactForceColumn()] = 0.0;
     row[run.trace.contactLinksColumn()] = 0.0;

@@ -66,8 +66,14 @@ struct SimulationOptions {
   /// Stop the run at the first collision (status collision); otherwise the run goes on and the
   /// status is collision at the end if any row collided.
   bool stopAtCollision = false;
-  /// τ_ff precomputed off-line for exactly this scene (rows ≥ N + 1, same dt); else on-line RNEA.
+  /// τ_ff and the desired states precomputed off-line for exactly this scene (rows ≥ N + 1,
+  /// same dt, the scene's path, timing and controller model): the run reads its rows instead of
+  /// evaluating them. Shared by runs of the same path (runScene builds one for all controllers).
   const FeedforwardTable* feedforwardTable = nullptr;
+  /// Without a feedforwardTable, build one before the loop when it takes at most
+  /// kAutomaticTableBytes (the path is fixed for the whole run, so every row is known up
+  /// front); the rows are the same numbers either way. false: evaluate every row on-line.
+  bool automaticTable = true;
   /// Controller evaluations per control step (the controller runs at dt / k between trace
   /// rows, one plant step each). 0 = automatic: 1 on the rigid plant; on the Box2D plant
   /// k = ⌈dt / kBox2dControlPeriod⌉, because Box2D's first-order, iterative stepping tracks the
@@ -82,6 +88,10 @@ struct SimulationOptions {
   /// (engine/sim/run_memory.hpp) exceeds this [bytes].
   std::uint64_t memoryLimit = kDefaultMemoryLimit;
 };
+
+/// The largest table simulate() builds by itself (SimulationOptions::automaticTable) [bytes]:
+/// a bound that does not grow with the number of steps (a longer run evaluates on-line).
+inline constexpr std::uint64_t kAutomaticTableBytes = std::uint64_t{64} << 20;
 
 /// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].
 inline constexpr double kBox2dControlPeriod = 0.001;
@@ -119,6 +129,9 @@ struct SimulationRun {
   /// CPU time of the calling thread over the same loop [s] (what a benchmark on a shared
   /// machine compares: it does not count the time other processes held the core).
   double simCpuSeconds = 0.0;
+  /// Wall time spent before the loop building the automatic FeedforwardTable [s] (0 when one
+  /// was given or none was built): the off-line part of the run, not in simSeconds.
+  double tableSeconds = 0.0;
 };
 
 /// N = round(T/dt) control steps of the scene (at least 1).

@@ -95,12 +95,47 @@ class TestFeedforwardTorque : public QObject {
     SimulationOptions options;
     options.feedforwardTable = &table;
     const auto offline = simulate(scene, ControllerType::Feedforward, options);
-    const auto online = simulate(scene, ControllerType::Feedforward);
+    SimulationOptions evaluated;
+    evaluated.automaticTable = false;
+    const auto online = simulate(scene, ControllerType::Feedforward, evaluated);
+    const auto automatic = simulate(scene, ControllerType::Feedforward);
+    QVERIFY(automatic.ok());
+    QVERIFY(automatic->tableSeconds > 0.0);  // built its own
+    QVERIFY(online->tableSeconds == 0.0);
     QVERIFY(offline.ok() && online.ok());
     QCOMPARE(offline->trace.rows(), online->trace.rows());
     for (int k = 0; k < online->trace.rows(); ++k)
       for (int c = 0; c < online->trace.columns(); ++c)
         QCOMPARE(offline->trace.value(k, c), online->trace.value(k, c));
+    QCOMPARE(automatic->trace.rows(), online->trace.rows());
+    for (int k = 0; k < online->trace.rows(); ++k)
+      for (int c = 0; c < online->trace.columns(); ++c)
+        QCOMPARE(automatic->trace.value(k, c), online->trace.value(k, c));
+  }
+
+  void tableRowsAreTheOnlineDesiredStates() {
+    const Scene scene = Scene::paperDefaults();
+    const DesiredTrajectory trajectory = makeDesiredTrajectory(scene);
+    const ArmModel model = *scene.armModel();
+    const int steps = controlSteps(scene);
+    const double dt = scene.simulation.dt;
+    const FeedforwardTable table(model, trajectory, dt, steps);
+    QCOMPARE(table.links(), model.links());
+    QCOMPARE(FeedforwardTable::bytes(10, 1600), std::uint64_t{1601} * 48 * 8);
+    DesiredState online(model.links()), offline(model.links());
+    for (int k = 0; k <= steps; k += 53) {
+      trajectory.evaluate(k * dt, online);
+      table.desired(k, offline);
+      QCOMPARE(offline.t, online.t);
+      QCOMPARE(offline.z, online.z);
+      QCOMPARE(offline.zdot, online.zdot);
+      QCOMPARE(offline.zddot, online.zddot);
+      QVERIFY(offline.lambda == online.lambda);
+      QVERIFY(offline.tip == online.tip);
+      QVERIFY(offline.q == online.q);
+      QVERIFY(offline.qd == online.qd);
+      QVERIFY(offline.qdd == online.qdd);
+    }
   }
 };
 
