@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/sim/collision_replay.hpp"
 
+#include "engine/sim/arm_pose.hpp"
+
 #include <algorithm>
 #include <sstream>
 #include <string>
@@ -28,7 +30,8 @@ bool motionIgnoresObstacles(const SimulationRun& run) {
          run.trace.rows() == run.steps + 1;
 }
 
-std::optional<SimulationRun> replayCollisions(const SimulationRun& run, CollisionMonitor* monitor,
+std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Eigen::VectorXd& linkLengths,
+                                              const Eigen::Vector2d& base, CollisionMonitor* monitor,
                                               const std::atomic<bool>* cancel,
                                               const std::function<void(int, int)>& progress) {
   SimulationRun out;
@@ -54,6 +57,7 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, Collisio
   out.trace = Trace(n, from.capacity());
   out.contacts.reserve(rows);
   Eigen::VectorXd q(n);
+  ArmPose pose(n);
   std::vector<ContactPoint> rowContacts;
   rowContacts.reserve(static_cast<std::size_t>(n) * 4 + 8);
   const int qColumn = from.column(JointGroup::Q, 0);
@@ -68,20 +72,23 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, Collisio
     row[out.trace.contactForceColumn()] = 0.0;
     row[out.trace.contactLinksColumn()] = 0.0;
     rowContacts.clear();
-    std::optional<Collision> overlap;
+    bool overlaps = false;
     if (monitor != nullptr) {
       q = Eigen::Map<const Eigen::VectorXd>(source + qColumn, n);
-      overlap = monitor->firstCollision(q);
-      if (overlap) monitor->contacts(q, rowContacts);
+      computeArmPose(linkLengths, q, base, pose);
+      overlaps = monitor->collidesAt(q, pose.joints);
+      if (overlaps) monitor->contactsAt(q, pose.joints, rowContacts);
     }
     out.contacts.appendRow(rowContacts);
-    if (!overlap) continue;
+    if (!overlaps) continue;
     // The row rule of simulate() on a plant without contact reports.
     row[out.trace.collisionColumn()] = 1.0;
     row[out.trace.contactForceColumn()] = totalNormalForce(rowContacts);
     row[out.trace.contactLinksColumn()] = std::max(1, linksInContact(rowContacts));
     if (!collided) {
       collided = true;
+      std::optional<Collision> overlap = monitor->firstCollision(q);
+      if (!overlap) overlap = Collision{};  // collidesAt and firstCollision agree; never taken
       const double t = k * run.dt;
       outcome.step = k;
       outcome.time = t;

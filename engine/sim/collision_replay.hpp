@@ -13,7 +13,10 @@
 /// the link and the obstacle). A drag of an obstacle then costs the collision queries alone.
 
 #include <atomic>
+#include <functional>
 #include <optional>
+
+#include <Eigen/Core>
 
 #include "engine/sim/collision_monitor.hpp"
 #include "engine/sim/simulation.hpp"
@@ -29,7 +32,10 @@ bool motionIgnoresObstacles(const SimulationRun& run);
 /// by row from the trace's q. Precondition: motionIgnoresObstacles(run). Checks `cancel`
 /// every few rows and returns nothing when it reads true. `progress` (optional) is called at
 /// the end with (steps, steps).
-std::optional<SimulationRun> replayCollisions(const SimulationRun& run, CollisionMonitor* monitor,
+/// `linkLengths` [m] and `base` [m] are the run's arm (the arm's pose per row is recomputed
+/// from q as simulate() computes it, engine/sim/arm_pose.hpp).
+std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Eigen::VectorXd& linkLengths,
+                                              const Eigen::Vector2d& base, CollisionMonitor* monitor,
                                               const std::atomic<bool>* cancel = nullptr,
                                               const std::function<void(int, int)>& progress = {});
 

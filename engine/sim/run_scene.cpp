@@ -68,11 +68,32 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
   const int stepsPerRun = controlSteps(scene);
   const std::size_t count = controllers.size();
   const int total = stepsPerRun * static_cast<int>(count);
+  const PlantType plantType = options.plantType.value_or(scene.simulation.plant);
+  // Which controllers replay a kept motion against this scene's obstacles (none without a cache).
+  std::vector<RunSceneCache::Motion> kept(count);
+  bool anySimulated = options.cache == nullptr;
+  for (std::size_t c = 0; c < count && options.cache != nullptr; ++c) {
+    kept[c] = options.cache->motion(scene, controllers[c], plantType);
+    if (!kept[c].run || !motionIgnoresObstacles(*kept[c].run)) {
+      kept[c] = {};
+      anySimulated = true;
+    }
+  }
+  // The path is the same for every controller: its rows (desired states, τ_ff) off-line, once
+  // (with a cache, once for as long as the arm, path, timing and dt stay).
+  std::shared_ptr<const FeedforwardTable> table;
+  if (anySimulated && validateScene(scene) && FeedforwardTable::bytes(scene.links(), stepsPerRun) <= kAutomaticTableBytes) {
+    if (options.cache != nullptr) {
+      table = options.cache->table(scene);
+    } else if (auto model = scene.armModel()) {
+      table = std::make_shared<const FeedforwardTable>(*model, makeDesiredTrajectory(scene), scene.simulation.dt, stepsPerRun);
+    }
+  }
   const std::uint64_t perRun = estimateRunMemory(scene).total();
   SharedProgress progress(options.progress, count, total);
   std::vector<ControllerSlot> slots(count);
-  const PlantType plantType = options.plantType.value_or(scene.simulation.plant);
 
+  const Eigen::VectorXd lengths = scene.linkLengths();
   // Controller c, given the budget left for it: a replayed motion, a simulated run or a failure.
   auto runOne = [&](std::size_t c, std::uint64_t budget) {
     ControllerSlot& slot = slots[c];
@@ -81,22 +102,20 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     if (result.world) monitor.emplace(*result.world, names);
     CollisionMonitor* watching = monitor ? &*monitor : nullptr;
     const auto report = [&progress, c](int step, int) { progress.update(c, step); };
-    if (options.cache != nullptr) {
-      if (auto kept = options.cache->motion(scene, controllers[c], plantType);
-          kept.run && motionIgnoresObstacles(*kept.run)) {
-        // Cancelled part-way: nothing is kept, as for a controller that never started.
-        slot.run = replayCollisions(*kept.run, watching, options.cancel, report);
-        if (slot.run) {
-          options.cache->countReplayed();
-          slot.motionId = kept.id;
-        }
-        return;
+    if (kept[c].run) {
+      // Cancelled part-way: nothing is kept, as for a controller that never started.
+      slot.run = replayCollisions(*kept[c].run, lengths, scene.arm.base, watching, options.cancel, report);
+      if (slot.run) {
+        options.cache->countReplayed();
+        slot.motionId = kept[c].id;
       }
+      return;
     }
     SimulationOptions run;
     run.plantType = options.plantType;
     run.cancel = options.cancel;
     run.collisions = watching;
+    run.feedforwardTable = table.get();
     if (options.progress) run.progress = report;
     run.memoryLimit = budget;
     try {

@@ -23,7 +23,34 @@ Scene motionKey(const Scene& scene) {
   return key;
 }
 
+/// What the feedforward table is computed from: the arm, the path, the timing and dt.
+Scene tableKey(const Scene& scene) {
+  Scene key;
+  key.arm = scene.arm;
+  key.path = scene.path;
+  key.timing = scene.timing;
+  key.simulation = scene.simulation;
+  return key;
+}
+
 }  // namespace
+
+std::shared_ptr<const FeedforwardTable> RunSceneCache::table(const Scene& scene) {
+  Scene key = tableKey(scene);
+  {
+    const std::lock_guard lock(mutex_);
+    if (tableKey_ && *tableKey_ == key) return table_;
+  }
+  auto model = scene.armModel();
+  if (!model) return nullptr;
+  auto built = std::make_shared<const FeedforwardTable>(*model, makeDesiredTrajectory(scene), scene.simulation.dt,
+                                                        controlSteps(scene));
+  ++tablesBuilt_;
+  const std::lock_guard lock(mutex_);
+  tableKey_ = std::move(key);
+  table_ = built;
+  return built;
+}
 
 Result<std::shared_ptr<const World>> RunSceneCache::world(const Scene& scene) {
   if (scene.obstacles.empty()) return std::shared_ptr<const World>();

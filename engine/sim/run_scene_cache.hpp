@@ -5,6 +5,8 @@
 /// piece is computed from, so that an edit recomputes only what it touches:
 /// - the collision World: the obstacles (shapes and names) and the arm's geometry (links,
 ///   width, base). A gain, path or timing edit keeps it.
+/// - the feedforward table (engine/control/feedforward_torque.hpp): the arm, path, timing and
+///   dt. A gain or obstacle edit keeps it.
 /// - one run per controller whose motion ignores the obstacles (rigid plant, see
 ///   engine/sim/collision_replay.hpp), keyed by the whole scene but its obstacles and name:
 ///   an obstacle edit keeps the motion (desired trajectory, feedforward torques, states) and
@@ -21,6 +23,7 @@
 
 #include "engine/core/result.hpp"
 #include "engine/model/scene.hpp"
+#include "engine/control/feedforward_torque.hpp"
 #include "engine/model/simulation_settings.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world.hpp"
@@ -48,8 +51,15 @@ class RunSceneCache {
   /// Keeps `run` (a copy) as `controller`'s motion for `scene` on `plant`; returns its id.
   std::uint64_t keepMotion(const Scene& scene, ControllerType controller, PlantType plant, const SimulationRun& run);
 
+  /// The feedforward table (desired rows and τ_ff off-line) of the scene's arm, path, timing
+  /// and dt for controlSteps(scene) steps: the one built before when those are the same, else
+  /// a new one (counted by tablesBuilt); null when the scene's arm model is invalid.
+  std::shared_ptr<const FeedforwardTable> table(const Scene& scene);
+
   /// Worlds built through world() so far.
   int worldsBuilt() const { return worldsBuilt_.load(); }
+  /// Tables built through table() so far.
+  int tablesBuilt() const { return tablesBuilt_.load(); }
   /// Runs simulated (not replayed) by runScene with this cache so far.
   int runsSimulated() const { return runsSimulated_.load(); }
   /// Runs answered by replaying a kept motion against new obstacles so far.
@@ -69,6 +79,9 @@ class RunSceneCache {
   std::optional<Scene> worldKey_;  ///< arm and obstacles of the World kept
   std::shared_ptr<const World> world_;
   std::vector<KeptMotion> motions_;
+  std::optional<Scene> tableKey_;  ///< arm, path, timing and simulation of the table kept
+  std::shared_ptr<const FeedforwardTable> table_;
+  std::atomic<int> tablesBuilt_{0};
   std::atomic<int> worldsBuilt_{0};
   std::atomic<int> runsSimulated_{0};
   std::atomic<int> runsReplayed_{0};

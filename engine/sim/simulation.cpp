@@ -11,6 +11,7 @@
 #include "engine/world/box2d_plant.hpp"
 #include "engine/control/controller.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/sim/arm_pose.hpp"
 #include "engine/sim/rigid_plant.hpp"
 #include "engine/sim/path_stability.hpp"
 #include "engine/sim/stability_estimate.hpp"
@@ -130,6 +131,17 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
 
   DesiredState desired(n);
   trajectory.evaluate(0.0, desired);
+  ArmPose pose(n);
+
+  // The rows of a fixed path, off-line: the caller's table, or one built here when it is small.
+  std::optional<FeedforwardTable> ownTable;
+  const FeedforwardTable* table = options.feedforwardTable;
+  if (table == nullptr && options.automaticTable && FeedforwardTable::bytes(n, steps) <= kAutomaticTableBytes) {
+    const auto begin = std::chrono::steady_clock::now();
+    ownTable.emplace(*model, trajectory, dt, steps);
+    table = &*ownTable;
+    run.tableSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  }
 
   // Stability of the sampled loop at the start posture (plant model: the scene's, even when a
   // plant override is given).
@@ -238,10 +250,13 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
       diverge(k, joint, finite ? "ran away (|q| > 1e3 rad or |q̇| > 1e4 rad/s)" : "is not finite");
       break;
     }
-    trajectory.evaluate(t, desired);
+    if (table != nullptr)
+      table->desired(k, desired);
+    else
+      trajectory.evaluate(t, desired);
     if (controller.usesFeedforward()) {
-      if (options.feedforwardTable != nullptr)
-        tauFf = options.feedforwardTable->torque(k);
+      if (table != nullptr)
+        tauFf = table->torque(k);
       else
         feedforward.torque(desired, tauFf);
     }
@@ -251,11 +266,13 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
       break;
     }
 
-    // Row k: the state at t and the torque held from t.
-    double* row = run.trace.appendRow();
+    // Row k: the state at t and the torque held from t. Every column is written (no zeroing).
+    double* row = run.trace.appendRowUnset();
     Posture lambda;
     lambda.noalias() = pseudoInverse * q;
-    const Eigen::Vector2d tip = tipPosition(lengths, q, trajectory.base());
+    // One forward kinematics for the tip error and the collision checks.
+    computeArmPose(lengths, q, trajectory.base(), pose);
+    const Eigen::Vector2d& tip = pose.tip;
     row[kColT] = t;
     row[kColZ] = desired.z;
     row[kColZdot] = desired.zdot;
@@ -272,33 +289,34 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     row[kColTipX] = tip.x();
     row[kColTipY] = tip.y();
     row[kColTipError] = (desired.tip - tip).norm();
-    const int base = kTraceFixedColumns;
-    for (int i = 0; i < n; ++i) {
-      row[base + i] = desired.q[i];
-      row[base + n + i] = desired.qd[i];
-      row[base + 2 * n + i] = desired.qdd[i];
-      row[base + 3 * n + i] = q[i];
-      row[base + 4 * n + i] = qd[i];
-      row[base + 5 * n + i] = tauFf[i];
-      row[base + 6 * n + i] = tau[i];
-    }
+    // The joint groups, each a contiguous run of n columns.
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QDes, 0), n) = desired.q;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QdotDes, 0), n) = desired.qd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QddotDes, 0), n) = desired.qdd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Q, 0), n) = q;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Qdot, 0), n) = qd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::TauFf, 0), n) = tauFf;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Tau, 0), n) = tau;
+    row[run.trace.collisionColumn()] = 0.0;
+    row[run.trace.contactForceColumn()] = 0.0;
+    row[run.trace.contactLinksColumn()] = 0.0;
     // Contacts of row k: what the plant's solver held (Box2D), or else overlaps at q.
     rowContacts.swap(stepContacts);
     stepContacts.clear();
-    std::optional<Collision> overlap;
-    if (options.collisions != nullptr) {
-      overlap = options.collisions->firstCollision(q);
-      if (overlap && rowContacts.empty()) options.collisions->contacts(q, rowContacts);
-    }
+    const bool overlaps = options.collisions != nullptr && options.collisions->collidesAt(q, pose.joints);
+    if (overlaps && rowContacts.empty()) options.collisions->contactsAt(q, pose.joints, rowContacts);
     run.contacts.appendRow(rowContacts);
-    if (overlap || !rowContacts.empty()) {
+    if (overlaps || !rowContacts.empty()) {
       row[run.trace.collisionColumn()] = 1.0;
       row[run.trace.contactForceColumn()] = totalNormalForce(rowContacts);
-      row[run.trace.contactLinksColumn()] = std::max(overlap ? 1 : 0, linksInContact(rowContacts));
+      row[run.trace.contactLinksColumn()] = std::max(overlaps ? 1 : 0, linksInContact(rowContacts));
       if (!collided) {
         collided = true;
         outcome.step = k;
         outcome.time = t;
+        // The first collision is named once (this allocates; the rows after it do not).
+        std::optional<Collision> overlap;
+        if (overlaps) overlap = options.collisions->firstCollision(q);
         std::string how;
         if (plant->reportsContacts() && !rowContacts.empty()) {
           // The first contact from the base, the lowest obstacle of that link.

@@ -171,6 +171,7 @@ class TestRunScene : public QObject {
     QVERIFY2(edited.ok(), edited.error().c_str());
     QCOMPARE(cache.worldsBuilt(), 1);         // the same obstacles and arm: the same World
     QVERIFY(edited->world == first->world);
+    QCOMPARE(cache.tablesBuilt(), 1);         // the same arm, path and timing: the same table
     QCOMPARE(cache.runsSimulated(), 8);       // new gains: every controller simulated again
     QCOMPARE(cache.runsReplayed(), 0);
     auto fresh = runScene(scene, kFour);
@@ -188,6 +189,7 @@ class TestRunScene : public QObject {
     options.cache = &cache;
     QVERIFY(runScene(scene, kFour, options).ok());
     QCOMPARE(cache.runsSimulated(), 4);
+    QCOMPARE(cache.tablesBuilt(), 1);
     // Obstacles moved out of the way, into the way, renamed, removed, added: each time the
     // runs equal a run from scratch, and no controller is simulated again.
     std::vector<Scene> edits;
@@ -220,6 +222,7 @@ class TestRunScene : public QObject {
     QVERIFY2(anyCollision, "some edit should put an obstacle in some arm's way");
     QCOMPARE(cache.runsSimulated(), 4);
     QCOMPARE(cache.runsReplayed(), 4 * static_cast<int>(edits.size()));
+    QCOMPARE(cache.tablesBuilt(), 1);  // nothing simulated: no table needed again
     // The Box2D plant feels the obstacles: there a moved obstacle is simulated again.
     RunSceneCache box2dCache;
     RunSceneOptions box2d;
