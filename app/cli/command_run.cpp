@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <set>
 #include <ostream>
 #include <vector>
@@ -128,11 +130,23 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     controllers.push_back(scene->controller.type);
   }
 
-  // Every run's trace is kept until the end (table, summary, plots): refuse up front what
-  // cannot be held, with the estimate, before anything is allocated.
+  // With --out and without --plots the traces stream into their files as the runs make them
+  // (memory: one block of rows per run, whatever the number of steps); otherwise every run's
+  // trace is kept until the end (table, summary, plots). Refuse up front what cannot be held,
+  // with the estimate, before anything is allocated.
+  const bool stream = !parsed.outDir.empty() && !*plots;
+  const int runCount = static_cast<int>(controllers.size());
   const std::uint64_t memoryLimit = memoryLimitOf(parsed.memoryLimit);
-  if (auto fits = checkRunMemory(estimateRunMemory(*scene, static_cast<int>(controllers.size())), memoryLimit); !fits)
-    return badInput(err, (scenePath == "-" ? std::string("standard input") : scenePath) + ": " + fits.error());
+  if (auto fits = checkRunMemory(estimateRunMemory(*scene, runCount, stream ? TraceStorage::Streamed : TraceStorage::Memory),
+                                 memoryLimit);
+      !fits) {
+    std::string reason = (scenePath == "-" ? std::string("standard input") : scenePath) + ": " + fits.error();
+    const RunMemoryEstimate streamed = estimateRunMemory(*scene, runCount, TraceStorage::Streamed);
+    if (!stream && streamed.total() <= memoryLimit)
+      reason += "; with --out DIR (and no --plots) the traces stream to their files and the run needs ≈ " +
+                formatBytes(streamed.total());
+    return badInput(err, reason);
+  }
 
   RunSceneOptions options;
   options.memoryLimit = memoryLimit;
@@ -142,43 +156,93 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     if (!type) return badInput(err, "--plant: unknown plant '" + name + "' (rigid or box2d)");
     options.plantType = *type;
   }
-  // Every row's `collision` column comes from the actual arm against the scene's obstacles;
-  // a run that touches one ends with status collision (first time, link and obstacle).
-  auto ran = posturelab::runScene(*scene, controllers, options);
-  if (!ran) return badInput(err, ran.error());
-  if (!ran->failures.empty()) return badInput(err, ran->failures.front().reason);
-  const std::vector<SimulationRun>& runs = ran->runs;
-
-  if (!parsed.outDir.empty()) {
-    const std::string& directory = parsed.outDir;
+  const std::string& directory = parsed.outDir;
+  // A streamed run writes into the folder while it runs: make it now, and take it away again
+  // (when this run made it and it stayed empty) if the run fails.
+  struct MadeFolder {
+    std::string path;
+    ~MadeFolder() {
+      std::error_code ignored;
+      if (!path.empty() && std::filesystem::is_empty(path, ignored)) std::filesystem::remove(path, ignored);
+    }
+  } madeFolder;
+  auto makeFolder = [&]() -> Result<std::monostate> {
     std::error_code error;
+    const bool existed = std::filesystem::exists(directory, error);
     std::filesystem::create_directories(directory, error);
-    if (error) return badInput(err, "--out: cannot create '" + directory + "' (" + error.message() + ")");
+    if (error) return fail("--out: cannot create '" + directory + "' (" + error.message() + ")");
+    if (!existed && stream) madeFolder.path = directory;
+    return std::monostate{};
+  };
+  if (stream)
+    if (auto made = makeFolder(); !made) return badInput(err, made.error());
+  if (!directory.empty()) {
     if (!parsed.quiet) {
-      double bytes = 0.0;
-      for (const SimulationRun& run : runs)
-        bytes += kTraceValueBytes * traceCsvRows(run.trace, *stride) * run.trace.columns();
+      // N + 1 rows a complete run writes, thinned by the stride; 16 + 7n + 3 columns.
+      const Trace shape(static_cast<int>(scene->linkLengths().size()), 0);
+      const double rows = std::floor(static_cast<double>(controlSteps(*scene)) / *stride) + 1.0;
+      const double bytes = kTraceValueBytes * rows * shape.columns() * runCount;
       if (bytes > kLargeTraceBytes) {
         char size[32];
         std::snprintf(size, sizeof size, bytes >= 1e9 ? "%.1f GB" : "%.0f MB", bytes >= 1e9 ? bytes / 1e9 : bytes / 1e6);
         err << "posturelab-cli run: note: writing about " << size << " of traces to " << directory
-            << " (" << traceCsvRows(runs.front().trace, *stride) << " rows of " << runs.front().trace.columns()
+            << " (" << static_cast<long long>(rows) << " rows of " << shape.columns()
             << " columns each); --every K or --trace-dt S writes one row in K\n";
       }
     }
-    // Stage every file first, then move them all into place.
-    StagedFiles files;
+  }
+  auto traceName = [](ControllerType controller) { return "trace-" + std::string(toString(controller)) + ".csv"; };
+  auto tracePath = [&](ControllerType controller) {
+    return (std::filesystem::path(directory) / traceName(controller)).string();
+  };
+
+  // Every row's `collision` column comes from the actual arm against the scene's obstacles;
+  // a run that touches one ends with status collision (first time, link and obstacle).
+  StagedFiles files;  // every file is staged first, then all are moved into place together
+  std::optional<Result<SceneRuns>> ran;
+  if (stream) {
+    // Each trace's temporary is open while the runs go: stage k's writer opens stage k + 1,
+    // the innermost runs the scene, whose c-th run writes through writers[c].
+    const int links = static_cast<int>(scene->linkLengths().size());
+    std::vector<std::unique_ptr<TraceCsvWriter>> writers(controllers.size());
+    options.traceSink = [&writers](std::size_t c) -> TraceSink* { return writers[c].get(); };
+    std::string stageError;
+    std::function<void(std::size_t)> stageFrom = [&](std::size_t c) {
+      if (c == controllers.size()) {
+        ran = posturelab::runScene(*scene, controllers, options);
+        return;
+      }
+      const auto staged = files.stage(tracePath(controllers[c]), [&](std::ostream& file) {
+        writers[c] = std::make_unique<TraceCsvWriter>(file, links, *stride);
+        stageFrom(c + 1);
+        writers[c].reset();  // writes out what it buffered, before the stream is checked
+      });
+      if (!staged && stageError.empty()) stageError = staged.error();
+    };
+    stageFrom(0);
+    if (!stageError.empty()) return badInput(err, stageError);
+  } else {
+    ran = posturelab::runScene(*scene, controllers, options);
+  }
+  if (!*ran) return badInput(err, ran->error());
+  if (!(*ran)->failures.empty()) return badInput(err, (*ran)->failures.front().reason);
+  const std::vector<SimulationRun>& runs = (*ran)->runs;
+
+  if (!directory.empty()) {
+    if (!stream)
+      if (auto made = makeFolder(); !made) return badInput(err, made.error());
     std::set<std::string> written{"summary.json"};
     std::vector<const SimulationRun*> pointers;
     for (const SimulationRun& run : runs) {
-      const std::string name = "trace-" + std::string(toString(run.controller)) + ".csv";
-      const std::string path = (std::filesystem::path(directory) / name).string();
-      // Streamed into the temporary: no second copy of the trace as text in memory.
-      const int every = *stride;
-      if (auto staged = files.stage(path, [&run, every](std::ostream& file) { streamTraceCsv(run.trace, file, every); });
-          !staged)
-        return badInput(err, staged.error());
-      written.insert(name);
+      if (!stream) {
+        // Streamed into the temporary: no second copy of the trace as text in memory.
+        const int every = *stride;
+        if (auto staged = files.stage(tracePath(run.controller),
+                                      [&run, every](std::ostream& file) { streamTraceCsv(run.trace, file, every); });
+            !staged)
+          return badInput(err, staged.error());
+      }
+      written.insert(traceName(run.controller));
       pointers.push_back(&run);
     }
     for (const std::string& extension : *plots ? plotFileSuffixes(**plots) : std::vector<std::string>{}) {
@@ -196,6 +260,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
         return badInput(err, staged.error());
     }
     if (auto committed = files.commit(); !committed) return badInput(err, committed.error());
+    madeFolder.path.clear();
     // The folder reflects this run: files of an earlier run under our names go.
     std::vector<std::string> failed;
     const auto removed = removeStaleRunOutputs(directory, written, &failed);

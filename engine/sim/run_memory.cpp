@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "engine/sim/simulation.hpp"
 #include "engine/sim/trace.hpp"
 
 namespace posturelab {
@@ -42,14 +43,23 @@ std::string twoDigits(double value, const char* unit) {
 
 }  // namespace
 
-RunMemoryEstimate estimateRunMemory(const Scene& scene, int controllers) {
+std::uint64_t RunMemoryEstimate::total() const { return plus(plus(trace, table), workspace); }
+
+RunMemoryEstimate estimateRunMemory(const Scene& scene, int controllers, TraceStorage storage) {
   RunMemoryEstimate estimate;
   estimate.runs = std::max(1, controllers);
+  estimate.storage = storage;
   const double dt = scene.simulation.dt;
   const double ratio = dt > 0.0 ? scene.timing.duration / dt : 0.0;
   const double steps = std::isfinite(ratio) ? std::max(1.0, std::round(ratio)) : 1e19;
-  estimate.traceRows = steps >= 1e19 ? kSaturated : static_cast<std::uint64_t>(steps) + 1;
+  const std::uint64_t runRows = steps >= 1e19 ? kSaturated : static_cast<std::uint64_t>(steps) + 1;
+  estimate.traceRows = storage == TraceStorage::Streamed
+                           ? std::min(runRows, static_cast<std::uint64_t>(kStreamBlockRows))
+                           : runRows;
   const auto n = static_cast<std::uint64_t>(scene.arm.definition.links.size());
+  // The off-line table (FeedforwardTable::bytes): built only while it is small.
+  const std::uint64_t table = times(runRows, times(plus(times(4, n), 8), sizeof(double)));
+  estimate.table = table <= kAutomaticTableBytes ? table : 0;
   estimate.traceColumns = plus(times(kJointGroups, n), kTraceFixedColumns + kTraceContactColumns);
   const std::uint64_t oneTrace = times(times(estimate.traceRows, estimate.traceColumns), sizeof(double));
   estimate.trace = times(oneTrace, static_cast<std::uint64_t>(std::max(1, controllers)));
@@ -62,7 +72,9 @@ Result<std::monostate> checkRunMemory(const RunMemoryEstimate& estimate, std::ui
   if (estimate.total() <= limit) return std::monostate{};
   std::string message = "needs ≈ " + formatBytes(estimate.total());
   message += std::string(estimate.runs > 1 ? " for the traces (" + std::to_string(estimate.runs) + " × " : " for the trace (") +
-             std::to_string(estimate.traceRows) + " rows × " + std::to_string(estimate.traceColumns) + " columns)";
+             std::to_string(estimate.traceRows) +
+             (estimate.storage == TraceStorage::Streamed ? " rows held while streaming × " : " rows × ") +
+             std::to_string(estimate.traceColumns) + " columns)";
   message += "; the limit is " + formatBinaryBytes(limit) + ": raise " + raise +
              ", or use a larger /simulation/dt, a shorter /timing/duration or fewer links";
   return fail(message);

@@ -28,12 +28,14 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     if (auto model = scene.armModel())
       table.emplace(*model, makeDesiredTrajectory(scene), scene.simulation.dt, stepsPerRun);
   const int total = stepsPerRun * static_cast<int>(controllers.size());
-  const std::uint64_t perRun = estimateRunMemory(scene).total();
   std::uint64_t budget = options.memoryLimit;
   for (std::size_t c = 0; c < controllers.size(); ++c) {
     if (options.cancel != nullptr && options.cancel->load()) break;
+    TraceSink* const sink = options.traceSink ? options.traceSink(c) : nullptr;
+    const TraceStorage storage = sink != nullptr ? TraceStorage::Streamed : TraceStorage::Memory;
+    const std::uint64_t perRun = estimateRunMemory(scene, 1, storage).total();
     if (perRun > budget) {
-      const auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(c) + 1), options.memoryLimit);
+      const auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(c) + 1, storage), options.memoryLimit);
       result.failures.push_back({controllers[c], fits ? "out of memory budget" : fits.error()});
       continue;
     }
@@ -45,6 +47,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     run.cancel = options.cancel;
     run.collisions = monitor ? &*monitor : nullptr;
     run.feedforwardTable = table ? &*table : nullptr;
+    run.traceSink = sink;
     if (options.progress) {
       const int offset = static_cast<int>(c) * stepsPerRun;
       run.progress = [&options, offset, total](int step, int) { options.progress(offset + step, total); };

@@ -36,6 +36,10 @@ struct RunSceneOptions {
   /// would not fit what is left is not started and listed in `failures` with the estimate
   /// (engine/sim/run_memory.hpp). A std::bad_alloc in a run becomes a failure too.
   std::uint64_t memoryLimit = kDefaultMemoryLimit;
+  /// Stream each run's trace (SimulationOptions::traceSink): the sink of the c-th controller
+  /// asked (0-based), or null to keep that run's trace in memory. The budget then counts one
+  /// block of rows per streamed run (TraceStorage::Streamed).
+  std::function<TraceSink*(std::size_t controller)> traceSink;
 };
 
 /// A controller that could not run (nothing simulated), with the engine's one-line reason.

@@ -76,7 +76,8 @@ DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
 Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType,
                                const SimulationOptions& options) {
   if (auto valid = validateScene(scene); !valid) return fail(valid.error());
-  if (auto fits = checkRunMemory(estimateRunMemory(scene), options.memoryLimit); !fits) return fail(fits.error());
+  const TraceStorage storage = options.traceSink != nullptr ? TraceStorage::Streamed : TraceStorage::Memory;
+  if (auto fits = checkRunMemory(estimateRunMemory(scene, 1, storage), options.memoryLimit); !fits) return fail(fits.error());
   auto model = scene.armModel();
   if (!model) return fail(model.error());
   auto plantModel = scene.plantArmModel();
@@ -127,7 +128,8 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
                             : 1;
   // The controller period h = dt / k: the sampled loop the estimate and the plant see.
   const double controlPeriod = dt / run.controlSubsteps;
-  run.trace = Trace(n, steps + 1);
+  TraceSink* const sink = options.traceSink;
+  run.trace = Trace(n, sink != nullptr ? std::min(steps + 1, kStreamBlockRows) : steps + 1);
 
   DesiredState desired(n);
   trajectory.evaluate(0.0, desired);
@@ -197,7 +199,21 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   rowContacts.reserve(contactCapacity);
   stepContacts.reserve(contactCapacity);
   double stepForce = 0.0;
-  run.contacts.reserve(steps + 1);
+  if (sink == nullptr) run.contacts.reserve(steps + 1);
+  // A streamed run hands each full block of rows to the sink: the summary gathers them first.
+  TraceSummaryAccumulator summary;
+  int streamedRows = 0;
+  double sinkSeconds = 0.0, sinkCpuSeconds = 0.0;  // time in the sink, not the run's
+  auto flushRows = [&] {
+    const auto begin = std::chrono::steady_clock::now();
+    const double beginCpu = threadCpuSeconds();
+    for (int j = 0; j < run.trace.rows(); ++j) summary.add(run.trace, j);
+    sink->write(run.trace, streamedRows);
+    streamedRows += run.trace.rows();
+    run.trace.clearRows();
+    sinkCpuSeconds += threadCpuSeconds() - beginCpu;
+    sinkSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  };
   auto noteStepContacts = [&] {
     if (!plant->reportsContacts()) return;
     const std::span<const ContactPoint> now = plant->contacts();
@@ -267,6 +283,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     }
 
     // Row k: the state at t and the torque held from t. Every column is written (no zeroing).
+    if (sink != nullptr && run.trace.rows() == run.trace.capacity()) flushRows();
     double* row = run.trace.appendRowUnset();
     Posture lambda;
     lambda.noalias() = pseudoInverse * q;
@@ -305,7 +322,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     stepContacts.clear();
     const bool overlaps = options.collisions != nullptr && options.collisions->collidesAt(q, pose.joints);
     if (overlaps && rowContacts.empty()) options.collisions->contactsAt(q, pose.joints, rowContacts);
-    run.contacts.appendRow(rowContacts);
+    if (sink == nullptr) run.contacts.appendRow(rowContacts);
     if (overlaps || !rowContacts.empty()) {
       row[run.trace.collisionColumn()] = 1.0;
       row[run.trace.contactForceColumn()] = totalNormalForce(rowContacts);
@@ -347,15 +364,20 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     }
   }
   const auto stop = std::chrono::steady_clock::now();
-  run.simCpuSeconds = threadCpuSeconds() - startCpu;
-  run.simSeconds = std::chrono::duration<double>(stop - start).count();
+  run.simCpuSeconds = threadCpuSeconds() - startCpu - sinkCpuSeconds;
+  run.simSeconds = std::chrono::duration<double>(stop - start).count() - sinkSeconds;
 
   if (outcome.status == RunStatus::Ok && collided) outcome.status = RunStatus::Collision;
   run.steps = outcome.status == RunStatus::Ok || (collided && !options.stopAtCollision &&
                                                   outcome.status == RunStatus::Collision)
                   ? steps
                   : outcome.step;
-  run.summary = summarize(run.trace);
+  if (sink != nullptr) {
+    if (run.trace.rows() > 0) flushRows();
+    run.summary = summary.summary();
+  } else {
+    run.summary = summarize(run.trace);
+  }
   if (options.progress) options.progress(run.steps, steps);
   return run;
 }

@@ -84,6 +84,11 @@ struct SimulationOptions {
   /// Samples of the stability estimate along the path beyond the start (path_stability.hpp);
   /// 0: only the start.
   int pathStabilitySamples = kPathStabilitySamples;
+  /// Stream the trace: rows go to this sink in blocks of kStreamBlockRows as the run makes
+  /// them, and only one block is held (memory does not grow with the number of steps). The
+  /// summary is gathered row by row (the same numbers); SimulationRun::trace is left empty and
+  /// SimulationRun::contacts is not kept. The time the sink takes is not in simSeconds. Not owned.
+  TraceSink* traceSink = nullptr;
   /// The run is refused before anything is allocated when its estimate
   /// (engine/sim/run_memory.hpp) exceeds this [bytes].
   std::uint64_t memoryLimit = kDefaultMemoryLimit;
@@ -96,6 +101,9 @@ inline constexpr std::uint64_t kAutomaticTableBytes = std::uint64_t{64} << 20;
 /// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].
 inline constexpr double kBox2dControlPeriod = 0.001;
 
+/// Rows a streamed run holds before it hands them to its TraceSink.
+inline constexpr int kStreamBlockRows = 256;
+
 /// Progress is reported every this many control steps.
 inline constexpr int kProgressInterval = 256;
 
@@ -107,6 +115,7 @@ struct SimulationRun {
   double dt = 0.0;            ///< control step [s] (one trace row each)
   int controlSubsteps = 1;    ///< controller evaluations per control step (SimulationOptions)
   int steps = 0;              ///< control steps taken (N when ok; the stopping step otherwise)
+  /// Every row (empty when the run streamed its rows to SimulationOptions::traceSink).
   Trace trace;
   /// Every row's contact points (what the trace's contact columns sum up), for drawing.
   ContactLog contacts;

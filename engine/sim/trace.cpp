@@ -60,29 +60,36 @@ std::string_view toString(RunStatus status) {
 }
 
 TraceSummary summarize(const Trace& trace) {
-  TraceSummary summary;
-  if (trace.rows() == 0) return summary;
-  double postureSquares = 0.0;
-  double tipSquares = 0.0;
+  TraceSummaryAccumulator accumulator;
+  for (int k = 0; k < trace.rows(); ++k) accumulator.add(trace, k);
+  return accumulator.summary();
+}
+
+void TraceSummaryAccumulator::add(const Trace& trace, int k) {
+  const double* row = trace.row(k);
+  const double posture = row[kColPostureError];
+  const double tip = row[kColTipError];
+  summary_.maxPostureError = std::max(summary_.maxPostureError, posture);
+  summary_.maxTipError = std::max(summary_.maxTipError, tip);
+  postureSquares_ += posture * posture;
+  tipSquares_ += tip * tip;
   const int firstTau = trace.column(JointGroup::Tau, 0);
-  int contactRows = 0;
-  for (int k = 0; k < trace.rows(); ++k) {
-    const double* row = trace.row(k);
-    const double posture = row[kColPostureError];
-    const double tip = row[kColTipError];
-    summary.maxPostureError = std::max(summary.maxPostureError, posture);
-    summary.maxTipError = std::max(summary.maxTipError, tip);
-    postureSquares += posture * posture;
-    tipSquares += tip * tip;
-    for (int i = 0; i < trace.links(); ++i)
-      summary.maxAbsTorque = std::max(summary.maxAbsTorque, std::abs(row[firstTau + i]));
-    summary.maxContactForce = std::max(summary.maxContactForce, row[trace.contactForceColumn()]);
-    contactRows += row[trace.collisionColumn()] > 0.5;
-  }
-  const double dt = trace.rows() > 1 ? trace.value(1, kColT) - trace.value(0, kColT) : 0.0;
-  summary.contactTime = dt * contactRows;
-  summary.rmsPostureError = std::sqrt(postureSquares / trace.rows());
-  summary.rmsTipError = std::sqrt(tipSquares / trace.rows());
+  for (int i = 0; i < trace.links(); ++i)
+    summary_.maxAbsTorque = std::max(summary_.maxAbsTorque, std::abs(row[firstTau + i]));
+  summary_.maxContactForce = std::max(summary_.maxContactForce, row[trace.contactForceColumn()]);
+  contactRows_ += row[trace.collisionColumn()] > 0.5;
+  if (rows_ == 0) firstTime_ = row[kColT];
+  if (rows_ == 1) secondTime_ = row[kColT];
+  ++rows_;
+}
+
+TraceSummary TraceSummaryAccumulator::summary() const {
+  if (rows_ == 0) return TraceSummary{};
+  TraceSummary summary = summary_;
+  const double dt = rows_ > 1 ? secondTime_ - firstTime_ : 0.0;
+  summary.contactTime = dt * contactRows_;
+  summary.rmsPostureError = std::sqrt(postureSquares_ / rows_);
+  summary.rmsTipError = std::sqrt(tipSquares_ / rows_);
   return summary;
 }
 

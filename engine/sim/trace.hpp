@@ -82,6 +82,8 @@ class Trace {
   double* appendRowUnset();
   /// Drops the last row (used when a row turns out to be invalid before it is complete).
   void dropLastRow() { if (rows_ > 0) --rows_; }
+  /// Forgets every row (the capacity stays): a streamed run reuses one block of rows.
+  void clearRows() { rows_ = 0; }
 
  private:
   std::size_t index(int row, int column) const {
@@ -130,5 +132,35 @@ struct TraceSummary {
 
 /// Summary of a trace (all zero for an empty trace).
 TraceSummary summarize(const Trace& trace);
+
+/// The same statistics gathered row by row, for rows that are not all kept (a streamed run):
+/// add every row in order, then summary(). The result is summarize()'s bit for bit (the same
+/// sums in the same order).
+class TraceSummaryAccumulator {
+ public:
+  /// Adds row `row` of `trace` (the row's time is remembered for the contact time's dt).
+  void add(const Trace& trace, int row);
+  /// The statistics of the rows added so far.
+  TraceSummary summary() const;
+
+ private:
+  TraceSummary summary_;
+  double postureSquares_ = 0.0;
+  double tipSquares_ = 0.0;
+  int rows_ = 0;
+  int contactRows_ = 0;
+  double firstTime_ = 0.0;
+  double secondTime_ = 0.0;
+};
+
+/// Where a streamed run's rows go (SimulationOptions::traceSink): blocks of consecutive rows,
+/// in order, each exactly once. E.g. engine/io/trace_csv.hpp's TraceCsvWriter.
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  /// Rows 0 … block.rows() − 1 of `block` are rows firstRow … of the run (block.header() names
+  /// the columns). Called from the simulating thread.
+  virtual void write(const Trace& block, int firstRow) = 0;
+};
 
 }  // namespace posturelab
