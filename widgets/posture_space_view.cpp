@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "widgets/live_plot.hpp"
+#include "widgets/spaced_ticker.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -119,8 +120,8 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
     y->setLabel(coordinateLabel(kPanelCoords[static_cast<std::size_t>(panel)][1]));
     for (QCPAxis* a : {x, y}) a->setRange(-1.0, 1.0);
   }
-  // the α₀ × a₂ panel is the narrow one: three ticks across keep its labels apart
-  right->axis(QCPAxis::atBottom)->ticker()->setTickCount(3);
+  // horizontal ticks as dense as their labels allow at the panel's width (the α₀–a₂ panel is narrow)
+  for (QCPAxisRect* rect : rects) useSpacedTicker(rect->axis(QCPAxis::atBottom));
   // shared axes: a1 of panels 0 and 1, a2 of panels 0 and 2, α0 of panels 1 and 2
   auto link = [](QCPAxis* a, QCPAxis* b) {
     QObject::connect(a, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), b,
@@ -262,6 +263,7 @@ void PostureSpaceView::setWaypoints(const std::vector<Posture>& waypoints) {
       items.labels[k]->setText(QString::number(k + 1));
     }
   }
+  refitIfNeeded();
   setSelectedWaypoint(selected_);
 }
 
@@ -278,7 +280,29 @@ void PostureSpaceView::setPath(const std::vector<Posture>& samples) {
     }
     impl_->panels[static_cast<std::size_t>(panel)].path->setData(t, x, y, true);
   }
+  refitIfNeeded();
   plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool PostureSpaceView::showsAllData() const {
+  // a1 and a2 from the a1–a2 panel, α0 from the a1–α0 panel (the linked axes agree)
+  const std::array<QCPRange, 3> ranges{impl_->panels[kPanelA1A2].rect->axis(QCPAxis::atBottom)->range(),
+                                       impl_->panels[kPanelA1A2].rect->axis(QCPAxis::atLeft)->range(),
+                                       impl_->panels[kPanelA1Alpha0].rect->axis(QCPAxis::atLeft)->range()};
+  auto inside = [&ranges](const Posture& p) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      const double v = p[static_cast<int>(c)];
+      if (std::isfinite(v) && (v < ranges[c].lower || v > ranges[c].upper)) return false;
+    }
+    return true;
+  };
+  return std::all_of(waypoints_.begin(), waypoints_.end(), inside) &&
+         std::all_of(impl_->path.begin(), impl_->path.end(), inside);
+}
+
+void PostureSpaceView::refitIfNeeded() {
+  if (impl_->dragWaypoint >= 0) return;  // the user's own drag: the view stays put under the cursor
+  if (!showsAllData()) resetView();
 }
 
 void PostureSpaceView::setPlaybackPostures(const Posture& desired, const Posture& actual) {
@@ -365,6 +389,10 @@ QPointF PostureSpaceView::pixelOf(const Posture& lambda, Panel panel) const {
   const auto [cx, cy] = kPanelCoords[static_cast<std::size_t>(panel)];
   return {items.rect->axis(QCPAxis::atBottom)->coordToPixel(lambda[cx]),
           items.rect->axis(QCPAxis::atLeft)->coordToPixel(lambda[cy])};
+}
+
+QCPAxisRect* PostureSpaceView::panelRect(Panel panel) const {
+  return impl_->panels[static_cast<std::size_t>(panel)].rect;
 }
 
 void PostureSpaceView::resetView() {

@@ -19,6 +19,7 @@
 #include "engine/planning/obstacle_map.hpp"
 
 class QCustomPlot;
+class QCPAxisRect;
 
 namespace posturelab::widgets {
 
@@ -43,10 +44,14 @@ class PostureSpaceView : public QWidget {
 
   // ---- data to show (none of these emits a signal) ----
 
-  /// The path's waypoints in order [rad].
+  /// The path's waypoints in order [rad]. Refits the view (resetView) when one of them falls
+  /// outside it, except while the user drags a waypoint in this view.
   void setWaypoints(const std::vector<Posture>& waypoints);
-  /// The path η(z) sampled densely from z = 0 to 1 [rad] (a polyline in each panel).
+  /// The path η(z) sampled densely from z = 0 to 1 [rad] (a polyline in each panel). Refits
+  /// the view when part of the path falls outside it.
   void setPath(const std::vector<Posture>& samples);
+  /// True if every waypoint and path sample lies inside the panels' current axis ranges.
+  bool showsAllData() const;
   /// The desired posture η(z_d) and the actual posture Jλ⁺·q at the playback time [rad].
   void setPlaybackPostures(const Posture& desired, const Posture& actual);
   /// Hides or shows the two playback markers (hidden until setPlaybackPostures is called).
@@ -66,6 +71,8 @@ class PostureSpaceView : public QWidget {
   enum Panel : int { kPanelA1A2 = 0, kPanelA1Alpha0 = 1, kPanelAlpha0A2 = 2 };
   /// Pixel of posture λ in `panel`, in the coordinates of plot() (which receives the mouse).
   QPointF pixelOf(const Posture& lambda, Panel panel) const;
+  /// The axis rect of `panel` (its bottom axis is the horizontal coordinate, its left the vertical).
+  QCPAxisRect* panelRect(Panel panel) const;
   /// The underlying plot (e.g. to savePng it).
   QCustomPlot* plot() const { return plot_; }
 
@@ -95,6 +102,8 @@ class PostureSpaceView : public QWidget {
 
  private:
   struct Impl;
+  /// resetView() if some waypoint or path sample is out of view (not while dragging here).
+  void refitIfNeeded();
   /// Pens, brushes and backgrounds from the palette (at construction and on a palette change).
   void applyColours();
   /// Panel under a pixel of plot(), −1 for none.

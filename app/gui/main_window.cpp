@@ -177,6 +177,12 @@ void MainWindow::createActions() {
     workspace_->fitToScene();
     postureView_->resetView();
   });
+
+  fitPostureAction_ = new QAction(tr("Fit &posture views"), this);
+  fitPostureAction_->setObjectName("fitPostureAction");
+  fitPostureAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+  fitPostureAction_->setToolTip(tr("Fit the three posture-space panels to the path and the waypoints (Ctrl+Shift+F)"));
+  connect(fitPostureAction_, &QAction::triggered, postureView_, &widgets::PostureSpaceView::resetView);
 }
 
 void MainWindow::createMenus() {
@@ -208,6 +214,7 @@ void MainWindow::createMenus() {
     view->addAction(dock->toggleViewAction());
   view->addSeparator();
   view->addAction(fitAction_);
+  view->addAction(fitPostureAction_);
 
   QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
   QMenu* controller = simulation->addMenu(tr("&Controller"));

@@ -165,6 +165,7 @@ class MainWindow : public QMainWindow {
   QAction* duplicateAction_ = nullptr;
   QAction* compareAction_ = nullptr;
   QAction* fitAction_ = nullptr;
+  QAction* fitPostureAction_ = nullptr;  ///< View ▸ Fit posture views (Ctrl+Shift+F)
   QMenu* exportMenu_ = nullptr;
 };
 

@@ -23,7 +23,9 @@
 #include "app/gui/command_line.hpp"
 #include "app/gui/help_menu.hpp"
 #include "app/gui/main_window.hpp"
+#include "widgets/posture_space_view.hpp"
 #include "widgets/transport_bar.hpp"
+#include <qcustomplot.h>
 
 using namespace posturelab::gui;
 
@@ -101,6 +103,23 @@ class TestGuiHelpKeys : public QObject {
     QVERIFY(keys.contains("F1"));
     QVERIFY(keys.contains("End"));
     saveShot(dialog, "shortcuts.png");
+  }
+
+  void ctrlShiftFFitsThePostureViews() {
+    auto* view = window_->findChild<posturelab::widgets::PostureSpaceView*>("postureSpaceView");
+    QVERIFY(view != nullptr);
+    QCPAxis* a1 = view->plot()->axisRect(0)->axis(QCPAxis::atBottom);
+    a1->setRange(5.0, 6.0);  // zoomed away from everything
+    QVERIFY(!view->showsAllData());
+    QTest::keyClick(window_.get(), Qt::Key_F, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(view->showsAllData());
+    auto* action = window_->findChild<QAction*>("fitPostureAction");
+    QVERIFY(action != nullptr);
+    QCOMPARE(action->shortcut(), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+    bool inViewMenu = false;
+    for (QAction* menu : window_->menuBar()->actions())
+      if (menu->menu() != nullptr && menu->menu()->actions().contains(action)) inViewMenu = menu->text() == QStringLiteral("&View");
+    QVERIFY(inViewMenu);
   }
 
   void aboutNamesVersionLicenseAndPaper() {

@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// A QCustomPlot ticker for horizontal axes that picks the finest "nice" step (1, 2, 2.5 or
+/// 5 × 10^k) whose tick labels, measured in the axis's tick label font, leave a gap between
+/// neighbours at the axis's current width — so a narrow panel shows fewer ticks instead of
+/// labels running into each other ("0.250.5").
+
+#include <qcustomplot.h>
+
+namespace posturelab::widgets {
+
+/// Horizontal gap kept between neighbouring tick labels [px].
+inline constexpr double kTickLabelGap = 10.0;
+
+class SpacedTicker : public QCPAxisTicker {
+ public:
+  /// `axis`: the horizontal axis this ticker is set on (it owns the ticker).
+  explicit SpacedTicker(QCPAxis* axis) : axis_(axis) {}
+
+ protected:
+  double getTickStep(const QCPRange& range) override;
+
+ private:
+  QCPAxis* axis_;
+};
+
+/// Installs a SpacedTicker on `axis` (a bottom or top axis).
+void useSpacedTicker(QCPAxis* axis);
+
+}  // namespace posturelab::widgets
