@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
       return kExitBadScene;
     }
   }
+  applyPaletteChoice(options->palette);
   const auto scene = loadStartupScene(options->scenePath);
   if (!scene) {
     std::cerr << "posturelab: " << scene.error() << "\n";
@@ -65,7 +66,7 @@ int main(int argc, char** argv) {
     return measured.frames > 0 ? 0 : kExitNoAnswer;
   }
   if (!options->screenshotPath.isEmpty()) {
-    window.resize(1600, 1000);
+    window.resize(options->windowSize);
     window.show();
     return takeScreenshot(window, options->screenshotPath);
   }
