@@ -55,7 +55,13 @@ double cpuSeconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
-void BM_WholeRun(benchmark::State& state) {
+/// A sink that drops the rows (what a streamed run costs before any text is formatted).
+class DroppingSink final : public TraceSink {
+ public:
+  void write(const Trace& block, int firstRow) override { benchmark::DoNotOptimize(block.row(0) + firstRow); }
+};
+
+void wholeRun(benchmark::State& state, bool streamed) {
   const int n = static_cast<int>(state.range(0));
   const Scene scene = wholeRunScene(n);
   const ArmModel arm = *scene.armModel();
@@ -68,7 +74,10 @@ void BM_WholeRun(benchmark::State& state) {
   double steps = 0.0;
   for (auto _ : state) {
     const auto t0 = cpuSeconds();
-    auto ran = runScene(scene, controllers);
+    DroppingSink sink;
+    RunSceneOptions options;
+    if (streamed) options.traceSink = [&sink](std::size_t) -> TraceSink* { return &sink; };
+    auto ran = runScene(scene, controllers, options);
     const auto t1 = cpuSeconds();
     if (!ran || ran->runs.empty() || ran->runs.front().outcome.status != RunStatus::Ok) {
       state.SkipWithError("the whole-run scene did not run to the end");
@@ -97,6 +106,11 @@ void BM_WholeRun(benchmark::State& state) {
   state.counters["step_speedup"] = mujocoSeconds / stepSeconds;
 }
 
+void BM_WholeRun(benchmark::State& state) { wholeRun(state, false); }
+/// The same with the rows streamed (run --out): one 256-row block held, the sink drops it.
+void BM_WholeRunStreamed(benchmark::State& state) { wholeRun(state, true); }
+
 }  // namespace
 
 BENCHMARK(BM_WholeRun)->Arg(10)->Arg(80)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeRunStreamed)->Arg(10)->Arg(80)->Unit(benchmark::kMillisecond);
