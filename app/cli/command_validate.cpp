@@ -60,9 +60,14 @@ int runValidate(const std::string& path, bool json, const std::string& memoryLim
     io.err << "posturelab-cli validate: " << scene.error() << "\n";
     return kExitBadInput;
   }
-  // What validate accepts, run (with the scene's controller) can hold in memory.
+  // What validate accepts, run (with the scene's controller) can hold in memory; a scene that
+  // fits only streamed (run --out without --plots) is refused with what streaming needs.
   if (auto fits = checkRunMemory(estimateRunMemory(*scene), memoryLimitOf(memoryLimit)); !fits) {
-    const std::string message = (path == "-" ? "standard input" : path) + ": " + fits.error();
+    std::string message = (path == "-" ? "standard input" : path) + ": " + fits.error();
+    const RunMemoryEstimate streamed = estimateRunMemory(*scene, 1, TraceStorage::Streamed);
+    if (streamed.total() <= memoryLimitOf(memoryLimit))
+      message += "; run --out DIR (without --plots) streams the trace to its file and needs ≈ " +
+                 formatBytes(streamed.total());
     if (json) io.out << nlohmann::ordered_json{{"file", path}, {"valid", false}, {"error", message}}.dump() << "\n";
     io.err << "posturelab-cli validate: " << message << "\n";
     return kExitBadInput;
