@@ -95,14 +95,14 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
 
   const Eigen::VectorXd lengths = scene.linkLengths();
   // Controller c, given the budget left for it: a replayed motion, a simulated run or a failure.
-  auto runOne = [&](std::size_t c, std::uint64_t budget) {
+  auto runOne = [&](std::size_t c, std::uint64_t budget, TraceSink* sink) {
     ControllerSlot& slot = slots[c];
     // One monitor per run: it owns a workspace; the World itself is shared (a cheap handle).
     std::optional<WorldCollisionMonitor> monitor;
     if (result.world) monitor.emplace(*result.world, names);
     CollisionMonitor* watching = monitor ? &*monitor : nullptr;
     const auto report = [&progress, c](int step, int) { progress.update(c, step); };
-    if (kept[c].run) {
+    if (kept[c].run && sink == nullptr) {
       // Cancelled part-way: nothing is kept, as for a controller that never started.
       slot.run = replayCollisions(*kept[c].run, lengths, scene.arm.base, watching, options.cancel, report);
       if (slot.run) {
@@ -116,6 +116,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     run.cancel = options.cancel;
     run.collisions = watching;
     run.feedforwardTable = table.get();
+    run.traceSink = sink;
     if (options.progress) run.progress = report;
     run.memoryLimit = budget;
     try {
@@ -126,13 +127,15 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
       }
       if (options.cache != nullptr) {
         options.cache->countSimulated();
-        if (motionIgnoresObstacles(*simulated) && perRun <= RunSceneCache::kMaxCachedRunBytes)
+        if (sink == nullptr && motionIgnoresObstacles(*simulated) && perRun <= RunSceneCache::kMaxCachedRunBytes)
           slot.motionId = options.cache->keepMotion(scene, controllers[c], plantType, *simulated);
       }
       slot.run = std::move(simulated).value();
     } catch (const std::bad_alloc&) {
       // The estimate is generous, but the machine may have less than the budget free.
-      slot.failure = "out of memory while simulating (the run needs ≈ " + formatBytes(perRun) +
+      const auto storage = sink != nullptr ? TraceStorage::Streamed : TraceStorage::Memory;
+      slot.failure = "out of memory while simulating (the run needs ≈ " +
+                     formatBytes(estimateRunMemory(scene, 1, storage).total()) +
                      "): use a larger dt, a shorter duration or fewer links";
     }
   };
@@ -143,7 +146,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
   const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t threads =
       std::min<std::size_t>(count, options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores);
-  if (allFit && threads > 1) {
+  if (allFit && threads > 1 && !options.traceSink) {
     // Every run fits: run c gets the budget the sequential order would leave it.
     std::atomic<std::size_t> next{0};
     auto work = [&] {
@@ -151,7 +154,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
         if (cancelled()) return;
         const std::size_t c = next.fetch_add(1);
         if (c >= count) return;
-        runOne(c, options.memoryLimit - perRun * c);
+        runOne(c, options.memoryLimit - perRun * c, nullptr);
       }
     };
     std::vector<std::thread> helpers;
@@ -160,16 +163,21 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     work();
     for (std::thread& helper : helpers) helper.join();
   } else {
+    // One after another: streamed traces (each sink is asked for in order, as it is used) or a
+    // budget that decides in the order asked.
     std::uint64_t budget = options.memoryLimit;
     for (std::size_t c = 0; c < count; ++c) {
       if (cancelled()) break;
-      if (perRun > budget) {
-        const auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(c) + 1), options.memoryLimit);
+      TraceSink* const sink = options.traceSink ? options.traceSink(c) : nullptr;
+      const TraceStorage storage = sink != nullptr ? TraceStorage::Streamed : TraceStorage::Memory;
+      const std::uint64_t thisRun = estimateRunMemory(scene, 1, storage).total();
+      if (thisRun > budget) {
+        const auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(c) + 1, storage), options.memoryLimit);
         slots[c].failure = fits ? "out of memory budget" : fits.error();
         continue;
       }
-      runOne(c, budget);
-      if (slots[c].run) budget -= std::min(budget, perRun);
+      runOne(c, budget, sink);
+      if (slots[c].run) budget -= std::min(budget, thisRun);
     }
   }
   for (std::size_t c = 0; c < count; ++c) {

@@ -52,6 +52,10 @@ struct RunSceneOptions {
   /// would not fit what is left is not started and listed in `failures` with the estimate
   /// (engine/sim/run_memory.hpp). A std::bad_alloc in a run becomes a failure too.
   std::uint64_t memoryLimit = kDefaultMemoryLimit;
+  /// Stream each run's trace (SimulationOptions::traceSink): the sink of the c-th controller
+  /// asked (0-based), or null to keep that run's trace in memory. The budget then counts one
+  /// block of rows per streamed run (TraceStorage::Streamed).
+  std::function<TraceSink*(std::size_t controller)> traceSink;
 };
 
 /// A controller that could not run (nothing simulated), with the engine's one-line reason.
@@ -78,8 +82,8 @@ struct SceneRuns {
 /// Runs `scene` under each of `controllers`. Fails (nothing run) when the scene has obstacles
 /// and its collision World cannot be built: the World's message. A controller whose
 /// simulate() fails is listed in `failures` and the others still run. When all runs together
-/// would exceed the memory budget, they run one after another so that the budget decides in
-/// the order asked.
+/// would exceed the memory budget, or the traces are streamed (traceSink), they run one after
+/// another in the order asked.
 Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> controllers,
                            const RunSceneOptions& options = {});
 
