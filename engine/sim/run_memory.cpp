@@ -54,7 +54,8 @@ RunMemoryEstimate estimateRunMemory(const Scene& scene, int controllers, TraceSt
   const double steps = std::isfinite(ratio) ? std::max(1.0, std::round(ratio)) : 1e19;
   const std::uint64_t runRows = steps >= 1e19 ? kSaturated : static_cast<std::uint64_t>(steps) + 1;
   estimate.traceRows = storage == TraceStorage::Streamed
-                           ? std::min(runRows, static_cast<std::uint64_t>(kStreamBlockRows))
+                           ? std::min(runRows, static_cast<std::uint64_t>(streamBlockRows(static_cast<int>(
+                                                   std::min<std::size_t>(scene.arm.definition.links.size(), 1u << 30)))))
                            : runRows;
   const auto n = static_cast<std::uint64_t>(scene.arm.definition.links.size());
   // The off-line table (FeedforwardTable::bytes): built only while it is small.

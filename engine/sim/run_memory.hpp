@@ -4,7 +4,7 @@
 /// The memory a run of a scene needs, estimated before anything is allocated, and the budget
 /// it is held to. A run kept in memory holds its whole trace: (N + 1) rows × (16 + 7n + 3)
 /// doubles per controller (engine/sim/trace.hpp); a streamed run (SimulationOptions::traceSink)
-/// holds one block of kStreamBlockRows rows, whatever N. Plus O(n) workspaces, and the path's
+/// holds one block of streamBlockRows(n) ≤ 256 rows (≤ 4 MiB unless one row is larger), whatever N. Plus O(n) workspaces, and the path's
 /// off-line table ((N + 1)·(4n + 8) doubles, built only up to kAutomaticTableBytes). Whatever validation accepts must
 /// either fit the budget or be refused up front with the estimate — never a std::bad_alloc
 /// half way through the run.
@@ -31,7 +31,7 @@ enum class TraceStorage {
 struct RunMemoryEstimate {
   int runs = 1;                    ///< traces kept side by side (controllers)
   TraceStorage storage = TraceStorage::Memory;
-  std::uint64_t traceRows = 0;     ///< rows held per controller: N + 1, or ≤ kStreamBlockRows streamed
+  std::uint64_t traceRows = 0;     ///< rows held per controller: N + 1, or streamBlockRows(n) streamed
   std::uint64_t traceColumns = 0;  ///< 16 + 7n + 3
   std::uint64_t trace = 0;         ///< all traces: controllers × rows × columns × 8
   std::uint64_t table = 0;         ///< the path's off-line table, once (0 when too large to build)

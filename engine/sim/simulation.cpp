@@ -59,6 +59,12 @@ int firstNonFinite(const Eigen::VectorXd& v) {
 
 }  // namespace
 
+int streamBlockRows(int links) {
+  const auto columns = static_cast<std::uint64_t>(kTraceFixedColumns + kJointGroups * std::max(0, links) + kTraceContactColumns);
+  const std::uint64_t rows = kStreamBlockBytes / (columns * sizeof(double));
+  return static_cast<int>(std::clamp<std::uint64_t>(rows, 1, kStreamBlockRows));
+}
+
 int controlSteps(const Scene& scene) {
   const double ratio = scene.timing.duration / scene.simulation.dt;
   const auto steps = static_cast<long long>(std::llround(ratio));
@@ -129,7 +135,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   // The controller period h = dt / k: the sampled loop the estimate and the plant see.
   const double controlPeriod = dt / run.controlSubsteps;
   TraceSink* const sink = options.traceSink;
-  run.trace = Trace(n, sink != nullptr ? std::min(steps + 1, kStreamBlockRows) : steps + 1);
+  run.trace = Trace(n, sink != nullptr ? std::min(steps + 1, streamBlockRows(n)) : steps + 1);
 
   DesiredState desired(n);
   trajectory.evaluate(0.0, desired);

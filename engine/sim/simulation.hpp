@@ -84,7 +84,7 @@ struct SimulationOptions {
   /// Samples of the stability estimate along the path beyond the start (path_stability.hpp);
   /// 0: only the start.
   int pathStabilitySamples = kPathStabilitySamples;
-  /// Stream the trace: rows go to this sink in blocks of kStreamBlockRows as the run makes
+  /// Stream the trace: rows go to this sink in blocks of streamBlockRows(n) as the run makes
   /// them, and only one block is held (memory does not grow with the number of steps). The
   /// summary is gathered row by row (the same numbers); SimulationRun::trace is left empty and
   /// SimulationRun::contacts is not kept. The time the sink takes is not in simSeconds. Not owned.
@@ -101,8 +101,13 @@ inline constexpr std::uint64_t kAutomaticTableBytes = std::uint64_t{64} << 20;
 /// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].
 inline constexpr double kBox2dControlPeriod = 0.001;
 
-/// Rows a streamed run holds before it hands them to its TraceSink.
+/// Rows a streamed run holds before it hands them to its TraceSink (at most).
 inline constexpr int kStreamBlockRows = 256;
+/// Bytes a streamed run's block of rows holds at most, unless one row alone is larger [bytes].
+inline constexpr std::uint64_t kStreamBlockBytes = std::uint64_t{4} << 20;
+/// The rows of a streamed run's block for an n-link arm: kStreamBlockRows, fewer when they would
+/// exceed kStreamBlockBytes (≥ 1), so that the block stays in cache and O(n) for long arms.
+int streamBlockRows(int links);
 
 /// Progress is reported every this many control steps.
 inline constexpr int kProgressInterval = 256;

@@ -196,6 +196,13 @@ class TestRunLoop : public QObject {
     QCOMPARE(a.trace, std::uint64_t{kStreamBlockRows} * 89 * 8);
     QVERIFY(b.total() < std::uint64_t{64} << 20);
     QVERIFY(estimateRunMemory(longer).trace > 1000 * b.trace);
+    // A long arm holds fewer rows: the block stays within kStreamBlockBytes, O(n).
+    QCOMPARE(streamBlockRows(10), kStreamBlockRows);
+    QCOMPARE(streamBlockRows(30000), 2);  // a row of 210 019 columns is 1.7 MB
+    QCOMPARE(streamBlockRows(1000000), 1);
+    Scene longArm = longer;
+    longArm.arm.definition.links.assign(30000, LinkDefinition{0.8 / 30000, 3.0 / 30000, std::nullopt, std::nullopt, 0.0});
+    QCOMPARE(estimateRunMemory(longArm, 1, TraceStorage::Streamed).traceRows, std::uint64_t{2});
     const auto fits = checkRunMemory(estimateRunMemory(longer, 4, TraceStorage::Streamed), std::uint64_t{1} << 20);
     QVERIFY(!fits.ok());
     QVERIFY2(QString::fromStdString(fits.error()).contains("(4 × 256 rows held while streaming × 89 columns)"),
