@@ -11,6 +11,7 @@
 #include "engine/world/box2d_plant.hpp"
 #include "engine/control/controller.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
+#include "engine/sim/arm_pose.hpp"
 #include "engine/sim/rigid_plant.hpp"
 #include "engine/sim/path_stability.hpp"
 #include "engine/sim/stability_estimate.hpp"
@@ -58,6 +59,12 @@ int firstNonFinite(const Eigen::VectorXd& v) {
 
 }  // namespace
 
+int streamBlockRows(int links) {
+  const auto columns = static_cast<std::uint64_t>(kTraceFixedColumns + kJointGroups * std::max(0, links) + kTraceContactColumns);
+  const std::uint64_t rows = kStreamBlockBytes / (columns * sizeof(double));
+  return static_cast<int>(std::clamp<std::uint64_t>(rows, 1, kStreamBlockRows));
+}
+
 int controlSteps(const Scene& scene) {
   const double ratio = scene.timing.duration / scene.simulation.dt;
   const auto steps = static_cast<long long>(std::llround(ratio));
@@ -75,7 +82,8 @@ DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
 Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType,
                                const SimulationOptions& options) {
   if (auto valid = validateScene(scene); !valid) return fail(valid.error());
-  if (auto fits = checkRunMemory(estimateRunMemory(scene), options.memoryLimit); !fits) return fail(fits.error());
+  const TraceStorage storage = options.traceSink != nullptr ? TraceStorage::Streamed : TraceStorage::Memory;
+  if (auto fits = checkRunMemory(estimateRunMemory(scene, 1, storage), options.memoryLimit); !fits) return fail(fits.error());
   auto model = scene.armModel();
   if (!model) return fail(model.error());
   auto plantModel = scene.plantArmModel();
@@ -126,10 +134,22 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
                             : 1;
   // The controller period h = dt / k: the sampled loop the estimate and the plant see.
   const double controlPeriod = dt / run.controlSubsteps;
-  run.trace = Trace(n, steps + 1);
+  TraceSink* const sink = options.traceSink;
+  run.trace = Trace(n, sink != nullptr ? std::min(steps + 1, streamBlockRows(n)) : steps + 1);
 
   DesiredState desired(n);
   trajectory.evaluate(0.0, desired);
+  ArmPose pose(n);
+
+  // The rows of a fixed path, off-line: the caller's table, or one built here when it is small.
+  std::optional<FeedforwardTable> ownTable;
+  const FeedforwardTable* table = options.feedforwardTable;
+  if (table == nullptr && options.automaticTable && FeedforwardTable::bytes(n, steps) <= kAutomaticTableBytes) {
+    const auto begin = std::chrono::steady_clock::now();
+    ownTable.emplace(*model, trajectory, dt, steps);
+    table = &*ownTable;
+    run.tableSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  }
 
   // Stability of the sampled loop at the start posture (plant model: the scene's, even when a
   // plant override is given).
@@ -185,7 +205,21 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   rowContacts.reserve(contactCapacity);
   stepContacts.reserve(contactCapacity);
   double stepForce = 0.0;
-  run.contacts.reserve(steps + 1);
+  if (sink == nullptr) run.contacts.reserve(steps + 1);
+  // A streamed run hands each full block of rows to the sink: the summary gathers them first.
+  TraceSummaryAccumulator summary;
+  int streamedRows = 0;
+  double sinkSeconds = 0.0, sinkCpuSeconds = 0.0;  // time in the sink, not the run's
+  auto flushRows = [&] {
+    const auto begin = std::chrono::steady_clock::now();
+    const double beginCpu = threadCpuSeconds();
+    for (int j = 0; j < run.trace.rows(); ++j) summary.add(run.trace, j);
+    sink->write(run.trace, streamedRows);
+    streamedRows += run.trace.rows();
+    run.trace.clearRows();
+    sinkCpuSeconds += threadCpuSeconds() - beginCpu;
+    sinkSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  };
   auto noteStepContacts = [&] {
     if (!plant->reportsContacts()) return;
     const std::span<const ContactPoint> now = plant->contacts();
@@ -238,10 +272,13 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
       diverge(k, joint, finite ? "ran away (|q| > 1e3 rad or |q̇| > 1e4 rad/s)" : "is not finite");
       break;
     }
-    trajectory.evaluate(t, desired);
+    if (table != nullptr)
+      table->desired(k, desired);
+    else
+      trajectory.evaluate(t, desired);
     if (controller.usesFeedforward()) {
-      if (options.feedforwardTable != nullptr)
-        tauFf = options.feedforwardTable->torque(k);
+      if (table != nullptr)
+        tauFf = table->torque(k);
       else
         feedforward.torque(desired, tauFf);
     }
@@ -251,11 +288,14 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
       break;
     }
 
-    // Row k: the state at t and the torque held from t.
-    double* row = run.trace.appendRow();
+    // Row k: the state at t and the torque held from t. Every column is written (no zeroing).
+    if (sink != nullptr && run.trace.rows() == run.trace.capacity()) flushRows();
+    double* row = run.trace.appendRowUnset();
     Posture lambda;
     lambda.noalias() = pseudoInverse * q;
-    const Eigen::Vector2d tip = tipPosition(lengths, q, trajectory.base());
+    // One forward kinematics for the tip error and the collision checks.
+    computeArmPose(lengths, q, trajectory.base(), pose);
+    const Eigen::Vector2d& tip = pose.tip;
     row[kColT] = t;
     row[kColZ] = desired.z;
     row[kColZdot] = desired.zdot;
@@ -272,33 +312,34 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     row[kColTipX] = tip.x();
     row[kColTipY] = tip.y();
     row[kColTipError] = (desired.tip - tip).norm();
-    const int base = kTraceFixedColumns;
-    for (int i = 0; i < n; ++i) {
-      row[base + i] = desired.q[i];
-      row[base + n + i] = desired.qd[i];
-      row[base + 2 * n + i] = desired.qdd[i];
-      row[base + 3 * n + i] = q[i];
-      row[base + 4 * n + i] = qd[i];
-      row[base + 5 * n + i] = tauFf[i];
-      row[base + 6 * n + i] = tau[i];
-    }
+    // The joint groups, each a contiguous run of n columns.
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QDes, 0), n) = desired.q;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QdotDes, 0), n) = desired.qd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::QddotDes, 0), n) = desired.qdd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Q, 0), n) = q;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Qdot, 0), n) = qd;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::TauFf, 0), n) = tauFf;
+    Eigen::Map<Eigen::VectorXd>(row + run.trace.column(JointGroup::Tau, 0), n) = tau;
+    row[run.trace.collisionColumn()] = 0.0;
+    row[run.trace.contactForceColumn()] = 0.0;
+    row[run.trace.contactLinksColumn()] = 0.0;
     // Contacts of row k: what the plant's solver held (Box2D), or else overlaps at q.
     rowContacts.swap(stepContacts);
     stepContacts.clear();
-    std::optional<Collision> overlap;
-    if (options.collisions != nullptr) {
-      overlap = options.collisions->firstCollision(q);
-      if (overlap && rowContacts.empty()) options.collisions->contacts(q, rowContacts);
-    }
-    run.contacts.appendRow(rowContacts);
-    if (overlap || !rowContacts.empty()) {
+    const bool overlaps = options.collisions != nullptr && options.collisions->collidesAt(q, pose.joints);
+    if (overlaps && rowContacts.empty()) options.collisions->contactsAt(q, pose.joints, rowContacts);
+    if (sink == nullptr) run.contacts.appendRow(rowContacts);
+    if (overlaps || !rowContacts.empty()) {
       row[run.trace.collisionColumn()] = 1.0;
       row[run.trace.contactForceColumn()] = totalNormalForce(rowContacts);
-      row[run.trace.contactLinksColumn()] = std::max(overlap ? 1 : 0, linksInContact(rowContacts));
+      row[run.trace.contactLinksColumn()] = std::max(overlaps ? 1 : 0, linksInContact(rowContacts));
       if (!collided) {
         collided = true;
         outcome.step = k;
         outcome.time = t;
+        // The first collision is named once (this allocates; the rows after it do not).
+        std::optional<Collision> overlap;
+        if (overlaps) overlap = options.collisions->firstCollision(q);
         std::string how;
         if (plant->reportsContacts() && !rowContacts.empty()) {
           // The first contact from the base, the lowest obstacle of that link.
@@ -329,15 +370,20 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     }
   }
   const auto stop = std::chrono::steady_clock::now();
-  run.simCpuSeconds = threadCpuSeconds() - startCpu;
-  run.simSeconds = std::chrono::duration<double>(stop - start).count();
+  run.simCpuSeconds = threadCpuSeconds() - startCpu - sinkCpuSeconds;
+  run.simSeconds = std::chrono::duration<double>(stop - start).count() - sinkSeconds;
 
   if (outcome.status == RunStatus::Ok && collided) outcome.status = RunStatus::Collision;
   run.steps = outcome.status == RunStatus::Ok || (collided && !options.stopAtCollision &&
                                                   outcome.status == RunStatus::Collision)
                   ? steps
                   : outcome.step;
-  run.summary = summarize(run.trace);
+  if (sink != nullptr) {
+    if (run.trace.rows() > 0) flushRows();
+    run.summary = summary.summary();
+  } else {
+    run.summary = summarize(run.trace);
+  }
   if (options.progress) options.progress(run.steps, steps);
   return run;
 }
