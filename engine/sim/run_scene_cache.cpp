@@ -19,7 +19,6 @@ Scene motionKey(const Scene& scene) {
   Scene key = scene;
   key.name.clear();
   key.obstacles.clear();
-  key.obstacleExtra.clear();
   return key;
 }
 
