@@ -100,7 +100,7 @@ foreach(library IN LISTS _engine_libraries)
     posturelab_reuse_precompiled_headers(${library} posturelab_core)
   endif()
 endforeach()
-posturelab_precompile_headers(posturelab_cli_lib ${POSTURELAB_PCH_STANDARD} ${POSTURELAB_PCH_EIGEN})
+posturelab_precompile_headers(posturelab_cli_core ${POSTURELAB_PCH_STANDARD} ${POSTURELAB_PCH_EIGEN})
 if(POSTURELAB_BUILD_GUI)
   # qcustomplot.h includes the QtPrintSupport and QtWidgets umbrella headers.
   posturelab_precompile_headers(posturelab_widgets ${POSTURELAB_PCH_STANDARD}

@@ -13,17 +13,14 @@ packages=(
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   # command line (posturelab-cli and posturelab)
   libcli11-dev
-  # GUI
-  qt6-base-dev qt6-base-dev-tools qt6-tools-dev qt6-tools-dev-tools qt6-svg-dev
-  libqcustomplot-dev libgl-dev
+  # GUI (Qt Core, Gui, Widgets, PrintSupport, Test: qt6-base-dev; Svg: qt6-svg-dev)
+  qt6-base-dev qt6-base-dev-tools qt6-svg-dev libqcustomplot-dev libgl-dev
   # animated GIF export (in-process: giflib writes, libimagequant makes each frame's palette)
   libgif-dev libimagequant-dev
   # tests and benchmarks (urdfdom reads the URDF export back; parallel runs sweep shards)
-  libmujoco-dev libqhull-dev libgtest-dev libbenchmark-dev liburdfdom-dev parallel
+  libmujoco-dev libqhull-dev libbenchmark-dev liburdfdom-dev parallel
   # the Python module (pybind11, for Debian's python3) and its tests
   pybind11-dev python3-dev python3-numpy python3-pytest
-  # headless GUI runs, screenshots
-  xvfb xauth imagemagick
   # the Debian package and its checks (tests/packaging): man pages from --help, lintian,
   # the MIME database tools (update-mime-database, gio) for the scene type
   dpkg-dev desktop-file-utils appstream help2man lintian shared-mime-info libglib2.0-bin

@@ -26,7 +26,7 @@ if(POSTURELAB_BUILD_TESTS)
   # pytest on python/tests with the module from the build tree, Debian's NumPy and pytest.
   add_test(NAME test_python
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(test_python PROPERTIES TIMEOUT 600 ENVIRONMENT
+  set_tests_properties(test_python PROPERTIES TIMEOUT 600 COST 8 ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POSTURELAB_CLI=$<TARGET_FILE:posturelab-cli>;POSTURELAB_SCENES_DIR=${PROJECT_SOURCE_DIR}/scenes;PYTHONDONTWRITEBYTECODE=1")
 endif()
 

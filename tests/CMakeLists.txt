@@ -54,9 +54,14 @@ foreach(group IN LISTS _test_groups)
   posturelab_precompile_headers(posturelab_${group}_pch ${_${group}_pch})
 endforeach()
 
-# Expected run time of the longest tests, so that a parallel ctest starts them first
-# (ctest's own CTestCostData.txt takes over after the first run). Measured in the asan build.
-set(_slow_tests test_gui_main_window 200 test_gui_plan_path 30 test_cli_plan 20)
+# Expected run time of the longest tests [s], so that a parallel ctest starts them first and
+# no long test is left to run alone at the end (a fresh CI tree has no CTestCostData.txt, which
+# takes over after the first run). Measured in the asan build (ctest's times, loaded machine);
+# the release build has the same order.
+set(_slow_tests test_gui_main_window 42 test_box2d_plant 13 test_cli_hostile 13
+                test_gui_export_view 9 test_cli_sweep 8 test_gui_plot_export 7
+                test_gui_stability_dock 7 test_scene_hostile 6 test_cli_stability 6
+                test_cli_run 5 test_cli_script_output 5 test_tip_path_tracker 4)
 
 file(GLOB_RECURSE POSTURELAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${POSTURELAB_TEST_SOURCES})
@@ -112,16 +117,17 @@ add_test(NAME engine_includes_no_qt
   COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
           -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_no_qt.cmake)
 
-# The engine and the CLI build without Qt Widgets and QCustomPlot (POSTURELAB_BUILD_GUI=OFF), in
-# a separate configure below this build tree; only posturelab-cli is built (not again under the
-# sanitizers: the question is the same).
+# The engine and the CLI build without Qt Widgets and QCustomPlot (POSTURELAB_BUILD_GUI=OFF): a
+# configure of that build below this build tree, checked without building it, and the same CLI
+# built here from the same objects (app/CMakeLists.txt: posturelab-cli-without-gui). Not again
+# under the sanitizers: the question is the same.
 if(POSTURELAB_BUILD_GUI AND NOT POSTURELAB_SANITIZE)
   add_test(NAME build_without_gui
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/without_gui
             -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-            -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+            -DCLI=$<TARGET_FILE:posturelab-cli-without-gui>
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_build_without_gui.cmake)
-  set_tests_properties(build_without_gui PROPERTIES TIMEOUT 900 COST 100)
+  set_tests_properties(build_without_gui PROPERTIES TIMEOUT 300)
 endif()
 
 # An outside CMake project builds against `cmake --install` of this build and runs the paper
