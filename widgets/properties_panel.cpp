@@ -24,6 +24,15 @@ namespace posturelab::widgets {
 
 namespace {
 
+/// Space between the groups [px].
+constexpr int kGroupSpacing = 4;
+
+/// Tight rows and margins, so that the scene's groups fit a 720-pixel-high window unscrolled.
+void compactForm(QFormLayout* form) {
+  form->setVerticalSpacing(3);
+  form->setContentsMargins(8, 4, 8, 4);
+}
+
 /// A spin box that reports only finished edits and shows units.
 QDoubleSpinBox* makeDouble(QWidget* parent, double lo, double hi, int decimals, double step,
                            const QString& suffix) {
@@ -108,7 +117,8 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   scroll->setFrameShape(QFrame::NoFrame);
   auto* content = new QWidget(scroll);
   auto* column = new QVBoxLayout(content);
-  column->setContentsMargins(6, 6, 6, 6);
+  column->setContentsMargins(6, 4, 6, 4);
+  column->setSpacing(kGroupSpacing);
   scroll->setWidget(content);
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(0, 0, 0, 0);
@@ -119,6 +129,7 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
     auto* form = new QFormLayout(box);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     form->setLabelAlignment(Qt::AlignRight);
+    compactForm(form);
     column->addWidget(box);
     return form;
   };
@@ -215,6 +226,7 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   impl_->obstacleGroup = new QGroupBox(tr("Obstacle"), content);
   impl_->obstacleForm = new QFormLayout(impl_->obstacleGroup);
   impl_->obstacleForm->setLabelAlignment(Qt::AlignRight);
+  compactForm(impl_->obstacleForm);
   impl_->obstacleType = new QLabel(content);
   impl_->obstacleName = new QLineEdit(content);
   impl_->centerX = makeDouble(content, -1e4, 1e4, 4, 0.01, tr(" m"));
@@ -283,6 +295,7 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   impl_->waypointGroup = new QGroupBox(tr("Waypoint"), content);
   auto* wform = new QFormLayout(impl_->waypointGroup);
   wform->setLabelAlignment(Qt::AlignRight);
+  compactForm(wform);
   const std::array<QString, 3> names{QStringLiteral("a₁"), QStringLiteral("a₂"), QStringLiteral("α₀")};
   for (int c = 0; c < 3; ++c) {
     auto* box = makeDouble(content, -100.0, 100.0, 4, 0.01, tr(" rad"));

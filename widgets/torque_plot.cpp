@@ -2,6 +2,7 @@
 #include "widgets/torque_plot.hpp"
 
 #include <QComboBox>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QVBoxLayout>
@@ -35,6 +36,9 @@ struct TorquePlot::Impl {
   std::unique_ptr<TimeCursor> cursor;
   HoverReadout* hover = nullptr;
   QCPTextElement* styleNote = nullptr;  ///< "dashed: τ_ff …" under the legend
+  QCPLayoutGrid* side = nullptr;        ///< [legend, note, filler]: right of or under the axes
+  QCPLayoutElement* filler = nullptr;   ///< takes the side's spare height when it is on the right
+  bool legendBelow = false;
 };
 
 TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -52,6 +56,7 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   // Legend and line-style note to the right of the axis rect, never over the data:
   // column 1 of the plot layout holds [legend, note, filler] from the top.
   auto* side = new QCPLayoutGrid;
+  impl_->side = side;
   plot_->plotLayout()->addElement(0, 1, side);
   plot_->plotLayout()->setColumnStretchFactor(1, 0.001);
   plot_->axisRect()->insetLayout()->take(plot_->legend);
@@ -63,7 +68,8 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   followPalette(plot_, [this] { impl_->styleNote->setTextColor(viewPaletteFor(plot_->palette()).text); });
   impl_->styleNote->setTextFlags(Qt::AlignLeft | Qt::AlignTop);
   side->addElement(1, 0, impl_->styleNote);
-  side->addElement(2, 0, new QCPLayoutElement(plot_));
+  impl_->filler = new QCPLayoutElement(plot_);
+  side->addElement(2, 0, impl_->filler);
   side->setRowStretchFactor(0, 0.001);
   side->setRowStretchFactor(1, 0.001);
   side->setRowStretchFactor(2, 1.0);
@@ -155,9 +161,12 @@ void TorquePlot::setSelectedJoint(int joint) {
   impl_->selected = (joint >= 0 && joint < impl_->joints) ? joint : -1;
   const bool all = impl_->selected < 0;
   // The grid's wrap and fill order decide where each entry added below goes: set them first,
-  // so the legend looks the same however often the joint was chosen before.
-  plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst, false);
-  plot_->legend->setWrap(impl_->joints > kLegendRows && all ? kLegendRows : 0);
+  // so the legend looks the same however often the joint was chosen before. On the right:
+  // columns of kLegendRows; underneath: rows of kLegendRows entries.
+  const QCPLayoutGrid::FillOrder order =
+      impl_->legendBelow ? QCPLayoutGrid::foColumnsFirst : QCPLayoutGrid::foRowsFirst;
+  plot_->legend->setFillOrder(order, false);
+  plot_->legend->setWrap(legendWrap());
   auto apply = [&](std::vector<LiveGraph>& graphs, bool feedforward) {
     for (int i = 0; i < static_cast<int>(graphs.size()); ++i) {
       QCPGraph* g = graphs[static_cast<std::size_t>(i)].graph();
@@ -172,7 +181,8 @@ void TorquePlot::setSelectedJoint(int joint) {
         // one legend row per joint (the solid τ), the note explains the dashes
         if (!feedforward && impl_->joints <= kMaxLegendJoints) {
           g->addToLegend();
-          g->setName(tr("joint %1").arg(i + 1));
+          // under the axes the entries are short: the note says they are joint numbers
+          g->setName(impl_->legendBelow ? QString::number(i + 1) : tr("joint %1").arg(i + 1));
         }
       } else {
         g->addToLegend();
@@ -184,15 +194,68 @@ void TorquePlot::setSelectedJoint(int joint) {
   apply(impl_->applied, false);
   plot_->legend->setVisible(plot_->legend->itemCount() > 0);
   const bool explainDashes = all && impl_->joints > 0 && !impl_->feedforward.empty();
-  impl_->styleNote->setText(explainDashes ? tr("dashed: τ_ff (nominal)\nsolid: τ (applied)")
+  impl_->styleNote->setText(explainDashes && impl_->legendBelow
+                                ? tr("colours: joints 1–%1\ndashed: τ_ff (nominal) · solid: τ (applied)").arg(impl_->joints)
+                            : explainDashes ? tr("dashed: τ_ff (nominal)\nsolid: τ (applied)")
                                           : QString());
-  if (all) plot_->legend->setColumnSpacing(4);
-  plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst, true);
+  if (all) plot_->legend->setColumnSpacing(impl_->legendBelow ? 10 : 4);
+  plot_->legend->setFillOrder(order, true);
   {
     const QSignalBlocker block(selector_);
     selector_->setCurrentIndex(impl_->selected + 1);
   }
   resetView();
+}
+
+bool TorquePlot::legendBelow() const { return impl_->legendBelow; }
+
+int TorquePlot::legendWrap() const {
+  const bool all = impl_->selected < 0;
+  if (!impl_->legendBelow || !all) return impl_->joints > kLegendRows && all ? kLegendRows : 0;
+  // underneath: as many entries a row as fit the width (icon, padding, "joint 10", spacing)
+  const QFontMetrics metrics(plot_->legend->font());
+  const int entry = plot_->legend->iconSize().width() + plot_->legend->iconTextPadding() +
+                    metrics.horizontalAdvance(QString::number(std::max(1, impl_->joints))) + 24;
+  return std::max(1, (width() - 24) / std::max(1, entry));
+}
+
+void TorquePlot::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  placeLegend();
+}
+
+void TorquePlot::placeLegend() {
+  const bool below = width() < kLegendBelowWidth;
+  if (below == impl_->legendBelow) {
+    if (below && plot_->legend->wrap() != legendWrap()) {
+      // entries a row follow the width
+      plot_->legend->setWrap(legendWrap());
+      plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+      plot_->replot(QCustomPlot::rpQueuedReplot);
+    }
+    return;
+  }
+  impl_->legendBelow = below;
+  QCPLayoutGrid* layout = plot_->plotLayout();
+  layout->take(impl_->side);
+  layout->simplify();
+  if (below) {
+    layout->addElement(1, 0, impl_->side);
+    layout->setRowStretchFactors({1.0, 0.001});
+    impl_->side->setMargins(QMargins(6, 0, 6, 4));
+    plot_->legend->setIconSize(20, 10);
+    // legend over the note, no filler height
+    impl_->side->take(impl_->filler);
+    impl_->side->simplify();
+  } else {
+    layout->addElement(0, 1, impl_->side);
+    layout->setColumnStretchFactors({1.0, 0.001});
+    impl_->side->setMargins(QMargins(6, 10, 6, 0));
+    plot_->legend->setIconSize(32, 18);
+    impl_->side->addElement(2, 0, impl_->filler);
+    impl_->side->setRowStretchFactors({0.001, 0.001, 1.0});
+  }
+  setSelectedJoint(impl_->selected);
 }
 
 int TorquePlot::selectedJoint() const { return impl_->selected; }

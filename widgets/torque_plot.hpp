@@ -41,6 +41,12 @@ class TorquePlot : public QWidget {
   int shownSampleCount() const;
   QCustomPlot* plot() const { return plot_; }
   QComboBox* jointSelector() const { return selector_; }
+  /// True when the legend sits under the axes (the plot is narrower than kLegendBelowWidth),
+  /// false when it is to their right.
+  bool legendBelow() const;
+
+  /// Plot widths below this put the legend under the axes, in rows [px].
+  static constexpr int kLegendBelowWidth = 620;
 
  public slots:
   /// Fits the axes to all data of the visible joints (double-click does this).
@@ -50,7 +56,14 @@ class TorquePlot : public QWidget {
   /// The user picked a joint in the selector (−1: all).
   void jointSelected(int joint);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  /// Moves the legend right of or under the axes, as the width asks.
+  void placeLegend();
+  /// Legend entries a column (right of the axes) or a row (under them); 0: no wrapping.
+  int legendWrap() const;
   struct Impl;
   QCustomPlot* plot_ = nullptr;
   QComboBox* selector_ = nullptr;

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The window at 1280×720 is usable: the torque plot's legend sits under its axes (which keep
+// most of the width), the workspace shows the whole reach circle, and the Properties dock
+// shows the scene's groups without a vertical scroll bar. With POSTURELAB_SCREENSHOT_DIR set,
+// the window and its Properties tab are saved there (docs/small-window.png).
+#include <QtTest>
+
+#include <QApplication>
+#include <QDockWidget>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSettings>
+#include <QStandardPaths>
+#include <qcustomplot.h>
+
+#include <memory>
+
+#include "app/gui/command_line.hpp"
+#include "app/gui/main_window.hpp"
+#include "widgets/properties_panel.hpp"
+#include "widgets/torque_plot.hpp"
+#include "widgets/workspace_view.hpp"
+
+using namespace posturelab;
+using namespace posturelab::gui;
+
+namespace {
+
+constexpr int kIdleWait = 60000;
+/// The torque axes keep at least this share of the plot's width with the legend underneath.
+constexpr double kMinAxesShare = 0.7;
+
+void saveShot(QWidget* widget, const QString& file) {
+  const QString dir = qEnvironmentVariable("POSTURELAB_SCREENSHOT_DIR");
+  if (dir.isEmpty()) return;
+  QCoreApplication::processEvents();
+  widget->grab().save(dir + "/" + file, "PNG");
+}
+
+}  // namespace
+
+class TestGuiSmallWindow : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("PostureLabTests");
+    QCoreApplication::setApplicationName("test_gui_small_window");
+    QVERIFY(settings_.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+    window_ = std::make_unique<MainWindow>();
+    const auto scene = loadStartupScene(QString());
+    QVERIFY2(scene.ok(), scene.error().c_str());
+    window_->setScene(*scene, QString());
+    window_->resize(1280, 720);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    window_->showPlaybackEnd();
+    QCoreApplication::processEvents();
+    saveShot(window_.get(), "small-window.png");
+  }
+
+  void cleanupTestCase() { window_.reset(); }
+
+  void torqueLegendGoesUnderThePlot() {
+    auto* torques = window_->findChild<widgets::TorquePlot*>("torquePlot");
+    QVERIFY(torques != nullptr);
+    QVERIFY2(torques->width() < widgets::TorquePlot::kLegendBelowWidth, qPrintable(QString::number(torques->width())));
+    QVERIFY(torques->legendBelow());
+    QCustomPlot* plot = torques->plot();
+    plot->replot();
+    const QRect axes = plot->axisRect()->outerRect();
+    const QRect legend = plot->legend->outerRect();
+    QVERIFY2(legend.top() >= axes.bottom(), qPrintable(QString("legend top %1, axes bottom %2").arg(legend.top()).arg(axes.bottom())));
+    QVERIFY(static_cast<double>(plot->axisRect()->width()) >= kMinAxesShare * plot->width());
+    // every joint's entry is in the legend, none squeezed to nothing
+    int entries = 0;
+    for (int k = 0; k < plot->legend->itemCount(); ++k) {
+      if (plot->legend->item(k) == nullptr) continue;  // an empty cell of the last row
+      ++entries;
+      QVERIFY(plot->legend->item(k)->outerRect().width() > 30);
+    }
+    QCOMPARE(entries, torques->jointCount());
+    // a wide plot takes the legend back to the right
+    torques->resize(900, torques->height());
+    QVERIFY(!torques->legendBelow());
+    plot->replot();
+    QVERIFY(plot->legend->outerRect().left() >= plot->axisRect()->outerRect().right());
+  }
+
+  void workspaceShowsTheReachCircle() {
+    auto* view = window_->findChild<widgets::WorkspaceView*>("workspaceView");
+    QVERIFY(view != nullptr);
+    const QRectF reach = view->sceneBounds();  // holds the reach disc
+    const QPointF topLeft = view->mapFromWorld(QPointF(reach.left(), reach.bottom()));
+    const QPointF bottomRight = view->mapFromWorld(QPointF(reach.right(), reach.top()));
+    QVERIFY2(QRectF(view->rect()).contains(QRectF(topLeft, bottomRight).adjusted(1, 1, -1, -1)),
+             qPrintable(QString("reach %1,%2 – %3,%4 in %5×%6").arg(topLeft.x()).arg(topLeft.y())
+                            .arg(bottomRight.x()).arg(bottomRight.y()).arg(view->width()).arg(view->height())));
+  }
+
+  void propertiesFitWithoutScrolling() {
+    auto* dock = window_->findChild<QDockWidget*>("propertiesDock");
+    QVERIFY(dock != nullptr);
+    dock->raise();
+    QCoreApplication::processEvents();
+    auto* panel = window_->findChild<widgets::PropertiesPanel*>("propertiesPanel");
+    QVERIFY(panel != nullptr);
+    auto* scroll = panel->findChild<QScrollArea*>();
+    QVERIFY(scroll != nullptr);
+    saveShot(window_.get(), "small-window-properties.png");
+    QCOMPARE(scroll->verticalScrollBar()->maximum(), 0);
+    QCOMPARE(scroll->horizontalScrollBar()->maximum(), 0);
+  }
+
+ private:
+  QTemporaryDir settings_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(TestGuiSmallWindow)
+#include "test_gui_small_window.moc"
