@@ -54,6 +54,12 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   compareBox_->setToolTip(tr("Show feedforward, PD, open loop and computed torque together"));
   logBox_ = new QCheckBox(tr("Log scale"), this);
   plot_ = new QCustomPlot(this);
+  setAccessibleName(tr("Tracking errors"));
+  setAccessibleDescription(tr("Posture error and tip error over time, one line per controller, up to the playback "
+                              "time."));
+  plot_->setAccessibleName(tr("Tracking error plot"));
+  plot_->setAccessibleDescription(tr("Posture error in radians and tip error in metres against time in seconds; hover "
+                                     "for values, wheel to zoom, double-click to fit."));
   styleTimePlot(plot_);
 
   // posture error on top, tip error below, one t axis

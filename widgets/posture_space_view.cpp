@@ -81,6 +81,12 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
     : QWidget(parent), impl_(std::make_unique<Impl>()) {
   plot_ = new QCustomPlot(this);
   plot_->setFocusPolicy(Qt::StrongFocus);
+  setAccessibleName(tr("Posture space"));
+  setAccessibleDescription(tr("Three linked projections of the posture space (a1, a2, alpha0) with the path, the "
+                              "waypoints, the desired and actual posture and the obstacle map of one alpha0 slice."));
+  plot_->setAccessibleName(tr("Posture space panels"));
+  plot_->setAccessibleDescription(tr("Drag a waypoint marker to move it, double-click to insert one, Delete removes "
+                                     "the selected one, F fits the view."));
   plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot_->setAntialiasedElements(QCP::aePlottables | QCP::aeItems);
   plot_->setNoAntialiasingOnDrag(true);

@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -112,7 +113,13 @@ struct PropertiesPanel::Impl {
 };
 
 PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
+  setAccessibleName(tr("Properties"));
+  setAccessibleDescription(tr("The scene's controller, timing, simulation and arm, and the selected obstacle or "
+                              "waypoint; every edit is undoable and re-runs the simulation."));
   auto* scroll = new QScrollArea(this);
+  scroll->setAccessibleName(tr("Properties"));
+  scroll->verticalScrollBar()->setAccessibleName(tr("Scroll the properties vertically"));
+  scroll->horizontalScrollBar()->setAccessibleName(tr("Scroll the properties horizontally"));
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   auto* content = new QWidget(scroll);

@@ -46,6 +46,13 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   selector_->setToolTip(tr("Joint whose torques are shown"));
   selector_->addItem(tr("all joints"), -1);
   plot_ = new QCustomPlot(this);
+  setAccessibleName(tr("Joint torques"));
+  setAccessibleDescription(tr("Feedforward (dashed) and applied (solid) torque of every joint over time, up to the "
+                              "playback time."));
+  plot_->setAccessibleName(tr("Joint torque plot"));
+  plot_->setAccessibleDescription(tr("Torque in newton metres against time in seconds; hover for values, wheel to "
+                                     "zoom, double-click to fit."));
+  selector_->setAccessibleName(tr("Joint shown"));
   styleTimePlot(plot_);
   styleAxisRect(plot_->axisRect());
   plot_->xAxis->setLabel(tr("t [s]"));

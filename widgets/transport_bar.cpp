@@ -90,6 +90,8 @@ class ClickToSeekStyle : public QProxyStyle {
 }  // namespace
 
 TransportBar::TransportBar(QWidget* parent) : QWidget(parent) {
+  setAccessibleName(tr("Playback"));
+  setAccessibleDescription(tr("Play, step and seek through the simulated run; the time and the playback speed."));
   playAction_ = makeAction(this, tr("Play"), QKeySequence(Qt::Key_Space));
   stepBackAction_ = makeAction(this, tr("Step back"), QKeySequence(Qt::Key_Left));
   stepForwardAction_ = makeAction(this, tr("Step forward"), QKeySequence(Qt::Key_Right));

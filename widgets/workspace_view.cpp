@@ -86,6 +86,10 @@ WorkspaceView::WorkspaceView(QWidget* parent)
   setMouseTracking(true);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setContextMenuPolicy(Qt::PreventContextMenu);  // right drag pans
+  setAccessibleName(tr("Workspace"));
+  setAccessibleDescription(tr("The arm, its desired ghost, the serpenoid curve, the tip trails and the obstacles "
+                              "in metres. Drag obstacles and their handles, drag a waypoint's tip, wheel to zoom, "
+                              "right-drag to pan."));
   frame_.colours = viewPaletteFor(palette());
   followPalette(this, [this] {
     frame_.colours = viewPaletteFor(palette());

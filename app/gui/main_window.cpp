@@ -16,6 +16,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QUrl>
 #include <QVBoxLayout>
@@ -256,6 +257,9 @@ void MainWindow::createToolBar() {
   tools->addAction(transport_->playPauseAction());
   for (QAction* action : {deleteAction_, duplicateAction_, undoAction_, redoAction_, fitAction_})
     if (QWidget* button = tools->widgetForAction(action)) button->setProperty("iconOnly", true);
+  // Qt's overflow buttons (shown when the window is too narrow) have no name of their own.
+  if (auto* more = tools->findChild<QToolButton*>("qt_toolbar_ext_button")) more->setAccessibleName(tr("More tools"));
+  if (auto* more = menuBar()->findChild<QToolButton*>("qt_menubar_ext_button")) more->setAccessibleName(tr("More menus"));
 }
 
 void MainWindow::connectParts() {

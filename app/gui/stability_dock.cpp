@@ -76,6 +76,15 @@ StabilityDock::StabilityDock(QWidget* parent) : QWidget(parent) {
     plot_->replot(QCustomPlot::rpQueuedReplot);
   });
   plot_->setObjectName("stabilityPlot");
+  setAccessibleName(tr("Stability"));
+  setAccessibleDescription(tr("The spectral radius of the closed loop over Kp and Kv for one integrator at the "
+                              "scene's dt: stable, marginal and unstable gains, the scene's gains and the largest "
+                              "stable ones."));
+  plot_->setAccessibleName(tr("Stability map"));
+  plot_->setAccessibleDescription(tr("Kp across, Kv up, coloured by the spectral radius; drag the circle to set the gains."));
+  integrator_->setAccessibleName(tr("Integrator of the stability map"));
+  progress_->setAccessibleName(tr("Stability map progress"));
+
   plot_->setMinimumSize(260, 220);
   plot_->installEventFilter(this);
   layout->addWidget(plot_, 1);
@@ -86,6 +95,7 @@ StabilityDock::StabilityDock(QWidget* parent) : QWidget(parent) {
   bottom->addWidget(suggestionLabel_, 1);
   useSuggestion_ = new QPushButton(tr("Use"));
   useSuggestion_->setObjectName("stabilityUseSuggestion");
+  useSuggestion_->setAccessibleName(tr("Use the largest stable gains"));
   useSuggestion_->setEnabled(false);
   bottom->addWidget(useSuggestion_);
   layout->addLayout(bottom);
