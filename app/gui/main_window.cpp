@@ -16,6 +16,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QUrl>
 #include <QVBoxLayout>
@@ -177,6 +178,12 @@ void MainWindow::createActions() {
     workspace_->fitToScene();
     postureView_->resetView();
   });
+
+  fitPostureAction_ = new QAction(tr("Fit &posture views"), this);
+  fitPostureAction_->setObjectName("fitPostureAction");
+  fitPostureAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F));
+  fitPostureAction_->setToolTip(tr("Fit the three posture-space panels to the path and the waypoints (Ctrl+Shift+F)"));
+  connect(fitPostureAction_, &QAction::triggered, postureView_, &widgets::PostureSpaceView::resetView);
 }
 
 void MainWindow::createMenus() {
@@ -208,6 +215,7 @@ void MainWindow::createMenus() {
     view->addAction(dock->toggleViewAction());
   view->addSeparator();
   view->addAction(fitAction_);
+  view->addAction(fitPostureAction_);
 
   QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
   QMenu* controller = simulation->addMenu(tr("&Controller"));
@@ -249,6 +257,9 @@ void MainWindow::createToolBar() {
   tools->addAction(transport_->playPauseAction());
   for (QAction* action : {deleteAction_, duplicateAction_, undoAction_, redoAction_, fitAction_})
     if (QWidget* button = tools->widgetForAction(action)) button->setProperty("iconOnly", true);
+  // Qt's overflow buttons (shown when the window is too narrow) have no name of their own.
+  if (auto* more = tools->findChild<QToolButton*>("qt_toolbar_ext_button")) more->setAccessibleName(tr("More tools"));
+  if (auto* more = menuBar()->findChild<QToolButton*>("qt_menubar_ext_button")) more->setAccessibleName(tr("More menus"));
 }
 
 void MainWindow::connectParts() {

@@ -66,8 +66,14 @@ struct SimulationOptions {
   /// Stop the run at the first collision (status collision); otherwise the run goes on and the
   /// status is collision at the end if any row collided.
   bool stopAtCollision = false;
-  /// τ_ff precomputed off-line for exactly this scene (rows ≥ N + 1, same dt); else on-line RNEA.
+  /// τ_ff and the desired states precomputed off-line for exactly this scene (rows ≥ N + 1,
+  /// same dt, the scene's path, timing and controller model): the run reads its rows instead of
+  /// evaluating them. Shared by runs of the same path (runScene builds one for all controllers).
   const FeedforwardTable* feedforwardTable = nullptr;
+  /// Without a feedforwardTable, build one before the loop when it takes at most
+  /// kAutomaticTableBytes (the path is fixed for the whole run, so every row is known up
+  /// front); the rows are the same numbers either way. false: evaluate every row on-line.
+  bool automaticTable = true;
   /// Controller evaluations per control step (the controller runs at dt / k between trace
   /// rows, one plant step each). 0 = automatic: 1 on the rigid plant; on the Box2D plant
   /// k = ⌈dt / kBox2dControlPeriod⌉, because Box2D's first-order, iterative stepping tracks the
@@ -78,13 +84,30 @@ struct SimulationOptions {
   /// Samples of the stability estimate along the path beyond the start (path_stability.hpp);
   /// 0: only the start.
   int pathStabilitySamples = kPathStabilitySamples;
+  /// Stream the trace: rows go to this sink in blocks of streamBlockRows(n) as the run makes
+  /// them, and only one block is held (memory does not grow with the number of steps). The
+  /// summary is gathered row by row (the same numbers); SimulationRun::trace is left empty and
+  /// SimulationRun::contacts is not kept. The time the sink takes is not in simSeconds. Not owned.
+  TraceSink* traceSink = nullptr;
   /// The run is refused before anything is allocated when its estimate
   /// (engine/sim/run_memory.hpp) exceeds this [bytes].
   std::uint64_t memoryLimit = kDefaultMemoryLimit;
 };
 
+/// The largest table simulate() builds by itself (SimulationOptions::automaticTable) [bytes]:
+/// a bound that does not grow with the number of steps (a longer run evaluates on-line).
+inline constexpr std::uint64_t kAutomaticTableBytes = std::uint64_t{64} << 20;
+
 /// The controller period the Box2D plant is run at when controlSubsteps is automatic [s].
 inline constexpr double kBox2dControlPeriod = 0.001;
+
+/// Rows a streamed run holds before it hands them to its TraceSink (at most).
+inline constexpr int kStreamBlockRows = 256;
+/// Bytes a streamed run's block of rows holds at most, unless one row alone is larger [bytes].
+inline constexpr std::uint64_t kStreamBlockBytes = std::uint64_t{4} << 20;
+/// The rows of a streamed run's block for an n-link arm: kStreamBlockRows, fewer when they would
+/// exceed kStreamBlockBytes (≥ 1), so that the block stays in cache and O(n) for long arms.
+int streamBlockRows(int links);
 
 /// Progress is reported every this many control steps.
 inline constexpr int kProgressInterval = 256;
@@ -97,6 +120,7 @@ struct SimulationRun {
   double dt = 0.0;            ///< control step [s] (one trace row each)
   int controlSubsteps = 1;    ///< controller evaluations per control step (SimulationOptions)
   int steps = 0;              ///< control steps taken (N when ok; the stopping step otherwise)
+  /// Every row (empty when the run streamed its rows to SimulationOptions::traceSink).
   Trace trace;
   /// Every row's contact points (what the trace's contact columns sum up), for drawing.
   ContactLog contacts;
@@ -116,6 +140,12 @@ struct SimulationRun {
   /// least kPathGrowthWarning over the run (and not already unstable at the start); empty otherwise.
   std::string pathStabilityNote;
   double simSeconds = 0.0;    ///< wall time of the step loop alone [s] (steady_clock)
+  /// CPU time of the calling thread over the same loop [s] (what a benchmark on a shared
+  /// machine compares: it does not count the time other processes held the core).
+  double simCpuSeconds = 0.0;
+  /// Wall time spent before the loop building the automatic FeedforwardTable [s] (0 when one
+  /// was given or none was built): the off-line part of the run, not in simSeconds.
+  double tableSeconds = 0.0;
 };
 
 /// N = round(T/dt) control steps of the scene (at least 1).
