@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QStatusBar>
 
+#include "app/gui/export/export_folders.hpp"
 #include "app/gui/main_window.hpp"
 #include "engine/io/mjcf_export.hpp"
 #include "engine/io/urdf_export.hpp"
@@ -50,7 +51,7 @@ void ModelExportController::report(bool ok, const QString& message) {
 
 void ModelExportController::showFileDialog(ArmModelFormat format) {
   const QString scene = window_->document()->filePath();
-  const QString folder = scene.isEmpty() ? QDir::homePath() : QFileInfo(scene).absolutePath();
+  const QString folder = exportFolder(ExportKind::ArmModel, scene);
   const QString base = scene.isEmpty() ? QStringLiteral("arm") : QFileInfo(scene).completeBaseName().section('.', 0, 0);
   const bool mjcf = format == ArmModelFormat::Mjcf;
   auto* dialog = new QFileDialog(window_, mjcf ? tr("Export the arm as MJCF") : tr("Export the arm as URDF"),
@@ -80,6 +81,7 @@ bool ModelExportController::exportArm(ArmModelFormat format, const QString& path
     report(false, tr("%1 not saved: %2").arg(what, QString::fromStdString(saved.error())));
     return false;
   }
+  rememberExportFolder(ExportKind::ArmModel, QFileInfo(path).absolutePath());
   report(true, tr("Saved the arm as a %1 to %2").arg(what, path));
   return true;
 }

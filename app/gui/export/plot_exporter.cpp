@@ -12,6 +12,7 @@
 
 #include <vector>
 
+#include "app/gui/export/export_folders.hpp"
 #include "app/gui/main_window.hpp"
 #include "widgets/error_plot.hpp"
 #include "widgets/run_figures.hpp"
@@ -50,18 +51,16 @@ PlotExporter::PlotExporter(MainWindow* window)
             const bool valid = result && result->error.empty() && !result->runs.empty();
             action_->setEnabled(valid || window_->result() != nullptr);
           });
-  last_.folder = QStandardPaths::writableLocation(QStandardPaths::PicturesLocation);
-  if (last_.folder.isEmpty() || !QFileInfo(last_.folder).isDir()) last_.folder = QDir::homePath();
 }
 
 void PlotExporter::openDialog() {
   if (dialog_ || !window_->result()) return;
   PlotExportChoice initial = last_;
   const QString file = window_->document()->filePath();
+  initial.folder = exportFolder(ExportKind::Plots, file);
   initial.stem = file.isEmpty()
                      ? stemFor(QString::fromStdString(window_->result()->scene.name))
                      : QFileInfo(file).fileName().section(QLatin1Char('.'), 0, 0);
-  if (!file.isEmpty() && last_.folder.isEmpty()) initial.folder = QFileInfo(file).absolutePath();
   dialog_ = new PlotExportDialog(initial, window_);
   dialog_->setAttribute(Qt::WA_DeleteOnClose);
   // The export runs after the dialog has finished closing: its progress dialog processes
@@ -88,6 +87,7 @@ void PlotExporter::finish(const PlotExportChoice& choice) {
   });
   progress.reset();
   if (written) {
+    rememberExportFolder(ExportKind::Plots, choice.folder);
     const QString message = tr("Exported %n plot file(s) to %1", nullptr,
                                static_cast<int>(written->size()))
                                 .arg(QDir::toNativeSeparators(choice.folder));

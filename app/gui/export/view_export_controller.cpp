@@ -44,9 +44,8 @@ ViewExportController::ViewExportController(MainWindow* window) : QObject(window)
   connect(&exporter_, &AnimationExporter::finished, this, &ViewExportController::onAnimationFinished);
 }
 
-QString ViewExportController::defaultFolder() const {
-  const QString scene = window_->document()->filePath();
-  return scene.isEmpty() ? QDir::homePath() : QFileInfo(scene).absolutePath();
+QString ViewExportController::defaultFolder(ExportKind kind) const {
+  return exportFolder(kind, window_->document()->filePath());
 }
 
 void ViewExportController::report(bool ok, const QString& message) {
@@ -64,7 +63,7 @@ void ViewExportController::report(bool ok, const QString& message) {
 
 void ViewExportController::showImageDialog() {
   const QSize size = window_->workspaceView()->size();
-  auto* dialog = new WorkspaceExportDialog(size, QDir(defaultFolder()).filePath("workspace.png"), window_);
+  auto* dialog = new WorkspaceExportDialog(size, QDir(defaultFolder(ExportKind::WorkspaceImage)).filePath("workspace.png"), window_);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   connect(dialog, &QDialog::accepted, this, [this, dialog] { exportImage(dialog->path(), dialog->options()); });
   dialog->open();
@@ -76,6 +75,7 @@ bool ViewExportController::exportImage(const QString& path, const WorkspaceImage
     report(false, tr("Workspace image not saved: %1").arg(QString::fromStdString(done.error())));
     return false;
   }
+  rememberExportFolder(ExportKind::WorkspaceImage, QFileInfo(path).absolutePath());
   report(true, tr("Saved the workspace to %1").arg(path));
   return true;
 }
@@ -90,7 +90,7 @@ void ViewExportController::showTraceDialog() {
   }
   std::vector<ControllerType> controllers;
   for (const SimulationRun& run : result->runs) controllers.push_back(run.controller);
-  auto* dialog = new TraceExportDialog(controllers, defaultFolder(), window_);
+  auto* dialog = new TraceExportDialog(controllers, defaultFolder(ExportKind::Trace), window_);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   connect(dialog, &QDialog::accepted, this, [this, dialog] { exportTrace(dialog->run(), dialog->path()); });
   dialog->open();
@@ -108,6 +108,7 @@ bool ViewExportController::exportTrace(int run, const QString& path) {
       report(false, tr("Traces not saved: %1").arg(QString::fromStdString(written.error())));
       return false;
     }
+    rememberExportFolder(ExportKind::Trace, path);
     report(true, tr("Saved %1 traces to %2").arg(written->size()).arg(path));
     return true;
   }
@@ -116,6 +117,7 @@ bool ViewExportController::exportTrace(int run, const QString& path) {
     report(false, tr("Trace not saved: %1").arg(QString::fromStdString(written.error())));
     return false;
   }
+  rememberExportFolder(ExportKind::Trace, QFileInfo(path).absolutePath());
   report(true, tr("Saved the trace to %1").arg(path));
   return true;
 }
@@ -131,7 +133,7 @@ void ViewExportController::showAnimationDialog() {
   const SimulationRun& run = result->runs.front();
   const double duration = (run.trace.rows() - 1) * run.dt;
   auto* dialog = new AnimationExportDialog(window_->workspaceView()->size(), duration,
-                                           QDir(defaultFolder()).filePath("animation"), window_);
+                                           QDir(defaultFolder(ExportKind::Animation)).filePath("animation"), window_);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   connect(dialog, &QDialog::accepted, this, [this, dialog] { exportAnimation(dialog->folder(), dialog->options()); });
   dialog->open();
@@ -206,6 +208,8 @@ void ViewExportController::onAnimationFinished(const AnimationOutcome& outcome) 
                       .arg(outcome.frames)
                       .arg(outcome.error));
   } else {
+    // the frames' folder is made inside the chosen one: the next dialog starts beside it
+    rememberExportFolder(ExportKind::Animation, QFileInfo(outcome.folder).absolutePath());
     report(true, tr("Wrote %1 frames%2 to %3 in %4 s")
                      .arg(outcome.frames)
                      .arg(outcome.gifPath.isEmpty() ? QString() : tr(" and animation.gif"))

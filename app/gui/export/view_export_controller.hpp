@@ -11,6 +11,7 @@
 #include <QString>
 
 #include "app/gui/export/animation_exporter.hpp"
+#include "app/gui/export/export_folders.hpp"
 
 class QAction;
 class QProgressDialog;
@@ -51,8 +52,8 @@ class ViewExportController : public QObject {
   void onAnimationFinished(const AnimationOutcome& outcome);
   /// Status bar message; on failure also a non-blocking warning box.
   void report(bool ok, const QString& message);
-  /// Where dialogs start: the scene file's folder, else the home folder.
-  QString defaultFolder() const;
+  /// Where the dialog for `kind` starts (app/gui/export/export_folders.hpp).
+  QString defaultFolder(ExportKind kind) const;
 
   MainWindow* window_;
   QAction* image_ = nullptr;
