@@ -16,6 +16,7 @@
 #include <QTimer>
 
 #include "app/gui/main_window.hpp"
+#include "app/gui/stability_dock.hpp"
 #include "widgets/posture_space_view.hpp"
 #include "widgets/workspace_view.hpp"
 
@@ -119,6 +120,14 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
     return fail("--seconds: must be a positive number of seconds");
   window.setCompare(options.compare);
   if (!window.waitUntilIdle(kSettleMilliseconds)) return fail("the scene's first simulation did not finish");
+  // The Stability dock's first map is no part of the drag loop (an obstacle drag keeps it):
+  // let it finish so that it does not take the cores from the drag.
+  if (const auto* stability = window.findChild<StabilityDock*>()) {
+    QElapsedTimer settling;
+    settling.start();
+    while (stability->isComputing() && settling.elapsed() < kSettleMilliseconds)
+      QApplication::processEvents(QEventLoop::AllEvents, 10);
+  }
   const Scene start = window.document()->scene();
   if (start.obstacles.empty()) return fail("the scene has no obstacle to drag");
   constexpr int kObstacle = 0;

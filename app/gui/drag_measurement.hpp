@@ -4,7 +4,8 @@
 /// `posturelab --measure-drag SCENE [--compare] [--seconds S]`: how fast the workbench's
 /// edit → simulate → draw loop answers an obstacle drag, measured with real mouse events.
 ///
-/// The measurement presses the left button on the first obstacle of the scene in the
+/// Once the scene's first simulation, obstacle map and stability map are done, the measurement
+/// presses the left button on the first obstacle of the scene in the
 /// workspace view, moves the mouse along a circle (one move every kMouseIntervalMilliseconds,
 /// as a 125 Hz mouse sends them) for S seconds, releases it and waits for the last result.
 /// A *frame* is one screen state that is newer than the one before: the simulation result

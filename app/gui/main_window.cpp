@@ -263,7 +263,10 @@ void MainWindow::connectParts() {
   connect(&document_, &SceneDocument::sceneChanged, scenePresenter_, &ScenePresenter::showScene);
   connect(&document_, &SceneDocument::sceneChanged, propertiesPresenter_, &PropertiesPresenter::showScene);
   connect(&document_, &SceneDocument::sceneChanged, this, [this] { simulation_.request(document_.scene()); });
-  connect(&document_, &SceneDocument::sceneChanged, stability_, [this] { stability_->setScene(document_.scene()); });
+  // Stability does not depend on the obstacles: an obstacle drag keeps the map.
+  connect(&document_, &SceneDocument::sceneChanged, stability_, [this](SceneChanges what) {
+    if (what != SceneChanges(SceneChange::Obstacles)) stability_->setScene(document_.scene());
+  });
   // The map's marker sets Kp and Kv together: one undo step of two property edits (the second
   // made on the scene the first leaves).
   connect(stability_, &StabilityDock::gainsChosen, this, [this](double kp, double kv) {

@@ -53,8 +53,10 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
   const Trace& from = run.trace;
   const int n = from.links();
   const int rows = from.rows();
-  const int columns = from.columns();
-  out.trace = Trace(n, from.capacity());
+  // The copy keeps every value; the rows are then reopened in place (appendRowUnset leaves
+  // what is there) and only their contact columns rewritten — no second pass over the data.
+  out.trace = from;
+  out.trace.clearRows();
   out.contacts.reserve(rows);
   Eigen::VectorXd q(n);
   ArmPose pose(n);
@@ -62,19 +64,19 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
   rowContacts.reserve(static_cast<std::size_t>(n) * 4 + 8);
   const int qColumn = from.column(JointGroup::Q, 0);
   bool collided = false;
+  double maxContactForce = 0.0;
+  int contactRows = 0;
   RunOutcome& outcome = out.outcome;
   for (int k = 0; k < rows; ++k) {
     if (cancel != nullptr && k % kCancelCheckRows == 0 && cancel->load(std::memory_order_relaxed)) return std::nullopt;
-    const double* source = from.row(k);
-    double* row = out.trace.appendRow();
-    std::copy(source, source + columns, row);
+    double* row = out.trace.appendRowUnset();
     row[out.trace.collisionColumn()] = 0.0;
     row[out.trace.contactForceColumn()] = 0.0;
     row[out.trace.contactLinksColumn()] = 0.0;
     rowContacts.clear();
     bool overlaps = false;
     if (monitor != nullptr) {
-      q = Eigen::Map<const Eigen::VectorXd>(source + qColumn, n);
+      q = Eigen::Map<const Eigen::VectorXd>(row + qColumn, n);
       computeArmPose(linkLengths, q, base, pose);
       overlaps = monitor->collidesAt(q, pose.joints);
       if (overlaps) monitor->contactsAt(q, pose.joints, rowContacts);
@@ -85,6 +87,8 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
     row[out.trace.collisionColumn()] = 1.0;
     row[out.trace.contactForceColumn()] = totalNormalForce(rowContacts);
     row[out.trace.contactLinksColumn()] = std::max(1, linksInContact(rowContacts));
+    maxContactForce = std::max(maxContactForce, row[out.trace.contactForceColumn()]);
+    ++contactRows;
     if (!collided) {
       collided = true;
       std::optional<Collision> overlap = monitor->firstCollision(q);
@@ -98,7 +102,11 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
     }
   }
   outcome.status = collided ? RunStatus::Collision : RunStatus::Ok;
-  out.summary = summarize(out.trace);
+  // summarize(out.trace) without a second pass: every column but the contact ones is the
+  // kept run's, so are its statistics; the contact ones as TraceSummaryAccumulator forms them.
+  out.summary = run.summary;
+  out.summary.maxContactForce = maxContactForce;
+  out.summary.contactTime = rows > 1 ? (from.value(1, kColT) - from.value(0, kColT)) * contactRows : 0.0;
   if (progress) progress(out.steps, out.steps);
   return out;
 }

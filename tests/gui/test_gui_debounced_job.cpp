@@ -170,6 +170,10 @@ class TestGuiDebouncedJob : public QObject {
     QCOMPARE(finished[1].spec.a1Count, ObstacleMapRunner::kGridNodes);
     QCOMPARE(static_cast<int>(finished[1].cells.size()), ObstacleMapRunner::kGridNodes * ObstacleMapRunner::kGridNodes);
     for (const PostureSlice& slice : finished) QCOMPARE(slice.spec.alpha0, 0.2);
+    // Longer arms get a coarser first map (the same work per map): nodes² · n constant.
+    QCOMPARE(ObstacleMapRunner::coarseNodes(10), ObstacleMapRunner::kCoarseNodes);
+    QCOMPARE(ObstacleMapRunner::coarseNodes(40), ObstacleMapRunner::kCoarseNodes / 2);
+    QCOMPARE(ObstacleMapRunner::coarseNodes(1000), ObstacleMapRunner::kCoarseMinNodes);
     // The coarse map agrees with the full one where their nodes coincide (the corners).
     QCOMPARE(finished[0].cellAt(0, 0), finished[1].cellAt(0, 0));
     QCOMPARE(finished[0].cellAt(ObstacleMapRunner::kCoarseNodes - 1, ObstacleMapRunner::kCoarseNodes - 1),

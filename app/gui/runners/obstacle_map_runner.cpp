@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/runners/obstacle_map_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -25,6 +27,13 @@ Scene mapInputs(const Scene& scene) {
 }
 
 }  // namespace
+
+int ObstacleMapRunner::coarseNodes(int links) {
+  if (links <= kCoarseFullLinks) return kCoarseNodes;
+  // The same work as kCoarseNodes² nodes at kCoarseFullLinks links: nodes² · n = const.
+  const double nodes = kCoarseNodes * std::sqrt(static_cast<double>(kCoarseFullLinks) / links);
+  return std::max(kCoarseMinNodes, static_cast<int>(std::lround(nodes)));
+}
 
 ObstacleMapRunner::ObstacleMapRunner(QObject* parent) : QObject(parent) {
   connect(&job_, &DebouncedJob::progress, this, &ObstacleMapRunner::progress);
@@ -54,7 +63,7 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
     options.cancel = context.cancel;
     // The coarse grid first, delivered at once.
     PostureSliceSpec coarseSpec = spec;
-    coarseSpec.a1Count = coarseSpec.a2Count = kCoarseNodes;
+    coarseSpec.a1Count = coarseSpec.a2Count = coarseNodes(scene.links());
     Result<PostureSlice> coarse = computePostureSlice(*world, map, coarseSpec, options);
     if (!coarse) {
       failure = QString::fromStdString(coarse.error());

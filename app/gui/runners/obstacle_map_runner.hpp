@@ -5,7 +5,7 @@
 /// off the GUI thread whenever the obstacles, the arm's geometry or the slice change, through a
 /// DebouncedJob: a new request supersedes the one in flight; progress and the finished slices
 /// arrive on the GUI thread. The map refines progressively: a coarse grid first
-/// (kCoarseNodes per axis, a few milliseconds), then — once the edits pause for
+/// (coarseNodes() per axis, a few milliseconds), then — once the edits pause for
 /// kRefineDelayMilliseconds — the full one (kGridNodes), so that during a drag the coarse map
 /// of the newest obstacle position is always on display. A request whose
 /// inputs (obstacles, links, width, base, slice) equal the newest request's starts nothing: a
@@ -28,8 +28,14 @@ class ObstacleMapRunner : public QObject {
  public:
   /// Nodes per axis of the full map (DESIGN.md section 5: 200 × 200 in ≤ 100 ms).
   static constexpr int kGridNodes = 200;
-  /// Nodes per axis of the coarse map shown first.
+  /// Nodes per axis of the coarse map shown first, for arms up to kCoarseFullLinks links; a
+  /// longer arm's query costs more (n links, n² pairs for self-contact), so its coarse map has
+  /// kCoarseNodes·√(kCoarseFullLinks / n) nodes, at least kCoarseMinNodes (coarseNodes()).
   static constexpr int kCoarseNodes = 50;
+  static constexpr int kCoarseFullLinks = 10;
+  static constexpr int kCoarseMinNodes = 20;
+  /// Nodes per axis of the coarse map of an arm of `links` links.
+  static int coarseNodes(int links);
   /// Pause after the coarse map before the full one starts [ms]: a newer request within it
   /// (the next mouse move of a drag) supersedes the job before the full map costs anything.
   static constexpr int kRefineDelayMilliseconds = 100;
