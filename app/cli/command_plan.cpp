@@ -2,12 +2,14 @@
 // posturelab-cli plan: a collision-free posture path into a scene's waypoints.
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <ostream>
 
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/json_output.hpp"
+#include "app/cli/progress_line.hpp"
 #include "engine/io/scene_json.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/planning/posture_planner.hpp"
@@ -24,6 +26,7 @@ struct PlanOptions {
   PlanRequest request;              ///< seed, time limit, margin
   std::string planner = std::string(toString(PlanRequest{}.algorithm));
   std::string outPath;              ///< planned scene file, or empty: print only
+  bool progress = false;            ///< --progress: one updating line on stderr
 };
 
 int badInput(std::ostream& err, const std::string& message) {
@@ -59,7 +62,14 @@ int runPlan(const PlanOptions& options, const CommandIo& io) {
   request.algorithm = *plannerAlgorithmFromString(options.planner);  // checked by oneOf
   seedPlannerProcess(request.seed);
 
+  ProgressLine progress(err, "plan", progressWanted(options.progress, err));
+  std::mutex progressMutex;
+  request.progress = [&](double fraction) {
+    const std::lock_guard<std::mutex> lock(progressMutex);
+    progress.update(fraction);
+  };
   const auto plan = planPosturePath(*scene, request);
+  if (plan) progress.finish();
   if (!plan) {
     err << "posturelab-cli " << plan.error() << "\n";
     return kExitFailure;
@@ -128,6 +138,7 @@ CommandAction definePlan(CLI::App& command) {
       ->option_text("M")
       ->default_str(CLI::detail::to_string(options->request.clearanceMargin))
       ->check(nonNegativeNumber());
+  addProgressOption(command, options->progress);
   command.add_option("--out", options->outPath,
                      "write the scene with the planned waypoints to SCENE_OUT (atomically)")
       ->option_text("SCENE_OUT");

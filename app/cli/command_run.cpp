@@ -6,21 +6,22 @@
 #include <functional>
 #include <memory>
 #include <optional>
-#include <set>
 #include <ostream>
+#include <set>
 #include <vector>
 
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
+#include "app/cli/progress_line.hpp"
 #include "app/cli/run_output_folder.hpp"
 #include "app/cli/run_plots.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/run_summary_json.hpp"
 #include "engine/io/scene_json.hpp"
+#include "engine/io/trace_csv.hpp"
 #include "engine/sim/run_memory.hpp"
 #include "engine/sim/run_scene.hpp"
-#include "engine/io/trace_csv.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -36,6 +37,7 @@ struct RunOptions {
   int every = 0;           ///< write trace rows k = 0, K, 2K, … (0: not given)
   double traceDt = 0.0;    ///< write one trace row every S seconds (0: not given)
   std::string memoryLimit;  ///< empty: the default budget
+  bool progress = false;   ///< --progress: one updating line on stderr
 };
 
 /// Traces above this size get a note before they are written [bytes].
@@ -150,6 +152,9 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
 
   RunSceneOptions options;
   options.memoryLimit = memoryLimit;
+  // --quiet keeps a terminal clean unless --progress asks for the line
+  ProgressLine progress(err, "run", parsed.progress || (!parsed.quiet && progressWanted(false, err)));
+  options.progress = [&progress](int done, int total) { progress.update(done, total); };
   if (!parsed.plant.empty()) {
     const std::string& name = parsed.plant;
     const auto type = plantTypeFromString(name);
@@ -225,6 +230,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     ran = posturelab::runScene(*scene, controllers, options);
   }
   if (!*ran) return badInput(err, ran->error());
+  progress.finish();
   if (!(*ran)->failures.empty()) return badInput(err, (*ran)->failures.front().reason);
   const std::vector<SimulationRun>& runs = (*ran)->runs;
 
@@ -333,6 +339,7 @@ CommandAction defineRun(CLI::App& command) {
                    "print neither the table nor notes; only a failed run's reason (stderr)");
   addRunPlotOptions(command, options->plots);
   addMemoryLimitOption(command, options->memoryLimit);
+  addProgressOption(command, options->progress);
   command.footer(
       "Prints one row per controller: status, max and rms posture error, max tip error, max "
       "|tau|, spectral radius, simulation time; notes go to stderr. A collision is reported as "

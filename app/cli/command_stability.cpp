@@ -4,6 +4,7 @@
 #include <charconv>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
+#include "app/cli/progress_line.hpp"
 #include "app/cli/stability_plots.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/sim/stability_map.hpp"
@@ -25,6 +27,7 @@ struct StabilityOptions {
   std::string scenePath;
   std::string kp;          ///< A:B:N
   std::string kv;          ///< C:D:N
+  bool progress = false;   ///< --progress: one updating line on stderr
   bool log = false;        ///< log-spaced axes
   std::string integrator;  ///< a name, "all", or empty: the scene's
   std::string outDir;
@@ -81,8 +84,14 @@ int runStability(const StabilityOptions& parsed, const CommandIo& io) {
   auto formats = readStabilityPlotFormats(parsed.plots);
   if (!formats) return badInput(io.err, formats.error());
 
-  auto maps = computeStabilityMaps(*scene, *kp, *kv, integrators);
+  ProgressLine progress(io.err, "stability", progressWanted(parsed.progress, io.err));
+  std::mutex progressMutex;
+  auto maps = computeStabilityMaps(*scene, *kp, *kv, integrators, nullptr, [&](long long done, long long total) {
+    const std::lock_guard<std::mutex> lock(progressMutex);
+    progress.update(done, total);
+  });
   if (!maps) return badInput(io.err, maps.error());
+  progress.finish();
 
   std::string csv = "integrator,kp,kv,spectral_radius\n";
   for (const StabilityMap& map : *maps) {
@@ -137,6 +146,7 @@ CommandAction defineStability(CLI::App& command) {
       ->option_text("FROM:TO:COUNT")
       ->required();
   command.add_flag("--log", options->log, "space both axes evenly in log(gain)");
+  addProgressOption(command, options->progress);
   command.add_option("--integrator", options->integrator, "euler, semi-implicit-euler, rk4, or all")
       ->option_text("NAME|all")
       ->default_str("the scene's")

@@ -11,6 +11,7 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
+#include "app/cli/progress_line.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/sweep_grid.hpp"
 #include "engine/io/sweep_runner.hpp"
@@ -32,6 +33,7 @@ struct SweepOptions {
   std::string shard;              ///< "K/N", or empty: all runs
   bool traces = false;
   std::string outDir;
+  bool progress = false;          ///< --progress: one updating line instead of a line a second
 };
 
 int badInput(std::ostream& err, const std::string& reason) {
@@ -101,7 +103,13 @@ int runSweepCommand(const SweepOptions& parsed, const CommandIo& io) {
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
   double lastPrinted = -1.0;
   options.progressSeconds = 1.0;
+  const bool updating = progressWanted(parsed.progress, err);
+  ProgressLine line(err, "sweep", updating);
   options.progress = [&](long long done, long long total) {
+    if (updating) {
+      line.update(done, total);
+      return;
+    }
     const double now = elapsed();
     if (done == total || now - lastPrinted >= 1.0) {
       printProgress(err, done, total, now);
@@ -118,6 +126,7 @@ int runSweepCommand(const SweepOptions& parsed, const CommandIo& io) {
       << (options.shard.count > 1 ? "; shard " + parsed.shard + ": " + count(shardRuns, "run", "runs") : std::string())
       << " on " << count(sweepWorkers(options.jobs), "worker", "workers") << "\n";
   auto result = runSweep(*grid, options);
+  if (result) line.finish();
   if (!result) {
     err << "posturelab-cli sweep: " << result.error() << "\n";
     return kExitFailure;
@@ -168,6 +177,7 @@ CommandAction defineSweep(CLI::App& command) {
                      "writes DIR/sweep-K-of-N.csv for sweep-merge")
       ->option_text("K/N");
   command.add_flag("--traces", options->traces, "also write DIR/trace-<run>.csv of every run");
+  addProgressOption(command, options->progress);
   command.add_option("--out", options->outDir, "write DIR/sweep.csv (or sweep-K-of-N.csv) and its .json")
       ->option_text("DIR")
       ->required();
