@@ -31,9 +31,9 @@ class ObstacleMapRunner : public QObject {
   /// Nodes per axis of the coarse map shown first, for arms up to kCoarseFullLinks links; a
   /// longer arm's query costs more (n links, n² pairs for self-contact), so its coarse map has
   /// kCoarseNodes·√(kCoarseFullLinks / n) nodes, at least kCoarseMinNodes (coarseNodes()).
-  static constexpr int kCoarseNodes = 50;
+  static constexpr int kCoarseNodes = 32;
   static constexpr int kCoarseFullLinks = 10;
-  static constexpr int kCoarseMinNodes = 20;
+  static constexpr int kCoarseMinNodes = 16;
   /// Nodes per axis of the coarse map of an arm of `links` links.
   static int coarseNodes(int links);
   /// Pause after the coarse map before the full one starts [ms]: a newer request within it
