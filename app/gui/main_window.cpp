@@ -16,6 +16,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QUrl>
 #include <QVBoxLayout>
@@ -256,6 +257,9 @@ void MainWindow::createToolBar() {
   tools->addAction(transport_->playPauseAction());
   for (QAction* action : {deleteAction_, duplicateAction_, undoAction_, redoAction_, fitAction_})
     if (QWidget* button = tools->widgetForAction(action)) button->setProperty("iconOnly", true);
+  // Qt's overflow buttons (shown when the window is too narrow) have no name of their own.
+  if (auto* more = tools->findChild<QToolButton*>("qt_toolbar_ext_button")) more->setAccessibleName(tr("More tools"));
+  if (auto* more = menuBar()->findChild<QToolButton*>("qt_menubar_ext_button")) more->setAccessibleName(tr("More menus"));
 }
 
 void MainWindow::connectParts() {
@@ -263,7 +267,10 @@ void MainWindow::connectParts() {
   connect(&document_, &SceneDocument::sceneChanged, scenePresenter_, &ScenePresenter::showScene);
   connect(&document_, &SceneDocument::sceneChanged, propertiesPresenter_, &PropertiesPresenter::showScene);
   connect(&document_, &SceneDocument::sceneChanged, this, [this] { simulation_.request(document_.scene()); });
-  connect(&document_, &SceneDocument::sceneChanged, stability_, [this] { stability_->setScene(document_.scene()); });
+  // Stability does not depend on the obstacles: an obstacle drag keeps the map.
+  connect(&document_, &SceneDocument::sceneChanged, stability_, [this](SceneChanges what) {
+    if (what != SceneChanges(SceneChange::Obstacles)) stability_->setScene(document_.scene());
+  });
   // The map's marker sets Kp and Kv together: one undo step of two property edits (the second
   // made on the scene the first leaves).
   connect(stability_, &StabilityDock::gainsChosen, this, [this](double kp, double kv) {
