@@ -15,6 +15,12 @@
 # engine/planning/posture_planner.cpp that it does not report without one, and -O3 spends most of a
 # translation unit's time after parsing anyway.
 option(POSTURELAB_PRECOMPILE_HEADERS "Precompile the third-party headers of libraries and tests" OFF)
+# The tests alone (tests/CMakeLists.txt), also in a release build: a test translation unit
+# at -O1 spends most of its time parsing QtTest, Eigen and the standard library
+# (tests/engine/sim/test_simulation.cpp: 5.4 s of CPU without, 1.8 s with the PCH; the PCH
+# itself 16 s, the GUI tests' 22 s).
+option(POSTURELAB_PRECOMPILE_TEST_HEADERS "Precompile the third-party headers of the tests"
+       ${POSTURELAB_PRECOMPILE_HEADERS})
 
 set(POSTURELAB_PCH_STANDARD <algorithm> <cmath> <functional> <memory> <optional> <string>
     <string_view> <utility> <variant> <vector>)

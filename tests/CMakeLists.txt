@@ -12,6 +12,9 @@ endif()
 option(POSTURELAB_BUILD_PACKAGING_TESTS
        "Test the Debian package built from this tree (tests/packaging)" ON)
 
+# This folder's precompiled headers follow POSTURELAB_PRECOMPILE_TEST_HEADERS (cmake/PrecompiledHeaders.cmake).
+set(POSTURELAB_PRECOMPILE_HEADERS ${POSTURELAB_PRECOMPILE_TEST_HEADERS})
+
 # What every test executable is compiled and linked with; test_gui_* also link the plot widgets
 # (Qt Widgets, QCustomPlot: the same Qt definitions for the GUI PCH and every GUI test).
 # The precompiled-header owners below get the same, so that their PCH fits every test.
@@ -30,6 +33,13 @@ function(posturelab_test_usage target gui)
   # stays -O3, and the optimizer's time on the test translation units (Eigen- and
   # QTest-heavy, minutes each at -O3) was most of the release build.
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  # With a PCH, GCC 12 no longer treats libstdc++'s inlined std::string code as a system header
+  # and reports -Warray-bounds / -Wstringop-overflow false positives in it at -O1 -DNDEBUG
+  # (std::string(…) + "…" in tests/engine/sim/test_simulation.cpp). Off for the release tests
+  # with a PCH only: the asan build compiles the same test code with both on.
+  if(POSTURELAB_PRECOMPILE_HEADERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-Wno-array-bounds -Wno-stringop-overflow>)
+  endif()
 endfunction()
 
 # One PCH for the non-GUI tests and one for the GUI tests (QtTest itself differs with
