@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Writing files so that readers see either the old file or the whole new one: the contents go
-/// to a temporary file in the same folder, are flushed, and the temporary is renamed over the
-/// target. Several files can be staged first and moved into place together at the end.
+/// Writing files so that readers see either the old file or the whole new one, and so that
+/// what was written survives a crash or power loss: the contents go to a new temporary file in
+/// the same folder (created exclusively, remembered for removal on an interrupt,
+/// engine/core/temporary_files.hpp), are flushed to the disk (fsync), and the temporary is
+/// renamed over the target; then the folder is flushed, so the rename is on the disk too.
+/// Several files can be staged first and moved into place together at the end. Every failure
+/// is reported with the path and the reason; a failed stage leaves the target as it was.
 
 #include <functional>
 #include <iosfwd>
@@ -23,12 +27,14 @@ class StagedFiles {
   StagedFiles& operator=(const StagedFiles&) = delete;
   ~StagedFiles();
 
-  /// Writes `contents` to a temporary next to `path`; fails naming the path and the reason.
+  /// Writes `contents` to a temporary next to `path` and flushes it to the disk; a file being
+  /// replaced keeps its permissions. Fails naming the path and the reason.
   Result<std::monostate> stage(const std::string& path, const std::string& contents);
   /// Same, the contents written by `write` straight into the temporary's stream (nothing of
   /// the file's size is held in memory).
   Result<std::monostate> stage(const std::string& path, const std::function<void(std::ostream&)>& write);
-  /// Renames every staged temporary over its target, in staging order.
+  /// Renames every staged temporary over its target, in staging order, then flushes each
+  /// target's folder to the disk (a file system that cannot flush folders, EINVAL, is accepted).
   Result<std::monostate> commit();
 
  private:

@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/io/scene_json.hpp"
 
-#include "engine/core/temporary_files.hpp"
+#include "engine/core/atomic_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,10 +13,6 @@
 #include <sstream>
 #include <unordered_set>
 #include <vector>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -723,52 +718,7 @@ Result<std::monostate> saveSceneFile(const Scene& scene, const std::string& path
 }
 
 Result<std::monostate> saveSceneFile(const SceneFile& file, const std::string& path) {
-  const std::string text = sceneToJson(file);
-  const std::filesystem::path target(path);
-  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
-  std::string temporary = (folder / ("." + target.filename().string() + ".XXXXXX")).string();
-  const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) return fail(path + ": cannot create a temporary file in " + folder.string() + " (" + errnoText() + ")");
-  rememberTemporaryFile(temporary);
-  auto abandon = [&](const std::string& what) {
-    const std::string reason = errnoText();
-    ::close(fd);
-    ::unlink(temporary.c_str());
-    forgetTemporaryFile(temporary);
-    return fail(path + ": " + what + " (" + reason + "); the file was not changed");
-  };
-  // Keep the permissions of the file being replaced; a new file gets rw-r--r--.
-  struct stat existing {};
-  const mode_t mode = ::stat(path.c_str(), &existing) == 0 ? (existing.st_mode & 07777) : 0644;
-  if (::fchmod(fd, mode) != 0) return abandon("cannot set permissions");
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t count = ::write(fd, text.data() + written, text.size() - written);
-    if (count < 0 && errno == EINTR) continue;
-    if (count <= 0) return abandon("cannot write");
-    written += static_cast<std::size_t>(count);
-  }
-  if (::fsync(fd) != 0) return abandon("cannot flush to disk");
-  if (::close(fd) != 0) {
-    const std::string reason = errnoText();
-    ::unlink(temporary.c_str());
-    forgetTemporaryFile(temporary);
-    return fail(path + ": cannot close (" + reason + "); the file was not changed");
-  }
-  if (::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = errnoText();
-    ::unlink(temporary.c_str());
-    forgetTemporaryFile(temporary);
-    return fail(path + ": cannot replace (" + reason + "); the file was not changed");
-  }
-  forgetTemporaryFile(temporary);
-  // Make the rename itself durable.
-  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
-  return std::monostate{};
+  return writeFileAtomically(path, sceneToJson(file));
 }
 
 }  // namespace posturelab
