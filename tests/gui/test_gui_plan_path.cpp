@@ -5,8 +5,10 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -140,6 +142,30 @@ class TestGuiPlanPath : public QObject {
     QCOMPARE(planned.obstacles.size(), before.obstacles.size());
   }
 
+  void failedPlanShowsItsWarning() {
+    // A tip target far out of reach: the planner refuses it; the user is told why in a
+    // warning box (closing the progress dialog must not count as Cancel) and in the status bar.
+    QSignalSpy finished(window_->pathPlanning(), &PathPlanningController::planFinished);
+    const Scene before = window_->document()->scene();
+    QTest::keyClick(window_.get(), Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    widgets::WorkspaceView* view = window_->workspaceView();
+    // A click at the view's corner lies farther than the arm's 0.8 m from its base.
+    const QPoint corner(2, 2);
+    const QPointF world = view->mapToWorld(QPointF(corner));
+    QVERIFY((Eigen::Vector2d(world.x(), world.y()) - before.arm.base).norm() > before.linkLengths().sum());
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, corner);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->pathPlanning()->isRunning(), kWait);
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, kWait);  // the pick prompt, then the plan
+    QCOMPARE(finished.last().at(0).toBool(), false);
+    const QString message = finished.last().at(1).toString();
+    QVERIFY(!message.isEmpty());
+    QMessageBox* warning = nullptr;
+    QTRY_VERIFY_WITH_TIMEOUT((warning = visibleWarning()) != nullptr, kWait);
+    QCOMPARE(warning->text(), message);
+    QVERIFY(window_->document()->scene() == before);
+    warning->close();
+  }
+
   void escapeLeavesPickMode() {
     QAction* pick = window_->pathPlanning()->planToTipAction();
     pick->setChecked(true);
@@ -148,6 +174,12 @@ class TestGuiPlanPath : public QObject {
   }
 
  private:
+  QMessageBox* visibleWarning() const {
+    for (QMessageBox* box : window_->findChildren<QMessageBox*>())
+      if (box->isVisible() && box->icon() == QMessageBox::Warning) return box;
+    return nullptr;
+  }
+
   QTemporaryDir settingsDir_;
   std::unique_ptr<MainWindow> window_;
 };

@@ -109,6 +109,9 @@ void PathPlanningController::onThreadFinished() {
   thread_->deleteLater();
   thread_ = nullptr;
   // Close the (window-modal) dialog now, so input reaches the main window again at once.
+  // Closing a QProgressDialog emits canceled(): stop listening first, or every plan would end
+  // as cancelled and a failed plan's warning would never show.
+  progress_->disconnect(this);
   progress_->close();
   progress_->deleteLater();
   progress_ = nullptr;
