@@ -2,6 +2,7 @@
 #include "engine/io/scene_json.hpp"
 
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/message_text.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -60,15 +61,17 @@ std::string describe(const Json& value) {
   return std::string(value.type_name()) + " " + value.dump();
 }
 
+/// The JSON pointer of member `key` of the value at `pointer`, for a one-line message:
+/// RFC 6901 ('~' → "~0", '/' → "~1"), then control characters escaped and a long key cut
+/// (printableText), so that a key such as "a\nb" cannot break the message into two lines.
 std::string child(const std::string& pointer, const std::string& key) {
-  // RFC 6901: '~' → "~0", '/' → "~1".
   std::string escaped;
   for (char c : key) {
     if (c == '~') escaped += "~0";
     else if (c == '/') escaped += "~1";
     else escaped += c;
   }
-  return pointer + "/" + escaped;
+  return pointer + "/" + printableText(escaped);
 }
 
 std::string child(const std::string& pointer, std::size_t index) { return pointer + "/" + std::to_string(index); }
@@ -138,7 +141,7 @@ Enum named(const Json& value, const std::string& pointer, const char* what, Look
   if (const auto found = lookup(name)) return *found;
   std::string accepted;
   for (Enum e : all) accepted += (accepted.empty() ? "" : ", ") + std::string(toString(e));
-  refuse(pointer, "unknown " + std::string(what) + " '" + name + "' (accepted: " + accepted + ")");
+  refuse(pointer, "unknown " + std::string(what) + " '" + printableText(name) + "' (accepted: " + accepted + ")");
 }
 
 /// Every member of `object` not in `known`, as (key, JSON text).
@@ -155,7 +158,7 @@ ExtraKeys extras(const Json& object, std::initializer_list<const char*> known) {
 std::optional<double> inertiaOf(const Json& value, const std::string& pointer) {
   if (value.is_string()) {
     if (value.get_ref<const std::string&>() == "uniform-beam") return std::nullopt;
-    refuse(pointer, "unknown inertia '" + value.get<std::string>() +
+    refuse(pointer, "unknown inertia '" + printableText(value.get_ref<const std::string&>()) +
                         "' (accepted: \"uniform-beam\" or a number [kg*m^2] about the centre of mass)");
   }
   if (!value.is_number()) refuse(pointer, "expected \"uniform-beam\" or a number, got " + describe(value));
@@ -319,7 +322,7 @@ SceneFile readScene(const Json& document) {
   requireObject(document, "");
   const Json& format = required(document, "format", "", " (expected \"posturelab-scene\")");
   if (string(format, "/format") != kSceneFormat)
-    refuse("/format", "unsupported format '" + format.get<std::string>() + "' (expected \"posturelab-scene\")");
+    refuse("/format", "unsupported format '" + printableText(format.get_ref<const std::string&>()) + "' (expected \"posturelab-scene\")");
   const Json& version = required(document, "version", "", " (expected 1)");
   if (!version.is_number_integer() || integer(version, "/version") != kSceneVersion)
     refuse("/version", "unsupported version " + (version.is_number() ? version.dump() : describe(version)) +

@@ -27,6 +27,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "engine/core/message_text.hpp"
 #include "engine/kinematics/inverse_kinematics.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/control/posture_path.hpp"
@@ -120,7 +121,7 @@ class PostureValidity {
       const ObstacleContact c = report.obstacleContacts.front();
       const std::string& name = obstacles[static_cast<std::size_t>(c.obstacle)].name;
       return "link " + std::to_string(c.link + 1) + " touches obstacle " +
-             std::to_string(c.obstacle + 1) + (name.empty() ? "" : " ('" + name + "')");
+             std::to_string(c.obstacle + 1) + (name.empty() ? "" : " ('" + printableText(name) + "')");
     }
     if (!report.selfContacts.empty())
       return "links " + std::to_string(report.selfContacts.front().linkA + 1) + " and " +
@@ -396,7 +397,7 @@ Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Cl
         const std::string& name = scene.obstacles[static_cast<std::size_t>(piece.obstacle)].name;
         return fail("plan: the goal tip (" + formatNumber(tipWorld.x()) + ", " +
                     formatNumber(tipWorld.y()) + ") lies inside obstacle " +
-                    std::to_string(piece.obstacle + 1) + (name.empty() ? "" : " ('" + name + "')"));
+                    std::to_string(piece.obstacle + 1) + (name.empty() ? "" : " ('" + printableText(name) + "')"));
       }
     }
     const Eigen::Vector2d tip = tipWorld - scene.arm.base;

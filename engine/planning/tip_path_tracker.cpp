@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "engine/core/message_text.hpp"
 #include "engine/control/posture_path.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
@@ -131,7 +132,7 @@ class Arm {
       const ObstacleContact c = report_.obstacleContacts.front();
       const std::string& name = obstacles[static_cast<std::size_t>(c.obstacle)].name;
       return "link " + std::to_string(c.link + 1) + " touches obstacle " + std::to_string(c.obstacle + 1) +
-             (name.empty() ? "" : " ('" + name + "')");
+             (name.empty() ? "" : " ('" + printableText(name) + "')");
     }
     if (!report_.selfContacts.empty())
       return "links " + std::to_string(report_.selfContacts.front().linkA + 1) + " and " +
@@ -260,7 +261,7 @@ class Tracker {
         if (!insidePiece(piece, points[i])) continue;
         const std::string& obstacle = scene_.obstacles[static_cast<std::size_t>(piece.obstacle)].name;
         return "track-tip: " + name + ": lies inside obstacle " + std::to_string(piece.obstacle + 1) +
-               (obstacle.empty() ? "" : " ('" + obstacle + "')");
+               (obstacle.empty() ? "" : " ('" + printableText(obstacle) + "')");
       }
     }
     const Eigen::Vector2d& first = relative_.front();

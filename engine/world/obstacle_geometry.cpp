@@ -6,13 +6,14 @@
 #include <string>
 
 #include "engine/world/convex_decomposition.hpp"
+#include "engine/core/message_text.hpp"
 
 namespace posturelab {
 namespace {
 
 std::string label(const Obstacle& obstacle, std::size_t index) {
   std::string text = "obstacle " + std::to_string(index + 1);
-  if (!obstacle.name.empty()) text += " (\"" + obstacle.name + "\")";
+  if (!obstacle.name.empty()) text += " (\"" + printableText(obstacle.name) + "\")";
   return text;
 }
 

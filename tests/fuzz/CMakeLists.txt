@@ -14,6 +14,9 @@ option(POSTURELAB_BUILD_FUZZERS "Build the libFuzzer targets with clang++ and ru
        ${_fuzz_default})
 set(POSTURELAB_FUZZ_SECONDS 45 CACHE STRING "Time budget of the fuzz_scene_loader test [s]")
 set(POSTURELAB_FUZZ_RUNS 3000000 CACHE STRING "Input budget of the fuzz_scene_loader test")
+# A fixed seed makes the test's inputs the same on every run (a CI failure can be replayed and
+# does not depend on luck); 0 lets libFuzzer pick one, for fuzzing by hand.
+set(POSTURELAB_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed of the fuzz_scene_loader test (0: random)")
 
 if(POSTURELAB_BUILD_FUZZERS)
   if(NOT POSTURELAB_FUZZ_CXX)
@@ -44,5 +47,5 @@ if(POSTURELAB_BUILD_FUZZERS)
             ${PROJECT_SOURCE_DIR}/scenes)
   # COST: it runs for its whole time budget, so a parallel ctest starts it first.
   set_tests_properties(fuzz_scene_loader PROPERTIES TIMEOUT 300 COST ${POSTURELAB_FUZZ_SECONDS}
-    ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0:detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0:detect_leaks=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1;POSTURELAB_FUZZ_SEED=${POSTURELAB_FUZZ_SEED}")
 endif()

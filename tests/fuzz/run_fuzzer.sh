@@ -17,6 +17,8 @@ done
 mkdir -p "$workdir/corpus" "$workdir/artifacts"
 options=(-dict="$dict" -max_len=8192 -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024
          -artifact_prefix="$workdir/artifacts/" -print_final_stats=1)
+# POSTURELAB_FUZZ_SEED (set by CTest): the same inputs on every run; unset or 0: a random seed.
+if [ "${POSTURELAB_FUZZ_SEED:-0}" != 0 ]; then options+=(-seed="$POSTURELAB_FUZZ_SEED"); fi
 
 mapfile -t replay < <(find "$regressions" -type f ! -name 'README*' | sort)
 if [ ${#replay[@]} -gt 0 ]; then

@@ -136,11 +136,35 @@ class TestSceneHostile : public QObject {
                                     << "/obstacles/0/radius: duplicate key (given twice in one object)";
     QTest::newRow("escaped key") << QString::fromStdString(withMember("a/b", "1, \"a/b\": 2"))
                                  << "/a~1b: duplicate key (given twice in one object)";
+    // Found by fuzz_scene_loader: a key holding a newline split the message into two lines.
+    QTest::newRow("control characters in the key")
+        << QString::fromStdString(withMember("a\\nb\\u0001", "1, \"a\\nb\\u0001\": 2"))
+        << "/a\\nb\\u0001: duplicate key (given twice in one object)";
+    const std::string longKey(100, 'k');
+    QTest::newRow("long key") << QString::fromStdString(withMember(longKey, "1, \"" + longKey + "\": 2"))
+                              << QString::fromStdString("/" + std::string(64, 'k') + "...: duplicate key (given twice in one object)");
   }
   void duplicateKeysAreRefusedWithThePointer() {
     QFETCH(QString, text);
     QFETCH(QString, message);
     QCOMPARE(refusal(parseScene(text.toStdString())), message);
+  }
+
+  void userTextInARefusalIsOneLine() {
+    // Names a user wrote are quoted with their control characters escaped and long ones cut.
+    Json document = goodDocument();
+    document["simulation"] = Json::object({{"integrator", "rk\n4"}});
+    const QString integrator = refusal(parseScene(document.dump()));
+    QVERIFY2(integrator.startsWith("/simulation/integrator: unknown integrator 'rk\\n4' (accepted: "), qPrintable(integrator));
+    document = goodDocument();
+    document["format"] = std::string(200, 'f') + "\n";
+    const QString format = refusal(parseScene(document.dump()));
+    QCOMPARE(format, QString::fromStdString("/format: unsupported format '" + std::string(64, 'f') +
+                                            "...' (expected \"posturelab-scene\")"));
+    document = goodDocument();
+    document["arm"]["inertia"] = "beam\r\x7f";
+    const QString inertia = refusal(parseScene(document.dump()));
+    QVERIFY2(inertia.startsWith("/arm/inertia: unknown inertia 'beam\\r\\u007f' (accepted: "), qPrintable(inertia));
   }
 
   void utf16AndUtf32AreNamed() {

@@ -21,7 +21,7 @@ set(sanitizers -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefin
 
 # The engine files the scene loader pulls in; the linker names any that are missing.
 set(scene_loader_sources io/scene_json.cpp model/scene.cpp model/simulation_settings.cpp model/arm_model.cpp
-    core/temporary_files.cpp core/atomic_file.cpp)
+    core/temporary_files.cpp core/atomic_file.cpp core/message_text.cpp)
 list(TRANSFORM scene_loader_sources PREPEND ${POSTURELAB_SOURCE_DIR}/engine/)
 add_library(fuzz_scene_loader_engine STATIC ${scene_loader_sources})
 target_include_directories(fuzz_scene_loader_engine PUBLIC ${POSTURELAB_SOURCE_DIR})
