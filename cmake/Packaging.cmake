@@ -10,11 +10,28 @@ include(GNUInstallDirs)
 # are all installed under this name.
 set(POSTURELAB_APP_ID io.github.posturelab.PostureLab)
 set(POSTURELAB_ICON_SIZES 16 22 24 32 48 64 128 256)
-# Where the project lives and who answers for the package (Maintainer, changelog, copyright).
-set(POSTURELAB_HOMEPAGE "https://github.com/posturelab/posturelab" CACHE STRING
-    "Homepage of the project (package, AppStream, copyright)")
-set(POSTURELAB_MAINTAINER "PostureLab developers <posturelab@users.noreply.github.com>" CACHE STRING
+# Who answers for the package (Maintainer, changelog, copyright) and where the project lives.
+# PostureLab has no public website or mailbox yet. Debian requires a Maintainer with an e-mail
+# address, so the default one is on .invalid, the top-level domain reserved for addresses that
+# can never be delivered (RFC 2606): it is truthful and does not pretend to reach anybody.
+# Whoever distributes a build sets their own with -DPOSTURELAB_MAINTAINER="Name <address>".
+# Without a homepage the package has no Homepage field, the copyright file no Source and the
+# AppStream metainfo no homepage, bug tracker or screenshot URL (all three need a real site);
+# -DPOSTURELAB_HOMEPAGE=https://… adds the Homepage field, Source and the metainfo's homepage.
+set(POSTURELAB_MAINTAINER "PostureLab developers <maintainers@posturelab.invalid>" CACHE STRING
     "Maintainer of the Debian package: name <e-mail>")
+set(POSTURELAB_HOMEPAGE "" CACHE STRING
+    "Homepage of the project (package Homepage, copyright Source, AppStream homepage); empty: none")
+if(POSTURELAB_HOMEPAGE AND NOT POSTURELAB_HOMEPAGE MATCHES "^https?://")
+  message(FATAL_ERROR "POSTURELAB_HOMEPAGE must be an http(s) URL, not '${POSTURELAB_HOMEPAGE}'")
+endif()
+# Lines of the generated files that exist only with a homepage.
+set(POSTURELAB_COPYRIGHT_SOURCE "")
+set(POSTURELAB_METAINFO_URLS "")
+if(POSTURELAB_HOMEPAGE)
+  set(POSTURELAB_COPYRIGHT_SOURCE "\nSource: ${POSTURELAB_HOMEPAGE}")
+  set(POSTURELAB_METAINFO_URLS "\n  <url type=\"homepage\">${POSTURELAB_HOMEPAGE}</url>")
+endif()
 
 install(TARGETS posturelab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(TARGET posturelab)
@@ -95,7 +112,9 @@ endif()
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/posturelab.desktop
         DESTINATION ${CMAKE_INSTALL_DATADIR}/applications
         RENAME ${POSTURELAB_APP_ID}.desktop)
-install(FILES ${PROJECT_SOURCE_DIR}/packaging/${POSTURELAB_APP_ID}.metainfo.xml
+configure_file(${PROJECT_SOURCE_DIR}/packaging/${POSTURELAB_APP_ID}.metainfo.xml.in
+               ${PROJECT_BINARY_DIR}/packaging/${POSTURELAB_APP_ID}.metainfo.xml @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/packaging/${POSTURELAB_APP_ID}.metainfo.xml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/posturelab.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps
@@ -116,7 +135,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${POSTURELAB_MAINTAINER}")
-set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${POSTURELAB_HOMEPAGE}")
+if(POSTURELAB_HOMEPAGE)
+  set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${POSTURELAB_HOMEPAGE}")
+endif()
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends is computed from the linked libraries by dpkg-shlibdeps (dpkg-dev).

@@ -79,6 +79,10 @@ std::string HelpFormatter::make_option(const CLI::Option* option, bool isPositio
 
 std::string HelpFormatter::make_option_opts(const CLI::Option* option) const {
   if (option->get_positional()) return {};
+  // A flag takes no value: nothing beside its name (CLI11's own text would list its "Needs:"
+  // and "Excludes:" there, which the description says in words).
+  const bool flag = option->get_expected_max() == 0 || option->get_type_size_max() == 0;
+  if (option->get_option_text().empty() && flag) return {};
   return option->get_option_text().empty() ? CLI::Formatter::make_option_opts(option)
                                            : " " + option->get_option_text();
 }

@@ -54,7 +54,9 @@ CommandModel modelOf(const CLI::App& app, const std::string& name) {
     OptionModel model;
     for (const std::string& s : option->get_snames()) model.names.push_back("-" + s);
     for (const std::string& l : option->get_lnames()) model.names.push_back("--" + l);
-    model.values = option->get_type_size() == 0 ? 0 : std::max(1, option->get_expected_min());
+    // A flag (CLI11: expected(0)) takes no value; an option at least one.
+    const bool flag = option->get_expected_max() == 0 || option->get_type_size_max() == 0;
+    model.values = flag ? 0 : std::max(1, option->get_expected_min());
     const std::string valueText =
         option->get_option_text().empty() ? option->get_type_name() : option->get_option_text();
     model.kind = model.values == 0 ? ValueKind::None : kindOf(valueText);

@@ -29,6 +29,9 @@
 namespace posturelab::gui {
 namespace {
 
+/// The title of the method's paper, the only bibliographic datum its text gives.
+const QString kPaperTitle = QStringLiteral("Dynamic Control of Curve-constrained Hyper-Redundant Manipulators");
+
 /// A dialog with `content` above a Close button; deleted when closed.
 QDialog* makeDialog(QWidget* parent, const QString& name, const QString& title, QWidget* content,
                     QSize size) {
@@ -119,16 +122,23 @@ QString HelpMenu::aboutText() {
   return tr("<h2>PostureLab %1</h2>"
             "<p>A workbench for curve-constrained hyper-redundant manipulators: planar arms of "
             "many links whose posture lies on a serpenoid curve, λ = (a1, a2, α0).</p>"
-            "<p><b>Method:</b> <i>Dynamic Control of Curve-constrained Hyper-Redundant "
-            "Manipulators</i> — the posture space, the parameterized dynamics and the "
-            "posture-space path-tracking feedforward controller (eq. 13–15), with PD, open-loop "
-            "and computed-torque control for comparison.</p>"
+            "<p><b>Method:</b> the posture space, the parameterized dynamics and the "
+            "posture-space path-tracking feedforward controller (eq. 13–15) of the paper cited "
+            "below, with PD, open-loop and computed-torque control for comparison.</p>"
+            "<p><b>Paper:</b> %3</p>"
             "<p><b>License:</b> GPL-3.0-or-later. PostureLab is free software: you can "
             "redistribute it and/or modify it under the terms of the GNU General Public License "
             "as published by the Free Software Foundation, either version 3 of the License, or "
             "(at your option) any later version. It comes with ABSOLUTELY NO WARRANTY.</p>"
             "<p><b>Built with:</b> %2.</p>")
-      .arg(QStringLiteral(POSTURELAB_VERSION), libraries.toHtmlEscaped());
+      .arg(QStringLiteral(POSTURELAB_VERSION), libraries.toHtmlEscaped(),
+           paperCitation().toHtmlEscaped().replace(kPaperTitle, QStringLiteral("<i>%1</i>").arg(kPaperTitle)));
+}
+
+QString HelpMenu::paperCitation() {
+  return QStringLiteral("%1. The copy of the paper that PostureLab follows gives no authors, venue, "
+                        "year, pages or DOI.")
+      .arg(kPaperTitle);
 }
 
 QString HelpMenu::userGuideMarkdown() {

@@ -35,6 +35,9 @@ class HelpMenu : public QObject {
   static QList<QPair<QString, QString>> shortcutRows(const QMainWindow* window);
   /// The About text (rich text).
   static QString aboutText();
+  /// The method's paper as PostureLab cites it (plain text), the same words as in the README and
+  /// both man pages: the title, and that the project's copy of the paper gives nothing more.
+  static QString paperCitation();
   /// The user guide (Markdown), from the resources.
   static QString userGuideMarkdown();
 

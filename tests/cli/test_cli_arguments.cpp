@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab-cli's command line (CLI11), in process: values that look like options, --opt=value,
 // strict numbers, one-line refusals with exit 2, --version, --help within 80 columns with
-// defaults and accepted values, and "-" for standard input.
+// defaults and accepted values, "-" for standard input, and the shell completion scripts.
 #include <QtTest>
+
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
 
 #include <fstream>
 #include <sstream>
@@ -184,6 +188,42 @@ class TestCliArguments : public QObject {
     QVERIFY(bash.out.find("--controller") != std::string::npos);  // a command's options
     QVERIFY(bash.out.find("folders='--out'") != std::string::npos);  // run --out DIR: folders
     QVERIFY_REFUSED(cli({"--completion", "fish"}), "fish");
+    // Flags take no value: zsh asks for none after them (bash: bashCompletesAfterAFlag).
+    const auto zshLine = [&](const std::string& option) {
+      auto at = zsh.out.find("'" + option + "[");                 // '--json[…]
+      if (at == std::string::npos) at = zsh.out.find(")" + option + "[");  // '(-h --help)--help[…]
+      return at == std::string::npos ? std::string() : zsh.out.substr(at, zsh.out.find('\n', at) - at);
+    };
+    for (const char* flag : {"--json", "--quiet", "--help", "--version"}) {
+      const std::string line = zshLine(flag);
+      QVERIFY2(!line.empty() && line.find(":VALUE:") == std::string::npos, (flag + (": " + line)).c_str());
+    }
+    QVERIFY2(zshLine("--controller").find(":NAME|all:") != std::string::npos, zshLine("--controller").c_str());
+  }
+
+  // bash completes an option after a flag (the word after --json is not its value).
+  void bashCompletesAfterAFlag() {
+    if (QStandardPaths::findExecutable("bash").isEmpty()) QSKIP("no bash");
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString script = dir.filePath("posturelab-cli.bash");
+    {
+      std::ofstream file(script.toStdString());
+      file << cli({"--completion", "bash"}).out;
+    }
+    const auto offers = [&](const QStringList& words) {
+      QProcess bash;
+      bash.start("bash", QStringList{"-c",
+                                     R"sh(source "$1"; shift; COMP_WORDS=("$@"); COMP_CWORD=$((${#COMP_WORDS[@]} - 1));
+                                        _posturelab_cli; printf '%s\n' "${COMPREPLY[@]}")sh",
+                                     "_", script} + words);
+      bash.waitForFinished(-1);
+      return QString::fromUtf8(bash.readAllStandardOutput()).split('\n', Qt::SkipEmptyParts);
+    };
+    QCOMPARE(offers({"posturelab-cli", "run", "scene.json", "--json", "--qu"}), QStringList{"--quiet"});
+    QCOMPARE(offers({"posturelab-cli", "run", "scene.json", "--quiet", "--js"}), QStringList{"--json"});
+    // After an option that takes a value, no option is offered.
+    QVERIFY(!offers({"posturelab-cli", "run", "scene.json", "--every", "--qu"}).contains("--quiet"));
   }
 
   void standardInputIsDash() {

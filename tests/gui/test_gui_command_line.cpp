@@ -77,6 +77,9 @@ class TestGuiCommandLine : public QObject {
     while (std::getline(lines, line)) {
       ++count;
       QVERIFY2(posturelab::cli::displayWidth(line) <= 80, line.c_str());
+      // Option columns hold the option and its value's name, not CLI11's constraint lists.
+      QVERIFY2(line.find("Needs:") == std::string::npos && line.find("Excludes:") == std::string::npos,
+               line.c_str());
     }
     QVERIFY(count > 5);
   }

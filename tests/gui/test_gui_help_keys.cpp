@@ -10,6 +10,9 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDialog>
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
 #include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
@@ -42,6 +45,9 @@ QDialog* waitForDialog(const char* name) {
   }
   return nullptr;
 }
+
+/// `text` with every run of white space one space.
+QString plainWords(const QString& text) { return text.simplified(); }
 
 void saveShot(QWidget* widget, const QString& file) {
   const QString dir = qEnvironmentVariable("POSTURELAB_SCREENSHOT_DIR");
@@ -135,9 +141,27 @@ class TestGuiHelpKeys : public QObject {
     QVERIFY(text.contains(QStringLiteral(POSTURELAB_VERSION)));
     QVERIFY(text.contains("GPL-3.0-or-later"));
     QVERIFY(text.contains("Dynamic Control of Curve-constrained Hyper-Redundant"));
+    QVERIFY(text.contains("<i>Dynamic Control of Curve-constrained Hyper-Redundant Manipulators</i>"));
+    QVERIFY2(plainWords(QString(text).remove(QRegularExpression("<[^>]*>"))).contains(HelpMenu::paperCitation()),
+             qPrintable(text));
     for (const char* library : {"Qt ", "QCustomPlot", "Eigen", "Boost", "Box2D", "OMPL", "nlohmann-json", "CLI11"})
       QVERIFY2(text.contains(library), library);
     saveShot(about, "about.png");
+  }
+
+  // The README and both man pages' sources cite the paper in the About box's words.
+  void readmeAndManPagesCiteThePaperAlike() {
+    const QString citation = HelpMenu::paperCitation();
+    QVERIFY(citation.startsWith("Dynamic Control of Curve-constrained Hyper-Redundant Manipulators."));
+    const QDir source(QStringLiteral(POSTURELAB_SCENES_DIR "/.."));
+    for (const char* name : {"README.md", "packaging/posturelab.h2m", "packaging/posturelab-cli.h2m"}) {
+      QFile file(source.filePath(QString::fromLatin1(name)));
+      QVERIFY2(file.open(QIODevice::ReadOnly), name);
+      // Markdown emphasis and troff font changes are not words.
+      const QString words = plainWords(QString::fromUtf8(file.readAll())
+                                           .remove(QRegularExpression(R"(\\f[IRB]|\*)")));
+      QVERIFY2(words.contains(citation), name);
+    }
   }
 
   void userGuideIsTheReadmeSection() {

@@ -191,7 +191,18 @@ changelog_head=$(gzip -dc "$root$doc/changelog.gz" 2>/dev/null | head -1 || true
   fail "changelog.gz first line '$changelog_head', expected posturelab ($version) …"
 maintainer=$(field Maintainer)
 [[ $maintainer =~ ^[^\<]+\ \<[^@\>]+@[^\>]+\>$ ]] && pass "Maintainer: $maintainer" || fail "Maintainer without an e-mail: $maintainer"
-[ -n "$(field Homepage)" ] && pass "Homepage: $(field Homepage)" || fail "no Homepage field"
+# A homepage only where the project has one (-DPOSTURELAB_HOMEPAGE, none by default): the
+# Homepage field, the copyright's Source and the metainfo's homepage name the same URL or are
+# all absent; no file of the package's metadata keeps an unsubstituted @VARIABLE@.
+homepage=$(field Homepage)
+copyright_source=$(sed -n 's/^Source: //p' "$root$doc/copyright")
+metainfo_homepage=$(sed -n 's|.*<url type="homepage">\(.*\)</url>.*|\1|p' "$root$metainfo")
+[ "$copyright_source" = "$homepage" ] && [ "$metainfo_homepage" = "$homepage" ] &&
+  pass "homepage '${homepage}' in control, copyright Source and metainfo alike" ||
+  fail "homepage differs: control '$homepage', copyright Source '$copyright_source', metainfo '$metainfo_homepage'"
+[ -z "$homepage" ] || [[ $homepage =~ ^https?:// ]] || fail "Homepage is not an http(s) URL: $homepage"
+unsubstituted=$(grep -l '@[A-Z_]*@' "$root$doc/copyright" "$root$metainfo" 2>/dev/null || true)
+[ -z "$unsubstituted" ] && pass "no @VARIABLE@ left in copyright and metainfo" || fail "unsubstituted variables in $unsubstituted"
 mapfile -t description < <(field Description)
 [ "${#description[@]}" -ge 3 ] && [ "${description[1]# }" != "${description[0]}" ] &&
   pass "Description synopsis not repeated" || fail "Description synopsis repeated or no extended text"
@@ -238,8 +249,7 @@ grep -qx 'MimeType=application/x-posturelab-scene;' "$root$desktop" && pass "des
 grep -q '<mediatype>application/x-posturelab-scene</mediatype>' "$root$metainfo" &&
   grep -q '<project_license>GPL-3.0-or-later</project_license>' "$root$metainfo" &&
   grep -q '<metadata_license>CC0-1.0</metadata_license>' "$root$metainfo" &&
-  grep -q '<url type="homepage">' "$root$metainfo" && grep -q '<screenshot type="default">' "$root$metainfo" &&
-  pass "metainfo: licenses, homepage, screenshot, media type" || fail "metainfo lacks license, homepage, screenshot or media type"
+  pass "metainfo: licenses, media type" || fail "metainfo lacks a license or the media type"
 if command -v update-mime-database >/dev/null && command -v gio >/dev/null && [ -f /usr/share/mime/packages/freedesktop.org.xml ]; then
   mkdir -p "$work/mime/mime/packages"
   cp /usr/share/mime/packages/freedesktop.org.xml "$root$mime" "$work/mime/mime/packages/"
@@ -253,12 +263,23 @@ else
   echo "note: update-mime-database or gio missing; the scene type was not looked up"
 fi
 if command -v lintian >/dev/null; then
-  lintian --no-tag-display-limit "$deb" >"$work/lintian.txt" 2>&1 || true
+  # -I: informational tags too, printed; only errors and warnings fail, and any hardening-*
+  # tag (lintian reports a missing _FORTIFY_SOURCE only as information) in a fortified build.
+  lintian --tag-display-limit 0 -I "$deb" >"$work/lintian.txt" 2>&1 || true
+  { grep -E '^[EWI]: ' "$work/lintian.txt" || true; } | sed 's/^/  lintian: /'
   if grep -Eq '^[EW]: ' "$work/lintian.txt"; then
     fail "lintian: $(grep -Ec '^E: ' "$work/lintian.txt") error(s), $(grep -Ec '^W: ' "$work/lintian.txt") warning(s):"
     grep -E '^[EW]: ' "$work/lintian.txt" >&2
   else
     pass "lintian: no errors, no warnings"
+  fi
+  if [ "$compiled" = fortified ]; then
+    if grep -Eq '^[EWI]: [^ ]+ hardening-' "$work/lintian.txt"; then
+      fail "lintian hardening tags in a fortified build:"
+      grep -E '^[EWI]: [^ ]+ hardening-' "$work/lintian.txt" >&2
+    else
+      pass "lintian: no hardening tag"
+    fi
   fi
 else
   echo "note: lintian not installed; the package was not linted (packaging/install-deps.sh installs it)"

@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// A run as a numbered PNG frame sequence (frame-0001.png, …) and optionally an animated GIF
-/// (app/gui/gif_writer.hpp: giflib + libimagequant, in-process, one frame in memory at a time),
+/// (app/gui/export/gif_writer.hpp: giflib + libimagequant, in-process, one frame in memory at a time),
 /// rendered on a worker thread with the workspace painter.
 ///
 /// Frames: frame k (k = 0 … N−1, file number k+1) shows the run at t = k/fps through

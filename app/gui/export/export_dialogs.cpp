@@ -250,7 +250,7 @@ AnimationOptions AnimationExportDialog::options() const {
   options.size = QSize(width_->value(), height_->value());
   options.fps = fps_->value();
   options.view = fit_->isChecked() ? ExportView::FitScene : ExportView::Current;
-  options.gif = gif_->isEnabled() && gif_->isChecked();
+  options.gif = gif_->isChecked();
   return options;
 }
 

@@ -64,8 +64,8 @@ class TraceExportDialog : public QDialog {
   QString folder_;
 };
 
-/// "Animation…": frame size, frame rate, view, GIF (disabled with the reason when convert is
-/// missing) and the folder of the frames.
+/// "Animation…": frame size, frame rate, view, whether to also make animation.gif (written
+/// in-process by app/gui/export/gif_writer.hpp, so always available) and the folder of the frames.
 class AnimationExportDialog : public QDialog {
   Q_OBJECT
  public:
