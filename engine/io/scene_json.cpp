@@ -541,39 +541,41 @@ void print(const Json& value, std::string& out, int indent) {
 
 std::string errnoText() { return std::strerror(errno); }
 
-/// Watches nlohmann's parser event by event (its parser callback): refuses nesting deeper
-/// than kMaxJsonDepth, more than kMaxJsonValues values and a key given twice in one object,
-/// each with the JSON pointer of where it happened. The parser itself keeps no recursion.
+/// Builds the document from nlohmann's SAX events (Json::sax_parse, through its own DOM
+/// builder) and watches them on the way: refuses nesting deeper than kMaxJsonDepth, more than
+/// kMaxJsonValues values and a key given twice in one object, each with the JSON pointer of
+/// where it happened. Every event costs O(1) (a key O(key length)), so the parse is linear in
+/// the file; nlohmann's parser-callback builder, used before, rescans the enclosing array at
+/// the end of every object in it (to drop discarded values): quadratic in an array's length.
+/// The parser itself keeps no recursion.
 class ParseGuard {
  public:
-  bool operator()(int /*depth*/, nlohmann::detail::parse_event_t event, Json& parsed) {
-    using Event = nlohmann::detail::parse_event_t;
-    switch (event) {
-      case Event::object_start:
-      case Event::array_start:
-        countValue();
-        if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
-          throw Refusal{pointer(frames_.size()) + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
-                        " levels (a scene needs 4)"};
-        frames_.push_back(Frame{event == Event::object_start, 0, {}, {}});
-        break;
-      case Event::object_end:
-      case Event::array_end:
-        if (!frames_.empty()) frames_.pop_back();
-        break;
-      case Event::key: {
-        Frame& object = frames_.back();
-        std::string key = parsed.get<std::string>();
-        if (!object.keys.insert(key).second)
-          throw Refusal{child(path(frames_.size() - 1), key) + ": duplicate key (given twice in one object)"};
-        object.key = std::move(key);
-        break;
-      }
-      case Event::value:
-        countValue();
-        break;
-    }
-    return true;
+  explicit ParseGuard(Json& document) : dom_(document) {}
+
+  bool null() { return countValue(), dom_.null(); }
+  bool boolean(bool value) { return countValue(), dom_.boolean(value); }
+  bool number_integer(Json::number_integer_t value) { return countValue(), dom_.number_integer(value); }
+  bool number_unsigned(Json::number_unsigned_t value) { return countValue(), dom_.number_unsigned(value); }
+  bool number_float(Json::number_float_t value, const Json::string_t& text) {
+    return countValue(), dom_.number_float(value, text);
+  }
+  bool string(Json::string_t& value) { return countValue(), dom_.string(value); }
+  bool binary(Json::binary_t& value) { return countValue(), dom_.binary(value); }
+  bool start_object(std::size_t size) { return open(true), dom_.start_object(size); }
+  bool start_array(std::size_t size) { return open(false), dom_.start_array(size); }
+  bool end_object() { return close(), dom_.end_object(); }
+  bool end_array() { return close(), dom_.end_array(); }
+  bool key(Json::string_t& key) {
+    Frame& object = frames_.back();
+    if (!object.keys.insert(key).second)
+      throw Refusal{child(path(frames_.size() - 1), key) + ": duplicate key (given twice in one object)"};
+    object.key = key;
+    return dom_.key(key);
+  }
+  /// Throws `error` as its own type (nlohmann's parse_error, out_of_range …), as Json::parse does.
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& token, const Exception& error) {
+    return dom_.parse_error(position, token, error);
   }
 
  private:
@@ -583,6 +585,18 @@ class ParseGuard {
     std::string key;          ///< object: the current member's key
     std::unordered_set<std::string> keys;
   };
+
+  /// A container starts: one more value, one level deeper.
+  void open(bool isObject) {
+    countValue();
+    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
+      throw Refusal{pointer(frames_.size()) + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                    " levels (a scene needs 4)"};
+    frames_.push_back(Frame{isObject, 0, {}, {}});
+  }
+  void close() {
+    if (!frames_.empty()) frames_.pop_back();
+  }
 
   /// A value starts: the enclosing array has one more entry.
   void countValue() {
@@ -607,6 +621,7 @@ class ParseGuard {
     return result.empty() ? "(document)" : result;
   }
 
+  nlohmann::detail::json_sax_dom_parser<Json> dom_;
   std::vector<Frame> frames_;
   std::size_t values_ = 0;
 };
@@ -649,7 +664,8 @@ Result<SceneFile> parseSceneFile(std::string_view text) {
     return fail(std::string("the file is ") + encoding + "; save it as UTF-8");
   Json document;
   try {
-    document = Json::parse(text.begin(), text.end(), ParseGuard{});
+    ParseGuard guard(document);
+    Json::sax_parse(text.begin(), text.end(), &guard);
   } catch (const Refusal& refusal) {
     return fail(refusal.message);
   } catch (const nlohmann::json::parse_error& error) {

@@ -88,13 +88,14 @@ class TestGuiHostileScenes : public QObject {
     QTest::newRow("link length 1e300") << json(withArm("link_length", 1e300)) << "/arm/link_length: must be between";
     QTest::newRow("obstacle at 1e300") << json(withObstacles({circle(1e300, 0.0, 0.1)}))
                                        << "/obstacles/0/center/0: must be between";
-    // One obstacle more than a scene may have. Not 100 000: nlohmann's parser, with the
-    // callback that guards the parse, scans the enclosing array after every object, which is
-    // quadratic in the array's length (100 000 took 5 s here, 160 s under ASan); the refusal
-    // and its message are the same.
-    QJsonArray many;
-    for (int k = 0; k < 10001; ++k) many.append(circle(0.5 + 1e-3 * (k % 100), 0.5 + 1e-3 * (k / 100), 1e-4));
-    QTest::newRow("10 001 obstacles") << json(withObstacles(many)) << "/obstacles: at most 10000 entries (got 10001)";
+    // One obstacle more than a scene may have, and the 100 000 (the parse is linear in
+    // an array's length since the guard reads SAX events: 0.4 s release for 100 000).
+    for (const int count : {10001, 100000}) {
+      QJsonArray many;
+      for (int k = 0; k < count; ++k) many.append(circle(0.5 + 1e-3 * (k % 100), 0.5 + 1e-3 * (k / 100 % 100), 1e-4));
+      QTest::newRow(qPrintable(QString("%1 obstacles").arg(count)))
+          << json(withObstacles(many)) << QString("/obstacles: at most 10000 entries (got %1)").arg(count);
+    }
     QTest::newRow("100 000 links") << json(withArm("links", 100000)) << "needs ≈ 9.4 GB for the trace";
   }
   void hostileScenesAreRefusedAtOpen() {
