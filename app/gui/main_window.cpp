@@ -32,6 +32,7 @@
 #include "app/gui/presenters/scene_presenter.hpp"
 #include "app/gui/presenters/status_bar_presenter.hpp"
 #include "app/gui/resources.hpp"
+#include "app/gui/runners/background_work_bar.hpp"
 #include "app/gui/stability_dock.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/tools/obstacle_tool.hpp"
@@ -128,6 +129,7 @@ void MainWindow::createViews() {
 void MainWindow::createParts() {
   files_ = new SceneFileController(&document_, this);
   playback_ = new PlaybackPresenter(&clock_, {workspace_, postureView_, torquePlot_, errorPlot_, transport_}, this);
+  backgroundWork_ = new BackgroundWorkBar(statusBar(), this, &simulation_, &obstacleMap_, this);
   status_ = new StatusBarPresenter(statusBar(), &clock_, playback_, this);
   // The scene presenter first: the properties read the workspace's obstacle selection after it.
   scenePresenter_ = new ScenePresenter(&document_, &selection_, &obstacleMap_, workspace_, postureView_, this);
@@ -221,6 +223,7 @@ void MainWindow::createMenus() {
   QMenu* controller = simulation->addMenu(tr("&Controller"));
   controller->addActions(propertiesPresenter_->controllerActions()->actions());
   simulation->addAction(compareAction_);
+  simulation->addAction(backgroundWork_->cancelAction());
   simulation->addSeparator();
   simulation->addAction(planning_->planToLastWaypointAction());
   simulation->addAction(planning_->planToTipAction());
@@ -300,8 +303,7 @@ void MainWindow::connectParts() {
 
   // Results → playback → status bar and properties.
   connect(&simulation_, &SimulationRunner::finished, playback_, &PlaybackPresenter::showResult);
-  connect(&simulation_, &SimulationRunner::progress, status_, &StatusBarPresenter::showSimulationProgress);
-  connect(&simulation_, &SimulationRunner::busyChanged, status_, &StatusBarPresenter::setSimulationBusy);
+  connect(backgroundWork_, &BackgroundWorkBar::message, status_, &StatusBarPresenter::showMessage);
   connect(playback_, &PlaybackPresenter::resultShown, propertiesPresenter_, &PropertiesPresenter::showResult);
   connect(playback_, &PlaybackPresenter::resultShown, status_, &StatusBarPresenter::showRunMessages);
   connect(playback_, &PlaybackPresenter::resultRefused, status_, &StatusBarPresenter::showNotSimulated);

@@ -35,6 +35,7 @@ class WorkspaceView;
 
 namespace posturelab::gui {
 
+class BackgroundWorkBar;
 class HelpMenu;
 class ObstacleTool;
 class PathPlanningController;
@@ -74,6 +75,8 @@ class MainWindow : public QMainWindow {
   PlaybackClock* clock() { return &clock_; }
   SimulationRunner* simulationRunner() { return &simulation_; }
   ObstacleMapRunner* obstacleMapRunner() { return &obstacleMap_; }
+  /// The runners' progress bars and Cancel (Esc) in the status bar.
+  BackgroundWorkBar* backgroundWork() const { return backgroundWork_; }
   widgets::WorkspaceView* workspaceView() const { return workspace_; }
   widgets::PostureSpaceView* postureSpaceView() const { return postureView_; }
   widgets::TorquePlot* torquePlot() const { return torquePlot_; }
@@ -148,6 +151,7 @@ class MainWindow : public QMainWindow {
 
   SceneFileController* files_ = nullptr;
   PlaybackPresenter* playback_ = nullptr;
+  BackgroundWorkBar* backgroundWork_ = nullptr;
   StatusBarPresenter* status_ = nullptr;
   PropertiesPresenter* propertiesPresenter_ = nullptr;
   ScenePresenter* scenePresenter_ = nullptr;

@@ -6,6 +6,9 @@
 // end to end: a superseded simulation request is not announced, the last one is; the map
 // comes coarse first; a gain edit keeps the World and the map, an obstacle edit the motions.
 // A job that superseded another runs to its end while newer requests wait (only the newest).
+// cancel(): a running job sees its flag and its delivery (which says "cancelled") still
+// arrives; a waiting request is dropped; a request after a cancel runs, superseding the
+// cancelled job at once; supersede works as before afterwards; the runners report it.
 
 #include <QSignalSpy>
 #include <QTest>
@@ -296,6 +299,139 @@ class TestGuiDebouncedJob : public QObject {
     QVERIFY(secondCancelled->load());
     QCOMPARE(shown, (std::vector<QString>{"coarse 2", "fine 3"}));
     QCOMPARE(job.superseded(), 2);
+  }
+  void cancelStopsTheRunningJobAndItIsStillDelivered() {
+    DebouncedJob job(0);
+    QSignalSpy busy(&job, &DebouncedJob::busyChanged);
+    auto started = std::make_shared<std::atomic<bool>>(false);
+    auto sawCancel = std::make_shared<std::atomic<bool>>(false);
+    auto deliveries = std::make_shared<int>(0);
+    job.request(blockingWork(started, sawCancel, deliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(started->load(), kHangGuard);
+    QCOMPARE(job.cancel(), DebouncedJob::Cancelled::Running);
+    QVERIFY(job.isBusy());  // until the worker has stopped and delivered
+    QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
+    QVERIFY(sawCancel->load());
+    QCOMPARE(*deliveries, 1);  // the job's own delivery reports the cancellation
+    QCOMPARE(job.cancelled(), 1);
+    QCOMPARE(job.superseded(), 0);
+    QCOMPARE(busy.count(), 2);
+    QCOMPARE(job.cancel(), DebouncedJob::Cancelled::Nothing);  // idle: nothing to cancel
+    QCOMPARE(job.cancelled(), 1);
+  }
+
+  void cancelDropsAWaitingRequest() {
+    DebouncedJob job(50);
+    QSignalSpy busy(&job, &DebouncedJob::busyChanged);
+    auto runs = std::make_shared<std::atomic<int>>(0);
+    auto deliveries = std::make_shared<int>(0);
+    job.request(countingWork(runs, deliveries));
+    QVERIFY(job.isBusy());
+    QCOMPARE(job.cancel(), DebouncedJob::Cancelled::Request);
+    QVERIFY(!job.isBusy());
+    QTest::qWait(150);  // past the debounce: the dropped request must not start
+    QCOMPARE(runs->load(), 0);
+    QCOMPARE(*deliveries, 0);
+    QCOMPARE(job.generation(), 0);
+    QCOMPARE(busy.count(), 2);  // true at the request, false at the cancel
+  }
+
+  void aRequestAfterCancelRunsAndSupersedesTheCancelledJob() {
+    DebouncedJob job(0);
+    auto started = std::make_shared<std::atomic<bool>>(false);
+    auto sawCancel = std::make_shared<std::atomic<bool>>(false);
+    auto oldDeliveries = std::make_shared<int>(0);
+    job.request(blockingWork(started, sawCancel, oldDeliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(started->load(), kHangGuard);
+    QCOMPARE(job.cancel(), DebouncedJob::Cancelled::Running);
+    // At once, before the cancelled job has delivered: the new request replaces it.
+    auto runs = std::make_shared<std::atomic<int>>(0);
+    auto deliveries = std::make_shared<int>(0);
+    job.request(countingWork(runs, deliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
+    QCOMPARE(runs->load(), 1);
+    QCOMPARE(*deliveries, 1);
+    QCOMPARE(*oldDeliveries, 0);  // superseded: "cancelled" is not reported after a newer edit
+    QCOMPARE(job.superseded(), 0);  // it was cancelled, not superseded
+    QCOMPARE(job.generation(), 2);
+    // And after the cancelled job is gone, the next one runs as usual.
+    job.request(countingWork(runs, deliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
+    QCOMPARE(runs->load(), 2);
+    QCOMPARE(*deliveries, 2);
+  }
+
+  void supersedeStillWorksAfterACancel() {
+    DebouncedJob job(0);
+    auto started = std::make_shared<std::atomic<bool>>(false);
+    auto sawCancel = std::make_shared<std::atomic<bool>>(false);
+    auto firstDeliveries = std::make_shared<int>(0);
+    job.request(blockingWork(started, sawCancel, firstDeliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(started->load(), kHangGuard);
+    QCOMPARE(job.cancel(), DebouncedJob::Cancelled::Running);
+    // Job 2 replaces the cancelled job 1 and blocks; it did not supersede live work, so
+    // request 3 supersedes it at once (it does not wait for job 2 to end).
+    auto secondStarted = std::make_shared<std::atomic<bool>>(false);
+    auto secondCancelled = std::make_shared<std::atomic<bool>>(false);
+    auto secondDeliveries = std::make_shared<int>(0);
+    job.request(blockingWork(secondStarted, secondCancelled, secondDeliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(secondStarted->load(), kHangGuard);
+    auto runs = std::make_shared<std::atomic<int>>(0);
+    auto deliveries = std::make_shared<int>(0);
+    job.request(countingWork(runs, deliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
+    QVERIFY(secondCancelled->load());
+    QCOMPARE(*secondDeliveries, 0);
+    QCOMPARE(*firstDeliveries, 0);
+    QCOMPARE(*deliveries, 1);
+    QCOMPARE(job.superseded(), 1);
+    QCOMPARE(job.cancelled(), 1);
+    QCOMPARE(job.generation(), 3);
+  }
+
+  void simulationRunnerReportsACancelledRunAndKeepsItsResult() {
+    SimulationRunner runner;
+    QSignalSpy cancelled(&runner, &SimulationRunner::cancelled);
+    QSignalSpy finished(&runner, &SimulationRunner::finished);
+    runner.request(Scene::paperDefaults());
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    const auto before = runner.lastResult();
+    QVERIFY(before != nullptr);
+    // Minutes of work (2000 plant substeps per 1 ms control step, 60 s): cancelled once it reports.
+    Scene slow = Scene::paperDefaults();
+    slow.timing.duration = 60.0;
+    slow.simulation.dt = 0.001;
+    slow.simulation.substeps = 2000;
+    QSignalSpy progress(&runner, &SimulationRunner::progress);
+    runner.request(slow);
+    QTRY_VERIFY_WITH_TIMEOUT(!progress.isEmpty(), kHangGuard);
+    QVERIFY(runner.cancel());
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    QCOMPARE(cancelled.count(), 1);
+    const double t = cancelled.at(0).at(0).toDouble();
+    QVERIFY2(t > 0.0 && t < 60.0, qPrintable(QString::number(t)));
+    QCOMPARE(finished.count(), 1);  // only the first request
+    QVERIFY(runner.lastResult() == before);
+    QCOMPARE(runner.jobsCancelled(), 1);
+    QVERIFY(!runner.cancel());  // idle
+  }
+
+  void obstacleMapRunnerCancelKeepsNothingStale() {
+    ObstacleMapRunner runner;
+    QSignalSpy cancelled(&runner, &ObstacleMapRunner::cancelled);
+    int finished = 0;
+    connect(&runner, &ObstacleMapRunner::finished, this, [&finished] { ++finished; });
+    const Scene scene = Scene::paperDefaults();
+    runner.request(scene, 0.1, 1.5);
+    QVERIFY(runner.cancel());  // before it started: dropped, reported at once
+    QCOMPARE(cancelled.count(), 1);
+    QVERIFY(!runner.isBusy());
+    QCOMPARE(finished, 0);
+    // The same inputs again compute (the cancelled request left no map of them).
+    runner.request(scene, 0.1, 1.5);
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    QCOMPARE(finished, 2);  // coarse and full
+    QCOMPARE(runner.jobsStarted(), 1);
   }
 };
 

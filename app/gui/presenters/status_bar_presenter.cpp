@@ -1,10 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/presenters/status_bar_presenter.hpp"
 
-#include <algorithm>
-
 #include <QLabel>
-#include <QProgressBar>
 #include <QStatusBar>
 
 #include "app/gui/presenters/playback_clock.hpp"
@@ -33,13 +30,6 @@ StatusBarPresenter::StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clo
     bar_->addPermanentWidget(label);
     return label;
   };
-  progress_ = new QProgressBar(bar_);
-  progress_->setObjectName("simulationProgress");
-  progress_->setMaximumWidth(120);
-  progress_->setMaximumHeight(14);
-  progress_->setTextVisible(false);
-  progress_->setVisible(false);
-  bar_->addPermanentWidget(progress_);
   time_ = makeLabel("statusTime", 150);
   speed_ = makeLabel("statusSpeed", 170);
   fps_ = makeLabel("statusFps", 70);
@@ -111,17 +101,6 @@ void StatusBarPresenter::showRunMessages(const SimulationResult& result) {
 void StatusBarPresenter::showNotSimulated(const QString& reason) {
   showMessage(tr("Not simulated: %1").arg(reason));
   contact_->setText(tr("invalid scene"));
-}
-
-void StatusBarPresenter::showSimulationProgress(int done, int total) {
-  progress_->setRange(0, std::max(total, 1));
-  progress_->setValue(done);
-  // Only long runs show the bar: a drag re-simulates in milliseconds.
-  if (done < total) progress_->setVisible(true);
-}
-
-void StatusBarPresenter::setSimulationBusy(bool busy) {
-  if (!busy) progress_->setVisible(false);
 }
 
 }  // namespace posturelab::gui

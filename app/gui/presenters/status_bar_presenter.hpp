@@ -2,8 +2,9 @@
 #pragma once
 /// @file
 /// The status bar: time, real-time factor, frames per second, λ, tip, contact and stability
-/// labels of the frame on display, the simulation's progress bar (long runs only), and the
-/// one-line messages every part of the workbench reports (kept kMessageMilliseconds).
+/// labels of the frame on display, and the one-line messages every part of the workbench
+/// reports (kept kMessageMilliseconds). The runners' progress bars and Cancel are
+/// app/gui/runners/background_work_bar.hpp.
 
 #include <QObject>
 #include <QPointF>
@@ -12,7 +13,6 @@
 #include "engine/core/posture.hpp"
 
 class QLabel;
-class QProgressBar;
 class QStatusBar;
 
 namespace posturelab::gui {
@@ -28,7 +28,7 @@ class StatusBarPresenter : public QObject {
   /// How long a message stays [ms].
   static constexpr int kMessageMilliseconds = 8000;
 
-  /// Adds the labels and the progress bar to `bar`.
+  /// Adds the labels to `bar`.
   StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clock, const PlaybackPresenter* playback,
                      QObject* parent = nullptr);
 
@@ -41,10 +41,6 @@ class StatusBarPresenter : public QObject {
   void showRunMessages(const posturelab::gui::SimulationResult& result);
   /// The scene could not be simulated: the engine's reason.
   void showNotSimulated(const QString& reason);
-  /// Progress of the simulation in flight (the bar shows only for runs not done at once).
-  void showSimulationProgress(int done, int total);
-  /// The simulation runner became idle or busy.
-  void setSimulationBusy(bool busy);
   /// The world position [m] under the workspace cursor (until the next message).
   void showCursor(QPointF world);
 
@@ -59,7 +55,6 @@ class StatusBarPresenter : public QObject {
   QLabel* tip_ = nullptr;
   QLabel* contact_ = nullptr;
   QLabel* stability_ = nullptr;
-  QProgressBar* progress_ = nullptr;
 };
 
 /// "λ = (a1, a2, α0) rad" with three decimals.

@@ -26,6 +26,18 @@ void DebouncedJob::request(JobWork work) {
   if (!wasBusy) emit busyChanged(true);
 }
 
+DebouncedJob::Cancelled DebouncedJob::cancel() {
+  const bool hadRequest = static_cast<bool>(work_) || debounce_.isActive();
+  work_ = nullptr;
+  debounce_.stop();
+  // cancel_ is the newest started job's flag; an older job in flight was superseded already.
+  const bool running = pending_ > 0 && cancel_ && !cancel_->exchange(true);
+  if (!hadRequest && !running) return Cancelled::Nothing;
+  ++cancelled_;
+  if (!isBusy()) emit busyChanged(false);
+  return running ? Cancelled::Running : Cancelled::Request;
+}
+
 void DebouncedJob::start() {
   if (!work_) return;
   if (pending_ == 0) {
@@ -34,10 +46,11 @@ void DebouncedJob::start() {
   }
   // A job is in flight (the newest started one): supersede it unless it superseded another
   // and has shown nothing yet; then the request waits for it (finish starts it).
-  if (newestSupersedes_ && partialGeneration_ != generation_) return;
-  if (cancel_) cancel_->store(true);
-  ++superseded_;
-  launch(true);
+  // A job the user cancelled ends soon and its result is of no use: supersede it anyway.
+  const bool userCancelled = cancel_ && cancel_->load();
+  if (newestSupersedes_ && partialGeneration_ != generation_ && !userCancelled) return;
+  if (cancel_ && !cancel_->exchange(true)) ++superseded_;
+  launch(!userCancelled);
 }
 
 void DebouncedJob::launch(bool supersedes) {

@@ -15,6 +15,11 @@
 /// edit interval instead of none, and each frame wastes at most one edit interval of work.
 /// A job that has delivered a partial result (JobContext::deliverPartial, e.g. a coarse map
 /// before the fine one) is always superseded at once.
+///
+/// Cancelling (cancel(), the user's Cancel): the request not started yet is dropped and the
+/// job in flight sees its cancel flag set. That job is still delivered when it ends (unless a
+/// newer request supersedes it first, which it then does at once): its work sees the flag and
+/// returns a delivery that says "cancelled" instead of a result.
 
 #include <atomic>
 #include <functional>
@@ -29,7 +34,8 @@ namespace posturelab::gui {
 /// What a job's work sees on the worker thread.
 struct JobContext {
   int generation = 0;                        ///< the job's generation (increasing from 1)
-  const std::atomic<bool>* cancel = nullptr; ///< set when a newer job supersedes it or on destruction
+  /// Set when a newer job supersedes it, when DebouncedJob::cancel() is called, or on destruction.
+  const std::atomic<bool>* cancel = nullptr;
   /// Reports progress (done of total); thread-safe. Dropped unless the job is still the newest
   /// and has run for DebouncedJob::kProgressDelayMilliseconds.
   std::function<void(int done, int total)> progress;
@@ -55,8 +61,17 @@ class DebouncedJob : public QObject {
   /// Cancels the job in flight and waits for the worker (no delivery happens afterwards).
   ~DebouncedJob() override;
 
+  /// What cancel() found to cancel.
+  enum class Cancelled {
+    Nothing,  ///< idle: no request waited and no job was in flight
+    Request,  ///< only a request not started yet (dropped; nothing will be delivered)
+    Running,  ///< the job in flight (its delivery, when it ends, reports the cancellation)
+  };
+
   /// Replaces the pending work with `work` and restarts the debounce.
   void request(JobWork work);
+  /// Drops the request not started yet and cancels the job in flight (see the file comment).
+  Cancelled cancel();
   /// True from a request until the last started job has been delivered (or dropped) and no
   /// request waits.
   bool isBusy() const { return pending_ > 0 || debounce_.isActive() || static_cast<bool>(work_); }
@@ -66,6 +81,8 @@ class DebouncedJob : public QObject {
   int delivered() const { return delivered_; }
   /// Jobs cancelled by a newer request so far.
   int superseded() const { return superseded_; }
+  /// cancel() calls so far that found something to cancel.
+  int cancelled() const { return cancelled_; }
 
  signals:
   /// Progress of the newest job (done of total). On the GUI thread.
@@ -85,6 +102,7 @@ class DebouncedJob : public QObject {
   int pending_ = 0;            ///< started jobs not finished (the cancelled ones included)
   int delivered_ = 0;
   int superseded_ = 0;
+  int cancelled_ = 0;
   bool newestSupersedes_ = false;  ///< the newest started job cancelled another to start
   int partialGeneration_ = 0;      ///< the newest generation that delivered a partial result
   std::shared_ptr<std::atomic<bool>> cancel_;

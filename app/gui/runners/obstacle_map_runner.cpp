@@ -52,7 +52,9 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
   job_.request([this, scene, spec](const JobContext& context) -> std::function<void()> {
     const auto started = std::chrono::steady_clock::now();
     QString failure;
-    if (context.cancel->load()) return {};
+    // Delivered only when the job is still the newest, i.e. the user cancelled it.
+    const std::function<void()> stopped = [this] { emit cancelled(); };
+    if (context.cancel->load()) return stopped;
     Result<World> world = World::fromScene(scene);
     if (!world) {
       failure = QString::fromStdString(world.error());
@@ -61,6 +63,7 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
     const PostureJacobian map(scene.linkLengths());
     PostureSliceOptions options;
     options.cancel = context.cancel;
+    options.progress = context.progress;
     // The coarse grid first, delivered at once.
     PostureSliceSpec coarseSpec = spec;
     coarseSpec.a1Count = coarseSpec.a2Count = coarseNodes(scene.links());
@@ -69,7 +72,7 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
       failure = QString::fromStdString(coarse.error());
       return [this, failure] { emit failed(failure); };
     }
-    if (coarse->cancelled) return {};
+    if (coarse->cancelled) return stopped;
     // Shared so that the delivery (a std::function, copyable) does not copy the grid.
     auto coarseDone = std::make_shared<const PostureSlice>(std::move(coarse).value());
     context.deliverPartial([this, coarseDone, scene] {
@@ -80,16 +83,15 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
     // so the cores go to the next coarse map and simulation instead of a map soon stale.
     const auto refineAt = std::chrono::steady_clock::now() + std::chrono::milliseconds(kRefineDelayMilliseconds);
     while (std::chrono::steady_clock::now() < refineAt) {
-      if (context.cancel->load()) return {};
+      if (context.cancel->load()) return stopped;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
-    options.progress = context.progress;
     Result<PostureSlice> slice = computePostureSlice(*world, map, spec, options);
     if (!slice) {
       failure = QString::fromStdString(slice.error());
       return [this, failure] { emit failed(failure); };
     }
-    if (slice->cancelled) return {};
+    if (slice->cancelled) return stopped;
     auto done = std::make_shared<const PostureSlice>(std::move(slice).value());
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -99,6 +101,15 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
       emit finished(*done);
     };
   });
+}
+
+bool ObstacleMapRunner::cancel() {
+  const DebouncedJob::Cancelled what = job_.cancel();
+  if (what == DebouncedJob::Cancelled::Nothing) return false;
+  // The map on display is not of the newest request's inputs: the next request computes.
+  requested_.reset();
+  if (what == DebouncedJob::Cancelled::Request) emit cancelled();
+  return true;
 }
 
 }  // namespace posturelab::gui

@@ -9,7 +9,8 @@
 /// kRefineDelayMilliseconds — the full one (kGridNodes), so that during a drag the coarse map
 /// of the newest obstacle position is always on display. A request whose
 /// inputs (obstacles, links, width, base, slice) equal the newest request's starts nothing: a
-/// gain or timing edit keeps the map.
+/// gain or timing edit keeps the map. Both grids report progress (rows of the grid in work);
+/// cancel() (the user's Cancel) stops the map in flight and keeps the one on display.
 
 #include <optional>
 
@@ -52,17 +53,25 @@ class ObstacleMapRunner : public QObject {
   const Scene& lastScene() const { return lastScene_; }
   /// Map jobs started so far (a request with unchanged inputs starts none).
   int jobsStarted() const { return job_.generation(); }
+  /// Maps the user cancelled so far.
+  int jobsCancelled() const { return job_.cancelled(); }
 
  public slots:
   /// Maps `scene`'s obstacles over a1, a2 ∈ [−extent, extent] [rad] at `alpha0` [rad].
   void request(const posturelab::Scene& scene, double alpha0, double extent);
+  /// Stops the map in flight (and drops a request not started): `cancelled` follows; the map on
+  /// display stays, and the next request computes even with the same inputs. False when idle.
+  bool cancel();
 
  signals:
   /// A finished map (never a cancelled one): the coarse one first, then the full one
   /// (slice.spec.a1Count tells which).
   void finished(const posturelab::PostureSlice& slice);
-  /// Rows of the full map done of total, for a progress bar.
+  /// Rows done of the grid in work (total = its nodes per axis: the coarse grid's, then
+  /// kGridNodes), for a progress bar.
   void progress(int done, int total);
+  /// A map the user cancelled stopped (nothing was delivered for it after the cancel).
+  void cancelled();
   /// The map could not be computed (e.g. an obstacle the world refuses): one line.
   void failed(const QString& message);
   void busyChanged(bool busy);

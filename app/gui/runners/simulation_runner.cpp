@@ -19,10 +19,22 @@ void SimulationRunner::request(const Scene& scene) {
   job_.request([this, scene, compare = compare_, cache = cache_.get()](const JobContext& context) -> std::function<void()> {
     std::shared_ptr<SimulationResult> result = run(scene, compare, cache, context);
     return [this, result] {
+      // Delivered while cancelled only when the user cancelled (a superseded run is dropped).
+      if (result->cancelled) {
+        emit cancelled(result->cancelledAt);
+        return;
+      }
       last_ = result;
       emit finished(last_);
     };
   });
+}
+
+bool SimulationRunner::cancel() {
+  const DebouncedJob::Cancelled what = job_.cancel();
+  // A request that never started has no result to report it: say so here.
+  if (what == DebouncedJob::Cancelled::Request) emit cancelled(0.0);
+  return what != DebouncedJob::Cancelled::Nothing;
 }
 
 void SimulationRunner::setCompare(bool on) {
@@ -65,7 +77,18 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
       result->notes.push_back(std::string(toString(failure.controller)) + ": " + failure.reason);
     }
   }
-  result->cancelled = context.cancel->load();
+  // Cancelled when some controller did not finish; a flag raised after the last step changes nothing.
+  if (context.cancel->load()) {
+    std::size_t stopped = 0;
+    for (const SimulationRun& run : result->runs)
+      if (run.outcome.status == RunStatus::Cancelled) ++stopped;
+    const std::size_t accounted = result->runs.size() + (runs ? runs->failures.size() : 0);
+    result->cancelled = runs && result->error.empty() && (stopped > 0 || accounted < controllers.size());
+    if (result->cancelled && !result->runs.empty() && result->runs.front().controller == scene.controller.type) {
+      const RunOutcome& own = result->runs.front().outcome;
+      result->cancelledAt = own.status == RunStatus::Cancelled ? own.time : scene.timing.duration;
+    }
+  }
   result->wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

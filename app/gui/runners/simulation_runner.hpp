@@ -10,7 +10,8 @@
 /// parallel on the available cores. A RunSceneCache kept across requests recomputes only what
 /// an edit touches: a gain edit keeps the collision World, an obstacle edit on the rigid plant
 /// keeps every controller's motion and redoes only the collision checks
-/// (engine/sim/run_scene_cache.hpp).
+/// (engine/sim/run_scene_cache.hpp). cancel() (the user's Cancel) stops the run in flight at its
+/// next control step; the result on display stays and `cancelled` says how far the run got.
 
 #include <memory>
 #include <string>
@@ -48,8 +49,11 @@ struct SimulationResult {
   /// One line per problem that did not stop the run (a compared controller that failed).
   std::vector<std::string> notes;
   double wallSeconds = 0.0;  ///< wall time of the whole request on the worker [s]
-  /// A newer request cancelled this one while it ran (such a result is never announced).
+  /// The run was stopped by its cancel flag before every controller finished: a newer request
+  /// superseded it (never announced) or the user cancelled it (announced as `cancelled`).
   bool cancelled = false;
+  /// With `cancelled`: how far the scene's own controller got, t = k·dt [s] (0: not started).
+  double cancelledAt = 0.0;
 };
 
 /// The workbench's memory budget for one request (engine/sim/run_memory.hpp) [bytes].
@@ -81,16 +85,24 @@ class SimulationRunner : public QObject {
   int jobsStarted() const { return job_.generation(); }
   /// Runs cancelled by a newer request so far.
   int jobsSuperseded() const { return job_.superseded(); }
+  /// Runs the user cancelled so far (cancel() calls that found a run or a request).
+  int jobsCancelled() const { return job_.cancelled(); }
 
  public slots:
   /// Runs `scene` soon (after the debounce), superseding anything requested before.
   void request(const posturelab::Scene& scene);
   /// Turns compare on or off and re-runs the last requested scene.
   void setCompare(bool on);
+  /// Stops the run in flight (and drops a request not started): `cancelled` follows, `finished`
+  /// does not; the last result stays. A later request runs as usual. False when idle.
+  bool cancel();
 
  signals:
   /// A request finished (not emitted for superseded requests). On the GUI thread.
   void finished(std::shared_ptr<const posturelab::gui::SimulationResult> result);
+  /// A run the user cancelled stopped; `time` is how far the scene's own controller got [s].
+  /// On the GUI thread.
+  void cancelled(double time);
   /// Progress of the run in flight: control steps done of total (all controllers together).
   void progress(int done, int total);
   /// isBusy() changed.

@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Long background work in the workbench shows progress and can be cancelled (issue 14), offscreen
+// with real mouse and key events: a long simulation (2000 plant substeps per control step, so
+// a run lasts minutes while its trace stays small) shows its progress bar and Cancel in the
+// status bar; a click on Cancel, or Esc, stops it, the status bar says how far it got, and the
+// result and trace on display are the ones from before. A slow obstacle map (a long arm) shows
+// its own bar and stops the same way. QTRY_* waits are hang guards, not timing limits.
+#include <QtTest>
+
+#include <QApplication>
+#include <QLabel>
+#include <QProgressBar>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QToolButton>
+
+#include <memory>
+
+#include "app/gui/main_window.hpp"
+#include "app/gui/runners/background_work_bar.hpp"
+#include "engine/io/scene_json.hpp"
+#include "widgets/workspace_view.hpp"
+
+using namespace posturelab;
+using namespace posturelab::gui;
+
+namespace {
+
+/// Turns a hang into a failure; not a timing limit [ms].
+constexpr int kHangGuard = 60000;
+
+/// The paper scene made slow to simulate but small to keep: 60 s at 1 ms with 2000 plant
+/// substeps per control step (≈ 100 s of work here; cancelled long before).
+Scene longScene() {
+  Scene scene = Scene::paperDefaults();
+  scene.timing.duration = 60.0;
+  scene.simulation.dt = 0.001;
+  scene.simulation.substeps = 2000;
+  return scene;
+}
+
+/// "Simulation cancelled at t = 1.234 s" → 1.234; −1 when the message is not that.
+double cancelledAt(const QString& message) {
+  static const QString prefix = "Simulation cancelled at t = ";
+  if (!message.startsWith(prefix) || !message.endsWith(" s")) return -1.0;
+  bool ok = false;
+  const double t = message.mid(prefix.size(), message.size() - prefix.size() - 2).toDouble(&ok);
+  return ok ? t : -1.0;
+}
+
+}  // namespace
+
+class TestGuiCancelRun : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName("PostureLabTests");
+    QCoreApplication::setApplicationName("test_gui_cancel_run");
+    QVERIFY(settings_.isValid());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_.path());
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1400, 900);
+    window_->show();
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+  }
+  void cleanupTestCase() { window_.reset(); }
+
+  void cancelButtonStopsALongSimulation() { cancelLongSimulation(false); }
+  void escapeStopsALongSimulation() { cancelLongSimulation(true); }
+
+  void anEditAfterACancelRunsAgain() {
+    window_->setScene(SceneFile(Scene::paperDefaults()), QString());
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    const auto before = window_->result();
+    QVERIFY(before != nullptr);
+    window_->setScene(SceneFile(longScene()), QString());
+    auto* group = window_->statusBar()->findChild<QWidget*>("simulationProgressGroup");
+    QVERIFY(group != nullptr);
+    QTRY_VERIFY_WITH_TIMEOUT(group->isVisible(), kHangGuard);
+    QTest::keyClick(window_->workspaceView(), Qt::Key_Escape);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->simulationRunner()->isBusy(), kHangGuard);
+    QVERIFY(window_->result() == before);
+    // A short scene afterwards runs and is shown as usual.
+    Scene shorter = Scene::paperDefaults();
+    shorter.timing.duration = 3.0;
+    window_->setScene(SceneFile(shorter), QString());
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    QVERIFY(window_->result() != before);
+    QCOMPARE(window_->result()->scene.timing.duration, 3.0);
+    QVERIFY(!group->isVisible());
+  }
+
+  void obstacleMapShowsProgressAndCancels() {
+    window_->setScene(SceneFile(Scene::paperDefaults()), QString());
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    const int cancelledBefore = window_->obstacleMapRunner()->jobsCancelled();
+    // A long arm: each of the map's 200 × 200 postures checks n links against the obstacles
+    // and each other, so the full map takes seconds.
+    Scene longArm = Scene::paperDefaults();
+    LinkDefinition link;
+    link.length = 0.8 / 600;
+    link.mass = 0.3 / 60;
+    longArm.arm.definition.links.assign(600, link);
+    window_->setScene(SceneFile(longArm), QString());
+    auto* group = window_->statusBar()->findChild<QWidget*>("obstacleMapProgressGroup");
+    QVERIFY(group != nullptr);
+    QTRY_VERIFY_WITH_TIMEOUT(group->isVisible(), kHangGuard);
+    auto* label = group->findChild<QLabel*>("obstacleMapProgressLabel");
+    QVERIFY(label != nullptr);
+    QVERIFY2(label->text().startsWith("Obstacle map "), qPrintable(label->text()));
+    auto* bar = group->findChild<QProgressBar*>("obstacleMapProgress");
+    QVERIFY(bar != nullptr && bar->maximum() >= ObstacleMapRunner::kCoarseMinNodes);
+    auto* cancel = group->findChild<QToolButton*>("obstacleMapCancelButton");
+    QVERIFY(cancel != nullptr && cancel->isVisible());
+    QTest::mouseClick(cancel, Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->obstacleMapRunner()->isBusy(), kHangGuard);
+    QCOMPARE(window_->obstacleMapRunner()->jobsCancelled(), cancelledBefore + 1);
+    QVERIFY(!group->isVisible());
+    QTRY_VERIFY_WITH_TIMEOUT(window_->statusBar()->currentMessage().startsWith("Obstacle map cancelled"),
+                             kHangGuard);
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+  }
+
+ private:
+  /// Starts the long scene, cancels it (Cancel button or Esc) and checks what is on display.
+  void cancelLongSimulation(bool escape) {
+    window_->setScene(SceneFile(Scene::paperDefaults()), QString());
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    const auto before = window_->result();
+    QVERIFY(before != nullptr && !before->runs.empty());
+    const Eigen::Index rowsBefore = before->runs.front().trace.rows();
+    const int cancelledBefore = window_->simulationRunner()->jobsCancelled();
+    auto* cancelAction = window_->backgroundWork()->cancelAction();
+    QVERIFY(!cancelAction->isEnabled());  // nothing long runs: Esc keeps its other meanings
+
+    window_->setScene(SceneFile(longScene()), QString());
+    auto* group = window_->statusBar()->findChild<QWidget*>("simulationProgressGroup");
+    QVERIFY(group != nullptr);
+    QTRY_VERIFY_WITH_TIMEOUT(group->isVisible(), kHangGuard);
+    auto* bar = group->findChild<QProgressBar*>("simulationProgress");
+    QVERIFY(bar != nullptr);
+    QTRY_VERIFY_WITH_TIMEOUT(bar->value() > 0, kHangGuard);
+    QVERIFY(bar->value() < bar->maximum());
+    QCOMPARE(bar->maximum(), 60000);  // the one controller's N = T/dt control steps
+    QVERIFY(cancelAction->isEnabled());
+    QVERIFY(window_->simulationRunner()->isBusy());
+
+    if (escape) {
+      QTest::keyClick(window_->workspaceView(), Qt::Key_Escape);
+    } else {
+      auto* cancel = group->findChild<QToolButton*>("simulationCancelButton");
+      QVERIFY(cancel != nullptr && cancel->isVisible());
+      QTest::mouseClick(cancel, Qt::LeftButton);
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->simulationRunner()->isBusy(), kHangGuard);
+    QCOMPARE(window_->simulationRunner()->jobsCancelled(), cancelledBefore + 1);
+    const QString message = window_->statusBar()->currentMessage();
+    const double t = cancelledAt(message);
+    QVERIFY2(t >= 0.0 && t < 60.0, qPrintable(message));
+    QVERIFY(!group->isVisible());
+    QVERIFY(!cancelAction->isEnabled());
+    // The result and trace from before stay on display; the cancelled run is not shown.
+    QVERIFY(window_->result() == before);
+    QVERIFY(window_->simulationRunner()->lastResult() == before);
+    QCOMPARE(window_->result()->runs.front().trace.rows(), rowsBefore);
+    QCOMPARE(window_->result()->scene.timing.duration, Scene::paperDefaults().timing.duration);
+  }
+
+  QTemporaryDir settings_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(TestGuiCancelRun)
+#include "test_gui_cancel_run.moc"
