@@ -1,24 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/main_window.hpp"
 
-#include <QMessageBox>
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
-#include <QDragEnterEvent>
-#include <QDropEvent>
 #include <QElapsedTimer>
 #include <QMenu>
 #include <QMenuBar>
-#include <QMimeData>
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
-#include <QUrl>
 #include <QVBoxLayout>
 
 #include "app/gui/document/scene_commands.hpp"
@@ -33,6 +28,7 @@
 #include "app/gui/presenters/status_bar_presenter.hpp"
 #include "app/gui/resources.hpp"
 #include "app/gui/runners/background_work_bar.hpp"
+#include "app/gui/runners/memory_error_dialog.hpp"
 #include "app/gui/stability_dock.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/tools/obstacle_tool.hpp"
@@ -53,7 +49,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   ensureResources();
   setWindowIcon(QIcon(QStringLiteral(":/icons/posturelab.svg")));
   setObjectName("MainWindow");
-  setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
   createViews();
   createParts();
@@ -274,21 +269,9 @@ void MainWindow::connectParts() {
   connect(&document_, &SceneDocument::sceneChanged, stability_, [this](SceneChanges what) {
     if (what != SceneChanges(SceneChange::Obstacles)) stability_->setScene(document_.scene());
   });
-  // The map's marker sets Kp and Kv together: one undo step of two property edits (the second
-  // made on the scene the first leaves).
+  // The map's marker sets Kp and Kv together: one undo step.
   connect(stability_, &StabilityDock::gainsChosen, this, [this](double kp, double kv) {
-    auto setKp = SceneEditCommand::create(&document_, edit::SetGain{Gain::Kp, kp});
-    if (!setKp) {
-      status_->showMessage(QString::fromStdString(setKp.error()));
-      return;
-    }
-    QUndoStack* stack = document_.undoStack();
-    stack->beginMacro(tr("Set gains Kp %1, Kv %2").arg(kp, 0, 'g', 4).arg(kv, 0, 'g', 4));
-    stack->push(*setKp);
-    auto setKv = SceneEditCommand::create(&document_, edit::SetGain{Gain::Kv, kv});
-    if (setKv) stack->push(*setKv);
-    stack->endMacro();
-    if (!setKv) status_->showMessage(QString::fromStdString(setKv.error()));
+    if (auto pushed = pushGains(&document_, kp, kv); !pushed) status_->showMessage(QString::fromStdString(pushed.error()));
   });
   connect(&document_, &SceneDocument::sceneReplaced, this, [this] {
     playback_->startOver();
@@ -309,13 +292,7 @@ void MainWindow::connectParts() {
   connect(playback_, &PlaybackPresenter::resultRefused, status_, &StatusBarPresenter::showNotSimulated);
   // A run over the memory budget (or out of memory) is said in a dialog, not only a status line.
   connect(&simulation_, &SimulationRunner::finished, this, [this](std::shared_ptr<const SimulationResult> result) {
-    if (!result->memoryError) return;
-    auto* box = new QMessageBox(QMessageBox::Warning, tr("Not simulated"),
-                                tr("The scene needs more memory than a run may use."), QMessageBox::Ok, this);
-    box->setInformativeText(QString::fromStdString(result->error));
-    box->setObjectName("memoryErrorBox");
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    box->open();
+    if (result->memoryError) showMemoryErrorDialog(this, *result);
   });
   connect(playback_, &PlaybackPresenter::frameShown, status_, &StatusBarPresenter::showPlayback);
   connect(&clock_, &PlaybackClock::speedChanged, status_, [this] { status_->showPlayback(-1); });
@@ -407,19 +384,6 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   clock_.pause();
   saveSettings();
   event->accept();
-}
-
-void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
-  const QMimeData* mime = event->mimeData();
-  if (mime->hasUrls() && !mime->urls().isEmpty() && mime->urls().front().isLocalFile())
-    event->acceptProposedAction();
-}
-
-void MainWindow::dropEvent(QDropEvent* event) {
-  const QList<QUrl> urls = event->mimeData()->urls();
-  if (urls.isEmpty() || !urls.front().isLocalFile()) return;
-  event->acceptProposedAction();
-  if (files_->maybeSave()) files_->openFile(urls.front().toLocalFile());
 }
 
 }  // namespace posturelab::gui

@@ -6,15 +6,19 @@
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QDir>
+#include <QDropEvent>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QUrl>
 #include <QTest>
 #include <QUndoStack>
 
@@ -107,6 +111,7 @@ class TestGuiMainWindow : public QObject {
   void spacePlaysAndPlotsAdvance();
   void failedLoadKeepsScene();
   void saveOpenRoundTrip();
+  void droppedSceneFileOpens();
   void saveKeepsUnknownKeysOfTheRemainingObstacles();
   void dragFrameRateWithCompare();
   void gainEditKeepsWorldAndObstacleMap();
@@ -326,6 +331,33 @@ void TestGuiMainWindow::saveOpenRoundTrip() {
   const auto reloaded = loadSceneFile(path.toStdString());
   QVERIFY2(reloaded.ok(), reloaded.error().c_str());
   QVERIFY(*reloaded == edited);
+}
+
+void TestGuiMainWindow::droppedSceneFileOpens() {
+  Scene dropped = Scene::paperDefaults();
+  dropped.timing.duration = 5.5;
+  const QString path = files_.filePath("dropped.plab.json");
+  QVERIFY(saveSceneFile(dropped, path.toStdString()).ok());
+  window_->setScene(Scene::paperDefaults(), QString());
+  QMimeData mime;
+  mime.setUrls({QUrl::fromLocalFile(path)});
+  const QPoint at = window_->rect().center();
+  QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window_.get(), &enter);
+  QVERIFY(enter.isAccepted());
+  QDropEvent drop(QPointF(at), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(window_.get(), &drop);
+  QVERIFY(drop.isAccepted());
+  QVERIFY(waitIdle());
+  QCOMPARE(window_->document()->scene().timing.duration, 5.5);
+  QCOMPARE(window_->document()->filePath(), QFileInfo(path).absoluteFilePath());
+  // Something that is not a local file is not taken.
+  QMimeData remote;
+  remote.setUrls({QUrl("https://example.invalid/scene.json")});
+  QDragEnterEvent refused(at, Qt::CopyAction, &remote, Qt::LeftButton, Qt::NoModifier);
+  refused.ignore();
+  QApplication::sendEvent(window_.get(), &refused);
+  QVERIFY(!refused.isAccepted());
 }
 
 void TestGuiMainWindow::saveKeepsUnknownKeysOfTheRemainingObstacles() {

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include <QCoreApplication>
+#include <QUndoStack>
 
 #include "app/gui/document/scene_document.hpp"
 
@@ -177,6 +178,21 @@ bool SceneEditCommand::mergeWith(const QUndoCommand* other) {
   // Turned back to where it started: the step does nothing and leaves the stack.
   if (after_ == before_) setObsolete(true);
   return true;
+}
+
+Result<std::monostate> pushGains(SceneDocument* document, double kp, double kv) {
+  auto setKp = SceneEditCommand::create(document, edit::SetGain{Gain::Kp, kp});
+  if (!setKp) return fail(setKp.error());
+  QUndoStack* stack = document->undoStack();
+  stack->beginMacro(tr("Set gains Kp %1, Kv %2")
+                        .arg(kp, 0, 'g', 4)
+                        .arg(kv, 0, 'g', 4));
+  stack->push(*setKp);
+  auto setKv = SceneEditCommand::create(document, edit::SetGain{Gain::Kv, kv});
+  if (setKv) stack->push(*setKv);
+  stack->endMacro();
+  if (!setKv) return fail(setKv.error());
+  return std::monostate{};
 }
 
 }  // namespace posturelab::gui

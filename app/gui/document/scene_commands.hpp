@@ -160,4 +160,9 @@ class SceneEditCommand : public QUndoCommand {
 /// The undo text of an edit: "Set Kp to 4.5", "Set integrator to RK4".
 QString sceneEditText(const SceneEdit& edit);
 
+/// Sets Kp and Kv (uniform) as one undo step ("Set gains Kp 4.5, Kv 0.02"): two edits, the
+/// second made on the scene the first leaves. A refused Kp pushes nothing; a refused Kv leaves
+/// the Kp edit alone in the step. Either refusal is returned as the engine's one-line reason.
+Result<std::monostate> pushGains(SceneDocument* document, double kp, double kv);
+
 }  // namespace posturelab::gui

@@ -3,13 +3,16 @@
 
 #include <QAction>
 #include <QDir>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QIcon>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSettings>
+#include <QUrl>
 
 #include "app/gui/document/scene_document.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
@@ -38,6 +41,8 @@ SceneFileController::SceneFileController(SceneDocument* document, QMainWindow* w
       open_(new QAction(tr("&Open…"), this)),
       save_(new QAction(tr("&Save"), this)),
       saveAs_(new QAction(tr("Save &As…"), this)) {
+  window_->setAcceptDrops(true);
+  window_->installEventFilter(this);
   new_->setShortcut(QKeySequence::New);
   new_->setIcon(QIcon::fromTheme("document-new"));
   connect(new_, &QAction::triggered, this, &SceneFileController::newScene);
@@ -189,6 +194,18 @@ void SceneFileController::showLoadError(const QString& text) {
   box->setObjectName("loadErrorBox");
   box->setAttribute(Qt::WA_DeleteOnClose);
   box->open();
+}
+
+bool SceneFileController::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != window_ || (event->type() != QEvent::DragEnter && event->type() != QEvent::Drop))
+    return QObject::eventFilter(watched, event);
+  // QDragEnterEvent is a QDropEvent: both carry the dragged data.
+  auto* drop = static_cast<QDropEvent*>(event);
+  const QList<QUrl> urls = drop->mimeData()->urls();
+  if (urls.isEmpty() || !urls.front().isLocalFile()) return false;
+  drop->acceptProposedAction();
+  if (event->type() == QEvent::Drop && maybeSave()) openFile(urls.front().toLocalFile());
+  return true;
 }
 
 }  // namespace posturelab::gui

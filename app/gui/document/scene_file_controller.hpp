@@ -27,7 +27,8 @@ class SceneFileController : public QObject {
   /// Most recent files remembered.
   static constexpr int kMaxRecentFiles = 8;
 
-  /// `window` parents the dialogs and shows the title.
+  /// `window` parents the dialogs, shows the title and accepts dropped scene files (a local
+  /// file dropped on it is opened after the question about unsaved changes).
   SceneFileController(SceneDocument* document, QMainWindow* window);
 
   QAction* newAction() const { return new_; }
@@ -48,6 +49,10 @@ class SceneFileController : public QObject {
   bool save();
   /// True when it is fine to discard the scene (saved, discarded, or nothing to lose).
   bool maybeSave();
+
+ protected:
+  /// The window's drag-enter and drop events: a local file is accepted and opened.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  signals:
   /// A one-line message for the status bar.
