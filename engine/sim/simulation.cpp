@@ -209,7 +209,10 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   // A streamed run hands each full block of rows to the sink: the summary gathers them first.
   TraceSummaryAccumulator summary;
   int streamedRows = 0;
-  double sinkSeconds = 0.0, sinkCpuSeconds = 0.0;  // time in the sink, not the run's
+  // Time in the sink, not the run's: wall time kept in steady_clock ticks (integer), so that
+  // simSeconds below is one correctly rounded division and prints as few digits as it has.
+  std::chrono::steady_clock::duration sinkTime{};
+  double sinkCpuSeconds = 0.0;
   auto flushRows = [&] {
     const auto begin = std::chrono::steady_clock::now();
     const double beginCpu = threadCpuSeconds();
@@ -218,7 +221,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     streamedRows += run.trace.rows();
     run.trace.clearRows();
     sinkCpuSeconds += threadCpuSeconds() - beginCpu;
-    sinkSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    sinkTime += std::chrono::steady_clock::now() - begin;
   };
   auto noteStepContacts = [&] {
     if (!plant->reportsContacts()) return;
@@ -371,7 +374,10 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   }
   const auto stop = std::chrono::steady_clock::now();
   run.simCpuSeconds = threadCpuSeconds() - startCpu - sinkCpuSeconds;
-  run.simSeconds = std::chrono::duration<double>(stop - start).count() - sinkSeconds;
+  // Integer nanoseconds over 1e9: 802258 ns gives 0.000802258, where subtracting two double
+  // durations gave 0.0008022580000000001.
+  const auto loopNanoseconds = std::chrono::duration_cast<std::chrono::nanoseconds>(stop - start - sinkTime);
+  run.simSeconds = static_cast<double>(loopNanoseconds.count()) / 1e9;
 
   if (outcome.status == RunStatus::Ok && collided) outcome.status = RunStatus::Collision;
   run.steps = outcome.status == RunStatus::Ok || (collided && !options.stopAtCollision &&

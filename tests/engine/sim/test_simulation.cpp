@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "engine/io/scene_json.hpp"
+#include "engine/io/sweep_spec.hpp"
 #include "engine/sim/simulation.hpp"
 
 using namespace posturelab;
@@ -159,6 +160,24 @@ class TestSimulation : public QObject {
     QCOMPARE(r.summary.maxPostureError, maxError);
     QCOMPARE(r.summary.maxAbsTorque, maxTau);
     QVERIFY(r.simSeconds > 0.0);
+  }
+
+  void streamedRunTimePrintsWithoutRoundingNoise() {
+    // summary.json's sim_seconds of a streamed run (`run --out`) once read 0.0008022580000000001:
+    // the sink's time, a double, was subtracted from the loop's. It is whole nanoseconds now,
+    // so its shortest text is that of n / 1e9 (0.000802258). Five runs: one may round luckily.
+    struct DroppingSink final : TraceSink {
+      void write(const Trace& /*block*/, int /*firstRow*/) override {}
+    } sink;
+    SimulationOptions options;
+    options.traceSink = &sink;
+    for (int k = 0; k < 5; ++k) {
+      const SimulationRun r = run(paperScene(), ControllerType::Feedforward, options);
+      QVERIFY(r.simSeconds > 0.0);
+      const double nanoseconds = std::round(r.simSeconds * 1e9);
+      QCOMPARE(QString::fromStdString(shortestNumberText(r.simSeconds)),
+               QString::fromStdString(shortestNumberText(nanoseconds / 1e9)));
+    }
   }
 };
 
