@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "widgets/min_max_decimation.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -20,8 +21,11 @@ constexpr double kHoverRadius = 40.0;
 LiveGraph::LiveGraph(QCPGraph* graph) : graph_(graph) { graph_->data()->setAutoSqueeze(false); }
 
 void LiveGraph::setData(const QVector<double>& t, const QVector<double>& v, bool logSafe) {
-  t_ = t;
-  v_ = v;
+  // A long run is kept as its min/max-per-column copy, once per run (min_max_decimation.hpp):
+  // the curves keep every peak, and a replot draws thousands of samples, not every row.
+  DecimatedSeries kept = decimateMinMax(t, v);
+  t_ = std::move(kept.t);
+  v_ = std::move(kept.v);
   v_.resize(t_.size(), std::numeric_limits<double>::quiet_NaN());
   logSafe_ = logSafe;
   showingAll_ = true;

@@ -20,7 +20,9 @@ class LiveGraph {
  public:
   explicit LiveGraph(QCPGraph* graph);
 
-  /// The whole series: keys t [s] ascending, values v (same size). Shows all of it.
+  /// The whole series: keys t [s] ascending, values v (same size). Shows all of it. A series
+  /// longer than 4·kPlotColumns samples is kept as its min/max-per-column copy
+  /// (widgets/min_max_decimation.hpp): every peak stays, sampleCount() counts the kept ones.
   /// logSafe: values ≤ 0 become gaps (NaN), for logarithmic value axes.
   void setData(const QVector<double>& t, const QVector<double>& v, bool logSafe = false);
   /// Re-applies the values with or without the log-safe gaps, keeping the shown time.

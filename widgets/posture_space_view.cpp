@@ -60,6 +60,7 @@ struct PanelItems {
 struct PostureSpaceView::Impl {
   std::array<PanelItems, 3> panels;
   QCPColorMap* map = nullptr;
+  QCPLayer* mapLayer = nullptr;  ///< holds only the map (buffered)
   std::array<QCPGraph*, 3> swatches{};  ///< legend entries: free, obstacle, self-intersecting
   std::vector<Posture> path;
   bool markersVisible = false;
@@ -146,6 +147,12 @@ PostureSpaceView::PostureSpaceView(QWidget* parent)
   impl_->map->setDataRange(QCPRange(1.0, 2.0));
   impl_->map->setVisible(false);
   impl_->map->removeFromLegend();
+  // On a layer of its own with its own paint buffer, just under the curves: a new map of the
+  // same slice (each obstacle edit of a drag) redraws that buffer alone, not the three panels.
+  plot_->addLayer(QStringLiteral("obstacleMap"), plot_->layer(QStringLiteral("main")), QCustomPlot::limBelow);
+  impl_->mapLayer = plot_->layer(QStringLiteral("obstacleMap"));
+  impl_->mapLayer->setMode(QCPLayer::lmBuffered);
+  impl_->map->setLayer(impl_->mapLayer);
 
   // ---- curves per panel; only panel 0's go to the legend
   for (int panel = 0; panel < 3; ++panel) {
@@ -337,6 +344,8 @@ void PostureSpaceView::setObstacleMap(const PostureSlice& slice) {
   const PostureSliceSpec& grid = slice.spec;
   const bool valid = grid.a1Count > 0 && grid.a2Count > 0 &&
                      slice.cells.size() == static_cast<std::size_t>(grid.a1Count) * static_cast<std::size_t>(grid.a2Count);
+  // Only the map's cells change (the slice line and the label stay): redraw its layer alone.
+  const bool onlyCells = valid && impl_->hasMap && impl_->mapSpec.alpha0 == grid.alpha0;
   impl_->hasMap = valid;
   impl_->map->setVisible(valid);
   for (int panel = 1; panel < 3; ++panel)
@@ -372,7 +381,10 @@ void PostureSpaceView::setObstacleMap(const PostureSlice& slice) {
   } else {
     impl_->panels[kPanelA1A2].rect->axis(QCPAxis::atTop)->setVisible(false);
   }
-  plot_->replot(QCustomPlot::rpQueuedReplot);
+  if (onlyCells)
+    impl_->mapLayer->replot();
+  else
+    plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void PostureSpaceView::setSelectedWaypoint(int k) {

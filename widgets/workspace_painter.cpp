@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "widgets/pixel_polyline.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -405,15 +406,19 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   }
 
   // ---- tip trails (up to the playback time) and the serpenoid curve
-  auto trail = [&](const QVector<QPointF>& points, const QPen& pen) {
+  // A trail has a point per control step (10 001 for a 10 s run at 1 ms): drawn as the pixel
+  // polyline that looks the same, sub-pixel steps merged and the parts outside the view left
+  // out (widgets/pixel_polyline.hpp); a dashed pen keeps its phase across the left-out parts.
+  auto trail = [&](const QVector<QPointF>& points, QPen pen) {
     const int n = f.trailShownCount < 0 ? static_cast<int>(points.size())
                                         : std::min(f.trailShownCount, static_cast<int>(points.size()));
     if (n < 2) return;
-    QPolygonF px(n);
-    for (int i = 0; i < n; ++i) px[i] = toPixel(points[i]);
-    p.setPen(pen);
     p.setBrush(Qt::NoBrush);
-    p.drawPolyline(px);
+    for (const PixelPolylineRun& run : pixelPolyline(points, n, view, viewRect, kTrailTolerancePixels)) {
+      pen.setDashOffset(run.startLength / pen.widthF());
+      p.setPen(pen);
+      p.drawPolyline(run.points);
+    }
   };
   trail(f.desiredTrail, QPen(pal.desiredTrail, 1.6, Qt::DashLine, Qt::RoundCap));
   trail(f.actualTrail, QPen(pal.actualTrail, 1.6, Qt::SolidLine, Qt::RoundCap));

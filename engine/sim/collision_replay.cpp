@@ -4,6 +4,8 @@
 #include "engine/sim/arm_pose.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +24,9 @@ std::string number(double value) {
   return text.str();
 }
 
+/// a and b are the same double bit for bit (0.0 and −0.0 differ).
+bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
 }  // namespace
 
 bool motionIgnoresObstacles(const SimulationRun& run) {
@@ -33,7 +38,8 @@ bool motionIgnoresObstacles(const SimulationRun& run) {
 std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Eigen::VectorXd& linkLengths,
                                               const Eigen::Vector2d& base, CollisionMonitor* monitor,
                                               const std::atomic<bool>* cancel,
-                                              const std::function<void(int, int)>& progress) {
+                                              const std::function<void(int, int)>& progress,
+                                              const Eigen::Matrix2Xd* rowJoints) {
   SimulationRun out;
   // Everything but the trace, the contacts and the outcome is the same run's.
   out.controller = run.controller;
@@ -53,13 +59,15 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
   const Trace& from = run.trace;
   const int n = from.links();
   const int rows = from.rows();
-  // The copy keeps every value; the rows are then reopened in place (appendRowUnset leaves
-  // what is there) and only their contact columns rewritten — no second pass over the data.
+  // The copy shares the kept rows (copy on write, engine/sim/trace.hpp): only when a row's
+  // contact columns come out different are the rows copied (once) and those columns rewritten.
   out.trace = from;
-  out.trace.clearRows();
+  const int collisionColumn = from.collisionColumn();
+  const int forceColumn = from.contactForceColumn();
+  const int linksColumn = from.contactLinksColumn();
   out.contacts.reserve(rows);
-  Eigen::VectorXd q(n);
   ArmPose pose(n);
+  const bool jointsKept = rowJoints != nullptr && rowJoints->cols() == static_cast<Eigen::Index>(rows) * (n + 1);
   std::vector<ContactPoint> rowContacts;
   rowContacts.reserve(static_cast<std::size_t>(n) * 4 + 8);
   const int qColumn = from.column(JointGroup::Q, 0);
@@ -69,25 +77,35 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
   RunOutcome& outcome = out.outcome;
   for (int k = 0; k < rows; ++k) {
     if (cancel != nullptr && k % kCancelCheckRows == 0 && cancel->load(std::memory_order_relaxed)) return std::nullopt;
-    double* row = out.trace.appendRowUnset();
-    row[out.trace.collisionColumn()] = 0.0;
-    row[out.trace.contactForceColumn()] = 0.0;
-    row[out.trace.contactLinksColumn()] = 0.0;
+    const double* row = from.row(k);
     rowContacts.clear();
     bool overlaps = false;
+    const Eigen::Map<const Eigen::VectorXd> q(row + qColumn, n);
     if (monitor != nullptr) {
-      q = Eigen::Map<const Eigen::VectorXd>(row + qColumn, n);
-      computeArmPose(linkLengths, q, base, pose);
-      overlaps = monitor->collidesAt(q, pose.joints);
-      if (overlaps) monitor->contactsAt(q, pose.joints, rowContacts);
+      if (jointsKept) {
+        const auto joints = rowJoints->middleCols(static_cast<Eigen::Index>(k) * (n + 1), n + 1);
+        overlaps = monitor->collidesAt(q, joints);
+        if (overlaps) monitor->contactsAt(q, joints, rowContacts);
+      } else {
+        computeArmPose(linkLengths, q, base, pose);
+        overlaps = monitor->collidesAt(q, pose.joints);
+        if (overlaps) monitor->contactsAt(q, pose.joints, rowContacts);
+      }
     }
     out.contacts.appendRow(rowContacts);
-    if (!overlaps) continue;
     // The row rule of simulate() on a plant without contact reports.
-    row[out.trace.collisionColumn()] = 1.0;
-    row[out.trace.contactForceColumn()] = totalNormalForce(rowContacts);
-    row[out.trace.contactLinksColumn()] = std::max(1, linksInContact(rowContacts));
-    maxContactForce = std::max(maxContactForce, row[out.trace.contactForceColumn()]);
+    const double collision = overlaps ? 1.0 : 0.0;
+    const double force = overlaps ? totalNormalForce(rowContacts) : 0.0;
+    const double links = overlaps ? static_cast<double>(std::max(1, linksInContact(rowContacts))) : 0.0;
+    if (!sameBits(row[collisionColumn], collision) || !sameBits(row[forceColumn], force) ||
+        !sameBits(row[linksColumn], links)) {
+      double* own = out.trace.mutableRow(k);
+      own[collisionColumn] = collision;
+      own[forceColumn] = force;
+      own[linksColumn] = links;
+    }
+    if (!overlaps) continue;
+    maxContactForce = std::max(maxContactForce, force);
     ++contactRows;
     if (!collided) {
       collided = true;
@@ -109,6 +127,19 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
   out.summary.contactTime = rows > 1 ? (from.value(1, kColT) - from.value(0, kColT)) * contactRows : 0.0;
   if (progress) progress(out.steps, out.steps);
   return out;
+}
+
+Eigen::Matrix2Xd rowJointPositions(const Trace& trace, const Eigen::VectorXd& linkLengths, const Eigen::Vector2d& base) {
+  const int n = trace.links();
+  const int rows = trace.rows();
+  Eigen::Matrix2Xd joints(2, static_cast<Eigen::Index>(rows) * (n + 1));
+  ArmPose pose(n);
+  const int qColumn = trace.column(JointGroup::Q, 0);
+  for (int k = 0; k < rows; ++k) {
+    computeArmPose(linkLengths, Eigen::Map<const Eigen::VectorXd>(trace.row(k) + qColumn, n), base, pose);
+    joints.middleCols(static_cast<Eigen::Index>(k) * (n + 1), n + 1) = pose.joints;
+  }
+  return joints;
 }
 
 }  // namespace posturelab

@@ -34,9 +34,17 @@ bool motionIgnoresObstacles(const SimulationRun& run);
 /// the end with (steps, steps).
 /// `linkLengths` [m] and `base` [m] are the run's arm (the arm's pose per row is recomputed
 /// from q as simulate() computes it, engine/sim/arm_pose.hpp).
+/// `rowJoints` (optional): every row's joint positions as rowJointPositions() gives them for
+/// this run and arm; then no forward kinematics is done here (the numbers are the same bits).
 std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Eigen::VectorXd& linkLengths,
                                               const Eigen::Vector2d& base, CollisionMonitor* monitor,
                                               const std::atomic<bool>* cancel = nullptr,
-                                              const std::function<void(int, int)>& progress = {});
+                                              const std::function<void(int, int)>& progress = {},
+                                              const Eigen::Matrix2Xd* rowJoints = nullptr);
+
+/// The joint positions p_0 … p_n relative to the base [m] of every row of `trace` (from its q),
+/// as computeArmPose gives them (engine/sim/arm_pose.hpp): 2 × rows·(n+1), row k in columns
+/// k·(n+1) … k·(n+1) + n. What a kept motion stores so that each replay skips the trigonometry.
+Eigen::Matrix2Xd rowJointPositions(const Trace& trace, const Eigen::VectorXd& linkLengths, const Eigen::Vector2d& base);
 
 }  // namespace posturelab

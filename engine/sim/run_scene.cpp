@@ -104,7 +104,8 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     const auto report = [&progress, c](int step, int) { progress.update(c, step); };
     if (kept[c].run && sink == nullptr) {
       // Cancelled part-way: nothing is kept, as for a controller that never started.
-      slot.run = replayCollisions(*kept[c].run, lengths, scene.arm.base, watching, options.cancel, report);
+      slot.run = replayCollisions(*kept[c].run, lengths, scene.arm.base, watching, options.cancel, report,
+                                  kept[c].joints.get());
       if (slot.run) {
         options.cache->countReplayed();
         slot.motionId = kept[c].id;

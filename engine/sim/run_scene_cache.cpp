@@ -3,6 +3,8 @@
 
 #include <utility>
 
+#include "engine/sim/collision_replay.hpp"
+
 namespace posturelab {
 namespace {
 
@@ -79,6 +81,7 @@ RunSceneCache::Motion RunSceneCache::motion(const Scene& scene, ControllerType c
 std::uint64_t RunSceneCache::keepMotion(const Scene& scene, ControllerType controller, PlantType plant,
                                         const SimulationRun& run) {
   auto copy = std::make_shared<const SimulationRun>(run);
+  auto joints = std::make_shared<const Eigen::Matrix2Xd>(rowJointPositions(run.trace, scene.linkLengths(), scene.arm.base));
   Scene key = motionKey(scene);
   const std::lock_guard lock(mutex_);
   const std::uint64_t id = nextId_++;
@@ -86,11 +89,11 @@ std::uint64_t RunSceneCache::keepMotion(const Scene& scene, ControllerType contr
   for (KeptMotion& kept : motions_) {
     if (kept.controller == controller && kept.plant == plant) {
       kept.scene = std::move(key);
-      kept.motion = {std::move(copy), id};
+      kept.motion = {std::move(copy), id, std::move(joints)};
       return id;
     }
   }
-  motions_.push_back({std::move(key), controller, plant, {std::move(copy), id}});
+  motions_.push_back({std::move(key), controller, plant, {std::move(copy), id, std::move(joints)}});
   return id;
 }
 

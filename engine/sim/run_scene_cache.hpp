@@ -44,11 +44,15 @@ class RunSceneCache {
   struct Motion {
     std::shared_ptr<const SimulationRun> run;
     std::uint64_t id = 0;
+    /// Every row's joint positions (engine/sim/collision_replay.hpp rowJointPositions), so
+    /// that a replay does no forward kinematics; null when not kept.
+    std::shared_ptr<const Eigen::Matrix2Xd> joints;
   };
   /// The run kept for `controller` on `plant` of a scene that differs from `scene` at most in
   /// its obstacles and name; an empty Motion if there is none.
   Motion motion(const Scene& scene, ControllerType controller, PlantType plant) const;
-  /// Keeps `run` (a copy) as `controller`'s motion for `scene` on `plant`; returns its id.
+  /// Keeps `run` (a copy) and its rows' joint positions as `controller`'s motion for `scene`
+  /// on `plant`; returns its id.
   std::uint64_t keepMotion(const Scene& scene, ControllerType controller, PlantType plant, const SimulationRun& run);
 
   /// The feedforward table (desired rows and τ_ff off-line) of the scene's arm, path, timing

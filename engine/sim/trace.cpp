@@ -11,7 +11,20 @@ Trace::Trace(int links, int capacity)
     : links_(links),
       columns_(kTraceFixedColumns + kJointGroups * links + kTraceContactColumns),
       capacity_(capacity),
-      data_(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(columns_), 0.0) {}
+      data_(std::make_shared<std::vector<double>>(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(columns_), 0.0)) {}
+
+void Trace::unshare() {
+  if (!data_)
+    data_ = std::make_shared<std::vector<double>>();
+  else if (data_.use_count() > 1)
+    data_ = std::make_shared<std::vector<double>>(*data_);
+}
+
+double* Trace::mutableRow(int k) {
+  assert(k >= 0 && k < rows_);
+  unshare();
+  return data_->data() + index(k, 0);
+}
 
 std::vector<std::string> Trace::header() const {
   std::vector<std::string> names = {"t",          "z",        "zdot",   "zddot",
@@ -36,7 +49,8 @@ std::vector<double> Trace::columnValues(int column) const {
 
 double* Trace::appendRow() {
   assert(rows_ < capacity_);
-  double* row = data_.data() + index(rows_, 0);
+  unshare();
+  double* row = data_->data() + index(rows_, 0);
   std::fill(row, row + columns_, 0.0);
   ++rows_;
   return row;
@@ -44,7 +58,8 @@ double* Trace::appendRow() {
 
 double* Trace::appendRowUnset() {
   assert(rows_ < capacity_);
-  double* row = data_.data() + index(rows_, 0);
+  unshare();
+  double* row = data_->data() + index(rows_, 0);
   ++rows_;
   return row;
 }

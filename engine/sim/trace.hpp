@@ -22,6 +22,7 @@
 /// column keeps its index.
 /// Every value in a trace is finite: the simulation stops before writing a non-finite state.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -46,6 +47,9 @@ inline constexpr int kJointGroups = 7;
 inline constexpr int kTraceContactColumns = 3;
 
 /// A table of rows × columns doubles, preallocated for a capacity of rows.
+/// Copies share their rows until one of them writes (copy on write): a run replayed against
+/// new obstacles (engine/sim/collision_replay.hpp) costs no copy of its trace when its contact
+/// columns come out the same.
 class Trace {
  public:
   Trace() = default;
@@ -69,9 +73,9 @@ class Trace {
   /// Column names exactly as in the CSV header.
   std::vector<std::string> header() const;
 
-  double value(int row, int column) const { return data_[index(row, column)]; }
+  double value(int row, int column) const { return base()[index(row, column)]; }
   /// The values of one row, columns() of them.
-  const double* row(int k) const { return data_.data() + index(k, 0); }
+  const double* row(int k) const { return base() + index(k, 0); }
   /// One column as a vector of rows() values.
   std::vector<double> columnValues(int column) const;
 
@@ -80,6 +84,9 @@ class Trace {
   /// Opens the next row without zeroing it: the caller writes every one of its columns()
   /// values (the simulation's row loop); precondition rows() < capacity().
   double* appendRowUnset();
+  /// Row k (k < rows()) for rewriting in place; the rows are copied first if another Trace
+  /// shares them.
+  double* mutableRow(int k);
   /// Drops the last row (used when a row turns out to be invalid before it is complete).
   void dropLastRow() { if (rows_ > 0) --rows_; }
   /// Forgets every row (the capacity stays): a streamed run reuses one block of rows.
@@ -94,7 +101,11 @@ class Trace {
   int columns_ = 0;
   int rows_ = 0;
   int capacity_ = 0;
-  std::vector<double> data_;  ///< row-major
+  const double* base() const { return data_ ? data_->data() : nullptr; }
+  /// Makes data_ this trace's own (a copy when it is shared).
+  void unshare();
+  /// Row-major values, shared between copies until one writes.
+  std::shared_ptr<std::vector<double>> data_ = std::make_shared<std::vector<double>>();
 };
 
 /// How a run ended.
