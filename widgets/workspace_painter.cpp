@@ -328,14 +328,30 @@ WorkspaceTransform fitWorkspace(const QRectF& boundsIn, const QSizeF& size) {
   return {bounds.center(), scale, size};
 }
 
-void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view,
-                    const QFont& font, const WorkspaceChrome* chrome) {
+WorkspaceBackgroundKey workspaceBackgroundKey(const WorkspaceFrame& f, const WorkspaceTransform& view) {
+  WorkspaceBackgroundKey key;
+  key.centre = view.centre;
+  key.pixelsPerMetre = view.pixelsPerMetre;
+  key.size = view.size;
+  key.background = f.colours.background.rgba();
+  key.grid = f.colours.grid.rgba();
+  key.gridMinor = f.colours.gridMinor.rgba();
+  key.axis = f.colours.axis.rgba();
+  key.reach = f.colours.reach.rgba();
+  const QVector<QPointF>& armForReach = !f.actualArm.isEmpty() ? f.actualArm : f.desiredArm;
+  if (armForReach.size() >= 2) {
+    key.reachBase = armForReach.front();
+    key.reachRadius = polylineLength(armForReach);
+  }
+  return key;
+}
+
+void paintWorkspaceBackground(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view) {
   const ViewPalette& pal = f.colours;
   const double width = static_cast<int>(view.size.width());
   const double height = static_cast<int>(view.size.height());
   const double s = view.pixelsPerMetre;
   auto toPixel = [&view](const QPointF& world) { return view.toPixel(world); };
-  p.setFont(font);
   p.fillRect(QRectF(0, 0, width, height), pal.background);
   p.setRenderHint(QPainter::Antialiasing, false);
 
@@ -373,6 +389,22 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     p.setBrush(Qt::NoBrush);
     p.drawEllipse(toPixel(armForReach.front()), reach, reach);
   }
+}
+
+void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view,
+                    const QFont& font, const WorkspaceChrome* chrome, bool backgroundDrawn) {
+  const ViewPalette& pal = f.colours;
+  const double width = static_cast<int>(view.size.width());
+  const double height = static_cast<int>(view.size.height());
+  const double s = view.pixelsPerMetre;
+  auto toPixel = [&view](const QPointF& world) { return view.toPixel(world); };
+  p.setFont(font);
+  if (!backgroundDrawn) paintWorkspaceBackground(p, f, view);
+  p.setRenderHint(QPainter::Antialiasing, true);
+  const QPointF topLeft = view.toWorld(QPointF(0, 0));
+  const QPointF bottomRight = view.toWorld(QPointF(width, height));
+  const double step = niceStep(kMinGridSpacing / s);
+  const QVector<QPointF>& armForReach = !f.actualArm.isEmpty() ? f.actualArm : f.desiredArm;
 
   // ---- obstacles (those outside the view are not drawn: a far one would cost the rasterizer
   // its whole size in pixels)

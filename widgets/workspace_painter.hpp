@@ -6,6 +6,7 @@
 /// WorkspaceView widget, a QImage (PNG export, animation frames on a worker thread) or a
 /// QSvgGenerator. Touches no QWidget, so it is safe off the GUI thread.
 
+#include <QColor>
 #include <QFont>
 #include <QPointF>
 #include <QPolygonF>
@@ -98,8 +99,26 @@ struct WorkspaceChrome {
 
 /// Paints `frame` seen through `view` onto `painter` (the target is view.size pixels), text in
 /// `font` (its point size converts at the painter device's logical DPI). `chrome` null: none.
+/// `backgroundDrawn`: the target already holds paintWorkspaceBackground's picture of the
+/// same frame and view (a cached copy), so it is not painted again.
 void paintWorkspace(QPainter& painter, const WorkspaceFrame& frame, const WorkspaceTransform& view,
-                    const QFont& font, const WorkspaceChrome* chrome = nullptr);
+                    const QFont& font, const WorkspaceChrome* chrome = nullptr, bool backgroundDrawn = false);
+
+/// What paintWorkspace paints first and what it depends on: the background, the metric grid,
+/// the world axes and the reach circle |p − base| = ℓ. Opaque: it covers the whole target.
+void paintWorkspaceBackground(QPainter& painter, const WorkspaceFrame& frame, const WorkspaceTransform& view);
+
+/// Everything paintWorkspaceBackground's picture depends on; equal keys give equal pictures.
+struct WorkspaceBackgroundKey {
+  QPointF centre;
+  double pixelsPerMetre = 0.0;
+  QSizeF size;
+  QRgb background = 0, grid = 0, gridMinor = 0, axis = 0, reach = 0;
+  QPointF reachBase;
+  double reachRadius = -1.0;  ///< [m]; −1: no arm, no circle
+  bool operator==(const WorkspaceBackgroundKey&) const = default;
+};
+WorkspaceBackgroundKey workspaceBackgroundKey(const WorkspaceFrame& frame, const WorkspaceTransform& view);
 
 /// The world rectangle [m] holding everything drawn: the arm's reach disc |p − base| ≤ ℓ, arms,
 /// ghosts, curve and obstacles. A default rectangle when the frame is empty.

@@ -231,8 +231,21 @@ void WorkspaceView::setSelectedObstacle(int index) {
 void WorkspaceView::paintEvent(QPaintEvent* /*event*/) {
   if (!fittedOnce_ && (!frame_.actualArm.isEmpty() || !frame_.desiredArm.isEmpty() || !frame_.obstacles.empty()))
     fitToScene();
+  // The background (grid, axes, reach circle) changes only with the view, the palette and the
+  // arm: kept as a picture, so that an obstacle drag repaints only what is drawn over it.
+  const WorkspaceTransform view = viewTransform();
+  const WorkspaceBackgroundKey key = workspaceBackgroundKey(frame_, view);
+  const qreal ratio = devicePixelRatioF();
+  if (!backgroundKey_ || *backgroundKey_ != key || background_.devicePixelRatio() != ratio) {
+    background_ = QPixmap((QSizeF(view.size) * ratio).toSize());
+    background_.setDevicePixelRatio(ratio);
+    QPainter picture(&background_);
+    paintWorkspaceBackground(picture, frame_, view);
+    backgroundKey_ = key;
+  }
   QPainter p(this);
-  paintWorkspace(p, frame_, viewTransform(), font(), &chrome_);
+  p.drawPixmap(0, 0, background_);
+  paintWorkspace(p, frame_, view, font(), &chrome_, true);
 }
 
 // ---------------------------------------------------------------- geometry in pixels

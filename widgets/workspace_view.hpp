@@ -5,6 +5,7 @@
 /// in world metres (y up), with zoom, pan and fit, and obstacle / waypoint editing that only
 /// *emits intents*: the app changes the scene and feeds the result back through the setters.
 
+#include <QPixmap>
 #include <QPointF>
 #include <QPolygonF>
 #include <QRectF>
@@ -13,6 +14,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/model/obstacle.hpp"
@@ -162,6 +164,8 @@ class WorkspaceView : public QWidget {
 
   WorkspaceFrame frame_;
   WorkspaceChrome chrome_;
+  QPixmap background_;  ///< paintWorkspaceBackground's picture for backgroundKey_
+  std::optional<WorkspaceBackgroundKey> backgroundKey_;
 
   QPointF centre_{0.4, 0.0};
   double pixelsPerMetre_ = 600.0;

@@ -9,8 +9,8 @@
 namespace posturelab::gui {
 
 PlaybackFrameBuilder::PlaybackFrameBuilder(const Scene& scene, const SimulationRun& run,
-                                           std::shared_ptr<const World> world)
-    : scene_(scene), run_(run), lengths_(scene.linkLengths()), world_(std::move(world)) {
+                                           std::shared_ptr<const World> world, SerpenoidCurveCache* curves)
+    : scene_(scene), run_(run), lengths_(scene.linkLengths()), world_(std::move(world)), curves_(curves) {
   desiredTrail_ = widgets::tipTrail(run.trace, true);
   actualTrail_ = widgets::tipTrail(run.trace, false);
   if (!world_ && !scene.obstacles.empty()) {
@@ -46,10 +46,18 @@ int PlaybackFrameBuilder::fillFrame(double t, widgets::WorkspaceFrame& frame) {
 
   const double* values = trace.row(row);
   const Posture desired(values[kColA1Des], values[kColA2Des], values[kColAlpha0Des]);
-  frame.curve.clear();
-  frame.curve.reserve(kPlaybackCurveSamples);
-  for (const Eigen::Vector2d& p : sampleSerpenoid(desired, lengths_.sum(), kPlaybackCurveSamples))
-    frame.curve.push_back(QPointF(p.x() + origin.x(), p.y() + origin.y()));
+  const double length = lengths_.sum();
+  const bool cached = curves_ != nullptr && !curves_->points.isEmpty() && curves_->posture == desired &&
+                      curves_->length == length && curves_->origin == origin;
+  if (cached) {
+    frame.curve = curves_->points;
+  } else {
+    frame.curve.clear();
+    frame.curve.reserve(kPlaybackCurveSamples);
+    for (const Eigen::Vector2d& p : sampleSerpenoid(desired, length, kPlaybackCurveSamples))
+      frame.curve.push_back(QPointF(p.x() + origin.x(), p.y() + origin.y()));
+    if (curves_ != nullptr) *curves_ = {desired, length, origin, frame.curve};
+  }
 
   frame.contactObstacles.clear();
   frame.contactLinks.clear();

@@ -22,13 +22,24 @@ namespace posturelab::gui {
 /// Points drawn along the serpenoid curve.
 inline constexpr int kPlaybackCurveSamples = 64;
 
+/// The serpenoid curve last drawn, for the posture and length it was sampled at: a new result
+/// of the same motion (an obstacle drag) shows the same desired posture, and sampling the
+/// curve (a quadrature per point) is then skipped. Kept by the caller across builders.
+struct SerpenoidCurveCache {
+  Posture posture{0.0, 0.0, 0.0};
+  double length = 0.0;          ///< ℓ [m]
+  Eigen::Vector2d origin{0.0, 0.0};  ///< the base [m]
+  QVector<QPointF> points;      ///< kPlaybackCurveSamples points in the world [m]; empty: none yet
+};
+
 class PlaybackFrameBuilder {
  public:
   /// `scene` and `run` must outlive the builder (the run's trace is read, not copied).
   /// `world`: the scene's collision world for the contacts (SimulationResult::world, shared);
   /// null: built here from the scene when it has obstacles.
+  /// `curves` (optional, outlives the builder): the curve sampled last, reused when the same.
   PlaybackFrameBuilder(const Scene& scene, const SimulationRun& run,
-                       std::shared_ptr<const World> world = nullptr);
+                       std::shared_ptr<const World> world = nullptr, SerpenoidCurveCache* curves = nullptr);
 
   /// The trace row shown at t [s].
   int rowAt(double t) const;
@@ -48,6 +59,7 @@ class PlaybackFrameBuilder {
   std::shared_ptr<const World> world_;
   std::unique_ptr<WorldWorkspace> workspace_;
   std::optional<WorldReport> report_;
+  SerpenoidCurveCache* curves_ = nullptr;
 };
 
 }  // namespace posturelab::gui

@@ -52,7 +52,7 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
   result_ = std::move(result);
   const Scene& scene = result_->scene;
   const SimulationRun& own = result_->runs.front();
-  frames_ = std::make_unique<PlaybackFrameBuilder>(scene, own, result_->world);
+  frames_ = std::make_unique<PlaybackFrameBuilder>(scene, own, result_->world, &curves_);
 
   if (!sameMotions) {
     plotTime_ = std::numeric_limits<double>::quiet_NaN();

@@ -76,6 +76,7 @@ class PlaybackPresenter : public QObject {
   std::shared_ptr<const SimulationResult> result_;
   /// The frame builder of result_'s own run (reads result_, which it must not outlive).
   std::unique_ptr<PlaybackFrameBuilder> frames_;
+  SerpenoidCurveCache curves_;  ///< the curve drawn last (frames_ reuses it)
   /// The playback parts of the frame on display (filled in place each frame).
   widgets::WorkspaceFrame frame_;
   bool fitPending_ = true;
