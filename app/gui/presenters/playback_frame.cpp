@@ -9,10 +9,16 @@
 namespace posturelab::gui {
 
 PlaybackFrameBuilder::PlaybackFrameBuilder(const Scene& scene, const SimulationRun& run,
-                                           std::shared_ptr<const World> world, SerpenoidCurveCache* curves)
+                                           std::shared_ptr<const World> world, SerpenoidCurveCache* curves,
+                                           const PlaybackFrameBuilder* sameMotion)
     : scene_(scene), run_(run), lengths_(scene.linkLengths()), world_(std::move(world)), curves_(curves) {
-  desiredTrail_ = widgets::tipTrail(run.trace, true);
-  actualTrail_ = widgets::tipTrail(run.trace, false);
+  if (sameMotion != nullptr && sameMotion->actualTrail_.size() == run.trace.rows()) {
+    desiredTrail_ = sameMotion->desiredTrail_;
+    actualTrail_ = sameMotion->actualTrail_;
+  } else {
+    desiredTrail_ = widgets::tipTrail(run.trace, true);
+    actualTrail_ = widgets::tipTrail(run.trace, false);
+  }
   if (!world_ && !scene.obstacles.empty()) {
     if (Result<World> built = World::fromScene(scene))
       world_ = std::make_shared<const World>(std::move(built).value());

@@ -38,8 +38,11 @@ class PlaybackFrameBuilder {
   /// `world`: the scene's collision world for the contacts (SimulationResult::world, shared);
   /// null: built here from the scene when it has obstacles.
   /// `curves` (optional, outlives the builder): the curve sampled last, reused when the same.
+  /// `sameMotion` (optional): a builder of a run with the same motion (the same tip columns,
+  /// RunSceneCache motion ids): its tip trails are taken over (shared) instead of rebuilt.
   PlaybackFrameBuilder(const Scene& scene, const SimulationRun& run,
-                       std::shared_ptr<const World> world = nullptr, SerpenoidCurveCache* curves = nullptr);
+                       std::shared_ptr<const World> world = nullptr, SerpenoidCurveCache* curves = nullptr,
+                       const PlaybackFrameBuilder* sameMotion = nullptr);
 
   /// The trace row shown at t [s].
   int rowAt(double t) const;

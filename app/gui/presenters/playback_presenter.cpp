@@ -44,7 +44,8 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
     emit resultRefused(QString::fromStdString(result->error));
     return;
   }
-  frames_.reset();
+  // Only its trails are read from here on (it refers to the result being replaced).
+  const std::unique_ptr<PlaybackFrameBuilder> previous = std::move(frames_);
   // The same motions as on display (an obstacle moved, the arm's runs replayed): the torque
   // and error curves are the same numbers, so the plots keep theirs.
   const bool sameMotions = result_ && !result->motionIds.empty() && result->motionIds == result_->motionIds &&
@@ -52,7 +53,8 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
   result_ = std::move(result);
   const Scene& scene = result_->scene;
   const SimulationRun& own = result_->runs.front();
-  frames_ = std::make_unique<PlaybackFrameBuilder>(scene, own, result_->world, &curves_);
+  frames_ = std::make_unique<PlaybackFrameBuilder>(scene, own, result_->world, &curves_,
+                                                   sameMotions ? previous.get() : nullptr);
 
   if (!sameMotions) {
     plotTime_ = std::numeric_limits<double>::quiet_NaN();
