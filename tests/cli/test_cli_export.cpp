@@ -11,26 +11,18 @@
 #include "engine/io/mjcf_export.hpp"
 #include "engine/io/scene_json.hpp"
 #include "engine/io/urdf_export.hpp"
+#include "support/cli_process.hpp"
+#include "support/file_bytes.hpp"
 
 namespace {
 
-struct Outcome {
-  int code = -1;
-  QString out, err;
-};
+using Outcome = posturelab::testing::ProcessOutcome<QString>;
 
 Outcome runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
-  if (!process.waitForFinished(300000)) qFatal("posturelab-cli did not finish");
-  return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
+  return posturelab::testing::runProcess<QString>(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
 }
 
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
+using posturelab::testing::readBytes;
 
 }  // namespace
 
@@ -45,8 +37,8 @@ class TestCliExport : public QObject {
     QVERIFY2(result.code == 0, qPrintable(result.err));
     const auto loaded = posturelab::loadSceneFile(scene.toStdString());
     QVERIFY(loaded);
-    QCOMPARE(readAll(dir.filePath("snake.xml")), QByteArray::fromStdString(*posturelab::sceneToMjcf(*loaded)));
-    QCOMPARE(readAll(dir.filePath("snake.urdf")), QByteArray::fromStdString(*posturelab::sceneToUrdf(*loaded)));
+    QCOMPARE(readBytes(dir.filePath("snake.xml")), QByteArray::fromStdString(*posturelab::sceneToMjcf(*loaded)));
+    QCOMPARE(readBytes(dir.filePath("snake.urdf")), QByteArray::fromStdString(*posturelab::sceneToUrdf(*loaded)));
     QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 2);  // no temporaries left
   }
 

@@ -18,23 +18,16 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "support/cli_process.hpp"
+
 namespace {
 
-struct Outcome {
-  int code = -1;
-  QString out, err;
-};
+using Outcome = posturelab::testing::ProcessOutcome<QString>;
 
-Outcome finish(QProcess& process) {
-  if (!process.waitForFinished(600000)) qFatal("posturelab-cli did not finish");
-  return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
-}
+Outcome finish(QProcess& process) { return posturelab::testing::finishProcess<QString>(process, 600000); }
 
 Outcome runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
-  return finish(process);
+  return posturelab::testing::runProcess<QString>(QStringLiteral(POSTURELAB_CLI_PATH), arguments, 600000);
 }
 
 QString paperScene() { return QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"); }

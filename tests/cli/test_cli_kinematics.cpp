@@ -8,6 +8,7 @@
 #include "engine/kinematics/inverse_kinematics.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/kinematics/serpenoid_curve.hpp"
+#include "support/cli_process.hpp"
 
 namespace {
 
@@ -15,20 +16,10 @@ namespace {
 /// up to the one rounding of the text; allow a few ulps.
 constexpr double kAgreement = 1e-14;
 
-struct Run {
-  int exitCode = -1;
-  QByteArray out, err;
-};
+using Run = posturelab::testing::ProcessOutcome<QByteArray>;
 
 Run runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
-  Run run;
-  if (!process.waitForFinished(-1)) return run;
-  run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-  run.out = process.readAllStandardOutput();
-  run.err = process.readAllStandardError();
-  return run;
+  return posturelab::testing::runProcess<QByteArray>(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
 }
 
 bool close(double a, double b) { return std::abs(a - b) <= kAgreement * (1.0 + std::abs(b)); }
@@ -41,7 +32,7 @@ class TestCliKinematics : public QObject {
   void ikAgreesWithTheEngine() {
     const Run run = runCli({"ik", "--links", "7", "--link-length", "0.5", "--x", "2", "--y", "-1", "--alpha0", "0.3",
                             "--branch", "-"});
-    QCOMPARE(run.exitCode, 0);
+    QCOMPARE(run.code, 0);
     QVERIFY(run.err.isEmpty());
     const auto json = nlohmann::json::parse(run.out.toStdString());
     const auto lambda = posturelab::inverseKinematics({2.0, -1.0}, 0.3, 3.5, posturelab::IkBranch::Minus);
@@ -63,7 +54,7 @@ class TestCliKinematics : public QObject {
   void ikExactTipPutsTheTipOnTarget() {
     const Run run = runCli({"ik", "--links", "10", "--link-length", "0.08", "--x", "0.5", "--y", "0.3", "--alpha0",
                             "0.3", "--exact-tip"});
-    QCOMPARE(run.exitCode, 0);
+    QCOMPARE(run.code, 0);
     const auto json = nlohmann::json::parse(run.out.toStdString());
     QVERIFY(json.contains("closed_form") && json.contains("posture_shift") && json.contains("tip_error"));
     QVERIFY(std::abs(json["tip"][0].get<double>() - 0.5) < 1e-12 && std::abs(json["tip"][1].get<double>() - 0.3) < 1e-12);
@@ -74,7 +65,7 @@ class TestCliKinematics : public QObject {
 
   void fkAgreesWithTheEngine() {
     const Run run = runCli({"fk", "--links", "4", "--link-length", "0.25", "--posture", "0.6", "-0.4", "1.2"});
-    QCOMPARE(run.exitCode, 0);
+    QCOMPARE(run.code, 0);
     const auto json = nlohmann::json::parse(run.out.toStdString());
     const posturelab::PostureJacobian map(4, 0.25);
     const posturelab::Posture lambda(0.6, -0.4, 1.2);
@@ -106,7 +97,7 @@ class TestCliKinematics : public QObject {
     QFETCH(QStringList, arguments);
     QFETCH(QString, mentions);
     const Run run = runCli(arguments);
-    QCOMPARE(run.exitCode, 1);
+    QCOMPARE(run.code, 1);
     QVERIFY(run.out.isEmpty());
     QCOMPARE(run.err.count('\n'), 1);
     QVERIFY2(run.err.contains(mentions.toUtf8()), run.err.constData());
@@ -129,7 +120,7 @@ class TestCliKinematics : public QObject {
     QFETCH(QStringList, arguments);
     QFETCH(QString, mentions);
     const Run run = runCli(arguments);
-    QCOMPARE(run.exitCode, 2);
+    QCOMPARE(run.code, 2);
     QCOMPARE(run.err.count('\n'), 1);
     QVERIFY2(run.err.contains(mentions.toUtf8()), run.err.constData());
   }

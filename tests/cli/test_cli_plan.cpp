@@ -6,20 +6,14 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/scene_json.hpp"
+#include "support/cli_process.hpp"
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  QByteArray out;
-  QByteArray err;
-};
+using CliRun = posturelab::testing::ProcessOutcome<QByteArray>;
 
 CliRun runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(QString::fromUtf8(POSTURELAB_CLI_PATH), arguments);
-  if (!process.waitForFinished(120000)) qFatal("posturelab-cli did not finish");
-  return {process.exitCode(), process.readAllStandardOutput(), process.readAllStandardError()};
+  return posturelab::testing::runProcess<QByteArray>(QString::fromUtf8(POSTURELAB_CLI_PATH), arguments, 120000);
 }
 
 QString scenePath(const char* file) { return QString::fromUtf8(POSTURELAB_SCENES_DIR) + "/" + file; }
@@ -34,7 +28,7 @@ class TestCliPlan : public QObject {
     const QString out = dir.filePath("planned.json");
     const CliRun run = runCli({"plan", scenePath("paper.json"), "--goal-tip", "0.45", "0.35", "--seed", "5",
                                "--out", out});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QVERIFY2(run.code == 0, run.err.constData());
     const auto summary = nlohmann::json::parse(run.out.toStdString());
     QVERIFY(summary.at("waypoints").size() >= 2);
     QVERIFY(summary.at("min_clearance").get<double>() > 0.0);
@@ -42,7 +36,7 @@ class TestCliPlan : public QObject {
     QVERIFY2(planned.ok(), planned.error().c_str());
     QCOMPARE(planned->path.waypoints.size(), summary.at("waypoints").size());
     const CliRun validate = runCli({"validate", out});
-    QCOMPARE(validate.exitCode, 0);
+    QCOMPARE(validate.code, 0);
   }
 
   void sameSeedSameWaypointsAcrossProcesses() {
@@ -51,8 +45,8 @@ class TestCliPlan : public QObject {
                                 "--seed", "11"};
     const CliRun first = runCli(arguments);
     const CliRun second = runCli(arguments);
-    QVERIFY2(first.exitCode == 0, first.err.constData());
-    QVERIFY2(second.exitCode == 0, second.err.constData());
+    QVERIFY2(first.code == 0, first.err.constData());
+    QVERIFY2(second.code == 0, second.err.constData());
     const auto a = nlohmann::json::parse(first.out.toStdString());
     const auto b = nlohmann::json::parse(second.out.toStdString());
     QVERIFY(a.at("search_states").get<int>() > 2);
@@ -62,16 +56,16 @@ class TestCliPlan : public QObject {
   void refusalsAreOneLine() {
     // The tip target inside the paper scene's wall (box 2).
     const CliRun inside = runCli({"plan", scenePath("paper.json"), "--goal-tip", "0.53", "-0.19"});
-    QCOMPARE(inside.exitCode, 1);
+    QCOMPARE(inside.code, 1);
     QVERIFY(inside.err.contains("inside obstacle 2"));
     QCOMPARE(inside.err.count('\n'), 1);
     const CliRun bothGoals = runCli({"plan", scenePath("paper.json"), "--goal-tip", "0.5", "0.1",
                                      "--goal-posture", "0", "0", "0"});
-    QCOMPARE(bothGoals.exitCode, 2);
+    QCOMPARE(bothGoals.code, 2);
     QCOMPARE(bothGoals.err.count('\n'), 1);
     const CliRun badPlanner = runCli({"plan", scenePath("paper.json"), "--goal-tip", "0.5", "0.1",
                                       "--planner", "astar"});
-    QCOMPARE(badPlanner.exitCode, 2);
+    QCOMPARE(badPlanner.code, 2);
     QVERIFY(badPlanner.err.contains("rrt-connect"));
   }
 };

@@ -12,21 +12,16 @@
 #include <QRegularExpression>
 #include <QTemporaryDir>
 
+#include "support/cli_process.hpp"
+
 namespace {
 
-struct Outcome {
-  int code = -1;
-  QString out, err;
-};
+using Outcome = posturelab::testing::ProcessOutcome<QString>;
 
 /// Runs posturelab-cli with `arguments` in `workingDirectory` (empty: this process's).
 Outcome runCli(const QStringList& arguments, const QString& workingDirectory = {}) {
-  QProcess process;
-  if (!workingDirectory.isEmpty()) process.setWorkingDirectory(workingDirectory);
-  process.start(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
-  if (!process.waitForFinished(300000)) qFatal("posturelab-cli did not finish");
-  return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
+  return posturelab::testing::runProcess<QString>(QStringLiteral(POSTURELAB_CLI_PATH), arguments,
+                                                  posturelab::testing::kProcessWait, workingDirectory);
 }
 
 QString paperScene() { return QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"); }

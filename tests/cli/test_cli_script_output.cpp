@@ -12,19 +12,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/cli_process.hpp"
+
 namespace {
 
-struct Outcome {
-  int code = -1;
-  QByteArray out, err;
-};
+using Outcome = posturelab::testing::ProcessOutcome<QByteArray>;
 
 Outcome runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
-  if (!process.waitForFinished(300000)) qFatal("posturelab-cli did not finish");
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-          process.readAllStandardOutput(), process.readAllStandardError()};
+  return posturelab::testing::runProcess<QByteArray>(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
 }
 
 QString paperScene() { return QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"); }

@@ -9,19 +9,14 @@
 
 #include <cmath>
 
+#include "support/cli_process.hpp"
+
 namespace {
 
-struct Outcome {
-  int code = -1;
-  QString out, err;
-};
+using Outcome = posturelab::testing::ProcessOutcome<QString>;
 
 Outcome runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
-  if (!process.waitForFinished(300000)) qFatal("posturelab-cli did not finish");
-  return {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
-          QString::fromUtf8(process.readAllStandardError())};
+  return posturelab::testing::runProcess<QString>(QStringLiteral(POSTURELAB_CLI_PATH), arguments);
 }
 
 QString paperScene() { return QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"); }

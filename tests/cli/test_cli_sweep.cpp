@@ -13,22 +13,17 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 
+#include "support/cli_process.hpp"
+
 namespace {
 
 /// A hang guard, not a timing limit [ms].
 constexpr int kWait = 600000;
 
-struct Outcome {
-  int code = -1;
-  QString out, err;
-};
+using Outcome = posturelab::testing::ProcessOutcome<QString>;
 
 Outcome run(const QString& program, const QStringList& arguments) {
-  QProcess process;
-  process.start(program, arguments);
-  if (!process.waitForFinished(kWait)) qFatal("%s did not finish", qPrintable(program));
-  return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
-          QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
+  return posturelab::testing::runProcess<QString>(program, arguments, kWait);
 }
 
 Outcome runCli(const QStringList& arguments) { return run(QStringLiteral(POSTURELAB_CLI_PATH), arguments); }

@@ -7,20 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/scene_json.hpp"
+#include "support/cli_process.hpp"
 
 namespace {
 
-struct CliRun {
-  int exitCode = -1;
-  QByteArray out;
-  QByteArray err;
-};
+using CliRun = posturelab::testing::ProcessOutcome<QByteArray>;
 
 CliRun runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(QString::fromUtf8(POSTURELAB_CLI_PATH), arguments);
-  if (!process.waitForFinished(120000)) qFatal("posturelab-cli did not finish");
-  return {process.exitCode(), process.readAllStandardOutput(), process.readAllStandardError()};
+  return posturelab::testing::runProcess<QByteArray>(QString::fromUtf8(POSTURELAB_CLI_PATH), arguments, 120000);
 }
 
 QString scenePath(const char* file) { return QString::fromUtf8(POSTURELAB_SCENES_DIR) + "/" + file; }
@@ -70,7 +64,7 @@ class TestCliTrackTip : public QObject {
     const QString out = dir.filePath("tracked.json");
     const CliRun run = runCli({"track-tip", scenePath("tight-passage.json"), "--tip-path", csv, "--clearance",
                                "0.003", "--out", out});
-    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QVERIFY2(run.code == 0, run.err.constData());
     QCOMPARE(run.out.count('\n'), 1);
     const auto summary = nlohmann::json::parse(run.out.toStdString());
     for (const char* key : {"points", "waypoints", "min_clearance", "max_polyline_deviation", "alpha0_range", "plan_seconds"})
@@ -89,12 +83,12 @@ class TestCliTrackTip : public QObject {
     QCOMPARE(tracked->timing.duration, input->timing.duration);
     QVERIFY(tracked->controller.type == input->controller.type);
     QVERIFY(tracked->obstacles.size() == input->obstacles.size());
-    QCOMPARE(runCli({"validate", out}).exitCode, 0);
+    QCOMPARE(runCli({"validate", out}).code, 0);
 
     // Run under every controller: the actual tip follows the polyline, feedforward far better than PD.
     const QString runs = dir.filePath("runs");
     const CliRun simulated = runCli({"run", out, "--controller", "all", "--out", runs});
-    QVERIFY2(simulated.exitCode == 0, simulated.err.constData());
+    QVERIFY2(simulated.code == 0, simulated.err.constData());
     QFile summaryFile(runs + "/summary.json");
     QVERIFY(summaryFile.open(QIODevice::ReadOnly));
     const auto runSummary = nlohmann::json::parse(summaryFile.readAll().toStdString());
@@ -117,7 +111,7 @@ class TestCliTrackTip : public QObject {
     const QString out = dir.filePath("never.json");
     const QString far = writeCsv(dir, "far.csv", "x,y\n0.4,0.1\n0.5,0.1\n0.9,0\n");
     const CliRun unreachable = runCli({"track-tip", scenePath("paper.json"), "--tip-path", far, "--out", out});
-    QCOMPARE(unreachable.exitCode, 1);
+    QCOMPARE(unreachable.code, 1);
     QVERIFY2(unreachable.err.contains("point 3") && unreachable.err.contains("outside the reach"),
              unreachable.err.constData());
     QCOMPARE(unreachable.err.count('\n'), 1);
@@ -127,7 +121,7 @@ class TestCliTrackTip : public QObject {
     // Segment 2 runs through the upper jaw.
     const QString jaw = writeCsv(dir, "jaw.csv", "x,y\n0.25,0.2\n0.36,0.15\n0.36,-0.15\n");
     const CliRun blocked = runCli({"track-tip", scenePath("tight-passage.json"), "--tip-path", jaw, "--out", out});
-    QCOMPARE(blocked.exitCode, 1);
+    QCOMPARE(blocked.code, 1);
     QVERIFY2(blocked.err.contains("segment 2"), blocked.err.constData());
     QVERIFY(!QFile::exists(out));
   }
@@ -137,12 +131,12 @@ class TestCliTrackTip : public QObject {
     const QString out = dir.filePath("never.json");
     const QString header = writeCsv(dir, "header.csv", "u,v\n0.4,0.1\n0.5,0.1\n");
     const CliRun badHeader = runCli({"track-tip", scenePath("paper.json"), "--tip-path", header, "--out", out});
-    QCOMPARE(badHeader.exitCode, 2);
+    QCOMPARE(badHeader.code, 2);
     QVERIFY2(badHeader.err.contains("line 1"), badHeader.err.constData());
     const QString good = writeCsv(dir, "good.csv", "x,y\n0.4,0.1\n0.5,0.1\n");
-    QCOMPARE(runCli({"track-tip", scenePath("paper.json"), "--tip-path", good}).exitCode, 2);
-    QCOMPARE(runCli({"track-tip", scenePath("paper.json"), "--tip-path", good, "--out", out, "--samples", "1"}).exitCode, 2);
-    QCOMPARE(runCli({"track-tip", scenePath("paper.json"), "--tip-path", good, "--out", out, "--clearance", "-1"}).exitCode, 2);
+    QCOMPARE(runCli({"track-tip", scenePath("paper.json"), "--tip-path", good}).code, 2);
+    QCOMPARE(runCli({"track-tip", scenePath("paper.json"), "--tip-path", good, "--out", out, "--samples", "1"}).code, 2);
+    QCOMPARE(runCli({"track-tip", scenePath("paper.json"), "--tip-path", good, "--out", out, "--clearance", "-1"}).code, 2);
     QVERIFY(!QFile::exists(out));
   }
 };

@@ -4,25 +4,17 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "support/cli_process.hpp"
+
 namespace {
 
 /// Upper bound for one CLI run to finish; a hang fails the test instead of blocking CTest.
 constexpr int kProcessWaitMs = 60000;
 
-struct Run {
-  int exitCode = -1;
-  QString out, err;
-};
+using Run = posturelab::testing::ProcessOutcome<QString>;
 
 Run runCli(const QStringList& arguments) {
-  QProcess process;
-  process.start(POSTURELAB_CLI_PATH, arguments);
-  Run run;
-  if (!process.waitForFinished(kProcessWaitMs)) return run;
-  run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-  run.out = QString::fromUtf8(process.readAllStandardOutput());
-  run.err = QString::fromUtf8(process.readAllStandardError());
-  return run;
+  return posturelab::testing::runProcess<QString>(QStringLiteral(POSTURELAB_CLI_PATH), arguments, kProcessWaitMs);
 }
 
 QString writeScene(const QTemporaryDir& dir, const QString& name, const QByteArray& text) {
@@ -39,7 +31,7 @@ class TestCliValidate : public QObject {
  private slots:
   void goodSceneExitsZeroWithOneLine() {
     const Run run = runCli({"validate", QString(POSTURELAB_SCENES_DIR) + "/paper.json"});
-    QCOMPARE(run.exitCode, 0);
+    QCOMPARE(run.code, 0);
     QVERIFY(run.err.isEmpty());
     QCOMPARE(run.out.count('\n'), 1);
     QVERIFY2(run.out.contains("Paper scenario") && run.out.contains("10 links") && run.out.contains("4 waypoints") &&
@@ -52,7 +44,7 @@ class TestCliValidate : public QObject {
     QVERIFY(files.size() >= 4);
     for (const QString& file : files) {
       const Run run = runCli({"validate", QString(POSTURELAB_SCENES_DIR) + "/" + file});
-      QVERIFY2(run.exitCode == 0, qPrintable(file + ": " + run.err));
+      QVERIFY2(run.code == 0, qPrintable(file + ": " + run.err));
     }
   }
 
@@ -63,7 +55,7 @@ class TestCliValidate : public QObject {
       "arm": {"links": 10, "link_length": 0.08, "link_mass": 0.3},
       "path": {"waypoints": [[0, 0, 0], [0.1, 0.2, 0.3], [0.4, 0.5]]}})");
     const Run run = runCli({"validate", path});
-    QCOMPARE(run.exitCode, 2);
+    QCOMPARE(run.code, 2);
     QVERIFY(run.out.isEmpty());
     QCOMPARE(run.err.count('\n'), 1);
     QVERIFY2(run.err.contains("/path/waypoints/2: expected 3 numbers, got 2"), qPrintable(run.err));
@@ -75,24 +67,24 @@ class TestCliValidate : public QObject {
       "arm": {"links": 10, "link_length": 0.08, "link_mass": 0.3},
       "path": {"waypoints": [[0, 0, 0], [0.1, 0.2, 0.3]]}, "simulation": {"integrator": "leapfrog"}})");
     const Run run = runCli({"validate", path});
-    QCOMPARE(run.exitCode, 2);
+    QCOMPARE(run.code, 2);
     QVERIFY2(run.err.contains("/simulation/integrator") && run.err.contains("rk4"), qPrintable(run.err));
   }
 
   void malformedAndMissingFilesExitTwo() {
     QTemporaryDir dir;
     const Run malformed = runCli({"validate", writeScene(dir, "broken.json", "{\n\"format\": }")});
-    QCOMPARE(malformed.exitCode, 2);
+    QCOMPARE(malformed.code, 2);
     QVERIFY2(malformed.err.contains("line 2, column"), qPrintable(malformed.err));
     QCOMPARE(malformed.err.count('\n'), 1);
     const Run missing = runCli({"validate", dir.filePath("absent.json")});
-    QCOMPARE(missing.exitCode, 2);
+    QCOMPARE(missing.code, 2);
     QVERIFY2(missing.err.contains("absent.json"), qPrintable(missing.err));
     QCOMPARE(missing.err.count('\n'), 1);
     const Run none = runCli({"validate"});
-    QCOMPARE(none.exitCode, 2);
+    QCOMPARE(none.code, 2);
     const Run option = runCli({"validate", "--frobnicate", dir.filePath("absent.json")});
-    QCOMPARE(option.exitCode, 2);
+    QCOMPARE(option.code, 2);
   }
 };
 

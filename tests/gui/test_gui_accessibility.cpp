@@ -12,15 +12,14 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QLineEdit>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QTabBar>
 #include <qcustomplot.h>
 
 #include <memory>
 
-#include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
 
 using namespace posturelab::gui;
 
@@ -63,19 +62,9 @@ class TestGuiAccessibility : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_accessibility");
-    QVERIFY(settings_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
-    window_ = std::make_unique<MainWindow>();
-    const auto scene = loadStartupScene(QString());
-    QVERIFY2(scene.ok(), scene.error().c_str());
-    window_->setScene(*scene, QString());
-    window_->resize(1280, 720);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QVERIFY(settings_.install("test_gui_accessibility"));
+    window_ = posturelab::testing::startupWindow(QSize(1280, 720), kIdleWait);
+    QVERIFY(window_ != nullptr);
   }
 
   void cleanupTestCase() { window_.reset(); }
@@ -106,7 +95,7 @@ class TestGuiAccessibility : public QObject {
   }
 
  private:
-  QTemporaryDir settings_;
+  posturelab::testing::IsolatedSettings settings_;
   std::unique_ptr<MainWindow> window_;
 };
 

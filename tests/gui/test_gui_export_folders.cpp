@@ -11,7 +11,6 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QSettings>
-#include <QStandardPaths>
 
 #include <memory>
 
@@ -21,6 +20,9 @@
 #include "app/gui/export/plot_exporter.hpp"
 #include "app/gui/export/view_export_controller.hpp"
 #include "app/gui/main_window.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
+#include "support/top_level_widgets.hpp"
 
 using namespace posturelab::gui;
 
@@ -30,14 +32,7 @@ constexpr int kWait = 60000;
 
 template <class T>
 T* waitForTopLevel(const char* name) {
-  QElapsedTimer timer;
-  timer.start();
-  while (timer.elapsed() < kWait) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* t = qobject_cast<T*>(w); t != nullptr && t->objectName() == name && t->isVisible()) return t;
-  }
-  return nullptr;
+  return posturelab::testing::waitForTopLevel<T>(name, kWait);
 }
 
 /// Every label and line edit text of a dialog, joined.
@@ -54,13 +49,8 @@ class TestGuiExportFolders : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_export_folders");
-    QVERIFY(settings_.isValid());
+    QVERIFY(settings_.install("test_gui_export_folders"));
     QVERIFY(files_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_.path());
     QSettings().clear();
     QVERIFY(QDir(files_.path()).mkpath("scenes"));
     scene_ = files_.filePath("scenes/paper.plab.json");
@@ -87,13 +77,9 @@ class TestGuiExportFolders : public QObject {
   }
 
   void dialogsStartInTheLastFolderOfTheirKind() {
-    MainWindow window;
-    QVERIFY(window.openFile(scene_));
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.waitUntilIdle(kWait));
-    auto* controller = window.findChild<ViewExportController*>("viewExportController");
+    const auto window = posturelab::testing::windowOnFile(scene_, QSize(1400, 900), kWait);
+    QVERIFY(window != nullptr);
+    auto* controller = window->findChild<ViewExportController*>("viewExportController");
     QVERIFY(controller != nullptr);
     const QString sceneFolder = QFileInfo(scene_).absolutePath();
 
@@ -143,7 +129,7 @@ class TestGuiExportFolders : public QObject {
 
     // the plots follow the same rule (they used to start in the Pictures folder)
     rememberExportFolder(ExportKind::Plots, data);
-    QMetaObject::invokeMethod(window.plotExporter()->action(), &QAction::trigger, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(window->plotExporter()->action(), &QAction::trigger, Qt::QueuedConnection);
     auto* plots = waitForTopLevel<PlotExportDialog>("plotExportDialog");
     QVERIFY(plots != nullptr);
     QCOMPARE(QDir(plots->choice().folder).absolutePath(), data);
@@ -156,7 +142,7 @@ class TestGuiExportFolders : public QObject {
   }
 
  private:
-  QTemporaryDir settings_;
+  posturelab::testing::IsolatedSettings settings_;
   QTemporaryDir files_;
   QString scene_;
 };

@@ -12,7 +12,6 @@
 #include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
@@ -26,19 +25,15 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QRadioButton>
-#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QXmlStreamReader>
 
-#include <csignal>
 #include <memory>
-#include <sys/resource.h>
 
 #include <algorithm>
 #include <cstring>
@@ -56,6 +51,11 @@
 #include "widgets/trace_series.hpp"
 #include "widgets/view_palette.hpp"
 #include "widgets/workspace_view.hpp"
+#include "support/file_size_limit.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
+#include "support/top_level_widgets.hpp"
+#include "support/file_bytes.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -75,16 +75,9 @@ constexpr int kArmColourTolerance = 12;
 /// File size limit for the failing-write tests [bytes]: far below any trace or image here.
 constexpr rlim_t kTinyFileLimit = 200;
 
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) return {};
-  return file.readAll();
-}
+using posturelab::testing::readBytes;
 
-bool writeText(const QString& path, const QByteArray& text) {
-  QFile file(path);
-  return file.open(QIODevice::WriteOnly) && file.write(text) == text.size();
-}
+using posturelab::testing::writeBytes;
 
 int channelDistance(QRgb a, QRgb b) {
   return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
@@ -127,39 +120,10 @@ bool runCli(const QStringList& arguments, QString* output = nullptr) {
   return cli.exitStatus() == QProcess::NormalExit && cli.exitCode() == 0;
 }
 
-/// Sets RLIMIT_FSIZE (SIGXFSZ ignored, so a write past it fails with EFBIG) until destroyed.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &old_);
-    previous_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limit = old_;
-    limit.rlim_cur = bytes;
-    ok_ = setrlimit(RLIMIT_FSIZE, &limit) == 0;
-  }
-  ~FileSizeLimit() {
-    setrlimit(RLIMIT_FSIZE, &old_);
-    std::signal(SIGXFSZ, previous_);
-  }
-  bool ok() const { return ok_; }
-
- private:
-  rlimit old_{};
-  void (*previous_)(int) = nullptr;
-  bool ok_ = false;
-};
-
 /// The top-level widget of type T named `name` once it is shown (events processed meanwhile).
 template <class T>
 T* waitForTopLevel(const char* name) {
-  QElapsedTimer timer;
-  timer.start();
-  while (timer.elapsed() < kWait) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* t = qobject_cast<T*>(w); t != nullptr && t->objectName() == name && t->isVisible()) return t;
-  }
-  return nullptr;
+  return posturelab::testing::waitForTopLevel<T>(name, kWait);
 }
 
 /// The viewBox attribute of an SVG file's root element.
@@ -205,25 +169,16 @@ class TestGuiExportView : public QObject {
     return finished.count() > 0 || finished.wait(kWait);
   }
   QString scenePath() const { return QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"); }
-  QTemporaryDir settingsDir_;
+  testing::IsolatedSettings settings_;
   QTemporaryDir files_;
   std::unique_ptr<MainWindow> window_;
 };
 
 void TestGuiExportView::initTestCase() {
-  QStandardPaths::setTestModeEnabled(true);
-  QCoreApplication::setOrganizationName("PostureLabTests");
-  QCoreApplication::setApplicationName("test_gui_export_view");
-  QVERIFY(settingsDir_.isValid());
+  QVERIFY(settings_.install("test_gui_export_view"));
   QVERIFY(files_.isValid());
-  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
-  window_ = std::make_unique<MainWindow>();
-  QVERIFY(window_->openFile(scenePath()));
-  window_->resize(1400, 900);
-  window_->show();
-  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-  QVERIFY(window_->waitUntilIdle(kWait));
+  window_ = testing::windowOnFile(scenePath(), QSize(1400, 900), kWait);
+  QVERIFY(window_ != nullptr);
   QVERIFY(controller() != nullptr);
 }
 
@@ -272,7 +227,7 @@ void TestGuiExportView::svgParsesWithViewBoxAndArm() {
   // width/height are written in mm with a few digits: they read back within a pixel
   QVERIFY2(std::abs(renderer.defaultSize().width() - 900) <= 1 && std::abs(renderer.defaultSize().height() - 600) <= 1,
            qPrintable(QString("%1 x %2").arg(renderer.defaultSize().width()).arg(renderer.defaultSize().height())));
-  QCOMPARE(svgViewBox(readAll(path)), QStringLiteral("0 0 900 600"));
+  QCOMPARE(svgViewBox(readBytes(path)), QStringLiteral("0 0 900 600"));
 
   // The arm: rasterise the SVG and find arm blue in the middle of every link of the arm shown.
   QImage raster(900, 600, QImage::Format_ARGB32_Premultiplied);
@@ -353,7 +308,7 @@ void TestGuiExportView::traceCsvMatchesEngineAndCli() {
   const auto result = window_->result();
   const QString path = files_.filePath("gui-trace.csv");
   QVERIFY(controller()->exportTrace(0, path));
-  const QByteArray gui = readAll(path);
+  const QByteArray gui = readBytes(path);
   QVERIFY(!gui.isEmpty());
   const std::string engine = traceToCsv(result->runs[0].trace);
   QCOMPARE(gui, QByteArray::fromStdString(engine));
@@ -361,7 +316,7 @@ void TestGuiExportView::traceCsvMatchesEngineAndCli() {
   const QString out = files_.filePath("cli-feedforward");
   QString log;
   QVERIFY2(runCli({"run", scenePath(), "--controller", "feedforward", "--out", out}, &log), qPrintable(log));
-  const QByteArray cli = readAll(QDir(out).filePath("trace-feedforward.csv"));
+  const QByteArray cli = readBytes(QDir(out).filePath("trace-feedforward.csv"));
   QVERIFY(!cli.isEmpty());
   QCOMPARE(gui.size(), cli.size());
   QVERIFY(gui == cli);
@@ -382,9 +337,9 @@ void TestGuiExportView::traceCsvPerControllerWithCompare() {
   QVERIFY2(runCli({"run", scenePath(), "--controller", "all", "--out", out}, &log), qPrintable(log));
   for (const SimulationRun& run : result->runs) {
     const QString name = traceFileName(run.controller);
-    const QByteArray gui = readAll(QDir(folder).filePath(name));
+    const QByteArray gui = readBytes(QDir(folder).filePath(name));
     QVERIFY2(!gui.isEmpty(), qPrintable(name));
-    QVERIFY2(gui == readAll(QDir(out).filePath(name)), qPrintable(name));
+    QVERIFY2(gui == readBytes(QDir(out).filePath(name)), qPrintable(name));
   }
 }
 
@@ -405,21 +360,21 @@ void TestGuiExportView::traceCsvThroughMenuDialog() {
   dialog->findChild<QDialogButtonBox*>("buttonBox")->button(QDialogButtonBox::Ok)->click();
   QVERIFY(exported.count() == 1 || exported.wait(kWait));
   QVERIFY(exported.at(0).at(0).toBool());
-  QCOMPARE(readAll(path), QByteArray::fromStdString(traceToCsv(window_->result()->runs[0].trace)));
+  QCOMPARE(readBytes(path), QByteArray::fromStdString(traceToCsv(window_->result()->runs[0].trace)));
 }
 
 void TestGuiExportView::failingWriteKeepsOldFile() {
   const QString path = files_.filePath("kept.csv");
   const QByteArray old = "old contents\n";
-  QVERIFY(writeText(path, old));
+  QVERIFY(writeBytes(path, old));
   bool ok = true;
   {
-    FileSizeLimit limit(kTinyFileLimit);
-    QVERIFY(limit.ok());
+    testing::FileSizeLimit limit(kTinyFileLimit);
+    QVERIFY(limit.installed());
     ok = controller()->exportTrace(0, path);
   }
   QVERIFY(!ok);
-  QCOMPARE(readAll(path), old);
+  QCOMPARE(readBytes(path), old);
   // no temporary left next to it
   QCOMPARE(QDir(files_.path()).entryList({"kept.csv*"}, QDir::Files | QDir::Hidden).size(), 1);
   const QString message = window_->statusBar()->currentMessage();
@@ -432,13 +387,13 @@ void TestGuiExportView::failingWriteKeepsOldFile() {
 
   // the same for a PNG
   const QString png = files_.filePath("kept.png");
-  QVERIFY(writeText(png, old));
+  QVERIFY(writeBytes(png, old));
   {
-    FileSizeLimit limit(kTinyFileLimit);
+    testing::FileSizeLimit limit(kTinyFileLimit);
     ok = controller()->exportImage(png, WorkspaceImageOptions{});
   }
   QVERIFY(!ok);
-  QCOMPARE(readAll(png), old);
+  QCOMPARE(readBytes(png), old);
   QVERIFY(window_->statusBar()->currentMessage().contains(png));
   if (auto* other = window_->findChild<QMessageBox*>("exportErrorBox")) other->close();
   QCoreApplication::processEvents();
@@ -447,14 +402,14 @@ void TestGuiExportView::failingWriteKeepsOldFile() {
 void TestGuiExportView::imageIntoFileParentFails() {
   // The parent "folder" is a regular file: no write can succeed, even as root.
   const QString notFolder = files_.filePath("plain-file");
-  QVERIFY(writeText(notFolder, "x"));
+  QVERIFY(writeBytes(notFolder, "x"));
   const QString path = notFolder + "/image.svg";
   WorkspaceImageOptions options;
   options.format = ImageFormat::Svg;
   const auto done = exportWorkspaceImage(path, *view(), options);
   QVERIFY(!done.ok());
   QVERIFY2(QString::fromStdString(done.error()).contains(path), done.error().c_str());
-  QCOMPARE(readAll(notFolder), QByteArray("x"));
+  QCOMPARE(readBytes(notFolder), QByteArray("x"));
 }
 
 void TestGuiExportView::workspaceImageThroughMenuDialog() {
@@ -587,7 +542,7 @@ void TestGuiExportView::animationAsksBeforeOverwritingFrames() {
   const QString folder = files_.filePath("existing");
   QVERIFY(QDir().mkpath(folder));
   const QString old = QDir(folder).filePath("frame-0001.png");
-  QVERIFY(writeText(old, "not a frame"));
+  QVERIFY(writeBytes(old, "not a frame"));
   AnimationOptions options;
   options.size = QSize(64, 48);
   options.fps = 2.0;
@@ -603,7 +558,7 @@ void TestGuiExportView::animationAsksBeforeOverwritingFrames() {
   QVERIFY(box != nullptr);
   box->button(QMessageBox::No)->click();
   QCoreApplication::processEvents();
-  QCOMPARE(readAll(old), QByteArray("not a frame"));
+  QCOMPARE(readBytes(old), QByteArray("not a frame"));
 
   // Yes replaces them
   QSignalSpy finished(controller()->animationExporter(), &AnimationExporter::finished);

@@ -12,17 +12,18 @@
 #include <QDialog>
 #include <QLabel>
 #include <QMenuBar>
-#include <QSettings>
 #include <QSlider>
-#include <QStandardPaths>
 #include <QTableWidget>
 #include <QTextBrowser>
 
 #include <memory>
 
-#include "app/gui/command_line.hpp"
 #include "app/gui/help_menu.hpp"
 #include "app/gui/main_window.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
+#include "support/screenshots.hpp"
+#include "support/top_level_widgets.hpp"
 #include "widgets/posture_space_view.hpp"
 #include "widgets/transport_bar.hpp"
 #include <qcustomplot.h>
@@ -32,23 +33,11 @@ using namespace posturelab::gui;
 namespace {
 
 constexpr int kIdleWait = 60000;
+/// How long a dialog may take to show [ms] (a hang guard).
+constexpr int kDialogWait = 5000;
 
-/// The visible top-level dialog named `name`, waiting up to 5 s for it to show (or nullptr).
-QDialog* waitForDialog(const char* name) {
-  for (int waited = 0; waited < 5000; waited += 20) {
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (w->objectName() == QLatin1String(name) && w->isVisible()) return qobject_cast<QDialog*>(w);
-    QTest::qWait(20);
-  }
-  return nullptr;
-}
-
-void saveShot(QWidget* widget, const QString& file) {
-  const QString dir = qEnvironmentVariable("POSTURELAB_SCREENSHOT_DIR");
-  if (dir.isEmpty()) return;
-  QCoreApplication::processEvents();
-  widget->grab().save(dir + "/" + file, "PNG");
-}
+/// The visible top-level dialog named `name`, or nullptr after kDialogWait.
+QDialog* waitForDialog(const char* name) { return posturelab::testing::waitForTopLevel<QDialog>(name, kDialogWait); }
 
 }  // namespace
 
@@ -56,23 +45,13 @@ class TestGuiHelpKeys : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_help_keys");
-    QVERIFY(settings_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
+    QVERIFY(settings_.install("test_gui_help_keys"));
   }
 
   void init() {
-    window_ = std::make_unique<MainWindow>();
-    const auto scene = loadStartupScene(QString());
-    QVERIFY2(scene.ok(), scene.error().c_str());
-    window_->setScene(*scene, QString());
-    window_->resize(1280, 720);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    window_->activateWindow();
-    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    window_ = posturelab::testing::startupWindow(QSize(1280, 720), kIdleWait,
+                                                 posturelab::testing::Activation::Activate);
+    QVERIFY(window_ != nullptr);
   }
 
   void cleanup() {
@@ -102,7 +81,7 @@ class TestGuiHelpKeys : public QObject {
     QVERIFY(keys.join(' ').contains("Ctrl+Y"));
     QVERIFY(keys.contains("F1"));
     QVERIFY(keys.contains("End"));
-    saveShot(dialog, "shortcuts.png");
+    posturelab::testing::saveShot(dialog, "shortcuts.png");
   }
 
   void ctrlShiftFFitsThePostureViews() {
@@ -137,7 +116,7 @@ class TestGuiHelpKeys : public QObject {
     QVERIFY(text.contains("Dynamic Control of Curve-constrained Hyper-Redundant"));
     for (const char* library : {"Qt ", "QCustomPlot", "Eigen", "Boost", "Box2D", "OMPL", "nlohmann-json", "CLI11"})
       QVERIFY2(text.contains(library), library);
-    saveShot(about, "about.png");
+    posturelab::testing::saveShot(about, "about.png");
   }
 
   void userGuideIsTheReadmeSection() {
@@ -201,7 +180,7 @@ class TestGuiHelpKeys : public QObject {
   }
 
  private:
-  QTemporaryDir settings_;
+  posturelab::testing::IsolatedSettings settings_;
   std::unique_ptr<MainWindow> window_;
 };
 

@@ -12,16 +12,15 @@
 #include <QJsonObject>
 #include <QMessageBox>
 #include <QProcess>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 
 #include <memory>
 
-#include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/document/scene_document.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -61,20 +60,9 @@ class TestGuiHostileScenes : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_hostile_scenes");
-    QVERIFY(settings_.isValid() && files_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_.path());
-    window_ = std::make_unique<MainWindow>();
-    const auto scene = loadStartupScene(QString());
-    QVERIFY2(scene.ok(), scene.error().c_str());
-    window_->setScene(*scene, QString());
-    window_->resize(1200, 800);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QVERIFY(files_.isValid() && settings_.install("test_gui_hostile_scenes"));
+    window_ = testing::startupWindow(QSize(1200, 800), kIdleWait);
+    QVERIFY(window_ != nullptr);
   }
   void cleanupTestCase() { window_.reset(); }
 
@@ -172,7 +160,8 @@ class TestGuiHostileScenes : public QObject {
   }
 
  private:
-  QTemporaryDir settings_, files_;
+  testing::IsolatedSettings settings_;
+  QTemporaryDir files_;
   std::unique_ptr<MainWindow> window_;
 };
 

@@ -11,8 +11,6 @@
 #include <QImage>
 #include <QMessageBox>
 #include <QMouseEvent>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -20,7 +18,6 @@
 
 #include <memory>
 
-#include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
 #include "widgets/trace_series.hpp"
 #include "engine/io/scene_json.hpp"
@@ -30,6 +27,8 @@
 #include "widgets/properties_panel.hpp"
 #include "widgets/torque_plot.hpp"
 #include "widgets/workspace_view.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
 
 #include <nlohmann/json.hpp>
 #include <qcustomplot.h>
@@ -116,31 +115,20 @@ class TestGuiMainWindow : public QObject {
 
  private:
   bool waitIdle() { return window_->waitUntilIdle(kIdleWait); }
-  QTemporaryDir settingsDir_;
+  testing::IsolatedSettings settings_;
   QTemporaryDir files_;
   std::unique_ptr<MainWindow> window_;
 };
 
 void TestGuiMainWindow::initTestCase() {
   // Never touch the user's settings: test-mode paths, and QSettings in a temporary folder.
-  QStandardPaths::setTestModeEnabled(true);
-  QCoreApplication::setOrganizationName("PostureLabTests");
-  QCoreApplication::setApplicationName("test_gui_main_window");
-  QVERIFY(settingsDir_.isValid());
+  QVERIFY(settings_.install("test_gui_main_window"));
   QVERIFY(files_.isValid());
-  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
 }
 
 void TestGuiMainWindow::init() {
-  window_ = std::make_unique<MainWindow>();
-  const auto scene = loadStartupScene(QString());
-  QVERIFY2(scene.ok(), scene.error().c_str());
-  window_->setScene(*scene, QString());
-  window_->resize(1400, 900);
-  window_->show();
-  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-  QVERIFY(waitIdle());
+  window_ = testing::startupWindow(QSize(1400, 900), kIdleWait);
+  QVERIFY(window_ != nullptr);
   QVERIFY(window_->result() != nullptr);
 }
 

@@ -4,16 +4,13 @@
 // posturelab-cli export), an edited scene exported as edited, a failing write reported.
 #include <QApplication>
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
-#include <QSettings>
 #include <QSignalSpy>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -23,6 +20,10 @@
 #include "app/gui/export/model_export_controller.hpp"
 #include "engine/io/mjcf_export.hpp"
 #include "engine/io/urdf_export.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
+#include "support/top_level_widgets.hpp"
+#include "support/file_bytes.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -32,22 +33,11 @@ namespace {
 /// How long to wait for a dialog or the window before failing [ms] (a hang guard, not a timing limit).
 constexpr int kWait = 120000;
 
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) return {};
-  return file.readAll();
-}
+using posturelab::testing::readBytes;
 
 template <class T>
 T* waitForTopLevel(const char* name) {
-  QElapsedTimer timer;
-  timer.start();
-  while (timer.elapsed() < kWait) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* t = qobject_cast<T*>(w); t != nullptr && t->objectName() == name && t->isVisible()) return t;
-  }
-  return nullptr;
+  return posturelab::testing::waitForTopLevel<T>(name, kWait);
 }
 
 }  // namespace
@@ -57,18 +47,10 @@ class TestGuiModelExport : public QObject {
 
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_model_export");
-    QVERIFY(settingsDir_.isValid());
+    QVERIFY(settings_.install("test_gui_model_export"));
     QVERIFY(files_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
-    window_ = std::make_unique<MainWindow>();
-    QVERIFY(window_->openFile(QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json")));
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    QVERIFY(window_->waitUntilIdle(kWait));
+    window_ = testing::windowOnFile(QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"), QSize(), kWait);
+    QVERIFY(window_ != nullptr);
     QVERIFY(controller() != nullptr);
   }
   void cleanupTestCase() { window_.reset(); }
@@ -96,15 +78,15 @@ class TestGuiModelExport : public QObject {
     const QString urdf = files_.filePath("direct.urdf");
     QVERIFY(controller()->exportArm(ArmModelFormat::Mjcf, xml));
     QVERIFY(controller()->exportArm(ArmModelFormat::Urdf, urdf));
-    QCOMPARE(readAll(xml), QByteArray::fromStdString(*sceneToMjcf(window_->document()->scene())));
-    QCOMPARE(readAll(urdf), QByteArray::fromStdString(*sceneToUrdf(window_->document()->scene())));
+    QCOMPARE(readBytes(xml), QByteArray::fromStdString(*sceneToMjcf(window_->document()->scene())));
+    QCOMPARE(readBytes(urdf), QByteArray::fromStdString(*sceneToUrdf(window_->document()->scene())));
     QProcess cli;
     cli.start(POSTURELAB_CLI_PATH, {"export", POSTURELAB_SCENES_DIR "/paper.json", "--mjcf", files_.filePath("cli.xml"),
                                     "--urdf", files_.filePath("cli.urdf")});
     QVERIFY(cli.waitForFinished(kWait));
     QCOMPARE(cli.exitCode(), 0);
-    QCOMPARE(readAll(files_.filePath("cli.xml")), readAll(xml));
-    QCOMPARE(readAll(files_.filePath("cli.urdf")), readAll(urdf));
+    QCOMPARE(readBytes(files_.filePath("cli.xml")), readBytes(xml));
+    QCOMPARE(readBytes(files_.filePath("cli.urdf")), readBytes(urdf));
   }
 
   void failingWriteIsReportedAndLeavesNothing() {
@@ -140,13 +122,13 @@ class TestGuiModelExport : public QObject {
     QTest::keyClick(edit, Qt::Key_Return);
     QVERIFY(exported.count() > 0 || exported.wait(kWait));
     QVERIFY2(exported.first().at(0).toBool(), qPrintable(exported.first().at(1).toString()));
-    const QByteArray bytes = readAll(path);
+    const QByteArray bytes = readBytes(path);
     const Scene& scene = window_->document()->scene();
     QCOMPARE(bytes, QByteArray::fromStdString(mjcf ? *sceneToMjcf(scene) : *sceneToUrdf(scene)));
     QVERIFY(bytes.contains(mjcf ? "<mujoco" : "<robot"));
   }
 
-  QTemporaryDir settingsDir_;
+  testing::IsolatedSettings settings_;
   QTemporaryDir files_;
   std::unique_ptr<MainWindow> window_;
 };

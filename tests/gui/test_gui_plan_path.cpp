@@ -7,10 +7,7 @@
 #include <QApplication>
 #include <QMessageBox>
 #include <QMouseEvent>
-#include <QSettings>
 #include <QSignalSpy>
-#include <QStandardPaths>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
@@ -24,6 +21,10 @@
 #include "engine/io/scene_json.hpp"
 #include "engine/world/world.hpp"
 #include "widgets/workspace_view.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/path_checks.hpp"
+#include "support/planning_scenes.hpp"
+#include "support/main_window_fixture.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -35,40 +36,13 @@ constexpr int kWait = 30000;
 /// Dense samples of the planned spline checked for collisions.
 constexpr int kDenseSamples = 5000;
 
-/// The paper scene with a disc on the straight posture-space route from start to goal.
-Scene blockedPaperScene() {
-  auto loaded = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/paper.json");
-  if (!loaded) qFatal("%s", loaded.error().c_str());
-  Scene scene = *loaded;
-  const PostureJacobian map(scene.linkLengths());
-  Eigen::Matrix2Xd joints;
-  jointPositions(scene.linkLengths(), map.jointAngles(0.5 * scene.path.waypoints.back()), scene.arm.base,
-                 joints);
-  Obstacle blocker;
-  blocker.shape = CircleObstacle{joints.col(joints.cols() - 1), 0.04};
-  blocker.name = "blocker";
-  scene.obstacles.push_back(blocker);
-  return scene;
-}
-
+/// Number of densely sampled postures of the scene's own path that touch an obstacle or themselves.
 int collisionsAlong(const Scene& scene) {
-  const auto world = World::fromScene(scene);
-  if (!world) qFatal("%s", world.error().c_str());
-  const PostureJacobian map(scene.linkLengths());
-  WorldWorkspace ws(*world);
-  const PosturePath path(scene.path.waypoints, scene.path.interpolation);
-  int collisions = 0;
-  for (int s = 0; s < kDenseSamples; ++s) {
-    const WorldSummary summary = world->summarize(map, path.eta(s / double(kDenseSamples - 1)), ws);
-    if (summary.obstacleHit || summary.selfContact) ++collisions;
-  }
-  return collisions;
+  return testing::collisionsAlong(scene, PosturePath(scene.path.waypoints, scene.path.interpolation), kDenseSamples);
 }
 
-Eigen::Vector2d tipOf(const Scene& scene, const Posture& lambda) {
-  const PostureJacobian map(scene.linkLengths());
-  return tipPosition(scene.linkLengths(), map.jointAngles(lambda), scene.arm.base);
-}
+using testing::blockedPaperScene;
+using testing::tipOf;
 
 }  // namespace
 
@@ -76,20 +50,11 @@ class TestGuiPlanPath : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_plan_path");
-    QVERIFY(settingsDir_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+    QVERIFY(settings_.install("test_gui_plan_path"));
   }
   void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->setScene(blockedPaperScene(), QString());
-    window_->resize(1400, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    QVERIFY(window_->waitUntilIdle(kWait));
+    window_ = testing::windowOnScene(blockedPaperScene(), QSize(1400, 900), kWait);
+    QVERIFY(window_ != nullptr);
   }
   void cleanup() { window_.reset(); }
 
@@ -180,7 +145,7 @@ class TestGuiPlanPath : public QObject {
     return nullptr;
   }
 
-  QTemporaryDir settingsDir_;
+  testing::IsolatedSettings settings_;
   std::unique_ptr<MainWindow> window_;
 };
 

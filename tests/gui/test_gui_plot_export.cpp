@@ -18,10 +18,8 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QRadioButton>
-#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
@@ -40,6 +38,9 @@
 #include "widgets/plot_export.hpp"
 #include "widgets/run_figures.hpp"
 #include "widgets/torque_plot.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
+#include "support/file_bytes.hpp"
 
 #include <qcustomplot.h>
 
@@ -79,10 +80,7 @@ SimulationRun simulatePaper(ControllerType controller) {
   return std::move(run.value());
 }
 
-QByteArray readAll(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
+using posturelab::testing::readBytes;
 
 /// The first PDF MediaBox as "w h" in points.
 QString mediaBox(const QByteArray& pdf) {
@@ -141,25 +139,16 @@ class TestGuiPlotExport : public QObject {
 
  private:
   std::unique_ptr<MainWindow> openWindow();
-  QTemporaryDir settingsDir_;
+  testing::IsolatedSettings settings_;
 };
 
 void TestGuiPlotExport::initTestCase() {
-  QStandardPaths::setTestModeEnabled(true);
-  QCoreApplication::setOrganizationName("PostureLabTests");
-  QCoreApplication::setApplicationName("test_gui_plot_export");
-  QVERIFY(settingsDir_.isValid());
-  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+  QVERIFY(settings_.install("test_gui_plot_export"));
 }
 
 std::unique_ptr<MainWindow> TestGuiPlotExport::openWindow() {
-  auto window = std::make_unique<MainWindow>();
-  window->resize(1400, 900);
-  window->show();
-  if (!QTest::qWaitForWindowExposed(window.get())) return nullptr;
-  if (!window->openFile(paperScene())) return nullptr;
-  if (!window->waitUntilIdle(kWait) || !window->result()) return nullptr;
+  auto window = testing::windowOnFile(paperScene(), QSize(1400, 900), kWait);
+  if (window == nullptr || !window->result()) return nullptr;
   return window;
 }
 
@@ -250,7 +239,7 @@ void TestGuiPlotExport::failingWriteLeavesOldFile() {
   QVERIFY(!failed.ok());
   QVERIFY2(QString::fromStdString(failed.error()).contains(QStringLiteral("new.png")),
            failed.error().c_str());
-  QCOMPARE(readAll(path), QByteArray("old bytes"));
+  QCOMPARE(readBytes(path), QByteArray("old bytes"));
   QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"old.png"});
 
   // a full disk, simulated by a 64-byte file size limit (root is bound by it too): the write
@@ -272,10 +261,10 @@ void TestGuiPlotExport::failingWriteLeavesOldFile() {
   QVERIFY2(!failed.ok(), "a write beyond the size limit must fail");
   QVERIFY2(QString::fromStdString(failed.error()).contains(QStringLiteral("old.png")),
            failed.error().c_str());
-  QCOMPARE(readAll(path), QByteArray("old bytes"));
+  QCOMPARE(readBytes(path), QByteArray("old bytes"));
   QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{"old.png"});
   QVERIFY(widgets::saveBytesAtomically(path, figure).ok());  // with room again it goes through
-  QCOMPARE(readAll(path), figure);
+  QCOMPARE(readBytes(path), figure);
 }
 
 void TestGuiPlotExport::legendsStayBesideTheData() {
@@ -334,7 +323,7 @@ void TestGuiPlotExport::cliWritesEveryFigureInEveryFormat() {
   QSvgRenderer svg(QDir(out).filePath(QStringLiteral("torques-pd.svg")));
   QVERIFY(svg.isValid());
   QCOMPARE(svg.viewBox(), QRect(0, 0, 640, 400));
-  QVERIFY(readAll(QDir(out).filePath(QStringLiteral("errors.pdf"))).startsWith("%PDF-"));
+  QVERIFY(readBytes(QDir(out).filePath(QStringLiteral("errors.pdf"))).startsWith("%PDF-"));
   QVERIFY2(result.err.trimmed().isEmpty() || result.err.contains("collision"),
            qPrintable("unexpected messages: " + result.err));
 }

@@ -8,7 +8,6 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <memory>
 
 #include <QApplication>
@@ -16,17 +15,18 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QMessageBox>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
-#include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/document/scene_commands.hpp"
 #include "engine/io/scene_json.hpp"
+#include "support/file_size_limit.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
+#include "support/file_bytes.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -40,42 +40,8 @@ constexpr int kIdleWait = 30000;
 /// scene file, so the write of the new scene stops part-way.
 constexpr rlim_t kFullDiskBytes = 16;
 
-/// Lowers the soft limit on the size of files this process writes (RLIMIT_FSIZE) and ignores
-/// SIGXFSZ, so that a write past the limit fails with EFBIG instead of killing the test, as on
-/// a full disk; restores both when it goes out of scope.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    previousHandler_ = std::signal(SIGXFSZ, SIG_IGN);
-    installed_ = getrlimit(RLIMIT_FSIZE, &previous_) == 0;
-    rlimit lowered = previous_;
-    lowered.rlim_cur = bytes;
-    installed_ = installed_ && setrlimit(RLIMIT_FSIZE, &lowered) == 0;
-  }
-  ~FileSizeLimit() {
-    if (installed_) setrlimit(RLIMIT_FSIZE, &previous_);
-    std::signal(SIGXFSZ, previousHandler_);
-  }
-  FileSizeLimit(const FileSizeLimit&) = delete;
-  FileSizeLimit& operator=(const FileSizeLimit&) = delete;
-  /// True when the limit is in force.
-  bool installed() const { return installed_; }
-
- private:
-  rlimit previous_{};
-  bool installed_ = false;
-  void (*previousHandler_)(int) = SIG_DFL;
-};
-
-QByteArray readBytes(const QString& path) {
-  QFile file(path);
-  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
-bool writeBytes(const QString& path, const QByteArray& bytes) {
-  QFile file(path);
-  return file.open(QIODevice::WriteOnly) && file.write(bytes) == bytes.size();
-}
+using posturelab::testing::readBytes;
+using posturelab::testing::writeBytes;
 
 /// Every entry of `folder` but . and .., hidden ones included (QSaveFile's temporary files).
 QStringList entriesOf(const QString& folder) {
@@ -107,32 +73,21 @@ class TestGuiSaveFailure : public QObject {
   /// document is still modified and still belongs to `documentPath`.
   void checkReported(const QString& path, const QString& documentPath);
 
-  QTemporaryDir settingsDir_;
+  testing::IsolatedSettings settings_;
   std::unique_ptr<QTemporaryDir> files_;
   std::unique_ptr<MainWindow> window_;
 };
 
 void TestGuiSaveFailure::initTestCase() {
   // Never touch the user's settings: test-mode paths, and QSettings in a temporary folder.
-  QStandardPaths::setTestModeEnabled(true);
-  QCoreApplication::setOrganizationName("PostureLabTests");
-  QCoreApplication::setApplicationName("test_gui_save_failure");
-  QVERIFY(settingsDir_.isValid());
-  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+  QVERIFY(settings_.install("test_gui_save_failure"));
 }
 
 void TestGuiSaveFailure::init() {
   files_ = std::make_unique<QTemporaryDir>();
   QVERIFY(files_->isValid());
-  window_ = std::make_unique<MainWindow>();
-  const auto scene = loadStartupScene(QString());
-  QVERIFY2(scene.ok(), scene.error().c_str());
-  window_->setScene(*scene, QString());
-  window_->resize(1200, 800);
-  window_->show();
-  QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-  QVERIFY(waitIdle());
+  window_ = testing::startupWindow(QSize(1200, 800), kIdleWait);
+  QVERIFY(window_ != nullptr);
 }
 
 void TestGuiSaveFailure::cleanup() {
@@ -183,7 +138,7 @@ void TestGuiSaveFailure::fullDiskKeepsOldFile() {
 
   bool saved = true;
   {
-    const FileSizeLimit fullDisk(kFullDiskBytes);
+    const testing::FileSizeLimit fullDisk(kFullDiskBytes);
     QVERIFY(fullDisk.installed());
     saved = window_->saveFileAs(path);
   }

@@ -15,6 +15,7 @@
 #include "app/gui/resources.hpp"
 #include "app/gui/scene_locations.hpp"
 #include "engine/io/scene_json.hpp"
+#include "support/file_bytes.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -46,10 +47,7 @@ class ScopedVariable {
 
 bool copyFile(const QString& from, const QString& to) { return QFile::copy(from, to); }
 
-bool writeText(const QString& path, const QByteArray& text) {
-  QFile file(path);
-  return file.open(QIODevice::WriteOnly) && file.write(text) == text.size();
-}
+using posturelab::testing::writeBytes;
 
 QString sourceScenes() { return QDir::cleanPath(QStringLiteral(POSTURELAB_SCENES_DIR)); }
 
@@ -138,7 +136,7 @@ void TestGuiSceneLocations::startupSceneFromVariableFolder() {
 void TestGuiSceneLocations::brokenInstalledSceneIsReported() {
   QTemporaryDir folder;
   QVERIFY(folder.isValid());
-  QVERIFY(writeText(folder.filePath("paper.json"), "{ \"format\": \"posturelab-scene\""));
+  QVERIFY(writeBytes(folder.filePath("paper.json"), "{ \"format\": \"posturelab-scene\""));
   const ScopedVariable variable(kScenesDirVariable, folder.path().toLocal8Bit());
   const auto scene = loadStartupScene(QString());
   QVERIFY(!scene.ok());

@@ -9,14 +9,14 @@
 #include <QDockWidget>
 #include <QScrollArea>
 #include <QScrollBar>
-#include <QSettings>
-#include <QStandardPaths>
 #include <qcustomplot.h>
 
 #include <memory>
 
-#include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
+#include "support/screenshots.hpp"
 #include "widgets/properties_panel.hpp"
 #include "widgets/torque_plot.hpp"
 #include "widgets/workspace_view.hpp"
@@ -30,35 +30,18 @@ constexpr int kIdleWait = 60000;
 /// The torque axes keep at least this share of the plot's width with the legend underneath.
 constexpr double kMinAxesShare = 0.7;
 
-void saveShot(QWidget* widget, const QString& file) {
-  const QString dir = qEnvironmentVariable("POSTURELAB_SCREENSHOT_DIR");
-  if (dir.isEmpty()) return;
-  QCoreApplication::processEvents();
-  widget->grab().save(dir + "/" + file, "PNG");
-}
-
 }  // namespace
 
 class TestGuiSmallWindow : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_small_window");
-    QVERIFY(settings_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
-    window_ = std::make_unique<MainWindow>();
-    const auto scene = loadStartupScene(QString());
-    QVERIFY2(scene.ok(), scene.error().c_str());
-    window_->setScene(*scene, QString());
-    window_->resize(1280, 720);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QVERIFY(settings_.install("test_gui_small_window"));
+    window_ = testing::startupWindow(QSize(1280, 720), kIdleWait);
+    QVERIFY(window_ != nullptr);
     window_->showPlaybackEnd();
     QCoreApplication::processEvents();
-    saveShot(window_.get(), "small-window.png");
+    testing::saveShot(window_.get(), "small-window.png");
   }
 
   void cleanupTestCase() { window_.reset(); }
@@ -109,13 +92,13 @@ class TestGuiSmallWindow : public QObject {
     QVERIFY(panel != nullptr);
     auto* scroll = panel->findChild<QScrollArea*>();
     QVERIFY(scroll != nullptr);
-    saveShot(window_.get(), "small-window-properties.png");
+    testing::saveShot(window_.get(), "small-window-properties.png");
     QCOMPARE(scroll->verticalScrollBar()->maximum(), 0);
     QCOMPARE(scroll->horizontalScrollBar()->maximum(), 0);
   }
 
  private:
-  QTemporaryDir settings_;
+  testing::IsolatedSettings settings_;
   std::unique_ptr<MainWindow> window_;
 };
 

@@ -11,13 +11,12 @@
 #include <qcustomplot.h>
 
 #include <QDockWidget>
-#include <QStandardPaths>
-#include <QTemporaryDir>
 #include <QUndoStack>
 
 #include "app/gui/document/scene_document.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/stability_dock.hpp"
+#include "support/isolated_settings.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -67,9 +66,8 @@ class TestGuiStabilityDock : public QObject {
 
   void droppedGainsAreOneUndoStep() {
     // In the workbench: the dock follows the scene, a drop sets Kp and Kv, one Undo restores both.
-    QStandardPaths::setTestModeEnabled(true);
-    QTemporaryDir settings;
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+    testing::IsolatedSettings settings;
+    QVERIFY(settings.install("test_gui_stability_dock"));
     MainWindow window;
     window.setScene(Scene::paperDefaults(), QString());
     window.resize(1400, 900);

@@ -7,9 +7,6 @@
 #include <QAction>
 #include <QApplication>
 #include <QDir>
-#include <QSettings>
-#include <QStandardPaths>
-#include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
 
@@ -22,6 +19,9 @@
 #include "engine/kinematics/forward_kinematics.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "widgets/workspace_view.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/scene_files.hpp"
+#include "support/main_window_fixture.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -32,9 +32,7 @@ namespace {
 constexpr int kWait = 30000;
 
 Scene tightPassage() {
-  auto loaded = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/tight-passage.json");
-  if (!loaded) qFatal("%s", loaded.error().c_str());
-  return *loaded;
+  return testing::sceneFile("tight-passage.json");
 }
 
 Eigen::Vector2d tipOf(const Scene& scene, const Posture& lambda) {
@@ -48,20 +46,11 @@ class TestGuiTipPathTool : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_tip_path_tool");
-    QVERIFY(settingsDir_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir_.path());
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+    QVERIFY(settings_.install("test_gui_tip_path_tool"));
   }
   void init() {
-    window_ = std::make_unique<MainWindow>();
-    window_->setScene(tightPassage(), QString());
-    window_->resize(1400, 900);
-    window_->show();
-    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-    QVERIFY(window_->waitUntilIdle(kWait));
+    window_ = testing::windowOnScene(tightPassage(), QSize(1400, 900), kWait);
+    QVERIFY(window_ != nullptr);
   }
   void cleanup() { window_.reset(); }
 
@@ -150,7 +139,7 @@ class TestGuiTipPathTool : public QObject {
   }
 
  private:
-  QTemporaryDir settingsDir_;
+  testing::IsolatedSettings settings_;
   std::unique_ptr<MainWindow> window_;
 };
 

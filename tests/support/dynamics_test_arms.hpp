@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Test helper for the dynamics tests: random non-uniform arms and random states. Header-only.
+/// Test helper for the dynamics tests: random non-uniform arms, the closed-form pendulum, a
+/// scene of an arm, and random states. Header-only.
 
 #include <cmath>
 #include <random>
@@ -10,6 +11,7 @@
 #include <Eigen/Core>
 
 #include "engine/model/arm_model.hpp"
+#include "engine/model/scene.hpp"
 
 namespace posturelab::testing {
 
@@ -31,6 +33,39 @@ inline ArmModel randomArm(int n, double gravity, std::mt19937& rng, double maxFr
   auto model = ArmModel::create(definition);
   if (!model) throw std::runtime_error(model.error());
   return *model;
+}
+
+/// The one-link pendulum of the closed-form tests: L = 0.5 m, m = 2 kg, centre of mass at
+/// c = 0.2 m, I = 0.03 kg·m² about it (I + m c² = 0.11 kg·m² about the joint), gravity 9.81 m/s²,
+/// viscous friction `friction` [N·m·s/rad].
+inline ArmModel pendulum(double friction) {
+  ArmDefinition definition;
+  definition.gravity = 9.81;
+  definition.links.push_back(LinkDefinition{0.5, 2.0, 0.2, 0.03, friction});
+  auto model = ArmModel::create(definition);
+  if (!model) throw std::runtime_error(model.error());
+  return *model;
+}
+
+/// The paper scene (Scene::paperDefaults, its obstacles kept) with `arm`'s links one by one
+/// (LinksForm::PerLink: lengths, masses, centres, inertias, friction) and its gravity, the base at
+/// `base` [m].
+inline Scene sceneWithArm(const ArmModel& arm, const Eigen::Vector2d& base) {
+  Scene scene = Scene::paperDefaults();
+  scene.arm.definition.links.clear();
+  for (int i = 0; i < arm.links(); ++i) {
+    LinkDefinition link;
+    link.length = arm.lengths()[i];
+    link.mass = arm.masses()[i];
+    link.comOffset = arm.comOffsets()[i];
+    link.inertia = arm.inertias()[i];
+    link.friction = arm.frictions()[i];
+    scene.arm.definition.links.push_back(link);
+  }
+  scene.arm.definition.gravity = arm.gravity();
+  scene.arm.linksForm = LinksForm::PerLink;
+  scene.arm.base = base;
+  return scene;
 }
 
 /// A vector of n values uniform in [−scale, scale].

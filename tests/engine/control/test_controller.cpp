@@ -2,23 +2,14 @@
 // The four control laws against their formulas (computed torque against M·a + h from the mass
 // matrix and bias forces), and one whole control + plant step without heap allocation.
 //
-// Two guards watch the step: every operator new of the process is counted, and Eigen's heap
-// guard (EIGEN_RUNTIME_NO_MALLOC, Eigen::internal::set_is_malloc_allowed) sees Eigen's own
-// allocations, which use malloc. In this file a failed Eigen check is counted (live in Release
-// too); the engine is compiled with the guard as well (engine/CMakeLists.txt), where a failed
-// check is an assertion: with asserts on (the asan preset) an Eigen allocation inside the
-// engine's step aborts this test.
-#include <atomic>
-#include <cstdlib>
-#include <new>
-#include <vector>
-inline std::atomic<int> g_failedEigenChecks{0};
+// Two guards watch the step: every operator new of the process is counted
+// (support/allocation_counter.hpp), and Eigen's heap guard sees Eigen's own allocations, which
+// use malloc (support/eigen_malloc_guard.hpp: counted here, an assertion inside the engine).
 #define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x) \
-  do {                  \
-    if (!(x)) ++g_failedEigenChecks; \
-  } while (false)
-#include <Eigen/Core>
+#include "support/eigen_malloc_guard.hpp"
+#include "support/allocation_counter.hpp"
+
+#include <vector>
 
 #include <QtTest/QtTest>
 
@@ -29,19 +20,6 @@ inline std::atomic<int> g_failedEigenChecks{0};
 #include "engine/sim/rigid_plant.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/simulation.hpp"
-
-namespace {
-std::atomic<long> gAllocations{0};
-}  // namespace
-
-// Counts every heap allocation of the process (the test checks a window of zero).
-void* operator new(std::size_t size) {
-  ++gAllocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace posturelab;
 
@@ -108,15 +86,15 @@ class TestController : public QObject {
 
   void heapGuardsAreArmed() {
     // Both guards see an allocation: a dynamic Eigen temporary, and a std::vector.
-    const int failedBefore = g_failedEigenChecks.load();
-    const long newBefore = gAllocations.load();
+    const int failedBefore = testing::failedEigenChecks.load();
+    const long newBefore = testing::heapAllocations.load();
     const Eigen::VectorXd a = Eigen::VectorXd::Ones(8);
     Eigen::internal::set_is_malloc_allowed(false);
     const double norm = (a + a).eval().norm();
     Eigen::internal::set_is_malloc_allowed(true);
     const std::vector<double> buffer(8, norm);
-    QVERIFY(g_failedEigenChecks.load() > failedBefore);
-    QVERIFY(gAllocations.load() > newBefore);
+    QVERIFY(testing::failedEigenChecks.load() > failedBefore);
+    QVERIFY(testing::heapAllocations.load() > newBefore);
     QCOMPARE(buffer.front(), norm);
   }
 
@@ -131,8 +109,8 @@ class TestController : public QObject {
     for (ControllerType type : {ControllerType::Feedforward, ControllerType::Pd,
                                 ControllerType::OpenLoop, ControllerType::ComputedTorque}) {
       Controller law(f.model, type, f.kp, f.kv);
-      const long before = gAllocations.load();
-      const int failedBefore = g_failedEigenChecks.load();
+      const long before = testing::heapAllocations.load();
+      const int failedBefore = testing::failedEigenChecks.load();
       Eigen::internal::set_is_malloc_allowed(false);
       for (int k = 0; k < 10; ++k) {
         trajectory.evaluate(k * 0.005, f.desired);
@@ -142,8 +120,8 @@ class TestController : public QObject {
         rk4.step(f.tau, 0.005);
       }
       Eigen::internal::set_is_malloc_allowed(true);
-      QCOMPARE(gAllocations.load() - before, 0L);
-      QCOMPARE(g_failedEigenChecks.load() - failedBefore, 0);
+      QCOMPARE(testing::heapAllocations.load() - before, 0L);
+      QCOMPARE(testing::failedEigenChecks.load() - failedBefore, 0);
     }
   }
 };

@@ -7,7 +7,6 @@
 #include <QTest>
 
 #include <algorithm>
-#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include "engine/core/atomic_file.hpp"
+#include "support/file_size_limit.hpp"
 
 using namespace posturelab;
 
@@ -42,29 +41,6 @@ std::vector<std::string> entriesOf(const std::filesystem::path& folder) {
   std::sort(names.begin(), names.end());
   return names;
 }
-
-/// Limits the size of files this process writes to `bytes` while alive (SIGXFSZ ignored, so
-/// write(2) fails with EFBIG instead of killing the process); restores both after.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    getrlimit(RLIMIT_FSIZE, &saved_);
-    previous_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit limited = saved_;
-    limited.rlim_cur = bytes;
-    ok_ = setrlimit(RLIMIT_FSIZE, &limited) == 0;
-  }
-  ~FileSizeLimit() {
-    setrlimit(RLIMIT_FSIZE, &saved_);
-    std::signal(SIGXFSZ, previous_);
-  }
-  bool ok() const { return ok_; }
-
- private:
-  rlimit saved_{};
-  void (*previous_)(int) = SIG_DFL;
-  bool ok_ = false;
-};
 
 }  // namespace
 
@@ -118,8 +94,8 @@ class TestAtomicFile : public QObject {
     writeText(target, "small\n");
     Result<std::monostate> written = std::monostate{};
     {
-      const FileSizeLimit limit(4096);
-      QVERIFY(limit.ok());
+      const testing::FileSizeLimit limit(4096);
+      QVERIFY(limit.installed());
       written = writeFileAtomically(target.string(), std::string(1 << 20, 'x'));
     }
     QVERIFY(!written.ok());

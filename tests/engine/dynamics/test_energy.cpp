@@ -55,10 +55,7 @@ class TestEnergy : public QObject {
  private slots:
   void pendulumClosedForm() {
     // T = ½ (I + m c²) q̇², V = m g c sin q.
-    ArmDefinition definition;
-    definition.gravity = 9.81;
-    definition.links.push_back(LinkDefinition{0.5, 2.0, 0.2, 0.03, 0.0});
-    const ArmModel arm = *ArmModel::create(definition);
+    const ArmModel arm = testing::pendulum(0.0);
     DynamicsWorkspace ws(arm);
     const Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 0.7), qd = Eigen::VectorXd::Constant(1, -1.3);
     QVERIFY(std::abs(kineticEnergy(arm, ws, q, qd) - 0.5 * 0.11 * 1.69) < kClosedFormTolerance);

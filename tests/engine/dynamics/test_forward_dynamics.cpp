@@ -1,17 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Forward dynamics (ABA): round trip with RNEA, dense reference solve, closed form, no allocation.
-// Eigen's heap guard, live in Release too: with EIGEN_RUNTIME_NO_MALLOC every Eigen heap
-// allocation first checks eigen_assert(is_malloc_allowed()); here a failed check is counted
-// (NDEBUG would otherwise compile the check away).
-#include <atomic>
-#include <cstdlib>
-#include <new>
-inline std::atomic<int> g_failedEigenChecks{0};
+// Eigen's heap guard, live in Release too (support/eigen_malloc_guard.hpp), and every C++ heap
+// allocation of the process counted (support/allocation_counter.hpp: std::vector and friends
+// in the engine, which the Eigen guard cannot see).
 #define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x) \
-  do {                  \
-    if (!(x)) ++g_failedEigenChecks; \
-  } while (false)
+#include "support/eigen_malloc_guard.hpp"
+#include "support/allocation_counter.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
@@ -19,17 +14,6 @@ inline std::atomic<int> g_failedEigenChecks{0};
 
 #include <cmath>
 #include <random>
-
-// Every C++ heap allocation of the process is counted too (std::vector and friends in the
-// engine, which the Eigen guard of this file cannot see).
-inline std::atomic<long> g_newCalls{0};
-void* operator new(std::size_t size) {
-  ++g_newCalls;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 #include "support/dynamics_test_arms.hpp"
 #include "engine/dynamics/bias_forces.hpp"
@@ -59,10 +43,7 @@ class TestForwardDynamics : public QObject {
  private slots:
   void pendulumClosedForm() {
     // q̈ = (τ − m g c cos q − b q̇) / (I + m c²).
-    ArmDefinition definition;
-    definition.gravity = 9.81;
-    definition.links.push_back(LinkDefinition{0.5, 2.0, 0.2, 0.03, 0.07});
-    const ArmModel arm = *ArmModel::create(definition);
+    const ArmModel arm = testing::pendulum(0.07);
     DynamicsWorkspace ws(arm);
     std::mt19937 rng(4);
     Eigen::VectorXd qdd(1);
@@ -140,7 +121,7 @@ class TestForwardDynamics : public QObject {
     Eigen::MatrixXd M(n, n);
     const double dt = 0.005, kp = 4.0, kv = 0.02;
     double energy = 0.0;
-    const long newCallsBefore = g_newCalls.load();
+    const long newCallsBefore = testing::heapAllocations.load();
     Eigen::internal::set_is_malloc_allowed(false);
     for (int step = 0; step < 10; ++step) {
       inverseDynamics(arm, ws, qDes, qdDes, qddDes, tauFF);
@@ -153,23 +134,23 @@ class TestForwardDynamics : public QObject {
       energy += kineticEnergy(arm, ws, q, qd) + potentialEnergy(arm, ws, q);
     }
     Eigen::internal::set_is_malloc_allowed(true);
-    const long newCalls = g_newCalls.load() - newCallsBefore;
+    const long newCalls = testing::heapAllocations.load() - newCallsBefore;
     QVERIFY(q.allFinite() && std::isfinite(energy));
-    QCOMPARE(g_failedEigenChecks.load(), 0);
+    QCOMPARE(testing::failedEigenChecks.load(), 0);
     QCOMPARE(newCalls, 0L);
   }
   void heapGuardsAreArmed() {
     // Both guards see an allocation: a dynamic Eigen temporary, and a std::vector.
-    const int before = g_failedEigenChecks.load();
-    const long newBefore = g_newCalls.load();
+    const int before = testing::failedEigenChecks.load();
+    const long newBefore = testing::heapAllocations.load();
     Eigen::VectorXd a = Eigen::VectorXd::Ones(8);
     Eigen::internal::set_is_malloc_allowed(false);
     const double norm = (a + a).eval().norm();
     Eigen::internal::set_is_malloc_allowed(true);
     std::vector<double> buffer(8, norm);
-    QVERIFY(g_failedEigenChecks.load() > before);
-    QVERIFY(g_newCalls.load() > newBefore + 0 && !buffer.empty());
-    g_failedEigenChecks = 0;
+    QVERIFY(testing::failedEigenChecks.load() > before);
+    QVERIFY(testing::heapAllocations.load() > newBefore + 0 && !buffer.empty());
+    testing::failedEigenChecks = 0;
   }
 };
 

@@ -25,10 +25,7 @@ class TestInverseDynamics : public QObject {
  private slots:
   void pendulumClosedForm() {
     // τ = (I + m c²) q̈ + m g c cos q + b q̇.
-    ArmDefinition definition;
-    definition.gravity = 9.81;
-    definition.links.push_back(LinkDefinition{0.5, 2.0, 0.2, 0.03, 0.07});
-    const ArmModel arm = *ArmModel::create(definition);
+    const ArmModel arm = testing::pendulum(0.07);
     DynamicsWorkspace ws(arm);
     std::mt19937 rng(3);
     Eigen::VectorXd tau(1);

@@ -57,20 +57,7 @@ std::unique_ptr<Loaded> load(const std::string& xml) {
 
 /// A scene whose arm is `arm` link by link (per-link lengths, masses, centres, inertias, friction).
 Scene sceneWithArm(const ArmModel& arm, bool obstacles) {
-  Scene scene = Scene::paperDefaults();
-  scene.arm.definition.links.clear();
-  for (int i = 0; i < arm.links(); ++i) {
-    LinkDefinition link;
-    link.length = arm.lengths()[i];
-    link.mass = arm.masses()[i];
-    link.comOffset = arm.comOffsets()[i];
-    link.inertia = arm.inertias()[i];
-    link.friction = arm.frictions()[i];
-    scene.arm.definition.links.push_back(link);
-  }
-  scene.arm.definition.gravity = arm.gravity();
-  scene.arm.linksForm = LinksForm::PerLink;
-  scene.arm.base = Eigen::Vector2d(0.1, -0.2);
+  Scene scene = testing::sceneWithArm(arm, Eigen::Vector2d(0.1, -0.2));
   if (!obstacles) {
     scene.obstacles.clear();
   }

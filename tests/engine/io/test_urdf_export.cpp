@@ -11,27 +11,6 @@
 
 using namespace posturelab;
 
-namespace {
-
-Scene sceneWithArm(const ArmModel& arm) {
-  Scene scene = Scene::paperDefaults();
-  scene.arm.definition.links.clear();
-  for (int i = 0; i < arm.links(); ++i) {
-    LinkDefinition link;
-    link.length = arm.lengths()[i];
-    link.mass = arm.masses()[i];
-    link.comOffset = arm.comOffsets()[i];
-    link.inertia = arm.inertias()[i];
-    link.friction = arm.frictions()[i];
-    scene.arm.definition.links.push_back(link);
-  }
-  scene.arm.linksForm = LinksForm::PerLink;
-  scene.arm.base = Eigen::Vector2d(0.25, -0.5);
-  return scene;
-}
-
-}  // namespace
-
 class TestUrdfExport : public QObject {
   Q_OBJECT
  private slots:
@@ -43,7 +22,7 @@ class TestUrdfExport : public QObject {
     QFETCH(int, links);
     std::mt19937 rng(static_cast<unsigned>(links));
     const ArmModel arm = testing::randomArm(links, 0.0, rng);
-    const auto text = sceneToUrdf(sceneWithArm(arm));
+    const auto text = sceneToUrdf(testing::sceneWithArm(arm, Eigen::Vector2d(0.25, -0.5)));
     QVERIFY2(text, text ? "" : text.error().c_str());
     const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(*text);
     QVERIFY(model);

@@ -13,6 +13,9 @@
 #include "engine/model/scene.hpp"
 #include "engine/io/scene_json.hpp"
 #include "engine/world/world.hpp"
+#include "support/path_checks.hpp"
+#include "support/planning_scenes.hpp"
+#include "support/scene_files.hpp"
 
 using namespace posturelab;
 
@@ -23,46 +26,13 @@ constexpr int kDenseSamples = 20000;
 /// The discrete tip of a tip-goal plan lands on the target to this fraction of the arm length.
 constexpr double kTipTolerance = 1e-9;
 
-Scene loadScene(const char* file) {
-  const auto scene = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/" + file);
-  if (!scene) qFatal("%s", scene.error().c_str());
-  return *scene;
-}
-
 /// Number of densely sampled postures of the planned path that touch an obstacle or themselves.
 int collisionsAlong(const Scene& scene, const PlanResult& plan) {
-  const auto world = World::fromScene(scene);
-  if (!world) qFatal("%s", world.error().c_str());
-  const PostureJacobian map(scene.linkLengths());
-  WorldWorkspace ws(*world);
-  const PosturePath path(plan.waypoints, plan.interpolation);
-  int collisions = 0;
-  for (int s = 0; s < kDenseSamples; ++s) {
-    const WorldSummary summary = world->summarize(map, path.eta(s / double(kDenseSamples - 1)), ws);
-    if (summary.obstacleHit || summary.selfContact) ++collisions;
-  }
-  return collisions;
+  return testing::collisionsAlong(scene, PosturePath(plan.waypoints, plan.interpolation), kDenseSamples);
 }
 
-Eigen::Vector2d tipOf(const Scene& scene, const Posture& lambda) {
-  const PostureJacobian map(scene.linkLengths());
-  return tipPosition(scene.linkLengths(), map.jointAngles(lambda), scene.arm.base);
-}
-
-/// The paper scene with a disc on the straight posture-space route from its start to its goal,
-/// so that a plan needs the search (the direct segment is blocked).
-Scene blockedPaperScene() {
-  Scene scene = loadScene("paper.json");
-  const Posture goal = scene.path.waypoints.back();
-  const PostureJacobian map(scene.linkLengths());
-  Eigen::Matrix2Xd joints;
-  jointPositions(scene.linkLengths(), map.jointAngles(0.5 * goal), scene.arm.base, joints);
-  Obstacle blocker;
-  blocker.shape = CircleObstacle{joints.col(joints.cols() - 1), 0.04};
-  blocker.name = "blocker";
-  scene.obstacles.push_back(blocker);
-  return scene;
-}
+using testing::blockedPaperScene;
+using testing::tipOf;
 
 }  // namespace
 
@@ -76,7 +46,7 @@ class TestPosturePlanner : public QObject {
   }
   void plansEveryExampleSceneToItsLastWaypoint() {
     QFETCH(QString, file);
-    const Scene scene = loadScene(file.toUtf8().constData());
+    const Scene scene = testing::sceneFile(file.toStdString());
     PlanRequest request;
     request.start = scene.path.waypoints.front();
     request.goal = scene.path.waypoints.back();
@@ -104,7 +74,7 @@ class TestPosturePlanner : public QObject {
   }
 
   void tipGoalUsesTheRedundancy() {
-    const Scene scene = loadScene("paper.json");
+    const Scene scene = testing::sceneFile("paper.json");
     const Eigen::Vector2d target = tipOf(scene, scene.path.waypoints.back());
     PlanRequest request;
     request.start = scene.path.waypoints.front();
@@ -119,7 +89,7 @@ class TestPosturePlanner : public QObject {
   }
 
   void goalInsideAnObstacleIsRefused() {
-    const Scene scene = loadScene("paper.json");
+    const Scene scene = testing::sceneFile("paper.json");
     PlanRequest request;
     request.start = scene.path.waypoints.front();
     const auto* box = std::get_if<BoxObstacle>(&scene.obstacles[1].shape);
@@ -131,7 +101,7 @@ class TestPosturePlanner : public QObject {
   }
 
   void collidingGoalPostureAndUnreachableTipAreRefused() {
-    const Scene scene = loadScene("paper.json");
+    const Scene scene = testing::sceneFile("paper.json");
     const PostureJacobian map(scene.linkLengths());
     PlanRequest request;
     request.start = scene.path.waypoints.front();
@@ -147,7 +117,7 @@ class TestPosturePlanner : public QObject {
   }
 
   void seededPlansAreReproducible() {
-    Scene scene = loadScene("tight-passage.json");
+    Scene scene = testing::sceneFile("tight-passage.json");
     PlanRequest request;
     request.start = scene.path.waypoints.front();
     request.goal = scene.path.waypoints.back();

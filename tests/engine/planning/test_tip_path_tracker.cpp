@@ -18,6 +18,7 @@
 #include "engine/sim/scene_run.hpp"
 #include "engine/world/self_clearance.hpp"
 #include "engine/world/world.hpp"
+#include "support/scene_files.hpp"
 
 using namespace posturelab;
 
@@ -29,11 +30,7 @@ constexpr double kPolylineBound = 0.002;
 /// Samples per knot span of the independent check (the tracker checks at ≤ 0.25 mm tip steps).
 constexpr int kSamplesPerSpan = 400;
 
-Scene loadScene(const char* file) {
-  const auto scene = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/" + file);
-  if (!scene) qFatal("%s", scene.error().c_str());
-  return *scene;
-}
+Scene loadScene(const char* file) { return testing::sceneFile(file); }
 
 double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;

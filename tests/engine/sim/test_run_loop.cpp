@@ -8,18 +8,12 @@
 // off over the loop, which aborts the test from inside the engine when asserts are on (asan).
 // The window is opened and closed from the run's own progress callback, which the loop calls
 // every kProgressInterval rows.
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#define EIGEN_RUNTIME_NO_MALLOC
+#include "support/eigen_malloc_guard.hpp"
+#include "support/allocation_counter.hpp"
+
 #include <sstream>
 #include <vector>
-inline std::atomic<int> g_failedEigenChecks{0};
-#define EIGEN_RUNTIME_NO_MALLOC
-#define eigen_assert(x) \
-  do {                  \
-    if (!(x)) ++g_failedEigenChecks; \
-  } while (false)
-#include <Eigen/Core>
 
 #include <QtTest/QtTest>
 
@@ -29,19 +23,6 @@ inline std::atomic<int> g_failedEigenChecks{0};
 #include "engine/sim/run_scene.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world_collision_monitor.hpp"
-
-namespace {
-std::atomic<long> gAllocations{0};
-}  // namespace
-
-// Counts every heap allocation of the process (the test checks a window of zero).
-void* operator new(std::size_t size) {
-  ++gAllocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace posturelab;
 
@@ -72,12 +53,12 @@ struct LoopWindow {
     return [this](int k, int total) {
       const int lastInLoop = (total / kProgressInterval) * kProgressInterval;
       if (k == from && newAtStart < 0) {
-        eigenAtStart = g_failedEigenChecks.load();
-        newAtStart = gAllocations.load();
+        eigenAtStart = testing::failedEigenChecks.load();
+        newAtStart = testing::heapAllocations.load();
         Eigen::internal::set_is_malloc_allowed(false);
       } else if (k == lastInLoop && newAtEnd < 0 && newAtStart >= 0) {
-        newAtEnd = gAllocations.load();
-        eigenAtEnd = g_failedEigenChecks.load();
+        newAtEnd = testing::heapAllocations.load();
+        eigenAtEnd = testing::failedEigenChecks.load();
         Eigen::internal::set_is_malloc_allowed(true);
       }
     };

@@ -12,16 +12,13 @@
 #include "engine/io/scene_json.hpp"
 #include "engine/sim/run_scene.hpp"
 #include "engine/world/world_collision_monitor.hpp"
+#include "support/scene_files.hpp"
 
 using namespace posturelab;
 
 namespace {
 
-Scene paperScene() {
-  auto scene = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/paper.json");
-  if (!scene) qFatal("scenes/paper.json: %s", scene.error().c_str());
-  return *scene;
-}
+Scene paperScene() { return testing::sceneFile("paper.json"); }
 
 /// Same trace, value for value (doubles compared exactly).
 bool sameTrace(const Trace& a, const Trace& b) {

@@ -10,6 +10,7 @@
 
 #include "engine/io/scene_json.hpp"
 #include "engine/sim/simulation.hpp"
+#include "support/scene_files.hpp"
 
 using namespace posturelab;
 
@@ -17,11 +18,7 @@ static QString statusName(RunStatus status) { return QString::fromUtf8(toString(
 
 namespace {
 
-Scene paperScene() {
-  auto scene = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/paper.json");
-  if (!scene) qFatal("scenes/paper.json: %s", scene.error().c_str());
-  return *scene;
-}
+Scene paperScene() { return testing::sceneFile("paper.json"); }
 
 SimulationRun run(const Scene& scene, ControllerType controller, const SimulationOptions& options = {}) {
   auto result = simulate(scene, controller, options);

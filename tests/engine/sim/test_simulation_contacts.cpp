@@ -12,6 +12,7 @@
 #include "engine/sim/simulation.hpp"
 #include "engine/world/box2d_plant.hpp"
 #include "engine/world/world_collision_monitor.hpp"
+#include "support/scene_files.hpp"
 
 using namespace posturelab;
 
@@ -19,11 +20,7 @@ static QString statusName(RunStatus status) { return QString::fromUtf8(toString(
 
 namespace {
 
-Scene paperScene() {
-  auto scene = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/paper.json");
-  if (!scene) qFatal("scenes/paper.json: %s", scene.error().c_str());
-  return *scene;
-}
+Scene paperScene() { return testing::sceneFile("paper.json"); }
 
 /// The run as the CLI does it: the scene's obstacles as the overlap monitor, the chosen plant.
 SimulationRun runOn(const Scene& scene, PlantType plant, ControllerType controller = ControllerType::Feedforward) {

@@ -1,10 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // World: overlap and clearance queries against closed forms; polygon splitting and refusal;
 // self-contact; allocation-free queries.
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 #include <numbers>
 #include <random>
 
@@ -12,20 +9,7 @@
 
 #include "engine/world/convex_decomposition.hpp"
 #include "engine/world/world.hpp"
-
-namespace {
-
-std::atomic<long> allocations{0};
-
-}  // namespace
-
-void* operator new(std::size_t size) {
-  allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "support/allocation_counter.hpp"
 
 using namespace posturelab;
 
@@ -399,12 +383,12 @@ class TestWorld : public QObject {
     WorldWorkspace ws(world);
     WorldReport report = world.makeReport();
     Eigen::VectorXd q = Eigen::VectorXd::Constant(10, 0.3);
-    const long before = allocations.load();
+    const long before = testing::heapAllocations.load();
     world.query(q, ws, report);
     world.query(map, Posture(0.6, -0.3, 0.5), ws, report);
     const WorldSummary s = world.summarize(map, Posture(0.6, -0.3, 0.5), ws);
     const auto contact = world.firstObstacleContact(q, ws);
-    QCOMPARE(allocations.load() - before, 0L);
+    QCOMPARE(testing::heapAllocations.load() - before, 0L);
     Q_UNUSED(s);
     Q_UNUSED(contact);
   }
