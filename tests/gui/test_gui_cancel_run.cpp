@@ -10,10 +10,7 @@
 #include <QApplication>
 #include <QLabel>
 #include <QProgressBar>
-#include <QSettings>
-#include <QStandardPaths>
 #include <QStatusBar>
-#include <QTemporaryDir>
 #include <QToolButton>
 
 #include <memory>
@@ -22,6 +19,7 @@
 #include "app/gui/runners/background_work_bar.hpp"
 #include "engine/io/scene_json.hpp"
 #include "widgets/workspace_view.hpp"
+#include "support/isolated_settings.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -56,12 +54,7 @@ class TestGuiCancelRun : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName("PostureLabTests");
-    QCoreApplication::setApplicationName("test_gui_cancel_run");
-    QVERIFY(settings_.isValid());
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings_.path());
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_.path());
+    QVERIFY(settings_.install("test_gui_cancel_run"));
     window_ = std::make_unique<MainWindow>();
     window_->resize(1400, 900);
     window_->show();
@@ -172,7 +165,7 @@ class TestGuiCancelRun : public QObject {
     QCOMPARE(window_->result()->scene.timing.duration, Scene::paperDefaults().timing.duration);
   }
 
-  QTemporaryDir settings_;
+  testing::IsolatedSettings settings_;
   std::unique_ptr<MainWindow> window_;
 };
 
