@@ -18,6 +18,7 @@
 #include <limits>
 #include <numbers>
 
+#include "engine/model/simulation_settings.hpp"
 #include "engine/sim/stability_estimate.hpp"
 #include "widgets/view_palette.hpp"
 
@@ -27,6 +28,14 @@ namespace {
 
 /// Space between the groups [px].
 constexpr int kGroupSpacing = 4;
+
+/// The engine's display name of a setting ("Runge–Kutta 4"): the words the undo history and
+/// the status bar use too.
+template <class Setting>
+QString name(Setting value) {
+  const std::string_view text = displayName(value);
+  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
 
 /// Tight rows and margins, so that the scene's groups fit a 720-pixel-high window unscrolled.
 void compactForm(QFormLayout* form) {
@@ -185,24 +194,24 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
 
   QFormLayout* timing = group(tr("Timing"));
   addChoice(timing, tr("Profile"), QStringLiteral("/timing/profile"),
-            QList<std::pair<TimingProfile, QString>>{{TimingProfile::BangBang, tr("Bang-bang")},
-                                                     {TimingProfile::Trapezoidal, tr("Trapezoidal")},
-                                                     {TimingProfile::Quintic, tr("Quintic")}},
+            QList<std::pair<TimingProfile, QString>>{{TimingProfile::BangBang, name(TimingProfile::BangBang)},
+                                                     {TimingProfile::Trapezoidal, name(TimingProfile::Trapezoidal)},
+                                                     {TimingProfile::Quintic, name(TimingProfile::Quintic)}},
             [](TimingProfile profile) -> SceneEdit { return edit::SetTimingProfile{profile}; });
   addDouble(timing, tr("Duration T"), QStringLiteral("/timing/duration"), 1e-3, 1e5, 3, 0.5, tr(" s"),
             [](double v) -> SceneEdit { return edit::SetDuration{v}; });
   addChoice(timing, tr("Path"), QStringLiteral("/path/interpolation"),
-            QList<std::pair<PathInterpolation, QString>>{{PathInterpolation::CubicSpline, tr("Cubic spline")},
-                                                         {PathInterpolation::Linear, tr("Linear")}},
+            QList<std::pair<PathInterpolation, QString>>{{PathInterpolation::CubicSpline, name(PathInterpolation::CubicSpline)},
+                                                         {PathInterpolation::Linear, name(PathInterpolation::Linear)}},
             [](PathInterpolation interpolation) -> SceneEdit { return edit::SetInterpolation{interpolation}; });
 
   QFormLayout* simulation = group(tr("Simulation"));
   addDouble(simulation, tr("Step dt"), QStringLiteral("/simulation/dt"), 1e-6, 10.0, 6, 0.001, tr(" s"),
             [](double v) -> SceneEdit { return edit::SetTimeStep{v}; });
   addChoice(simulation, tr("Integrator"), QStringLiteral("/simulation/integrator"),
-            QList<std::pair<IntegratorType, QString>>{{IntegratorType::Euler, tr("Explicit Euler")},
-                                                      {IntegratorType::SemiImplicitEuler, tr("Semi-implicit Euler")},
-                                                      {IntegratorType::Rk4, tr("Runge–Kutta 4")}},
+            QList<std::pair<IntegratorType, QString>>{{IntegratorType::Euler, name(IntegratorType::Euler)},
+                                                      {IntegratorType::SemiImplicitEuler, name(IntegratorType::SemiImplicitEuler)},
+                                                      {IntegratorType::Rk4, name(IntegratorType::Rk4)}},
             [](IntegratorType integrator) -> SceneEdit { return edit::SetIntegrator{integrator}; });
   addChoice(simulation, tr("Plant"), QStringLiteral("/simulation/plant"),
             QList<std::pair<PlantType, QString>>{{PlantType::Rigid, tr("Rigid body (exact)")},

@@ -45,6 +45,20 @@ constexpr NameTable<PlantType, 2> kPlantDisplayNames{{
     {PlantType::Rigid, "Rigid body"},
     {PlantType::Box2d, "Box2D"},
 }};
+constexpr NameTable<IntegratorType, 3> kIntegratorDisplayNames{{
+    {IntegratorType::Euler, "Explicit Euler"},
+    {IntegratorType::SemiImplicitEuler, "Semi-implicit Euler"},
+    {IntegratorType::Rk4, "Runge–Kutta 4"},
+}};
+constexpr NameTable<TimingProfile, 3> kProfileDisplayNames{{
+    {TimingProfile::BangBang, "Bang-bang"},
+    {TimingProfile::Trapezoidal, "Trapezoidal"},
+    {TimingProfile::Quintic, "Quintic"},
+}};
+constexpr NameTable<PathInterpolation, 2> kInterpolationDisplayNames{{
+    {PathInterpolation::CubicSpline, "Cubic spline"},
+    {PathInterpolation::Linear, "Linear"},
+}};
 
 template <class Enum, std::size_t N>
 std::string_view nameOf(const NameTable<Enum, N>& table, Enum value) {
@@ -70,6 +84,9 @@ std::string_view toString(PathInterpolation value) { return nameOf(kInterpolatio
 
 std::string_view displayName(ControllerType value) { return nameOf(kControllerDisplayNames, value); }
 std::string_view displayName(PlantType value) { return nameOf(kPlantDisplayNames, value); }
+std::string_view displayName(IntegratorType value) { return nameOf(kIntegratorDisplayNames, value); }
+std::string_view displayName(TimingProfile value) { return nameOf(kProfileDisplayNames, value); }
+std::string_view displayName(PathInterpolation value) { return nameOf(kInterpolationDisplayNames, value); }
 
 std::optional<ControllerType> controllerTypeFromString(std::string_view name) {
   return valueOf(kControllerNames, name);

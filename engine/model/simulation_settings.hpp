@@ -78,6 +78,12 @@ std::optional<PathInterpolation> pathInterpolationFromString(std::string_view na
 std::string_view displayName(ControllerType value);
 /// "Rigid body", "Box2D".
 std::string_view displayName(PlantType value);
+/// "Explicit Euler", "Semi-implicit Euler", "Runge–Kutta 4".
+std::string_view displayName(IntegratorType value);
+/// "Bang-bang", "Trapezoidal", "Quintic".
+std::string_view displayName(TimingProfile value);
+/// "Cubic spline", "Linear".
+std::string_view displayName(PathInterpolation value);
 
 /// The controllers compared with the scene's own, in the order the workbench runs and lists
 /// them (feedforward, PD, open loop, computed torque), without `own`.

@@ -166,6 +166,16 @@ void TestGuiSceneCommands::propertyEditValidates() {
   document.undoStack()->undo();
   document.undoStack()->undo();
   QVERIFY(document.scene() == original);
+
+  // Every undo text reads as the Properties panel does, not as the file's names ("rk4").
+  auto* stack = document.undoStack();
+  stack->push(*SceneEditCommand::create(&document, edit::SetIntegrator{IntegratorType::Rk4}));
+  stack->push(*SceneEditCommand::create(&document, edit::SetTimingProfile{TimingProfile::BangBang}));
+  stack->push(*SceneEditCommand::create(&document, edit::SetInterpolation{PathInterpolation::Linear}));
+  QCOMPARE(stack->count(), 3);
+  QCOMPARE(stack->text(0), QStringLiteral("Set integrator to Runge–Kutta 4"));
+  QCOMPARE(stack->text(1), QStringLiteral("Set timing profile to Bang-bang"));
+  QCOMPARE(stack->text(2), QStringLiteral("Set path interpolation to Linear"));
 }
 
 void TestGuiSceneCommands::spinBoxTurnMergesIntoOneStep() {

@@ -126,15 +126,15 @@ QString sceneEditText(const SceneEdit& edit) {
         else if constexpr (std::is_same_v<Edit, edit::SetGain>)
           return (e.gain == Gain::Kp ? tr("Set Kp to %1") : tr("Set Kv to %1")).arg(number(e.value));
         else if constexpr (std::is_same_v<Edit, edit::SetTimingProfile>)
-          return tr("Set timing profile to %1").arg(name(toString(e.profile)));
+          return tr("Set timing profile to %1").arg(name(displayName(e.profile)));
         else if constexpr (std::is_same_v<Edit, edit::SetDuration>)
           return tr("Set duration to %1 s").arg(number(e.seconds));
         else if constexpr (std::is_same_v<Edit, edit::SetInterpolation>)
-          return tr("Set path interpolation to %1").arg(name(toString(e.interpolation)));
+          return tr("Set path interpolation to %1").arg(name(displayName(e.interpolation)));
         else if constexpr (std::is_same_v<Edit, edit::SetTimeStep>)
           return tr("Set time step to %1 s").arg(number(e.seconds));
         else if constexpr (std::is_same_v<Edit, edit::SetIntegrator>)
-          return tr("Set integrator to %1").arg(name(toString(e.integrator)));
+          return tr("Set integrator to %1").arg(name(displayName(e.integrator)));
         else if constexpr (std::is_same_v<Edit, edit::SetPlant>)
           return tr("Set plant to %1").arg(name(displayName(e.plant)));
         else if constexpr (std::is_same_v<Edit, edit::SetLinkCount>)
