@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -356,10 +358,12 @@ SceneFile readScene(const Json& document) {
 
 // ----- writing -----
 
+Json parseKept(const std::string& text);
+
 void appendExtras(Json& object, const ExtraKeys& extra) {
   for (const auto& [key, text] : extra.members) {
     if (object.contains(key)) continue;  // a known key always wins over a kept one
-    object[key] = Json::parse(text, nullptr, false);
+    object[key] = parseKept(text);
   }
 }
 
@@ -541,41 +545,44 @@ void print(const Json& value, std::string& out, int indent) {
 
 std::string errnoText() { return std::strerror(errno); }
 
-/// Builds the document from nlohmann's SAX events (Json::sax_parse, through its own DOM
-/// builder) and watches them on the way: refuses nesting deeper than kMaxJsonDepth, more than
-/// kMaxJsonValues values and a key given twice in one object, each with the JSON pointer of
-/// where it happened. Every event costs O(1) (a key O(key length)), so the parse is linear in
-/// the file; nlohmann's parser-callback builder, used before, rescans the enclosing array at
-/// the end of every object in it (to drop discarded values): quadratic in an array's length.
-/// The parser itself keeps no recursion.
+/// Builds the document from nlohmann's SAX events (Json::sax_parse) and watches them on the way:
+/// refuses nesting deeper than kMaxJsonDepth, more than kMaxJsonValues values and a key given
+/// twice in one object, each with the JSON pointer of where it happened. Every event costs
+/// O(1) (a key O(its length)), so the parse is linear in the file. Two quadratic costs of
+/// nlohmann's own builders are avoided: the parser-callback builder (used before) rescans the
+/// enclosing array at the end of every object in it, and both builders insert a member into an
+/// ordered_json object by searching its keys (ordered_map is a vector); here a member is
+/// appended, the duplicate check being this class's own hash set. No recursion.
 class ParseGuard {
  public:
-  explicit ParseGuard(Json& document) : dom_(document) {}
+  explicit ParseGuard(Json& document) : document_(document) {}
 
-  bool null() { return countValue(), dom_.null(); }
-  bool boolean(bool value) { return countValue(), dom_.boolean(value); }
-  bool number_integer(Json::number_integer_t value) { return countValue(), dom_.number_integer(value); }
-  bool number_unsigned(Json::number_unsigned_t value) { return countValue(), dom_.number_unsigned(value); }
-  bool number_float(Json::number_float_t value, const Json::string_t& text) {
-    return countValue(), dom_.number_float(value, text);
-  }
-  bool string(Json::string_t& value) { return countValue(), dom_.string(value); }
-  bool binary(Json::binary_t& value) { return countValue(), dom_.binary(value); }
-  bool start_object(std::size_t size) { return open(true), dom_.start_object(size); }
-  bool start_array(std::size_t size) { return open(false), dom_.start_array(size); }
-  bool end_object() { return close(), dom_.end_object(); }
-  bool end_array() { return close(), dom_.end_array(); }
+  bool null() { return place(nullptr); }
+  bool boolean(bool value) { return place(value); }
+  bool number_integer(Json::number_integer_t value) { return place(value); }
+  bool number_unsigned(Json::number_unsigned_t value) { return place(value); }
+  bool number_float(Json::number_float_t value, const Json::string_t& /*text*/) { return place(value); }
+  bool string(Json::string_t& value) { return place(std::move(value)); }
+  bool binary(Json::binary_t& value) { return place(Json::binary(std::vector<std::uint8_t>(value.begin(), value.end()))); }
+  bool start_object(std::size_t /*size*/) { return open(Json::object()); }
+  bool start_array(std::size_t /*size*/) { return open(Json::array()); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
   bool key(Json::string_t& key) {
     Frame& object = frames_.back();
     if (!object.keys.insert(key).second)
       throw Refusal{child(path(frames_.size() - 1), key) + ": duplicate key (given twice in one object)"};
     object.key = key;
-    return dom_.key(key);
+    // Appended, not searched for: the key is new (checked above).
+    auto& members = object.value->get_ref<Json::object_t&>();
+    members.emplace_back(std::move(key), nullptr);
+    member_ = &members.back().second;
+    return true;
   }
   /// Throws `error` as its own type (nlohmann's parse_error, out_of_range …), as Json::parse does.
   template <class Exception>
-  bool parse_error(std::size_t position, const std::string& token, const Exception& error) {
-    return dom_.parse_error(position, token, error);
+  bool parse_error(std::size_t /*position*/, const std::string& /*token*/, const Exception& error) {
+    throw error;
   }
 
  private:
@@ -584,18 +591,48 @@ class ParseGuard {
     std::size_t entries = 0;  ///< array: entries opened so far (the current one is entries − 1)
     std::string key;          ///< object: the current member's key
     std::unordered_set<std::string> keys;
+    Json* value = nullptr;    ///< the container being filled (its parent does not grow meanwhile)
   };
 
-  /// A container starts: one more value, one level deeper.
-  void open(bool isObject) {
+  /// A value starts: it is counted and stored where it belongs (the document, the end of the
+  /// enclosing array, or the member the last key opened). Returns where it is.
+  template <class Value>
+  Json* store(Value&& value) {
     countValue();
-    if (frames_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
+    if (frames_.empty()) {
+      document_ = Json(std::forward<Value>(value));
+      return &document_;
+    }
+    Frame& parent = frames_.back();
+    if (!parent.isObject) {
+      auto& entries = parent.value->get_ref<Json::array_t&>();
+      entries.emplace_back(std::forward<Value>(value));
+      return &entries.back();
+    }
+    *member_ = Json(std::forward<Value>(value));
+    return member_;
+  }
+  template <class Value>
+  bool place(Value&& value) {
+    store(std::forward<Value>(value));
+    return true;
+  }
+
+  /// A container starts: one more value, one level deeper.
+  bool open(Json container) {
+    if (frames_.size() + 1 > static_cast<std::size_t>(kMaxJsonDepth)) {
+      countValue();
       throw Refusal{pointer(frames_.size()) + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
                     " levels (a scene needs 4)"};
-    frames_.push_back(Frame{isObject, 0, {}, {}});
+    }
+    const bool isObject = container.is_object();
+    Json* stored = store(std::move(container));
+    frames_.push_back(Frame{isObject, 0, {}, {}, stored});
+    return true;
   }
-  void close() {
+  bool close() {
     if (!frames_.empty()) frames_.pop_back();
+    return true;
   }
 
   /// A value starts: the enclosing array has one more entry.
@@ -621,10 +658,27 @@ class ParseGuard {
     return result.empty() ? "(document)" : result;
   }
 
-  nlohmann::detail::json_sax_dom_parser<Json> dom_;
+  Json& document_;
+  Json* member_ = nullptr;  ///< object: the value of the member the last key opened
   std::vector<Frame> frames_;
   std::size_t values_ = 0;
 };
+
+/// A kept unknown value (its text, as read and checked by ParseGuard) back as a value, in
+/// linear time (Json::parse inserts an object's members by searching its keys). Text that is
+/// not JSON gives a discarded value, as Json::parse(text, nullptr, false) does.
+Json parseKept(const std::string& text) {
+  Json value;
+  try {
+    ParseGuard guard(value);
+    Json::sax_parse(text.begin(), text.end(), &guard);
+  } catch (const Refusal&) {
+    return Json(Json::value_t::discarded);
+  } catch (const nlohmann::json::exception&) {
+    return Json(Json::value_t::discarded);
+  }
+  return value;
+}
 
 /// The encoding of text that is not UTF-8 JSON, recognised by its byte-order mark or by the
 /// zero bytes of UTF-16/32 around ASCII; nullptr when it may be UTF-8.

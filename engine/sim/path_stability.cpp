@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/sim/path_stability.hpp"
 
+#include <atomic>
 #include <cmath>
 
 namespace posturelab {
@@ -20,6 +21,8 @@ Result<PathStability> estimatePathStability(const StabilityProblem& loop, const 
   DesiredState desired(n);
   const double duration = trajectory.timing().duration();
   for (int j = 0; j <= samples; ++j) {
+    if (loop.cancel != nullptr && loop.cancel->load(std::memory_order_relaxed))
+      return fail("stability along the path: cancelled");
     const double t = duration * j / samples;
     trajectory.evaluate(t, desired);
     problem.posture = desired.q;

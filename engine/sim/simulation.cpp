@@ -165,6 +165,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
   problem.integrator = run.plant == PlantType::Box2d ? IntegratorType::SemiImplicitEuler
                                                      : scene.simulation.integrator;
   problem.substeps = scene.simulation.substeps;
+  problem.cancel = options.cancel;  // the path samples can take seconds at many substeps
   // At the start the desired trajectory is at rest (q̇_d = 0) with its first acceleration.
   problem.velocity = desired.qd;
   problem.acceleration = desired.qdd;

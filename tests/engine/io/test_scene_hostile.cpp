@@ -99,6 +99,33 @@ class TestSceneHostile : public QObject {
     QVERIFY(*again == *scene);
   }
 
+  void longArraysAndObjectsUnderAnUnknownKeyAreKeptInOrder() {
+    // 100 000 members of one object and 100 000 objects in one array, under unknown keys: the
+    // parse is linear in both (it was quadratic: nlohmann's builders rescan the enclosing array
+    // after each object, and search an ordered object's keys before each insertion), the
+    // members keep their order, and the file's own duplicate check still works at the end.
+    constexpr int kCount = 100000;
+    std::string members = "{";
+    std::string objects = "[";
+    for (int k = 0; k < kCount; ++k) {
+      members += (k ? ",\"k" : "\"k") + std::to_string(kCount - k) + "\":" + std::to_string(k);
+      objects += (k ? ",{\"i\":" : "{\"i\":") + std::to_string(k) + "}";
+    }
+    const auto file = parseSceneFile(withMember("x_objects", objects + "]").insert(1, "\"x_members\": " + members + "}, "));
+    QVERIFY2(file.ok(), file.ok() ? "" : file.error().c_str());
+    const std::string written = sceneToJson(*file);
+    // Read back with nlohmann's plain json (sorted keys; its ordered_json would be quadratic).
+    const nlohmann::json again = nlohmann::json::parse(written);
+    QCOMPARE(again["x_members"].size(), std::size_t{kCount});
+    QCOMPARE(again["x_members"]["k" + std::to_string(kCount)].get<int>(), 0);
+    QCOMPARE(again["x_members"]["k1"].get<int>(), kCount - 1);
+    QVERIFY(written.find("\"k" + std::to_string(kCount) + "\"") < written.find("\"k1\""));  // the file's order
+    QCOMPARE(again["x_objects"].size(), std::size_t{kCount});
+    QCOMPARE(again["x_objects"][kCount - 1]["i"].get<int>(), kCount - 1);
+    const auto twice = parseScene(withMember("x_members", members + ",\"k1\":0}"));
+    QCOMPARE(refusal(twice), QString("/x_members/k1: duplicate key (given twice in one object)"));
+  }
+
   void messagesPreviewValuesWithoutDumpingThem() {
     // A 100 000-entry array where a string belongs: the message says what it is, briefly.
     std::string big = "[0";

@@ -129,6 +129,11 @@ class TestSimulation : public QObject {
     const SimulationRun none = run(scene, ControllerType::Feedforward, options);
     QCOMPARE(statusName(none.outcome.status), statusName(RunStatus::Cancelled));
     QCOMPARE(none.trace.rows(), 0);
+    // The set-up's stability samples along the path (seconds at many substeps) stop too.
+    QVERIFY(!none.pathStability);
+    cancel = false;
+    options.progress = nullptr;
+    QVERIFY(run(scene, ControllerType::Feedforward, options).pathStability.has_value());
   }
 
   void heavierPlantDegradesFeedforward() {
