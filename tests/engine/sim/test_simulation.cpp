@@ -11,6 +11,7 @@
 #include "engine/io/scene_json.hpp"
 #include "engine/io/sweep_spec.hpp"
 #include "engine/sim/simulation.hpp"
+#include "support/scene_files.hpp"
 
 using namespace posturelab;
 
@@ -18,11 +19,7 @@ static QString statusName(RunStatus status) { return QString::fromUtf8(toString(
 
 namespace {
 
-Scene paperScene() {
-  auto scene = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/paper.json");
-  if (!scene) qFatal("scenes/paper.json: %s", scene.error().c_str());
-  return *scene;
-}
+Scene paperScene() { return testing::sceneFile("paper.json"); }
 
 SimulationRun run(const Scene& scene, ControllerType controller, const SimulationOptions& options = {}) {
   auto result = simulate(scene, controller, options);
@@ -130,6 +127,11 @@ class TestSimulation : public QObject {
     const SimulationRun none = run(scene, ControllerType::Feedforward, options);
     QCOMPARE(statusName(none.outcome.status), statusName(RunStatus::Cancelled));
     QCOMPARE(none.trace.rows(), 0);
+    // The set-up's stability samples along the path (seconds at many substeps) stop too.
+    QVERIFY(!none.pathStability);
+    cancel = false;
+    options.progress = nullptr;
+    QVERIFY(run(scene, ControllerType::Feedforward, options).pathStability.has_value());
   }
 
   void heavierPlantDegradesFeedforward() {
