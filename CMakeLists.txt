@@ -35,13 +35,17 @@ if(POSTURELAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # Hardening, as Debian builds its packages (lintian checks the packaged binaries):
-# relocations read-only and bound at load (full RELRO) always; fortified libc calls where the
-# compiler knows buffer sizes (needs optimization: not in Debug) and the strong stack protector
-# with -DPOSTURELAB_HARDENING=ON (off by default for now: it recompiles everything, and the
-# whole tree has not yet been built with it under -Werror). The sanitizer build has its own
-# checks.
+# relocations read-only and bound at load (full RELRO, -z relro -z now) always; fortified libc
+# calls where the compiler knows buffer sizes (_FORTIFY_SOURCE=2) and the strong stack
+# protector with POSTURELAB_HARDENING, on by default except in Debug builds (_FORTIFY_SOURCE
+# needs optimization, and Debug is the sanitizer build, whose own checks replace it).
 add_link_options(-Wl,-z,relro -Wl,-z,now)
-option(POSTURELAB_HARDENING "Compile with _FORTIFY_SOURCE=2 and -fstack-protector-strong" OFF)
+set(_hardening_default ON)
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(_hardening_default OFF)
+endif()
+option(POSTURELAB_HARDENING "Compile with _FORTIFY_SOURCE=2 and -fstack-protector-strong"
+       ${_hardening_default})
 if(POSTURELAB_HARDENING AND NOT POSTURELAB_SANITIZE)
   add_compile_options(-fstack-protector-strong
                       $<$<NOT:$<CONFIG:Debug>>:-U_FORTIFY_SOURCE> $<$<NOT:$<CONFIG:Debug>>:-D_FORTIFY_SOURCE=2>)
