@@ -8,7 +8,7 @@ DynamicsWorkspace::DynamicsWorkspace(const ArmModel& model) {
   for (std::vector<double>* buffer :
        {&cosQ, &sinQ, &velW, &velX, &velY, &accW, &accX, &accY, &biasAccX, &biasAccY, &forceN,
         &forceX, &forceY, &inertiaWW, &inertiaWX, &inertiaWY, &inertiaXX, &inertiaXY, &inertiaYY,
-        &jointForce, &inverseJointInertia})
+        &accelerationFree, &accelerationGainX, &accelerationGainY})
     buffer->assign(n, 0.0);
 }
 

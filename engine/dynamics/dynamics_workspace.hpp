@@ -43,9 +43,11 @@ class DynamicsWorkspace {
   std::vector<double> inertiaWW, inertiaWX, inertiaWY;  ///< [kg·m², kg·m, kg·m]
   std::vector<double> inertiaXX, inertiaXY, inertiaYY;  ///< [kg, kg, kg]
 
-  // ABA joint-space quantities: u_i = τ_i − S_iᵀ p_i, D_i = S_iᵀ I^A_i S_i.
-  std::vector<double> jointForce;          ///< u_i [N·m]
-  std::vector<double> inverseJointInertia; ///< 1/D_i [1/(kg·m²)]
+  // ABA, pass 2 → pass 3: q̈_i = (k0_i − kX_i X − kY_i Y) − (1 + L_{i−1} kY_i) W, with (W, X, Y)
+  // the parent's acceleration in its frame (forward_dynamics.cpp states the math).
+  std::vector<double> accelerationFree;   ///< k0_i = (u_i − U_xyᵀ c_i) / D_i [rad/s²]
+  std::vector<double> accelerationGainX;  ///< kX_i = (R_i U_xy)_x / D_i [1/m]
+  std::vector<double> accelerationGainY;  ///< kY_i = (R_i U_xy)_y / D_i [1/m]
 };
 
 }  // namespace posturelab

@@ -34,7 +34,7 @@ std::uint64_t fnv1a64(const std::string& bytes) {
 }
 
 /// fnv1a64(traceToCsv(trace of scenes/paper.json under feedforward)).
-constexpr std::uint64_t kPaperFeedforwardTraceHash = 0xca4ead297e159093ULL;
+constexpr std::uint64_t kPaperFeedforwardTraceHash = 0x363a29c5a9e2c48aULL;
 
 }  // namespace
 
