@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "engine/kinematics/link_directions.hpp"
+
 namespace posturelab {
 
 void jointPositions(const Eigen::Ref<const Eigen::VectorXd>& linkLengths,
@@ -12,11 +14,9 @@ void jointPositions(const Eigen::Ref<const Eigen::VectorXd>& linkLengths,
   if (joints.cols() != n + 1) joints.resize(2, n + 1);
   // p_0 = base, θ_i = θ_{i−1} + q_i, p_i = p_{i−1} + L_i·(cos θ_i, sin θ_i)
   joints.col(0) = base;
-  double theta = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    theta += q[i];
-    joints.col(i + 1) = joints.col(i) + linkLengths[i] * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-  }
+  forEachLinkDirection(q, [&](int i, double c, double s) {
+    joints.col(i + 1) = joints.col(i) + linkLengths[i] * Eigen::Vector2d(c, s);
+  });
 }
 
 Eigen::Vector2d tipPosition(const Eigen::Ref<const Eigen::VectorXd>& linkLengths,
@@ -24,12 +24,10 @@ Eigen::Vector2d tipPosition(const Eigen::Ref<const Eigen::VectorXd>& linkLengths
   // tip = base + Σ_i L_i·(cos θ_i, sin θ_i)
   double x = base.x();
   double y = base.y();
-  double theta = 0.0;
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    theta += q[i];
-    x += linkLengths[i] * std::cos(theta);
-    y += linkLengths[i] * std::sin(theta);
-  }
+  forEachLinkDirection(q, [&](int i, double c, double s) {
+    x += linkLengths[i] * c;
+    y += linkLengths[i] * s;
+  });
   return {x, y};
 }
 

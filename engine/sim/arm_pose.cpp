@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/sim/arm_pose.hpp"
 
-#include <cmath>
+#include "engine/kinematics/link_directions.hpp"
 
 namespace posturelab {
 
@@ -14,13 +14,9 @@ void computeArmPose(const Eigen::Ref<const Eigen::VectorXd>& linkLengths,
   double* joint = pose.joints.data();  // column-major: (x_i, y_i) pairs
   joint[0] = 0.0;
   joint[1] = 0.0;
-  double theta = 0.0;
   double x = base.x();
   double y = base.y();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    theta += q[i];
-    const double c = std::cos(theta);
-    const double s = std::sin(theta);
+  forEachLinkDirection(q, [&](int i, double c, double s) {
     const double length = linkLengths[i];
     // tip: base + Σ L_i (cos θ_i, sin θ_i), summed from the base as tipPosition() does
     x += length * c;
@@ -28,7 +24,7 @@ void computeArmPose(const Eigen::Ref<const Eigen::VectorXd>& linkLengths,
     // p_{i+1} = p_i + L_i (cos θ_i, sin θ_i), from p_0 = 0 as jointPositions() does
     joint[2 * i + 2] = joint[2 * i] + length * c;
     joint[2 * i + 3] = joint[2 * i + 1] + length * s;
-  }
+  });
   pose.tip = Eigen::Vector2d(x, y);
 }
 

@@ -6,8 +6,9 @@
 ///   θ_i = q_1 + … + q_i,  p_0 = 0,  p_i = p_{i−1} + L_i·(cos θ_i, sin θ_i)   (relative to the base),
 ///   tip = base + Σ_i L_i·(cos θ_i, sin θ_i)                               (world frame).
 /// Each sum is accumulated in the order tipPosition() and jointPositions() use, with the same
-/// std::cos and std::sin of the same θ_i, so both results are bit for bit theirs
-/// (engine/kinematics/forward_kinematics.hpp) — only the trigonometry is shared.
+/// cos θ_i and sin θ_i (forEachLinkDirection, engine/kinematics/link_directions.hpp), so both
+/// results are bit for bit theirs (engine/kinematics/forward_kinematics.hpp) — only the
+/// trigonometry is shared.
 
 #include <Eigen/Core>
 
