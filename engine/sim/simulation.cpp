@@ -51,6 +51,20 @@ double threadCpuSeconds() {
   return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
 }
 
+/// λ = Jλ⁺ q, the posture of q [rad]: each of the three sums accumulated from joint 1 on, in
+/// registers (Eigen's 3×n product kept two of them in a stack temporary, a store and a load per
+/// joint on the loop's dependency chain). Same order of additions, so the same bits.
+Posture postureOf(const Eigen::Matrix3Xd& pseudoInverse, const Eigen::VectorXd& q) {
+  const double* column = pseudoInverse.data();  // column-major: column i = row i of (Jλ⁺)ᵀ
+  double a1 = 0.0, a2 = 0.0, alpha0 = 0.0;
+  for (Eigen::Index i = 0; i < q.size(); ++i, column += 3) {
+    a1 += column[0] * q[i];
+    a2 += column[1] * q[i];
+    alpha0 += column[2] * q[i];
+  }
+  return Posture(a1, a2, alpha0);
+}
+
 int firstNonFinite(const Eigen::VectorXd& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i)
     if (!std::isfinite(v[i])) return static_cast<int>(i);
@@ -295,8 +309,7 @@ Result<SimulationRun> simulate(const Scene& scene, ControllerType controllerType
     // Row k: the state at t and the torque held from t. Every column is written (no zeroing).
     if (sink != nullptr && run.trace.rows() == run.trace.capacity()) flushRows();
     double* row = run.trace.appendRowUnset();
-    Posture lambda;
-    lambda.noalias() = pseudoInverse * q;
+    const Posture lambda = postureOf(pseudoInverse, q);
     // One forward kinematics for the tip error and the collision checks.
     computeArmPose(lengths, q, trajectory.base(), pose);
     const Eigen::Vector2d& tip = pose.tip;

@@ -68,6 +68,7 @@ std::string number(double value) {
 struct World::Impl {
   Eigen::VectorXd lengths;
   Eigen::VectorXd radius;  ///< capsule radius per link [m]
+  double maxRadius = 0.0;  ///< radius.maxCoeff() [m]
   Eigen::Vector2d base;
   double scale = 1.0;
   int obstacleCount = 0;
@@ -167,10 +168,20 @@ bool World::Impl::placeAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, Worl
   if (joints.data() != ws.joints_.data()) ws.joints_ = joints;
   ws.nearPieces_.clear();
   if (pieces.empty()) return false;
-  // Arm box: the joints' extent widened by the largest capsule radius.
-  const double r = radius.maxCoeff();
-  Eigen::Vector4d arm;
-  arm << ws.joints_.rowwise().minCoeff().array() - r, ws.joints_.rowwise().maxCoeff().array() + r;
+  // Arm box: the joints' extent widened by the largest capsule radius (one pass over the
+  // joints in registers; Eigen's rowwise reductions of a 2×(n+1) matrix cost more than the rest
+  // of a row's collision check).
+  const double* joint = ws.joints_.data();  // column-major: (x_i, y_i) pairs
+  double minX = joint[0], maxX = joint[0], minY = joint[1], maxY = joint[1];
+  for (Eigen::Index i = 1; i < ws.joints_.cols(); ++i) {
+    const double x = joint[2 * i], y = joint[2 * i + 1];
+    minX = std::min(minX, x);
+    maxX = std::max(maxX, x);
+    minY = std::min(minY, y);
+    maxY = std::max(maxY, y);
+  }
+  const double r = maxRadius;
+  const Eigen::Vector4d arm(minX - r, minY - r, maxX + r, maxY + r);
   for (std::size_t k = 0; k < pieces.size(); ++k)
     if (!boxesApart(arm, pieces[k].box)) ws.nearPieces_.push_back(static_cast<int>(k));
   return !ws.nearPieces_.empty();
@@ -203,6 +214,7 @@ Result<World> World::create(const WorldDefinition& definition) {
   auto impl = std::make_shared<Impl>();
   impl->lengths = definition.linkLengths;
   impl->radius = Eigen::VectorXd::Constant(n, 0.5 * width);
+  impl->maxRadius = 0.5 * width;
   impl->base = definition.base;
   impl->scale = definition.lengthScale;
   impl->obstacleCount = static_cast<int>(definition.obstacles.size());
