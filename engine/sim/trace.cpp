@@ -11,13 +11,13 @@ Trace::Trace(int links, int capacity)
     : links_(links),
       columns_(kTraceFixedColumns + kJointGroups * links + kTraceContactColumns),
       capacity_(capacity),
-      data_(std::make_shared<std::vector<double>>(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(columns_), 0.0)) {}
+      data_(std::make_shared<Values>(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(columns_), 0.0)) {}
 
 void Trace::unshare() {
   if (!data_)
-    data_ = std::make_shared<std::vector<double>>();
+    data_ = std::make_shared<Values>();
   else if (data_.use_count() > 1)
-    data_ = std::make_shared<std::vector<double>>(*data_);
+    data_ = std::make_shared<Values>(*data_);
 }
 
 double* Trace::mutableRow(int k) {

@@ -28,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/core/large_block_allocator.hpp"
 #include "engine/sim/collision_monitor.hpp"
 
 namespace posturelab {
@@ -104,8 +105,10 @@ class Trace {
   const double* base() const { return data_ ? data_->data() : nullptr; }
   /// Makes data_ this trace's own (a copy when it is shared).
   void unshare();
-  /// Row-major values, shared between copies until one writes.
-  std::shared_ptr<std::vector<double>> data_ = std::make_shared<std::vector<double>>();
+  /// Row-major values in huge pages when large (a copy of a long run's rows costs the copy,
+  /// not one page fault per 4 KiB), shared between copies until one writes.
+  using Values = std::vector<double, LargeBlockAllocator<double>>;
+  std::shared_ptr<Values> data_ = std::make_shared<Values>();
 };
 
 /// How a run ended.
