@@ -95,7 +95,9 @@ class FrameWatch {
   std::vector<double> latencies() const {
     std::vector<double> ms;
     for (std::size_t m = 0; m < sent_.size(); ++m)
-      if (shownNs_[m] >= 0) ms.push_back(static_cast<double>(shownNs_[m] - sent_[m]) * 1e-6);
+      // Whole nanoseconds over 1e6 (one correctly rounded division): 8509999 ns prints as
+      // 8.509999, where multiplying by 1e-6 gave 8.509998999999999.
+      if (shownNs_[m] >= 0) ms.push_back(static_cast<double>(shownNs_[m] - sent_[m]) / 1e6);
     std::sort(ms.begin(), ms.end());
     return ms;
   }
@@ -209,7 +211,8 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
   out.moves = watch.moves();  // the moves that changed the scene
   out.frames = watch.frames();
   out.simulationFrames = watch.simulationFrames();
-  out.seconds = static_cast<double>(watch.frames() > 0 ? watch.lastFrameNs() : clock.nsecsElapsed()) * 1e-9;
+  // Whole nanoseconds over 1e9, as the latencies: prints as few digits as the clock has.
+  out.seconds = static_cast<double>(watch.frames() > 0 ? watch.lastFrameNs() : clock.nsecsElapsed()) / 1e9;
   out.fps = out.seconds > 0.0 ? out.frames / out.seconds : 0.0;
   if (out.frames > 0) {
     out.cpuMsPerFrame = 1e3 * processCpu / out.frames;
