@@ -27,16 +27,63 @@ __attribute__((target("avx2,fma"))) void sinCosFourLanes(const double* angle, in
     _mm256_storeu_pd(cosine + i, _ZGVdN4v_cos(x));
   }
   if (i == count) return;
-  // The last 1–3 angles through a zero-padded block.
-  alignas(32) double tail[4] = {0.0, 0.0, 0.0, 0.0}, s[4], c[4];
-  for (int k = 0; i + k < count; ++k) tail[k] = angle[i + k];
-  const __m256d x = _mm256_load_pd(tail);
-  _mm256_store_pd(s, _ZGVdN4v_sin(x));
-  _mm256_store_pd(c, _ZGVdN4v_cos(x));
-  for (int k = 0; i + k < count; ++k) {
-    sine[i + k] = s[k];
-    cosine[i + k] = c[k];
+  // The last 1–3 angles: a masked load (the other lanes read as 0, no memory beyond the end is
+  // touched) and masked stores. Copying them through a small stack array instead cost a
+  // store-to-load forwarding stall per call (four 8-byte stores read back as one 32-byte load).
+  const int rest = count - i;
+  const __m256i mask = _mm256_set_epi64x(0, rest > 2 ? -1 : 0, rest > 1 ? -1 : 0, -1);
+  const __m256d x = _mm256_maskload_pd(angle + i, mask);
+  _mm256_maskstore_pd(sine + i, mask, _ZGVdN4v_sin(x));
+  _mm256_maskstore_pd(cosine + i, mask, _ZGVdN4v_cos(x));
+}
+
+/// The same for the running sum θ_k = θ_{k−1} + step_k from θ_{−1} = start: the sums are formed
+/// in registers, in order, and go to the vector functions without a round trip through memory
+/// (a scalar store read back at once as a vector load stalls store-to-load forwarding).
+__attribute__((target("avx2,fma"))) double runningSinCosFourLanes(const double* step, int count, double start,
+                                                                 double* sine, double* cosine) {
+  double sum = start;
+  int i = 0;
+  for (; i + 4 <= count; i += 4) {
+    const double t0 = sum + step[i];
+    const double t1 = t0 + step[i + 1];
+    const double t2 = t1 + step[i + 2];
+    const double t3 = t2 + step[i + 3];
+    sum = t3;
+    const __m256d x = _mm256_set_pd(t3, t2, t1, t0);
+    _mm256_storeu_pd(sine + i, _ZGVdN4v_sin(x));
+    _mm256_storeu_pd(cosine + i, _ZGVdN4v_cos(x));
   }
+  if (i == count) return sum;
+  const int rest = count - i;
+  const double t0 = sum + step[i];
+  const double t1 = rest > 1 ? t0 + step[i + 1] : 0.0;
+  const double t2 = rest > 2 ? t1 + step[i + 2] : 0.0;
+  sum = rest == 1 ? t0 : rest == 2 ? t1 : t2;
+  const __m256i mask = _mm256_set_epi64x(0, rest > 2 ? -1 : 0, rest > 1 ? -1 : 0, -1);
+  const __m256d x = _mm256_set_pd(0.0, t2, t1, t0);
+  _mm256_maskstore_pd(sine + i, mask, _ZGVdN4v_sin(x));
+  _mm256_maskstore_pd(cosine + i, mask, _ZGVdN4v_cos(x));
+  return sum;
+}
+
+double runningSinCosTwoLanes(const double* step, int count, double start, double* sine, double* cosine) {
+  double sum = start;
+  int i = 0;
+  for (; i + 2 <= count; i += 2) {
+    const double t0 = sum + step[i];
+    const double t1 = t0 + step[i + 1];
+    sum = t1;
+    const __m128d x = _mm_set_pd(t1, t0);
+    _mm_storeu_pd(sine + i, _ZGVbN2v_sin(x));
+    _mm_storeu_pd(cosine + i, _ZGVbN2v_cos(x));
+  }
+  if (i < count) {
+    sum += step[i];
+    sine[i] = std::sin(sum);
+    cosine[i] = std::cos(sum);
+  }
+  return sum;
 }
 
 void sinCosTwoLanes(const double* angle, int count, double* sine, double* cosine) {
@@ -53,12 +100,15 @@ void sinCosTwoLanes(const double* angle, int count, double* sine, double* cosine
 }
 
 using SinCos = void (*)(const double*, int, double*, double*);
+using RunningSinCos = double (*)(const double*, int, double, double*, double*);
 
-SinCos pickSinCos() {
+bool haveFourLanes() {
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return sinCosFourLanes;
-  return sinCosTwoLanes;
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
+
+SinCos pickSinCos() { return haveFourLanes() ? sinCosFourLanes : sinCosTwoLanes; }
+RunningSinCos pickRunningSinCos() { return haveFourLanes() ? runningSinCosFourLanes : runningSinCosTwoLanes; }
 #endif
 
 }  // namespace
@@ -72,6 +122,21 @@ void batchSinCos(const double* angle, int count, double* sine, double* cosine) {
     sine[i] = std::sin(angle[i]);
     cosine[i] = std::cos(angle[i]);
   }
+#endif
+}
+
+double batchSinCosOfRunningSum(const double* step, int count, double start, double* sine, double* cosine) {
+#ifdef POSTURELAB_HAVE_LIBMVEC
+  static const RunningSinCos implementation = pickRunningSinCos();
+  return implementation(step, count, start, sine, cosine);
+#else
+  double sum = start;
+  for (int i = 0; i < count; ++i) {
+    sum += step[i];
+    sine[i] = std::sin(sum);
+    cosine[i] = std::cos(sum);
+  }
+  return sum;
 #endif
 }
 

@@ -8,6 +8,10 @@
 #include <memory>
 #include <sstream>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "engine/world/box2d_plant.hpp"
 #include "engine/control/controller.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
@@ -52,17 +56,31 @@ double threadCpuSeconds() {
 }
 
 /// λ = Jλ⁺ q, the posture of q [rad]: each of the three sums accumulated from joint 1 on, in
-/// registers (Eigen's 3×n product kept two of them in a stack temporary, a store and a load per
-/// joint on the loop's dependency chain). Same order of additions, so the same bits.
+/// registers. Eigen's 3×n product, and GCC's vectorisation of a plain loop, both kept the
+/// (a1, a2) sums in a stack slot (a store and a load per joint on the dependency chain: 40 % of
+/// simulate()'s own time in perf annotate). Same order of additions in each sum, so the same bits.
 Posture postureOf(const Eigen::Matrix3Xd& pseudoInverse, const Eigen::VectorXd& q) {
   const double* column = pseudoInverse.data();  // column-major: column i = row i of (Jλ⁺)ᵀ
-  double a1 = 0.0, a2 = 0.0, alpha0 = 0.0;
-  for (Eigen::Index i = 0; i < q.size(); ++i, column += 3) {
+  const Eigen::Index n = q.size();
+  double alpha0 = 0.0;
+#if defined(__SSE2__)
+  __m128d a12 = _mm_setzero_pd();  // (a1, a2), one lane each
+  for (Eigen::Index i = 0; i < n; ++i, column += 3) {
+    a12 = _mm_add_pd(a12, _mm_mul_pd(_mm_loadu_pd(column), _mm_set1_pd(q[i])));
+    alpha0 += column[2] * q[i];
+  }
+  alignas(16) double a[2];
+  _mm_store_pd(a, a12);
+  return Posture(a[0], a[1], alpha0);
+#else
+  double a1 = 0.0, a2 = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i, column += 3) {
     a1 += column[0] * q[i];
     a2 += column[1] * q[i];
     alpha0 += column[2] * q[i];
   }
   return Posture(a1, a2, alpha0);
+#endif
 }
 
 int firstNonFinite(const Eigen::VectorXd& v) {

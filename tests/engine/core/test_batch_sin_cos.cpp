@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// batchSinCos and batchSinCosOfRunningSum (engine/core/batch_sin_cos.hpp), against std::sin and
+// std::cos: a few ulp at every count (full vectors and the masked 1–3 tail lanes), the running
+// sum bit for bit what batchSinCos gives for the same partial sums (the forward kinematics and
+// the trace rows rely on it), its return value the last sum, and no value written past count.
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "engine/core/batch_sin_cos.hpp"
+
+using namespace posturelab;
+
+namespace {
+
+/// |a − b| in units of the last place of b.
+double ulps(double a, double b) {
+  const double unit = std::nextafter(std::abs(b), std::numeric_limits<double>::infinity()) - std::abs(b);
+  return std::abs(a - b) / unit;
+}
+
+/// Angles as an arm's joints have them: a few radians at most.
+std::vector<double> angles(int count, std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(-3.5, 3.5);
+  std::vector<double> values(static_cast<std::size_t>(count));
+  for (double& value : values) value = angle(rng);
+  return values;
+}
+
+}  // namespace
+
+class TestBatchSinCos : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void matchesTheScalarFunctions() {
+    std::mt19937 rng(5);
+    double worst = 0.0;
+    for (int count = 0; count <= 41; ++count) {
+      const std::vector<double> x = angles(count, rng);
+      // One sentinel past the end of each output: never written.
+      std::vector<double> sine(static_cast<std::size_t>(count) + 1, 7.0), cosine(sine);
+      batchSinCos(x.data(), count, sine.data(), cosine.data());
+      QCOMPARE(sine.back(), 7.0);
+      QCOMPARE(cosine.back(), 7.0);
+      for (int i = 0; i < count; ++i) {
+        // Near a zero of sin or cos an ulp of the result is tiny; compare there absolutely.
+        const double s = std::sin(x[i]), c = std::cos(x[i]);
+        QVERIFY2(std::abs(sine[i] - s) <= 1e-15 || ulps(sine[i], s) <= 4.0, qPrintable(QString::number(x[i])));
+        QVERIFY2(std::abs(cosine[i] - c) <= 1e-15 || ulps(cosine[i], c) <= 4.0, qPrintable(QString::number(x[i])));
+        worst = std::max({worst, std::abs(sine[i] - s), std::abs(cosine[i] - c)});
+      }
+    }
+    qInfo("worst |batch − std| = %.2e", worst);
+  }
+
+  void runningSumIsBatchSinCosOfThePartialSums() {
+    std::mt19937 rng(11);
+    for (int count = 0; count <= 41; ++count) {
+      const std::vector<double> step = angles(count, rng);
+      const double start = 0.25 * count;
+      // The partial sums in order, as the kinematics define θ_k.
+      std::vector<double> theta(static_cast<std::size_t>(count));
+      double sum = start;
+      for (int k = 0; k < count; ++k) theta[k] = sum += step[k];
+      std::vector<double> sine(static_cast<std::size_t>(count) + 1, 7.0), cosine(sine);
+      std::vector<double> expectedSine(static_cast<std::size_t>(count)), expectedCosine(expectedSine);
+      batchSinCos(theta.data(), count, expectedSine.data(), expectedCosine.data());
+      const double last = batchSinCosOfRunningSum(step.data(), count, start, sine.data(), cosine.data());
+      QVERIFY(last == (count > 0 ? theta.back() : start));
+      QCOMPARE(sine.back(), 7.0);
+      QCOMPARE(cosine.back(), 7.0);
+      for (int k = 0; k < count; ++k) {
+        // Bit for bit (QCOMPARE on doubles would allow a relative 1e-12).
+        QVERIFY2(sine[k] == expectedSine[k], qPrintable(QString::number(theta[k], 'g', 17)));
+        QVERIFY2(cosine[k] == expectedCosine[k], qPrintable(QString::number(theta[k], 'g', 17)));
+      }
+    }
+  }
+};
+
+QTEST_APPLESS_MAIN(TestBatchSinCos)
+#include "test_batch_sin_cos.moc"
