@@ -55,7 +55,6 @@ class BlockPool {
     blocks_.clear();
     pooled_ = 0;
   }
-  ~BlockPool() { release(); }
 
  private:
   std::mutex mutex_;
@@ -63,9 +62,12 @@ class BlockPool {
   std::size_t pooled_ = 0;
 };
 
+/// Never destroyed: a trace may be freed during static destruction (a worker thread's result,
+/// a Python object at interpreter exit), after a function-local static pool would be gone. What
+/// it holds at exit stays reachable, so a leak checker does not report it.
 BlockPool& pool() {
-  static BlockPool blocks;
-  return blocks;
+  static BlockPool* const blocks = new BlockPool;
+  return *blocks;
 }
 
 }  // namespace
