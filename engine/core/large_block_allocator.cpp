@@ -13,18 +13,24 @@
 namespace posturelab {
 namespace {
 
-/// A huge page on x86-64 and arm64 Linux [bytes].
+/// A transparent huge page on x86-64 (and on arm64 with 4 KiB base pages) [bytes].
 constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
-/// The size a large block really has: whole huge pages [bytes].
-std::size_t roundedSize(std::size_t bytes) { return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes; }
+/// The size a large block really has: whole huge pages [bytes]; bad_alloc when that overflows.
+std::size_t roundedSize(std::size_t bytes) {
+  if (bytes > static_cast<std::size_t>(-1) - kHugePageBytes) throw std::bad_alloc();
+  return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+}
 
 /// Freed large blocks kept for the next request of the same size, up to kLargeBlockPoolBytes:
 /// a drag replays every controller's run each frame, and each replay that changes a contact
 /// column copies its trace into a new block of the size the previous frame just freed. Reusing
-/// that block skips the kernel's zeroing of fresh pages (≈ 8 ms for 18 MB here).
+/// that block skips the page faults and the kernel's zeroing of fresh pages.
 class BlockPool {
  public:
+  /// Room for every block the budget can hold, so that keep() never allocates (it runs in a
+  /// noexcept deallocation).
+  BlockPool() { blocks_.reserve(kLargeBlockPoolBytes / kLargeBlockBytes + 1); }
   void* take(std::size_t rounded) {
     const std::lock_guard lock(mutex_);
     for (std::size_t k = 0; k < blocks_.size(); ++k) {
@@ -40,7 +46,7 @@ class BlockPool {
   /// False when the pool is full (the caller frees the block).
   bool keep(void* block, std::size_t rounded) {
     const std::lock_guard lock(mutex_);
-    if (pooled_ + rounded > kLargeBlockPoolBytes) return false;
+    if (pooled_ + rounded > kLargeBlockPoolBytes || blocks_.size() == blocks_.capacity()) return false;
     blocks_.emplace_back(rounded, block);
     pooled_ += rounded;
     return true;
@@ -94,7 +100,8 @@ void* allocateLargeBlock(std::size_t bytes) {
 
 void freeLargeBlock(void* block, std::size_t bytes) noexcept {
   if (bytes >= kLargeBlockBytes) {
-    const std::size_t rounded = roundedSize(bytes);
+    // bytes came from a successful allocateLargeBlock, so rounding it cannot overflow.
+    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
     if (!pool().keep(block, rounded)) std::free(block);
     return;
   }

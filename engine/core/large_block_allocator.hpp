@@ -7,10 +7,11 @@
 ///
 /// Why: a freshly allocated buffer is faulted in page by page on first write. Under this
 /// virtual machine's kernel copying an 18 MB trace into fresh 4 KiB pages (the copy-on-write of
-/// a replayed 30-link, 10 s run, every drag frame that changes a contact) took 45 ms, of which
-/// the copy itself is 1.3 ms; into fresh huge pages 2–26 ms (the kernel zeroes them), into a
-/// reused block the copy alone. Below kLargeBlockBytes it is the plain operator new. A large
-/// block is rounded up to whole huge pages (≤ 2 MiB more).
+/// a replayed 30-link, 10 s run, every drag frame that changes a contact) took 45 ms alone and
+/// 40–80 ms per replay during a drag, of which the copy itself is 1.3 ms; into fresh huge pages
+/// 2–26 ms (the kernel zeroes them), into a reused block the copy alone. Below kLargeBlockBytes
+/// it is the plain operator new. A large block is rounded up to whole huge pages (≤ 2 MiB more;
+/// glibc's aligned_alloc may reserve up to 2 MiB more address space for the alignment).
 
 #include <cstddef>
 #include <new>
@@ -35,6 +36,7 @@ void releasePooledLargeBlocks();
 /// std::allocator-compatible: every allocation goes through allocateLargeBlock.
 template <class T>
 struct LargeBlockAllocator {
+  static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__, "small blocks come from the unaligned operator new");
   using value_type = T;
   LargeBlockAllocator() = default;
   template <class U>

@@ -92,7 +92,7 @@ void forwardDynamics(const ArmModel& model, DynamicsWorkspace& ws,
     kX[i] = gX * inverseD;
     kY[i] = gY * inverseD;
     if (i == 0) break;
-    // Transform to frame i−1: rotate by +q_i, then shift by L_{i−1} (Pᵀ B P).
+    // Transform to frame i−1: rotate by +q_i, then shift the origin by L_{i−1} along x.
     const double L = length[i - 1];
     const double cc = c * c, ss = s * s, cs = c * s;
     // P = R I^A_xy Rᵀ: free of 1/D.

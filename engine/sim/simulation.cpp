@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <ctime>
 #include <memory>
@@ -62,6 +63,7 @@ double threadCpuSeconds() {
 Posture postureOf(const Eigen::Matrix3Xd& pseudoInverse, const Eigen::VectorXd& q) {
   const double* column = pseudoInverse.data();  // column-major: column i = row i of (Jλ⁺)ᵀ
   const Eigen::Index n = q.size();
+  assert(pseudoInverse.cols() == n);
   double alpha0 = 0.0;
 #if defined(__SSE2__)
   __m128d a12 = _mm_setzero_pd();  // (a1, a2), one lane each

@@ -86,7 +86,8 @@ class TestGuiMeasureDrag : public QObject {
     // Seconds are whole nanoseconds (≤ 9 decimals), latencies whole nanoseconds in ms (≤ 6).
     const std::string seconds = numberText(json, "seconds");
     QVERIFY2(decimals(seconds) <= 9, seconds.c_str());
-    QCOMPARE(std::round(measured.seconds * 1e9) / 1e9, measured.seconds);
+    // Exactly (QCOMPARE on doubles is fuzzy): what a division of whole nanoseconds gives.
+    QVERIFY(std::round(measured.seconds * 1e9) / 1e9 == measured.seconds);
     for (const char* key : {"median_latency_ms", "p95_latency_ms"}) {
       const std::string latency = numberText(json, key);
       QVERIFY2(decimals(latency) <= 6, (std::string(key) + " = " + latency).c_str());

@@ -5,6 +5,7 @@
 // the trace rows rely on it), its return value the last sum, and no value written past count.
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>

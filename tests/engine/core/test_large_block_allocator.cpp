@@ -93,6 +93,9 @@ class TestLargeBlockAllocator : public QObject {
     QCOMPARE(original.value(5000, original.collisionColumn()), 0.0);
     QCOMPARE(copy.value(5000, copy.collisionColumn()), 1.0);
     QCOMPARE(copy.value(10000, kColT), original.value(10000, kColT));
+    // The rows were a large block: the copy's own block goes to the pool when it is freed.
+    copy = Trace();
+    QVERIFY(pooledLargeBlockBytes() >= std::size_t{18} << 20);
   }
 };
 
