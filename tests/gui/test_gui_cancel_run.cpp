@@ -10,6 +10,7 @@
 #include <QApplication>
 #include <QLabel>
 #include <QProgressBar>
+#include <QSignalSpy>
 #include <QStatusBar>
 #include <QToolButton>
 
@@ -111,12 +112,19 @@ class TestGuiCancelRun : public QObject {
     QVERIFY(bar != nullptr && bar->maximum() >= ObstacleMapRunner::kCoarseMinNodes);
     auto* cancel = group->findChild<QToolButton*>("obstacleMapCancelButton");
     QVERIFY(cancel != nullptr && cancel->isVisible());
+    // Every message the status bar shows from here: another message (the long arm's simulation)
+    // may replace the map's at once, so the map's is looked for among them.
+    QSignalSpy messages(window_->statusBar(), &QStatusBar::messageChanged);
+    const auto saidCancelled = [&messages] {
+      for (const QList<QVariant>& shown : messages)
+        if (shown.at(0).toString().startsWith("Obstacle map cancelled")) return true;
+      return false;
+    };
     QTest::mouseClick(cancel, Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(!window_->obstacleMapRunner()->isBusy(), kHangGuard);
     QCOMPARE(window_->obstacleMapRunner()->jobsCancelled(), cancelledBefore + 1);
     QVERIFY(!group->isVisible());
-    QTRY_VERIFY_WITH_TIMEOUT(window_->statusBar()->currentMessage().startsWith("Obstacle map cancelled"),
-                             kHangGuard);
+    QTRY_VERIFY_WITH_TIMEOUT(saidCancelled(), kHangGuard);
     QVERIFY(window_->waitUntilIdle(kHangGuard));
   }
 

@@ -99,7 +99,11 @@ void DebouncedJob::finish(int generation, const std::function<void()>& deliver) 
   --pending_;
   // The newest job started is delivered even while a newer request waits (out its debounce,
   // or for this job): a drag then shows the result of a recent mouse position, not nothing.
-  if (generation == generation_) {
+  // Not a job the user cancelled, though: with a newer request waiting its "cancelled" would
+  // be stale. (The newer request replaces it when its debounce timer fires; when the cancelled
+  // job's end reached the event loop first, it used to be delivered.)
+  const bool cancelledAndReplaced = generation == generation_ && cancel_ && cancel_->load() && work_;
+  if (generation == generation_ && !cancelledAndReplaced) {
     ++delivered_;
     if (deliver) deliver();
   }

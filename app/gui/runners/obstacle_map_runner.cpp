@@ -52,8 +52,9 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
   job_.request([this, scene, spec](const JobContext& context) -> std::function<void()> {
     const auto started = std::chrono::steady_clock::now();
     QString failure;
-    // Delivered only when the job is still the newest, i.e. the user cancelled it.
-    const std::function<void()> stopped = [this] { emit cancelled(); };
+    // A stopped job delivers nothing: the user's cancel() said so already (and a superseded
+    // job's delivery is dropped).
+    const std::function<void()> stopped = [] {};
     if (context.cancel->load()) return stopped;
     Result<World> world = World::fromScene(scene);
     if (!world) {
@@ -108,7 +109,9 @@ bool ObstacleMapRunner::cancel() {
   if (what == DebouncedJob::Cancelled::Nothing) return false;
   // The map on display is not of the newest request's inputs: the next request computes.
   requested_.reset();
-  if (what == DebouncedJob::Cancelled::Request) emit cancelled();
+  // Said at once, also for a map still stopping: a request that follows (a new edit, a refit)
+  // replaces the stopping job, whose own delivery would then never come.
+  emit cancelled();
   return true;
 }
 
