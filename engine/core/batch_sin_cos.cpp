@@ -18,23 +18,32 @@ namespace posturelab {
 namespace {
 
 #ifdef POSTURELAB_HAVE_LIBMVEC
+/// Lanes 0 … rest−1 of four (rest = 1, 2 or 3), for masked loads and stores.
+__attribute__((target("avx2,fma"))) __m256i firstLanes(int rest) {
+  return _mm256_set_epi64x(0, rest > 2 ? -1 : 0, rest > 1 ? -1 : 0, -1);
+}
+
+/// sin and cos of the four lanes of x into sine[0…3] and cosine[0…3], or only the lanes of
+/// `mask`.
+__attribute__((target("avx2,fma"))) void storeSinCos(__m256d x, double* sine, double* cosine) {
+  _mm256_storeu_pd(sine, _ZGVdN4v_sin(x));
+  _mm256_storeu_pd(cosine, _ZGVdN4v_cos(x));
+}
+__attribute__((target("avx2,fma"))) void storeSinCos(__m256d x, __m256i mask, double* sine, double* cosine) {
+  _mm256_maskstore_pd(sine, mask, _ZGVdN4v_sin(x));
+  _mm256_maskstore_pd(cosine, mask, _ZGVdN4v_cos(x));
+}
+
 __attribute__((target("avx2,fma"))) void sinCosFourLanes(const double* angle, int count, double* sine,
                                                          double* cosine) {
   int i = 0;
-  for (; i + 4 <= count; i += 4) {
-    const __m256d x = _mm256_loadu_pd(angle + i);
-    _mm256_storeu_pd(sine + i, _ZGVdN4v_sin(x));
-    _mm256_storeu_pd(cosine + i, _ZGVdN4v_cos(x));
-  }
+  for (; i + 4 <= count; i += 4) storeSinCos(_mm256_loadu_pd(angle + i), sine + i, cosine + i);
   if (i == count) return;
   // The last 1–3 angles: a masked load (the other lanes read as 0, no memory beyond the end is
   // touched) and masked stores. Copying them through a small stack array instead cost a
   // store-to-load forwarding stall per call (four 8-byte stores read back as one 32-byte load).
-  const int rest = count - i;
-  const __m256i mask = _mm256_set_epi64x(0, rest > 2 ? -1 : 0, rest > 1 ? -1 : 0, -1);
-  const __m256d x = _mm256_maskload_pd(angle + i, mask);
-  _mm256_maskstore_pd(sine + i, mask, _ZGVdN4v_sin(x));
-  _mm256_maskstore_pd(cosine + i, mask, _ZGVdN4v_cos(x));
+  const __m256i mask = firstLanes(count - i);
+  storeSinCos(_mm256_maskload_pd(angle + i, mask), mask, sine + i, cosine + i);
 }
 
 /// The same for the running sum θ_k = θ_{k−1} + step_k from θ_{−1} = start: the sums are formed
@@ -50,21 +59,15 @@ __attribute__((target("avx2,fma"))) double runningSinCosFourLanes(const double* 
     const double t2 = t1 + step[i + 2];
     const double t3 = t2 + step[i + 3];
     sum = t3;
-    const __m256d x = _mm256_set_pd(t3, t2, t1, t0);
-    _mm256_storeu_pd(sine + i, _ZGVdN4v_sin(x));
-    _mm256_storeu_pd(cosine + i, _ZGVdN4v_cos(x));
+    storeSinCos(_mm256_set_pd(t3, t2, t1, t0), sine + i, cosine + i);
   }
   if (i == count) return sum;
   const int rest = count - i;
   const double t0 = sum + step[i];
   const double t1 = rest > 1 ? t0 + step[i + 1] : 0.0;
   const double t2 = rest > 2 ? t1 + step[i + 2] : 0.0;
-  sum = rest == 1 ? t0 : rest == 2 ? t1 : t2;
-  const __m256i mask = _mm256_set_epi64x(0, rest > 2 ? -1 : 0, rest > 1 ? -1 : 0, -1);
-  const __m256d x = _mm256_set_pd(0.0, t2, t1, t0);
-  _mm256_maskstore_pd(sine + i, mask, _ZGVdN4v_sin(x));
-  _mm256_maskstore_pd(cosine + i, mask, _ZGVdN4v_cos(x));
-  return sum;
+  storeSinCos(_mm256_set_pd(0.0, t2, t1, t0), firstLanes(rest), sine + i, cosine + i);
+  return rest == 1 ? t0 : rest == 2 ? t1 : t2;
 }
 
 double runningSinCosTwoLanes(const double* step, int count, double start, double* sine, double* cosine) {

@@ -16,11 +16,9 @@ namespace {
 /// A transparent huge page on x86-64 (and on arm64 with 4 KiB base pages) [bytes].
 constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 
-/// The size a large block really has: whole huge pages [bytes]; bad_alloc when that overflows.
-std::size_t roundedSize(std::size_t bytes) {
-  if (bytes > static_cast<std::size_t>(-1) - kHugePageBytes) throw std::bad_alloc();
-  return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
-}
+/// The size a large block really has: whole huge pages [bytes] (allocateLargeBlock refuses a
+/// size for which this overflows, so every block it gave out rounds safely).
+std::size_t roundedSize(std::size_t bytes) { return (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes; }
 
 /// Freed large blocks kept for the next request of the same size, up to kLargeBlockPoolBytes:
 /// a drag replays every controller's run each frame, and each replay that changes a contact
@@ -84,6 +82,7 @@ void releasePooledLargeBlocks() { pool().release(); }
 
 void* allocateLargeBlock(std::size_t bytes) {
   if (bytes >= kLargeBlockBytes) {
+    if (bytes > static_cast<std::size_t>(-1) - kHugePageBytes) throw std::bad_alloc();
     const std::size_t rounded = roundedSize(bytes);
     if (void* reused = pool().take(rounded)) return reused;
     // Whole huge pages, aligned to one, so that the kernel can back all of it with them.
@@ -100,9 +99,7 @@ void* allocateLargeBlock(std::size_t bytes) {
 
 void freeLargeBlock(void* block, std::size_t bytes) noexcept {
   if (bytes >= kLargeBlockBytes) {
-    // bytes came from a successful allocateLargeBlock, so rounding it cannot overflow.
-    const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
-    if (!pool().keep(block, rounded)) std::free(block);
+    if (!pool().keep(block, roundedSize(bytes))) std::free(block);
     return;
   }
   ::operator delete(block, bytes);

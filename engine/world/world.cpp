@@ -168,9 +168,9 @@ bool World::Impl::placeAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, Worl
   if (joints.data() != ws.joints_.data()) ws.joints_ = joints;
   ws.nearPieces_.clear();
   if (pieces.empty()) return false;
-  // Arm box: the joints' extent widened by the largest capsule radius (one pass over the
-  // joints in registers; Eigen's rowwise reductions of a 2×(n+1) matrix cost more than the rest
-  // of a row's collision check).
+  // Arm box: the joints' extent widened by the largest capsule radius, in one pass over the
+  // joints (with radius.maxCoeff() and Eigen's two rowwise reductions, callgrind counted 451
+  // instructions per row of the paper run in this function; now 334).
   const double* joint = ws.joints_.data();  // column-major: (x_i, y_i) pairs
   double minX = joint[0], maxX = joint[0], minY = joint[1], maxY = joint[1];
   for (Eigen::Index i = 1; i < ws.joints_.cols(); ++i) {

@@ -54,7 +54,7 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
     QString failure;
     // A stopped job delivers nothing: the user's cancel() said so already (and a superseded
     // job's delivery is dropped).
-    const std::function<void()> stopped = [] {};
+    const std::function<void()> stopped;
     if (context.cancel->load()) return stopped;
     Result<World> world = World::fromScene(scene);
     if (!world) {
