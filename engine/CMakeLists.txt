@@ -2,14 +2,16 @@
 # The engine: kinematics, dynamics, scenes, simulation, the Box2D world. No Qt, ever.
 #
 # One small static library per folder (posturelab_<folder>, exported as posturelab::<folder>),
-# each linking the folders its headers and sources use:
+# each linking the folders its headers and sources use; every arrow points down:
 #
-#   core ← model ← dynamics ← control (+ kinematics) ← sim ← io
-#   core ← kinematics;  world (Box2D) ← sim, planning (OMPL)
+#   core ← model ← kinematics, dynamics ← control
+#   dynamics ← plant (the Plant, contact and collision-monitor interfaces; the rigid plant)
+#   control, plant ← sim (one run in stages, the stability estimate, the trace)
+#   plant, kinematics ← world (Box2D: the World, the Box2D plant, collision monitor)
+#   sim, world ← run (runScene: the one way to run a scene) ← batch (sweeps)
+#   sim, world ← io (reading and writing);  control, world ← planning (OMPL)
 #
-# world/ implements the header-only interfaces sim/plant.hpp and sim/collision_monitor.hpp, so
-# it sees sim's headers (the include root is shared) without linking the sim library; sim links
-# world for the Box2D plant. Only world/ links Box2D and only planning/ links OMPL.
+# Only world/ links Box2D and only planning/ links OMPL.
 # posturelab_engine (ALIAS posturelab::engine) is all of them; the fronts link that.
 
 # posturelab_engine_library(<folder> [PUBLIC <dep>...] [PRIVATE <dep>...]): the library of
@@ -35,7 +37,7 @@ function(posturelab_engine_library folder)
   set_property(GLOBAL APPEND PROPERTY POSTURELAB_ENGINE_LIBRARIES ${target})
 endfunction()
 
-foreach(folder core model kinematics dynamics control world sim planning io)
+foreach(folder core model kinematics dynamics control plant world sim run io batch planning)
   add_subdirectory(${folder})
 endforeach()
 

@@ -9,7 +9,7 @@
 #include "engine/kinematics/inverse_kinematics.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/kinematics/serpenoid_curve.hpp"
-#include "engine/io/sweep_spec.hpp"
+#include "engine/batch/sweep_spec.hpp"
 #include "python/bindings.hpp"
 
 namespace posturelab::python {

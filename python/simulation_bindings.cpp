@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/run_summary_json.hpp"
-#include "engine/sim/scene_run.hpp"
+#include "engine/run/run_scene.hpp"
 #include "engine/sim/scene_stability.hpp"
 #include "python/bindings.hpp"
 
@@ -74,7 +74,7 @@ void bindSimulation(py::module_& module) {
          const py::object& progress) {
         const Scene& scene = file.scene;
         const ControllerType type = controllerFromName(controller);
-        SimulationOptions options;
+        RunSceneOptions options;
         if (plant) options.plantType = plantFromName(*plant);
         InterruptCheck interrupt(progress);
         options.cancel = &interrupt.cancel();
@@ -82,7 +82,7 @@ void bindSimulation(py::module_& module) {
         std::optional<Result<SimulationRun>> run;
         {
           py::gil_scoped_release release;
-          run.emplace(simulateAmongObstacles(scene, type, options));
+          run.emplace(runScene(scene, type, options));
         }
         interrupt.raiseIfInterrupted();
         if (!*run) throw py::value_error(run->error());

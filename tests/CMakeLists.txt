@@ -127,6 +127,12 @@ add_test(NAME engine_includes_no_qt
   COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
           -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_no_qt.cmake)
 
+# Every engine include points down the layers (engine/CMakeLists.txt): interfaces below what
+# implements them, no folder reaching above itself.
+add_test(NAME engine_layers_point_down
+  COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_layers.cmake)
+
 # The engine and the CLI build without Qt Widgets and QCustomPlot (POSTURELAB_BUILD_GUI=OFF): a
 # configure of that build below this build tree, checked without building it, and the same CLI
 # built here from the same objects (app/CMakeLists.txt: posturelab-cli-without-gui). Not again

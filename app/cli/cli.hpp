@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/result.hpp"
+
 namespace posturelab::cli {
 
 /// Exit codes shared by every subcommand (the README's "Command line" section).
@@ -16,6 +18,23 @@ enum ExitCode : int {
   kExitFailure = 1,   ///< the input was well formed but the answer is "no" (unreachable, diverged)
   kExitBadInput = 2,  ///< anything the user gave wrong: arguments, values, an invalid file
 };
+
+/// The exit code of an engine failure, by its kind (never by its wording): invalid input and a
+/// run refused for its memory budget kExitBadInput; a failed write or read, no answer
+/// (infeasible), a divergence or a cancel kExitFailure.
+constexpr ExitCode exitCodeOf(FailureKind kind) {
+  switch (kind) {
+    case FailureKind::InvalidInput:
+    case FailureKind::Memory:
+      return kExitBadInput;
+    case FailureKind::Io:
+    case FailureKind::Cancelled:
+    case FailureKind::Infeasible:
+    case FailureKind::Diverged:
+      return kExitFailure;
+  }
+  return kExitFailure;
+}
 
 /// Runs `posturelab-cli <args…>` (args exclude the program name): reads standard input from
 /// `in` (SCENE "-"), writes results to `out` and notes and one-line reasons to `err`;

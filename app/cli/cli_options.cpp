@@ -18,14 +18,24 @@ constexpr std::size_t kMaxStandardInputBytes = 256u * 1024u * 1024u;
 
 }  // namespace
 
-Result<double> parseNumber(const std::string& text, const std::string& what) {
-  if (text.empty()) return fail(what + ": expected a number, got nothing");
+namespace {
+
+/// Why `text` is not a finite number, without the option's name; empty when it is one.
+std::string numberProblem(const std::string& text, double& value) {
+  if (text.empty()) return "expected a number, got nothing";
   errno = 0;
   char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE)
-    return fail(what + ": expected a number, got '" + text + "'");
-  if (!std::isfinite(value)) return fail(what + ": must be finite, got '" + text + "'");
+  value = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE) return "expected a number, got '" + text + "'";
+  if (!std::isfinite(value)) return "must be finite, got '" + text + "'";
+  return {};
+}
+
+}  // namespace
+
+Result<double> parseNumber(const std::string& text, const std::string& what) {
+  double value = 0.0;
+  if (std::string problem = numberProblem(text, value); !problem.empty()) return fail(what + ": " + problem);
   return value;
 }
 
@@ -34,8 +44,8 @@ Result<double> parseNumber(const std::string& text, const std::string& what) {
 CLI::Validator finiteNumber() {
   return CLI::Validator(
       [](std::string& text) {
-        const auto value = parseNumber(text, "");
-        return value ? std::string() : value.error().substr(2);  // drop the ": " of the empty name
+        double value = 0.0;
+        return numberProblem(text, value);
       },
       "");
 }
@@ -43,9 +53,9 @@ CLI::Validator finiteNumber() {
 CLI::Validator positiveNumber() {
   return CLI::Validator(
       [](std::string& text) {
-        const auto value = parseNumber(text, "");
-        if (!value) return value.error().substr(2);
-        return *value > 0.0 ? std::string() : "must be positive, got " + text;
+        double value = 0.0;
+        if (std::string problem = numberProblem(text, value); !problem.empty()) return problem;
+        return value > 0.0 ? std::string() : "must be positive, got " + text;
       },
       "");
 }
@@ -53,9 +63,9 @@ CLI::Validator positiveNumber() {
 CLI::Validator nonNegativeNumber() {
   return CLI::Validator(
       [](std::string& text) {
-        const auto value = parseNumber(text, "");
-        if (!value) return value.error().substr(2);
-        return *value >= 0.0 ? std::string() : "must be ≥ 0, got " + text;
+        double value = 0.0;
+        if (std::string problem = numberProblem(text, value); !problem.empty()) return problem;
+        return value >= 0.0 ? std::string() : "must be ≥ 0, got " + text;
       },
       "");
 }
@@ -78,9 +88,9 @@ CLI::Validator integerBetween(long long lo, long long hi) {
 CLI::Validator numberBetween(double lo, double hi, const std::string& unit) {
   return CLI::Validator(
       [lo, hi, unit](std::string& text) {
-        const auto value = parseNumber(text, "");
-        if (!value) return value.error().substr(2);
-        if (*value >= lo && *value <= hi) return std::string();
+        double value = 0.0;
+        if (std::string problem = numberProblem(text, value); !problem.empty()) return problem;
+        if (value >= lo && value <= hi) return std::string();
         auto shortest = [](double x) {
           char buffer[32];
           return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
@@ -157,7 +167,7 @@ CLI::Option* addSceneArgument(CLI::App& command, std::string& path) {
 
 Result<Scene> loadSceneArgument(const std::string& path, std::istream& in) {
   auto file = loadSceneFileArgument(path, in);
-  if (!file) return fail(file.error());
+  if (!file) return file.failure();
   return std::move(file->scene);
 }
 

@@ -35,7 +35,7 @@ int runIk(const IkOptions& options, const CommandIo& io) {
   const auto range = reachableAlpha0(target, map.curveLength());
   if (!range) {
     io.err << "posturelab-cli ik: " << range.error() << "\n";
-    return kExitFailure;
+    return exitCodeOf(range.errorKind());
   }
   nlohmann::json document;
   Posture lambda;
@@ -43,7 +43,7 @@ int runIk(const IkOptions& options, const CommandIo& io) {
     const auto solution = inverseKinematicsTipExact(map, target, options.alpha0, branch);
     if (!solution) {
       io.err << "posturelab-cli ik: " << solution.error() << "\n";
-      return kExitFailure;
+      return exitCodeOf(solution.errorKind());
     }
     lambda = solution->posture;
     document["closed_form"] = {{"a1", solution->closedForm[kA1]}, {"a2", solution->closedForm[kA2]}};
@@ -53,7 +53,7 @@ int runIk(const IkOptions& options, const CommandIo& io) {
     const auto closedForm = inverseKinematics(target, options.alpha0, map.curveLength(), branch);
     if (!closedForm) {
       io.err << "posturelab-cli ik: " << closedForm.error() << "\n";
-      return kExitFailure;
+      return exitCodeOf(closedForm.errorKind());
     }
     lambda = *closedForm;
   }

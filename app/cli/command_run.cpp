@@ -21,7 +21,7 @@
 #include "engine/io/scene_json.hpp"
 #include "engine/io/trace_csv.hpp"
 #include "engine/sim/run_memory.hpp"
-#include "engine/sim/run_scene.hpp"
+#include "engine/run/run_scene.hpp"
 
 namespace posturelab::cli {
 namespace {

@@ -46,9 +46,9 @@ Result<std::vector<double>> readAxis(const std::string& text, bool log, const st
   if (second == std::string::npos || text.find(':', second + 1) != std::string::npos)
     return fail(option + ": expected FROM:TO:COUNT, got '" + text + "'");
   auto from = parseNumber(text.substr(0, first), option + " FROM");
-  if (!from) return fail(from.error());
+  if (!from) return from.failure();
   auto to = parseNumber(text.substr(first + 1, second - first - 1), option + " TO");
-  if (!to) return fail(to.error());
+  if (!to) return to.failure();
   const std::string countText = text.substr(second + 1);
   int count = 0;
   const auto [end, error] = std::from_chars(countText.data(), countText.data() + countText.size(), count);

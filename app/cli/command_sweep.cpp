@@ -13,9 +13,9 @@
 #include "app/cli/command.hpp"
 #include "app/cli/progress_line.hpp"
 #include "engine/core/atomic_file.hpp"
-#include "engine/io/sweep_grid.hpp"
-#include "engine/io/sweep_runner.hpp"
-#include "engine/io/sweep_table.hpp"
+#include "engine/batch/sweep_grid.hpp"
+#include "engine/batch/sweep_runner.hpp"
+#include "engine/batch/sweep_table.hpp"
 #include "engine/io/trace_csv.hpp"
 
 namespace posturelab::cli {

@@ -45,9 +45,9 @@ Result<std::pair<int, int>> parseSize(const std::string& text) {
   const auto x = text.find_first_of("xX");
   if (x == std::string::npos) return fail("--plot-size: expected WIDTHxHEIGHT, got '" + text + "'");
   auto width = parseNumber(text.substr(0, x), "--plot-size width");
-  if (!width) return fail(width.error());
+  if (!width) return width.failure();
   auto height = parseNumber(text.substr(x + 1), "--plot-size height");
-  if (!height) return fail(height.error());
+  if (!height) return height.failure();
   if (*width != static_cast<int>(*width) || *height != static_cast<int>(*height))
     return fail("--plot-size: width and height must be whole pixels, got '" + text + "'");
   return std::pair<int, int>{static_cast<int>(*width), static_cast<int>(*height)};
@@ -100,13 +100,13 @@ Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const RunPlotAr
 
   if (!args.size.empty()) {
     auto size = parseSize(args.size);
-    if (!size) return fail(size.error());
+    if (!size) return size.failure();
     request.figure.page.width = size->first;
     request.figure.page.height = size->second;
   }
   if (!args.dpi.empty()) {
     auto dpi = parseNumber(args.dpi, "--plot-dpi");
-    if (!dpi) return fail(dpi.error());
+    if (!dpi) return dpi.failure();
     request.figure.page.dotsPerInch = *dpi;
   }
   if (auto problem = widgets::checkExportOptions(request.figure.page))

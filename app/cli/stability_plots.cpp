@@ -60,13 +60,13 @@ Result<std::monostate> stageStabilityPlots(const std::vector<StabilityMap>& maps
       const auto format = widgets::plotFormatFromName(suffix);
       if (!format) return fail("--plots: unknown format '" + suffix + "' (png, pdf, svg)");
       auto bytes = widgets::renderPlot(plot, *format, options);
-      if (!bytes) return fail(bytes.error());
+      if (!bytes) return bytes.failure();
       const std::string file =
           (std::filesystem::path(directory) / ("stability-" + std::string(toString(map.integrator)) + "." + suffix))
               .string();
       if (auto staged = files.stage(file, std::string(bytes->constData(), static_cast<std::size_t>(bytes->size())));
           !staged)
-        return fail(staged.error());
+        return staged.failure();
     }
   }
   return std::monostate();

@@ -62,7 +62,7 @@ Result<std::string> createTemporary(const std::filesystem::path& target) {
     forgetTemporaryFile(temporary);
     if (error != EEXIST) break;
   }
-  return fail(reasonOf(error));
+  return fail(FailureKind::Io, reasonOf(error));
 }
 
 }  // namespace
@@ -83,13 +83,13 @@ Result<std::monostate> StagedFiles::stage(const std::string& path, const std::st
 
 Result<std::monostate> StagedFiles::stage(const std::string& path, const std::function<void(std::ostream&)>& write) {
   const auto created = createTemporary(std::filesystem::path(path));
-  if (!created) return fail(path + ": cannot write (" + created.error() + ")");
+  if (!created) return fail(FailureKind::Io, path + ": cannot write (" + created.error() + ")");
   const std::string& temporary = *created;
   const auto abandon = [&](const std::string& what, int reason) -> Result<std::monostate> {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
     forgetTemporaryFile(temporary);
-    return fail(path + ": " + what + " (" + reasonOf(reason) + "); the file was not changed");
+    return fail(FailureKind::Io, path + ": " + what + " (" + reasonOf(reason) + "); the file was not changed");
   };
   {
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
@@ -117,7 +117,7 @@ Result<std::monostate> StagedFiles::commit() {
     const Entry entry = entries_.front();
     std::error_code error;
     std::filesystem::rename(entry.temporary, entry.target, error);
-    if (error) return fail(entry.target + ": cannot move into place (" + error.message() + ")");
+    if (error) return fail(FailureKind::Io, entry.target + ": cannot move into place (" + error.message() + ")");
     forgetTemporaryFile(entry.temporary);
     entries_.erase(entries_.begin());
     folders.insert(folderOf(entry.target));
@@ -126,7 +126,7 @@ Result<std::monostate> StagedFiles::commit() {
   // cannot sync a folder (nothing more can be done); anything else is an I/O error.
   for (const std::string& folder : folders)
     if (const int failed = syncToDisk(folder, true); failed != 0 && failed != EINVAL)
-      return fail(folder + ": the files were moved into place, but flushing the folder to disk failed (" +
+      return fail(FailureKind::Io, folder + ": the files were moved into place, but flushing the folder to disk failed (" +
                   reasonOf(failed) + ")");
   return std::monostate{};
 }

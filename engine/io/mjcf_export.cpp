@@ -20,9 +20,9 @@ std::string vector3(double x, double y, double z) { return number(x) + ' ' + num
 }  // namespace
 
 Result<std::string> sceneToMjcf(const Scene& scene) {
-  if (auto valid = validateScene(scene); !valid) return fail(valid.error());
+  if (auto valid = validateScene(scene); !valid) return valid.failure();
   auto model = scene.armModel();
-  if (!model) return fail(model.error());
+  if (!model) return model.failure();
   const ArmModel& arm = *model;
   const int n = arm.links();
   const double width = scene.arm.effectiveWidth();

@@ -695,7 +695,7 @@ const char* foreignEncoding(std::string_view text) {
 
 /// The scene of a read file, its unknown keys dropped.
 Result<Scene> sceneOf(Result<SceneFile> file) {
-  if (!file) return fail(file.error());
+  if (!file) return file.failure();
   return std::move(file->scene);
 }
 
@@ -704,7 +704,7 @@ Result<Scene> sceneOf(Result<SceneFile> file) {
 Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document) {
   try {
     SceneFile file = readScene(document);
-    if (auto valid = validateScene(file.scene); !valid) return fail(valid.error());
+    if (auto valid = validateScene(file.scene); !valid) return valid.failure();
     return file;
   } catch (const Refusal& refusal) {
     return fail(refusal.message);

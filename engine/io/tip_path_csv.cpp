@@ -66,10 +66,10 @@ Result<std::vector<Eigen::Vector2d>> parseTipPathCsv(const std::string& input) {
 
 Result<std::vector<Eigen::Vector2d>> loadTipPathCsv(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) return fail(path + ": cannot open the tip path file");
+  if (!file) return fail(FailureKind::Io, path + ": cannot open the tip path file");
   std::ostringstream content;
   content << file.rdbuf();
-  if (file.bad()) return fail(path + ": cannot read the tip path file");
+  if (file.bad()) return fail(FailureKind::Io, path + ": cannot read the tip path file");
   auto points = parseTipPathCsv(content.str());
   if (!points) return fail(path + ": " + points.error());
   return points;

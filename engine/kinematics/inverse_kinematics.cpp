@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/core/plane_math.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/kinematics/inverse_kinematics.hpp"
 
 #include <algorithm>
@@ -22,6 +24,9 @@ namespace posturelab {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+/// Digits of the numbers in this file's messages: enough to tell a target just beyond reach
+/// from the arm's length, and an α0 just outside its interval from the interval's end.
+constexpr int kReachDigits = 10;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 /// A target at d ≤ ℓ·(1 + kReachSlack) counts as reachable (rounding of ℓ·(cos φ, sin φ)).
 constexpr double kReachSlack = 8.0 * kEpsilon;
@@ -34,32 +39,18 @@ constexpr int kMaxStepHalvings = 40;
 /// |det J| ≤ kSingularJacobian·‖J‖_F² counts as a rank-deficient tip Jacobian.
 constexpr double kSingularJacobian = 1e-12;
 
-std::string formatNumber(double value) {
-  std::ostringstream text;
-  text.precision(10);
-  text << value;
-  return text.str();
-}
-
-/// Wraps an angle [rad] to (−π, π].
-double wrapAngle(double angle) {
-  double wrapped = std::remainder(angle, 2.0 * kPi);  // in [−π, π]
-  if (wrapped <= -kPi) wrapped += 2.0 * kPi;
-  return wrapped;
-}
-
 bool finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
 /// J0⁻¹(d/ℓ) for a validated target, or a failure when it lies beyond the arm.
 Result<double> amplitudeForTarget(const Eigen::Vector2d& target, double ell) {
-  if (!finite(target)) return fail("target (" + formatNumber(target.x()) + ", " +
-                                   formatNumber(target.y()) + ") is not finite");
+  if (!finite(target)) return fail("target (" + formatNumber(target.x(), kReachDigits) + ", " +
+                                   formatNumber(target.y(), kReachDigits) + ") is not finite");
   if (!std::isfinite(ell) || ell <= 0.0)
-    return fail("arm length must be positive and finite (got " + formatNumber(ell) + " m)");
+    return fail("arm length must be positive and finite (got " + formatNumber(ell, kReachDigits) + " m)");
   const double distance = target.norm();
   if (distance > ell * (1.0 + kReachSlack))
-    return fail("target is beyond the arm: distance " + formatNumber(distance) +
-                " m from the base, arm length " + formatNumber(ell) + " m");
+    return fail(FailureKind::Infeasible, "target is beyond the arm: distance " + formatNumber(distance, kReachDigits) +
+                " m from the base, arm length " + formatNumber(ell, kReachDigits) + " m");
   return restrictedInverseJ0(std::min(distance / ell, 1.0));
 }
 
@@ -95,7 +86,7 @@ Eigen::Vector2d leastSquaresStep(const Eigen::Matrix2d& jacobian, const Eigen::V
 
 Result<double> restrictedInverseJ0(double r) {
   if (!std::isfinite(r) || r < 0.0 || r > 1.0)
-    return fail("J0 inverse: argument must be in [0, 1] (got " + formatNumber(r) + ")");
+    return fail("J0 inverse: argument must be in [0, 1] (got " + formatNumber(r, kReachDigits) + ")");
   if (r == 1.0) return 0.0;
   if (r == 0.0) return kFirstZeroOfJ0;
   // Solve J0(A) = r on [0, j0,1], where J0 falls monotonically from 1 to 0.
@@ -119,7 +110,7 @@ Result<double> restrictedInverseJ0(double r) {
 
 Result<Alpha0Range> reachableAlpha0(const Eigen::Vector2d& target, double ell) {
   const auto amplitude = amplitudeForTarget(target, ell);
-  if (!amplitude) return fail(amplitude.error());
+  if (!amplitude) return amplitude.failure();
   // At the base (d = 0) every direction of the end point is the same point: all α0 reach it.
   if (target.x() == 0.0 && target.y() == 0.0) return Alpha0Range{-kPi, kPi};
   const double direction = std::atan2(target.y(), target.x());
@@ -128,9 +119,9 @@ Result<Alpha0Range> reachableAlpha0(const Eigen::Vector2d& target, double ell) {
 
 Result<Posture> inverseKinematics(const Eigen::Vector2d& target, double alpha0, double ell,
                                   IkBranch branch) {
-  if (!std::isfinite(alpha0)) return fail("alpha0 is not finite (got " + formatNumber(alpha0) + ")");
+  if (!std::isfinite(alpha0)) return fail("alpha0 is not finite (got " + formatNumber(alpha0, kReachDigits) + ")");
   const auto amplitude = amplitudeForTarget(target, ell);
-  if (!amplitude) return fail(amplitude.error());
+  if (!amplitude) return amplitude.failure();
   const double a = *amplitude;
   const double sign = branch == IkBranch::Plus ? 1.0 : -1.0;
   // At the base J0(A) = 0 fixes A = j0,1 and leaves the direction free: take a2 = 0.
@@ -139,10 +130,10 @@ Result<Posture> inverseKinematics(const Eigen::Vector2d& target, double alpha0, 
   double a2 = wrapAngle(std::atan2(target.y(), target.x()) - alpha0);
   if (std::abs(a2) > a + kInclinationSlack) {
     const double direction = std::atan2(target.y(), target.x());
-    return fail("alpha0 " + formatNumber(alpha0) + " rad is outside the reachable interval [" +
-                formatNumber(direction - a) + ", " + formatNumber(direction + a) +
-                "] rad (mod 2π) for target (" + formatNumber(target.x()) + ", " +
-                formatNumber(target.y()) + ") m");
+    return fail(FailureKind::Infeasible, "alpha0 " + formatNumber(alpha0, kReachDigits) + " rad is outside the reachable interval [" +
+                formatNumber(direction - a, kReachDigits) + ", " + formatNumber(direction + a, kReachDigits) +
+                "] rad (mod 2π) for target (" + formatNumber(target.x(), kReachDigits) + ", " +
+                formatNumber(target.y(), kReachDigits) + ") m");
   }
   a2 = std::clamp(a2, -a, a);
   const double a1 = sign * std::sqrt(std::max(0.0, (a - a2) * (a + a2)));
@@ -154,7 +145,7 @@ Result<TipExactSolution> inverseKinematicsTipExact(const PostureJacobian& map,
                                                    IkBranch branch) {
   const double ell = map.curveLength();
   const auto closedForm = inverseKinematics(target, alpha0, ell, branch);
-  if (!closedForm) return fail(closedForm.error());
+  if (!closedForm) return closedForm.failure();
 
   TipExactSolution solution;
   solution.closedForm = *closedForm;
@@ -194,11 +185,11 @@ Result<TipExactSolution> inverseKinematicsTipExact(const PostureJacobian& map,
     if (!improved) break;
   }
   if (!(errorNorm <= tolerance))
-    return fail("tip-exact refinement did not converge for the " + std::to_string(map.links()) +
-                "-link arm: the tip stays " + formatNumber(errorNorm) + " m from target (" +
-                formatNumber(target.x()) + ", " + formatNumber(target.y()) + ") with alpha0 " +
-                formatNumber(alpha0) + " rad after " + std::to_string(iteration) +
-                " Newton iterations (tolerance " + formatNumber(tolerance) + " m)");
+    return fail(FailureKind::Infeasible, "tip-exact refinement did not converge for the " + std::to_string(map.links()) +
+                "-link arm: the tip stays " + formatNumber(errorNorm, kReachDigits) + " m from target (" +
+                formatNumber(target.x(), kReachDigits) + ", " + formatNumber(target.y(), kReachDigits) + ") with alpha0 " +
+                formatNumber(alpha0, kReachDigits) + " rad after " + std::to_string(iteration) +
+                " Newton iterations (tolerance " + formatNumber(tolerance, kReachDigits) + " m)");
   solution.tipError = errorNorm;
   solution.iterations = iteration;
   solution.postureShift = (solution.posture - solution.closedForm).head<2>().norm();

@@ -97,7 +97,7 @@ Result<std::monostate> checkPoint(const Eigen::Vector2d& value, const std::strin
 #define POSTURELAB_CHECK(expression)             \
   do {                                           \
     if (auto checked = (expression); !checked)   \
-      return fail(checked.error());              \
+      return checked.failure();              \
   } while (false)
 
 Result<std::monostate> validateArm(const SceneArm& arm) {
@@ -295,9 +295,9 @@ Result<Eigen::VectorXd> resolveGain(const GainValue& gain, int n, const std::str
 
 Result<ControllerSettings> Scene::controllerSettings() const {
   auto kp = resolveGain(controller.kp, links(), "/controller/kp");
-  if (!kp) return fail(kp.error());
+  if (!kp) return kp.failure();
   auto kv = resolveGain(controller.kv, links(), "/controller/kv");
-  if (!kv) return fail(kv.error());
+  if (!kv) return kv.failure();
   ControllerSettings settings;
   settings.type = controller.type;
   settings.kp = std::move(*kp);

@@ -49,7 +49,7 @@ Result<Scene> applySceneEdit(const Scene& scene, const SceneEdit& change) {
                  [&](const edit::SetGravity& e) { edited.arm.definition.gravity = e.acceleration; },
              },
              change);
-  if (auto valid = validateScene(edited); !valid) return fail(valid.error());
+  if (auto valid = validateScene(edited); !valid) return valid.failure();
   return edited;
 }
 

@@ -42,7 +42,7 @@ double PostureSlice::a2At(int j) const { return node(spec.a2Min, spec.a2Max, spe
 
 Result<PostureSlice> computePostureSlice(const World& world, const PostureJacobian& map,
                                          const PostureSliceSpec& spec, const PostureSliceOptions& options) {
-  if (auto ok = checkSpec(spec); !ok) return fail(ok.error());
+  if (auto ok = checkSpec(spec); !ok) return ok.failure();
   if (options.threads < 1) return fail("posture slice: threads must be at least 1");
   if (map.links() != world.links()) {
     return fail("posture slice: the posture map has " + std::to_string(map.links()) +

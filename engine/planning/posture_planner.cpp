@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/core/number_text.hpp"
 #include "engine/planning/posture_planner.hpp"
 
 #include <algorithm>
@@ -50,13 +51,6 @@ constexpr std::array<std::pair<PlannerAlgorithm, std::string_view>, 5> kPlannerN
     {PlannerAlgorithm::Prm, "prm"},
     {PlannerAlgorithm::Kpiece, "kpiece"},
 }};
-
-std::string formatNumber(double value) {
-  std::ostringstream text;
-  text.precision(6);
-  text << value;
-  return text.str();
-}
 
 std::string formatPosture(const Posture& lambda) {
   return "(" + formatNumber(lambda[0]) + ", " + formatNumber(lambda[1]) + ", " +
@@ -339,7 +333,7 @@ Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& reques
   try {
     return planWithin(scene, request, started, stop, phase);
   } catch (const PlanStopped&) {
-    if (cancelled()) return fail("plan: cancelled");
+    if (cancelled()) return fail(FailureKind::Cancelled, "plan: cancelled");
     return fail("plan: stopped at the time limit of " + formatNumber(request.timeLimit) + " s while " + phase +
                 "; try a longer --time-limit" + (scene.links() > 1000 ? " or fewer links" : ""));
   }
@@ -352,7 +346,7 @@ Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Cl
   if (!(request.checkStep > 0.0) || !(request.clearanceMargin >= 0.0))
     return fail("plan: the check step must be > 0 and the clearance margin ≥ 0");
   if (!request.start.allFinite()) return fail("plan: the start posture is not finite");
-  if (auto bounded = checkPostureMagnitude(request.start, "plan: start posture"); !bounded) return fail(bounded.error());
+  if (auto bounded = checkPostureMagnitude(request.start, "plan: start posture"); !bounded) return bounded.failure();
 
   auto world = World::fromScene(scene);
   if (!world) return fail("plan: " + world.error());
@@ -377,7 +371,7 @@ Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Cl
   phase = "checking the goal";
   if (const auto* goalPosture = std::get_if<Posture>(&request.goal)) {
     if (!goalPosture->allFinite()) return fail("plan: the goal posture is not finite");
-    if (auto bounded = checkPostureMagnitude(*goalPosture, "plan: goal posture"); !bounded) return fail(bounded.error());
+    if (auto bounded = checkPostureMagnitude(*goalPosture, "plan: goal posture"); !bounded) return bounded.failure();
     if ((*goalPosture - request.start).norm() < kMinWaypointSpacing)
       return fail("plan: the goal posture " + formatPosture(*goalPosture) +
                   " is the start posture (the scene's first waypoint): nothing to plan");
@@ -405,7 +399,7 @@ Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Cl
     if (!range) return fail("plan: goal tip: " + range.error());
     goals = goalFamily(map, tip, *range, widened, validity);
     if (goals.empty())
-      return fail("plan: no collision-free posture reaches the goal tip (" +
+      return fail(FailureKind::Infeasible, "plan: no collision-free posture reaches the goal tip (" +
                   formatNumber(tipWorld.x()) + ", " + formatNumber(tipWorld.y()) + "): every one of " +
                   std::to_string(2 * std::max(1, request.goalSamples)) +
                   " postures tried (α0 in [" + formatNumber(range->lo) + ", " +
@@ -457,9 +451,9 @@ Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Cl
     planner->setup();
     const ob::PlannerTerminationCondition terminate([&] { return stop(); });
     const ob::PlannerStatus status = planner->solve(terminate);
-    if (cancelled()) return fail("plan: cancelled");
+    if (cancelled()) return fail(FailureKind::Cancelled, "plan: cancelled");
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !problem->hasExactSolution())
-      return fail("plan: no collision-free path found within the time limit of " +
+      return fail(FailureKind::Infeasible, "plan: no collision-free path found within the time limit of " +
                   formatNumber(request.timeLimit) + " s (" + std::string(toString(request.algorithm)) +
                   "); try a longer --time-limit, a smaller clearance margin or another goal");
     auto* path = problem->getSolutionPath()->as<og::PathGeometric>();
@@ -479,7 +473,7 @@ Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Cl
 
   // Make the spline free: split the straight segment under the first invalid spline sample.
   for (;;) {
-    if (cancelled()) return fail("plan: cancelled");
+    if (cancelled()) return fail(FailureKind::Cancelled, "plan: cancelled");
     const PosturePath spline(result.waypoints, PathInterpolation::CubicSpline);
     const auto [z, clearance] = firstInvalid(spline, validity, request.checkStep);
     result.minClearance = clearance;
@@ -489,7 +483,7 @@ Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Cl
       const PosturePath linear(result.waypoints, PathInterpolation::Linear);
       const auto [zLinear, clearanceLinear] = firstInvalid(linear, validity, request.checkStep);
       result.minClearance = clearanceLinear;
-      if (zLinear >= 0.0) return fail("plan: the planned path could not be made collision-free");
+      if (zLinear >= 0.0) return fail(FailureKind::Infeasible, "plan: the planned path could not be made collision-free");
       break;
     }
     const auto& knots = spline.knots();

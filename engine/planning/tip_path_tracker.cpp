@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/core/plane_math.hpp"
+#include "engine/core/number_text.hpp"
 #include "engine/planning/tip_path_tracker.hpp"
 
 #include <algorithm>
@@ -47,21 +49,7 @@ constexpr double kReachSlack = 1e-12;
 /// |a1| below this [rad] counts as neither branch when branch changes are listed.
 constexpr double kBranchEpsilon = 1e-9;
 
-std::string number(double value) {
-  std::ostringstream text;
-  text.precision(6);
-  text << value;
-  return text.str();
-}
-
-std::string pointText(const Eigen::Vector2d& p) { return "(" + number(p.x()) + ", " + number(p.y()) + ")"; }
-
-/// Wraps an angle [rad] to (−π, π].
-double wrapAngle(double angle) {
-  double wrapped = std::remainder(angle, 2.0 * kPi);
-  if (wrapped <= -kPi) wrapped += 2.0 * kPi;
-  return wrapped;
-}
+std::string pointText(const Eigen::Vector2d& p) { return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ")"; }
 
 bool insidePiece(const ConvexPiece& piece, const Eigen::Vector2d& p) {
   if (piece.isCircle) return (p - piece.center).norm() < piece.radius;
@@ -72,14 +60,6 @@ bool insidePiece(const ConvexPiece& piece, const Eigen::Vector2d& p) {
     if (edge.x() * toPoint.y() - edge.y() * toPoint.x() <= 0.0) return false;  // counter-clockwise
   }
   return true;
-}
-
-/// Distance [m] from p to the segment a–b.
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
 }
 
 /// One place on the polyline where the family of postures is sampled.
@@ -138,8 +118,8 @@ class Arm {
       return "links " + std::to_string(report_.selfContacts.front().linkA + 1) + " and " +
              std::to_string(report_.selfContacts.front().linkB + 1) + " touch each other";
     const Room r = room(lambda);
-    return "the roomiest posture keeps only " + number(r.gap) + " m from the obstacles and itself (clearance " +
-           number(clearance_) + " m asked)";
+    return "the roomiest posture keeps only " + formatNumber(r.gap) + " m from the obstacles and itself (clearance " +
+           formatNumber(clearance_) + " m asked)";
   }
 
   const PostureJacobian& map() const { return map_; }
@@ -255,8 +235,8 @@ class Tracker {
         return "track-tip: points " + std::to_string(i + 1) + " and " + std::to_string(i + 2) + " coincide";
       const double d = relative_[i].norm();
       if (d > ell_ * (1.0 + kReachSlack))
-        return "track-tip: " + name + ": outside the reach: " + number(d) + " m from the base, arm length " +
-               number(ell_) + " m";
+        return "track-tip: " + name + ": outside the reach: " + formatNumber(d) + " m from the base, arm length " +
+               formatNumber(ell_) + " m";
       for (const ConvexPiece& piece : *pieces) {
         if (!insidePiece(piece, points[i])) continue;
         const std::string& obstacle = scene_.obstacles[static_cast<std::size_t>(piece.obstacle)].name;
@@ -404,12 +384,12 @@ class Tracker {
     if (best < 0) return "track-tip: " + place + ": the tip-exact inverse kinematics finds no posture there";
     if (anyFree < 0)
       return "track-tip: " + place + ": cannot be followed without contact at clearance " +
-             number(request_.clearance) + " m: no posture reaching the tip there is free (" +
+             formatNumber(request_.clearance) + " m: no posture reaching the tip there is free (" +
              arm_.reason(candidate(j, best).lambda, scene_.obstacles) + ")";
     return "track-tip: " + place + ": cannot be followed without contact at clearance " +
-           number(request_.clearance) + " m: the free postures there cannot be reached from those before it " +
-           "without a jump of the posture (more than " + number(maxJump(j)) + " rad within " +
-           number(stepLength(j) * 1000.0) + " mm of tip motion)";
+           formatNumber(request_.clearance) + " m: the free postures there cannot be reached from those before it " +
+           "without a jump of the posture (more than " + formatNumber(maxJump(j)) + " rad within " +
+           formatNumber(stepLength(j) * 1000.0) + " mm of tip motion)";
   }
 
   std::string choose() {
@@ -585,11 +565,11 @@ class Tracker {
           const std::string place = where(start.segment, 0.5, check.worstTip);
           if (check.deviation > request_.deviationBound)
             return "track-tip: " + place + ": the tip cannot be kept within " +
-                   number(request_.deviationBound * 1000.0) + " mm of the segment (" +
-                   number(check.deviation * 1000.0) + " mm between knots " + std::to_string(a + 1) + " and " +
+                   formatNumber(request_.deviationBound * 1000.0) + " mm of the segment (" +
+                   formatNumber(check.deviation * 1000.0) + " mm between knots " + std::to_string(a + 1) + " and " +
                    std::to_string(a + 2) + ")";
           return "track-tip: " + place + ": cannot be followed without contact at clearance " +
-                 number(request_.clearance) + " m: " + arm_.reason(check.worst, scene_.obstacles);
+                 formatNumber(request_.clearance) + " m: " + arm_.reason(check.worst, scene_.obstacles);
         }
         nodes_.insert(nodes_.begin() + static_cast<std::ptrdiff_t>(a) + 1, *node);
         ++inserted;
@@ -674,7 +654,7 @@ Result<TipPathResult> trackTipPath(const Scene& scene, const TipPathRequest& req
   if (request.points.size() < 2)
     return fail("track-tip: the tip path needs at least 2 points (got " + std::to_string(request.points.size()) + ")");
   if (!(request.clearance >= 0.0) || !std::isfinite(request.clearance))
-    return fail("track-tip: the clearance must be a finite number ≥ 0 m (got " + number(request.clearance) + ")");
+    return fail("track-tip: the clearance must be a finite number ≥ 0 m (got " + formatNumber(request.clearance) + ")");
   if (request.samples < 4 || request.samples > 4096)
     return fail("track-tip: samples must be in [4, 4096] (got " + std::to_string(request.samples) + ")");
   if (!(request.deviationBound > 0.0) || !(request.stationSpacing > 0.0) || !std::isfinite(request.deviationBound) ||

@@ -8,7 +8,7 @@ namespace posturelab {
 
 Result<PathStability> estimatePathStability(const StabilityProblem& loop, const DesiredTrajectory& trajectory,
                                             int steps, int samples) {
-  if (auto checked = checkStabilityProblem(loop); !checked) return fail(checked.error());
+  if (auto checked = checkStabilityProblem(loop); !checked) return checked.failure();
   const int n = loop.plant->links();
   if (n > kMaxPathStabilityLinks)
     return fail("stability along the path: skipped for " + std::to_string(n) + " links (limit " +
@@ -22,14 +22,14 @@ Result<PathStability> estimatePathStability(const StabilityProblem& loop, const 
   const double duration = trajectory.timing().duration();
   for (int j = 0; j <= samples; ++j) {
     if (loop.cancel != nullptr && loop.cancel->load(std::memory_order_relaxed))
-      return fail("stability along the path: cancelled");
+      return fail(FailureKind::Cancelled, "stability along the path: cancelled");
     const double t = duration * j / samples;
     trajectory.evaluate(t, desired);
     problem.posture = desired.q;
     problem.velocity = desired.qd;
     problem.acceleration = desired.qdd;
     auto estimate = estimateStability(problem);
-    if (!estimate) return fail(estimate.error());
+    if (!estimate) return estimate.failure();
     if (j == 0 || estimate->spectralRadius > result.spectralRadius) {
       result.spectralRadius = estimate->spectralRadius;
       result.time = t;

@@ -78,7 +78,7 @@ Result<std::monostate> checkRunMemory(const RunMemoryEstimate& estimate, std::ui
              std::to_string(estimate.traceColumns) + " columns)";
   message += "; the limit is " + formatBinaryBytes(limit) + ": raise " + raise +
              ", or use a larger /simulation/dt, a shorter /timing/duration or fewer links";
-  return fail(message);
+  return fail(FailureKind::Memory, message);
 }
 
 std::string formatBytes(std::uint64_t bytes) {

@@ -10,12 +10,22 @@
 
 #include <optional>
 
+#include "engine/control/desired_trajectory.hpp"
 #include "engine/core/result.hpp"
+#include "engine/model/arm_model.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/simulation_settings.hpp"
 #include "engine/sim/stability_estimate.hpp"
 
 namespace posturelab {
+
+/// The problem both pose at a run's start: the plant and controller models, the scene's gains,
+/// integrator (semi-implicit Euler on Box2D, which is how it steps) and substeps, the controller
+/// period h = dt/k [s], linearized about the desired state `start` (q_d, q̇_d, q̈_d at t = 0).
+/// The models are referred to, not copied: they must outlive the problem.
+StabilityProblem startStabilityProblem(const Scene& scene, const ArmModel& plantModel, const ArmModel& controllerModel,
+                                       const ControllerSettings& gains, ControllerType controller, PlantType plant,
+                                       double controlPeriod, const DesiredState& start);
 
 /// ρ of the scene's sampled closed loop under `controller` at the start posture; `plant`
 /// overrides the scene's `simulation.plant`. Fails on an invalid scene or an arm larger than

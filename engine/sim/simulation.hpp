@@ -3,6 +3,14 @@
 /// @file
 /// One headless run of a scene under one controller: desired trajectory (11), feedforward
 /// torque (13)(14), control law, plant, integrator, trace, summary and the stability estimate.
+/// Fronts run scenes through runScene (engine/run/run_scene.hpp), which calls simulate() once per
+/// controller with the scene's collision monitor and a plant factory that knows Box2D.
+///
+/// The run is a chain of named stages (engine/sim/simulation.cpp): check (validation, memory
+/// budget, models, gains) → plant (the caller's, or the factory's) → prepare (trajectory,
+/// feedforward, controller, the off-line table, the start state) → stability (the estimate at
+/// the start and along the path) → loop (one trace row per control step) → finish (status,
+/// summary, timing).
 ///
 /// The run starts on the path at rest as the path does: q(0) = q_d(0), q̇(0) = q̇_d(0). Each
 /// control step k = 0 … N−1 (N = round(T/dt)) evaluates the desired state at t = k·dt, reads
@@ -26,13 +34,14 @@
 #include <optional>
 #include <string>
 
-#include "engine/sim/collision_monitor.hpp"
-#include "engine/sim/contact.hpp"
+#include "engine/plant/collision_monitor.hpp"
+#include "engine/plant/contact.hpp"
 #include "engine/sim/path_stability.hpp"
 #include "engine/sim/stability_estimate.hpp"
 #include "engine/control/desired_trajectory.hpp"
 #include "engine/control/feedforward_torque.hpp"
-#include "engine/sim/plant.hpp"
+#include "engine/plant/plant.hpp"
+#include "engine/plant/plant_factory.hpp"
 #include "engine/sim/run_memory.hpp"
 #include "engine/core/result.hpp"
 #include "engine/model/scene.hpp"
@@ -51,10 +60,12 @@ struct SimulationOptions {
   /// Use this plant instead of building one from the scene (e.g. a Box2D plant). It must have
   /// the scene's number of links; simulate() resets it to the start state. Not owned.
   Plant* plant = nullptr;
-  /// Override the scene's `simulation.plant` choice when no `plant` is given: rigid builds a
-  /// RigidPlant of Scene::plantArmModel(); box2d calls makeBox2dPlant(scene) (the stability
-  /// estimate then uses semi-implicit Euler, which is how Box2D steps).
+  /// Override the scene's `simulation.plant` choice when no `plant` is given (a Box2D plant's
+  /// stability estimate uses semi-implicit Euler, which is how Box2D steps).
   std::optional<PlantType> plantType;
+  /// Builds the plant of that kind when no `plant` is given; empty: makeRigidPlantOnly (the
+  /// rigid plant; runScene gives makeScenePlant, which also builds the Box2D plant).
+  PlantFactory makePlant;
   /// Checked once per control step; when it reads true the run stops with status cancelled.
   const std::atomic<bool>* cancel = nullptr;
   /// Called every kProgressInterval control steps and at the end with (step, total steps).
@@ -150,6 +161,9 @@ struct SimulationRun {
 
 /// N = round(T/dt) control steps of the scene (at least 1).
 int controlSteps(const Scene& scene);
+/// Controller evaluations per control step of dt [s] when SimulationOptions::controlSubsteps is
+/// automatic: 1 on the rigid plant, k = ⌈dt / kBox2dControlPeriod⌉ on the Box2D plant.
+int automaticControlSubsteps(PlantType plant, double dt);
 /// The scene's desired trajectory: its arm's Jλ, its path, its time scaling and base.
 DesiredTrajectory makeDesiredTrajectory(const Scene& scene);
 

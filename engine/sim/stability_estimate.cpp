@@ -14,7 +14,7 @@
 #include "engine/dynamics/forward_dynamics.hpp"
 #include "engine/dynamics/inverse_dynamics.hpp"
 #include "engine/dynamics/mass_matrix.hpp"
-#include "engine/sim/rigid_plant.hpp"
+#include "engine/plant/rigid_plant.hpp"
 
 namespace posturelab {
 namespace {
@@ -274,7 +274,7 @@ double spectralRadius(const Eigen::MatrixXd& matrix) {
 }
 
 Result<StabilityEstimate> estimateStability(const StabilityProblem& p) {
-  if (auto checked = checkStabilityProblem(p); !checked) return fail(checked.error());
+  if (auto checked = checkStabilityProblem(p); !checked) return checked.failure();
   const int n = p.plant->links();
 
   StabilityEstimate estimate;

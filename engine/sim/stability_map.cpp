@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/core/number_text.hpp"
 #include "engine/sim/stability_map.hpp"
 
 #include <cmath>
@@ -10,12 +11,6 @@
 namespace posturelab {
 namespace {
 
-std::string number(double value) {
-  std::ostringstream text;
-  text << value;
-  return text.str();
-}
-
 }  // namespace
 
 Result<std::vector<double>> axisValues(const GainAxis& axis, const std::string& name) {
@@ -24,9 +19,9 @@ Result<std::vector<double>> axisValues(const GainAxis& axis, const std::string& 
     return fail(name + ": the number of values must be 1 … " + std::to_string(kMaxStabilityMapAxis) + " (got " +
                 std::to_string(axis.count) + ")");
   if (axis.from < 0.0 || axis.to < 0.0)
-    return fail(name + ": gains must not be negative (got " + number(axis.from) + ":" + number(axis.to) + ")");
+    return fail(name + ": gains must not be negative (got " + formatNumber(axis.from) + ":" + formatNumber(axis.to) + ")");
   if (axis.logarithmic && (axis.from <= 0.0 || axis.to <= 0.0))
-    return fail(name + ": a log-spaced axis needs positive ends (got " + number(axis.from) + ":" + number(axis.to) + ")");
+    return fail(name + ": a log-spaced axis needs positive ends (got " + formatNumber(axis.from) + ":" + formatNumber(axis.to) + ")");
   std::vector<double> values(static_cast<std::size_t>(axis.count));
   for (int k = 0; k < axis.count; ++k) {
     const double u = axis.count == 1 ? 0.0 : static_cast<double>(k) / (axis.count - 1);
@@ -44,11 +39,11 @@ Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const
                                                        const std::vector<IntegratorType>& integrators,
                                                        const std::atomic<bool>* cancel,
                                                        const StabilityMapProgress& progress) {
-  if (auto valid = validateScene(scene); !valid) return fail(valid.error());
+  if (auto valid = validateScene(scene); !valid) return valid.failure();
   auto model = scene.armModel();
-  if (!model) return fail(model.error());
+  if (!model) return model.failure();
   auto plantModel = scene.plantArmModel();
-  if (!plantModel) return fail(plantModel.error());
+  if (!plantModel) return plantModel.failure();
   const int n = model->links();
   const DesiredTrajectory trajectory = makeDesiredTrajectory(scene);
   DesiredState desired(n);
@@ -65,7 +60,7 @@ Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const
   problem.kv = Eigen::VectorXd::Zero(n);
   problem.dt = scene.simulation.dt;
   problem.substeps = scene.simulation.substeps;
-  if (auto checked = checkStabilityProblem(problem); !checked) return fail(checked.error());
+  if (auto checked = checkStabilityProblem(problem); !checked) return checked.failure();
   const LoopLinearization linearization = linearizeLoop(problem);
 
   const long long total = static_cast<long long>(integrators.size() * kp.size() * kv.size());
@@ -79,7 +74,7 @@ Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const
     map.rho.resize(kp.size() * kv.size());
     problem.integrator = integrator;
     for (std::size_t i = 0; i < kp.size(); ++i) {
-      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return fail("cancelled");
+      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return fail(FailureKind::Cancelled, "cancelled");
       problem.kp.setConstant(kp[i]);
       for (std::size_t j = 0; j < kv.size(); ++j) {
         problem.kv.setConstant(kv[j]);

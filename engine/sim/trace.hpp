@@ -14,7 +14,7 @@
 /// would apply next and is not applied. A complete run therefore has N + 1 rows.
 /// (a1, a2, alpha0) = Jλ⁺·q; posture_error = ‖η(z_d) − Jλ⁺·q‖ [rad];
 /// tip_error = ‖tip(q_d) − tip(q)‖ [m]; tau_ff is 0 for controllers without feedforward.
-/// collision is 1 when the arm touches an obstacle in that row (engine/sim/contact.hpp: on the
+/// collision is 1 when the arm touches an obstacle in that row (engine/plant/contact.hpp: on the
 /// Box2D plant a contact its solver held during the control step that ended at t, on the rigid
 /// plant an overlap at t); contact_force is the total normal force of the obstacles on the arm
 /// [N] (0 for an overlap on the rigid plant, which has no contact forces) and contact_links the
@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "engine/core/large_block_allocator.hpp"
-#include "engine/sim/collision_monitor.hpp"
+#include "engine/plant/collision_monitor.hpp"
 
 namespace posturelab {
 
@@ -49,7 +49,7 @@ inline constexpr int kTraceContactColumns = 3;
 
 /// A table of rows × columns doubles, preallocated for a capacity of rows.
 /// Copies share their rows until one of them writes (copy on write): a run replayed against
-/// new obstacles (engine/sim/collision_replay.hpp) costs no copy of its trace when its contact
+/// new obstacles (engine/run/collision_replay.hpp) costs no copy of its trace when its contact
 /// columns come out the same.
 class Trace {
  public:

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/core/number_text.hpp"
 #include "engine/world/box2d_plant.hpp"
 
 #include <algorithm>
@@ -16,12 +17,6 @@ namespace {
 
 constexpr uint16 kObstacleCategory = 0x0001;
 constexpr uint16 kLinkCategory = 0x0002;
-
-std::string number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
 
 b2Vec2 toBox2d(const Eigen::Vector2d& v, double scale) {
   return b2Vec2(static_cast<float>(v.x() * scale), static_cast<float>(v.y() * scale));
@@ -203,17 +198,17 @@ Result<std::unique_ptr<Box2dPlant>> Box2dPlant::create(const ArmModel& model, co
                                                        const Eigen::Vector2d& base, double linkWidth,
                                                        const Box2dPlantOptions& options) {
   if (!std::isfinite(options.lengthScale) || options.lengthScale <= 0.0) {
-    return fail("box2d plant: length scale must be positive and finite (got " + number(options.lengthScale) + ")");
+    return fail("box2d plant: length scale must be positive and finite (got " + formatNumber(options.lengthScale) + ")");
   }
   if (options.velocityIterations < 1) return fail("box2d plant: velocity iterations must be at least 1");
   if (options.positionIterations < 0) return fail("box2d plant: position iterations must not be negative");
   if (options.substeps < 1) return fail("box2d plant: substeps must be at least 1");
   if (!std::isfinite(linkWidth) || linkWidth <= 0.0) {
-    return fail("box2d plant: arm width must be positive and finite (got " + number(linkWidth) + ")");
+    return fail("box2d plant: arm width must be positive and finite (got " + formatNumber(linkWidth) + ")");
   }
   if (!base.allFinite()) return fail("box2d plant: arm base is not finite");
   auto pieces = convexPieces(obstacles);
-  if (!pieces) return fail(pieces.error());
+  if (!pieces) return pieces.failure();
   auto impl = std::make_unique<Impl>(model);
   impl->pieces = std::move(*pieces);
   impl->base = base;
@@ -281,11 +276,11 @@ int Box2dPlant::obstacleContacts() const {
 Result<std::unique_ptr<Plant>> makeBox2dPlant(const Scene& scene, const Box2dPlantOptions& options,
                                               bool useSceneSubsteps) {
   auto model = scene.plantArmModel();
-  if (!model) return fail(model.error());
+  if (!model) return model.failure();
   Box2dPlantOptions chosen = options;
   if (useSceneSubsteps) chosen.substeps = std::max(1, scene.simulation.substeps);
   auto plant = Box2dPlant::create(*model, scene.obstacles, scene.arm.base, scene.arm.effectiveWidth(), chosen);
-  if (!plant) return fail(plant.error());
+  if (!plant) return plant.failure();
   return std::unique_ptr<Plant>(std::move(*plant));
 }
 

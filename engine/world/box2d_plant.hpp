@@ -43,7 +43,7 @@
 
 #include "engine/model/arm_model.hpp"
 #include "engine/model/obstacle.hpp"
-#include "engine/sim/plant.hpp"
+#include "engine/plant/plant.hpp"
 #include "engine/core/result.hpp"
 
 namespace posturelab {

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/core/number_text.hpp"
 #include "engine/world/obstacle_geometry.hpp"
 
 #include <cmath>
@@ -17,12 +18,6 @@ std::string label(const Obstacle& obstacle, std::size_t index) {
   return text;
 }
 
-std::string number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 bool positive(double value) { return std::isfinite(value) && value > 0.0; }
 
 }  // namespace
@@ -36,7 +31,7 @@ Result<std::vector<ConvexPiece>> convexPieces(const std::vector<Obstacle>& obsta
       if (!circle->center.allFinite()) return fail(label(obstacle, k) + ": circle centre is not finite");
       if (!positive(circle->radius)) {
         return fail(label(obstacle, k) + ": circle radius must be positive and finite (got " +
-                    number(circle->radius) + ")");
+                    formatNumber(circle->radius) + ")");
       }
       ConvexPiece piece;
       piece.obstacle = index;
@@ -48,7 +43,7 @@ Result<std::vector<ConvexPiece>> convexPieces(const std::vector<Obstacle>& obsta
       if (!box->center.allFinite()) return fail(label(obstacle, k) + ": box centre is not finite");
       if (!positive(box->size.x()) || !positive(box->size.y())) {
         return fail(label(obstacle, k) + ": box size must be positive and finite (got " +
-                    number(box->size.x()) + " x " + number(box->size.y()) + ")");
+                    formatNumber(box->size.x()) + " x " + formatNumber(box->size.y()) + ")");
       }
       if (!std::isfinite(box->angle)) return fail(label(obstacle, k) + ": box angle is not finite");
       // corners c + R(angle)·(±w/2, ±h/2), counter-clockwise

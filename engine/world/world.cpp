@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/core/number_text.hpp"
 #include "engine/world/world.hpp"
 
 #include <algorithm>
@@ -55,12 +56,6 @@ double coreDistance(const b2Vec2* a, int countA, const b2Vec2* b, int countB) {
   b2DistanceOutput output;
   b2Distance(&output, &cache, &input);
   return output.distance;
-}
-
-std::string number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
 }
 
 }  // namespace
@@ -169,8 +164,7 @@ bool World::Impl::placeAt(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, Worl
   ws.nearPieces_.clear();
   if (pieces.empty()) return false;
   // Arm box: the joints' extent widened by the largest capsule radius, in one pass over the
-  // joints (with radius.maxCoeff() and Eigen's two rowwise reductions, callgrind counted 451
-  // instructions per row of the paper run in this function; now 334).
+  // joints (not radius.maxCoeff() and two rowwise reductions: three passes).
   const double* joint = ws.joints_.data();  // column-major: (x_i, y_i) pairs
   double minX = joint[0], maxX = joint[0], minY = joint[1], maxY = joint[1];
   for (Eigen::Index i = 1; i < ws.joints_.cols(); ++i) {
@@ -196,20 +190,20 @@ Result<World> World::create(const WorldDefinition& definition) {
     const double length = definition.linkLengths[i];
     if (!std::isfinite(length) || length <= 0.0) {
       return fail("link " + std::to_string(i + 1) + ": length must be positive and finite (got " +
-                  number(length) + ")");
+                  formatNumber(length) + ")");
     }
   }
   const double width = definition.linkWidth.value_or(0.25 * definition.linkLengths[0]);
   if (!std::isfinite(width) || width <= 0.0) {
-    return fail("arm width must be positive and finite (got " + number(width) + ")");
+    return fail("arm width must be positive and finite (got " + formatNumber(width) + ")");
   }
   if (!definition.base.allFinite()) return fail("arm base is not finite");
   if (!std::isfinite(definition.lengthScale) || definition.lengthScale <= 0.0) {
     return fail("world length scale must be positive and finite (got " +
-                number(definition.lengthScale) + ")");
+                formatNumber(definition.lengthScale) + ")");
   }
   auto convex = convexPieces(definition.obstacles);
-  if (!convex) return fail(convex.error());
+  if (!convex) return convex.failure();
 
   auto impl = std::make_shared<Impl>();
   impl->lengths = definition.linkLengths;

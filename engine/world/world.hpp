@@ -44,7 +44,7 @@
 #include "engine/core/posture.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/core/result.hpp"
-#include "engine/sim/contact.hpp"
+#include "engine/plant/contact.hpp"
 
 namespace posturelab {
 

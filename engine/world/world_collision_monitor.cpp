@@ -16,7 +16,7 @@ WorldCollisionMonitor::WorldCollisionMonitor(World world, const std::vector<std:
 
 Result<WorldCollisionMonitor> WorldCollisionMonitor::fromScene(const Scene& scene) {
   auto world = World::fromScene(scene);
-  if (!world) return fail(world.error());
+  if (!world) return world.failure();
   std::vector<std::string> names;
   names.reserve(scene.obstacles.size());
   for (const Obstacle& obstacle : scene.obstacles) names.push_back(obstacle.name);

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/sim/collision_monitor.hpp"
+#include "engine/plant/collision_monitor.hpp"
 #include "engine/core/result.hpp"
 #include "engine/world/world.hpp"
 

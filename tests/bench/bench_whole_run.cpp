@@ -24,7 +24,7 @@
 
 #include "bench/bench_loops.hpp"
 #include "engine/io/scene_json.hpp"
-#include "engine/sim/run_scene.hpp"
+#include "engine/run/run_scene.hpp"
 
 namespace {
 

@@ -151,7 +151,7 @@ QString sceneEditText(const SceneEdit& edit) {
 
 Result<QUndoCommand*> SceneEditCommand::create(SceneDocument* document, const SceneEdit& edit, int mergeKey) {
   Result<Scene> edited = applySceneEdit(document->scene(), edit);
-  if (!edited) return fail(edited.error());
+  if (!edited) return edited.failure();
   QUndoCommand* command = new SceneEditCommand(document, edit, document->scene(), std::move(edited).value(), mergeKey);
   return command;
 }
@@ -182,7 +182,7 @@ bool SceneEditCommand::mergeWith(const QUndoCommand* other) {
 
 Result<std::monostate> pushGains(SceneDocument* document, double kp, double kv) {
   auto setKp = SceneEditCommand::create(document, edit::SetGain{Gain::Kp, kp});
-  if (!setKp) return fail(setKp.error());
+  if (!setKp) return setKp.failure();
   QUndoStack* stack = document->undoStack();
   stack->beginMacro(tr("Set gains Kp %1, Kv %2")
                         .arg(kp, 0, 'g', 4)
@@ -191,7 +191,7 @@ Result<std::monostate> pushGains(SceneDocument* document, double kp, double kv) 
   auto setKv = SceneEditCommand::create(document, edit::SetGain{Gain::Kv, kv});
   if (setKv) stack->push(*setKv);
   stack->endMacro();
-  if (!setKv) return fail(setKv.error());
+  if (!setKv) return setKv.failure();
   return std::monostate{};
 }
 

@@ -144,7 +144,7 @@ Result<QStringList> PlotExporter::exportPlots(const PlotExportChoice& choice,
   for (widgets::PlotFormat format : formats) {
     const QString suffix = widgets::toSuffix(format);
     if (choice.torques) {
-      if (auto ok = goOn(); !ok) return fail(ok.error());
+      if (auto ok = goOn(); !ok) return ok.failure();
       // "as shown" is the dock's one run; the whole-run figure is the same run, redrawn
       figure.page.title = tr("%1 — joint torques, %2")
                               .arg(sceneName, QString::fromUtf8(toString(own.controller).data()));
@@ -153,16 +153,16 @@ Result<QStringList> PlotExporter::exportPlots(const PlotExportChoice& choice,
       const Result<QByteArray> bytes =
           choice.wholeRun ? widgets::renderTorqueFigure(own, format, figure)
                           : widgets::renderPlot(*window_->torquePlot()->plot(), format, figure.page);
-      if (auto ok = write(name, bytes); !ok) return fail(ok.error());
+      if (auto ok = write(name, bytes); !ok) return ok.failure();
     }
     if (choice.errors) {
-      if (auto ok = goOn(); !ok) return fail(ok.error());
+      if (auto ok = goOn(); !ok) return ok.failure();
       figure.page.title = tr("%1 — tracking errors").arg(sceneName);
       const QString name = QStringLiteral("%1-errors.%2").arg(choice.stem, suffix);
       const Result<QByteArray> bytes =
           choice.wholeRun ? widgets::renderErrorFigure(runs, format, figure)
                           : widgets::renderPlot(*window_->errorPlot()->plot(), format, figure.page);
-      if (auto ok = write(name, bytes); !ok) return fail(ok.error());
+      if (auto ok = write(name, bytes); !ok) return ok.failure();
     }
   }
   if (progress) progress(total, total);

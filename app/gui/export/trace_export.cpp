@@ -32,9 +32,9 @@ Result<std::vector<QString>> exportTraceCsvs(const QString& folder, const std::v
     paths.push_back(QDir(folder).filePath(traceFileName(run.controller)));
     if (auto staged = widgets::stageBytes(files, paths.back(), QByteArray::fromStdString(traceToCsv(run.trace)));
         !staged)
-      return fail(staged.error());
+      return staged.failure();
   }
-  if (auto committed = files.commit(); !committed) return fail(committed.error());
+  if (auto committed = files.commit(); !committed) return committed.failure();
   return paths;
 }
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <utility>
 
-#include "engine/sim/run_scene.hpp"
+#include "engine/run/run_scene.hpp"
 
 namespace posturelab::gui {
 
@@ -69,7 +69,7 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
     for (const ControllerFailure& failure : runs->failures) {
       if (failure.controller == scene.controller.type) {
         result->error = failure.reason;
-        result->memoryError = failure.reason.rfind("needs ≈", 0) == 0 || failure.reason.rfind("out of memory", 0) == 0;
+        result->memoryError = failure.kind == FailureKind::Memory;
         result->runs.clear();
         result->motionIds.clear();
         break;

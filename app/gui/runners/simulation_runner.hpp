@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// Re-simulates the scene whenever it changes, off the GUI thread, through the engine's
-/// runScene (engine/sim/run_scene.hpp, the same pipeline as posturelab-cli run). Requests go
+/// runScene (engine/run/run_scene.hpp, the same pipeline as posturelab-cli run). Requests go
 /// through a DebouncedJob: requests within one pass of the event loop coalesce (a drag sends
 /// one per mouse move), a new run supersedes the one in flight (app/gui/runners/debounced_job.hpp),
 /// and only the newest run is announced with `finished`. With "compare" on, one request runs
@@ -10,7 +10,7 @@
 /// parallel on the available cores. A RunSceneCache kept across requests recomputes only what
 /// an edit touches: a gain edit keeps the collision World, an obstacle edit on the rigid plant
 /// keeps every controller's motion and redoes only the collision checks
-/// (engine/sim/run_scene_cache.hpp). cancel() (the user's Cancel) stops the run in flight at its
+/// (engine/run/run_scene_cache.hpp). cancel() (the user's Cancel) stops the run in flight at its
 /// next control step; the result on display stays and `cancelled` says how far the run got.
 
 #include <memory>
@@ -22,7 +22,7 @@
 #include "app/gui/runners/debounced_job.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/run_memory.hpp"
-#include "engine/sim/run_scene_cache.hpp"
+#include "engine/run/run_scene_cache.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world.hpp"
 

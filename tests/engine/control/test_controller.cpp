@@ -17,7 +17,7 @@
 #include "engine/control/controller.hpp"
 #include "engine/control/feedforward_torque.hpp"
 #include "engine/dynamics/mass_matrix.hpp"
-#include "engine/sim/rigid_plant.hpp"
+#include "engine/plant/rigid_plant.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/simulation.hpp"
 

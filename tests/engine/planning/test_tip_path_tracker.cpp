@@ -15,7 +15,7 @@
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/planning/tip_path_tracker.hpp"
-#include "engine/sim/scene_run.hpp"
+#include "engine/run/run_scene.hpp"
 #include "engine/world/self_clearance.hpp"
 #include "engine/world/world.hpp"
 #include "support/scene_files.hpp"
@@ -191,8 +191,8 @@ class TestTipPathTracker : public QObject {
     tracked.path.waypoints = swung->waypoints;
     tracked.path.interpolation = swung->interpolation;
     QVERIFY(validateScene(tracked).ok());
-    const auto feedforward = simulateAmongObstacles(tracked, ControllerType::Feedforward);
-    const auto pd = simulateAmongObstacles(tracked, ControllerType::Pd);
+    const auto feedforward = runScene(tracked, ControllerType::Feedforward);
+    const auto pd = runScene(tracked, ControllerType::Pd);
     QVERIFY2(feedforward.ok() && pd.ok(), feedforward.ok() ? pd.error().c_str() : feedforward.error().c_str());
     qInfo("swing run: max tip error feedforward %.3g m (%s), pd %.3g m (%s)", feedforward->summary.maxTipError,
           std::string(toString(feedforward->outcome.status)).c_str(), pd->summary.maxTipError,

@@ -20,7 +20,7 @@
 #include "engine/io/trace_csv.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/run_memory.hpp"
-#include "engine/sim/run_scene.hpp"
+#include "engine/run/run_scene.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world_collision_monitor.hpp"
 

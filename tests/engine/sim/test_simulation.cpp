@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "engine/io/scene_json.hpp"
-#include "engine/io/sweep_spec.hpp"
+#include "engine/batch/sweep_spec.hpp"
 #include "engine/sim/simulation.hpp"
 #include "support/scene_files.hpp"
 

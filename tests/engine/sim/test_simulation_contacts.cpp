@@ -9,6 +9,7 @@
 #include "engine/io/run_summary_json.hpp"
 #include "engine/io/scene_json.hpp"
 #include "engine/io/trace_csv.hpp"
+#include "engine/run/scene_plant.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/box2d_plant.hpp"
 #include "engine/world/world_collision_monitor.hpp"
@@ -26,6 +27,7 @@ Scene paperScene() { return testing::sceneFile("paper.json"); }
 SimulationRun runOn(const Scene& scene, PlantType plant, ControllerType controller = ControllerType::Feedforward) {
   SimulationOptions options;
   options.plantType = plant;
+  options.makePlant = makeScenePlant;
   std::optional<WorldCollisionMonitor> monitor;
   if (!scene.obstacles.empty()) {
     auto made = WorldCollisionMonitor::fromScene(scene);

@@ -10,7 +10,7 @@
 #include <QtTest>
 
 #include "engine/world/box2d_plant.hpp"
-#include "engine/sim/rigid_plant.hpp"
+#include "engine/plant/rigid_plant.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world_collision_monitor.hpp"

@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "engine/batch/sweep_runner.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "engine/run/run_scene.hpp"
+#include "engine/world/box2d_plant.hpp"
+#include "engine/world/world_collision_monitor.hpp"
+
+namespace posturelab {
+namespace {
+
+/// What a grid point needs beyond the file reader's checks: its world and its Box2D plant.
+Result<std::monostate> checkRunnable(const SweepGrid& grid, long long point) {
+  auto scene = grid.sceneAt(point);
+  if (!scene) return scene.failure();
+  const auto failure = [&](const std::string& reason) {
+    std::string where;
+    const auto labels = grid.valueLabels(point);
+    for (std::size_t a = 0; a < labels.size(); ++a)
+      where += (a ? ", " : "") + grid.definition().axes[a].pointer + " = " + labels[a];
+    return fail("grid point " + std::to_string(point) + " (" + where + "): " + reason);
+  };
+  if (!scene->obstacles.empty()) {
+    if (auto monitor = WorldCollisionMonitor::fromScene(*scene); !monitor) return failure(monitor.error());
+  }
+  if (grid.definition().plant.value_or(scene->simulation.plant) == PlantType::Box2d) {
+    if (auto plant = makeBox2dPlant(*scene); !plant) return failure(plant.error());
+  }
+  return std::monostate{};
+}
+
+SweepRow rowOf(const SweepGrid& grid, long long run, const SimulationRun& result) {
+  SweepRow row;
+  row.run = run;
+  row.values = grid.valueLabels(grid.pointOfRun(run));
+  row.controller = result.controller;
+  row.plant = std::string(toString(result.plant));
+  row.status = result.outcome.status;
+  row.steps = result.steps;
+  row.summary = result.summary;
+  row.spectralRadius = result.spectralRadius;
+  row.simSeconds = result.simSeconds;
+  return row;
+}
+
+}  // namespace
+
+int sweepWorkers(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& options) {
+  // Box2D's world is needed only for obstacles or the Box2D plant; one check per point.
+  bool needsWorld = false;
+  for (long long p = 0; p < grid.points() && !needsWorld; ++p) {
+    auto scene = grid.sceneAt(p);
+    if (!scene) return scene.failure();
+    needsWorld = !scene->obstacles.empty() ||
+                 grid.definition().plant.value_or(scene->simulation.plant) == PlantType::Box2d;
+  }
+  if (needsWorld) {
+    for (long long p = 0; p < grid.points(); ++p)
+      if (auto ok = checkRunnable(grid, p); !ok) return ok.failure();
+  }
+
+  const std::vector<long long> runs = grid.shardRuns(options.shard);
+  const auto total = static_cast<long long>(runs.size());
+  std::vector<std::optional<SweepRow>> rows(runs.size());
+  std::atomic<long long> next{0};
+  std::atomic<long long> done{0};
+  std::atomic<bool> stop{false};
+  std::mutex mutex;
+  std::condition_variable finished;
+  std::string failure;
+  int running = 0;
+
+  const auto cancelled = [&] {
+    return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed);
+  };
+  const auto worker = [&] {
+    RunSceneOptions simulation;
+    simulation.plantType = grid.definition().plant;
+    simulation.cancel = options.cancel;
+    while (!stop.load() && !cancelled()) {
+      const long long slot = next.fetch_add(1);
+      if (slot >= total) break;
+      const long long run = runs[static_cast<std::size_t>(slot)];
+      auto scene = grid.sceneAt(grid.pointOfRun(run));
+      auto result = scene ? runScene(*scene, grid.controllerOfRun(run), simulation)
+                          : Result<SimulationRun>(scene.failure());
+      std::string error;
+      if (!result) {
+        error = "run " + std::to_string(run) + ": " + result.error();
+      } else if (result->outcome.status == RunStatus::Cancelled) {
+        break;  // not a row: the sweep was cancelled during this run
+      } else if (options.onRun) {
+        if (auto written = options.onRun(run, *result); !written) error = written.error();
+      }
+      if (!error.empty()) {
+        std::lock_guard lock(mutex);
+        if (failure.empty()) failure = error;
+        stop = true;
+        break;
+      }
+      rows[static_cast<std::size_t>(slot)] = rowOf(grid, run, *result);
+      done.fetch_add(1);
+    }
+    std::lock_guard lock(mutex);
+    --running;
+    finished.notify_all();
+  };
+
+  const int workers = static_cast<int>(std::min<long long>(sweepWorkers(options.jobs), std::max(1LL, total)));
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::thread> threads;
+  running = workers;
+  for (int w = 0; w < workers; ++w) threads.emplace_back(worker);
+  {
+    std::unique_lock lock(mutex);
+    const auto period = std::chrono::duration<double>(std::max(0.01, options.progressSeconds));
+    while (running > 0) {
+      finished.wait_for(lock, period, [&] { return running == 0; });
+      if (running > 0 && options.progress) {
+        lock.unlock();
+        options.progress(done.load(), total);
+        lock.lock();
+      }
+    }
+  }
+  for (std::thread& thread : threads) thread.join();
+  SweepRunResult result;
+  result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!failure.empty()) return fail(failure);
+  result.cancelled = cancelled();
+  for (auto& row : rows)
+    if (row) result.rows.push_back(std::move(*row));
+  if (options.progress) options.progress(done.load(), total);
+  return result;
+}
+
+}  // namespace posturelab
