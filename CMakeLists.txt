@@ -51,6 +51,25 @@ if(POSTURELAB_HARDENING AND NOT POSTURELAB_SANITIZE)
                       $<$<NOT:$<CONFIG:Debug>>:-U_FORTIFY_SOURCE> $<$<NOT:$<CONFIG:Debug>>:-D_FORTIFY_SOURCE=2>)
 endif()
 
+# ccache (packaging/install-deps.sh installs it) under every compile, unless a launcher is set:
+# paths below the source folder are hashed relative to it and the working folder is not hashed,
+# so that a fresh clone in another folder (CI's) reuses what an earlier build compiled;
+# precompiled headers are cached with pch_defines,time_macros (ccache's manual, "Precompiled headers").
+option(POSTURELAB_CCACHE "Compile through ccache when it is installed" ON)
+find_program(POSTURELAB_CCACHE_PROGRAM ccache)
+if(POSTURELAB_CCACHE AND POSTURELAB_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # One program (a script in the build folder), so that the launcher passes through test
+  # command lines (tests/consumer) as one argument.
+  set(_ccache_launcher ${PROJECT_BINARY_DIR}/ccache-launcher)
+  file(CONFIGURE OUTPUT ${_ccache_launcher} @ONLY CONTENT [[#!/bin/sh
+# Written by CMake (POSTURELAB_CCACHE): the compiler through ccache, paths relative to the sources.
+CCACHE_BASEDIR='@PROJECT_SOURCE_DIR@' CCACHE_NOHASHDIR=1 CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime exec '@POSTURELAB_CCACHE_PROGRAM@' "$@"
+]])
+  file(CHMOD ${_ccache_launcher} PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+       WORLD_READ WORLD_EXECUTE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_ccache_launcher})
+endif()
+
 # lld links the ~45 executables about 3x faster than ld.bfd (an asan test executable: 1.7 s
 # against 5.0 s of CPU), which is most of a build's link time.
 find_program(POSTURELAB_LLD NAMES ld.lld DOC "LLVM's linker (packaging/install-deps.sh installs lld)")

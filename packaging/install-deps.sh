@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   # build tools
-  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev lld
+  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev lld ccache
   # engine
   libeigen3-dev libboost-dev libbox2d-dev nlohmann-json3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
