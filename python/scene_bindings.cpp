@@ -22,7 +22,7 @@ void bindScene(py::module_& module) {
       .def(
           "save",
           [](const SceneFile& file, const std::filesystem::path& path) {
-            if (auto valid = validateScene(file.scene); !valid) throw py::value_error(valid.error());
+            if (auto valid = validateSceneFile(file); !valid) throw py::value_error(valid.error());
             if (auto saved = saveSceneFile(file, path.string()); !saved) throw py::value_error(saved.error());
           },
           py::arg("path"), "Writes the scene file atomically (old file kept on any failure).")

@@ -104,7 +104,7 @@ void bindSweep(py::module_& module) {
          const py::object& progress) {
         const Scene& scene = file.scene;
         SweepDefinition definition;
-        definition.base = scene;
+        definition.base = SceneFile(scene, file.form);  // the file's form, without its unknown keys
         definition.sceneLabel = scene.name;
         // vary: {pointer: values} (first key slowest) or [(pointer, values), …]
         const py::object items = py::isinstance<py::dict>(vary) ? vary.attr("items")() : vary;

@@ -55,7 +55,7 @@ void printProgress(std::ostream& err, long long done, long long total, double se
 
 int runSweepCommand(const SweepOptions& parsed, const CommandIo& io) {
   std::ostream& err = io.err;
-  auto scene = loadSceneArgument(parsed.scenePath, io.in);
+  auto scene = loadSceneFileArgument(parsed.scenePath, io.in);
   if (!scene) return badInput(err, scene.error());
 
   SweepDefinition definition;
@@ -68,7 +68,7 @@ int runSweepCommand(const SweepOptions& parsed, const CommandIo& io) {
   if (parsed.controller == "all") {
     definition.controllers.assign(std::begin(kAllControllers), std::end(kAllControllers));
   } else if (parsed.controller.empty()) {
-    definition.controllers.push_back(scene->controller.type);
+    definition.controllers.push_back(scene->scene.controller.type);
   } else if (const auto type = controllerTypeFromString(parsed.controller)) {
     definition.controllers.push_back(*type);
   } else {
@@ -86,7 +86,7 @@ int runSweepCommand(const SweepOptions& parsed, const CommandIo& io) {
     if (!shard) return badInput(err, "--shard " + shard.error());
     options.shard = *shard;
   }
-  definition.base = std::move(scene.value());
+  definition.base = SceneFile(std::move(scene->scene), scene->form);  // the file's form, without its unknown keys
   auto grid = SweepGrid::create(std::move(definition));
   if (!grid) return badInput(err, grid.error());
 

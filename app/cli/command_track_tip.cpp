@@ -50,7 +50,7 @@ int runTrackTip(const TrackTipOptions& options, const CommandIo& io) {
   SceneFile output = *file;  // the input's unknown keys are written back with the path
   output.scene.path.waypoints = tracked->waypoints;
   output.scene.path.interpolation = tracked->interpolation;
-  if (const auto valid = validateScene(output.scene); !valid) {
+  if (const auto valid = validateSceneFile(output); !valid) {
     err << "posturelab-cli track-tip: the tracked scene does not validate: " << valid.error() << "\n";
     return kExitFailure;
   }

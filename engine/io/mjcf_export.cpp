@@ -4,6 +4,7 @@
 #include <sstream>
 #include <variant>
 
+#include "engine/io/scene_validation.hpp"
 #include "engine/io/xml_text.hpp"
 #include "engine/world/convex_decomposition.hpp"
 
@@ -20,7 +21,7 @@ std::string vector3(double x, double y, double z) { return number(x) + ' ' + num
 }  // namespace
 
 Result<std::string> sceneToMjcf(const Scene& scene) {
-  if (auto valid = validateScene(scene); !valid) return fail(valid.error());
+  if (auto valid = validateSceneFile(scene); !valid) return fail(valid.error());
   auto model = scene.armModel();
   if (!model) return fail(model.error());
   const ArmModel& arm = *model;

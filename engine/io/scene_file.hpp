@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// A scene as its file gave it: the Scene (physics and settings) and, beside it, every key of
-/// the file that version 1 does not know, so that saving writes them back where they were.
-/// The Scene itself knows nothing of them (engine/model/scene.hpp); reading and writing:
-/// engine/io/scene_json.hpp.
+/// A scene as its file gave it: the Scene (physics and settings, engine/model/scene.hpp) and,
+/// beside it, what only the file knows: how it wrote what the scene holds (SceneFileForm) and
+/// every key that version 1 does not know (SceneExtras), so that saving writes the file back
+/// as it was. The reading and writing of files: engine/io/scene_json.hpp.
 
+#include <cstddef>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -15,6 +17,31 @@
 #include "engine/model/scene.hpp"
 
 namespace posturelab {
+
+/// The `format` value of every scene file.
+inline constexpr std::string_view kSceneFormat = "posturelab-scene";
+/// The only version this build reads and writes.
+inline constexpr int kSceneVersion = 1;
+
+/// How `arm.links` was written: a count with `link_length`/`link_mass`/`inertia`, or an
+/// array of per-link objects `{ "length", "mass", "inertia", "com_offset", "friction" }`.
+enum class LinksForm {
+  Uniform,  ///< "links": n, "link_length": L, "link_mass": m — all links equal
+  PerLink,  ///< "links": [ {…}, … ]
+};
+
+/// How a file wrote what the Scene holds, where version 1 allows more than one way.
+struct SceneFileForm {
+  /// How `arm.links` is written back. Uniform is written per link anyway if the links differ.
+  LinksForm links = LinksForm::Uniform;
+  /// The file had "plant_model": written back then, or when it is not the default.
+  bool plantModelGiven = false;
+  bool operator==(const SceneFileForm&) const = default;
+};
+
+/// True when `arm`'s links are written as a count: the form says Uniform and the links are
+/// still all equal, with no centre of mass given (the count form has no key for one).
+bool writesLinksAsCount(const SceneArm& arm, LinksForm form);
 
 /// Members of one JSON object that version 1 does not know, kept in file order as
 /// (key, JSON text of the value) and written back unchanged on save.
@@ -53,13 +80,15 @@ struct SceneExtras {
   bool operator==(const SceneExtras&) const = default;
 };
 
-/// A scene and the unknown keys of its file. Converts from a bare Scene (no unknown keys), so
-/// whatever takes a SceneFile takes a Scene too.
+/// A scene, the form of its file and the file's unknown keys. Converts from a bare Scene
+/// (default form, no unknown keys), so whatever takes a SceneFile takes a Scene too.
 struct SceneFile {
   SceneFile() = default;
-  SceneFile(Scene scene, SceneExtras extras = {}) : scene(std::move(scene)), extras(std::move(extras)) {}  // NOLINT(google-explicit-constructor)
+  SceneFile(Scene scene, SceneFileForm form = {}, SceneExtras extras = {})  // NOLINT(google-explicit-constructor)
+      : scene(std::move(scene)), form(form), extras(std::move(extras)) {}
 
   Scene scene;
+  SceneFileForm form;
   SceneExtras extras;
   bool operator==(const SceneFile&) const = default;
 };

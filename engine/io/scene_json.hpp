@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Reading and writing scene files (JSON, UTF-8, DESIGN.md section 4, format
-/// "posturelab-scene" version 1). Everything is checked before a Scene is returned: one
-/// message naming the key as a JSON pointer and the reason; nothing is half-loaded.
-/// The `SceneFile` forms keep every unknown key of the file (engine/io/scene_file.hpp) and
-/// write them back; the `Scene` forms drop them on reading and write none. Doubles are printed
-/// with round-trip precision, so load → save → load gives an equal scene, bit for bit.
+/// Reading and writing scene files (JSON, UTF-8, format "posturelab-scene" version 1): the one
+/// way in for the fronts. Reading is text → document (engine/io/scene_encoding.hpp,
+/// engine/io/scene_json_guard.hpp) → SceneFile (engine/io/scene_reader.hpp) → checked
+/// (engine/io/scene_validation.hpp); writing is SceneFile → document
+/// (engine/io/scene_writer.hpp) → text (engine/io/scene_json_print.hpp). Everything is checked
+/// before a scene is returned: one message naming the key as a JSON pointer and the reason;
+/// nothing is half-loaded. The `SceneFile` forms keep the file's form and every unknown key
+/// (engine/io/scene_file.hpp) and write them back; the `Scene` forms drop them on reading and
+/// write the default form. Doubles are printed with round-trip precision, so load → save → load
+/// gives an equal scene, bit for bit.
 
 #include <string>
 #include <string_view>
@@ -16,33 +20,31 @@
 
 #include "engine/core/result.hpp"
 #include "engine/io/scene_file.hpp"
+#include "engine/io/scene_validation.hpp"
 #include "engine/model/scene.hpp"
 
 namespace posturelab {
 
-/// The `format` value of every scene file.
-inline constexpr std::string_view kSceneFormat = "posturelab-scene";
-/// The only version this build reads and writes.
-inline constexpr int kSceneVersion = 1;
-
-/// Parses scene text. Malformed JSON: "line L, column C: <reason>"; invalid content:
-/// "<JSON pointer>: <reason>", e.g. "/path/waypoints/2: expected 3 numbers, got 2".
+/// Parses scene text. Malformed JSON: "malformed JSON at line L, column C: <reason>"; invalid
+/// content: "<JSON pointer>: <reason>", e.g. "/path/waypoints/2: expected 3 numbers, got 2".
 /// Obstacle k of the file (0-based) gets Obstacle::id k + 1.
 Result<SceneFile> parseSceneFile(std::string_view text);
-/// The scene alone (unknown keys dropped).
+/// The scene alone (form and unknown keys dropped).
 Result<Scene> parseScene(std::string_view text);
 /// Same from an already parsed document (ordered, so unknown keys keep their order).
 Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document);
 Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document);
 /// Reads and parses a file; messages are prefixed with the path ("x.json: /arm/links: …").
 Result<SceneFile> readSceneFile(const std::string& path);
-/// The scene of a file alone (unknown keys dropped).
+/// The scene of a file alone (form and unknown keys dropped).
 Result<Scene> loadSceneFile(const std::string& path);
 
-/// The scene as a JSON document (2-space indented, trailing newline), DESIGN.md key order,
-/// defaults written out, `extras` appended to their objects (an obstacle's by its id).
-std::string sceneToJson(const Scene& scene, const SceneExtras& extras = {});
+/// The scene as a JSON document (2-space indented, trailing newline), keys in the format's
+/// order, defaults written out, in the file's form, its unknown keys appended to their objects
+/// (an obstacle's by its id).
 std::string sceneToJson(const SceneFile& file);
+/// A bare scene: the default form, no unknown keys.
+std::string sceneToJson(const Scene& scene);
 /// Writes atomically (writeFileAtomically, engine/core/atomic_file.hpp): a temporary file in
 /// the same folder, flushed to disk, renamed over `path`, the folder flushed. On any failure
 /// `path` is untouched and the temporary is removed.

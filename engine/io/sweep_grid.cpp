@@ -33,10 +33,10 @@ std::optional<long long> wholeInteger(const std::string& text) {
 
 /// The base scene written out with every optional key present that a sweep may vary
 /// (plant_model, arm.width), to check that a pointer names a key the reader knows.
-Json pointerCheckDocument(const Scene& base) {
-  Scene full = base;
-  full.plantModel.present = true;
-  if (!full.arm.width) full.arm.width = full.arm.effectiveWidth();
+Json pointerCheckDocument(const SceneFile& base) {
+  SceneFile full = base;
+  full.form.plantModelGiven = true;
+  if (!full.scene.arm.width) full.scene.arm.width = full.scene.arm.effectiveWidth();
   return Json::parse(sceneToJson(full));
 }
 
@@ -54,7 +54,7 @@ Result<SweepShard> parseSweepShard(const std::string& text) {
 
 Result<SweepGrid> SweepGrid::create(SweepDefinition definition) {
   if (definition.controllers.empty()) return fail("a sweep needs at least one controller");
-  if (auto valid = validateScene(definition.base); !valid) return fail(valid.error());
+  if (auto valid = validateSceneFile(definition.base); !valid) return fail(valid.error());
   SweepGrid grid;
   grid.baseJson_ = sceneToJson(definition.base);
   const Json check = pointerCheckDocument(definition.base);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "engine/core/result.hpp"
+#include "engine/io/scene_file.hpp"
 #include "engine/io/sweep_spec.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/simulation_settings.hpp"
@@ -42,7 +43,7 @@ Result<SweepShard> parseSweepShard(const std::string& text);
 
 /// What is swept.
 struct SweepDefinition {
-  Scene base;                               ///< the scene every grid point starts from
+  SceneFile base;                           ///< the scene every grid point starts from, in its file's form
   std::string sceneLabel;                   ///< where it came from (a path), for the table's notes
   std::vector<SweepAxis> axes;              ///< may be empty (one grid point: the base scene)
   std::vector<ControllerType> controllers;  ///< ≥ 1, in the order run

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Static obstacles of a scene, as the user defines them (scene file `obstacles`), in metres
+/// Static obstacles of a scene, as the user defines them, in metres
 /// in the world frame (the arm's base frame is the world frame shifted by `arm.base`).
 
 #include <cstdint>
@@ -35,9 +35,9 @@ struct PolygonObstacle {
   bool operator==(const PolygonObstacle&) const = default;
 };
 
-/// Which obstacle of a scene file an obstacle is: its 1-based position in the file's
-/// `obstacles` array when it was read, None for an obstacle made since. The file layer keeps
-/// the obstacle's unknown keys under it (engine/io/scene_file.hpp), so they follow the obstacle
+/// Which obstacle an obstacle is, however the list is edited: the reader numbers the obstacles
+/// of a file 1, 2, … in its order; None for an obstacle made since. The file layer keeps the
+/// obstacle's unknown keys under it (engine/io/scene_file.hpp), so they follow the obstacle
 /// through edits, deletions and undo however the list is reordered.
 enum class ObstacleId : std::uint32_t { None = 0 };
 

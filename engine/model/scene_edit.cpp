@@ -16,13 +16,18 @@ Overloaded(Visitors...) -> Overloaded<Visitors...>;
 
 }  // namespace
 
-Result<Scene> applySceneEdit(const Scene& scene, const SceneEdit& change) {
-  if (const auto* count = std::get_if<edit::SetLinkCount>(&change)) {
-    if (count->links < 1 || count->links > kMaxSceneLinks)
-      return fail("/arm/links: the number of links must be between 1 and " + std::to_string(kMaxSceneLinks) +
-                  " (got " + std::to_string(count->links) + ")");
-    if (scene.arm.definition.links.empty()) return fail("/arm/links: the scene has no link to copy");
+std::optional<SceneFault> checkSceneEdit(const Scene& scene, const SceneEdit& change) {
+  const ModelPath count{SceneField::LinkCount, std::nullopt, std::nullopt, std::nullopt};
+  if (const auto* edit = std::get_if<edit::SetLinkCount>(&change)) {
+    if (edit->links < 1 || edit->links > kMaxSceneLinks)
+      return SceneFault{count, "the number of links must be between 1 and " + std::to_string(kMaxSceneLinks) +
+                                   " (got " + std::to_string(edit->links) + ")"};
+    if (scene.arm.definition.links.empty()) return SceneFault{count, "the scene has no link to copy"};
   }
+  return std::nullopt;
+}
+
+Scene withSceneEdit(const Scene& scene, const SceneEdit& change) {
   Scene edited = scene;
   auto& links = edited.arm.definition.links;
   std::visit(Overloaded{
@@ -49,31 +54,15 @@ Result<Scene> applySceneEdit(const Scene& scene, const SceneEdit& change) {
                  [&](const edit::SetGravity& e) { edited.arm.definition.gravity = e.acceleration; },
              },
              change);
-  if (auto valid = validateScene(edited); !valid) return fail(valid.error());
   return edited;
 }
 
-std::string editPointer(const SceneEdit& change) {
-  return std::visit(Overloaded{
-                        [](const edit::SetControllerType&) { return std::string("/controller/type"); },
-                        [](const edit::SetGain& e) {
-                          return std::string(e.gain == Gain::Kp ? "/controller/kp" : "/controller/kv");
-                        },
-                        [](const edit::SetTimingProfile&) { return std::string("/timing/profile"); },
-                        [](const edit::SetDuration&) { return std::string("/timing/duration"); },
-                        [](const edit::SetInterpolation&) { return std::string("/path/interpolation"); },
-                        [](const edit::SetTimeStep&) { return std::string("/simulation/dt"); },
-                        [](const edit::SetIntegrator&) { return std::string("/simulation/integrator"); },
-                        [](const edit::SetPlant&) { return std::string("/simulation/plant"); },
-                        [](const edit::SetLinkCount&) { return std::string("/arm/links"); },
-                        [](const edit::SetLinkLength&) { return std::string("/arm/link_length"); },
-                        [](const edit::SetLinkMass&) { return std::string("/arm/link_mass"); },
-                        [](const edit::SetGravity&) { return std::string("/arm/gravity"); },
-                    },
-                    change);
+bool sameSetting(const SceneEdit& a, const SceneEdit& b) {
+  if (a.index() != b.index()) return false;
+  const auto* gainA = std::get_if<edit::SetGain>(&a);
+  const auto* gainB = std::get_if<edit::SetGain>(&b);
+  return gainA == nullptr || gainA->gain == gainB->gain;
 }
-
-bool sameSetting(const SceneEdit& a, const SceneEdit& b) { return editPointer(a) == editPointer(b); }
 
 bool editsPath(const SceneEdit& change) { return std::holds_alternative<edit::SetInterpolation>(change); }
 

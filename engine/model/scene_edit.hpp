@@ -2,14 +2,14 @@
 #pragma once
 /// @file
 /// Typed edits of one scene setting (what the workbench's properties panel changes), applied
-/// and validated by the engine: the edited scene passes validateScene or the edit is refused
-/// with validateScene's message (JSON pointer of the scene file and the reason) and nothing
-/// changes. Everything the edit does not name stays as it was.
+/// and checked by the engine: the edited scene passes checkScene or the edit is refused with
+/// checkScene's fault and nothing changes (the file layer names it: applySceneEdit,
+/// engine/io/scene_validation.hpp). Everything the edit does not name stays as it was.
 
-#include <string>
+#include <optional>
 #include <variant>
 
-#include "engine/core/result.hpp"
+#include "engine/model/model_path.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/simulation_settings.hpp"
 
@@ -42,13 +42,14 @@ using SceneEdit =
                  edit::SetInterpolation, edit::SetTimeStep, edit::SetIntegrator, edit::SetPlant,
                  edit::SetLinkCount, edit::SetLinkLength, edit::SetLinkMass, edit::SetGravity>;
 
-/// `scene` with `edit` applied, validated (see @file).
-Result<Scene> applySceneEdit(const Scene& scene, const SceneEdit& edit);
+/// Why `edit` cannot be applied to `scene` at all: a link count out of [1, kMaxSceneLinks]
+/// (checked before anything is sized) or no link to copy; nullopt when it can.
+std::optional<SceneFault> checkSceneEdit(const Scene& scene, const SceneEdit& edit);
 
-/// The JSON pointer of the scene-file key an edit sets, e.g. "/controller/kp".
-std::string editPointer(const SceneEdit& edit);
+/// `scene` with `edit` applied, not checked: checkSceneEdit before, checkScene after.
+Scene withSceneEdit(const Scene& scene, const SceneEdit& edit);
 
-/// True when both edits set the same key (successive values of one spin box, which merge).
+/// True when both edits set the same setting (successive values of one spin box, which merge).
 bool sameSetting(const SceneEdit& a, const SceneEdit& b);
 
 /// True for the edits that change the posture path (only the interpolation); the others

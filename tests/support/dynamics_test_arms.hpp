@@ -48,7 +48,7 @@ inline ArmModel pendulum(double friction) {
 }
 
 /// The paper scene (Scene::paperDefaults, its obstacles kept) with `arm`'s links one by one
-/// (LinksForm::PerLink: lengths, masses, centres, inertias, friction) and its gravity, the base at
+/// (lengths, masses, centres, inertias, friction) and its gravity, the base at
 /// `base` [m].
 inline Scene sceneWithArm(const ArmModel& arm, const Eigen::Vector2d& base) {
   Scene scene = Scene::paperDefaults();
@@ -63,7 +63,6 @@ inline Scene sceneWithArm(const ArmModel& arm, const Eigen::Vector2d& base) {
     scene.arm.definition.links.push_back(link);
   }
   scene.arm.definition.gravity = arm.gravity();
-  scene.arm.linksForm = LinksForm::PerLink;
   scene.arm.base = base;
   return scene;
 }

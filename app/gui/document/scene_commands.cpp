@@ -10,6 +10,7 @@
 #include <QUndoStack>
 
 #include "app/gui/document/scene_document.hpp"
+#include "engine/io/scene_validation.hpp"
 
 namespace posturelab::gui {
 
@@ -150,7 +151,7 @@ QString sceneEditText(const SceneEdit& edit) {
 }
 
 Result<QUndoCommand*> SceneEditCommand::create(SceneDocument* document, const SceneEdit& edit, int mergeKey) {
-  Result<Scene> edited = applySceneEdit(document->scene(), edit);
+  Result<Scene> edited = applySceneEdit(document->file(), edit);
   if (!edited) return fail(edited.error());
   QUndoCommand* command = new SceneEditCommand(document, edit, document->scene(), std::move(edited).value(), mergeKey);
   return command;

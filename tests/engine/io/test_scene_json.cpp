@@ -335,7 +335,6 @@ class TestSceneJson : public QObject {
     QVERIFY2(scene.ok(), scene.error().c_str());
     const Scene& s = *scene;
     QCOMPARE(s.name, std::string());
-    QVERIFY(s.arm.linksForm == LinksForm::Uniform);
     QVERIFY(!s.arm.definition.links[3].inertia);
     QCOMPARE(s.arm.definition.gravity, 0.0);
     QVERIFY(s.arm.base == Eigen::Vector2d::Zero());
@@ -418,7 +417,7 @@ class TestSceneJson : public QObject {
     const std::string text = document.dump(2);
     const auto first = parseSceneFile(text);
     QVERIFY2(first.ok(), first.error().c_str());
-    QVERIFY(first->scene.arm.linksForm == LinksForm::PerLink);
+    QVERIFY(first->form.links == LinksForm::PerLink);
     QCOMPARE(first->extras.arm.members.size(), std::size_t{1});
     QCOMPARE(first->extras.obstacles.size(), std::size_t{1});
     QVERIFY(first->extras.obstacle(first->scene.obstacles[1].id) != nullptr);
@@ -483,7 +482,7 @@ class TestSceneJson : public QObject {
   void validationNamesPerLinkPointersForEditedScenes() {
     Scene scene = Scene::paperDefaults();
     scene.arm.definition.links[4].mass = -1.0;
-    const auto valid = validateScene(scene);
+    const auto valid = validateSceneFile(scene);
     QVERIFY(!valid.ok());
     QVERIFY2(QString::fromStdString(valid.error()).startsWith("/arm/links/4/mass: "), valid.error().c_str());
   }
@@ -517,7 +516,7 @@ class TestSceneJson : public QObject {
     scene.controller.kv = std::vector<double>{1, 2};
     const auto wrong = scene.controllerSettings();
     QVERIFY(!wrong.ok());
-    QVERIFY2(QString::fromStdString(wrong.error()).startsWith("/controller/kv: "), wrong.error().c_str());
+    QVERIFY2(QString::fromStdString(wrong.error()).startsWith("kv: "), wrong.error().c_str());
   }
 
   void saveWritesAndLoads() {

@@ -171,13 +171,13 @@ class TestSweep : public QObject {
     QVERIFY(!refused);
     QVERIFY2(refused.error().find("unknown integrator 'leapfrog'") != std::string::npos, refused.error().c_str());
     // More links than the gains have entries: the per-joint kp array no longer fits.
-    definition.base.controller.kp = std::vector<double>(4, 4.0);
+    definition.base.scene.controller.kp = std::vector<double>(4, 4.0);
     definition.axes = {axis("/arm/links=4,5")};
     refused = SweepGrid::create(definition);
     QVERIFY(!refused);
     QVERIFY2(refused.error().find("/controller/kp") != std::string::npos, refused.error().c_str());
     // Optional keys that the file did not write can be swept.
-    definition.base.controller.kp = 4.0;
+    definition.base.scene.controller.kp = 4.0;
     definition.axes = {axis("/plant_model/mass_scale=1,1.5"), axis("/arm/width=0.01,0.02")};
     QVERIFY(SweepGrid::create(definition));
     definition.axes = {axis("/controller/kp=1"), axis("/controller/kp=2")};

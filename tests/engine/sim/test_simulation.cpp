@@ -141,7 +141,6 @@ class TestSimulation : public QObject {
     const double nominal = run(scene, ControllerType::Feedforward).summary.maxPostureError;
     scene.plantModel.massScale = 1.5;
     scene.plantModel.tipPayload = 0.1;
-    scene.plantModel.present = true;
     const SimulationRun heavy = run(scene, ControllerType::Feedforward);
     qInfo("feedforward max posture error: model plant %.3g, heavier plant %.3g", nominal,
           heavy.summary.maxPostureError);
