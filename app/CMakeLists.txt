@@ -43,15 +43,9 @@ if(POSTURELAB_BUILD_GUI)
   # posturelab: the workbench. Everything but main() lives in a library the GUI tests link.
   file(GLOB_RECURSE POSTURELAB_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
   list(FILTER POSTURELAB_GUI_SOURCES EXCLUDE REGEX ".*/gui_main\\.cpp$")
-  # Help ▸ User guide: the README's "What the window shows", cut out at configure time and
-  # built into the resources as :/help/user_guide.md.
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
-  file(READ ${PROJECT_SOURCE_DIR}/README.md _readme)
-  string(REGEX MATCH "## What the window shows\n[^#]*(\n###[^\n]*\n[^#]*)*" _guide "${_readme}")
-  string(REGEX REPLACE "^## What the window shows" "# What the window shows" _guide "${_guide}")
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/help/user_guide.md "${_guide}")
-  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/help/user_guide.qrc
-       "<RCC><qresource prefix=\"/help\"><file>user_guide.md</file></qresource></RCC>\n")
+  # Help ▸ User guide: the documentation files as resources (cmake/UserGuideResources.cmake).
+  include(${PROJECT_SOURCE_DIR}/cmake/UserGuideResources.cmake)
+  posturelab_user_guide_resources(${CMAKE_CURRENT_BINARY_DIR}/help/user_guide.qrc)
   add_library(posturelab_gui_lib STATIC ${POSTURELAB_GUI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/posturelab.qrc
               ${CMAKE_CURRENT_BINARY_DIR}/help/user_guide.qrc)
   target_include_directories(posturelab_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,18 +11,18 @@
 #include <QApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
-#include <QFile>
 #include <QHeaderView>
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
 #include <QRegularExpression>
+#include <QStyle>
 #include <QTableWidget>
-#include <QTextBrowser>
+#include <QToolBar>
 #include <QVBoxLayout>
 
-#include "app/gui/resources.hpp"
+#include "app/gui/user_guide_browser.hpp"
 
 #include <algorithm>
 
@@ -141,13 +141,6 @@ QString HelpMenu::paperCitation() {
       .arg(kPaperTitle);
 }
 
-QString HelpMenu::userGuideMarkdown() {
-  ensureResources();
-  QFile file(QStringLiteral(":/help/user_guide.md"));
-  if (!file.open(QIODevice::ReadOnly)) return tr("The user guide is missing from this build.");
-  return QString::fromUtf8(file.readAll());
-}
-
 template <class Make>
 void HelpMenu::showOnce(QDialog*& dialog, Make make) {
   if (dialog == nullptr) {
@@ -161,12 +154,41 @@ void HelpMenu::showOnce(QDialog*& dialog, Make make) {
 
 void HelpMenu::showUserGuide() {
   showOnce(userGuide_, [this] {
-    auto* text = new QTextBrowser;
-    text->setObjectName("userGuideText");
-    text->setOpenExternalLinks(true);
-    text->setMarkdown(userGuideMarkdown());
-    text->setAccessibleName(tr("User guide"));
-    return makeDialog(window_, "userGuideDialog", tr("PostureLab — User guide"), text, {720, 560});
+    auto* content = new QWidget;
+    auto* layout = new QVBoxLayout(content);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto* navigation = new QToolBar(content);
+    navigation->setObjectName("userGuideNavigation");
+    navigation->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    auto* browser = new UserGuideBrowser(content);
+    browser->setObjectName("userGuideText");
+    browser->setAccessibleName(tr("User guide"));
+    const QStyle* style = content->style();
+    QAction* back = navigation->addAction(style->standardIcon(QStyle::SP_ArrowBack), tr("Back"), browser,
+                                          &QTextBrowser::backward);
+    back->setObjectName("userGuideBackAction");
+    back->setShortcut(QKeySequence::Back);
+    QAction* forward = navigation->addAction(style->standardIcon(QStyle::SP_ArrowForward), tr("Forward"),
+                                             browser, &QTextBrowser::forward);
+    forward->setObjectName("userGuideForwardAction");
+    forward->setShortcut(QKeySequence::Forward);
+    QAction* home = navigation->addAction(style->standardIcon(QStyle::SP_DirHomeIcon), tr("Home"), browser,
+                                          &QTextBrowser::home);
+    home->setObjectName("userGuideHomeAction");
+    home->setShortcut(QKeySequence(Qt::ALT | Qt::Key_Home));
+    back->setEnabled(browser->isBackwardAvailable());
+    forward->setEnabled(browser->isForwardAvailable());
+    connect(browser, &QTextBrowser::backwardAvailable, back, &QAction::setEnabled);
+    connect(browser, &QTextBrowser::forwardAvailable, forward, &QAction::setEnabled);
+    layout->addWidget(navigation);
+    layout->addWidget(browser, 1);
+    QDialog* dialog = makeDialog(window_, "userGuideDialog", tr("PostureLab — User guide"), content, {800, 620});
+    const auto showTitle = [dialog, browser] {
+      dialog->setWindowTitle(tr("PostureLab — User guide — %1").arg(browser->pageTitle()));
+    };
+    connect(browser, &QTextBrowser::sourceChanged, dialog, showTitle);
+    showTitle();
+    return dialog;
   });
 }
 

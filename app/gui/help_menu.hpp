@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// The workbench's Help menu: User guide (the README's "What the window shows", built into the
-/// resources), Keyboard shortcuts (F1: every action's keys, read from the window's actions, and
+/// The workbench's Help menu: User guide (the pages of docs/ with their pictures, built into the
+/// resources, with Back, Forward and Home: app/gui/user_guide_browser.hpp), Keyboard shortcuts (F1: every action's keys, read from the window's actions, and
 /// the views' mouse and key gestures), About PostureLab (version, license, the method's paper,
 /// the libraries and their versions) and About Qt.
 
@@ -38,8 +38,6 @@ class HelpMenu : public QObject {
   /// The method's paper as PostureLab cites it (plain text), the same words as in the README and
   /// both man pages: the title, and that the project's copy of the paper gives nothing more.
   static QString paperCitation();
-  /// The user guide (Markdown), from the resources.
-  static QString userGuideMarkdown();
 
  public slots:
   void showUserGuide();

@@ -6,7 +6,7 @@
 // Q_INIT_RESOURCE must be expanded outside any namespace (also an anonymous one).
 static void initPostureLabResources() {
   Q_INIT_RESOURCE(posturelab);
-  Q_INIT_RESOURCE(user_guide);  // app/CMakeLists.txt: the README's "What the window shows"
+  Q_INIT_RESOURCE(user_guide);  // cmake/UserGuideResources.cmake: README.md, LICENSE, docs/
 }
 
 namespace posturelab::gui {

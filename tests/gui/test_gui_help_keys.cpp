@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Help menu and standard keys, with real key and mouse events: F1 lists every shortcut,
-// About names the version, license and paper, the user guide is the README's section,
+// About names the version, license and paper (the user guide: test_gui_user_guide),
 // Ctrl+Y and Ctrl+Shift+Z redo, End jumps to the end, a click on the timeline's groove seeks
 // there, the timeline and the speed box take keyboard focus. With POSTURELAB_SCREENSHOT_DIR
 // set, the About box and the shortcuts list are saved there as PNGs (docs/).
@@ -17,7 +17,6 @@
 #include <QMenuBar>
 #include <QSlider>
 #include <QTableWidget>
-#include <QTextBrowser>
 
 #include <memory>
 
@@ -141,17 +140,6 @@ class TestGuiHelpKeys : public QObject {
                                            .remove(QRegularExpression(R"(\\f[IRB]|\*)")));
       QVERIFY2(words.contains(citation), name);
     }
-  }
-
-  void userGuideIsTheReadmeSection() {
-    window_->findChild<QAction*>("userGuideAction")->trigger();
-    QDialog* guide = waitForDialog("userGuideDialog");
-    QVERIFY(guide != nullptr);
-    const QString text = guide->findChild<QTextBrowser*>("userGuideText")->toPlainText();
-    QVERIFY2(text.startsWith("What the window shows"), qPrintable(text.left(80)));
-    QVERIFY(text.contains("Posture space"));
-    QVERIFY(text.contains("Properties"));
-    QVERIFY(!text.contains("Scene files"));  // the next README section is not part of it
   }
 
   void ctrlYAndCtrlShiftZRedo() {
