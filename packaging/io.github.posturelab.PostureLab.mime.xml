@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- SPDX-License-Identifier: GPL-3.0-or-later -->
-<!-- The scene file type: JSON whose "format" is "posturelab-scene" (DESIGN.md section 4). -->
+<!-- The scene file type: JSON whose "format" is "posturelab-scene" (docs/design.md section 4). -->
 <mime-info xmlns="http://www.freedesktop.org/standards/shared-mime-info">
   <mime-type type="application/x-posturelab-scene">
     <comment>PostureLab scene</comment>

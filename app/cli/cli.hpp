@@ -10,7 +10,7 @@
 
 namespace posturelab::cli {
 
-/// Exit codes shared by every subcommand (the README's "Command line" section).
+/// Exit codes shared by every subcommand (docs/command-line.md).
 enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,   ///< the input was well formed but the answer is "no" (unreachable, diverged)

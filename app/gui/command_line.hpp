@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// The workbench's command line: `posturelab [SCENE]`,
-/// `posturelab --screenshot FILE.png [SCENE]` (DESIGN.md section 4, "GUI from scripts") and
+/// `posturelab --screenshot FILE.png [SCENE]` (docs/design.md section 4, "GUI from scripts") and
 /// `posturelab --measure-drag SCENE [--compare] [--seconds S]` (app/gui/drag_measurement.hpp).
 
 #include <optional>

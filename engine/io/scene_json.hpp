@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// Reading and writing scene files (JSON, UTF-8, DESIGN.md section 4, format
+/// Reading and writing scene files (JSON, UTF-8, docs/design.md section 4, format
 /// "posturelab-scene" version 1). Everything is checked before a Scene is returned: one
 /// message naming the key as a JSON pointer and the reason; nothing is half-loaded.
 /// The `SceneFile` forms keep every unknown key of the file (engine/io/scene_file.hpp) and
@@ -39,7 +39,7 @@ Result<SceneFile> readSceneFile(const std::string& path);
 /// The scene of a file alone (unknown keys dropped).
 Result<Scene> loadSceneFile(const std::string& path);
 
-/// The scene as a JSON document (2-space indented, trailing newline), DESIGN.md key order,
+/// The scene as a JSON document (2-space indented, trailing newline), docs/design.md key order,
 /// defaults written out, `extras` appended to their objects (an obstacle's by its id).
 std::string sceneToJson(const Scene& scene, const SceneExtras& extras = {});
 std::string sceneToJson(const SceneFile& file);

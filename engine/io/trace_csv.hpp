@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// The trace as CSV (DESIGN.md section 4): the header line of Trace::header(), then one line
+/// The trace as CSV (docs/design.md section 4): the header line of Trace::header(), then one line
 /// per row, every value in the shortest decimal form that reads back to the same double
 /// (std::to_chars; "0.005", "1e-07", "8"), '\n' line ends.
 

@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// The scene: everything a user sets up for one experiment (arm, posture path, timing,
-/// controller, simulation, obstacles), as the scene file (DESIGN.md section 4, version 1)
+/// controller, simulation, obstacles), as the scene file (docs/design.md section 4, version 1)
 /// describes it. The scene also remembers how the file gave links (a count or per link) and
 /// gains (one number or per joint). Keys of the file it does not know live with the file
 /// format, not here: engine/io/scene_file.hpp; reading and writing: engine/io/scene_json.hpp.
@@ -101,7 +101,7 @@ struct Scene {
   ScenePlantModel plantModel;
   std::vector<Obstacle> obstacles;
 
-  /// The paper's scene (DESIGN.md section 1) with the example path and obstacles of
+  /// The paper's scene (docs/design.md section 1) with the example path and obstacles of
   /// scenes/paper.json: n = 10, L = 0.08 m, m = 0.3 kg, T = 8 s bang-bang, Euler at 5 ms,
   /// Kp = 4, Kv = 0.02, feedforward, rigid plant.
   static Scene paperDefaults();
@@ -146,7 +146,7 @@ inline constexpr double kMinWaypointSpacing = 1e-9;
 /// Polygons with less area than this [m²] are refused as degenerate.
 inline constexpr double kMinPolygonArea = 1e-12;
 
-/// Physical bounds of a scene (README "Limits"): beyond them the arithmetic, not the model,
+/// Physical bounds of a scene (docs/scene-files.md, "Limits"): beyond them the arithmetic, not the model,
 /// decides the answer (angles of 1e300 rad have no digits left for sin/cos; lengths of 1e-200 m
 /// square to zero). validateScene refuses values outside them; the CLI's ik, fk and plan
 /// options use the same bounds.

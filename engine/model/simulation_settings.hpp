@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// The choices a scene makes about how it is run: controller, gains, time scaling,
-/// integrator, plant. Names are the scene file's and the CLI's (DESIGN.md section 4).
+/// integrator, plant. Names are the scene file's and the CLI's (docs/design.md section 4).
 
 #include <array>
 #include <optional>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// A cheap prediction of whether a closed loop will blow up (DESIGN.md section 6): the spectral
+/// A cheap prediction of whether a closed loop will blow up (docs/design.md section 6): the spectral
 /// radius ρ of the Jacobian Φ = ∂x_{k+1}/∂x_k of the sampled loop's one-control-step map about a
 /// point of the desired trajectory; ρ > 1 means small errors grow every step.
 ///

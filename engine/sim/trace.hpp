@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// The record of one simulation run, one row per control step, with exactly the columns of the
-/// trace CSV (DESIGN.md section 4):
+/// trace CSV (docs/design.md section 4):
 ///   t, z, zdot, zddot, a1_des, a2_des, alpha0_des, a1, a2, alpha0, posture_error,
 ///   tip_x_des, tip_y_des, tip_x, tip_y, tip_error,
 ///   q_des_1…n, qdot_des_1…n, qddot_des_1…n, q_1…n, qdot_1…n, tau_ff_1…n, tau_1…n, collision,

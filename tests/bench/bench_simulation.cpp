@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The paper scene end to end (1600 control steps, rigid plant): DESIGN.md section 5 asks for
+// The paper scene end to end (1600 control steps, rigid plant): docs/design.md section 5 asks for
 // ≤ 0.6 ms for feedforward. The time reported is simulate() as a whole; the counter
 // "loop_ms" is the step loop alone (SimulationRun::simSeconds, wall time), "loop_cpu_ms" the
 // same loop in thread CPU time (SimulationRun::simCpuSeconds: steadier on a shared machine).

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The whole run beside its step and beside MuJoCo's mj_step on the same chain, in one table
-// (DESIGN.md section 5: whole run ≥ 5× mj_step at n = 10, ≥ 20× at n = 80).
+// (docs/design.md section 5: whole run ≥ 5× mj_step at n = 10, ≥ 20× at n = 80).
 //
 // BM_WholeRun/n runs the scene the way `posturelab-cli run SCENE --controller feedforward`
 // does (posturelab::runScene: collision World, stability estimates, trace and summary), then,

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Box2D world and plant: one collision query, one clearance query, a 200 × 200 posture-space
-// slice of the paper scene (DESIGN.md section 5: ≤ 100 ms), one Box2D plant step.
+// slice of the paper scene (docs/design.md section 5: ≤ 100 ms), one Box2D plant step.
 #include <benchmark/benchmark.h>
 
 #include "engine/world/box2d_plant.hpp"

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # cmake -DENGINE_DIR=<source>/engine -P check_no_qt.cmake: fails naming every engine file that
 # includes a Qt header (<Q…>, <Qt…/…>, "Q….h"), or mentions Qt's moc macros. The engine never
-# uses Qt (DESIGN.md, layers); the fronts do.
+# uses Qt (docs/design.md, layers); the fronts do.
 cmake_minimum_required(VERSION 3.25)
 if(NOT IS_DIRECTORY "${ENGINE_DIR}")
   message(FATAL_ERROR "check_no_qt.cmake: ENGINE_DIR '${ENGINE_DIR}' is not a folder")

@@ -320,7 +320,7 @@ void TestGuiExportView::traceCsvMatchesEngineAndCli() {
   QVERIFY(!cli.isEmpty());
   QCOMPARE(gui.size(), cli.size());
   QVERIFY(gui == cli);
-  // DESIGN.md §4's header starts the file
+  // docs/design.md §4's header starts the file
   QVERIFY(gui.startsWith("t,z,zdot,zddot,a1_des,a2_des,alpha0_des,a1,a2,alpha0,posture_error,"
                          "tip_x_des,tip_y_des,tip_x,tip_y,tip_error,q_des_1,"));
 }

@@ -218,7 +218,7 @@ void TestGuiMainWindow::shiftDragSwingsAlpha0KeepingTip() {
   const double tipShift = std::hypot(tipAfter.x() - tipBefore.x(), tipAfter.y() - tipBefore.y());
   qInfo("Shift-drag: α0 %.4f → %.4f rad; curve end moved %.2e m; discrete tip moved %.2e m",
         start[kAlpha0], after[kAlpha0], (endAfter - endBefore).norm(), tipShift);
-  // The discrete arm's tip is not exactly the curve end (DESIGN.md section 1): a few mm at most.
+  // The discrete arm's tip is not exactly the curve end (docs/design.md section 1): a few mm at most.
   constexpr double kDiscreteTipTolerance = 5e-3;
   QVERIFY(tipShift < kDiscreteTipTolerance);
   QCOMPARE(window_->document()->undoStack()->count(), 1);

@@ -182,7 +182,7 @@ TraceExportDialog::TraceExportDialog(const std::vector<ControllerType>& controll
   connect(run_, &QComboBox::currentIndexChanged, this, &TraceExportDialog::onRunChanged);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
-  auto* note = new QLabel(tr("The columns posturelab-cli run --out writes (README: Trace and summary files)."), this);
+  auto* note = new QLabel(tr("The columns posturelab-cli run --out writes (Help ▸ User guide: Trace and summary files)."), this);
   note->setWordWrap(true);
   layout->addWidget(note);
   layout->addWidget(okCancel(this, path_));

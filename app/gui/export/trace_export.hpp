@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// The trace of a run as CSV (engine/io/trace_csv.hpp: DESIGN.md section 4's columns, 17
+/// The trace of a run as CSV (engine/io/trace_csv.hpp: docs/design.md section 4's columns, 17
 /// significant digits), written atomically (widgets/atomic_save.hpp): on failure the old file is intact.
 
 #include <variant>

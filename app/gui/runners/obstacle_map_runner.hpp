@@ -27,7 +27,7 @@ namespace posturelab::gui {
 class ObstacleMapRunner : public QObject {
   Q_OBJECT
  public:
-  /// Nodes per axis of the full map (DESIGN.md section 5: 200 × 200 in ≤ 100 ms).
+  /// Nodes per axis of the full map (docs/design.md section 5: 200 × 200 in ≤ 100 ms).
   static constexpr int kGridNodes = 200;
   /// Nodes per axis of the coarse map shown first, for arms up to kCoarseFullLinks links; a
   /// longer arm's query costs more (n links, n² pairs for self-contact), so its coarse map has

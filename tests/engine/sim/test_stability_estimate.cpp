@@ -154,7 +154,7 @@ class TestStabilityEstimate : public QObject {
   }
 
   void paperSettingsPerIntegrator() {
-    // DESIGN.md section 6: explicit Euler holds, semi-implicit diverges. At the paper's gains
+    // docs/design.md section 6: explicit Euler holds, semi-implicit diverges. At the paper's gains
     // dt·Kp/Kv = 1 exactly, which puts every explicit-Euler mode on |λ| = 1: det Φ_mode =
     // 1 − a + b with b = a. RK4 with the torque held (what the simulation does) is unstable too.
     const Scene scene = Scene::paperDefaults();
