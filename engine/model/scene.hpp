@@ -92,7 +92,7 @@ struct Scene {
   ScenePlantModel plantModel;
   std::vector<Obstacle> obstacles;
 
-  /// The paper's scene (DESIGN.md section 1) with the example path and obstacles of
+  /// The paper's scene (docs/design.md section 1) with the example path and obstacles of
   /// scenes/paper.json: n = 10, L = 0.08 m, m = 0.3 kg, T = 8 s bang-bang, Euler at 5 ms,
   /// Kp = 4, Kv = 0.02, feedforward, rigid plant.
   static Scene paperDefaults();
