@@ -34,6 +34,10 @@ if(POSTURELAB_HOMEPAGE)
 endif()
 
 install(TARGETS posturelab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# What posturelab-cli hands a command line with figures, or plan, to (app/cli/helper_hand_over.hpp).
+if(TARGET posturelab-cli-full)
+  install(TARGETS posturelab-cli-full RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/posturelab)
+endif()
 if(TARGET posturelab)
   install(TARGETS posturelab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

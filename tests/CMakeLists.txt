@@ -140,6 +140,16 @@ if(POSTURELAB_BUILD_GUI AND NOT POSTURELAB_SANITIZE)
   set_tests_properties(build_without_gui PROPERTIES TIMEOUT 300)
 endif()
 
+# posturelab-cli links no Qt and no OMPL and hands figures and plans to posturelab-cli-full
+# (app/cli/helper_hand_over.hpp), which draws the same files.
+if(TARGET posturelab-cli-full)
+  add_test(NAME cli_hand_over
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:posturelab-cli> -DHELPER=$<TARGET_FILE:posturelab-cli-full>
+            -DSCENE=${PROJECT_SOURCE_DIR}/scenes/paper.json -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_hand_over
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_cli_hand_over.cmake)
+  set_tests_properties(cli_hand_over PROPERTIES TIMEOUT 120 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()
+
 # An outside CMake project builds against `cmake --install` of this build and runs the paper
 # scene (tests/consumer, cmake/EngineExport.cmake).
 set(_consumer_linker_flags "")

@@ -9,6 +9,7 @@
 
 #include "app/cli/command.hpp"
 #include "app/cli/help_formatter.hpp"
+#include "app/cli/helper_hand_over.hpp"
 #include "app/cli/shell_completion.hpp"
 
 namespace posturelab::cli {
@@ -69,6 +70,14 @@ std::string reason(const CLI::ParseError& error, const CLI::App* sub) {
 
 }  // namespace
 
+bool needsHelper(const CLI::App& command) {
+  if (command.get_name() == "plan") return true;
+  for (const char* name : {"--plots", "--plot-size", "--plot-dpi", "--plot-joint", "--plot-log"})
+    if (const CLI::Option* option = command.get_option_no_throw(name); option != nullptr && option->count() > 0)
+      return true;
+  return false;
+}
+
 std::string cliHelp(const std::string& command) {
   CommandLine line;
   if (command.empty()) return line.app.help();
@@ -120,6 +129,9 @@ int runCli(const std::vector<std::string>& args, std::istream& in, std::ostream&
         << reason(error, sub) << "\n";
     return kExitBadInput;
   }
+  // Figures are drawn where Qt is linked, plans made where OMPL is: before anything is read.
+  if (const CLI::App* sub = line.selected(); sub != nullptr && needsHelper(*sub))
+    if (const std::optional<int> code = handOverToHelper(args, err)) return *code;
   for (const auto& [sub, action] : line.actions)
     if (sub->parsed()) return action(CommandIo{in, out, err});
   err << kProgram << ": no command given (try --help)\n";

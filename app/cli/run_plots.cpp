@@ -20,10 +20,6 @@ struct RunPlotRequest {
   widgets::FigureOptions figure;             ///< size, resolution, joint, log scale
 };
 
-namespace {
-
-}  // namespace
-
 void ensureApplication() {
   if (QCoreApplication::instance()) return;
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -55,29 +51,12 @@ Result<std::pair<int, int>> parseSize(const std::string& text) {
 
 }  // namespace
 
-void addRunPlotOptions(CLI::App& command, RunPlotArguments& arguments) {
-  const widgets::FigureOptions defaults;
-  command.add_option("--plots", arguments.formats,
-                     "also write the workbench's figures DIR/torques-<controller>.FMT and "
-                     "DIR/errors.FMT in each format: png, pdf, svg (needs --out)")
-      ->option_text("FMT[,FMT…]");
-  command.add_option("--plot-size", arguments.size,
-                     "figure size in logical pixels at 96 per inch")
-      ->option_text("WxH")
-      ->default_str(std::to_string(defaults.page.width) + "x" + std::to_string(defaults.page.height));
-  command.add_option("--plot-dpi", arguments.dpi,
-                     "resolution: scales PNG pixels, sets the page size of PDF and SVG")
-      ->option_text("D")
-      ->default_str(CLI::detail::to_string(defaults.page.dotsPerInch));
-  command.add_option("--plot-joint", arguments.joint, "torque figures: one joint (1 … n) or all")
-      ->option_text("J|all")
-      ->default_str("all");
-  command.add_flag("--plot-log", arguments.log, "error figure: logarithmic value axes");
-}
-
 Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const RunPlotArguments& args,
                                                                  int links) {
   RunPlotRequest request;
+  request.figure.page.width = kDefaultPlotWidth;
+  request.figure.page.height = kDefaultPlotHeight;
+  request.figure.page.dotsPerInch = kDefaultPlotDotsPerInch;
   if (args.formats.empty()) {
     const std::pair<const char*, bool> given[] = {{"--plot-size", !args.size.empty()},
                                                   {"--plot-dpi", !args.dpi.empty()},

@@ -38,7 +38,19 @@ struct RunPlotArguments {
 /// platform unless QT_QPA_PLATFORM says otherwise, and kept until exit.
 void ensureApplication();
 
-/// Adds --plots, --plot-size, --plot-dpi, --plot-joint and --plot-log to `command`.
+/// The figures' size without --plot-size [logical px at 96 per inch] and resolution without
+/// --plot-dpi [dots per inch]: declared here, where --help prints them, so that posturelab-cli
+/// prints them without the plot widgets (app/cli/helper_hand_over.hpp); the figures use them.
+inline constexpr int kDefaultPlotWidth = 1000;
+inline constexpr int kDefaultPlotHeight = 600;
+inline constexpr double kDefaultPlotDotsPerInch = 96.0;
+
+/// What a build without the GUI libraries says of every plot option (…_without_gui.cpp).
+inline constexpr const char* kPlotsNeedGui = "needs a build with the GUI libraries (this one was built "
+                                             "with POSTURELAB_BUILD_GUI=OFF)";
+
+/// Adds --plots, --plot-size, --plot-dpi, --plot-joint and --plot-log to `command`
+/// (run_plot_options.cpp; run_plot_options_without_gui.cpp in a build without the GUI libraries).
 void addRunPlotOptions(CLI::App& command, RunPlotArguments& arguments);
 
 /// Reads the plot options; `links` bounds --plot-joint. Null when no plots were asked for.

@@ -43,14 +43,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Rng = std::mt19937_64;
 
-constexpr std::array<std::pair<PlannerAlgorithm, std::string_view>, 5> kPlannerNames{{
-    {PlannerAlgorithm::RrtConnect, "rrt-connect"},
-    {PlannerAlgorithm::Rrt, "rrt"},
-    {PlannerAlgorithm::RrtStar, "rrt-star"},
-    {PlannerAlgorithm::Prm, "prm"},
-    {PlannerAlgorithm::Kpiece, "kpiece"},
-}};
-
 std::string formatNumber(double value) {
   std::ostringstream text;
   text.precision(6);
@@ -301,18 +293,6 @@ void widen(PostureBounds& bounds, const Posture& lambda) {
 }
 
 }  // namespace
-
-std::string_view toString(PlannerAlgorithm algorithm) {
-  for (const auto& [key, name] : kPlannerNames)
-    if (key == algorithm) return name;
-  return "unknown";
-}
-
-std::optional<PlannerAlgorithm> plannerAlgorithmFromString(std::string_view name) {
-  for (const auto& [key, text] : kPlannerNames)
-    if (text == name) return key;
-  return std::nullopt;
-}
 
 void seedPlannerProcess(std::uint64_t seed) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
