@@ -7,7 +7,8 @@
 #include <optional>
 #include <thread>
 
-#include "engine/sim/scene_run.hpp"
+#include "engine/sim/run_scene_cache.hpp"
+#include "engine/sim/run_memory.hpp"
 #include "engine/world/box2d_plant.hpp"
 #include "engine/world/world_collision_monitor.hpp"
 
@@ -32,6 +33,36 @@ Result<std::monostate> checkRunnable(const SweepGrid& grid, long long point) {
     if (auto plant = makeBox2dPlant(*scene); !plant) return failure(plant.error());
   }
   return std::monostate{};
+}
+
+/// One grid point's run as simulateAmongObstacles runs it (engine/sim/scene_run.hpp: runScene's
+/// World, feedforward table and collision monitor, then simulate()), with what consecutive points
+/// share taken from `shared`: a gain sweep builds the World and the table once. Nothing of the
+/// run is kept (RunSceneCache's motions are not used). The path samples of the stability
+/// estimate are not taken: a row has the start's spectral radius only.
+Result<SimulationRun> runPoint(const Scene& scene, ControllerType controller, SimulationOptions options,
+                               RunSceneCache& shared) {
+  auto world = shared.world(scene);
+  if (!world) return fail(world.error());
+  std::optional<WorldCollisionMonitor> monitor;
+  if (*world) {
+    std::vector<std::string> names;
+    names.reserve(scene.obstacles.size());
+    for (const Obstacle& obstacle : scene.obstacles) names.push_back(obstacle.name);
+    monitor.emplace(**world, names);
+  }
+  std::shared_ptr<const FeedforwardTable> table;
+  if (validateScene(scene) && FeedforwardTable::bytes(scene.links(), controlSteps(scene)) <= kAutomaticTableBytes)
+    table = shared.table(scene);
+  options.collisions = monitor ? &*monitor : nullptr;
+  options.feedforwardTable = table.get();
+  options.pathStabilitySamples = 0;
+  try {
+    return simulate(scene, controller, options);
+  } catch (const std::bad_alloc&) {
+    return fail("out of memory while simulating (the run needs ≈ " + formatBytes(estimateRunMemory(scene).total()) +
+                "): use a larger dt, a shorter duration or fewer links");
+  }
 }
 
 SweepRow rowOf(const SweepGrid& grid, long long run, const SimulationRun& result) {
@@ -87,12 +118,13 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
     SimulationOptions simulation;
     simulation.plantType = grid.definition().plant;
     simulation.cancel = options.cancel;
+    RunSceneCache shared;
     while (!stop.load() && !cancelled()) {
       const long long slot = next.fetch_add(1);
       if (slot >= total) break;
       const long long run = runs[static_cast<std::size_t>(slot)];
       auto scene = grid.sceneAt(grid.pointOfRun(run));
-      auto result = scene ? simulateAmongObstacles(*scene, grid.controllerOfRun(run), simulation)
+      auto result = scene ? runPoint(*scene, grid.controllerOfRun(run), simulation, shared)
                           : Result<SimulationRun>(fail(scene.error()));
       std::string error;
       if (!result) {
