@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include <Eigen/Cholesky>
@@ -61,6 +62,38 @@ Eigen::VectorXd feedforwardAt(const StabilityProblem& p, const DesiredState& des
 }
 
 double stepSize(double base, double x) { return base * std::max(1.0, std::abs(x)); }
+
+bool sameVector(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return a.size() == b.size() && a == b; }
+
+bool sameModel(const ArmModel& a, const ArmModel& b) {
+  return a.gravity() == b.gravity() && sameVector(a.lengths(), b.lengths()) && sameVector(a.masses(), b.masses()) &&
+         sameVector(a.comOffsets(), b.comOffsets()) && sameVector(a.inertias(), b.inertias()) &&
+         sameVector(a.frictions(), b.frictions());
+}
+
+/// The last estimate made on a thread and everything it depends on (the models by value: a
+/// pointer may be reused by another model). simulate() asks for the start's estimate and then
+/// for the path's first sample, which is the same point.
+struct RememberedEstimate {
+  ArmModel plant, controller;
+  Eigen::VectorXd posture, velocity, acceleration, kp, kv;
+  ControllerType type;
+  double dt;
+  IntegratorType integrator;
+  int substeps;
+  Result<StabilityEstimate> estimate;
+
+  bool answers(const StabilityProblem& p) const {
+    return type == p.type && dt == p.dt && integrator == p.integrator && substeps == p.substeps &&
+           sameVector(posture, p.posture) && sameVector(velocity, p.velocity) &&
+           sameVector(acceleration, p.acceleration) && sameVector(kp, p.kp) && sameVector(kv, p.kv) &&
+           sameModel(plant, *p.plant) && sameModel(controller, *p.controller);
+  }
+};
+
+thread_local std::optional<RememberedEstimate> lastEstimate;
+
+Result<StabilityEstimate> computeEstimate(const StabilityProblem& p);
 
 }  // namespace
 
@@ -275,6 +308,16 @@ double spectralRadius(const Eigen::MatrixXd& matrix) {
 
 Result<StabilityEstimate> estimateStability(const StabilityProblem& p) {
   if (auto checked = checkStabilityProblem(p); !checked) return fail(checked.error());
+  if (lastEstimate && lastEstimate->answers(p)) return lastEstimate->estimate;
+  Result<StabilityEstimate> estimate = computeEstimate(p);
+  lastEstimate.emplace(RememberedEstimate{*p.plant, *p.controller, p.posture, p.velocity, p.acceleration, p.kp, p.kv,
+                                          p.type, p.dt, p.integrator, p.substeps, estimate});
+  return estimate;
+}
+
+namespace {
+
+Result<StabilityEstimate> computeEstimate(const StabilityProblem& p) {
   const int n = p.plant->links();
 
   StabilityEstimate estimate;
@@ -307,5 +350,7 @@ Result<StabilityEstimate> estimateStability(const StabilityProblem& p) {
   }
   return estimate;
 }
+
+}  // namespace
 
 }  // namespace posturelab

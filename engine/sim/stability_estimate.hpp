@@ -133,7 +133,10 @@ Eigen::MatrixXd closedLoopStepMatrix(const StabilityProblem& problem);
 double spectralRadius(const Eigen::MatrixXd& matrix);
 
 /// ρ of stepJacobian(problem), its label and a warning when unstable; fails on inconsistent
-/// sizes or n > kMaxStabilityEstimateLinks.
+/// sizes or n > kMaxStabilityEstimateLinks. Each thread remembers its last answer with what it
+/// depends on (both models by value, point, gains, controller, integrator, dt, substeps): the
+/// same problem again is answered from it, the same numbers without the 4n steps and the
+/// eigenvalues (simulate()'s start estimate and its path's first sample are the same problem).
 Result<StabilityEstimate> estimateStability(const StabilityProblem& problem);
 
 }  // namespace posturelab
