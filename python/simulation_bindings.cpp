@@ -15,17 +15,27 @@
 namespace posturelab::python {
 namespace {
 
-/// What posturelab.Run holds: the engine's run and the summary entry of summary.json.
+/// What posturelab.Run holds: the engine's run and, once asked for, its summary entry.
 struct PythonRun {
   SimulationRun run;
-  std::string summaryJson;  ///< the run's object in summary.json's "runs"
+  std::string sceneName;
+  /// The run's object in summary.json's "runs", made at the first `summary` (a run that is
+  /// only looked at through its trace never formats it).
+  mutable std::optional<std::string> summaryJson;
+
+  const std::string& summary() const {
+    if (!summaryJson) {
+      const auto document = nlohmann::ordered_json::parse(runSummaryToJson("", sceneName, {&run}));
+      summaryJson = document.at("runs").at(0).dump();
+    }
+    return *summaryJson;
+  }
 };
 
 PythonRun makePythonRun(SimulationRun run, const Scene& scene) {
   PythonRun result;
   result.run = std::move(run);
-  const auto document = nlohmann::ordered_json::parse(runSummaryToJson("", scene.name, {&result.run}));
-  result.summaryJson = document.at("runs").at(0).dump();
+  result.sceneName = scene.name;
   return result;
 }
 
@@ -56,7 +66,7 @@ void bindSimulation(py::module_& module) {
       .def_property_readonly("steps", [](const PythonRun& r) { return r.run.steps; })
       .def_property_readonly("message", [](const PythonRun& r) { return r.run.outcome.message; },
                              "what happened and where (empty when ok)")
-      .def_property_readonly("summary", [](const PythonRun& r) { return jsonToPython(r.summaryJson); },
+      .def_property_readonly("summary", [](const PythonRun& r) { return jsonToPython(r.summary()); },
                              "the run's entry of summary.json as a dict (the same keys and numbers)")
       .def_property_readonly("columns", [](const PythonRun& r) { return r.run.trace.header(); },
                              "the trace CSV's header as a list of column names")
