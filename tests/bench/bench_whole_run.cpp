@@ -14,12 +14,16 @@
 //   mujoco_ns_per_step   mj_step, same chain;
 //   speedup              mujoco_ns_per_step / ns_per_step (the target);
 //   step_speedup         mujoco_ns_per_step / step_ns (what the step alone gives).
-// n = 10: scenes/paper.json. n = 80: the same scene with 80 links of 0.01 m, 0.0375 kg (the
-// same 0.8 m, 3 kg arm), feedforward kp 1e-3, kv 1e-5 (kp 4 is unstable at 5 ms on that
+// n = 10: scenes/paper.json. n = 43: MuJoCo's long chain (the length of MuJoCo issue 2898's
+// crash report), 100 and 150: chains Debian's MuJoCo cannot load from XML (the rows say so).
+// n ≠ 10: the same scene with n links of 0.8/n m, 3/n kg (the same 0.8 m, 3 kg arm; 0.01 m,
+// 0.0375 kg at n = 80), feedforward kp 1e-3, kv 1e-5 (kp 4 is unstable at 5 ms on the 80-link
 // chain: ρ ≈ 36), explicit Euler at 5 ms.
 #include <benchmark/benchmark.h>
 
 #include <ctime>
+#include <exception>
+#include <optional>
 #include <string>
 
 #include "bench/bench_loops.hpp"
@@ -68,7 +72,15 @@ void wholeRun(benchmark::State& state, bool streamed) {
   const double kp = std::get<double>(scene.controller.kp);
   const double kv = std::get<double>(scene.controller.kv);
   bench::ControlLoop step(arm, kp, kv);
-  bench::MujocoLoop mujoco(arm);
+  // Debian's MuJoCo reads the chain from MJCF through tinyxml2, whose nesting limit a chain of
+  // about 100 bodies exceeds: the row says so instead of being left out.
+  std::optional<bench::MujocoLoop> mujoco;
+  try {
+    mujoco.emplace(arm);
+  } catch (const std::exception& error) {
+    state.SkipWithError(("MuJoCo cannot load the " + std::to_string(n) + "-body chain from XML: " + error.what()).c_str());
+    return;
+  }
   const ControllerType controllers[] = {ControllerType::Feedforward};
   double loopSeconds = 0.0, callSeconds = 0.0, stepSeconds = 0.0, mujocoSeconds = 0.0;
   double steps = 0.0;
@@ -91,7 +103,7 @@ void wholeRun(benchmark::State& state, bool streamed) {
     for (int k = 0; k < bench::kStepsPerRun; ++k) step.run();
     benchmark::DoNotOptimize(step.q.data());
     const auto t3 = cpuSeconds();
-    for (int k = 0; k < bench::kStepsPerRun; ++k) mujoco.run();
+    for (int k = 0; k < bench::kStepsPerRun; ++k) mujoco->run();
     benchmark::ClobberMemory();
     const auto t4 = cpuSeconds();
     stepSeconds += t3 - t2;
@@ -112,5 +124,5 @@ void BM_WholeRunStreamed(benchmark::State& state) { wholeRun(state, true); }
 
 }  // namespace
 
-BENCHMARK(BM_WholeRun)->Arg(10)->Arg(80)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeRun)->Arg(10)->Arg(43)->Arg(80)->Arg(100)->Arg(150)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WholeRunStreamed)->Arg(10)->Arg(80)->Unit(benchmark::kMillisecond);
