@@ -57,6 +57,7 @@ Result<SweepGrid> SweepGrid::create(SweepDefinition definition) {
   if (auto valid = validateScene(definition.base); !valid) return fail(valid.error());
   SweepGrid grid;
   grid.baseJson_ = sceneToJson(definition.base);
+  grid.baseDocument_ = std::make_shared<const Json>(Json::parse(grid.baseJson_));
   const Json check = pointerCheckDocument(definition.base);
   long long points = 1;
   for (std::size_t a = 0; a < definition.axes.size(); ++a) {
@@ -114,7 +115,7 @@ std::vector<std::string> SweepGrid::valueLabels(long long point) const {
 }
 
 Result<Scene> SweepGrid::sceneAt(long long point) const {
-  Json document = Json::parse(baseJson_);
+  Json document = *baseDocument_;
   const std::vector<int> indices = valueIndices(point);
   std::string where;
   for (std::size_t a = 0; a < indices.size(); ++a) {

@@ -13,10 +13,13 @@
 /// value goes through the file reader's checks, and a refusal names the pointer.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "engine/core/result.hpp"
 #include "engine/io/sweep_spec.hpp"
@@ -72,7 +75,8 @@ class SweepGrid {
   std::vector<int> valueIndices(long long point) const;
   /// The labels of grid point p's values, one per axis.
   std::vector<std::string> valueLabels(long long point) const;
-  /// The scene of grid point p (already validated by create(), rebuilt on each call).
+  /// The scene of grid point p (already validated by create(), rebuilt on each call from the
+  /// parsed base document).
   Result<Scene> sceneAt(long long point) const;
   /// The runs of a shard, increasing.
   std::vector<long long> shardRuns(const SweepShard& shard) const;
@@ -87,6 +91,8 @@ class SweepGrid {
   SweepDefinition definition_;
   long long points_ = 1;
   std::string baseJson_;
+  /// baseJson_ parsed once: each sceneAt copies it instead of parsing the text again.
+  std::shared_ptr<const nlohmann::ordered_json> baseDocument_;
   std::string fingerprint_;
 };
 

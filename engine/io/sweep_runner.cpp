@@ -15,8 +15,9 @@
 namespace posturelab {
 namespace {
 
-/// What a grid point needs beyond the file reader's checks: its world and its Box2D plant.
-Result<std::monostate> checkRunnable(const SweepGrid& grid, long long point) {
+/// What a grid point needs beyond the file reader's checks: its world (built once for the
+/// points that share the arm and obstacles, kept in `shared`) and its Box2D plant.
+Result<std::monostate> checkRunnable(const SweepGrid& grid, long long point, RunSceneCache& shared) {
   auto scene = grid.sceneAt(point);
   if (!scene) return fail(scene.error());
   const auto failure = [&](const std::string& reason) {
@@ -26,9 +27,7 @@ Result<std::monostate> checkRunnable(const SweepGrid& grid, long long point) {
       where += (a ? ", " : "") + grid.definition().axes[a].pointer + " = " + labels[a];
     return fail("grid point " + std::to_string(point) + " (" + where + "): " + reason);
   };
-  if (!scene->obstacles.empty()) {
-    if (auto monitor = WorldCollisionMonitor::fromScene(*scene); !monitor) return failure(monitor.error());
-  }
+  if (auto world = shared.world(*scene); !world) return failure(world.error());
   if (grid.definition().plant.value_or(scene->simulation.plant) == PlantType::Box2d) {
     if (auto plant = makeBox2dPlant(*scene); !plant) return failure(plant.error());
   }
@@ -95,9 +94,11 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
     needsWorld = !scene->obstacles.empty() ||
                  grid.definition().plant.value_or(scene->simulation.plant) == PlantType::Box2d;
   }
+  // One cache for the checks and every worker (thread-safe): a gain sweep builds one World and one table.
+  RunSceneCache shared;
   if (needsWorld) {
     for (long long p = 0; p < grid.points(); ++p)
-      if (auto ok = checkRunnable(grid, p); !ok) return fail(ok.error());
+      if (auto ok = checkRunnable(grid, p, shared); !ok) return fail(ok.error());
   }
 
   const std::vector<long long> runs = grid.shardRuns(options.shard);
@@ -118,7 +119,6 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
     SimulationOptions simulation;
     simulation.plantType = grid.definition().plant;
     simulation.cancel = options.cancel;
-    RunSceneCache shared;
     while (!stop.load() && !cancelled()) {
       const long long slot = next.fetch_add(1);
       if (slot >= total) break;

@@ -7,7 +7,7 @@
 /// failure. Before the first run every grid point is checked further than SweepGrid::create
 /// does (its obstacles build a world, its Box2D plant can be made), so a sweep either fails at
 /// once, naming the point, or runs to the end. The rows do not depend on the number of workers.
-/// What consecutive grid points share is built once per worker (engine/sim/run_scene_cache.hpp:
+/// What the grid points share is built once for the sweep (engine/sim/run_scene_cache.hpp:
 /// the collision World while the arm and obstacles stay, the feedforward table while the arm,
 /// path, timing and simulation settings stay — a gain sweep builds each once), and the
 /// stability estimate is taken at the start only (a row's spectral_radius): the runs handed to
