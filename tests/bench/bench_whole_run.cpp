@@ -21,6 +21,7 @@
 // chain: ρ ≈ 36), explicit Euler at 5 ms.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <ctime>
 #include <exception>
 #include <optional>
@@ -78,7 +79,9 @@ void wholeRun(benchmark::State& state, bool streamed) {
   try {
     mujoco.emplace(arm);
   } catch (const std::exception& error) {
-    state.SkipWithError(("MuJoCo cannot load the " + std::to_string(n) + "-body chain from XML: " + error.what()).c_str());
+    std::string reason = "MuJoCo cannot load the " + std::to_string(n) + "-body chain from XML: " + error.what();
+    std::replace(reason.begin(), reason.end(), '\n', ' ');  // one table row
+    state.SkipWithError(reason.c_str());
     return;
   }
   const ControllerType controllers[] = {ControllerType::Feedforward};
