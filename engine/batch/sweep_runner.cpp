@@ -8,14 +8,15 @@
 #include <thread>
 
 #include "engine/run/run_scene.hpp"
+#include "engine/run/run_scene_cache.hpp"
 #include "engine/world/box2d_plant.hpp"
-#include "engine/world/world_collision_monitor.hpp"
 
 namespace posturelab {
 namespace {
 
-/// What a grid point needs beyond the file reader's checks: its world and its Box2D plant.
-Result<std::monostate> checkRunnable(const SweepGrid& grid, long long point) {
+/// What a grid point needs beyond the file reader's checks: its world (built once for the
+/// points that share the arm and obstacles, kept in `shared`) and its Box2D plant.
+Result<std::monostate> checkRunnable(const SweepGrid& grid, long long point, RunSceneCache& shared) {
   auto scene = grid.sceneAt(point);
   if (!scene) return scene.failure();
   const auto failure = [&](const std::string& reason) {
@@ -25,9 +26,7 @@ Result<std::monostate> checkRunnable(const SweepGrid& grid, long long point) {
       where += (a ? ", " : "") + grid.definition().axes[a].pointer + " = " + labels[a];
     return fail("grid point " + std::to_string(point) + " (" + where + "): " + reason);
   };
-  if (!scene->obstacles.empty()) {
-    if (auto monitor = WorldCollisionMonitor::fromScene(*scene); !monitor) return failure(monitor.error());
-  }
+  if (auto world = shared.world(*scene); !world) return failure(world.error());
   if (grid.definition().plant.value_or(scene->simulation.plant) == PlantType::Box2d) {
     if (auto plant = makeBox2dPlant(*scene); !plant) return failure(plant.error());
   }
@@ -64,9 +63,11 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
     needsWorld = !scene->obstacles.empty() ||
                  grid.definition().plant.value_or(scene->simulation.plant) == PlantType::Box2d;
   }
+  // One cache for the checks and every worker (thread-safe): a gain sweep builds one World and one table.
+  RunSceneCache shared;
   if (needsWorld) {
     for (long long p = 0; p < grid.points(); ++p)
-      if (auto ok = checkRunnable(grid, p); !ok) return ok.failure();
+      if (auto ok = checkRunnable(grid, p, shared); !ok) return ok.failure();
   }
 
   const std::vector<long long> runs = grid.shardRuns(options.shard);
@@ -84,9 +85,15 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
     return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed);
   };
   const auto worker = [&] {
+    // What consecutive points share comes from `shared` (a gain sweep builds one World and one
+    // feedforward table); nothing of a run is kept, and a row has the start's spectral radius
+    // only, so the path's stability samples are not taken.
     RunSceneOptions simulation;
     simulation.plantType = grid.definition().plant;
     simulation.cancel = options.cancel;
+    simulation.cache = &shared;
+    simulation.reuseMotions = false;
+    simulation.pathStabilitySamples = 0;
     while (!stop.load() && !cancelled()) {
       const long long slot = next.fetch_add(1);
       if (slot >= total) break;
@@ -95,7 +102,9 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
       auto result = scene ? runScene(*scene, grid.controllerOfRun(run), simulation)
                           : Result<SimulationRun>(scene.failure());
       std::string error;
-      if (!result) {
+      if (!result && result.errorKind() == FailureKind::Cancelled) {
+        break;  // cancelled before this run started: not a row, not a failure
+      } else if (!result) {
         error = "run " + std::to_string(run) + ": " + result.error();
       } else if (result->outcome.status == RunStatus::Cancelled) {
         break;  // not a row: the sweep was cancelled during this run

@@ -72,8 +72,9 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
   const PlantType plantType = options.plantType.value_or(scene.simulation.plant);
   // Which controllers replay a kept motion against this scene's obstacles (none without a cache).
   std::vector<RunSceneCache::Motion> kept(count);
-  bool anySimulated = options.cache == nullptr;
-  for (std::size_t c = 0; c < count && options.cache != nullptr; ++c) {
+  const bool reuseMotions = options.cache != nullptr && options.reuseMotions;
+  bool anySimulated = !reuseMotions;
+  for (std::size_t c = 0; c < count && reuseMotions; ++c) {
     kept[c] = options.cache->motion(scene, controllers[c], plantType);
     if (!kept[c].run || !motionIgnoresObstacles(*kept[c].run)) {
       kept[c] = {};
@@ -122,6 +123,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     run.traceSink = sink;
     if (options.progress) run.progress = report;
     run.memoryLimit = budget;
+    run.pathStabilitySamples = options.pathStabilitySamples;
     try {
       Result<SimulationRun> simulated = simulate(scene, controllers[c], run);
       if (!simulated) {
@@ -130,7 +132,8 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
       }
       if (options.cache != nullptr) {
         options.cache->countSimulated();
-        if (sink == nullptr && motionIgnoresObstacles(*simulated) && perRun <= RunSceneCache::kMaxCachedRunBytes)
+        if (reuseMotions && sink == nullptr && motionIgnoresObstacles(*simulated) &&
+            perRun <= RunSceneCache::kMaxCachedRunBytes)
           slot.motionId = options.cache->keepMotion(scene, controllers[c], plantType, *simulated);
       }
       slot.run = std::move(simulated).value();

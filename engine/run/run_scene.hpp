@@ -48,6 +48,13 @@ struct RunSceneOptions {
   int threads = 0;
   /// Reuse what an earlier call with this cache computed (null: compute everything). Not owned.
   RunSceneCache* cache = nullptr;
+  /// With a cache: replay kept motions and keep new ones (a workbench edit that moves only an
+  /// obstacle replays the runs); false takes only the World and the feedforward table from
+  /// the cache (a sweep, whose points change the motion: keeping each would copy every trace).
+  bool reuseMotions = true;
+  /// Samples of the stability estimate along the path (SimulationOptions::pathStabilitySamples);
+  /// 0: only the start's estimate (a sweep's rows have only that).
+  int pathStabilitySamples = kPathStabilitySamples;
   /// Memory budget of all runs together (each keeps its trace) [bytes]: a controller whose run
   /// would not fit what is left is not started and listed in `failures` with the estimate
   /// (engine/sim/run_memory.hpp). A std::bad_alloc in a run becomes a failure too.
