@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Box2D plant: contacts stop the arm, collisions are reported, the paper scene runs and
 // feedforward beats PD on it and stays within ≈ 2e-5 rad at 1 ms (asserted), runs are
-// deterministic, joints hold together; and a fidelity sweep against the exact rigid plant
-// over Box2D's settings (printed with qInfo, only sanity asserted).
-#include <chrono>
+// deterministic (bit for bit), joints hold together; one cold step gives the exact
+// acceleration; and a fidelity sweep against the exact rigid plant over Box2D's settings,
+// each number printed with qInfo and asserted against its measured bound.
 #include <cmath>
+#include <cstring>
+#include <map>
 #include <memory>
 
 #include <QtTest>
@@ -50,13 +52,17 @@ Scene paperWithoutObstacles() {
   return scene;
 }
 
+// max(worst, x) that keeps a NaN (std::max(worst, NaN) is worst): a NaN anywhere fails every
+// bound below
+double maxKeepingNan(double worst, double x) { return x <= worst ? worst : x; }
+
 // max over rows and joints of |q_a − q_b|
 double maxJointDeviation(const Trace& a, const Trace& b) {
   double worst = 0;
   const int rows = std::min(a.rows(), b.rows());
   for (int k = 0; k < rows; ++k) {
     for (int i = 0; i < a.links(); ++i) {
-      worst = std::max(worst, std::abs(a.value(k, a.column(JointGroup::Q, i)) - b.value(k, b.column(JointGroup::Q, i))));
+      worst = maxKeepingNan(worst, std::abs(a.value(k, a.column(JointGroup::Q, i)) - b.value(k, b.column(JointGroup::Q, i))));
     }
   }
   return worst;
@@ -67,7 +73,6 @@ struct Replay {
   double deviationAt2s = 0;   ///< at t = 2 s
   double maxDeviation = 0;    ///< over the whole run
   double maxJointGap = 0;     ///< [m]
-  double microsecondsPerStep = 0;
 };
 
 // Feeds the torque history of `trace` (rows 0 … N−1, each held for dt) to the Box2D plant and
@@ -84,21 +89,18 @@ Replay replay(const Scene& scene, const Trace& trace, Box2dPlant& box2d, double 
   exact.reset(q0, qd0);
   box2d.reset(q0, qd0);
   Replay result;
-  double box2dSeconds = 0;
   for (int k = 0; k + 1 < trace.rows(); ++k) {
     for (int i = 0; i < n; ++i) tau[i] = trace.value(k, trace.column(JointGroup::Tau, i));
     exact.step(tau, dt);
-    const auto start = std::chrono::steady_clock::now();
     box2d.step(tau, dt);
-    box2dSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double deviation = (exact.q() - box2d.q()).cwiseAbs().maxCoeff();
+    double deviation = 0;
+    for (int i = 0; i < n; ++i) deviation = maxKeepingNan(deviation, std::abs(exact.q()[i] - box2d.q()[i]));
     const double t = (k + 1) * dt;
     if (std::abs(t - 1.0) < 0.5 * dt) result.deviationAt1s = deviation;
     if (std::abs(t - 2.0) < 0.5 * dt) result.deviationAt2s = deviation;
-    result.maxDeviation = std::max(result.maxDeviation, deviation);
-    result.maxJointGap = std::max(result.maxJointGap, box2d.maxJointGap());
+    result.maxDeviation = maxKeepingNan(result.maxDeviation, deviation);
+    result.maxJointGap = maxKeepingNan(result.maxJointGap, box2d.maxJointGap());
   }
-  result.microsecondsPerStep = 1e6 * box2dSeconds / std::max(1, trace.rows() - 1);
   return result;
 }
 
@@ -206,12 +208,14 @@ class TestBox2dPlant : public QObject {
     const SimulationRun second = run(scene, ControllerType::Feedforward, b.get());
     // the same plant object reset and run again
     const SimulationRun third = run(scene, ControllerType::Feedforward, a.get());
+    // bit for bit, as the rigid plant's (test_simulation.cpp): QCOMPARE on doubles is fuzzy
     QCOMPARE(first.trace.rows(), second.trace.rows());
+    QCOMPARE(first.trace.rows(), third.trace.rows());
+    QCOMPARE(first.trace.columns(), second.trace.columns());
+    const std::size_t rowBytes = sizeof(double) * first.trace.columns();
     for (int k = 0; k < first.trace.rows(); ++k) {
-      for (int c = 0; c < first.trace.columns(); ++c) {
-        QCOMPARE(first.trace.value(k, c), second.trace.value(k, c));
-        QCOMPARE(first.trace.value(k, c), third.trace.value(k, c));
-      }
+      QVERIFY2(std::memcmp(first.trace.row(k), second.trace.row(k), rowBytes) == 0, qPrintable(QString::number(k)));
+      QVERIFY2(std::memcmp(first.trace.row(k), third.trace.row(k), rowBytes) == 0, qPrintable(QString::number(k)));
     }
   }
 
@@ -233,7 +237,8 @@ class TestBox2dPlant : public QObject {
 
   void coldStepAcceleration() {
     // one step from rest: Box2D's iterative joint solver against the exact q̈ = M⁻¹τ (ABA);
-    // no warm start can help the first step
+    // no warm start can help the first step. Measured max |Δq̈|/max|q̈|: 1.7e-5 with Box2D's
+    // default 8 velocity iterations, 1.1e-7 with 30 or more.
     const Scene scene = paperWithoutObstacles();
     auto model = scene.plantArmModel();
     const int n = model->links();
@@ -245,6 +250,7 @@ class TestBox2dPlant : public QObject {
     exact.reset(zero, zero);
     exact.step(tau, dt);
     const Eigen::VectorXd qddExact = exact.qd() / dt;
+    QVERIFY(qddExact.cwiseAbs().maxCoeff() > 1);
     for (int iterations : {8, 30, 100, 300}) {
       Box2dPlantOptions options;
       options.velocityIterations = iterations;
@@ -252,14 +258,28 @@ class TestBox2dPlant : public QObject {
       plant->reset(zero, zero);
       plant->step(tau, dt);
       const Eigen::VectorXd qdd = plant->qd() / dt;
+      const double relativeError = (qdd - qddExact).cwiseAbs().maxCoeff() / qddExact.cwiseAbs().maxCoeff();
       qInfo("cold step, %3d velocity iterations: base joint q̈ %.4g (exact %.4g), max |Δq̈|/max|q̈| %.3g", iterations,
-            qdd[0], qddExact[0], (qdd - qddExact).cwiseAbs().maxCoeff() / qddExact.cwiseAbs().maxCoeff());
-      QVERIFY(qdd.allFinite());
+            qdd[0], qddExact[0], relativeError);
+      // (a NaN fails both)
+      QVERIFY2(relativeError < 1e-4, qPrintable(QString::number(relativeError)));
+      if (iterations >= 30) QVERIFY2(relativeError < 1e-6, qPrintable(QString::number(relativeError)));
     }
   }
 
   void fidelityAgainstTheRigidPlant() {
-    // Same torque history into both plants, then both plants closed loop, for several settings.
+    // Same torque history into both plants (the replay, open loop), then both plants closed
+    // loop, for several settings; every number against a bound about 1.5× what was measured
+    // (release build, in brackets):
+    // - replay at 2 s: first order in the held step, ≈ 1.4e-4 rad at 1 ms, ≈ 7e-4 at 5 ms,
+    //   ≈ 1e-4 when a 5 ms torque is held over Box2D substeps (1.3e-4 / 7.5e-5). Over the whole
+    //   8 s the open-loop arms part (up to 3 rad): only finite there;
+    // - joints together within kJointGapTolerance (at most 5.1e-5 m, 5 ms with 8 iterations);
+    // - closed loop (the controller at kBox2dControlPeriod whatever dt, SimulationOptions::
+    //   controlSubsteps): feedforward within kBox2dFeedforwardErrorAt1ms (1.9e-5 – 2.1e-5) when
+    //   Box2D steps once a control step, within 1.5e-4 over substeps (7.5e-5, 9.7e-5); PD at
+    //   0.13 rad; the closed-loop feedforward arm within 2.5e-4 rad of the rigid one at 1 ms
+    //   (1.7e-4), 1.2e-3 at 5 ms (8.1e-4).
     struct Setting {
       const char* label;
       double controlDt;  ///< [s]
@@ -267,18 +287,23 @@ class TestBox2dPlant : public QObject {
       int velocityIterations;
       int positionIterations;
       double scale;
+      double replayAt2s;   ///< bound on the replay's |Δq| at 2 s [rad]
+      double feedforward;  ///< bound on the closed-loop feedforward max posture error [rad]
+      double closedLoopDeviation;  ///< bound on the closed-loop |q_box2d − q_rigid| [rad]
     };
     const Setting settings[] = {
-        {"5 ms, 1 step, vel 8, pos 3, s 10", 0.005, 1, 8, 3, 10},
-        {"5 ms, 1 step, vel 30, pos 10, s 10", 0.005, 1, 30, 10, 10},
-        {"5 ms, 1 step, vel 100, pos 10, s 10", 0.005, 1, 100, 10, 10},
-        {"5 ms held over 5 x 1 ms, vel 30, s 10", 0.005, 5, 30, 10, 10},
-        {"5 ms held over 10 x 0.5 ms, vel 30, s 10", 0.005, 10, 30, 10, 10},
-        {"1 ms control, vel 8, pos 3, s 10", 0.001, 1, 8, 3, 10},
-        {"1 ms control, vel 30, pos 10, s 10", 0.001, 1, 30, 10, 10},
-        {"1 ms control, vel 30, pos 10, s 1", 0.001, 1, 30, 10, 1},
-        {"5 ms, 1 step, vel 30, pos 10, s 1", 0.005, 1, 30, 10, 1},
+        {"5 ms, 1 step, vel 8, pos 3, s 10", 0.005, 1, 8, 3, 10, 1e-3, kBox2dFeedforwardErrorAt1ms, 1.2e-3},
+        {"5 ms, 1 step, vel 30, pos 10, s 10", 0.005, 1, 30, 10, 10, 1e-3, kBox2dFeedforwardErrorAt1ms, 1.2e-3},
+        {"5 ms, 1 step, vel 100, pos 10, s 10", 0.005, 1, 100, 10, 10, 1e-3, kBox2dFeedforwardErrorAt1ms, 1.2e-3},
+        {"5 ms held over 5 x 1 ms, vel 30, s 10", 0.005, 5, 30, 10, 10, 2e-4, 1.5e-4, 1.2e-3},
+        {"5 ms held over 10 x 0.5 ms, vel 30, s 10", 0.005, 10, 30, 10, 10, 2e-4, 1.5e-4, 1.2e-3},
+        {"1 ms control, vel 8, pos 3, s 10", 0.001, 1, 8, 3, 10, 2e-4, kBox2dFeedforwardErrorAt1ms, 2.5e-4},
+        {"1 ms control, vel 30, pos 10, s 10", 0.001, 1, 30, 10, 10, 2e-4, kBox2dFeedforwardErrorAt1ms, 2.5e-4},
+        {"1 ms control, vel 30, pos 10, s 1", 0.001, 1, 30, 10, 1, 2e-4, kBox2dFeedforwardErrorAt1ms, 2.5e-4},
+        {"5 ms, 1 step, vel 30, pos 10, s 1", 0.005, 1, 30, 10, 1, 1e-3, kBox2dFeedforwardErrorAt1ms, 1.2e-3},
     };
+    // The rigid reference depends on dt only: one run per dt.
+    std::map<double, SimulationRun> rigidRuns;
     for (const Setting& setting : settings) {
       Scene scene = paperWithoutObstacles();
       scene.simulation.dt = setting.controlDt;
@@ -287,19 +312,32 @@ class TestBox2dPlant : public QObject {
       options.velocityIterations = setting.velocityIterations;
       options.positionIterations = setting.positionIterations;
       options.lengthScale = setting.scale;
-      const SimulationRun ffRigid = run(scene, ControllerType::Feedforward, nullptr);
+      auto rigid = rigidRuns.find(setting.controlDt);
+      if (rigid == rigidRuns.end()) {
+        rigid = rigidRuns.emplace(setting.controlDt, run(scene, ControllerType::Feedforward, nullptr)).first;
+      }
+      const SimulationRun& ffRigid = rigid->second;
       auto plant = box2dPlant(scene, options);
       const Replay open = replay(scene, ffRigid.trace, *plant, setting.controlDt);
       const SimulationRun ff = run(scene, ControllerType::Feedforward, plant.get());
       auto pdPlant = box2dPlant(scene, options);
       const SimulationRun pd = run(scene, ControllerType::Pd, pdPlant.get());
-      qInfo("%-42s | replay |dq| 1 s %.2e, 2 s %.2e, max %.2e rad, gap %.1e m, %.1f us/step | closed loop: "
+      const double closedLoopDeviation = maxJointDeviation(ff.trace, ffRigid.trace);
+      qInfo("%-42s | replay |dq| 1 s %.2e, 2 s %.2e, max %.2e rad, gap %.1e m | closed loop: "
             "ff %s %.2e, pd %s %.2e rad, ff |q-q_rigid| %.2e",
             setting.label, open.deviationAt1s, open.deviationAt2s, open.maxDeviation, open.maxJointGap,
-            open.microsecondsPerStep, std::string(toString(ff.outcome.status)).c_str(), ff.summary.maxPostureError,
-            std::string(toString(pd.outcome.status)).c_str(), pd.summary.maxPostureError,
-            maxJointDeviation(ff.trace, ffRigid.trace));
-      QVERIFY(std::isfinite(open.maxDeviation));
+            std::string(toString(ff.outcome.status)).c_str(), ff.summary.maxPostureError,
+            std::string(toString(pd.outcome.status)).c_str(), pd.summary.maxPostureError, closedLoopDeviation);
+      const QByteArray label(setting.label);
+      QVERIFY2(open.deviationAt1s > 0 && open.deviationAt1s < open.deviationAt2s, label);
+      QVERIFY2(open.deviationAt2s < setting.replayAt2s, label);
+      QVERIFY2(std::isfinite(open.maxDeviation), label);
+      QVERIFY2(open.maxJointGap < kJointGapTolerance, label);
+      QVERIFY2(ff.outcome.status == RunStatus::Ok, label);
+      QVERIFY2(pd.outcome.status == RunStatus::Ok, label);
+      QVERIFY2(ff.summary.maxPostureError < setting.feedforward, label);
+      QVERIFY2(pd.summary.maxPostureError > 0.1 && pd.summary.maxPostureError < 0.15, label);
+      QVERIFY2(closedLoopDeviation < setting.closedLoopDeviation, label);
     }
   }
 };
