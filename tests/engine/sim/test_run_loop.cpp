@@ -7,7 +7,15 @@
 // new of the process is counted, and Eigen's heap guard (EIGEN_RUNTIME_NO_MALLOC) is switched
 // off over the loop, which aborts the test from inside the engine when asserts are on (asan).
 // The window is opened and closed from the run's own progress callback, which the loop calls
-// every kProgressInterval rows.
+// every kProgressInterval rows; every test checks that its window opened and closed (a window
+// never opened would compare −1 with −1).
+//
+// Which preset proves what: operator new is counted in both. Eigen allocates with malloc,
+// which only its guard sees: in the asan preset (Debug, asserts on) an Eigen heap allocation
+// anywhere in the engine inside the window fails the engine's own eigen_assert and aborts the
+// test; in the release preset NDEBUG compiles the engine's check away, and the guard counts
+// only what this file's own Eigen code allocates (eigenAllocations()). An Eigen allocation
+// in the engine's loop is therefore caught by the asan preset only.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include "support/eigen_malloc_guard.hpp"
 #include "support/allocation_counter.hpp"
@@ -63,6 +71,8 @@ struct LoopWindow {
       }
     };
   }
+  /// True when the window opened and closed within the run.
+  bool closed() const { return newAtStart >= 0 && newAtEnd >= newAtStart; }
   long allocations() const { return newAtEnd - newAtStart; }
   int eigenAllocations() const { return eigenAtEnd - eigenAtStart; }
 };
@@ -90,9 +100,28 @@ class TestRunLoop : public QObject {
     LoopWindow window;
     const SimulationRun run = runWatched(paper, ControllerType::Feedforward, nullptr, window);
     QVERIFY(run.outcome.status == RunStatus::Ok);
-    QVERIFY(window.newAtEnd >= 0);
+    QVERIFY(window.closed());
     QCOMPARE(window.allocations(), 0L);
     QCOMPARE(window.eigenAllocations(), 0);
+  }
+
+  void theWindowSeesAnAllocation() {
+    // The guards themselves, in every preset: an operator new and an Eigen heap allocation of
+    // this file inside a window are both counted.
+    LoopWindow window;
+    const auto progress = window.callback();
+    const int total = 2 * kProgressInterval;
+    progress(0, total);
+    // (volatile: the compiler may not drop the new/delete pair)
+    double* volatile boxed = new double(1.0);
+    Eigen::VectorXd heap = Eigen::VectorXd::Constant(64, *boxed);
+    progress(total, total);
+    Eigen::internal::set_is_malloc_allowed(true);
+    delete boxed;
+    QCOMPARE(heap.size(), Eigen::Index{64});
+    QVERIFY(window.closed());
+    QVERIFY(window.allocations() >= 1);
+    QVERIFY(window.eigenAllocations() >= 1);
   }
 
   void collidingRowsAllocateNothingWhenStreamed() {
@@ -107,12 +136,14 @@ class TestRunLoop : public QObject {
     QVERIFY(run.outcome.status == RunStatus::Collision);
     QVERIFY(run.outcome.step < window.from);
     QVERIFY(run.summary.contactTime > 0.5);  // contact rows inside the window
+    QVERIFY(window.closed());
     QCOMPARE(window.allocations(), 0L);
     QCOMPARE(window.eigenAllocations(), 0);
     // In memory the contact log of the rows grows geometrically: a few allocations, not one a row.
     LoopWindow kept;
     kept.from = window.from;
     const SimulationRun inMemory = runWatched(paper, ControllerType::Pd, nullptr, kept);
+    QVERIFY(kept.closed());
     QVERIFY(inMemory.contacts.points().size() > 100);
     QVERIFY2(kept.allocations() < 40, qPrintable(QString::number(kept.allocations())));
     QCOMPARE(inMemory.summary.contactTime, run.summary.contactTime);
