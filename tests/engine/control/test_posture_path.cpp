@@ -47,7 +47,7 @@ class TestPosturePath : public QObject {
       s += (w[k] - w[k - 1]).norm();
       QVERIFY(std::abs(path.knots()[k] - s / total) < kExact);
     }
-    QCOMPARE(path.knots().front(), 0.0);
+    QCOMPARE_EQ(path.knots().front(), 0.0);
     QCOMPARE(path.knots().back(), 1.0);
   }
 
@@ -133,7 +133,7 @@ class TestPosturePath : public QObject {
       const double mid = 0.5 * (z[k] + z[k + 1]);
       QVERIFY((path.eta(mid) - 0.5 * (w[k] + w[k + 1])).norm() < kExact);
       QVERIFY((path.deta(mid) - (w[k + 1] - w[k]) / (z[k + 1] - z[k])).norm() < 1e-10);
-      QCOMPARE(path.ddeta(mid).norm(), 0.0);
+      QCOMPARE_EQ(path.ddeta(mid).norm(), 0.0);
       // At a knot η′ is the derivative of the segment starting there.
       QVERIFY((path.deta(z[k]) - (w[k + 1] - w[k]) / (z[k + 1] - z[k])).norm() < 1e-10);
     }
@@ -162,8 +162,8 @@ class TestPosturePath : public QObject {
     for (double z : {0.0, 0.4, 1.0}) {
       const PathPoint p = still.evaluate(z);
       QVERIFY((p.eta - a).norm() == 0.0);
-      QCOMPARE(p.deta.norm(), 0.0);
-      QCOMPARE(p.ddeta.norm(), 0.0);
+      QCOMPARE_EQ(p.deta.norm(), 0.0);
+      QCOMPARE_EQ(p.ddeta.norm(), 0.0);
       QVERIFY(p.eta.allFinite());
     }
   }

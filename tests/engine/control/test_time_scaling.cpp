@@ -39,20 +39,20 @@ class TestTimeScaling : public QObject {
     for (TimingProfile profile : kProfiles) {
       for (double T : {0.5, 8.0}) {
         const TimeScaling s(profile, T);
-        QCOMPARE(s.z(0.0), 0.0);
-        QCOMPARE(s.zdot(0.0), 0.0);
+        QCOMPARE_EQ(s.z(0.0), 0.0);
+        QCOMPARE_EQ(s.zdot(0.0), 0.0);
         QCOMPARE(s.z(T), 1.0);
-        QCOMPARE(s.zdot(T), 0.0);
-        QCOMPARE(s.zddot(T), 0.0);
+        QCOMPARE_EQ(s.zdot(T), 0.0);
+        QCOMPARE_EQ(s.zddot(T), 0.0);
         // Just before the end: z → 1 and ż → 0 continuously.
         QVERIFY(std::abs(s.z(T * (1 - 1e-9)) - 1.0) < 1e-12);
         QVERIFY(std::abs(s.zdot(T * (1 - 1e-9))) < 1e-7);
         // Clamped outside [0, T].
-        QCOMPARE(s.z(-1.0), 0.0);
-        QCOMPARE(s.zdot(-1.0), 0.0);
+        QCOMPARE_EQ(s.z(-1.0), 0.0);
+        QCOMPARE_EQ(s.zdot(-1.0), 0.0);
         QCOMPARE(s.z(T + 3.0), 1.0);
-        QCOMPARE(s.zdot(T + 3.0), 0.0);
-        QCOMPARE(s.zddot(T + 3.0), 0.0);
+        QCOMPARE_EQ(s.zdot(T + 3.0), 0.0);
+        QCOMPARE_EQ(s.zddot(T + 3.0), 0.0);
       }
     }
   }
@@ -112,7 +112,7 @@ class TestTimeScaling : public QObject {
     QCOMPARE(s.accelFraction(), TimeScaling::kDefaultAccelFraction);
     const double v = 1.0 / (0.75 * T);
     QVERIFY(std::abs(s.zdot(T / 2) - v) < kExact);
-    QCOMPARE(s.zddot(T / 2), 0.0);
+    QCOMPARE_EQ(s.zddot(T / 2), 0.0);
     QVERIFY(std::abs(s.peakSpeed() - v) < kExact);
     // z is continuous across the switches at fT and (1 − f)T.
     for (double t : {0.25 * T, 0.75 * T}) QVERIFY(std::abs(s.z(t + 1e-12) - s.z(t - 1e-12)) < 1e-10);
@@ -128,7 +128,7 @@ class TestTimeScaling : public QObject {
   void quinticHasQuietEnds() {
     const double T = 5.0;
     const TimeScaling s(TimingProfile::Quintic, T);
-    QCOMPARE(s.zddot(0.0), 0.0);
+    QCOMPARE_EQ(s.zddot(0.0), 0.0);
     QVERIFY(std::abs(s.zddot(T * (1 - 1e-9))) < 1e-7);
     QVERIFY(std::abs(s.zdot(T / 2) - 15.0 / (8.0 * T)) < kExact);
     QVERIFY(std::abs(s.z(T / 2) - 0.5) < kExact);

@@ -90,7 +90,7 @@ class TestLargeBlockAllocator : public QObject {
     QCOMPARE(copy.row(5000), original.row(5000));  // shared
     copy.mutableRow(5000)[copy.collisionColumn()] = 1.0;
     QVERIFY(copy.row(5000) != original.row(5000));
-    QCOMPARE(original.value(5000, original.collisionColumn()), 0.0);
+    QCOMPARE_EQ(original.value(5000, original.collisionColumn()), 0.0);
     QCOMPARE(copy.value(5000, copy.collisionColumn()), 1.0);
     QCOMPARE(copy.value(10000, kColT), original.value(10000, kColT));
     // The rows were a large block: the copy's own block goes to the pool when it is freed.

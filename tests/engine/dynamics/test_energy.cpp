@@ -76,7 +76,7 @@ class TestEnergy : public QObject {
     QVERIFY(std::abs(potentialEnergy(arm, ws, q) - expected) < kClosedFormTolerance * expected);
     const ArmModel weightless = *ArmModel::uniform(3, 0.1, 1.0, 0.0);
     DynamicsWorkspace ws0(weightless);
-    QCOMPARE(potentialEnergy(weightless, ws0, Eigen::VectorXd::Constant(3, 1.0)), 0.0);
+    QCOMPARE_EQ(potentialEnergy(weightless, ws0, Eigen::VectorXd::Constant(3, 1.0)), 0.0);
   }
   void kineticIsHalfQdotMQdot() {
     for (int n : {1, 3, 10, 100, 1000}) {

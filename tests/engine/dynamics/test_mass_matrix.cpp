@@ -52,7 +52,7 @@ class TestMassMatrix : public QObject {
       const double asymmetry = (M - M.transpose()).cwiseAbs().maxCoeff() / scale;
       qInfo("n=%d: max |CRBA − RNEA columns| / max |M| = %.2e", n, error);
       QVERIFY2(error <= columnTolerance(n), qPrintable(QString::number(error)));
-      QCOMPARE(asymmetry, 0.0);  // CRBA writes both triangles from one number
+      QCOMPARE_EQ(asymmetry, 0.0);  // CRBA writes both triangles from one number
     }
   }
   void positiveDefinite() {

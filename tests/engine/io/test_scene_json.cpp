@@ -337,7 +337,7 @@ class TestSceneJson : public QObject {
     QCOMPARE(s.name, std::string());
     QVERIFY(s.arm.linksForm == LinksForm::Uniform);
     QVERIFY(!s.arm.definition.links[3].inertia);
-    QCOMPARE(s.arm.definition.gravity, 0.0);
+    QCOMPARE_EQ(s.arm.definition.gravity, 0.0);
     QVERIFY(s.arm.base == Eigen::Vector2d::Zero());
     QCOMPARE(s.arm.effectiveWidth(), 0.02);
     QVERIFY(s.path.interpolation == PathInterpolation::CubicSpline);
@@ -354,7 +354,7 @@ class TestSceneJson : public QObject {
     QVERIFY(s.simulation.plant == PlantType::Rigid);
     QCOMPARE(s.simulation.substeps, 1);
     QCOMPARE(s.plantModel.massScale, 1.0);
-    QCOMPARE(s.plantModel.tipPayload, 0.0);
+    QCOMPARE_EQ(s.plantModel.tipPayload, 0.0);
     QVERIFY(s.obstacles.empty());
     const auto model = s.armModel();
     QVERIFY(model.ok());

@@ -37,13 +37,13 @@ class TestUrdfExport : public QObject {
       QCOMPARE(link->inertial->mass, arm.masses()[i]);
       QCOMPARE(link->inertial->izz, arm.inertias()[i]);
       QCOMPARE(link->inertial->ixx, arm.inertias()[i]);
-      QCOMPARE(link->inertial->ixy, 0.0);
+      QCOMPARE_EQ(link->inertial->ixy, 0.0);
       QCOMPARE(link->inertial->origin.position.x, arm.comOffsets()[i]);
       const urdf::JointConstSharedPtr joint = model->getJoint("joint_" + id);
       QVERIFY(joint);
       QCOMPARE(joint->type, static_cast<int>(urdf::Joint::REVOLUTE));
       QCOMPARE(joint->axis.z, 1.0);
-      QCOMPARE(joint->axis.x, 0.0);
+      QCOMPARE_EQ(joint->axis.x, 0.0);
       QCOMPARE(joint->parent_link_name, i == 0 ? std::string("base_link") : "link_" + std::to_string(i));
       QCOMPARE(joint->child_link_name, "link_" + id);
       const auto& origin = joint->parent_to_joint_origin_transform.position;

@@ -34,7 +34,7 @@ class TestInverseKinematics : public QObject {
   Q_OBJECT
  private slots:
   void inverseJ0RoundTripsIncludingEnds() {
-    QCOMPARE(*posturelab::restrictedInverseJ0(1.0), 0.0);
+    QCOMPARE_EQ(*posturelab::restrictedInverseJ0(1.0), 0.0);
     QCOMPARE(*posturelab::restrictedInverseJ0(0.0), posturelab::kFirstZeroOfJ0);
     for (int k = 0; k <= 1000; ++k) {
       const double r = k / 1000.0;

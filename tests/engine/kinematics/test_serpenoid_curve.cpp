@@ -55,7 +55,7 @@ class TestSerpenoidCurve : public QObject {
   void straightReferencePostureLiesOnX() {
     const Eigen::Vector2d end = posturelab::serpenoidEndPoint(Posture::Zero(), 3.5);
     QCOMPARE(end.x(), 3.5);
-    QCOMPARE(end.y(), 0.0);
+    QCOMPARE_EQ(end.y(), 0.0);
     const Eigen::Vector2d half = posturelab::serpenoidPointAt(Posture::Zero(), 3.5, 1.75);
     QVERIFY(std::abs(half.x() - 1.75) < 1e-14 && std::abs(half.y()) < 1e-14);
   }

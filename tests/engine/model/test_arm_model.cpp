@@ -31,8 +31,8 @@ class TestArmModel : public QObject {
     QCOMPARE(model->links(), 1);
     QCOMPARE(model->comOffsets()[0], 0.1);
     QVERIFY(std::abs(model->inertias()[0] - 1.5 * 0.04 / 12.0) < kExact);
-    QCOMPARE(model->frictions()[0], 0.0);
-    QCOMPARE(model->gravity(), 0.0);
+    QCOMPARE_EQ(model->frictions()[0], 0.0);
+    QCOMPARE_EQ(model->gravity(), 0.0);
     const LinkDefinition link;
     QCOMPARE(link.length, 0.08);
     QCOMPARE(link.mass, 0.3);

@@ -95,7 +95,7 @@ class TestPostureSpaceMap : public QObject {
     spec.a2Count = 21;
     const PostureSlice s = slice(worldOf({Obstacle{CircleObstacle{{0.4, 0.0}, 0.03}, "disc"}}), spec);
     QCOMPARE(s.cellAt(10, 10), PostureCell::ObstacleHit);
-    QCOMPARE(s.clearanceAt(10, 10), 0.0);
+    QCOMPARE_EQ(s.clearanceAt(10, 10), 0.0);
     // a large posture swings the arm well away from the disc on the x axis
     QVERIFY(s.cellAt(10, 20) != PostureCell::ObstacleHit);
   }
@@ -172,7 +172,7 @@ class TestPostureSpaceMap : public QObject {
     auto samples = clearanceAlongPath(world, map, path, 101);
     QVERIFY(samples.ok());
     QCOMPARE(samples->size(), std::size_t{101});
-    QCOMPARE(samples->front().z, 0.0);
+    QCOMPARE_EQ(samples->front().z, 0.0);
     QCOMPARE(samples->back().z, 1.0);
     WorldWorkspace ws(world);
     double tightest = std::numeric_limits<double>::infinity();

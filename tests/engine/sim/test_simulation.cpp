@@ -157,7 +157,7 @@ class TestSimulation : public QObject {
       maxError = std::max(maxError, r.trace.value(k, kColPostureError));
       for (int i = 0; i < r.trace.links(); ++i)
         maxTau = std::max(maxTau, std::abs(r.trace.value(k, r.trace.column(JointGroup::Tau, i))));
-      QCOMPARE(r.trace.value(k, r.trace.column(JointGroup::TauFf, 0)), 0.0);  // PD: no τ_ff
+      QCOMPARE_EQ(r.trace.value(k, r.trace.column(JointGroup::TauFf, 0)), 0.0);  // PD: no τ_ff
     }
     QCOMPARE(r.summary.maxPostureError, maxError);
     QCOMPARE(r.summary.maxAbsTorque, maxTau);

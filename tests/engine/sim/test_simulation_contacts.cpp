@@ -114,7 +114,7 @@ class TestSimulationContacts : public QObject {
       }
     } else {
       // The rigid arm passes through: overlaps, no force.
-      QCOMPARE(run.summary.maxContactForce, 0.0);
+      QCOMPARE_EQ(run.summary.maxContactForce, 0.0);
     }
   }
 
@@ -133,10 +133,10 @@ class TestSimulationContacts : public QObject {
     QCOMPARE(statusName(run.outcome.status), statusName(RunStatus::Ok));
     QVERIFY(!run.outcome.collision.has_value());
     QCOMPARE(rowsInContact(run.trace), 0);
-    QCOMPARE(run.summary.maxContactForce, 0.0);
-    QCOMPARE(run.summary.contactTime, 0.0);
+    QCOMPARE_EQ(run.summary.maxContactForce, 0.0);
+    QCOMPARE_EQ(run.summary.contactTime, 0.0);
     QVERIFY(run.contacts.points().empty());
-    for (int k = 0; k < run.trace.rows(); ++k) QCOMPARE(run.trace.value(k, run.trace.contactLinksColumn()), 0.0);
+    for (int k = 0; k < run.trace.rows(); ++k) QCOMPARE_EQ(run.trace.value(k, run.trace.contactLinksColumn()), 0.0);
   }
 
   void normalForceHoldsTheStaticTorque() {

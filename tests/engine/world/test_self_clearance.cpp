@@ -29,15 +29,15 @@ class TestSelfClearance : public QObject {
         0.0, 0.0, 0.0, h, h, h;
     QVERIFY(std::abs(selfClearance(joints, 0.01) - (h - 0.02)) < 1e-12);
     // Capsules wider than the fold touch: 0, never negative.
-    QCOMPARE(selfClearance(joints, 0.03), 0.0);
+    QCOMPARE_EQ(selfClearance(joints, 0.03), 0.0);
   }
 
   void crossingLinksHaveNoRoom() {
     Eigen::Matrix2Xd joints(2, 5);
     joints << 0.0, 1.0, 1.0, 0.5, 0.5,  //
         0.0, 0.0, 1.0, 1.0, -0.5;
-    QCOMPARE(segmentDistance(joints.col(0), joints.col(1), joints.col(3), joints.col(4)), 0.0);
-    QCOMPARE(selfClearance(joints, 0.0), 0.0);
+    QCOMPARE_EQ(segmentDistance(joints.col(0), joints.col(1), joints.col(3), joints.col(4)), 0.0);
+    QCOMPARE_EQ(selfClearance(joints, 0.0), 0.0);
   }
 
   void shortArmsHaveNoPairs() {

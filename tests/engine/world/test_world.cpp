@@ -205,7 +205,7 @@ class TestWorld : public QObject {
     WorldWorkspace ws(overlapping);
     WorldReport report = overlapping.makeReport();
     overlapping.query(Eigen::VectorXd::Zero(1), ws, report);
-    QCOMPARE(report.linkClearance[0], 0.0);
+    QCOMPARE_EQ(report.linkClearance[0], 0.0);
     QCOMPARE(report.obstacleContacts.size(), std::size_t{1});
     QVERIFY(overlapping.firstObstacleContact(Eigen::VectorXd::Zero(1), ws).has_value());
     World apart = makeWorld({circle({0.04, width / 2 + r + 1e-4}, r)}, Eigen::VectorXd::Constant(1, length), width);
@@ -357,23 +357,31 @@ class TestWorld : public QObject {
   }
 
   void lengthScaleDoesNotChangeTheAnswer() {
-    // float precision is relative: scaling by 10 leaves the clearance error where it was
+    // float precision is relative: scaling by 10 leaves the clearance error where it was, and
+    // the same queries give the same clearance at both scales
     std::mt19937 rng(13);
     std::uniform_real_distribution<double> coord(-0.2, 0.9);
     std::uniform_real_distribution<double> angle(-kPi, kPi);
-    for (double scale : {1.0, 10.0}) {
-      double worst = 0;
-      for (int trial = 0; trial < 300; ++trial) {
-        const Eigen::Vector2d center(coord(rng), coord(rng));
-        const double theta = angle(rng);
-        World world = makeWorld({circle(center, 0.05)}, Eigen::VectorXd::Constant(1, 0.8), 0.02, {0, 0}, scale);
-        const Eigen::Vector2d tip = 0.8 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-        const double expected = std::max(0.0, pointSegment(center, Eigen::Vector2d::Zero(), tip) - 0.05 - 0.01);
-        worst = std::max(worst, std::abs(clearanceOfOneLink(world, theta) - expected));
+    double worst[2] = {0, 0};
+    double worstBetween = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+      const Eigen::Vector2d center(coord(rng), coord(rng));
+      const double theta = angle(rng);
+      const Eigen::Vector2d tip = 0.8 * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+      const double expected = std::max(0.0, pointSegment(center, Eigen::Vector2d::Zero(), tip) - 0.05 - 0.01);
+      double clearance[2] = {0, 0};
+      for (int s = 0; s < 2; ++s) {
+        World world = makeWorld({circle(center, 0.05)}, Eigen::VectorXd::Constant(1, 0.8), 0.02, {0, 0}, s ? 10.0 : 1.0);
+        clearance[s] = clearanceOfOneLink(world, theta);
+        worst[s] = std::max(worst[s], std::abs(clearance[s] - expected));
       }
-      qInfo("length scale %g: max |clearance − closed form| = %.3g m", scale, worst);
-      QVERIFY(worst < kClearanceTolerance);
+      worstBetween = std::max(worstBetween, std::abs(clearance[1] - clearance[0]));
+      QVERIFY2(std::abs(clearance[1] - clearance[0]) <= kClearanceTolerance, qPrintable(QString::number(trial)));
     }
+    qInfo("max |clearance − closed form| = %.3g m at scale 1, %.3g m at scale 10; max |scale 10 − scale 1| = %.3g m",
+          worst[0], worst[1], worstBetween);
+    QVERIFY(worst[0] < kClearanceTolerance);
+    QVERIFY(worst[1] < kClearanceTolerance);
   }
 
   void queriesDoNotAllocate() {
