@@ -196,7 +196,10 @@ class TestCliHostile : public QObject {
       staging = !hiddenFiles(out).isEmpty();
       if (!staging) QTest::qWait(2);
     }
-    if (!staging) QSKIP("the run ended before its first temporary could be seen");
+    // A run of four controllers at 0.5 ms streams its traces (114 MB) into temporaries for
+    // most of its time (seen in 29 of 35 polls over a run of about a second, release build):
+    // a run that ends with none ever seen no longer stages its writes.
+    QVERIFY2(staging, "the run ended without a temporary beside its outputs: writes are no longer staged");
     ::kill(static_cast<pid_t>(process.processId()), signal);
     const Outcome result = finish(process);
     QCOMPARE(process.exitStatus(), QProcess::NormalExit);
