@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // batchSinCos and batchSinCosOfRunningSum (engine/core/batch_sin_cos.hpp), against std::sin and
-// std::cos: a few ulp at every count (full vectors and the masked 1–3 tail lanes), the running
-// sum bit for bit what batchSinCos gives for the same partial sums (the forward kinematics and
-// the trace rows rely on it), its return value the last sum, and no value written past count.
+// std::cos: within 4 ulp of the result (near a zero of sin or cos, 2 ulp of the argument) at
+// every count (full vectors and the masked 1–3 tail lanes), the running sum bit for bit what
+// batchSinCos gives for the same partial sums (the forward kinematics and the trace rows rely
+// on it), its return value the last sum, and no value written past count.
 #include <QTest>
 
 #include <algorithm>
@@ -23,6 +24,16 @@ double ulps(double a, double b) {
   return std::abs(a - b) / unit;
 }
 
+/// One unit in the last place of x.
+double ulpOf(double x) { return std::nextafter(std::abs(x), std::numeric_limits<double>::infinity()) - std::abs(x); }
+
+/// Within 4 ulp of the exact `expected`, or, near a zero of sin or cos (where an ulp of the
+/// result is tiny), within 2 ulp of the argument: the error of reducing x by a multiple of π/2
+/// is absolute, of the order of an ulp of x.
+bool closeEnough(double value, double expected, double x) {
+  return ulps(value, expected) <= 4.0 || std::abs(value - expected) <= 2.0 * ulpOf(x);
+}
+
 /// Angles as an arm's joints have them: a few radians at most.
 std::vector<double> angles(int count, std::mt19937& rng) {
   std::uniform_real_distribution<double> angle(-3.5, 3.5);
@@ -39,7 +50,7 @@ class TestBatchSinCos : public QObject {
  private slots:
   void matchesTheScalarFunctions() {
     std::mt19937 rng(5);
-    double worst = 0.0;
+    double worst = 0.0, worstUlps = 0.0;
     for (int count = 0; count <= 41; ++count) {
       const std::vector<double> x = angles(count, rng);
       // One sentinel past the end of each output: never written.
@@ -48,14 +59,14 @@ class TestBatchSinCos : public QObject {
       QCOMPARE(sine.back(), 7.0);
       QCOMPARE(cosine.back(), 7.0);
       for (int i = 0; i < count; ++i) {
-        // Near a zero of sin or cos an ulp of the result is tiny; compare there absolutely.
         const double s = std::sin(x[i]), c = std::cos(x[i]);
-        QVERIFY2(std::abs(sine[i] - s) <= 1e-15 || ulps(sine[i], s) <= 4.0, qPrintable(QString::number(x[i])));
-        QVERIFY2(std::abs(cosine[i] - c) <= 1e-15 || ulps(cosine[i], c) <= 4.0, qPrintable(QString::number(x[i])));
+        QVERIFY2(closeEnough(sine[i], s, x[i]), qPrintable(QString::number(x[i], 'g', 17)));
+        QVERIFY2(closeEnough(cosine[i], c, x[i]), qPrintable(QString::number(x[i], 'g', 17)));
         worst = std::max({worst, std::abs(sine[i] - s), std::abs(cosine[i] - c)});
+        worstUlps = std::max({worstUlps, ulps(sine[i], s), ulps(cosine[i], c)});
       }
     }
-    qInfo("worst |batch − std| = %.2e", worst);
+    qInfo("worst |batch − std| = %.2e, worst %.1f ulp of the result", worst, worstUlps);
   }
 
   void runningSumIsBatchSinCosOfThePartialSums() {

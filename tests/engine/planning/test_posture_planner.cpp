@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <string>
+#include <vector>
 
 #include "engine/kinematics/forward_kinematics.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
@@ -141,6 +142,35 @@ class TestPosturePlanner : public QObject {
     const auto plan = planPosturePath(scene, request);
     QVERIFY(!plan.ok());
     QVERIFY2(plan.error().find("cancelled") != std::string::npos, plan.error().c_str());
+  }
+
+  void cancellationStopsAPlanInProgress() {
+    // The flag raised from inside the plan, at each of its progress reports in turn (set up,
+    // goals found, searched, shortened, …): the plan stops there with "cancelled", never with
+    // a path, and reports nothing after the report that raised it.
+    const Scene scene = blockedPaperScene();
+    PlanRequest request;
+    request.start = scene.path.waypoints.front();
+    request.goal = scene.path.waypoints.back();
+    request.seed = 7;
+    std::vector<double> fractions;
+    request.progress = [&fractions](double fraction) { fractions.push_back(fraction); };
+    const auto whole = planPosturePath(scene, request);
+    QVERIFY2(whole.ok(), whole.error().c_str());
+    QVERIFY(fractions.size() >= 3);
+    for (std::size_t at = 0; at + 1 < fractions.size(); ++at) {
+      std::atomic<bool> cancel{false};
+      std::size_t reports = 0;
+      request.cancel = &cancel;
+      request.progress = [&cancel, &reports, at](double) {
+        if (reports++ == at) cancel.store(true);
+      };
+      const auto plan = planPosturePath(scene, request);
+      const QByteArray where = QByteArray::number(fractions[at]);
+      QVERIFY2(!plan.ok(), where.constData());
+      QVERIFY2(plan.error().find("cancelled") != std::string::npos, (where + ": " + plan.error().c_str()).constData());
+      QVERIFY2(reports == at + 1, (where + ": " + QByteArray::number(qulonglong(reports))).constData());
+    }
   }
 };
 
