@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""examples/kp_sweep.py runs to the end: a table, the best run, a plot when matplotlib is there."""
-import importlib.util
+"""examples/kp_sweep.py runs to the end: a table, the best run, and its plot with matplotlib
+(python3-matplotlib, which packaging/install-deps.sh installs); without it, a note and no plot."""
 import os
 import subprocess
 import sys
@@ -8,16 +8,29 @@ import sys
 from conftest import ROOT
 
 
-def test_kp_sweep_example_runs(tmp_path):
-    figure = tmp_path / "kp.png"
-    env = dict(os.environ)
+def run_example(figure, env):
     done = subprocess.run([sys.executable, str(ROOT / "examples" / "kp_sweep.py"), "--points", "4", "--plot", str(figure)],
                           capture_output=True, text=True, env=env, check=False)
     assert done.returncode == 0, done.stderr
     assert done.stdout.count(" pd ") == 4 and done.stdout.count(" feedforward ") == 4
     assert "best: kp = " in done.stdout
-    if importlib.util.find_spec("matplotlib") is None:
-        assert "no plot" in done.stderr
-        assert not figure.exists()
-    else:
-        assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    return done
+
+
+def test_kp_sweep_example_draws_its_plot(tmp_path):
+    figure = tmp_path / "kp.png"
+    run_example(figure, dict(os.environ))
+    assert figure.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_kp_sweep_example_without_matplotlib_says_so(tmp_path):
+    # a matplotlib that cannot be imported, first on the path
+    hidden = tmp_path / "hidden"
+    hidden.mkdir()
+    (hidden / "matplotlib.py").write_text("raise ImportError('hidden by the test')\n")
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(hidden), env.get("PYTHONPATH", "")])
+    figure = tmp_path / "kp.png"
+    done = run_example(figure, env)
+    assert "no plot" in done.stderr
+    assert not figure.exists()

@@ -43,10 +43,18 @@ def test_fk_equals_the_cli(cli_json):
 
 
 def test_fk_of_ik_reaches_the_tip():
-    solution = posturelab.ik(10, 0.08, 0.5, 0.2, 0.1)
+    # exact_tip: the posture whose n-link tip (not the serpenoid curve's end) is the target
+    solution = posturelab.ik(10, 0.08, 0.5, 0.2, 0.1, exact_tip=True)
     again = posturelab.fk(10, 0.08, np.array([solution["a1"], solution["a2"], solution["alpha0"]]))
     assert np.array_equal(again["q"], solution["q"])
     assert np.array_equal(again["tip"], solution["tip"])
+    assert np.linalg.norm(again["tip"] - np.array([0.5, 0.2])) < 1e-9
+    assert solution["tip_error"] < 1e-9
+    # the closed form (eq. 5, 6) puts the curve's end at the target; the links' tip is near it
+    closed = posturelab.ik(10, 0.08, 0.5, 0.2, 0.1)
+    curve = posturelab.fk(10, 0.08, np.array([closed["a1"], closed["a2"], closed["alpha0"]]))
+    assert np.linalg.norm(curve["curve_end"] - np.array([0.5, 0.2])) < 1e-12
+    assert 0 < np.linalg.norm(curve["tip"] - np.array([0.5, 0.2])) < 0.05
 
 
 def test_unreachable_targets_and_bad_arms_are_value_errors(cli):

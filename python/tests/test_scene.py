@@ -1,17 +1,26 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Scenes from Python: the file reader's validation and messages, round trips, atomic saves."""
 import copy
+import gc
 import json
+import re
 
 import numpy as np
 import pytest
 
 import posturelab
+from conftest import ROOT
 
 
-def test_version_is_the_projects():
-    assert isinstance(posturelab.__version__, str)
-    assert posturelab.__version__.count(".") == 2
+def test_version_is_the_projects(cli):
+    """The version of project() in CMakeLists.txt, as posturelab-cli --version prints it."""
+    text = (ROOT / "CMakeLists.txt").read_text()
+    project = re.search(r"^project\(PostureLab VERSION ([0-9]+\.[0-9]+\.[0-9]+)", text, re.MULTILINE)
+    assert project is not None
+    assert posturelab.__version__ == project.group(1)
+    done = cli("--version")
+    assert done.returncode == 0
+    assert done.stdout.split() == ["posturelab-cli", posturelab.__version__]
 
 
 def test_load_scene_reads_the_paper_scene(scenes_dir):
@@ -110,7 +119,21 @@ def test_save_into_a_missing_folder_fails_and_writes_nothing(tmp_path, scenes_di
     assert list(tmp_path.iterdir()) == []
 
 
-def test_copy_gives_an_independent_equal_scene(scenes_dir):
+@pytest.mark.parametrize("make_copy", [copy.copy, copy.deepcopy])
+def test_copy_gives_an_independent_equal_scene(scenes_dir, make_copy):
     scene = posturelab.load_scene(scenes_dir / "paper.json")
-    assert copy.deepcopy(scene) == scene
+    expected = scene.to_json()
+    duplicate = make_copy(scene)
+    assert duplicate == scene
+    assert duplicate is not scene
     assert "Paper scenario" in repr(scene)
+    # Scenes are immutable from Python: independence is the copy outliving its original with
+    # its own content (a copy sharing the original's C++ object would read freed memory here,
+    # which the ASan run of these tests reports), and an equal scene of other content unequal.
+    del scene
+    gc.collect()
+    posturelab.scene_from_dict(json.loads(expected))  # reuses what the original freed
+    assert duplicate.to_json() == expected
+    other = json.loads(expected)
+    other["arm"]["link_length"] = 0.09
+    assert make_copy(posturelab.scene_from_dict(other)) != duplicate

@@ -2,6 +2,7 @@
 """simulate() from Python gives the command line's numbers: summary to the last digit, same trace."""
 import _thread
 import csv
+import gc
 import json
 import math
 
@@ -85,8 +86,14 @@ def test_trace_is_a_read_only_view_with_the_csv_columns(scenes_dir):
         trace[0, 0] = 1.0
     t = trace[:, run.columns.index("t")]
     assert t[0] == 0.0 and math.isclose(t[-1], 8.0)
-    del run  # the view keeps the run alive
-    assert trace[-1, 0] == t[-1]
+    expected = trace.copy()  # a copy in memory of its own
+    del run, t  # the view alone keeps the run's memory alive
+    gc.collect()
+    # Other runs allocate what a freed trace would have given back, and write other numbers
+    # into it; the view still reads the first run's rows (and ASan sees any read of freed memory).
+    others = [posturelab.simulate(scene, c) for c in ("pd", "open-loop")]
+    assert not np.array_equal(others[0].trace, expected)
+    assert np.array_equal(trace, expected)
 
 
 def test_diverged_run_is_a_status(scenes_dir):
