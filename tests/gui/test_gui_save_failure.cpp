@@ -1,12 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Saving from the workbench when the write fails: a full disk (RLIMIT_FSIZE with SIGXFSZ
-// ignored), a read-only folder (only when not root: root writes there anyway) and a target
-// whose parent is a regular file (fails for root too). Each time the old file keeps its bytes,
+// ignored), a read-only folder (as root too: the save runs on the GUI thread with root's
+// permission-overriding capabilities dropped) and a target whose parent is a regular file. Each time the old file keeps its bytes,
 // no temporary file is left beside it, the document stays modified under its old name, and
 // the message box "saveErrorBox" and the status bar name the file.
 
 #include <sys/resource.h>
-#include <unistd.h>
 
 #include <memory>
 
@@ -23,6 +22,7 @@
 #include "app/gui/main_window.hpp"
 #include "app/gui/document/scene_commands.hpp"
 #include "engine/io/scene_json.hpp"
+#include "support/file_permissions_enforced.hpp"
 #include "support/file_size_limit.hpp"
 #include "support/isolated_settings.hpp"
 #include "support/main_window_fixture.hpp"
@@ -158,7 +158,6 @@ void TestGuiSaveFailure::fullDiskKeepsOldFile() {
 }
 
 void TestGuiSaveFailure::readOnlyFolderKeepsOldFile() {
-  if (geteuid() == 0) QSKIP("root writes into a read-only folder; see parentIsRegularFile");
   const QString folder = files_->filePath("locked");
   QVERIFY(QDir().mkpath(folder));
   const QString path = QDir(folder).filePath("scene.plab.json");
@@ -169,9 +168,17 @@ void TestGuiSaveFailure::readOnlyFolderKeepsOldFile() {
 
   const QFileDevice::Permissions writable = QFile::permissions(folder);
   QVERIFY(QFile::setPermissions(folder, QFileDevice::ReadOwner | QFileDevice::ExeOwner));
-  const bool saved = window_->saveFileAs(path);
+  bool saved = true;
+  bool enforced = false;
+  {
+    // the save writes on this (the GUI) thread
+    const testing::FilePermissionsEnforced asAnyUser;
+    enforced = asAnyUser.enforced();
+    if (enforced) saved = window_->saveFileAs(path);
+  }
   const QStringList entries = entriesOf(folder);
   QVERIFY(QFile::setPermissions(folder, writable));
+  if (!enforced) QSKIP("cannot drop CAP_DAC_OVERRIDE on this thread: the folder would not be read-only");
   QVERIFY(!saved);
   QCOMPARE(readBytes(path), before);
   QCOMPARE(entries, QStringList{"scene.plab.json"});
