@@ -9,9 +9,16 @@
 // cancel(): a running job sees its flag and its delivery (which says "cancelled") still
 // arrives; a waiting request is dropped; a request after a cancel runs, superseding the
 // cancelled job at once; supersede works as before afterwards; the runners report it.
+//
+// Nothing here depends on the machine's speed: requests made without returning to the event
+// loop coalesce whatever the debounce (its timer fires only from the loop); the progress delay
+// runs on a clock the jobs advance themselves (app/gui/runners/job_clock.hpp); "the debounce has
+// fired" is a zero-interval timer started after it having fired (timers of equal timeout
+// fire in the order they were started); and "did not run" is checked after such an event.
 
 #include <QSignalSpy>
 #include <QTest>
+#include <QTimer>
 
 #include <atomic>
 #include <chrono>
@@ -19,6 +26,7 @@
 #include <thread>
 
 #include "app/gui/runners/debounced_job.hpp"
+#include "app/gui/runners/job_clock.hpp"
 #include "app/gui/runners/obstacle_map_runner.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
 
@@ -29,6 +37,28 @@ namespace {
 
 /// Turns a hang into a failure [ms]; not a timing limit.
 constexpr int kHangGuard = 30000;
+
+/// A clock for the progress delay that only moves when a job advances it (any thread).
+class ManualClock {
+ public:
+  JobClock clock() {
+    return [now = now_] { return std::chrono::steady_clock::time_point(std::chrono::milliseconds(now->load())); };
+  }
+  void advance(int milliseconds) { *now_ += milliseconds; }
+
+ private:
+  std::shared_ptr<std::atomic<long long>> now_ = std::make_shared<std::atomic<long long>>(0);
+};
+
+/// Returns once every zero-interval timer started before the call has fired (a QTimer of
+/// interval 0 started now fires after them).
+bool passZeroTimers() {
+  QTimer after;
+  after.setSingleShot(true);
+  QSignalSpy fired(&after, &QTimer::timeout);
+  after.start(0);
+  return fired.wait(kHangGuard);
+}
 
 /// Work that counts its runs and, when delivered, its deliveries.
 JobWork countingWork(std::shared_ptr<std::atomic<int>> runs, std::shared_ptr<int> deliveries) {
@@ -57,7 +87,11 @@ class TestGuiDebouncedJob : public QObject {
   Q_OBJECT
 
  private slots:
+  void cleanup() { setJobClock({}); }  // steady_clock again after a test that set its own
+
   void requestsWithinDebounceCoalesce() {
+    // (the three requests come within one pass of the event loop: the debounce cannot end
+    // between them, however slow the machine)
     DebouncedJob job(20);
     QSignalSpy busy(&job, &DebouncedJob::busyChanged);
     std::shared_ptr<std::atomic<int>> runs[3];
@@ -82,19 +116,28 @@ class TestGuiDebouncedJob : public QObject {
 
   void newJobCancelsAndSupersedesTheRunningOne() {
     DebouncedJob job(1);
+    ManualClock clock;
+    setJobClock(clock.clock());
     QSignalSpy progress(&job, &DebouncedJob::progress);
     auto started = std::make_shared<std::atomic<bool>>(false);
     auto sawCancel = std::make_shared<std::atomic<bool>>(false);
     auto oldDeliveries = std::make_shared<int>(0);
-    job.request(blockingWork(started, sawCancel, oldDeliveries));
+    // Job 1 has run long enough for its progress to show (clock) when it reports after its
+    // cancel: only its being superseded drops that report.
+    const JobWork blocking = blockingWork(started, sawCancel, oldDeliveries);
+    job.request([blocking, clock](const JobContext& context) mutable {
+      clock.advance(10 * DebouncedJob::kProgressDelayMilliseconds);
+      return blocking(context);
+    });
     QTRY_VERIFY_WITH_TIMEOUT(started->load(), kHangGuard);
     QCOMPARE(job.generation(), 1);
 
     auto newDeliveries = std::make_shared<int>(0);
-    job.request([newDeliveries](const JobContext& context) -> std::function<void()> {
+    job.request([newDeliveries, clock](const JobContext& context) mutable -> std::function<void()> {
+      clock.advance(DebouncedJob::kProgressDelayMilliseconds - 1);
       context.progress(3, 10);  // too early: a short job shows no progress
-      std::this_thread::sleep_for(std::chrono::milliseconds(DebouncedJob::kProgressDelayMilliseconds + 20));
-      context.progress(7, 10);
+      clock.advance(1);
+      context.progress(7, 10);  // the job has run kProgressDelayMilliseconds
       return [newDeliveries] { ++*newDeliveries; };
     });
     QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
@@ -259,11 +302,11 @@ class TestGuiDebouncedJob : public QObject {
     auto thirdRuns = std::make_shared<std::atomic<int>>(0);
     auto thirdDeliveries = std::make_shared<int>(0);
     job.request(countingWork(thirdRuns, thirdDeliveries));
-    QTest::qWait(20);
+    QVERIFY(passZeroTimers());  // request 3's debounce ended: it found job 2 running, waits
     job.request([&delivered](const JobContext&) -> std::function<void()> {
       return [&delivered] { delivered.push_back(4); };
     });
-    QTest::qWait(20);
+    QVERIFY(passZeroTimers());  // and request 4's, which replaced it
     QVERIFY(!secondCancelled->load());
     QCOMPARE(job.generation(), 2);
     release->store(true);
@@ -321,7 +364,8 @@ class TestGuiDebouncedJob : public QObject {
   }
 
   void cancelDropsAWaitingRequest() {
-    DebouncedJob job(50);
+    // (request and cancel within one pass of the event loop: the debounce cannot end between)
+    DebouncedJob job(0);
     QSignalSpy busy(&job, &DebouncedJob::busyChanged);
     auto runs = std::make_shared<std::atomic<int>>(0);
     auto deliveries = std::make_shared<int>(0);
@@ -329,7 +373,14 @@ class TestGuiDebouncedJob : public QObject {
     QVERIFY(job.isBusy());
     QCOMPARE(job.cancel(), DebouncedJob::Cancelled::Request);
     QVERIFY(!job.isBusy());
-    QTest::qWait(150);  // past the debounce: the dropped request must not start
+    // Past the end of the debounce (a later zero timer has fired), and a job requested after
+    // the cancel has run and been delivered: the dropped request would have run before it.
+    QVERIFY(passZeroTimers());
+    DebouncedJob witness(0);
+    auto witnessRuns = std::make_shared<std::atomic<int>>(0);
+    auto witnessDeliveries = std::make_shared<int>(0);
+    witness.request(countingWork(witnessRuns, witnessDeliveries));
+    QTRY_VERIFY_WITH_TIMEOUT(*witnessDeliveries == 1, kHangGuard);
     QCOMPARE(runs->load(), 0);
     QCOMPARE(*deliveries, 0);
     QCOMPARE(job.generation(), 0);

@@ -268,7 +268,7 @@ void TestGuiMainWindow::spacePlaysAndPlotsAdvance() {
   QTest::keyClick(window_.get(), Qt::Key_Right);
   QVERIFY(window_->clock()->time() > paused);
   QTest::keyClick(window_.get(), Qt::Key_Home);
-  QCOMPARE(window_->clock()->time(), 0.0);
+  QCOMPARE_EQ(window_->clock()->time(), 0.0);
 }
 
 void TestGuiMainWindow::failedLoadKeepsScene() {
@@ -516,8 +516,10 @@ void TestGuiMainWindow::obstacleDragShowsCoarseMapsFirstAndReplaysMotions() {
 }
 
 void TestGuiMainWindow::supersededResultsNeverReachTheScreen() {
-  // On the Box2D plant every move simulates again (the obstacles push the arm), so that moves
-  // sent without waiting overtake the runs in flight.
+  // On the Box2D plant every move simulates again (the obstacles push the arm). Each move is
+  // sent once the run of the one before has started (an event, not a time): the next move's
+  // request reaches the runner in the next pass of the event loop, while that run (some
+  // 8000 Box2D steps) is in flight, and overtakes it.
   Scene scene = window_->document()->scene();
   scene.simulation.plant = PlantType::Box2d;
   window_->setScene(scene, QString());
@@ -530,10 +532,12 @@ void TestGuiMainWindow::supersededResultsNeverReachTheScreen() {
   const Eigen::Vector2d centre = centreOf(scene.obstacles[0]);
   QPointF at = view->mapFromWorld(QPointF(centre.x(), centre.y()));
   sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  for (int move = 0; move < 40; ++move) {
-    at += QPointF(1.0, 0.5);
+  const SimulationRunner* runner = window_->simulationRunner();
+  for (int move = 0; move < 10; ++move) {
+    const int started = runner->jobsStarted();
+    at += QPointF(4.0, 2.0);
     sendMouse(view, QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
-    QTest::qWait(1);
+    QTRY_VERIFY_WITH_TIMEOUT(runner->jobsStarted() > started, kIdleWait);  // a hang guard
   }
   sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
   QVERIFY(waitIdle());

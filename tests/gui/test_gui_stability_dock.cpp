@@ -21,6 +21,38 @@
 using namespace posturelab;
 using namespace posturelab::gui;
 
+namespace {
+
+/// Clicks a button (a real mouse click) in the first pass of the event loop after it is
+/// shown. The dock shows its Cancel button before it hands the map to its worker, so the
+/// click comes before anything the worker can post: the map cannot finish first, however
+/// fast the machine.
+class ClickWhenShown : public QObject {
+ public:
+  explicit ClickWhenShown(QPushButton* button) : button_(button) { button->installEventFilter(this); }
+  bool clicked() const { return clicked_; }
+  bool eventFilter(QObject* watched, QEvent* event) override {
+    if (watched == button_ && event->type() == QEvent::Show && !posted_) {
+      posted_ = true;
+      QMetaObject::invokeMethod(
+          this,
+          [this] {
+            QTest::mouseClick(button_, Qt::LeftButton);
+            clicked_ = true;
+          },
+          Qt::QueuedConnection);
+    }
+    return false;
+  }
+
+ private:
+  QPushButton* button_;
+  bool posted_ = false;
+  bool clicked_ = false;
+};
+
+}  // namespace
+
 class TestGuiStabilityDock : public QObject {
   Q_OBJECT
 
@@ -104,10 +136,13 @@ class TestGuiStabilityDock : public QObject {
     big.arm.definition.links.assign(60, LinkDefinition{});  // a slower map
     big.path.waypoints = {Posture(0.0, 0.0, 0.0), Posture(0.3, 0.1, 0.2)};
     big.obstacles.clear();
-    dock.setScene(big);
     auto* cancel = dock.findChild<QPushButton*>("stabilityCancel");
-    QTRY_VERIFY_WITH_TIMEOUT(cancel->isVisible(), 10000);
-    QTest::mouseClick(cancel, Qt::LeftButton);
+    QVERIFY(cancel != nullptr);
+    QVERIFY(!cancel->isVisible());
+    ClickWhenShown user(cancel);
+    dock.setScene(big);
+    QTRY_VERIFY_WITH_TIMEOUT(user.clicked(), 60000);  // a hang guard
+    QVERIFY(!cancel->isVisible());
     QVERIFY(!dock.isComputing());
     QVERIFY(!dock.map().has_value());
     QCOMPARE(dock.findChild<QLabel*>("stabilitySuggestion")->text(), QStringLiteral("Cancelled."));

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/runners/debounced_job.hpp"
 
-#include <chrono>
 #include <utility>
+
+#include "app/gui/runners/job_clock.hpp"
 
 namespace posturelab::gui {
 
@@ -58,15 +59,15 @@ void DebouncedJob::launch(bool supersedes) {
   const int generation = ++generation_;
   newestSupersedes_ = supersedes;
   ++pending_;
-  pool_.start([this, work = std::move(work_), cancel = cancel_, alive = alive_, generation] {
+  pool_.start([this, work = std::move(work_), cancel = cancel_, alive = alive_, clock = jobClock(), generation] {
     JobContext context;
     context.generation = generation;
     context.cancel = cancel.get();
     // Progress only from jobs that last: a short job's bar would only flicker, and each
     // report costs the GUI thread a status-bar update.
-    const auto startedAt = std::chrono::steady_clock::now();
-    context.progress = [this, alive, generation, startedAt](int done, int total) {
-      if (std::chrono::steady_clock::now() - startedAt < std::chrono::milliseconds(kProgressDelayMilliseconds)) return;
+    const auto startedAt = clock();
+    context.progress = [this, alive, clock, generation, startedAt](int done, int total) {
+      if (clock() - startedAt < std::chrono::milliseconds(kProgressDelayMilliseconds)) return;
       QMetaObject::invokeMethod(
           this,
           [this, alive, generation, done, total] {
