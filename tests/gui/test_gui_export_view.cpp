@@ -83,8 +83,10 @@ int channelDistance(QRgb a, QRgb b) {
   return std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)), std::abs(qBlue(a) - qBlue(b))});
 }
 
-/// Largest channel difference over all pixels, and how many pixels differ at all.
+/// Largest channel difference over all pixels, and how many pixels differ at all; {256, -1}
+/// when either image is empty (a file that did not load) or the sizes differ.
 std::pair<int, int> compareImages(const QImage& a, const QImage& b) {
+  if (a.isNull() || b.isNull() || a.size() != b.size()) return {256, -1};
   int worst = 0, differing = 0;
   const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
   for (int row = 0; row < x.height(); ++row)

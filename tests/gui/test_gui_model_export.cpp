@@ -4,6 +4,7 @@
 // posturelab-cli export), an edited scene exported as edited, a failing write reported.
 #include <QApplication>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
 #include <QLineEdit>
@@ -24,6 +25,7 @@
 #include "support/main_window_fixture.hpp"
 #include "support/top_level_widgets.hpp"
 #include "support/file_bytes.hpp"
+#include "widgets/properties_panel.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -73,6 +75,30 @@ class TestGuiModelExport : public QObject {
   void mjcfThroughTheMenuDialog() { exportThroughDialog(controller()->mjcfAction(), "paper.xml", true); }
   void urdfThroughTheMenuDialog() { exportThroughDialog(controller()->urdfAction(), "paper.urdf", false); }
 
+  void editedSceneIsExportedAsEdited() {
+    // One step up of the link mass in the properties panel (a key press), then both exports
+    // through the menu: the writers' bytes of the edited scene, not of the file on disk.
+    const Scene before = window_->document()->scene();
+    auto* mass = qobject_cast<QDoubleSpinBox*>(window_->propertiesPanel()->editorFor("/arm/link_mass"));
+    QVERIFY(mass != nullptr);
+    const double oldMass = mass->value();
+    mass->setFocus();
+    QTest::keyClick(mass, Qt::Key_Up);
+    QVERIFY(window_->waitUntilIdle(kWait));
+    QVERIFY(window_->document()->isModified());
+    const Scene& edited = window_->document()->scene();
+    QVERIFY(edited.arm.definition.links.at(0).mass > oldMass);
+    const QByteArray xml = exportThroughDialog(controller()->mjcfAction(), "edited.xml", true);
+    const QByteArray urdf = exportThroughDialog(controller()->urdfAction(), "edited.urdf", false);
+    QVERIFY(!xml.isEmpty() && !urdf.isEmpty());
+    QVERIFY(xml != QByteArray::fromStdString(*sceneToMjcf(before)));
+    QVERIFY(urdf != QByteArray::fromStdString(*sceneToUrdf(before)));
+    // back to the file's scene for the tests that compare with posturelab-cli's export of it
+    window_->document()->undoStack()->undo();
+    QVERIFY(window_->waitUntilIdle(kWait));
+    QVERIFY(!window_->document()->isModified());
+  }
+
   void theEngineWritersBytesAndTheCli() {
     const QString xml = files_.filePath("direct.xml");
     const QString urdf = files_.filePath("direct.urdf");
@@ -107,8 +133,14 @@ class TestGuiModelExport : public QObject {
     return window_->findChild<ModelExportController*>("modelExportController");
   }
 
-  /// Triggers `action`, types `name` into the file dialog and presses Enter.
-  void exportThroughDialog(QAction* action, const QString& name, bool mjcf) {
+  /// Triggers `action`, types `name` into the file dialog and presses Enter; checks that the
+  /// file holds the writer's bytes of the document's scene and returns them (empty on failure).
+  QByteArray exportThroughDialog(QAction* action, const QString& name, bool mjcf) {
+    QByteArray bytes;
+    exportThroughDialog(action, name, mjcf, bytes);
+    return bytes;
+  }
+  void exportThroughDialog(QAction* action, const QString& name, bool mjcf, QByteArray& written) {
     const QString path = files_.filePath(name);
     QMetaObject::invokeMethod(action, &QAction::trigger, Qt::QueuedConnection);
     auto* dialog = waitForTopLevel<QFileDialog>("modelExportFileDialog");
@@ -126,6 +158,7 @@ class TestGuiModelExport : public QObject {
     const Scene& scene = window_->document()->scene();
     QCOMPARE(bytes, QByteArray::fromStdString(mjcf ? *sceneToMjcf(scene) : *sceneToUrdf(scene)));
     QVERIFY(bytes.contains(mjcf ? "<mujoco" : "<robot"));
+    written = bytes;
   }
 
   testing::IsolatedSettings settings_;

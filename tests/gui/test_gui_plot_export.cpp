@@ -93,9 +93,10 @@ QString mediaBox(const QByteArray& pdf) {
   return QStringLiteral("%1 %2").arg(numbers[2].toDouble()).arg(numbers[3].toDouble());
 }
 
-/// Pixels that differ between two images of the same size (−1 if the sizes differ).
+/// Pixels that differ between two images of the same size (−1 if the sizes differ or either
+/// image is empty, e.g. a file that did not load: two of those are not "identical").
 long differingPixels(const QImage& a, const QImage& b) {
-  if (a.size() != b.size()) return -1;
+  if (a.isNull() || b.isNull() || a.size() != b.size()) return -1;
   const QImage x = a.convertToFormat(QImage::Format_ARGB32);
   const QImage y = b.convertToFormat(QImage::Format_ARGB32);
   long count = 0;

@@ -233,7 +233,7 @@ void TestGuiSceneCommands::playbackClockClampsAndSteps() {
   clock.setTime(20.0);
   QCOMPARE(clock.time(), 8.0);
   clock.setTime(-1.0);
-  QCOMPARE(clock.time(), 0.0);
+  QCOMPARE_EQ(clock.time(), 0.0);
   clock.step(3);
   QCOMPARE(clock.time(), 3 * 0.005);
   clock.setSpeed(100.0);
@@ -243,12 +243,12 @@ void TestGuiSceneCommands::playbackClockClampsAndSteps() {
   clock.toEnd();
   QCOMPARE(clock.time(), 8.0);
   clock.play();  // at the end, play starts over
-  QCOMPARE(clock.time(), 0.0);
+  QCOMPARE_EQ(clock.time(), 0.0);
   QVERIFY(clock.isPlaying());
   clock.togglePlay();
   QVERIFY(!clock.isPlaying());
   clock.reset();
-  QCOMPARE(clock.time(), 0.0);
+  QCOMPARE_EQ(clock.time(), 0.0);
 }
 
 QTEST_MAIN(TestGuiSceneCommands)

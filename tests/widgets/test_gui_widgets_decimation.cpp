@@ -132,7 +132,7 @@ class TestGuiWidgetsDecimation : public QObject {
     const QRectF clip(0, 0, 400, 400);
     const auto runs = pixelPolyline(world, static_cast<int>(world.size()), view, clip, 0.5);
     QCOMPARE(static_cast<int>(runs.size()), 2);
-    QCOMPARE(runs[0].startLength, 0.0);
+    QCOMPARE_EQ(runs[0].startLength, 0.0);
     QCOMPARE(runs[0].points.size(), 3);  // (−1,0)→(1,0) and (1,0)→(50,0) meet the view
     // the second run starts at (50, 1) after 200 + 4900 + 100 px of polyline
     QCOMPARE(runs[1].startLength, 5200.0);

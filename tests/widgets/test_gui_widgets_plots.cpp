@@ -143,7 +143,7 @@ class TestGuiWidgetsPlots : public QObject {
     QCPAxis* y = plot.plot()->axisRect(0)->axis(QCPAxis::atLeft);
     QCOMPARE(y->scaleType(), QCPAxis::stLinear);
     QCPGraph* first = plot.plot()->graph(0);
-    QCOMPARE(first->data()->at(0)->value, 0.0);
+    QCOMPARE_EQ(first->data()->at(0)->value, 0.0);
     QTest::mouseClick(plot.logScaleBox(), Qt::LeftButton);
     QCOMPARE(log.count(), 1);
     QVERIFY(plot.logScale());
@@ -154,7 +154,7 @@ class TestGuiWidgetsPlots : public QObject {
     QVERIFY(y->range().lower > 0.0);
     QTest::mouseClick(plot.logScaleBox(), Qt::LeftButton);
     QCOMPARE(y->scaleType(), QCPAxis::stLinear);
-    QCOMPARE(first->data()->at(0)->value, 0.0);
+    QCOMPARE_EQ(first->data()->at(0)->value, 0.0);
   }
 };
 
