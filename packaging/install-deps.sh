@@ -19,8 +19,12 @@ packages=(
   libgif-dev libimagequant-dev
   # tests and benchmarks (urdfdom reads the URDF export back; parallel runs sweep shards)
   libmujoco-dev libqhull-dev libbenchmark-dev liburdfdom-dev parallel
+  # the Python module's memory test (python/CMakeLists.txt: test_python_memory)
+  valgrind
   # the Python module (pybind11, for Debian's python3) and its tests
   pybind11-dev python3-dev python3-numpy python3-pytest
+  # examples/kp_sweep.py draws its plot with it (python/tests/test_example.py tests that path)
+  python3-matplotlib
   # the Debian package and its checks (tests/packaging): man pages from --help, lintian,
   # the MIME database tools (update-mime-database, gio) for the scene type
   dpkg-dev desktop-file-utils appstream help2man lintian shared-mime-info libglib2.0-bin

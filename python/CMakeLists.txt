@@ -25,9 +25,28 @@ install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages)
 if(POSTURELAB_BUILD_TESTS)
   # pytest on python/tests with the module from the build tree, Debian's NumPy and pytest.
   add_test(NAME test_python
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
-  set_tests_properties(test_python PROPERTIES TIMEOUT 600 COST 8 ENVIRONMENT
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # A run with skips and no failure or error ("30 passed, 2 skipped in 4.1s", a line of its
+  # own) is reported by ctest as skipped, not passed; -rs names each skip and its reason.
+  set_tests_properties(test_python PROPERTIES TIMEOUT 600 COST 8
+    SKIP_REGULAR_EXPRESSION "(^|\n)([0-9]+ passed, )?[0-9]+ skipped(, [0-9]+ warnings?)? in "
+    ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POSTURELAB_CLI=$<TARGET_FILE:posturelab-cli>;POSTURELAB_SCENES_DIR=${PROJECT_SOURCE_DIR}/scenes;PYTHONDONTWRITEBYTECODE=1")
+  # The module's memory safety: the sanitizer build leaves the module out (an instrumented
+  # extension needs the sanitizer runtimes preloaded into python3), so the tests of what it
+  # hands to Python and takes back (a trace view outliving its run, copied scenes) run under
+  # valgrind's memcheck against this build; PYTHONMALLOC=malloc lets memcheck see Python's own
+  # allocations. ≈ 15 s of CPU (release build).
+  find_program(POSTURELAB_VALGRIND valgrind DOC "valgrind, for the Python module's memory test")
+  if(POSTURELAB_VALGRIND)
+    add_test(NAME test_python_memory
+             COMMAND ${POSTURELAB_VALGRIND} -q --error-exitcode=99 --leak-check=no
+                     ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_simulate.py ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_scene.py
+                     -k "read_only_view or independent")
+    set_tests_properties(test_python_memory PROPERTIES TIMEOUT 900 COST 60 ENVIRONMENT
+      "PYTHONMALLOC=malloc;PYTHONPATH=${PROJECT_BINARY_DIR}/python;POSTURELAB_CLI=$<TARGET_FILE:posturelab-cli>;POSTURELAB_SCENES_DIR=${PROJECT_SOURCE_DIR}/scenes;PYTHONDONTWRITEBYTECODE=1")
+  endif()
 endif()
 
 # The module is built for one interpreter ABI (e.g. cpython-311): the package depends on that

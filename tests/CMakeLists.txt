@@ -73,6 +73,11 @@ set(_slow_tests test_gui_main_window 42 test_box2d_plant 13 test_cli_hostile 13
                 test_gui_stability_dock 7 test_scene_hostile 6 test_cli_stability 6
                 test_cli_run 5 test_cli_script_output 5 test_tip_path_tracker 4)
 
+# A QTest executable with a QSKIP and no failure is reported by ctest as skipped, not passed
+# (its last line: "Totals: 5 passed, 0 failed, 1 skipped, …"). A failure beside the skip
+# does not match, so ctest still reports the failure.
+set(POSTURELAB_QTEST_SKIPPED "Totals: [0-9]+ passed, 0 failed, [1-9][0-9]* skipped")
+
 file(GLOB_RECURSE POSTURELAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 foreach(source ${POSTURELAB_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
@@ -113,7 +118,8 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
     add_dependencies(${name} posturelab)
   endif()
   add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600
+                       SKIP_REGULAR_EXPRESSION "${POSTURELAB_QTEST_SKIPPED}")
   list(FIND _slow_tests ${name} _slow)
   if(_slow GREATER_EQUAL 0)
     math(EXPR _slow "${_slow} + 1")
