@@ -265,9 +265,18 @@ fi
 if command -v lintian >/dev/null; then
   # -I: informational tags too, printed; only errors and warnings fail, and any hardening-*
   # tag (lintian reports a missing _FORTIFY_SOURCE only as information) in a fortified build.
-  lintian --tag-display-limit 0 -I "$deb" >"$work/lintian.txt" 2>&1 || true
+  # Its exit status: 0 ran, nothing at --fail-on (errors); 2 ran and found errors (listed
+  # below); 1 or anything else: lintian itself failed, and its silence is no "clean".
+  lintian_status=0
+  lintian --tag-display-limit 0 -I "$deb" >"$work/lintian.txt" 2>&1 || lintian_status=$?
   { grep -E '^[EWI]: ' "$work/lintian.txt" || true; } | sed 's/^/  lintian: /'
-  if grep -Eq '^[EW]: ' "$work/lintian.txt"; then
+  if [ "$lintian_status" -ne 0 ] && [ "$lintian_status" -ne 2 ]; then
+    fail "lintian did not run to its end (exit $lintian_status):"
+    sed 's/^/  /' "$work/lintian.txt" >&2
+  elif [ "$lintian_status" -eq 2 ] && ! grep -Eq '^E: ' "$work/lintian.txt"; then
+    fail "lintian exited 2 (errors found) but printed no error tag:"
+    sed 's/^/  /' "$work/lintian.txt" >&2
+  elif grep -Eq '^[EW]: ' "$work/lintian.txt"; then
     fail "lintian: $(grep -Ec '^E: ' "$work/lintian.txt") error(s), $(grep -Ec '^W: ' "$work/lintian.txt") warning(s):"
     grep -E '^[EW]: ' "$work/lintian.txt" >&2
   else
