@@ -106,22 +106,28 @@ class TestRunLoop : public QObject {
   }
 
   void theWindowSeesAnAllocation() {
-    // The guards themselves, in every preset: an operator new and an Eigen heap allocation of
-    // this file inside a window are both counted.
+    // The guards themselves: an operator new inside a window is counted; in the release
+    // preset an Eigen heap allocation of this file too. (Not with asserts on: Eigen's inline
+    // check exists once in the executable, and the engine's copy of it, which asserts, may be
+    // the one kept.)
     LoopWindow window;
     const auto progress = window.callback();
     const int total = 2 * kProgressInterval;
     progress(0, total);
     // (volatile: the compiler may not drop the new/delete pair)
     double* volatile boxed = new double(1.0);
+#ifdef NDEBUG
     Eigen::VectorXd heap = Eigen::VectorXd::Constant(64, *boxed);
+#endif
     progress(total, total);
     Eigen::internal::set_is_malloc_allowed(true);
     delete boxed;
-    QCOMPARE(heap.size(), Eigen::Index{64});
     QVERIFY(window.closed());
     QVERIFY(window.allocations() >= 1);
+#ifdef NDEBUG
+    QCOMPARE(heap.size(), Eigen::Index{64});
     QVERIFY(window.eigenAllocations() >= 1);
+#endif
   }
 
   void collidingRowsAllocateNothingWhenStreamed() {
