@@ -20,6 +20,8 @@
 
 #include "engine/model/simulation_settings.hpp"
 #include "engine/sim/stability_estimate.hpp"
+#include "widgets/error_growth.hpp"
+#include "widgets/number_spin_box.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -43,12 +45,11 @@ void compactForm(QFormLayout* form) {
   form->setContentsMargins(8, 4, 8, 4);
 }
 
-/// A spin box that reports only finished edits and shows units.
-QDoubleSpinBox* makeDouble(QWidget* parent, double lo, double hi, int decimals, double step,
-                           const QString& suffix) {
-  auto* box = new QDoubleSpinBox(parent);
+/// A spin box that reports only finished edits, shows units and keeps every digit of its
+/// value (widgets/number_spin_box.hpp).
+QDoubleSpinBox* makeDouble(QWidget* parent, double lo, double hi, double step, const QString& suffix) {
+  auto* box = new NumberSpinBox(parent);
   box->setRange(lo, hi);
-  box->setDecimals(decimals);
   box->setSingleStep(step);
   box->setSuffix(suffix);
   box->setKeyboardTracking(false);
@@ -92,6 +93,7 @@ struct PropertiesPanel::Impl {
   QDoubleSpinBox* width = nullptr;
   QDoubleSpinBox* height = nullptr;
   QDoubleSpinBox* angle = nullptr;
+  double shownDegrees = 0.0;  ///< the box's angle as shown [°]
   QFormLayout* obstacleForm = nullptr;
   int obstacleIndex = -1;
   Obstacle obstacle;
@@ -151,8 +153,8 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   };
   // Each editor emits editRequested(edit, mergeKey) when the user sets a value.
   auto addDouble = [&](QFormLayout* form, const QString& label, const QString& key, double lo, double hi,
-                       int decimals, double step, const QString& suffix, std::function<SceneEdit(double)> makeEdit) {
-    auto* box = makeDouble(content, lo, hi, decimals, step, suffix);
+                       double step, const QString& suffix, std::function<SceneEdit(double)> makeEdit) {
+    auto* box = makeDouble(content, lo, hi, step, suffix);
     form->addRow(label, box);
     impl_->editors.insert(key, box);
     connect(box, &QDoubleSpinBox::valueChanged, this, [this, box, makeEdit](double value) {
@@ -182,9 +184,9 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
                 {ControllerType::OpenLoop, tr("Open loop (τ_ff)")},
                 {ControllerType::ComputedTorque, tr("Computed torque")}},
             [](ControllerType type) -> SceneEdit { return edit::SetControllerType{type}; });
-  addDouble(control, tr("Kp"), QStringLiteral("/controller/kp"), 0.0, 1e6, 4, 0.1, tr(" N·m/rad"),
+  addDouble(control, tr("Kp"), QStringLiteral("/controller/kp"), 0.0, 1e6, 0.1, tr(" N·m/rad"),
             [](double v) -> SceneEdit { return edit::SetGain{Gain::Kp, v}; });
-  addDouble(control, tr("Kv"), QStringLiteral("/controller/kv"), 0.0, 1e6, 4, 0.01, tr(" N·m·s/rad"),
+  addDouble(control, tr("Kv"), QStringLiteral("/controller/kv"), 0.0, 1e6, 0.01, tr(" N·m·s/rad"),
             [](double v) -> SceneEdit { return edit::SetGain{Gain::Kv, v}; });
   impl_->stability = new QLabel(QStringLiteral("—"), content);
   impl_->stability->setToolTip(
@@ -198,7 +200,7 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
                                                      {TimingProfile::Trapezoidal, name(TimingProfile::Trapezoidal)},
                                                      {TimingProfile::Quintic, name(TimingProfile::Quintic)}},
             [](TimingProfile profile) -> SceneEdit { return edit::SetTimingProfile{profile}; });
-  addDouble(timing, tr("Duration T"), QStringLiteral("/timing/duration"), 1e-3, 1e5, 3, 0.5, tr(" s"),
+  addDouble(timing, tr("Duration T"), QStringLiteral("/timing/duration"), 1e-3, 1e5, 0.5, tr(" s"),
             [](double v) -> SceneEdit { return edit::SetDuration{v}; });
   addChoice(timing, tr("Path"), QStringLiteral("/path/interpolation"),
             QList<std::pair<PathInterpolation, QString>>{{PathInterpolation::CubicSpline, name(PathInterpolation::CubicSpline)},
@@ -206,7 +208,7 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
             [](PathInterpolation interpolation) -> SceneEdit { return edit::SetInterpolation{interpolation}; });
 
   QFormLayout* simulation = group(tr("Simulation"));
-  addDouble(simulation, tr("Step dt"), QStringLiteral("/simulation/dt"), 1e-6, 10.0, 6, 0.001, tr(" s"),
+  addDouble(simulation, tr("Step dt"), QStringLiteral("/simulation/dt"), 1e-6, 10.0, 0.001, tr(" s"),
             [](double v) -> SceneEdit { return edit::SetTimeStep{v}; });
   addChoice(simulation, tr("Integrator"), QStringLiteral("/simulation/integrator"),
             QList<std::pair<IntegratorType, QString>>{{IntegratorType::Euler, name(IntegratorType::Euler)},
@@ -231,11 +233,11 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
     emit editRequested(edit::SetLinkCount{value}, impl_->turnStep(links));
   });
   connect(links, &QSpinBox::editingFinished, this, [this, links] { impl_->endTurn(links); });
-  addDouble(arm, tr("Link length L"), QStringLiteral("/arm/link_length"), 1e-4, 100.0, 4, 0.01, tr(" m"),
+  addDouble(arm, tr("Link length L"), QStringLiteral("/arm/link_length"), 1e-4, 100.0, 0.01, tr(" m"),
             [](double v) -> SceneEdit { return edit::SetLinkLength{v}; });
-  addDouble(arm, tr("Link mass m"), QStringLiteral("/arm/link_mass"), 1e-6, 1e4, 4, 0.05, tr(" kg"),
+  addDouble(arm, tr("Link mass m"), QStringLiteral("/arm/link_mass"), 1e-6, 1e4, 0.05, tr(" kg"),
             [](double v) -> SceneEdit { return edit::SetLinkMass{v}; });
-  addDouble(arm, tr("Gravity g"), QStringLiteral("/arm/gravity"), 0.0, 100.0, 3, 0.5, tr(" m/s²"),
+  addDouble(arm, tr("Gravity g"), QStringLiteral("/arm/gravity"), 0.0, 100.0, 0.5, tr(" m/s²"),
             [](double v) -> SceneEdit { return edit::SetGravity{v}; });
 
   // ---- the selected obstacle
@@ -245,12 +247,12 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   compactForm(impl_->obstacleForm);
   impl_->obstacleType = new QLabel(content);
   impl_->obstacleName = new QLineEdit(content);
-  impl_->centerX = makeDouble(content, -1e4, 1e4, 4, 0.01, tr(" m"));
-  impl_->centerY = makeDouble(content, -1e4, 1e4, 4, 0.01, tr(" m"));
-  impl_->radius = makeDouble(content, 1e-4, 1e4, 4, 0.005, tr(" m"));
-  impl_->width = makeDouble(content, 1e-4, 1e4, 4, 0.005, tr(" m"));
-  impl_->height = makeDouble(content, 1e-4, 1e4, 4, 0.005, tr(" m"));
-  impl_->angle = makeDouble(content, -180.0, 180.0, 2, 5.0, tr(" °"));
+  impl_->centerX = makeDouble(content, -1e4, 1e4, 0.01, tr(" m"));
+  impl_->centerY = makeDouble(content, -1e4, 1e4, 0.01, tr(" m"));
+  impl_->radius = makeDouble(content, 1e-4, 1e4, 0.005, tr(" m"));
+  impl_->width = makeDouble(content, 1e-4, 1e4, 0.005, tr(" m"));
+  impl_->height = makeDouble(content, 1e-4, 1e4, 0.005, tr(" m"));
+  impl_->angle = makeDouble(content, -180.0, 180.0, 5.0, tr(" °"));
   impl_->obstacleForm->addRow(tr("Type"), impl_->obstacleType);
   impl_->obstacleForm->addRow(tr("Name"), impl_->obstacleName);
   impl_->obstacleForm->addRow(tr("Centre x"), impl_->centerX);
@@ -272,28 +274,26 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
     } else if (auto* box = std::get_if<BoxObstacle>(&after.shape)) {
       box->center = c;
       box->size = {impl_->width->value(), impl_->height->value()};
-      box->angle = impl_->angle->value() * kPi / 180.0;
-      // keep the exact angle when the user did not change the rounded degrees
-      if (std::abs(box->angle - std::get<BoxObstacle>(impl_->obstacle.shape).angle) < 0.5e-2 * kPi / 180.0)
-        box->angle = std::get<BoxObstacle>(impl_->obstacle.shape).angle;
+      // the exact angle stays while the user leaves the degrees shown as they are
+      if (impl_->angle->value() != impl_->shownDegrees) box->angle = impl_->angle->value() * kPi / 180.0;
     } else if (auto* polygon = std::get_if<PolygonObstacle>(&after.shape)) {
       // the centre field moves the polygon by its vertex mean
       Eigen::Vector2d mean = Eigen::Vector2d::Zero();
       for (const auto& p : polygon->points) mean += p;
       if (!polygon->points.empty()) mean /= static_cast<double>(polygon->points.size());
       const Eigen::Vector2d shift = c - mean;
-      if (shift.norm() > 0.5e-4)
+      if (c != mean)
         for (auto& p : polygon->points) p += shift;
     }
     const Obstacle before = impl_->obstacle;
     const bool same = before.name == after.name && [&] {
       if (const auto* a = std::get_if<CircleObstacle>(&before.shape)) {
         const auto& b = std::get<CircleObstacle>(after.shape);
-        return (a->center - b.center).norm() < 0.5e-4 && std::abs(a->radius - b.radius) < 0.5e-4;
+        return a->center == b.center && a->radius == b.radius;
       }
       if (const auto* a = std::get_if<BoxObstacle>(&before.shape)) {
         const auto& b = std::get<BoxObstacle>(after.shape);
-        return (a->center - b.center).norm() < 0.5e-4 && (a->size - b.size).norm() < 0.5e-4 && a->angle == b.angle;
+        return a->center == b.center && a->size == b.size && a->angle == b.angle;
       }
       const auto& a = std::get<PolygonObstacle>(before.shape).points;
       const auto& b = std::get<PolygonObstacle>(after.shape).points;
@@ -314,12 +314,12 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   compactForm(wform);
   const std::array<QString, 3> names{QStringLiteral("a₁"), QStringLiteral("a₂"), QStringLiteral("α₀")};
   for (int c = 0; c < 3; ++c) {
-    auto* box = makeDouble(content, -100.0, 100.0, 4, 0.01, tr(" rad"));
+    auto* box = makeDouble(content, -100.0, 100.0, 0.01, tr(" rad"));
     impl_->waypointBoxes[static_cast<std::size_t>(c)] = box;
     wform->addRow(names[static_cast<std::size_t>(c)], box);
     connect(box, &QDoubleSpinBox::editingFinished, this, [this, c, box] {
       if (impl_->waypointIndex < 0) return;
-      if (std::abs(box->value() - impl_->waypoint[c]) < 0.5e-4) return;
+      if (box->value() == impl_->waypoint[c]) return;
       const Posture before = impl_->waypoint;
       Posture after = before;
       after[c] = box->value();
@@ -375,7 +375,7 @@ void PropertiesPanel::setValues(const PropertiesValues& values) {
   show("/arm/gravity", values.gravity);
 }
 
-void PropertiesPanel::setSpectralRadius(std::optional<double> rho) {
+void PropertiesPanel::setSpectralRadius(std::optional<double> rho, double dt, double duration) {
   QLabel* label = impl_->stability;
   if (!rho || !std::isfinite(*rho)) {
     label->setText(QStringLiteral("—"));
@@ -385,19 +385,24 @@ void PropertiesPanel::setSpectralRadius(std::optional<double> rho) {
   // Enough digits to see which side of 1 (engine/sim/stability_estimate.hpp).
   const StabilityLabel verdict = classifyStability(*rho);
   const QString value = QString::fromStdString(formatSpectralRadius(*rho));
+  // alarm only when errors double within the run (widgets/error_growth.hpp)
   const bool unstable = verdict == StabilityLabel::Unstable;
+  const bool alarming = unstable && errorsDoubleWithin(*rho, dt, duration);
   switch (verdict) {
     case StabilityLabel::Stable: label->setText(tr("ρ = %1 — stable").arg(value)); break;
     case StabilityLabel::Marginal:
       label->setText(tr("ρ = %1 — marginal: errors neither grow nor decay").arg(value));
       break;
-    case StabilityLabel::Unstable: label->setText(tr("ρ = %1 — unstable: errors grow").arg(value)); break;
+    case StabilityLabel::Unstable:
+      label->setText(tr("ρ = %1 — unstable: errors double in %2 of simulated time")
+                         .arg(value, formatSimulatedTime(errorDoublingTime(*rho, dt))));
+      break;
   }
   label->setWordWrap(true);
   const ViewPalette pal = viewPaletteFor(palette());
-  const QColor colour = unstable ? pal.contact : pal.emphasised(pal.feedforward, 130);
+  const QColor colour = alarming ? pal.contact : unstable ? pal.emphasised(pal.pd, 140) : pal.emphasised(pal.feedforward, 130);
   label->setStyleSheet(QStringLiteral("QLabel { color: %1; font-weight: %2; }")
-                           .arg(colour.name(), unstable ? QStringLiteral("bold") : QStringLiteral("normal")));
+                           .arg(colour.name(), alarming ? QStringLiteral("bold") : QStringLiteral("normal")));
 }
 
 void PropertiesPanel::setObstacle(int index, const Obstacle& obstacle) {
@@ -423,7 +428,9 @@ void PropertiesPanel::setObstacle(int index, const Obstacle& obstacle) {
     c = o->center;
     setDouble(impl_->width, o->size.x());
     setDouble(impl_->height, o->size.y());
-    setDouble(impl_->angle, o->angle * 180.0 / kPi);
+    // degrees to 12 significant digits, so that π/6 shows as 30
+    impl_->shownDegrees = QString::number(o->angle * 180.0 / kPi, 'g', 12).toDouble();
+    setDouble(impl_->angle, impl_->shownDegrees);
     impl_->obstacleType->setText(tr("box"));
   } else if (const auto* o = std::get_if<PolygonObstacle>(&obstacle.shape)) {
     for (const auto& p : o->points) c += p;

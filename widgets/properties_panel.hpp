@@ -56,9 +56,10 @@ class PropertiesPanel : public QWidget {
   void setValues(const PropertiesValues& values);
   PropertiesValues values() const { return values_; }
   /// The stability estimate of the current controller and integrator at the start posture:
-  /// spectral radius ρ of the one-step matrix; shown in a warning colour when ρ > 1.
-  /// nullopt: not known (shown as "—").
-  void setSpectralRadius(std::optional<double> rho);
+  /// spectral radius ρ of the one-step matrix at step `dt` [s]; for ρ > 1 with the simulated
+  /// time in which errors double, in the alarm colour when that is within `duration` [s] (the
+  /// run's), else in a milder warning colour. nullopt: not known (shown as "—").
+  void setSpectralRadius(std::optional<double> rho, double dt, double duration);
   /// The selected obstacle's details (index in scene order); index < 0 hides the group.
   void setObstacle(int index, const Obstacle& obstacle);
   void clearObstacle();

@@ -109,13 +109,16 @@ void PropertiesPresenter::showWaypoint(int k) {
 }
 
 void PropertiesPresenter::showResult(const SimulationResult& result) {
-  panel_->setSpectralRadius(result.runs.front().spectralRadius);
+  const SimulationRun& own = result.runs.front();
+  panel_->setSpectralRadius(own.spectralRadius, own.dt, result.scene.timing.duration);
 }
 
 void PropertiesPresenter::setController(ControllerType type) {
   if (document_->scene().controller.type == type) return;
   edit(edit::SetControllerType{type}, 0);
 }
+
+void PropertiesPresenter::setTimeStep(double dt) { edit(edit::SetTimeStep{dt}, 0); }
 
 void PropertiesPresenter::edit(const SceneEdit& change, int mergeKey) {
   Result<QUndoCommand*> command = SceneEditCommand::create(document_, change, mergeKey);

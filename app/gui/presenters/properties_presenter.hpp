@@ -53,6 +53,8 @@ class PropertiesPresenter : public QObject {
   void showResult(const posturelab::gui::SimulationResult& result);
   /// Makes `type` the scene's controller (one undo step).
   void setController(posturelab::ControllerType type);
+  /// Sets the scene's control step dt [s] (one undo step; refused with a message when invalid).
+  void setTimeStep(double dt);
 
  signals:
   /// A one-line message for the status bar (an edit that was refused).

@@ -2,15 +2,28 @@
 #include "app/gui/presenters/status_bar_presenter.hpp"
 
 #include <QLabel>
+#include <QLayout>
+#include <QMessageBox>
 #include <QStatusBar>
+#include <QToolButton>
+
+#include <algorithm>
 
 #include "app/gui/presenters/playback_clock.hpp"
 #include "app/gui/presenters/playback_presenter.hpp"
 #include "app/gui/presenters/properties_presenter.hpp"
 #include "engine/sim/stability_estimate.hpp"
+#include "widgets/error_growth.hpp"
 #include "widgets/trace_series.hpp"
 
 namespace posturelab::gui {
+namespace {
+
+/// QStatusBar's own margins around its message, and the narrowest message it is given [px].
+constexpr int kMessageMargin = 24;
+constexpr int kMinimumMessageWidth = 120;
+
+}  // namespace
 
 QString formatPosture(const Posture& lambda) {
   return QObject::tr("λ = (%1, %2, %3) rad")
@@ -37,13 +50,54 @@ StatusBarPresenter::StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clo
   tip_ = makeLabel("statusTip", 150);
   contact_ = makeLabel("statusContact", 150);
   stability_ = makeLabel("statusStability", 110);
+  details_ = new QToolButton(bar_);
+  details_->setObjectName("statusDetails");
+  details_->setText(tr("Details…"));
+  details_->setToolTip(tr("The whole message"));
+  details_->setAutoRaise(true);
+  details_->setVisible(false);
+  bar_->insertPermanentWidget(0, details_);
+  connect(details_, &QToolButton::clicked, this, &StatusBarPresenter::showDetails);
+  // the button goes with its message (timed out or replaced by the cursor position)
+  connect(bar_, &QStatusBar::messageChanged, this, [this](const QString& text) {
+    if (text.isEmpty()) {
+      details_->setVisible(false);
+      bar_->setToolTip(QString());
+    }
+  });
+}
+
+int StatusBarPresenter::messageWidth() const {
+  // the bar's width less its permanent widgets, the size grip and QStatusBar's margins
+  int used = 0;
+  for (const QWidget* widget : bar_->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+    if (widget->isVisible() && widget != details_) used += widget->width() + bar_->layout()->spacing();
+  used += details_->sizeHint().width() + kMessageMargin;
+  return std::max(kMinimumMessageWidth, bar_->width() - used);
 }
 
 void StatusBarPresenter::showMessage(const QString& message) {
-  bar_->showMessage(message, kMessageMilliseconds);
+  fullMessage_ = message;
+  const QFontMetrics metrics = bar_->fontMetrics();
+  const int width = messageWidth();
+  const bool shortened = metrics.horizontalAdvance(message) > width;
+  // elided in the middle: "Feedforward diverged: ρ = … so use a smaller dt" keeps both ends
+  bar_->showMessage(shortened ? metrics.elidedText(message, Qt::ElideMiddle, width) : message, kMessageMilliseconds);
+  bar_->setToolTip(shortened ? message : QString());
+  details_->setVisible(shortened);
+}
+
+void StatusBarPresenter::showDetails() {
+  auto* box = new QMessageBox(QMessageBox::Information, tr("Message"), fullMessage_, QMessageBox::Close, bar_->window());
+  box->setObjectName("statusMessageDetails");
+  box->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
 }
 
 void StatusBarPresenter::showCursor(QPointF world) {
+  details_->setVisible(false);
+  bar_->setToolTip(QString());
   bar_->showMessage(tr("x = %1 m, y = %2 m").arg(world.x(), 0, 'f', 3).arg(world.y(), 0, 'f', 3));
 }
 
@@ -73,10 +127,15 @@ void StatusBarPresenter::showPlayback(int row) {
   }
   if (own.spectralRadius) {
     const bool unstable = own.stabilityLabel == StabilityLabel::Unstable;
-    stability_->setText(tr("ρ = %1 (%2)")
-                            .arg(QString::fromStdString(formatSpectralRadius(*own.spectralRadius)),
-                                 QString::fromUtf8(toString(own.stabilityLabel).data())));
-    stability_->setStyleSheet(unstable ? "color: #d62728; font-weight: bold;" : "");
+    const double doubling = widgets::errorDoublingTime(*own.spectralRadius, own.dt);
+    const QString rho = QString::fromStdString(formatSpectralRadius(*own.spectralRadius));
+    // "unstable" alone alarms at ρ = 1 + 1e-8 too: say how fast, in the alarm colour only
+    // when errors double within the run
+    stability_->setText(unstable ? tr("ρ = %1 (errors double in %2)").arg(rho, widgets::formatSimulatedTime(doubling))
+                                 : tr("ρ = %1 (%2)").arg(rho, QString::fromUtf8(toString(own.stabilityLabel).data())));
+    stability_->setStyleSheet(!unstable                            ? QString()
+                              : doubling <= result->scene.timing.duration ? QStringLiteral("color: #d62728; font-weight: bold;")
+                                                                          : QStringLiteral("color: #c06000;"));
     stability_->setToolTip(unstable ? QString::fromStdString(own.stabilityNote)
                                     : tr("Spectral radius of the sampled loop's one-step map at "
                                          "the start: below 1 stable, 1 marginal (errors neither "
@@ -90,7 +149,8 @@ void StatusBarPresenter::showPlayback(int row) {
 void StatusBarPresenter::showRunMessages(const SimulationResult& result) {
   const SimulationRun& own = result.runs.front();
   if (own.outcome.status == RunStatus::Diverged)
-    showMessage(tr("%1 diverged: %2 %3")
+    // the engine's message says "diverged at step k (t = …)": after the controller's name
+    showMessage(tr("%1 %2 %3")
                     .arg(controllerLabel(own.controller), QString::fromStdString(own.outcome.message),
                          QString::fromStdString(own.outcome.hint)));
   else if (!own.stabilityNote.empty())

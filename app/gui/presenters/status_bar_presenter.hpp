@@ -3,8 +3,10 @@
 /// @file
 /// The status bar: time, real-time factor, frames per second, λ, tip, contact and stability
 /// labels of the frame on display, and the one-line messages every part of the workbench
-/// reports (kept kMessageMilliseconds). The runners' progress bars and Cancel are
-/// app/gui/runners/background_work_bar.hpp.
+/// reports (kept kMessageMilliseconds). A message wider than the bar's free space is shortened
+/// in the middle, so that its start (what happened) and its end (the advice) both stay; the
+/// whole text is the bar's tooltip and a "Details" button beside it opens it in a popup. The
+/// runners' progress bars and Cancel are app/gui/runners/background_work_bar.hpp.
 
 #include <QObject>
 #include <QPointF>
@@ -14,6 +16,7 @@
 
 class QLabel;
 class QStatusBar;
+class QToolButton;
 
 namespace posturelab::gui {
 
@@ -33,7 +36,7 @@ class StatusBarPresenter : public QObject {
                      QObject* parent = nullptr);
 
  public slots:
-  /// A one-line message for kMessageMilliseconds.
+  /// A one-line message for kMessageMilliseconds (shortened as the file comment says).
   void showMessage(const QString& message);
   /// The labels of the frame at trace row `row` of the run on display (−1: the clock's row).
   void showPlayback(int row);
@@ -55,6 +58,13 @@ class StatusBarPresenter : public QObject {
   QLabel* tip_ = nullptr;
   QLabel* contact_ = nullptr;
   QLabel* stability_ = nullptr;
+  QToolButton* details_ = nullptr;  ///< "Details": the whole of a shortened message
+  QString fullMessage_;             ///< the message shown, before shortening
+
+  /// The width the bar leaves its message [px].
+  int messageWidth() const;
+  /// Opens the whole message (object name "statusMessageDetails").
+  void showDetails();
 };
 
 /// "λ = (a1, a2, α0) rad" with three decimals.
