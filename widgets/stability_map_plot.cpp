@@ -163,10 +163,12 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   x->setRange(QCPRange(map.kp.front(), map.kp.back()));
   y->setRange(QCPRange(map.kv.front(), map.kv.back()));
   heat->rescaleAxes();
-  rect->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  // the new rect's inset layout is empty: the legend is its element 0, placed as it is added
   auto* legend = new QCPLegend;
   rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignLeft);
-  legend->setBrush(pal.legendFill);
+  legend->setLayer(QStringLiteral("legend"));
+  // opaque: over the map's dark red a translucent box leaves the text unreadable
+  legend->setBrush(pal.paper);
   legend->setBorderPen(QPen(pal.axis));
   legend->setTextColor(pal.text);
   for (int k = 0; k < plot.plottableCount(); ++k)

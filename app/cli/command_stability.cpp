@@ -126,9 +126,10 @@ int runStability(const StabilityOptions& parsed, const CommandIo& io) {
     std::size_t stable = 0;
     for (double rho : map.rho) stable += classifyStability(rho) == StabilityLabel::Stable;
     io.out << stable << " stable";
-    if (const auto best = largestStableGains(map))
+    if (const auto& best = map.suggestion)
       io.out << "; largest stable gains for dt = " << scene->simulation.dt << " s: kp " << best->kp << ", kv "
-             << best->kv << " (spectral radius " << formatSpectralRadius(best->rho, "-") << ")";
+             << best->kv << " (spectral radius " << formatSpectralRadius(best->rho, "-") << "; the edge within "
+             << best->kpBracket << " in kp)";
     io.out << "\n";
   }
   return kExitOk;

@@ -45,7 +45,7 @@ Result<std::monostate> stageStabilityPlots(const std::vector<StabilityMap>& maps
     QCustomPlot plot;
     widgets::StabilityMapMarks marks;
     marks.sceneGains = own;
-    marks.suggestion = largestStableGains(map);
+    marks.suggestion = map.suggestion;
     marks.logarithmic = logarithmic;
     marks.title = QStringLiteral("%1 · %2, dt = %3 s")
                       .arg(QString::fromUtf8(toString(map.integrator).data()),

@@ -189,7 +189,7 @@ void StabilityDock::display(const StabilityMap& map, std::uint64_t generation) {
   progress_->setVisible(false);
   cancelButton_->setVisible(false);
   map_ = map;
-  suggestion_ = largestStableGains(map);
+  suggestion_ = map.suggestion;
   widgets::StabilityMapMarks marks;
   marks.sceneGains = gains_;
   marks.suggestion = suggestion_;
@@ -197,10 +197,12 @@ void StabilityDock::display(const StabilityMap& map, std::uint64_t generation) {
   marks.title = tr("%1, dt = %2 s").arg(QString::fromUtf8(toString(map.integrator).data())).arg(scene_->simulation.dt);
   widgets::showStabilityMap(*plot_, map, marks);
   if (suggestion_)
-    suggestionLabel_->setText(tr("Largest stable gains for this dt: Kp %1, Kv %2 (ρ = %3)")
-                                  .arg(suggestion_->kp, 0, 'g', 4)
-                                  .arg(suggestion_->kv, 0, 'g', 4)
-                                  .arg(QString::fromStdString(formatSpectralRadius(suggestion_->rho))));
+    suggestionLabel_->setText(tr("Largest stable gains for this dt: Kp %1, Kv %2 (ρ = %3; the edge within %4 "
+                                 "in Kp, found by bisection)")
+                                  .arg(suggestion_->kp, 0, 'g', 6)
+                                  .arg(suggestion_->kv, 0, 'g', 6)
+                                  .arg(QString::fromStdString(formatSpectralRadius(suggestion_->rho)))
+                                  .arg(suggestion_->kpBracket, 0, 'g', 2));
   else
     suggestionLabel_->setText(tr("No stable gains on this map for this dt."));
   useSuggestion_->setEnabled(suggestion_.has_value());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/sim/stability_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -14,6 +15,124 @@ std::string number(double value) {
   std::ostringstream text;
   text << value;
   return text.str();
+}
+
+/// Golden-section ratio (√5 − 1)/2 [-].
+constexpr double kGolden = 0.6180339887498949;
+
+/// ρ(Kp, Kv) of the linearized loop with uniform gains.
+class LoopRho {
+ public:
+  LoopRho(const LoopLinearization& linearization, StabilityProblem& problem)
+      : linearization_(linearization), problem_(problem) {}
+  double operator()(double kp, double kv) {
+    problem_.kp.setConstant(kp);
+    problem_.kv.setConstant(kv);
+    return spectralRadius(closedLoopStepMatrix(linearization_, problem_));
+  }
+
+ private:
+  const LoopLinearization& linearization_;
+  StabilityProblem& problem_;
+};
+
+/// The smallest ρ over Kv at one Kp, with its Kv, the width of the Kv interval it was found in,
+/// and the grid Kv nearest to it.
+struct KvMinimum {
+  double kv = 0.0;
+  double rho = 0.0;
+  double bracket = 0.0;
+  std::size_t index = 0;
+};
+
+/// Relative width of the golden section's Kv interval [-]: far below the Kp bisection's, so that
+/// the Kp found is the bisection's to its bracket.
+constexpr double kKvRelativeTolerance = 1e-10;
+/// Grid Kv values either side of the last best one scanned at the next Kp of a bisection.
+constexpr std::size_t kKvWindow = 2;
+
+bool stable(double rho) { return classifyStability(rho) == StabilityLabel::Stable; }
+
+/// min over Kv of ρ(kp, Kv): the best of the grid's Kv values kv[from … to], then golden section
+/// on [kv_{j−1}, kv_{j+1}] around it (ρ taken as unimodal there) to kKvRelativeTolerance. With
+/// `stopWhenStable`, returns as soon as a stable ρ is found (the bisection needs no more).
+KvMinimum smallestRhoOverKv(LoopRho& rho, double kp, const std::vector<double>& kv, std::size_t from,
+                            std::size_t to, bool stopWhenStable) {
+  KvMinimum found{kv[from], rho(kp, kv[from]), 0.0, from};
+  for (std::size_t j = from + 1; j <= to; ++j) {
+    const double value = rho(kp, kv[j]);
+    if (value < found.rho) found = {kv[j], value, 0.0, j};
+  }
+  if (kv.size() < 2 || (stopWhenStable && stable(found.rho))) return found;
+  const std::size_t best = found.index;
+  double lo = kv[best == 0 ? 0 : best - 1];
+  double hi = kv[std::min(best + 1, kv.size() - 1)];
+  const double width = kKvRelativeTolerance * std::max(std::abs(hi), std::abs(lo));
+  // interior points a < b with (b − lo) = (hi − a) = φ·(hi − lo)
+  double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
+  double fa = rho(kp, a), fb = rho(kp, b);
+  while (hi - lo > width) {
+    if (stopWhenStable && (stable(fa) || stable(fb))) break;
+    if (fa <= fb) {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - kGolden * (hi - lo);
+      fa = rho(kp, a);
+    } else {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + kGolden * (hi - lo);
+      fb = rho(kp, b);
+    }
+  }
+  if (fa < found.rho) found = {a, fa, 0.0, best};
+  if (fb < found.rho) found = {b, fb, 0.0, best};
+  found.bracket = hi - lo;
+  return found;
+}
+
+/// The grid's suggestion `grid` refined on the edge (computeStabilityMaps' comment);
+/// "cancelled" when `cancel` is set.
+Result<SuggestedGains> refineSuggestion(const StabilityMap& map, const SuggestedGains& grid, LoopRho& rho,
+                                        const std::atomic<bool>* cancel) {
+  const auto cancelled = [cancel] { return cancel != nullptr && cancel->load(std::memory_order_relaxed); };
+  const std::size_t last = map.kv.size() - 1;
+  // the minimum over Kv at `kp`, scanning the grid's Kv near the last best one
+  std::size_t near = 0;
+  const auto judge = [&](double kp, bool wholeGrid) {
+    const std::size_t from = wholeGrid || near < kKvWindow ? 0 : near - kKvWindow;
+    const std::size_t to = wholeGrid ? last : std::min(last, near + kKvWindow);
+    const KvMinimum at = smallestRhoOverKv(rho, kp, map.kv, from, to, true);
+    near = at.index;
+    return at;
+  };
+  // lo: a stable Kp; next: the row above it, not (yet) known stable
+  double lo = grid.kp;
+  judge(lo, true);
+  std::size_t next = static_cast<std::size_t>(std::find(map.kp.begin(), map.kp.end(), lo) - map.kp.begin()) + 1;
+  // rows the grid's Kv values missed but the golden section finds stable
+  while (next < map.kp.size()) {
+    if (cancelled()) return fail("cancelled");
+    if (!stable(judge(map.kp[next], true).rho)) break;
+    lo = map.kp[next];
+    ++next;
+  }
+  double bracket = 0.0;
+  if (next < map.kp.size()) {
+    double hi = map.kp[next];
+    while (hi - lo > kSuggestionRelativeTolerance * hi) {
+      if (cancelled()) return fail("cancelled");
+      const double mid = 0.5 * (lo + hi);
+      (stable(judge(mid, false).rho) ? lo : hi) = mid;
+    }
+    bracket = hi - lo;
+  }
+  // the suggestion: the smallest ρ over Kv at the last stable Kp, to full precision
+  KvMinimum best = smallestRhoOverKv(rho, lo, map.kv, 0, last, false);
+  if (!stable(best.rho)) best = {grid.kv, grid.rho, 0.0, 0};
+  return SuggestedGains{lo, best.kv, best.rho, bracket, best.bracket};
 }
 
 }  // namespace
@@ -87,6 +206,12 @@ Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const
       }
       done += static_cast<long long>(kv.size());
       if (progress) progress(done, total);
+    }
+    if (const std::optional<SuggestedGains> grid = largestStableGains(map)) {
+      LoopRho rho(linearization, problem);
+      Result<SuggestedGains> refined = refineSuggestion(map, *grid, rho, cancel);
+      if (!refined) return fail(refined.error());
+      map.suggestion = *refined;
     }
     maps.push_back(std::move(map));
   }

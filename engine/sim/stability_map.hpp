@@ -35,6 +35,19 @@ inline constexpr int kMaxStabilityMapAxis = 1000;
 /// negative gains, or non-positive ends on a log axis.
 Result<std::vector<double>> axisValues(const GainAxis& axis, const std::string& name);
 
+/// The suggestion "largest stable gains for this dt" (largestStableGains on the grid; refined
+/// on the ρ = 1 edge by computeStabilityMaps).
+struct SuggestedGains {
+  double kp = 0.0;   ///< [N·m/rad] (computed torque: [1/s²])
+  double kv = 0.0;   ///< [N·m·s/rad] (computed torque: [1/s])
+  double rho = 0.0;  ///< ρ at (kp, kv) [-], < 1 − kStabilityTolerance
+  /// How far beyond kp the edge may lie: the stable set's largest Kp is in [kp, kp + kpBracket]
+  /// [Kp's unit]; 0 when kp is the end of the Kp axis (stable there) or a grid point.
+  double kpBracket = 0.0;
+  /// The width of the Kv interval the minimum of ρ over Kv was narrowed to [Kv's unit]; 0 on the grid.
+  double kvBracket = 0.0;
+};
+
 /// ρ over the grid for one integrator.
 struct StabilityMap {
   IntegratorType integrator = IntegratorType::Euler;
@@ -42,26 +55,34 @@ struct StabilityMap {
   std::vector<double> kv;   ///< Kv values, the grid's columns [N·m·s/rad] (computed torque: [1/s])
   std::vector<double> rho;  ///< ρ at (kp[i], kv[j]) = rho[i·kv.size() + j] [-]
   double at(std::size_t i, std::size_t j) const { return rho[i * kv.size() + j]; }
+  /// The largest stable gains refined off the grid (see computeStabilityMaps); none when no
+  /// grid point is stable.
+  std::optional<SuggestedGains> suggestion;
 };
+
+/// Relative width [-] to which computeStabilityMaps narrows the suggestion's Kp bracket
+/// (bisection) and Kv interval (golden section): the suggestion is a property of the scene
+/// and the axes' ends to this, not of the grid's resolution.
+inline constexpr double kSuggestionRelativeTolerance = 1e-5;
 
 /// Called after each grid row with (points done, points in all maps).
 using StabilityMapProgress = std::function<void(long long done, long long total)>;
 
-/// The maps of `integrators` over kp × kv at the scene's start. Fails on an invalid scene, an
-/// arm beyond kMaxStabilityEstimateLinks, or when cancelled ("cancelled").
+/// The maps of `integrators` over kp × kv at the scene's start, each with its refined
+/// suggestion: from the grid's (largestStableGains), Kp is bisected between the largest stable
+/// row and the next, each Kp judged stable when the smallest ρ over Kv (the grid's Kv values,
+/// then golden section between the best one's neighbours) is < 1 − kStabilityTolerance; the Kv
+/// of that smallest ρ at the last stable Kp is the suggestion's. Both to
+/// kSuggestionRelativeTolerance. Fails on an invalid scene, an arm beyond
+/// kMaxStabilityEstimateLinks, or when cancelled ("cancelled").
 Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const std::vector<double>& kp,
                                                        const std::vector<double>& kv,
                                                        const std::vector<IntegratorType>& integrators,
                                                        const std::atomic<bool>* cancel = nullptr,
                                                        const StabilityMapProgress& progress = {});
 
-/// The suggestion "largest stable gains for this dt": the stable grid point (ρ < 1 − tolerance)
-/// of largest Kp, and of that Kp the Kv of smallest ρ. None when no point is stable.
-struct SuggestedGains {
-  double kp = 0.0;
-  double kv = 0.0;
-  double rho = 0.0;
-};
+/// The grid's "largest stable gains": the stable grid point (ρ < 1 − tolerance) of largest Kp,
+/// and of that Kp the Kv of smallest ρ (brackets 0). None when no point is stable.
 std::optional<SuggestedGains> largestStableGains(const StabilityMap& map);
 
 }  // namespace posturelab
