@@ -292,7 +292,9 @@ void MainWindow::connectParts() {
   connect(playback_, &PlaybackPresenter::resultRefused, status_, &StatusBarPresenter::showNotSimulated);
   // A run over the memory budget (or out of memory) is said in a dialog, not only a status line.
   connect(&simulation_, &SimulationRunner::finished, this, [this](std::shared_ptr<const SimulationResult> result) {
-    if (result->memoryError) showMemoryErrorDialog(this, *result);
+    if (result->memoryError)
+      showMemoryErrorDialog(this, *result, kWorkbenchMemoryLimit,
+                            [this](double dt) { propertiesPresenter_->setTimeStep(dt); });
   });
   connect(playback_, &PlaybackPresenter::frameShown, status_, &StatusBarPresenter::showPlayback);
   connect(&clock_, &PlaybackClock::speedChanged, status_, [this] { status_->showPlayback(-1); });

@@ -52,7 +52,11 @@ SceneFileController::SceneFileController(SceneDocument* document, QMainWindow* w
   save_->setShortcut(QKeySequence::Save);
   save_->setIcon(QIcon::fromTheme("document-save"));
   connect(save_, &QAction::triggered, this, &SceneFileController::save);
-  saveAs_->setShortcut(QKeySequence::SaveAs);
+  // the platform's Save As keys, and Ctrl+Shift+S where the platform has none (X11 without a
+  // desktop's theme, the offscreen platform)
+  QList<QKeySequence> saveAsKeys = QKeySequence::keyBindings(QKeySequence::SaveAs);
+  if (const QKeySequence common(tr("Ctrl+Shift+S")); !saveAsKeys.contains(common)) saveAsKeys.append(common);
+  saveAs_->setShortcuts(saveAsKeys);
   connect(saveAs_, &QAction::triggered, this, &SceneFileController::saveAsWithDialog);
 
   connect(document_, &SceneDocument::modifiedChanged, this, &SceneFileController::updateTitle);

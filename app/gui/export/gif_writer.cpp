@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/export/gif_writer.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <random>
 #include <vector>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <gif_lib.h>
 #include <libimagequant.h>
@@ -72,11 +77,20 @@ Result<std::monostate> GifWriter::open(const std::string& path, int width, int h
   std::random_device seed;
   temporary_ = (target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(seed()))).string();
   rememberTemporaryFile(temporary_);
-  int error = 0;
-  gif_ = EGifOpenFileName(temporary_.c_str(), false, &error);
-  if (gif_ == nullptr) {
+  // Mode 0666 less the umask, as every other file the workbench writes (EGifOpenFileName
+  // would create it 0600).
+  const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    const std::string reason = std::strerror(errno);
     forgetTemporaryFile(temporary_);
     temporary_.clear();
+    return fail(path + ": cannot write (" + reason + ")");
+  }
+  int error = 0;
+  gif_ = EGifOpenFileHandle(fd, &error);  // owns fd from here: EGifCloseFile closes it
+  if (gif_ == nullptr) {
+    ::close(fd);
+    abandon();
     return fail(path + ": cannot write (" + gifError(error) + ")");
   }
   EGifSetGifVersion(gif_, true);

@@ -73,7 +73,7 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
   const double shownDuration = diverged ? std::max(own.dt, own.outcome.time) : scene.timing.duration;
   clock_->setTrace(shownDuration, own.dt);
   views_.transport->setDuration(shownDuration);
-  views_.workspace->setBanner(diverged ? tr("%1 diverged: %2. %3")
+  views_.workspace->setBanner(diverged ? tr("%1 %2. %3")
                                              .arg(controllerLabel(own.controller),
                                                   QString::fromStdString(own.outcome.message),
                                                   QString::fromStdString(own.outcome.hint))
