@@ -35,6 +35,12 @@ Eigen::Vector2d rotate(const Eigen::Vector2d& v, double angle) {
 
 /// Pixels beyond the view's edges that still count as inside it (pen widths, labels) [px].
 constexpr double kViewMargin = 64.0;
+/// The warning box's distance from the left and right edges, and from the bottom edge (above
+/// the tick labels) [px].
+constexpr int kWarningMargin = 40;
+constexpr int kWarningBottom = 24;
+/// Lines of the divergence banner at most.
+constexpr int kBannerLines = 2;
 /// Most grid lines drawn along one axis (a view is a few thousand pixels; lines are ≥ 8 px apart).
 constexpr long long kMaxGridLines = 2000;
 
@@ -152,7 +158,60 @@ QString tickLabel(double value, double step) {
   return QString::number(value, 'f', decimals);
 }
 
-void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view) {
+/// The rectangle of size `size` [px] placed beyond `anchor` in `direction` at `gap` px: it
+/// extends away from the anchor (left of it when the direction points left, above when up).
+QRectF outwardLabel(const QPointF& anchor, QPointF direction, double gap, const QSizeF& size) {
+  const double length = std::hypot(direction.x(), direction.y());
+  direction = length > 0.0 ? direction / length : QPointF(1.0, 0.0);
+  const QPointF at = anchor + gap * direction;
+  // the rectangle's point nearest the anchor sits at `at`: centre shifted by half its size
+  const QPointF centre = at + QPointF(direction.x() * size.width() / 2.0, direction.y() * size.height() / 2.0);
+  return {centre - QPointF(size.width() / 2.0, size.height() / 2.0), size};
+}
+
+/// An obstacle's name and the bounding box of its outline [px].
+struct ObstacleName {
+  QRectF outline;
+  QString text;
+};
+
+/// Each name below its obstacle, else above, right or left of it: the first place that meets
+/// no name placed before it and no obstacle's outline box (the first place when all do).
+void paintObstacleNames(QPainter& p, const ViewPalette& pal, const QVector<ObstacleName>& names,
+                        const WorkspaceFrame& f, const WorkspaceTransform& view) {
+  QVector<QRectF> taken;
+  QVector<QRectF> outlines;
+  for (const Obstacle& o : f.obstacles) outlines.push_back(obstacleOutline(o, view).boundingRect());
+  const QFontMetrics fm = p.fontMetrics();
+  p.setPen(pal.text);
+  for (const ObstacleName& name : names) {
+    const QSizeF size = fm.size(0, name.text) + QSizeF(2, 0);
+    const QRectF& box = name.outline;
+    const QRectF places[] = {
+        QRectF(QPointF(box.left(), box.bottom() + 2), size),
+        QRectF(QPointF(box.left(), box.top() - 2 - size.height()), size),
+        QRectF(QPointF(box.right() + 4, box.center().y() - size.height() / 2), size),
+        QRectF(QPointF(box.left() - 4 - size.width(), box.center().y() - size.height() / 2), size)};
+    const auto free = [&](const QRectF& place) {
+      for (const QRectF& other : taken)
+        if (other.intersects(place)) return false;
+      for (const QRectF& other : outlines)
+        if (other.intersects(place)) return false;
+      return true;
+    };
+    QRectF chosen = places[0];
+    for (const QRectF& place : places)
+      if (free(place)) {
+        chosen = place;
+        break;
+      }
+    taken.push_back(chosen);
+    p.drawText(chosen, Qt::AlignLeft | Qt::AlignVCenter, name.text);
+  }
+}
+
+/// Paints the legend in the top-right corner; returns its box (empty when there is none) [px].
+QRectF paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view) {
   const ViewPalette& pal = f.colours;
   struct Entry {
     QString text;
@@ -179,7 +238,7 @@ void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
   } else if (!f.contactPoints.isEmpty()) {
     entries.push_back({tr("overlap (no contact force)"), QPen(pal.emphasised(pal.contact, 150), 2.0, Qt::DotLine)});
   }
-  if (entries.isEmpty()) return;
+  if (entries.isEmpty()) return {};
   const QFontMetrics fm = p.fontMetrics();
   int textWidth = 0;
   for (const Entry& e : entries) textWidth = std::max(textWidth, fm.horizontalAdvance(e.text));
@@ -198,6 +257,7 @@ void paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
     p.setPen(pal.text);
     p.drawText(QRectF(box.left() + 32, y - rowH / 2.0, textWidth + 4, rowH), Qt::AlignVCenter, entries[i].text);
   }
+  return box;
 }
 
 /// The selection outline and handles, the waypoint tip handle and the unreachable target.
@@ -210,7 +270,11 @@ void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
     p.setBrush(pal.legendFill);
     p.drawEllipse(tip, kHandleGrab - 1.0, kHandleGrab - 1.0);
     p.setPen(pal.emphasised(pal.computedTorque));
-    p.drawText(tip + QPointF(kHandleGrab + 2, -kHandleGrab), tr("waypoint %1").arg(chrome.waypointIndex + 1));
+    // the label beyond the tip along the last link, so that it never lies on the arm
+    const QPointF last = view.toPixel(f.waypointArm[f.waypointArm.size() - 2]);
+    const QString label = tr("waypoint %1").arg(chrome.waypointIndex + 1);
+    const QSizeF size = p.fontMetrics().size(0, label);
+    p.drawText(outwardLabel(tip, tip - last, kHandleGrab + 3.0, size), Qt::AlignCenter, label);
     if (chrome.unreachable) {
       const QPointF target = view.toPixel(chrome.unreachableTarget);
       p.setPen(QPen(pal.contact, 1.6, Qt::DashLine));
@@ -218,13 +282,21 @@ void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
       p.setPen(QPen(pal.contact, 1.6));
       p.drawLine(target + QPointF(-5, -5), target + QPointF(5, 5));
       p.drawLine(target + QPointF(-5, 5), target + QPointF(5, -5));
+      // the message in a box along the bottom edge, above the tick labels: never over the arm
+      // at the target, and wrapped to the view's width
       QFont bold = font;
       bold.setBold(true);
       p.setFont(bold);
-      // the label on the side of the target away from the nearer edge
-      const int textWidth = p.fontMetrics().horizontalAdvance(chrome.unreachableMessage);
-      const bool left = target.x() + 8 + textWidth > static_cast<int>(view.size.width()) - 4;
-      p.drawText(target + QPointF(left ? -8.0 - textWidth : 8.0, 18.0), chrome.unreachableMessage);
+      const int width = static_cast<int>(view.size.width());
+      const int height = static_cast<int>(view.size.height());
+      const QRect area(kWarningMargin, 0, std::max(40, width - 2 * kWarningMargin), height);
+      QRect text = p.fontMetrics().boundingRect(area, Qt::AlignHCenter | Qt::TextWordWrap, chrome.unreachableMessage);
+      text.moveBottom(height - kWarningBottom);
+      p.setPen(QPen(pal.contact, 1.2));
+      p.setBrush(pal.legendFill);
+      p.drawRect(text.adjusted(-6, -3, 6, 3));
+      p.setPen(pal.emphasised(pal.contact, 130));
+      p.drawText(text, Qt::AlignHCenter | Qt::TextWordWrap, chrome.unreachableMessage);
       p.setFont(font);
     }
   }
@@ -409,6 +481,7 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   // ---- obstacles (those outside the view are not drawn: a far one would cost the rasterizer
   // its whole size in pixels)
   const QRectF viewRect(-kViewMargin, -kViewMargin, width + 2 * kViewMargin, height + 2 * kViewMargin);
+  QVector<ObstacleName> names;
   for (int i = 0; i < static_cast<int>(f.obstacles.size()); ++i) {
     const Obstacle& o = f.obstacles[static_cast<std::size_t>(i)];
     if (!obstacleBounds(o, view).intersects(viewRect)) continue;
@@ -429,13 +502,10 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
       for (const auto& q : g->points) poly << toPixel(toQ(q));
       p.drawPolygon(poly);
     }
-    if (!o.name.empty()) {
-      p.setPen(pal.text);
-      const QRectF box = obstacleOutline(o, view).boundingRect();
-      p.drawText(QRectF(box.left(), box.bottom() + 2, std::max(box.width(), 120.0), 16),
-                 Qt::AlignLeft | Qt::AlignTop, QString::fromStdString(o.name));
-    }
+    if (!o.name.empty()) names.push_back({obstacleOutline(o, view).boundingRect(), QString::fromStdString(o.name)});
   }
+  // the names after every obstacle, each where it meets no other name and no obstacle
+  paintObstacleNames(p, pal, names, f, view);
 
   // ---- tip trails (up to the playback time) and the serpenoid curve
   // A trail has a point per control step (10 001 for a 10 s run at 1 ms): drawn as the pixel
@@ -546,20 +616,30 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     p.fillRect(r.adjusted(-4, -2, 4, 2), pal.legendFill);
     p.drawText(r, Qt::AlignLeft, f.overlayText);
   }
-  paintLegend(p, f, view);
+  const QRectF legend = paintLegend(p, f, view);
   if (!f.bannerText.isEmpty()) {
-    // Full message, wrapped across the top, over everything else.
+    // Compact: at most kBannerLines lines left of the legend, shortened in the middle so that
+    // what diverged and the advice both stay (the whole message is in the status bar).
     QFont bold = font;
     bold.setBold(true);
     p.setFont(bold);
-    const QRect area(12, 34, std::max(40, static_cast<int>(width) - 24), static_cast<int>(height) - 46);
-    const QRect r = p.fontMetrics().boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, f.bannerText);
+    const int right = legend.isEmpty() ? static_cast<int>(width) - 12 : static_cast<int>(legend.left()) - 12;
+    const QRect area(12, 34, std::max(80, right - 12), static_cast<int>(height) - 46);
+    const QFontMetrics fm = p.fontMetrics();
+    QString text = f.bannerText;
+    const auto fits = [&](const QString& candidate) {
+      return fm.boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, candidate).height() <= kBannerLines * fm.lineSpacing();
+    };
+    // shorten by a tenth of the line at a time until it wraps into kBannerLines lines
+    for (int budget = kBannerLines * area.width(); !fits(text) && budget > area.width() / 2; budget -= area.width() / 10)
+      text = fm.elidedText(f.bannerText, Qt::ElideMiddle, budget);
+    const QRect r = fm.boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, text);
     p.setRenderHint(QPainter::Antialiasing, false);
     p.setPen(QPen(pal.emphasised(pal.contact, 130), 1.5));
     p.setBrush(pal.bannerFill);
     p.drawRect(QRect(area.left() - 6, r.top() - 4, area.width() + 12, r.height() + 8));
     p.setPen(pal.emphasised(pal.contact, 150));
-    p.drawText(QRect(area.left(), r.top(), area.width(), r.height()), Qt::AlignLeft | Qt::TextWordWrap, f.bannerText);
+    p.drawText(QRect(area.left(), r.top(), area.width(), r.height()), Qt::AlignLeft | Qt::TextWordWrap, text);
     p.setFont(font);
   }
 }

@@ -200,6 +200,11 @@ void WorkspaceView::setOverlayText(const QString& text) {
 }
 
 void WorkspaceView::setView(const QPointF& centre, double pixelsPerMetre) {
+  showView(centre, pixelsPerMetre);
+  followsFit_ = false;
+}
+
+void WorkspaceView::showView(const QPointF& centre, double pixelsPerMetre) {
   centre_ = centre;
   pixelsPerMetre_ = std::clamp(pixelsPerMetre, kMinPixelsPerMetre, kMaxPixelsPerMetre);
   fittedOnce_ = true;
@@ -218,7 +223,8 @@ QRectF WorkspaceView::sceneBounds() const { return workspaceBounds(frame_); }
 
 void WorkspaceView::fitToScene() {
   const WorkspaceTransform fitted = fitWorkspace(sceneBounds(), QSizeF(std::max(1, width()), std::max(1, height())));
-  setView(fitted.centre, fitted.pixelsPerMetre);
+  showView(fitted.centre, fitted.pixelsPerMetre);
+  followsFit_ = true;
 }
 
 void WorkspaceView::setSelectedObstacle(int index) {
@@ -367,6 +373,7 @@ void WorkspaceView::mouseMoveEvent(QMouseEvent* event) {
       const QPointF d = pos - in.lastPixel;
       centre_ -= QPointF(d.x(), -d.y()) / pixelsPerMetre_;
       fittedOnce_ = true;
+      followsFit_ = false;
       update();
       break;
     }
@@ -487,6 +494,7 @@ void WorkspaceView::wheelEvent(QWheelEvent* event) {
   centre_ = QPointF(anchor.x() - (pos.x() - width() / 2.0) / pixelsPerMetre_,
                     anchor.y() + (pos.y() - height() / 2.0) / pixelsPerMetre_);
   fittedOnce_ = true;
+  followsFit_ = false;
   update();
   event->accept();
 }
@@ -516,7 +524,11 @@ void WorkspaceView::leaveEvent(QEvent* event) {
   QWidget::leaveEvent(event);
 }
 
-void WorkspaceView::resizeEvent(QResizeEvent* event) { QWidget::resizeEvent(event); }
+void WorkspaceView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  // until the user zooms or pans, the scene keeps filling the view
+  if (fittedOnce_ && followsFit_) fitToScene();
+}
 
 void WorkspaceView::updateHoverCursor(const QPointF& pos) {
   if (frame_.waypointArm.size() >= 2 && pixelDistance(pos, mapFromWorld(frame_.waypointArm.back())) <= kHandleGrab) {

@@ -98,8 +98,12 @@ class WorkspaceView : public QWidget {
   double pixelsPerMetre() const { return pixelsPerMetre_; }
   /// World point [m] (y up) shown at the centre of the widget.
   QPointF viewCentre() const { return centre_; }
-  /// Sets the view: `centre` [m] at the widget centre, `pixelsPerMetre` > 0.
+  /// Sets the view: `centre` [m] at the widget centre, `pixelsPerMetre` > 0. Like a zoom by the
+  /// user, it ends refitting on resize.
   void setView(const QPointF& centre, double pixelsPerMetre);
+  /// True while the view refits the scene whenever it is resized: from the start and after
+  /// fitToScene() (F, double-click) until the user zooms or pans.
+  bool followsFit() const { return followsFit_; }
   /// Widget pixel → world point [m].
   QPointF mapToWorld(const QPointF& pixel) const;
   /// World point [m] → widget pixel.
@@ -161,6 +165,8 @@ class WorkspaceView : public QWidget {
   /// The obstacle being dragged as it would be with the cursor at `world` [m].
   Obstacle draggedObstacle(const QPointF& world, Qt::KeyboardModifiers modifiers) const;
   void updateHoverCursor(const QPointF& pixel);
+  /// Shows `centre` [m] at `pixelsPerMetre` without changing followsFit().
+  void showView(const QPointF& centre, double pixelsPerMetre);
 
   WorkspaceFrame frame_;
   WorkspaceChrome chrome_;
@@ -170,6 +176,7 @@ class WorkspaceView : public QWidget {
   QPointF centre_{0.4, 0.0};
   double pixelsPerMetre_ = 600.0;
   bool fittedOnce_ = false;
+  bool followsFit_ = true;
 
   std::unique_ptr<Interaction> interaction_;
   int nextDragId_ = 1;

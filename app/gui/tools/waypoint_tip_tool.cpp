@@ -3,6 +3,10 @@
 
 #include <QUndoStack>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_document.hpp"
 #include "engine/kinematics/serpenoid_curve.hpp"
@@ -24,6 +28,7 @@ void WaypointTipTool::onTipDragged(int k, QPointF targetTip, bool swingAlpha0, b
   const Eigen::Vector2d target = Eigen::Vector2d(targetTip.x(), targetTip.y()) - scene.arm.base;
 
   Result<Posture> solved = fail("no solution");
+  bool held = false;  // a swing held at an end of the interval: its warning stays
   if (!swingAlpha0) {
     // Paper's closed form (5) with α0 held, on the branch of the waypoint's own a1.
     const IkBranch branch = current[kA1] >= 0.0 ? IkBranch::Plus : IkBranch::Minus;
@@ -38,20 +43,41 @@ void WaypointTipTool::onTipDragged(int k, QPointF targetTip, bool swingAlpha0, b
         workspace_->setUnreachableTarget(targetTip, QString::fromStdString(range.error()));
         return;
       }
-      swing_ = {dragId, current, tip, *range, current[kA1] >= 0.0 ? IkBranch::Plus : IkBranch::Minus};
+      // the interval's turn (a multiple of 2π) that holds the waypoint's own α0
+      const double turns = std::round((current[kAlpha0] - 0.5 * (range->lo + range->hi)) / (2.0 * std::numbers::pi));
+      range->lo += turns * 2.0 * std::numbers::pi;
+      range->hi += turns * 2.0 * std::numbers::pi;
+      // the press was on the ghost's tip as drawn (the discrete arm's, a few mm from the curve
+      // end): the pointer's turn is measured from there
+      const QVector<QPointF>& ghost = workspace_->frame().waypointArm;
+      const Eigen::Vector2d pressed =
+          ghost.size() >= 2 ? Eigen::Vector2d(ghost.back().x(), ghost.back().y()) - scene.arm.base : tip;
+      const double angle = std::atan2(pressed.y(), pressed.x());
+      swing_ = {dragId, current, tip, *range, current[kA1] >= 0.0 ? IkBranch::Plus : IkBranch::Minus, angle, 0.0};
     }
-    // α0 = α0(start) + Δx_px · (hi − lo) / kSwingPixelsPerInterval
-    const double pixels = (target.x() - swing_.tip.x()) * workspace_->pixelsPerMetre();
-    const double width = swing_.range.hi - swing_.range.lo;
-    const double alpha0 = swing_.start[kAlpha0] + pixels * width / kSwingPixelsPerInterval;
-    if (alpha0 < swing_.range.lo || alpha0 > swing_.range.hi) {
-      const QString text = tr("α0 = %1 outside the reachable [%2, %3] rad")
-                               .arg(alpha0, 0, 'f', 3)
-                               .arg(swing_.range.lo, 0, 'f', 3)
-                               .arg(swing_.range.hi, 0, 'f', 3);
+    // α0 = α0(start) + the angle the pointer has turned about the base since the press,
+    // unwrapped step by step (each step's turn taken in (−π, π]).
+    const double angle = std::atan2(target.y(), target.x());
+    swing_.turned += std::remainder(angle - swing_.lastAngle, 2.0 * std::numbers::pi);
+    swing_.lastAngle = angle;
+    const double wanted = swing_.start[kAlpha0] + swing_.turned;
+    // the ends themselves are the edge of the closed form: a hair inside them
+    const double inset = 1e-9 * (swing_.range.hi - swing_.range.lo);
+    const double alpha0 = std::clamp(wanted, swing_.range.lo + inset, swing_.range.hi - inset);
+    const QString interval = tr("[%1, %2] rad").arg(swing_.range.lo, 0, 'f', 3).arg(swing_.range.hi, 0, 'f', 3);
+    held = alpha0 != wanted;
+    if (held) {
+      const QString text = tr("α0 = %1 is outside the reachable %2: held at %3")
+                               .arg(wanted, 0, 'f', 3)
+                               .arg(interval)
+                               .arg(alpha0, 0, 'f', 3);
       workspace_->setUnreachableTarget(targetTip, text);
       emit message(text);
-      return;
+    } else {
+      emit message(tr("Shift-drag: α0 = %1 rad follows the pointer's turn about the base, the tip stays; "
+                      "reachable %2")
+                       .arg(alpha0, 0, 'f', 3)
+                       .arg(interval));
     }
     solved = inverseKinematics(swing_.tip, alpha0, ell, swing_.branch);
   }
@@ -60,7 +86,7 @@ void WaypointTipTool::onTipDragged(int k, QPointF targetTip, bool swingAlpha0, b
     emit message(QString::fromStdString(solved.error()));
     return;
   }
-  workspace_->clearUnreachableTarget();
+  if (!held) workspace_->clearUnreachableTarget();
   if (*solved == current) return;
   document_->undoStack()->push(new WaypointMoveCommand(document_, k, current, *solved, dragId));
 }

@@ -4,9 +4,10 @@
 /// Dragging the tip of the selected waypoint's ghost in the workspace. A plain drag solves the
 /// paper's closed form (5) with α0 held, on the branch of the waypoint's own a1, so that the
 /// curve end follows the mouse. A Shift-drag keeps the curve end where it was when the drag
-/// started and swings α0 inside its reachable interval atan2(y, x) ± J0⁻¹(d/ℓ): the horizontal
-/// mouse motion maps linearly onto α0, kSwingPixelsPerInterval for the whole interval. One
-/// undo step per drag; an unreachable target is shown in the workspace and reported.
+/// started and swings α0 inside its reachable interval atan2(y, x) ± J0⁻¹(d/ℓ): α0 turns by the
+/// angle the pointer turns about the arm's base (the press is on the tip, so the tip itself
+/// cannot be the pivot), held at the interval's ends; the status bar says so during the drag.
+/// One undo step per drag; an unreachable target is shown in the workspace and reported.
 
 #include <QObject>
 #include <QPointF>
@@ -29,9 +30,6 @@ class SceneDocument;
 class WaypointTipTool : public QObject {
   Q_OBJECT
  public:
-  /// Pixels of horizontal mouse motion that swing α0 across its whole reachable interval.
-  static constexpr double kSwingPixelsPerInterval = 400.0;
-
   WaypointTipTool(SceneDocument* document, widgets::WorkspaceView* workspace, QObject* parent = nullptr);
 
  signals:
@@ -52,6 +50,8 @@ class WaypointTipTool : public QObject {
     Eigen::Vector2d tip = Eigen::Vector2d::Zero();  ///< relative to the base [m]
     Alpha0Range range;
     IkBranch branch = IkBranch::Plus;
+    double lastAngle = 0.0;  ///< the pointer's angle about the base at the last step [rad]
+    double turned = 0.0;     ///< its turn since the press, unwrapped [rad]
   };
   Swing swing_;
 };
