@@ -167,13 +167,14 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   auto* legend = new QCPLegend;
   rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignLeft);
   legend->setLayer(QStringLiteral("legend"));
-  // opaque: over the map's dark red a translucent box leaves the text unreadable
-  legend->setBrush(pal.paper);
   legend->setBorderPen(QPen(pal.axis));
   legend->setTextColor(pal.text);
   for (int k = 0; k < plot.plottableCount(); ++k)
     if (plot.plottable(k) != heat) plot.plottable(k)->addToLegend(legend);
   stylePlotColours(&plot);
+  // after stylePlotColours (it styles plot.legend, which this legend became): opaque, since
+  // over the map's dark red a translucent box leaves the text unreadable
+  legend->setBrush(pal.paper);
   for (QCPAxis* axis : scale->axis()->axisRect()->axes()) {
     axis->setBasePen(QPen(pal.axis));
     axis->setTickPen(QPen(pal.axis));

@@ -7,6 +7,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QMouseEvent>
@@ -19,6 +20,8 @@
 
 #include <cmath>
 #include <memory>
+
+#include <qcustomplot.h>
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/presenters/status_bar_presenter.hpp"
@@ -117,6 +120,9 @@ void TestGuiFeedbackAndFit::noLayoutWarningAtStartOrControllerChange() {
   QVERIFY(ok);
   for (const QString& message : messages)
     QVERIFY2(!message.contains("QCPLayout") && !message.contains("Invalid element index"), qPrintable(message));
+  // the map's legend is opaque: readable over the dark red of the unstable region
+  QVERIFY(dock->plot()->legend != nullptr);
+  QCOMPARE(dock->plot()->legend->brush().color().alpha(), 255);
 }
 
 void TestGuiFeedbackAndFit::resizeRefitsUntilTheUserZooms() {
@@ -173,6 +179,10 @@ void TestGuiFeedbackAndFit::longStatusMessageKeepsItsAdviceAndOpensInFull() {
   QVERIFY2(message.endsWith(parts[1]) && parts[1].endsWith(QStringLiteral("raise Kv")), qPrintable(shown));
   qInfo("at %d px the bar shows \"%s\"", bar->width(), qPrintable(shown));
   QCOMPARE(bar->toolTip(), message);
+  // the labels that matter least made room for it
+  auto* fps = bar->findChild<QLabel*>("statusFps");
+  QVERIFY(fps != nullptr);
+  QVERIFY(!fps->isVisibleTo(bar));
   auto* details = bar->findChild<QToolButton*>("statusDetails");
   QVERIFY(details != nullptr);
   QVERIFY(details->isVisible());
@@ -185,6 +195,7 @@ void TestGuiFeedbackAndFit::longStatusMessageKeepsItsAdviceAndOpensInFull() {
   presenter->showMessage(QStringLiteral("Saved"));
   QCOMPARE(bar->currentMessage(), QStringLiteral("Saved"));
   QVERIFY(!details->isVisible());
+  QVERIFY(fps->isVisibleTo(bar));
 }
 
 void TestGuiFeedbackAndFit::memoryRefusalNamesTheFieldAndSetsAFittingDt() {

@@ -20,7 +20,7 @@ namespace posturelab::gui {
 namespace {
 
 /// QStatusBar's own margins around its message, and the narrowest message it is given [px].
-constexpr int kMessageMargin = 24;
+constexpr int kMessageMargin = 64;
 constexpr int kMinimumMessageWidth = 120;
 
 }  // namespace
@@ -63,6 +63,7 @@ StatusBarPresenter::StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clo
     if (text.isEmpty()) {
       details_->setVisible(false);
       bar_->setToolTip(QString());
+      showAllLabels();
     }
   });
 }
@@ -71,7 +72,8 @@ int StatusBarPresenter::messageWidth() const {
   // the bar's width less its permanent widgets, the size grip and QStatusBar's margins
   int used = 0;
   for (const QWidget* widget : bar_->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
-    if (widget->isVisible() && widget != details_) used += widget->width() + bar_->layout()->spacing();
+    if (widget->isVisibleTo(bar_) && widget != details_)
+      used += std::max(widget->width(), widget->minimumWidth()) + bar_->layout()->spacing();
   used += details_->sizeHint().width() + kMessageMargin;
   return std::max(kMinimumMessageWidth, bar_->width() - used);
 }
@@ -79,8 +81,15 @@ int StatusBarPresenter::messageWidth() const {
 void StatusBarPresenter::showMessage(const QString& message) {
   fullMessage_ = message;
   const QFontMetrics metrics = bar_->fontMetrics();
+  // room first: the labels that matter least step aside while the message stays
+  showAllLabels();
+  const int wanted = metrics.horizontalAdvance(message);
+  for (QLabel* label : {fps_, speed_, tip_, posture_, time_}) {
+    if (wanted <= messageWidth()) break;
+    label->setVisible(false);
+  }
   const int width = messageWidth();
-  const bool shortened = metrics.horizontalAdvance(message) > width;
+  const bool shortened = wanted > width;
   // elided in the middle: "Feedforward diverged: ρ = … so use a smaller dt" keeps both ends
   bar_->showMessage(shortened ? metrics.elidedText(message, Qt::ElideMiddle, width) : message, kMessageMilliseconds);
   bar_->setToolTip(shortened ? message : QString());
@@ -95,9 +104,14 @@ void StatusBarPresenter::showDetails() {
   box->open();
 }
 
+void StatusBarPresenter::showAllLabels() {
+  for (QLabel* label : {time_, speed_, fps_, posture_, tip_}) label->setVisible(true);
+}
+
 void StatusBarPresenter::showCursor(QPointF world) {
   details_->setVisible(false);
   bar_->setToolTip(QString());
+  showAllLabels();
   bar_->showMessage(tr("x = %1 m, y = %2 m").arg(world.x(), 0, 'f', 3).arg(world.y(), 0, 'f', 3));
 }
 
@@ -131,7 +145,7 @@ void StatusBarPresenter::showPlayback(int row) {
     const QString rho = QString::fromStdString(formatSpectralRadius(*own.spectralRadius));
     // "unstable" alone alarms at ρ = 1 + 1e-8 too: say how fast, in the alarm colour only
     // when errors double within the run
-    stability_->setText(unstable ? tr("ρ = %1 (errors double in %2)").arg(rho, widgets::formatSimulatedTime(doubling))
+    stability_->setText(unstable ? tr("ρ = %1 (×2 in %2)").arg(rho, widgets::formatSimulatedTime(doubling))
                                  : tr("ρ = %1 (%2)").arg(rho, QString::fromUtf8(toString(own.stabilityLabel).data())));
     stability_->setStyleSheet(!unstable                            ? QString()
                               : doubling <= result->scene.timing.duration ? QStringLiteral("color: #d62728; font-weight: bold;")

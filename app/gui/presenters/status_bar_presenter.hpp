@@ -3,8 +3,9 @@
 /// @file
 /// The status bar: time, real-time factor, frames per second, λ, tip, contact and stability
 /// labels of the frame on display, and the one-line messages every part of the workbench
-/// reports (kept kMessageMilliseconds). A message wider than the bar's free space is shortened
-/// in the middle, so that its start (what happened) and its end (the advice) both stay; the
+/// reports (kept kMessageMilliseconds). A message wider than the bar's free space first hides
+/// the fps, speed, tip, λ and time labels (one by one, until it fits; back when it goes), then
+/// is shortened in the middle, so that its start (what happened) and its end (the advice) both stay; the
 /// whole text is the bar's tooltip and a "Details" button beside it opens it in a popup. The
 /// runners' progress bars and Cancel are app/gui/runners/background_work_bar.hpp.
 
@@ -63,6 +64,9 @@ class StatusBarPresenter : public QObject {
 
   /// The width the bar leaves its message [px].
   int messageWidth() const;
+  /// Shows the labels a long message hid (time, speed, fps, λ, tip: hidden in the reverse
+  /// order while a message needs their room).
+  void showAllLabels();
   /// Opens the whole message (object name "statusMessageDetails").
   void showDetails();
 };
