@@ -245,15 +245,28 @@ void MainWindow::createToolBar() {
   tools->addAction(deleteAction_);
   tools->addAction(duplicateAction_);
   tools->addSeparator();
-  tools->addAction(undoAction_);
-  tools->addAction(redoAction_);
+  // The toolbar's Undo and Redo keep one word ("Undo Move obstacle" is the menu's and the
+  // tooltip's), so that the buttons after them never shift as the next step changes.
+  QList<QAction*> fixedWidth;
+  for (QAction* source : {undoAction_, redoAction_}) {
+    auto* button = new QAction(source->icon(), source == undoAction_ ? tr("Undo") : tr("Redo"), tools);
+    const auto follow = [button, source] {
+      button->setEnabled(source->isEnabled());
+      button->setToolTip(source->text().remove(QLatin1Char('&')));
+    };
+    follow();
+    connect(source, &QAction::changed, button, follow);
+    connect(button, &QAction::triggered, source, &QAction::trigger);
+    tools->addAction(button);
+    fixedWidth.push_back(button);
+  }
   tools->addSeparator();
   tools->addAction(compareAction_);
   tools->addAction(planning_->planToTipAction());
   tools->addAction(tipPath_->drawAction());
   tools->addAction(fitAction_);
   tools->addAction(transport_->playPauseAction());
-  for (QAction* action : {deleteAction_, duplicateAction_, undoAction_, redoAction_, fitAction_})
+  for (QAction* action : QList<QAction*>{deleteAction_, duplicateAction_, fitAction_} + fixedWidth)
     if (QWidget* button = tools->widgetForAction(action)) button->setProperty("iconOnly", true);
   // Qt's overflow buttons (shown when the window is too narrow) have no name of their own.
   if (auto* more = tools->findChild<QToolButton*>("qt_toolbar_ext_button")) more->setAccessibleName(tr("More tools"));

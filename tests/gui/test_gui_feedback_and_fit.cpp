@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTest>
+#include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -76,6 +77,7 @@ class TestGuiFeedbackAndFit : public QObject {
   void longStatusMessageKeepsItsAdviceAndOpensInFull();
   void memoryRefusalNamesTheFieldAndSetsAFittingDt();
   void shiftDragTurnsAlpha0WithThePointerAndSaysSo();
+  void toolbarStaysPutAsTheUndoTextChanges();
 
  private:
   bool waitIdle() { return window_->waitUntilIdle(kIdleWait); }
@@ -285,6 +287,34 @@ void TestGuiFeedbackAndFit::shiftDragTurnsAlpha0WithThePointerAndSaysSo() {
            qPrintable(view->chrome().unreachableMessage));
   sendMouse(view, QEvent::MouseButtonRelease, press, Qt::LeftButton, Qt::NoButton, Qt::ShiftModifier);
   QVERIFY(waitIdle());
+}
+
+void TestGuiFeedbackAndFit::toolbarStaysPutAsTheUndoTextChanges() {
+  window_ = testing::startupWindow(QSize(1280, 720), kIdleWait, testing::Activation::Activate);
+  QVERIFY(window_ != nullptr);
+  auto* tools = window_->findChild<QToolBar*>();
+  QVERIFY(tools != nullptr);
+  QWidget* compare = tools->widgetForAction(window_->compareAction());
+  QVERIFY(compare != nullptr);
+  const int before = compare->x();
+  // one undoable edit with the keyboard: Kp one step up
+  auto* kp = qobject_cast<QAbstractSpinBox*>(window_->propertiesPanel()->editorFor("/controller/kp"));
+  QVERIFY(kp != nullptr);
+  kp->setFocus(Qt::TabFocusReason);
+  QTest::keyClick(kp, Qt::Key_Up);
+  QVERIFY(waitIdle());
+  QCOMPARE(window_->document()->undoStack()->count(), 1);
+  QCoreApplication::processEvents();
+  QCOMPARE(compare->x(), before);
+  QToolButton* undo = nullptr;
+  for (auto* button : tools->findChildren<QToolButton*>())
+    if (button->text() == QStringLiteral("Undo")) undo = button;
+  QVERIFY(undo != nullptr);
+  QVERIFY(undo->isEnabled());
+  QVERIFY2(undo->toolTip().startsWith(QStringLiteral("Undo Set Kp")), qPrintable(undo->toolTip()));
+  QTest::mouseClick(undo, Qt::LeftButton);
+  QVERIFY(waitIdle());
+  QCOMPARE(window_->document()->undoStack()->index(), 0);
 }
 
 QTEST_MAIN(TestGuiFeedbackAndFit)
