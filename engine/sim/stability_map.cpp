@@ -109,7 +109,7 @@ Result<SuggestedGains> refineSuggestion(const StabilityMap& map, const Suggested
   std::size_t next = static_cast<std::size_t>(std::find(map.kp.begin(), map.kp.end(), lo) - map.kp.begin()) + 1;
   // rows the grid's Kv values missed but the golden section finds stable
   while (next < map.kp.size()) {
-    if (cancelled()) return fail("cancelled");
+    if (cancelled()) return fail(FailureKind::Cancelled, "cancelled");
     if (!stable(judge(map.kp[next], true).rho)) break;
     lo = map.kp[next];
     ++next;
@@ -118,7 +118,7 @@ Result<SuggestedGains> refineSuggestion(const StabilityMap& map, const Suggested
   if (next < map.kp.size()) {
     double hi = map.kp[next];
     while (hi - lo > kSuggestionRelativeTolerance * hi) {
-      if (cancelled()) return fail("cancelled");
+      if (cancelled()) return fail(FailureKind::Cancelled, "cancelled");
       const double mid = 0.5 * (lo + hi);
       (stable(judge(mid, false).rho) ? lo : hi) = mid;
     }
