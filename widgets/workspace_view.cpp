@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "engine/core/plane_math.hpp"
 #include "widgets/view_palette.hpp"
 #include "widgets/workspace_painter.hpp"
 
@@ -33,21 +34,6 @@ Eigen::Vector2d toE(const QPointF& p) { return {p.x(), p.y()}; }
 Eigen::Vector2d rotate(const Eigen::Vector2d& v, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
-double wrapAngle(double a) {
-  // into (−π, π]
-  a = std::remainder(a, 2.0 * std::numbers::pi);
-  return a <= -std::numbers::pi ? a + 2.0 * std::numbers::pi : a;
-}
-
-/// Distance from p to the segment ab.
-double segmentDistance(const QPointF& p, const QPointF& a, const QPointF& b) {
-  const QPointF ab = b - a, ap = p - a;
-  const double len2 = QPointF::dotProduct(ab, ab);
-  const double s = len2 > 0.0 ? std::clamp(QPointF::dotProduct(ap, ab) / len2, 0.0, 1.0) : 0.0;
-  const QPointF d = ap - s * ab;
-  return std::hypot(d.x(), d.y());
 }
 
 }  // namespace
@@ -274,7 +260,7 @@ int WorkspaceView::obstacleAt(const QPointF& pixel) const {
     const QPolygonF poly = obstacleHitPolygon(i);
     if (poly.containsPoint(pixel, Qt::OddEvenFill)) return i;
     for (int j = 0; j < poly.size(); ++j)
-      if (segmentDistance(pixel, poly[j], poly[(j + 1) % poly.size()]) <= 3.0) return i;
+      if (distanceToSegment(toE(pixel), toE(poly[j]), toE(poly[(j + 1) % poly.size()])) <= 3.0) return i;
   }
   return -1;
 }
