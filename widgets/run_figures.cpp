@@ -8,11 +8,8 @@
 namespace posturelab::widgets {
 
 void showRunTorques(TorquePlot& plot, const SimulationRun& run) {
-  // PD and computed torque do not apply τ_ff; drawing it would suggest they do.
-  const bool appliesFeedforward =
-      run.controller == ControllerType::Feedforward || run.controller == ControllerType::OpenLoop;
-  plot.setTorques(appliesFeedforward ? jointSeries(run.trace, JointGroup::TauFf) : JointSeries{},
-                  jointSeries(run.trace, JointGroup::Tau));
+  // A copy shares the trace's rows (engine/sim/trace.hpp): the plot keeps the run it shows.
+  plot.setFigure(buildTorqueFigure(std::make_shared<const SimulationRun>(run)));
 }
 
 void showRunErrors(ErrorPlot& plot, const std::vector<const SimulationRun*>& runs) {

@@ -18,7 +18,9 @@ class ErrorPlot;
 class TorquePlot;
 
 /// The torques of `run` in `plot`: τ_ff dashed for the controllers that apply it
-/// (feedforward, open loop), τ solid for every controller.
+/// (feedforward, open loop), τ solid for every controller; a heat map for many joints
+/// (widgets/torque_figure.hpp). Builds the figure on the calling thread: the workbench's
+/// results come with theirs (SimulationResult::torqueFigure).
 void showRunTorques(TorquePlot& plot, const SimulationRun& run);
 
 /// The errors of `runs` in `plot`: runs[0] the scene's own controller, the others shown with

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <vector>
 
+#include "widgets/joint_list_model.hpp"
 #include "widgets/live_plot.hpp"
 #include "widgets/view_palette.hpp"
 
@@ -26,10 +27,26 @@ constexpr int kLegendRows = 5;
 constexpr double kFitMargin = 0.06;
 }  // namespace
 
+/// Blue for negative, the plot's background at zero, red for positive torques.
+QCPColorGradient torqueGradient(const ViewPalette& palette) {
+  QCPColorGradient gradient;
+  gradient.clearColorStops();
+  gradient.setColorStopAt(0.0, QColor(33, 102, 172));
+  gradient.setColorStopAt(0.5, palette.background);
+  gradient.setColorStopAt(1.0, QColor(178, 24, 43));
+  gradient.setColorInterpolation(QCPColorGradient::ciRGB);
+  return gradient;
+}
+
 struct TorquePlot::Impl {
-  std::vector<LiveGraph> feedforward;  ///< τ_ff of joint i (empty if none given)
-  std::vector<LiveGraph> applied;      ///< τ of joint i
+  std::vector<LiveGraph> feedforward;  ///< τ_ff of joint firstJoint + i (empty if none given)
+  std::vector<LiveGraph> applied;      ///< τ of joint firstJoint + i
   int joints = 0;
+  int firstJoint = 0;  ///< the joint of the first graph (a heat-map arm's selected joint)
+  std::shared_ptr<const TorqueFigure> figure;  ///< null: data given by setTorques
+  JointListModel* jointList = nullptr;
+  QCPColorMap* heat = nullptr;
+  QCPColorScale* scale = nullptr;
   int selected = -1;
   double playbackTime = 0.0;
   bool live = false;
@@ -44,7 +61,9 @@ struct TorquePlot::Impl {
 TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
   selector_ = new QComboBox(this);
   selector_->setToolTip(tr("Joint whose torques are shown"));
-  selector_->addItem(tr("all joints"), -1);
+  impl_->jointList = new JointListModel(selector_);
+  impl_->jointList->setAllLabel(tr("all joints"));
+  selector_->setModel(impl_->jointList);
   plot_ = new QCustomPlot(this);
   setAccessibleName(tr("Joint torques"));
   setAccessibleDescription(tr("Feedforward (dashed) and applied (solid) torque of every joint over time, up to the "
@@ -67,20 +86,36 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   plot_->plotLayout()->addElement(0, 1, side);
   plot_->plotLayout()->setColumnStretchFactor(1, 0.001);
   plot_->axisRect()->insetLayout()->take(plot_->legend);
-  side->addElement(0, 0, plot_->legend);
   QFont noteFont = plot_->font();
   noteFont.setPointSizeF(noteFont.pointSizeF() - 1.0);
   impl_->styleNote = new QCPTextElement(plot_, QString(), noteFont);
-  impl_->styleNote->setTextColor(viewPaletteFor(plot_->palette()).text);
-  followPalette(plot_, [this] { impl_->styleNote->setTextColor(viewPaletteFor(plot_->palette()).text); });
   impl_->styleNote->setTextFlags(Qt::AlignLeft | Qt::AlignTop);
-  side->addElement(1, 0, impl_->styleNote);
   impl_->filler = new QCPLayoutElement(plot_);
-  side->addElement(2, 0, impl_->filler);
-  side->setRowStretchFactor(0, 0.001);
-  side->setRowStretchFactor(1, 0.001);
-  side->setRowStretchFactor(2, 1.0);
+  // The heat map of a many-joint arm: τ coloured by joint (rows) and time (columns).
+  impl_->heat = new QCPColorMap(plot_->xAxis, plot_->yAxis);
+  impl_->heat->removeFromLegend();
+  impl_->heat->setInterpolate(false);
+  impl_->heat->setVisible(false);
+  impl_->scale = new QCPColorScale(plot_);
+  impl_->scale->setBarWidth(10);
+  impl_->scale->setVisible(false);
+  impl_->scale->axis()->setLabel(tr("τ [N·m]"));
+  impl_->heat->setColorScale(impl_->scale);
+  const auto applyPalette = [this] {
+    const ViewPalette palette = viewPaletteFor(plot_->palette());
+    impl_->styleNote->setTextColor(palette.text);
+    impl_->heat->setGradient(torqueGradient(palette));
+    QCPAxis* axis = impl_->scale->axis();
+    axis->setBasePen(QPen(palette.axis));
+    axis->setTickPen(QPen(palette.axis));
+    axis->setSubTickPen(QPen(palette.axis));
+    axis->setTickLabelColor(palette.text);
+    axis->setLabelColor(palette.text);
+  };
+  applyPalette();
+  followPalette(plot_, applyPalette);
   side->setMargins(QMargins(6, 10, 6, 0));
+  arrangeSide();
   impl_->cursor = std::make_unique<TimeCursor>(plot_, plot_->axisRect());
   impl_->cursor->setVisible(false);
   impl_->hover = new HoverReadout(plot_, [](const QCPGraph* g, double t, double v) {
@@ -114,42 +149,128 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
 TorquePlot::~TorquePlot() = default;
 
 void TorquePlot::setTorques(const JointSeries& feedforward, const JointSeries& applied) {
+  impl_->figure.reset();
+  const int n = static_cast<int>(std::max(feedforward.perJoint.size(), applied.perJoint.size()));
+  showCurves({feedforward, applied}, 0, n);
+  setSelectedJoint(impl_->selected < n ? impl_->selected : -1);
+  resetView();
+}
+
+void TorquePlot::setFigure(std::shared_ptr<const TorqueFigure> figure) {
+  if (!figure || figure->joints <= kMaxCurveJoints) {
+    const int n = figure ? figure->joints : 0;
+    impl_->figure = std::move(figure);
+    showCurves(impl_->figure ? impl_->figure->all : JointTorques{}, 0, n);
+    setSelectedJoint(impl_->selected < n ? impl_->selected : -1);
+    resetView();
+    return;
+  }
+  impl_->figure = std::move(figure);
+  const int n = impl_->figure->joints;
+  showHeatMap(impl_->figure->heat);
+  // The joint on display is of the previous run: setSelectedJoint reads the new one.
+  showCurves({}, 0, n);
+  setSelectedJoint(impl_->selected < n ? impl_->selected : -1);
+}
+
+void TorquePlot::showCurves(const JointTorques& torques, int firstJoint, int joints) {
+  const JointSeries& feedforward = torques.feedforward;
+  const JointSeries& applied = torques.applied;
   plot_->clearGraphs();
   impl_->feedforward.clear();
   impl_->applied.clear();
   impl_->hover->hide();
-  const int n = static_cast<int>(std::max(feedforward.perJoint.size(), applied.perJoint.size()));
-  impl_->joints = n;
-  for (int i = 0; i < n; ++i) {
-    const QColor colour = jointColor(i);
+  impl_->joints = joints;
+  impl_->firstJoint = firstJoint;
+  const int curves = static_cast<int>(std::max(feedforward.perJoint.size(), applied.perJoint.size()));
+  for (int i = 0; i < curves; ++i) {
+    const int joint = firstJoint + i;
+    const QColor colour = jointColor(joint);
     if (i < feedforward.perJoint.size()) {
       QCPGraph* g = plot_->addGraph();
       g->setPen(QPen(colour, 1.5, Qt::DashLine));
-      g->setName(tr("τ_ff joint %1").arg(i + 1));
-      g->setProperty("readout", tr("joint %1, τ_ff").arg(i + 1));
+      g->setName(tr("τ_ff joint %1").arg(joint + 1));
+      g->setProperty("readout", tr("joint %1, τ_ff").arg(joint + 1));
       impl_->feedforward.emplace_back(g);
       impl_->feedforward.back().setData(feedforward.t, feedforward.perJoint[i]);
     }
     if (i < applied.perJoint.size()) {
       QCPGraph* g = plot_->addGraph();
       g->setPen(QPen(colour, 1.5));
-      g->setName(tr("τ joint %1").arg(i + 1));
-      g->setProperty("readout", tr("joint %1, τ").arg(i + 1));
+      g->setName(tr("τ joint %1").arg(joint + 1));
+      g->setProperty("readout", tr("joint %1, τ").arg(joint + 1));
       impl_->applied.emplace_back(g);
       impl_->applied.back().setData(applied.t, applied.perJoint[i]);
     }
   }
-  // the selector: "all joints", "joint 1" … "joint n"
-  const int keep = impl_->selected < n ? impl_->selected : -1;
-  {
-    const QSignalBlocker block(selector_);
-    selector_->clear();
-    selector_->addItem(tr("all joints"), -1);
-    for (int i = 0; i < n; ++i) selector_->addItem(tr("joint %1").arg(i + 1), i);
-  }
+  impl_->jointList->setJointCount(joints);
   if (impl_->live) setPlaybackTime(impl_->playbackTime);
-  setSelectedJoint(keep);
-  resetView();
+}
+
+void TorquePlot::showHeatMap(const TorqueHeatMap& map) {
+  const int n = impl_->figure ? impl_->figure->joints : 0;
+  if (map.rows == 0 || map.columns == 0 || n == 0) {
+    impl_->heat->data()->clear();
+    return;
+  }
+  // Bin r spans joint numbers [0.5 + r·n/rows, 0.5 + (r+1)·n/rows]: its centre is
+  // 0.5 + (r + ½)·n/rows (1, 2, … n when every joint has its own row).
+  const double perRow = static_cast<double>(n) / map.rows;
+  auto* data = new QCPColorMapData(map.columns, map.rows, QCPRange(map.t0, map.t1),
+                                   QCPRange(0.5 + 0.5 * perRow, 0.5 + (map.rows - 0.5) * perRow));
+  for (int r = 0; r < map.rows; ++r)
+    for (int c = 0; c < map.columns; ++c)
+      data->setCell(c, r, map.cells[static_cast<std::size_t>(r) * static_cast<std::size_t>(map.columns) +
+                                    static_cast<std::size_t>(c)]);
+  impl_->heat->setData(data, false);
+  const double peak = map.peak > 0.0 ? map.peak : 1.0;
+  impl_->heat->setDataRange(QCPRange(-peak, peak));
+}
+
+bool TorquePlot::showsHeatMap() const {
+  return impl_->figure && impl_->figure->joints > kMaxCurveJoints && impl_->selected < 0;
+}
+
+void TorquePlot::updateHeatMapVisibility() {
+  const bool heat = showsHeatMap();
+  impl_->jointList->setAllLabel(impl_->joints > kMaxCurveJoints ? tr("all joints (heat map)") : tr("all joints"));
+  if (heat == impl_->heat->visible() && heat == impl_->scale->visible()) return;
+  impl_->heat->setVisible(heat);
+  impl_->scale->setVisible(heat);
+  plot_->yAxis->setLabel(heat ? tr("joint") : tr("τ [N·m]"));
+  arrangeSide();
+}
+
+void TorquePlot::arrangeSide() {
+  QCPLayoutGrid* side = impl_->side;
+  for (QCPLayoutElement* element : {static_cast<QCPLayoutElement*>(plot_->legend),
+                                    static_cast<QCPLayoutElement*>(impl_->styleNote),
+                                    static_cast<QCPLayoutElement*>(impl_->scale), impl_->filler})
+    if (element->layout() == side) side->take(element);
+  side->simplify();
+  const bool heat = impl_->scale->visible();
+  QList<double> stretch;
+  int row = 0;
+  // An empty legend would cap the side's width at its own few pixels (a grid column is no
+  // wider than its narrowest maximum): only a legend with entries takes part.
+  if (plot_->legend->itemCount() > 0) {
+    side->addElement(row++, 0, plot_->legend);
+    stretch << 0.001;
+  }
+  side->addElement(row++, 0, impl_->styleNote);
+  stretch << 0.001;
+  if (heat) {
+    impl_->scale->setType(impl_->legendBelow ? QCPAxis::atBottom : QCPAxis::atRight);
+    side->addElement(row++, 0, impl_->scale);
+    // on the right the scale takes the height the filler would
+    stretch << (impl_->legendBelow ? 0.001 : 1.0);
+  }
+  if (!impl_->legendBelow && !heat) {
+    side->addElement(row++, 0, impl_->filler);
+    stretch << 1.0;
+  }
+  side->simplify();
+  side->setRowStretchFactors(stretch);
 }
 
 void TorquePlot::clear() { setTorques({}, {}); }
@@ -167,6 +288,13 @@ void TorquePlot::setPlaybackTime(double t) {
 void TorquePlot::setSelectedJoint(int joint) {
   impl_->selected = (joint >= 0 && joint < impl_->joints) ? joint : -1;
   const bool all = impl_->selected < 0;
+  if (impl_->figure && impl_->figure->joints > kMaxCurveJoints) {
+    // One joint's curves at a time, read from the run: O(trace rows), whatever n.
+    const bool shown = !all && impl_->firstJoint == impl_->selected && !impl_->applied.empty();
+    if (all && !impl_->applied.empty()) showCurves({}, 0, impl_->joints);
+    if (!all && !shown) showCurves(jointTorques(*impl_->figure, impl_->selected), impl_->selected, impl_->joints);
+  }
+  updateHeatMapVisibility();
   // The grid's wrap and fill order decide where each entry added below goes: set them first,
   // so the legend looks the same however often the joint was chosen before. On the right:
   // columns of kLegendRows; underneath: rows of kLegendRows entries.
@@ -177,7 +305,8 @@ void TorquePlot::setSelectedJoint(int joint) {
   auto apply = [&](std::vector<LiveGraph>& graphs, bool feedforward) {
     for (int i = 0; i < static_cast<int>(graphs.size()); ++i) {
       QCPGraph* g = graphs[static_cast<std::size_t>(i)].graph();
-      const bool visible = all || i == impl_->selected;
+      const int shownJoint = impl_->firstJoint + i;
+      const bool visible = all || shownJoint == impl_->selected;
       g->setVisible(visible);
       QPen pen = g->pen();
       pen.setWidthF(all ? 1.2 : 2.0);
@@ -189,7 +318,7 @@ void TorquePlot::setSelectedJoint(int joint) {
         if (!feedforward && impl_->joints <= kMaxLegendJoints) {
           g->addToLegend();
           // under the axes the entries are short: the note says they are joint numbers
-          g->setName(impl_->legendBelow ? QString::number(i + 1) : tr("joint %1").arg(i + 1));
+          g->setName(impl_->legendBelow ? QString::number(shownJoint + 1) : tr("joint %1").arg(shownJoint + 1));
         }
       } else {
         g->addToLegend();
@@ -200,8 +329,11 @@ void TorquePlot::setSelectedJoint(int joint) {
   apply(impl_->feedforward, true);
   apply(impl_->applied, false);
   plot_->legend->setVisible(plot_->legend->itemCount() > 0);
+  if ((plot_->legend->layout() == impl_->side) != plot_->legend->visible()) arrangeSide();
   const bool explainDashes = all && impl_->joints > 0 && !impl_->feedforward.empty();
-  impl_->styleNote->setText(explainDashes && impl_->legendBelow
+  impl_->styleNote->setText(showsHeatMap() ? tr("applied τ of joints 1–%1 over time\n(pick a joint for its curves)")
+                                                 .arg(impl_->joints)
+                            : explainDashes && impl_->legendBelow
                                 ? tr("colours: joints 1–%1\ndashed: τ_ff (nominal) · solid: τ (applied)").arg(impl_->joints)
                             : explainDashes ? tr("dashed: τ_ff (nominal)\nsolid: τ (applied)")
                                           : QString());
@@ -251,17 +383,13 @@ void TorquePlot::placeLegend() {
     layout->setRowStretchFactors({1.0, 0.001});
     impl_->side->setMargins(QMargins(6, 0, 6, 4));
     plot_->legend->setIconSize(20, 10);
-    // legend over the note, no filler height
-    impl_->side->take(impl_->filler);
-    impl_->side->simplify();
   } else {
     layout->addElement(0, 1, impl_->side);
     layout->setColumnStretchFactors({1.0, 0.001});
     impl_->side->setMargins(QMargins(6, 10, 6, 0));
     plot_->legend->setIconSize(32, 18);
-    impl_->side->addElement(2, 0, impl_->filler);
-    impl_->side->setRowStretchFactors({0.001, 0.001, 1.0});
   }
+  arrangeSide();
   setSelectedJoint(impl_->selected);
 }
 
@@ -274,7 +402,25 @@ int TorquePlot::shownSampleCount() const {
   return 0;
 }
 
+TorquePlot::DeliveryCost TorquePlot::deliveryCost() const {
+  DeliveryCost cost;
+  cost.graphs = plot_->graphCount();
+  cost.legendItems = plot_->legend->itemCount();
+  for (int i = 0; i < plot_->graphCount(); ++i) cost.points += plot_->graph(i)->dataCount();
+  if (impl_->heat->visible())
+    cost.points += static_cast<qsizetype>(impl_->heat->data()->keySize()) * impl_->heat->data()->valueSize();
+  return cost;
+}
+
 void TorquePlot::resetView() {
+  if (showsHeatMap()) {
+    const TorqueHeatMap& map = impl_->figure->heat;
+    const double halfBin = map.columns > 1 ? 0.5 * (map.t1 - map.t0) / (map.columns - 1) : 0.5;
+    plot_->xAxis->setRange(map.t0 - halfBin, map.t1 + halfBin);
+    plot_->yAxis->setRange(0.5, impl_->joints + 0.5);
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+    return;
+  }
   bool anyKey = false, anyValue = false;
   QCPRange keys, values;
   auto include = [&](const LiveGraph& g) {

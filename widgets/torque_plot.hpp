@@ -3,12 +3,16 @@
 /// @file
 /// Joint torques against time, like the paper's Fig. 6: the nominal torques τ_ff (dashed)
 /// and the applied torques τ (solid), one joint or all, shown live up to the playback time.
+/// An arm of more than kMaxCurveJoints joints shows "all joints" as a heat map of τ (joint ×
+/// time, widgets/torque_figure.hpp) and one joint's curves when that joint is picked: what a
+/// delivery hands to QCustomPlot is bounded whatever the number of links.
 
 #include <QWidget>
 
 #include <memory>
 
 #include "widgets/plot_series.hpp"
+#include "widgets/torque_figure.hpp"
 
 class QComboBox;
 class QCustomPlot;
@@ -27,6 +31,10 @@ class TorquePlot : public QWidget {
   /// (either may have no joints, e.g. PD has no τ_ff worth showing). Keeps the selected joint
   /// if it still exists. Shows everything until setPlaybackTime is called.
   void setTorques(const JointSeries& feedforward, const JointSeries& applied);
+  /// The torques of one run as buildTorqueFigure prepared them (off the GUI thread): curves of
+  /// every joint up to kMaxCurveJoints joints, else the heat map (or the selected joint's
+  /// curves). Keeps the selected joint if it still exists. Null: no data.
+  void setFigure(std::shared_ptr<const TorqueFigure> figure);
   /// Removes all data.
   void clear();
   /// Shows the data with t ≤ `t` [s] and moves the time cursor there. Cost grows with the
@@ -39,6 +47,18 @@ class TorquePlot : public QWidget {
   int jointCount() const;
   /// Samples currently drawn per curve (those with t ≤ playback time).
   int shownSampleCount() const;
+  /// True while "all joints" of a many-joint arm is shown as the heat map.
+  bool showsHeatMap() const;
+
+  /// What the plot holds after a delivery (setTorques, setFigure, a joint picked), i.e. what
+  /// that delivery handed to QCustomPlot: the GUI-thread work of a delivery is linear in these
+  /// (and in those of the delivery before, which it removed).
+  struct DeliveryCost {
+    int graphs = 0;        ///< QCPGraphs
+    int legendItems = 0;   ///< legend entries
+    qsizetype points = 0;  ///< data points of all graphs plus heat-map cells
+  };
+  DeliveryCost deliveryCost() const;
   QCustomPlot* plot() const { return plot_; }
   QComboBox* jointSelector() const { return selector_; }
   /// True when the legend sits under the axes (the plot is narrower than kLegendBelowWidth),
@@ -64,6 +84,15 @@ class TorquePlot : public QWidget {
   void placeLegend();
   /// Legend entries a column (right of the axes) or a row (under them); 0: no wrapping.
   int legendWrap() const;
+  /// Curves for joints firstJoint … of `torques` (one series per joint), replacing all graphs.
+  void showCurves(const JointTorques& torques, int firstJoint, int joints);
+  /// Puts legend, note, colour scale (heat map only) and filler (legend on the right only)
+  /// into the side grid, in that order.
+  void arrangeSide();
+  /// The heat map's cells in the colour map.
+  void showHeatMap(const TorqueHeatMap& map);
+  /// The heat map, its colour scale and the axis label follow showsHeatMap().
+  void updateHeatMapVisibility();
   struct Impl;
   QCustomPlot* plot_ = nullptr;
   QComboBox* selector_ = nullptr;

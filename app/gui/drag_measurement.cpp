@@ -197,11 +197,34 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
     if (position != last) watch.moveSent(position, sent);
     last = position;
   });
+  // The loop's stalls: a timer that should tick every kHeartbeatMilliseconds; a longer gap
+  // between two ticks is time the loop spent on one slice of work (or waiting for the system).
+  QTimer heartbeat;
+  heartbeat.setTimerType(Qt::PreciseTimer);
+  heartbeat.setInterval(kHeartbeatMilliseconds);
+  qint64 lastBeatNs = 0;
+  qint64 longestGapNs = 0;
+  double lastBeatCpu = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+  double longestGapCpu = 0.0;
+  double largestSliceCpu = 0.0;
+  QObject::connect(&heartbeat, &QTimer::timeout, &context, [&] {
+    const qint64 now = clock.nsecsElapsed();
+    const double cpu = cpuSeconds(CLOCK_THREAD_CPUTIME_ID);
+    if (now - lastBeatNs > longestGapNs) {
+      longestGapNs = now - lastBeatNs;
+      longestGapCpu = cpu - lastBeatCpu;
+    }
+    largestSliceCpu = std::max(largestSliceCpu, cpu - lastBeatCpu);
+    lastBeatNs = now;
+    lastBeatCpu = cpu;
+  });
+  heartbeat.start();
   mouse.start();
   while (mouse.isActive()) QApplication::processEvents(QEventLoop::WaitForMoreEvents);
   sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
   // The frames still in flight for the last moves count: wait for them.
   window.waitUntilIdle(kSettleMilliseconds);
+  heartbeat.stop();
   dragging = false;
   const double processCpu = cpuSeconds(CLOCK_PROCESS_CPUTIME_ID) - processStart;
   const double guiCpu = cpuSeconds(CLOCK_THREAD_CPUTIME_ID) - guiStart;
@@ -218,6 +241,9 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
     out.cpuMsPerFrame = 1e3 * processCpu / out.frames;
     out.guiCpuMsPerFrame = 1e3 * guiCpu / out.frames;
   }
+  out.maxStallMs = std::max(0.0, static_cast<double>(longestGapNs) / 1e6 - kHeartbeatMilliseconds);
+  out.stallGuiCpuMs = 1e3 * longestGapCpu;
+  out.maxSliceGuiCpuMs = 1e3 * largestSliceCpu;
   const std::vector<double> latencies = watch.latencies();
   if (!latencies.empty()) {
     out.medianLatencyMs = percentile(latencies, 0.5);
@@ -239,6 +265,9 @@ std::string toJson(const DragMeasurement& m) {
   json["simulation_frames"] = m.simulationFrames;
   json["cpu_ms_per_frame"] = m.cpuMsPerFrame ? nlohmann::ordered_json(*m.cpuMsPerFrame) : nullptr;
   json["gui_cpu_ms_per_frame"] = m.guiCpuMsPerFrame ? nlohmann::ordered_json(*m.guiCpuMsPerFrame) : nullptr;
+  json["max_stall_ms"] = m.maxStallMs;
+  json["stall_gui_cpu_ms"] = m.stallGuiCpuMs;
+  json["max_slice_gui_cpu_ms"] = m.maxSliceGuiCpuMs;
   return json.dump();
 }
 

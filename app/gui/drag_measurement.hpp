@@ -57,7 +57,18 @@ struct DragMeasurement {
   /// 60 frames/s needs ≤ 33 ms of the first and ≤ 16.7 ms of the second).
   std::optional<double> cpuMsPerFrame;
   std::optional<double> guiCpuMsPerFrame;
+  /// Longest time the GUI thread's event loop answered nothing during the drag [ms]: the
+  /// largest gap between two ticks of a kHeartbeatMilliseconds timer, less that interval.
+  double maxStallMs = 0.0;
+  /// The GUI thread's CPU time over that same largest gap between two heartbeat ticks, and the
+  /// largest over any gap [ms]: the work of the longest slice whatever else the machine runs
+  /// (on a busy machine a stall can be mostly waiting for a core).
+  double stallGuiCpuMs = 0.0;
+  double maxSliceGuiCpuMs = 0.0;
 };
+
+/// Interval of the heartbeat timer that measures the event loop's stalls [ms].
+inline constexpr int kHeartbeatMilliseconds = 2;
 
 /// Runs the drag on `window` (shown, with its scene loaded and idle) and fills `out`. Fails
 /// with one line when the scene has no obstacle, the obstacle is outside the workspace view,
@@ -67,7 +78,8 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
 
 /// The measurement as one JSON object: {"scene", "compare", "frames", "seconds", "fps",
 /// "median_latency_ms", "p95_latency_ms"} (latencies null when no frame arrived), plus "moves",
-/// "simulation_frames", "cpu_ms_per_frame" and "gui_cpu_ms_per_frame".
+/// "simulation_frames", "cpu_ms_per_frame", "gui_cpu_ms_per_frame", "max_stall_ms",
+/// "stall_gui_cpu_ms" and "max_slice_gui_cpu_ms".
 std::string toJson(const DragMeasurement& measurement);
 
 }  // namespace posturelab::gui

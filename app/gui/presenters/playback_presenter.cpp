@@ -39,6 +39,20 @@ void PlaybackPresenter::startOver() {
   clock_->reset();
 }
 
+void PlaybackPresenter::clear() {
+  frames_.reset();
+  result_.reset();
+  plotTime_ = std::numeric_limits<double>::quiet_NaN();
+  markerRow_ = -1;
+  frame_ = widgets::WorkspaceFrame{};
+  views_.workspace->setPlaybackFrame(frame_);
+  views_.workspace->setBanner(QString());
+  views_.postureSpace->setPlaybackMarkersVisible(false);
+  views_.torquePlot->clear();
+  views_.errorPlot->clear();
+  startOver();
+}
+
 void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> result) {
   if (!result->error.empty() || result->runs.empty()) {
     emit resultRefused(QString::fromStdString(result->error));
@@ -59,7 +73,11 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
   if (!sameMotions) {
     plotTime_ = std::numeric_limits<double>::quiet_NaN();
     markerRow_ = -1;
-    widgets::showRunTorques(*views_.torquePlot, own);
+    // Built on the worker: what the plot takes is bounded whatever the number of links.
+    if (result_->torqueFigure)
+      views_.torquePlot->setFigure(result_->torqueFigure);
+    else
+      widgets::showRunTorques(*views_.torquePlot, own);
     std::vector<const SimulationRun*> runs;
     for (const SimulationRun& run : result_->runs) runs.push_back(&run);
     widgets::showRunErrors(*views_.errorPlot, runs);

@@ -61,6 +61,9 @@ class PlaybackPresenter : public QObject {
   void showFrame(double t);
   /// A new scene: the next result fits the views to it, and playback starts at t = 0.
   void startOver();
+  /// A different scene (a file opened): drops the result on display and empties what showed
+  /// it (arm, trails, contacts, banner, plots, posture markers), then startOver().
+  void clear();
 
  signals:
   /// A valid result is now on display (before its first frame is drawn).

@@ -16,9 +16,12 @@ SimulationRunner::SimulationRunner(QObject* parent) : QObject(parent) {
 void SimulationRunner::request(const Scene& scene) {
   requested_ = scene;
   haveRequest_ = true;
-  job_.request([this, scene, compare = compare_, cache = cache_.get()](const JobContext& context) -> std::function<void()> {
-    std::shared_ptr<SimulationResult> result = run(scene, compare, cache, context);
+  job_.request([this, scene, compare = compare_, cache = cache_.get(),
+                sceneGeneration = sceneGeneration_](const JobContext& context) -> std::function<void()> {
+    std::shared_ptr<SimulationResult> result = run(scene, compare, cache, context, sceneGeneration);
     return [this, result] {
+      // A run of a scene that was replaced since is of no use, whatever it found.
+      if (result->sceneGeneration != sceneGeneration_) return;
       // Delivered while cancelled only when the user cancelled (a superseded run is dropped).
       if (result->cancelled) {
         emit cancelled(result->cancelledAt);
@@ -37,6 +40,13 @@ bool SimulationRunner::cancel() {
   return what != DebouncedJob::Cancelled::Nothing;
 }
 
+void SimulationRunner::newScene() {
+  ++sceneGeneration_;
+  job_.cancel();
+  last_.reset();
+  haveRequest_ = false;
+}
+
 void SimulationRunner::setCompare(bool on) {
   if (compare_ == on) return;
   compare_ = on;
@@ -44,9 +54,10 @@ void SimulationRunner::setCompare(bool on) {
 }
 
 std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool compare, RunSceneCache* cache,
-                                                        const JobContext& context) {
+                                                        const JobContext& context, int sceneGeneration) {
   auto result = std::make_shared<SimulationResult>();
   result->generation = context.generation;
+  result->sceneGeneration = sceneGeneration;
   result->scene = scene;
   if (context.cancel->load()) return result;
   const auto started = std::chrono::steady_clock::now();
@@ -89,6 +100,10 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
       result->cancelledAt = own.status == RunStatus::Cancelled ? own.time : scene.timing.duration;
     }
   }
+  // The plot data of the run on display, here rather than on the GUI thread: O(n·K) for n
+  // joints and K rows (a copy of the run shares its trace's rows).
+  if (!result->cancelled && !result->runs.empty())
+    result->torqueFigure = widgets::buildTorqueFigure(std::make_shared<const SimulationRun>(result->runs.front()));
   result->wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

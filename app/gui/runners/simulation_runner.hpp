@@ -25,12 +25,16 @@
 #include "engine/sim/run_scene_cache.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/world/world.hpp"
+#include "widgets/torque_figure.hpp"
 
 namespace posturelab::gui {
 
 /// What one request produced.
 struct SimulationResult {
   int generation = 0;  ///< the request it answers (increasing)
+  /// The scene generation it was requested under (SimulationRunner::newScene): delivered only
+  /// while that is still the runner's.
+  int sceneGeneration = 0;
   Scene scene;         ///< the scene that was run
   /// runs[0] is the scene's own controller; with compare on, the other controllers follow.
   std::vector<SimulationRun> runs;
@@ -44,6 +48,9 @@ struct SimulationResult {
   /// collision world that cannot be built): the engine's one-line reason. Failures of
   /// compared controllers are in `notes`.
   std::string error;
+  /// The torque plot's data of runs[0], built on the worker (null when runs is empty): the GUI
+  /// thread only hands it over (widgets/torque_figure.hpp).
+  std::shared_ptr<const widgets::TorqueFigure> torqueFigure;
   /// The error is about memory (over the budget, or the machine ran out): shown in a dialog.
   bool memoryError = false;
   /// One line per problem that did not stop the run (a compared controller that failed).
@@ -85,8 +92,10 @@ class SimulationRunner : public QObject {
   int jobsStarted() const { return job_.generation(); }
   /// Runs cancelled by a newer request so far.
   int jobsSuperseded() const { return job_.superseded(); }
-  /// Runs the user cancelled so far (cancel() calls that found a run or a request).
+  /// Runs cancelled so far (cancel() and newScene() calls that found a run or a request).
   int jobsCancelled() const { return job_.cancelled(); }
+  /// The current scene generation (0 until the first newScene()).
+  int sceneGeneration() const { return sceneGeneration_; }
 
  public slots:
   /// Runs `scene` soon (after the debounce), superseding anything requested before.
@@ -96,6 +105,11 @@ class SimulationRunner : public QObject {
   /// Stops the run in flight (and drops a request not started): `cancelled` follows, `finished`
   /// does not; the last result stays. A later request runs as usual. False when idle.
   bool cancel();
+  /// A different scene (a file opened, or a new one): the runs requested so far belong to the
+  /// old one. Their results and cancellations are never delivered (each carries the scene
+  /// generation it was requested under, checked on delivery), the run in flight is stopped,
+  /// the request not started is dropped and lastResult() is null until the next result.
+  void newScene();
 
  signals:
   /// A request finished (not emitted for superseded requests). On the GUI thread.
@@ -111,11 +125,12 @@ class SimulationRunner : public QObject {
  private:
   /// The whole request on the worker: runScene over the controllers to run.
   static std::shared_ptr<SimulationResult> run(const Scene& scene, bool compare, RunSceneCache* cache,
-                                               const JobContext& context);
+                                               const JobContext& context, int sceneGeneration);
 
   Scene requested_;
   bool haveRequest_ = false;
   bool compare_ = false;
+  int sceneGeneration_ = 0;
   std::shared_ptr<const SimulationResult> last_;
   /// Before job_: the worker (stopped by job_'s destructor) uses it until then.
   std::unique_ptr<RunSceneCache> cache_ = std::make_unique<RunSceneCache>();
