@@ -274,7 +274,11 @@ void MainWindow::connectParts() {
     if (auto pushed = pushGains(&document_, kp, kv); !pushed) status_->showMessage(QString::fromStdString(pushed.error()));
   });
   connect(&document_, &SceneDocument::sceneReplaced, this, [this] {
-    playback_->startOver();
+    // Nothing of the old scene stays (its run in flight is never delivered); sceneChanged,
+    // which follows, requests the new one's run.
+    simulation_.newScene();
+    playback_->clear();
+    status_->clearRun();
     workspace_->setSelectedObstacle(-1);
     propertiesPresenter_->showObstacle(-1);
     selection_.select(static_cast<int>(document_.scene().path.waypoints.size()) - 1);

@@ -14,9 +14,13 @@
 #include <QStatusBar>
 #include <QToolButton>
 
+#include <QUndoStack>
+
 #include <memory>
 
 #include "app/gui/main_window.hpp"
+#include "app/gui/document/scene_commands.hpp"
+#include "app/gui/document/scene_document.hpp"
 #include "app/gui/runners/background_work_bar.hpp"
 #include "engine/io/scene_json.hpp"
 #include "widgets/workspace_view.hpp"
@@ -37,6 +41,14 @@ Scene longScene() {
   scene.timing.duration = 60.0;
   scene.simulation.dt = 0.001;
   scene.simulation.substeps = 2000;
+  return scene;
+}
+
+/// The slow scene 0.05 s long: quick to run, and one edit (lengthen) away from the long one.
+/// A cancelled run of an edit keeps the result on display; opening another scene would not.
+Scene shortSlowScene() {
+  Scene scene = longScene();
+  scene.timing.duration = 0.05;
   return scene;
 }
 
@@ -69,11 +81,11 @@ class TestGuiCancelRun : public QObject {
   void escapeStopsALongSimulation() { cancelLongSimulation(true); }
 
   void anEditAfterACancelRunsAgain() {
-    window_->setScene(SceneFile(Scene::paperDefaults()), QString());
+    window_->setScene(SceneFile(shortSlowScene()), QString());
     QVERIFY(window_->waitUntilIdle(kHangGuard));
     const auto before = window_->result();
     QVERIFY(before != nullptr);
-    window_->setScene(SceneFile(longScene()), QString());
+    lengthen();
     auto* group = window_->statusBar()->findChild<QWidget*>("simulationProgressGroup");
     QVERIFY(group != nullptr);
     QTRY_VERIFY_WITH_TIMEOUT(group->isVisible(), kHangGuard);
@@ -129,9 +141,16 @@ class TestGuiCancelRun : public QObject {
   }
 
  private:
+  /// Makes the scene on display 60 s long with one undoable edit: a long run of the same scene.
+  void lengthen() {
+    auto edit = SceneEditCommand::create(window_->document(), edit::SetDuration{60.0});
+    QVERIFY(edit.ok());
+    window_->document()->undoStack()->push(edit.value());
+  }
+
   /// Starts the long scene, cancels it (Cancel button or Esc) and checks what is on display.
   void cancelLongSimulation(bool escape) {
-    window_->setScene(SceneFile(Scene::paperDefaults()), QString());
+    window_->setScene(SceneFile(shortSlowScene()), QString());
     QVERIFY(window_->waitUntilIdle(kHangGuard));
     const auto before = window_->result();
     QVERIFY(before != nullptr && !before->runs.empty());
@@ -140,7 +159,7 @@ class TestGuiCancelRun : public QObject {
     auto* cancelAction = window_->backgroundWork()->cancelAction();
     QVERIFY(!cancelAction->isEnabled());  // nothing long runs: Esc keeps its other meanings
 
-    window_->setScene(SceneFile(longScene()), QString());
+    lengthen();
     auto* group = window_->statusBar()->findChild<QWidget*>("simulationProgressGroup");
     QVERIFY(group != nullptr);
     QTRY_VERIFY_WITH_TIMEOUT(group->isVisible(), kHangGuard);
@@ -170,7 +189,7 @@ class TestGuiCancelRun : public QObject {
     QVERIFY(window_->result() == before);
     QVERIFY(window_->simulationRunner()->lastResult() == before);
     QCOMPARE(window_->result()->runs.front().trace.rows(), rowsBefore);
-    QCOMPARE(window_->result()->scene.timing.duration, Scene::paperDefaults().timing.duration);
+    QCOMPARE(window_->result()->scene.timing.duration, shortSlowScene().timing.duration);
   }
 
   testing::IsolatedSettings settings_;

@@ -43,6 +43,15 @@ void StatusBarPresenter::showMessage(const QString& message) {
   bar_->showMessage(message, kMessageMilliseconds);
 }
 
+void StatusBarPresenter::clearRun() {
+  bar_->clearMessage();
+  for (QLabel* label : {time_, fps_, posture_, tip_, contact_, stability_}) {
+    label->clear();
+    label->setStyleSheet(QString());
+    label->setToolTip(QString());
+  }
+}
+
 void StatusBarPresenter::showCursor(QPointF world) {
   bar_->showMessage(tr("x = %1 m, y = %2 m").arg(world.x(), 0, 'f', 3).arg(world.y(), 0, 'f', 3));
 }

@@ -43,6 +43,8 @@ class StatusBarPresenter : public QObject {
   void showNotSimulated(const QString& reason);
   /// The world position [m] under the workspace cursor (until the next message).
   void showCursor(QPointF world);
+  /// A different scene: empties the message and every label of the old scene's run.
+  void clearRun();
 
  private:
   QStatusBar* bar_;

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Nothing stale under a new file (issue 27 item 2), offscreen with real key events: a result
+// is shown only for the scene it was computed from. Opening another file while the first
+// file's run is on its way never shows that run (its result, its "cancelled" line) under the
+// new title; opening a file empties at once what showed the old scene (its divergence banner,
+// arm, plots and status labels), and it stays empty when the new file's run is cancelled with Esc.
+// QTRY_* waits are hang guards, not timing limits.
+#include <QtTest>
+
+#include <QDir>
+#include <QLabel>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTemporaryDir>
+
+#include <memory>
+
+#include "app/gui/main_window.hpp"
+#include "app/gui/runners/background_work_bar.hpp"
+#include "engine/io/scene_json.hpp"
+#include "widgets/torque_plot.hpp"
+#include "widgets/workspace_view.hpp"
+#include "support/isolated_settings.hpp"
+
+using namespace posturelab;
+using namespace posturelab::gui;
+
+namespace {
+
+/// Turns a hang into a failure; not a timing limit [ms].
+constexpr int kHangGuard = 120000;
+
+/// The paper scene, slow to simulate (many plant substeps per control step) but small to keep.
+Scene slowScene(int substeps) {
+  Scene scene = Scene::paperDefaults();
+  scene.name = "slow";
+  scene.timing.duration = 20.0;
+  scene.simulation.dt = 0.001;
+  scene.simulation.substeps = substeps;
+  return scene;
+}
+
+/// A short scene with another link count, so what belongs to it is told apart at a glance.
+Scene otherScene() {
+  Scene scene = Scene::paperDefaults();
+  scene.name = "other";
+  scene.timing.duration = 2.0;
+  LinkDefinition link = scene.arm.definition.links.front();
+  scene.arm.definition.links.assign(4, link);
+  return scene;
+}
+
+}  // namespace
+
+class TestGuiStaleResults : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QVERIFY(settings_.install("test_gui_stale_results"));
+    QVERIFY(dir_.isValid());
+    QVERIFY(saveSceneFile(otherScene(), path("other.plab.json").toStdString()).ok());
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1400, 900);
+    window_->show();
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+  }
+  void cleanupTestCase() { window_.reset(); }
+
+  void anOldRunNeverShowsUnderANewFile() {
+    // The slow file's run is replaced by another of it (compare on) before the other file is
+    // opened: that second run is the one that, superseding, would run to its end.
+    QVERIFY(saveSceneFile(slowScene(40), path("slow.plab.json").toStdString()).ok());
+    SimulationRunner* runner = window_->simulationRunner();
+    const int started = runner->jobsStarted();
+    QVERIFY(window_->openFile(path("slow.plab.json")));
+    QTRY_COMPARE_WITH_TIMEOUT(runner->jobsStarted(), started + 1, kHangGuard);
+    window_->compareAction()->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(runner->jobsStarted(), started + 2, kHangGuard);
+    QVERIFY(runner->isBusy());
+    QStringList delivered;  // the scene of every result delivered from here on
+    QObject context;
+    connect(window_->simulationRunner(), &SimulationRunner::finished, &context,
+            [&delivered](std::shared_ptr<const SimulationResult> result) {
+              delivered << QString::fromStdString(result->scene.name);
+            });
+    QSignalSpy messages(window_->statusBar(), &QStatusBar::messageChanged);
+    QVERIFY(window_->openFile(path("other.plab.json")));
+    QVERIFY2(window_->windowTitle().contains("other"), qPrintable(window_->windowTitle()));
+    QVERIFY(window_->result() == nullptr);
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    // Every result delivered since the other file was opened is of that file.
+    QVERIFY(!delivered.isEmpty());
+    for (const QString& name : delivered) QCOMPARE(name, QString("other"));
+    for (const QList<QVariant>& shown : messages)
+      QVERIFY2(!shown.at(0).toString().contains("cancelled"), qPrintable(shown.at(0).toString()));
+    QVERIFY(window_->result() != nullptr);
+    QCOMPARE(window_->result()->scene.links(), 4);
+    QCOMPARE(window_->torquePlot()->jointCount(), 4);
+    window_->compareAction()->trigger();
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+  }
+
+  void escapeThenOpenLeavesNothingOfTheOldScene() {
+    // A diverging run on display: its banner, its 10-link arm and plots.
+    Scene diverging = Scene::paperDefaults();
+    diverging.name = "diverging";
+    diverging.controller.type = ControllerType::Pd;
+    diverging.controller.kp = 1e9;
+    diverging.controller.kv = 1e7;
+    QVERIFY(saveSceneFile(diverging, path("diverging.plab.json").toStdString()).ok());
+    QVERIFY(window_->openFile(path("diverging.plab.json")));
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    widgets::WorkspaceView* view = window_->workspaceView();
+    QVERIFY2(!view->frame().bannerText.isEmpty(), "the diverging scene should show its banner");
+    QCOMPARE(window_->torquePlot()->jointCount(), diverging.links());
+    // A slow file opened: at once, before its run arrives, nothing of the diverging scene.
+    QVERIFY(saveSceneFile(slowScene(2000), path("slow-for-escape.plab.json").toStdString()).ok());
+    QVERIFY(window_->openFile(path("slow-for-escape.plab.json")));
+    const auto nothingOfTheOldScene = [&] {
+      QVERIFY(window_->result() == nullptr);
+      QVERIFY(view->frame().bannerText.isEmpty());
+      QVERIFY(view->frame().actualArm.isEmpty());
+      QCOMPARE(window_->torquePlot()->jointCount(), 0);
+      for (const char* name : {"statusTime", "statusPosture", "statusTip", "statusStability"}) {
+        auto* label = window_->statusBar()->findChild<QLabel*>(name);
+        QVERIFY(label != nullptr);
+        QVERIFY2(label->text().isEmpty(), qPrintable(QString("%1: %2").arg(name, label->text())));
+      }
+    };
+    nothingOfTheOldScene();
+    if (QTest::currentTestFailed()) return;
+    // Its run cancelled with Esc: still nothing of the diverging scene.
+    auto* group = window_->statusBar()->findChild<QWidget*>("simulationProgressGroup");
+    QVERIFY(group != nullptr);
+    QTRY_VERIFY_WITH_TIMEOUT(group->isVisible(), kHangGuard);
+    QTest::keyClick(view, Qt::Key_Escape);
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->simulationRunner()->isBusy(), kHangGuard);
+    QVERIFY2(window_->statusBar()->currentMessage().startsWith("Simulation cancelled"),
+             qPrintable(window_->statusBar()->currentMessage()));
+    nothingOfTheOldScene();
+    if (QTest::currentTestFailed()) return;
+    // The next file: the cancellation's line goes too, and its own run is shown.
+    QVERIFY(window_->openFile(path("other.plab.json")));
+    QVERIFY(!window_->statusBar()->currentMessage().contains("cancelled"));
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    QCOMPARE(window_->result()->scene.links(), 4);
+    QCOMPARE(view->frame().actualArm.size(), 5);
+    QVERIFY(view->frame().bannerText.isEmpty());
+  }
+
+ private:
+  QString path(const QString& name) const { return QDir(dir_.path()).filePath(name); }
+
+  testing::IsolatedSettings settings_;
+  QTemporaryDir dir_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(TestGuiStaleResults)
+#include "test_gui_stale_results.moc"
