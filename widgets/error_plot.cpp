@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "widgets/live_plot.hpp"
+#include "widgets/spaced_ticker.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -45,7 +46,6 @@ struct ErrorPlot::Impl {
   std::unique_ptr<TimeCursor> postureCursor;
   std::unique_ptr<TimeCursor> tipCursor;
   HoverReadout* hover = nullptr;
-  QSharedPointer<QCPAxisTicker> linearTicker;
   QSharedPointer<QCPAxisTickerLog> logTicker;
 };
 
@@ -80,7 +80,6 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
           [b](const QCPRange& r) { if (b->range() != r) b->setRange(r); });
   connect(b, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), a,
           [a](const QCPRange& r) { if (a->range() != r) a->setRange(r); });
-  impl_->linearTicker = impl_->postureRect->axis(QCPAxis::atLeft)->ticker();
   impl_->logTicker = QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog);
 
   plot_->legend->setVisible(true);
@@ -207,7 +206,10 @@ void ErrorPlot::setLogScale(bool on) {
   for (QCPAxisRect* r : {impl_->postureRect, impl_->tipRect}) {
     QCPAxis* y = r->axis(QCPAxis::atLeft);
     y->setScaleType(on ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
-    y->setTicker(on ? QSharedPointer<QCPAxisTicker>(impl_->logTicker) : impl_->linearTicker);
+    if (on)
+      y->setTicker(impl_->logTicker);
+    else
+      useSpacedTicker(y);
     y->setNumberFormat(on ? QStringLiteral("eb") : QStringLiteral("gb"));
     y->setNumberPrecision(on ? 0 : 6);
     y->grid()->setSubGridVisible(true);

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "widgets/min_max_decimation.hpp"
+#include "widgets/spaced_ticker.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -226,7 +227,11 @@ void styleTimePlot(QCustomPlot* plot) {
 }
 
 void styleAxisRect(QCPAxisRect* rect) {
-  for (QCPAxis* a : {rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft)}) a->grid()->setSubGridVisible(true);
+  for (QCPAxis* a : {rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft)}) {
+    a->grid()->setSubGridVisible(true);
+    // labels never run into each other, however short the run or narrow the plot
+    useSpacedTicker(a);
+  }
   rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
   rect->setRangeZoom(Qt::Horizontal | Qt::Vertical);
   stylePlotColours(rect->parentPlot());

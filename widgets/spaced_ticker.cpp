@@ -17,7 +17,9 @@ constexpr int kDecades = 12;
 
 double SpacedTicker::getTickStep(const QCPRange& range) {
   const double span = range.size();
-  const double pixels = axis_ != nullptr ? std::abs(axis_->axisRect()->width()) : 0.0;
+  const bool horizontal = axis_ != nullptr && axis_->orientation() == Qt::Horizontal;
+  const double pixels =
+      axis_ != nullptr ? std::abs(horizontal ? axis_->axisRect()->width() : axis_->axisRect()->height()) : 0.0;
   if (!(span > 0.0) || !std::isfinite(span) || pixels < 1.0) return QCPAxisTicker::getTickStep(range);
   const QFontMetricsF metrics(axis_->tickLabelFont());
   const QLocale locale = axis_->parentPlot() != nullptr ? axis_->parentPlot()->locale() : QLocale();
@@ -29,17 +31,18 @@ double SpacedTicker::getTickStep(const QCPRange& range) {
   for (int decade = 0; decade < kDecades; ++decade) {
     for (double mantissa : kMantissas) {
       const double step = mantissa * finest * std::pow(10.0, decade);
-      // widest label of the ticks this step gives inside the range
-      double widest = 0.0;
+      // widest label of the ticks this step gives inside the range (on a vertical axis the
+      // labels are stacked: their height counts)
+      double widest = horizontal ? 0.0 : metrics.height();
       const double first = std::ceil(range.lower / step);
       const double last = std::floor(range.upper / step);
       if (last - first > pixels) continue;
-      for (double k = first; k <= last; k += 1.0) {
+      for (double k = first; horizontal && k <= last; k += 1.0) {
         const double tick = std::abs(k * step) < 0.5 * step ? 0.0 : k * step;
         widest = std::max(widest, metrics.horizontalAdvance(getTickLabel(tick, locale, formatChar, precision)));
       }
       // neighbours step·pixels/span apart, each label centred on its tick
-      if (step * pixels / span >= widest + kTickLabelGap) return step;
+      if (step * pixels / span >= widest + (horizontal ? kTickLabelGap : kTickLabelGapVertical)) return step;
     }
   }
   return QCPAxisTicker::getTickStep(range);
