@@ -5,11 +5,10 @@
 #include <QKeyEvent>
 #include <QMessageBox>
 #include <QMouseEvent>
-#include <QProgressDialog>
-#include <QThread>
 
 #include "app/gui/document/replace_path_command.hpp"
 #include "app/gui/document/scene_document.hpp"
+#include "app/gui/runners/job_progress_dialog.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "widgets/workspace_view.hpp"
 
@@ -38,12 +37,7 @@ PathPlanningController::PathPlanningController(SceneDocument* document,
   connect(toTip_, &QAction::toggled, this, &PathPlanningController::setPickMode);
 }
 
-PathPlanningController::~PathPlanningController() {
-  if (thread_ != nullptr) {
-    cancel_ = true;
-    thread_->wait();
-  }
-}
+PathPlanningController::~PathPlanningController() = default;
 
 void PathPlanningController::setPickMode(bool on) {
   if (on) {
@@ -76,48 +70,32 @@ bool PathPlanningController::eventFilter(QObject* watched, QEvent* event) {
 
 bool PathPlanningController::plan(const PlanGoal& goal) {
   const Scene& scene = document_->scene();
-  if (thread_ != nullptr || scene.path.waypoints.size() < 2) return false;
+  if (job_.isBusy() || scene.path.waypoints.size() < 2) return false;
   PlanRequest request = settings_;
   request.start = scene.path.waypoints.front();
   request.goal = goal;
-  request.cancel = &cancel_;
-  request.progress = [this](double fraction) {
-    QMetaObject::invokeMethod(this, [this, fraction] {
-      if (progress_ != nullptr) progress_->setValue(static_cast<int>(100.0 * fraction));
-    }, Qt::QueuedConnection);
-  };
-  cancel_ = false;
-  result_.reset();
 
-  progress_ = new QProgressDialog(tr("Planning a collision-free posture path…"), tr("Cancel"), 0, 100,
-                                  dialogParent_);
-  progress_->setWindowTitle(tr("Plan path"));
-  progress_->setWindowModality(Qt::WindowModal);
-  progress_->setMinimumDuration(kProgressDelayMilliseconds);
-  progress_->setAutoClose(false);
-  progress_->setAutoReset(false);
-  connect(progress_, &QProgressDialog::canceled, this, [this] { cancel_ = true; });
-
-  thread_ = QThread::create([this, scene, request] { result_.emplace(planPosturePath(scene, request)); });
-  connect(thread_, &QThread::finished, this, &PathPlanningController::onThreadFinished);
-  thread_->start();
+  progress_ = std::make_unique<JobProgressDialog>(dialogParent_, tr("Plan path"),
+                                                  tr("Planning a collision-free posture path…"), Qt::WindowModal);
+  connect(progress_.get(), &JobProgressDialog::cancelRequested, this, [this] { job_.cancel(); });
+  connect(&job_, &DebouncedJob::progress, progress_.get(), &JobProgressDialog::setProgress);
+  job_.request([this, scene, request](const JobContext& context) mutable -> std::function<void()> {
+    request.cancel = context.cancel;
+    request.progress = [report = context.progress](double fraction) {
+      report(static_cast<int>(1000.0 * fraction), 1000);
+    };
+    auto result = std::make_shared<Result<PlanResult>>(planPosturePath(scene, request));
+    return [this, result, cancelled = context.cancel->load()] { finish(*result, cancelled); };
+  });
   return true;
 }
 
-void PathPlanningController::onThreadFinished() {
-  thread_->wait();
-  thread_->deleteLater();
-  thread_ = nullptr;
-  // Close the (window-modal) dialog now, so input reaches the main window again at once.
-  // Closing a QProgressDialog emits canceled(): stop listening first, or every plan would end
-  // as cancelled and a failed plan's warning would never show.
-  progress_->disconnect(this);
-  progress_->close();
-  progress_->deleteLater();
-  progress_ = nullptr;
-  if (!result_ || !result_->ok()) {
-    const QString message = result_ ? QString::fromStdString(result_->error()) : tr("plan: no result");
-    if (!cancel_) {
+void PathPlanningController::finish(const Result<PlanResult>& result, bool cancelled) {
+  // Closed now (without counting as Cancel), so input reaches the main window again at once.
+  progress_.reset();
+  if (!result.ok()) {
+    const QString message = QString::fromStdString(result.error());
+    if (!cancelled) {
       auto* box = new QMessageBox(QMessageBox::Warning, tr("Plan path"), message, QMessageBox::Ok,
                                   dialogParent_);
       box->setAttribute(Qt::WA_DeleteOnClose);
@@ -126,7 +104,7 @@ void PathPlanningController::onThreadFinished() {
     emit planFinished(false, message);
     return;
   }
-  const PlanResult& plan = result_->value();
+  const PlanResult& plan = result.value();
   document_->undoStack()->push(new ReplacePathCommand(document_, plan.waypoints, plan.interpolation,
                                                       tr("Plan path")));
   emit planFinished(true, tr("Planned %1 waypoints in %2 ms (min clearance %3 m)")

@@ -3,22 +3,20 @@
 /// @file
 /// "Plan path" in the workbench: plans a collision-free posture path (engine/planning/posture_planner.hpp)
 /// from the scene's first waypoint to the last waypoint, or to a tip target the user clicks in
-/// the workspace, on a worker thread with a progress dialog that can cancel; the result is one
-/// undoable edit (ReplacePathCommand).
+/// the workspace, on a worker thread (the workbench's one job mechanism, DebouncedJob) with a
+/// progress dialog that can cancel (JobProgressDialog: only the user's Cancel cancels, so a
+/// failed plan's warning is shown); the result is one undoable edit (ReplacePathCommand).
 
-#include <atomic>
 #include <memory>
-#include <optional>
 
 #include <QObject>
 #include <QString>
 
+#include "app/gui/runners/debounced_job.hpp"
 #include "engine/planning/posture_planner.hpp"
 #include "engine/core/result.hpp"
 
 class QAction;
-class QProgressDialog;
-class QThread;
 class QWidget;
 
 namespace posturelab::widgets {
@@ -27,15 +25,13 @@ class WorkspaceView;
 
 namespace posturelab::gui {
 
+class JobProgressDialog;
 class SceneDocument;
 
 /// Owns the planning actions, the worker thread and the progress dialog.
 class PathPlanningController : public QObject {
   Q_OBJECT
  public:
-  /// Plans shorter than this do not show the progress dialog [ms].
-  static constexpr int kProgressDelayMilliseconds = 300;
-
   PathPlanningController(SceneDocument* document, widgets::WorkspaceView* workspace,
                          QWidget* dialogParent);
   ~PathPlanningController() override;
@@ -49,9 +45,9 @@ class PathPlanningController : public QObject {
   /// Starts planning from the first waypoint to `goal` with `request`'s other settings;
   /// false when a plan is already running or the scene has fewer than two waypoints.
   bool plan(const PlanGoal& goal);
-  bool isRunning() const { return thread_ != nullptr; }
+  bool isRunning() const { return job_.isBusy(); }
   /// Asks the running plan to stop (its result is then "cancelled").
-  void cancel() { cancel_ = true; }
+  void cancel() { job_.cancel(); }
 
   /// The settings every plan starts from (seed, time limit, clearance margin, planner).
   PlanRequest& settings() { return settings_; }
@@ -65,19 +61,18 @@ class PathPlanningController : public QObject {
 
  private:
   void setPickMode(bool on);
-  void onThreadFinished();
+  /// On the GUI thread when the plan ended: `cancelled` when the user stopped it.
+  void finish(const Result<PlanResult>& result, bool cancelled);
 
   SceneDocument* document_;
   widgets::WorkspaceView* workspace_;
   QWidget* dialogParent_;
   QAction* toLastWaypoint_ = nullptr;
   QAction* toTip_ = nullptr;
-  QProgressDialog* progress_ = nullptr;
-  QThread* thread_ = nullptr;
-  std::atomic<bool> cancel_{false};
+  std::unique_ptr<JobProgressDialog> progress_;
   PlanRequest settings_;
-  /// Written by the worker thread, read on the GUI thread after it finished.
-  std::optional<Result<PlanResult>> result_;
+  /// Last: stopped (and its worker joined) before anything its deliveries use goes.
+  DebouncedJob job_{0};
 };
 
 }  // namespace posturelab::gui
