@@ -108,6 +108,15 @@ void StatusBarPresenter::showAllLabels() {
   for (QLabel* label : {time_, speed_, fps_, posture_, tip_}) label->setVisible(true);
 }
 
+void StatusBarPresenter::clearRun() {
+  bar_->clearMessage();
+  for (QLabel* label : {time_, fps_, posture_, tip_, contact_, stability_}) {
+    label->clear();
+    label->setStyleSheet(QString());
+    label->setToolTip(QString());
+  }
+}
+
 void StatusBarPresenter::showCursor(QPointF world) {
   details_->setVisible(false);
   bar_->setToolTip(QString());
