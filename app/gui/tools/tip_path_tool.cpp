@@ -10,6 +10,7 @@
 #include <QUndoStack>
 
 #include "app/gui/document/scene_document.hpp"
+#include "engine/core/plane_math.hpp"
 #include "engine/model/scene.hpp"
 #include "widgets/workspace_view.hpp"
 
@@ -53,14 +54,6 @@ class TipPathCommand : public QUndoCommand {
   PathInterpolation interpolationBefore_, interpolationAfter_;
   int dragId_;
 };
-
-/// Distance from p to the segment a–b.
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double length2 = ab.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
 
 void simplifyRange(const std::vector<Eigen::Vector2d>& stroke, std::size_t first, std::size_t last, double tolerance,
                    std::vector<char>& keep) {
