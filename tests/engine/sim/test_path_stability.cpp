@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// estimatePathStability (engine/sim/path_stability.hpp): its largest ρ is the estimate at its
+// own sample time, bit for bit; no sample of a finer grid that contains its times is larger at
+// those times; ρ^N is the growth; a cancel between samples stops it with FailureKind::Cancelled;
+// and a run's path figure is this function's on the run's start problem.
+
+#include <QTest>
+
+#include <atomic>
+#include <cmath>
+
+#include "engine/control/desired_trajectory.hpp"
+#include "engine/model/scene.hpp"
+#include "engine/sim/path_stability.hpp"
+#include "engine/sim/scene_stability.hpp"
+#include "engine/sim/simulation.hpp"
+#include "engine/sim/stability_estimate.hpp"
+
+using namespace posturelab;
+
+namespace {
+
+/// The paper scene's start problem under `controller` (what simulate() poses), with its models.
+struct StartProblem {
+  Scene scene = Scene::paperDefaults();
+  ArmModel model = *scene.armModel();
+  ArmModel plantModel = *scene.plantArmModel();
+  DesiredTrajectory trajectory = makeDesiredTrajectory(scene);
+  StabilityProblem problem;
+  explicit StartProblem(ControllerType controller) {
+    DesiredState start(scene.links());
+    trajectory.evaluate(0.0, start);
+    problem = startStabilityProblem(scene, plantModel, model, *scene.controllerSettings(), controller, PlantType::Rigid,
+                                    scene.simulation.dt, start);
+  }
+  double rhoAt(double t) const {
+    DesiredState desired(scene.links());
+    trajectory.evaluate(t, desired);
+    StabilityProblem at = problem;
+    at.posture = desired.q;
+    at.velocity = desired.qd;
+    at.acceleration = desired.qdd;
+    return estimateStability(at)->spectralRadius;
+  }
+};
+
+}  // namespace
+
+class TestPathStability : public QObject {
+  Q_OBJECT
+ private slots:
+  void theLargestIsTheEstimateAtItsTime() {
+    const StartProblem start(ControllerType::Pd);
+    const int samples = 4;
+    const auto along = estimatePathStability(start.problem, start.trajectory, 1600, samples);
+    QVERIFY2(along, along ? "" : along.error().c_str());
+    QCOMPARE(along->samples, samples + 1);
+    QCOMPARE_EQ(along->spectralRadius, start.rhoAt(along->time));
+    // Every sample time j·T/m, estimated on its own, is at most the reported largest.
+    const double duration = start.scene.timing.duration;
+    for (int j = 0; j <= samples; ++j) QVERIFY(start.rhoAt(duration * j / samples) <= along->spectralRadius);
+    QVERIFY(along->label == classifyStability(along->spectralRadius));
+    QCOMPARE_EQ(along->growth, std::exp(1600 * std::log(along->spectralRadius)));
+  }
+
+  void moreSamplesNeverFindLess() {
+    // The times of 4 samples are among those of 8: the largest over 8 is at least the largest over 4.
+    const StartProblem start(ControllerType::Feedforward);
+    const auto four = estimatePathStability(start.problem, start.trajectory, 1600, 4);
+    const auto eight = estimatePathStability(start.problem, start.trajectory, 1600, 8);
+    QVERIFY(four && eight);
+    QVERIFY(eight->spectralRadius >= four->spectralRadius);
+  }
+
+  void aCancelStopsItWithItsKind() {
+    StartProblem start(ControllerType::Pd);
+    std::atomic<bool> cancel{true};
+    start.problem.cancel = &cancel;
+    const auto along = estimatePathStability(start.problem, start.trajectory, 1600, 8);
+    QVERIFY(!along);
+    QVERIFY(along.errorKind() == FailureKind::Cancelled);
+  }
+
+  void theRunsPathFigureIsThisFunctions() {
+    const StartProblem start(ControllerType::Pd);
+    SimulationOptions options;
+    options.pathStabilitySamples = 8;
+    const auto run = simulate(start.scene, ControllerType::Pd, options);
+    QVERIFY(run && run->pathStability);
+    const auto along = estimatePathStability(start.problem, start.trajectory, controlSteps(start.scene), 8);
+    QVERIFY(along);
+    QCOMPARE_EQ(run->pathStability->spectralRadius, along->spectralRadius);
+    QCOMPARE_EQ(run->pathStability->time, along->time);
+  }
+
+  void refusals() {
+    const StartProblem start(ControllerType::Pd);
+    QVERIFY(!estimatePathStability(start.problem, start.trajectory, 1600, 0));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestPathStability)
+#include "test_path_stability.moc"
