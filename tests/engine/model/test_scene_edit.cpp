@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Typed scene edits (engine/model/scene_edit.hpp), what the properties panel changes: each
-// edit sets its one setting and leaves every other part of the scene as it was; an invalid
-// value is refused with validateScene's message, which names the edit's key; a link count out
+// Typed scene edits (engine/model/scene_edit.hpp), what the properties panel changes, applied to
+// a scene file as the workbench applies them (engine/io/scene_validation.hpp): each edit sets
+// its one setting and leaves every other part of the scene as it was; an invalid value is
+// refused with a message that starts with the edit's key as the file names it; a link count out
 // of range is refused before anything is sized; sameSetting and editsPath.
 #include <QTest>
 
 #include <string>
 #include <vector>
 
+#include "engine/io/scene_validation.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/scene_edit.hpp"
 
@@ -15,9 +17,30 @@ using namespace posturelab;
 
 namespace {
 
+/// The key of the scene file an edit sets, as its refusals name it (written here by hand).
+std::string editKey(const SceneEdit& change) {
+  struct Key {
+    std::string operator()(const edit::SetControllerType&) const { return "/controller/type"; }
+    std::string operator()(const edit::SetGain& gain) const {
+      return gain.gain == Gain::Kp ? "/controller/kp" : "/controller/kv";
+    }
+    std::string operator()(const edit::SetTimingProfile&) const { return "/timing/profile"; }
+    std::string operator()(const edit::SetDuration&) const { return "/timing/duration"; }
+    std::string operator()(const edit::SetInterpolation&) const { return "/path/interpolation"; }
+    std::string operator()(const edit::SetTimeStep&) const { return "/simulation/dt"; }
+    std::string operator()(const edit::SetIntegrator&) const { return "/simulation/integrator"; }
+    std::string operator()(const edit::SetPlant&) const { return "/simulation/plant"; }
+    std::string operator()(const edit::SetLinkCount&) const { return "/arm/links"; }
+    std::string operator()(const edit::SetLinkLength&) const { return "/arm/link_length"; }
+    std::string operator()(const edit::SetLinkMass&) const { return "/arm/link_mass"; }
+    std::string operator()(const edit::SetGravity&) const { return "/arm/gravity"; }
+  };
+  return std::visit(Key{}, change);
+}
+
 /// The paper scene with `edit` applied; a failure names the reason.
 Scene edited(const Scene& scene, const SceneEdit& change) {
-  auto result = applySceneEdit(scene, change);
+  auto result = applySceneEdit(SceneFile(scene), change);
   if (!result) qFatal("%s", result.error().c_str());
   return std::move(result).value();
 }
@@ -57,8 +80,8 @@ class TestSceneEdit : public QObject {
     expect(edit::SetGravity{9.81}, [](Scene& s) { s.arm.definition.gravity = 9.81; });
     for (const auto& [change, expected] : cases) {
       const Scene result = edited(paper, change);
-      QVERIFY2(result == expected, editPointer(change).c_str());
-      QVERIFY2(!(result == paper), editPointer(change).c_str());  // it changed something
+      QVERIFY2(result == expected, editKey(change).c_str());
+      QVERIFY2(!(result == paper), editKey(change).c_str());  // it changed something
       QCOMPARE(editsPath(change), std::holds_alternative<edit::SetInterpolation>(change));
     }
   }
@@ -69,10 +92,10 @@ class TestSceneEdit : public QObject {
                                  edit::SetLinkLength{0.0},       edit::SetLinkMass{-2.0}, edit::SetGravity{-1.0},
                                  edit::SetLinkCount{0},          edit::SetLinkCount{kMaxSceneLinks + 1}};
     for (const SceneEdit& change : refused) {
-      const auto result = applySceneEdit(paper, change);
-      QVERIFY2(!result.ok(), editPointer(change).c_str());
+      const auto result = applySceneEdit(SceneFile(paper), change);
+      QVERIFY2(!result.ok(), editKey(change).c_str());
       const std::string& message = result.error();
-      QVERIFY2(message.rfind(editPointer(change) + ": ", 0) == 0, message.c_str());
+      QVERIFY2(message.rfind(editKey(change) + ": ", 0) == 0, message.c_str());
       QVERIFY2(message.find('\n') == std::string::npos, message.c_str());
     }
   }
@@ -81,7 +104,6 @@ class TestSceneEdit : public QObject {
     QVERIFY(sameSetting(edit::SetGain{Gain::Kp, 1.0}, edit::SetGain{Gain::Kp, 2.0}));
     QVERIFY(!sameSetting(edit::SetGain{Gain::Kp, 1.0}, edit::SetGain{Gain::Kv, 1.0}));
     QVERIFY(!sameSetting(edit::SetLinkLength{0.1}, edit::SetLinkMass{0.1}));
-    QCOMPARE(editPointer(edit::SetLinkCount{3}), std::string("/arm/links"));
   }
 };
 
