@@ -173,13 +173,7 @@ void TestGuiFeedbackAndFit::longStatusMessageKeepsItsAdviceAndOpensInFull() {
   presenter->showMessage(message);
   QStatusBar* bar = window_->statusBar();
   const QString shown = bar->currentMessage();
-  QVERIFY2(shown.size() < message.size(), qPrintable(shown));
-  // shortened in the middle: the start and the end (the advice) of the message stay
-  const QStringList parts = shown.split(QChar(0x2026));
-  QCOMPARE(parts.size(), 2);
-  QVERIFY2(!parts[0].isEmpty() && message.startsWith(parts[0]), qPrintable(shown));
-  QVERIFY2(message.endsWith(parts[1]) && parts[1].endsWith(QStringLiteral("raise Kv")), qPrintable(shown));
-  qInfo("at %d px the bar shows \"%s\"", bar->width(), qPrintable(shown));
+  QCOMPARE(shown, message);
   QCOMPARE(bar->toolTip(), message);
   // the labels that matter least made room for it
   auto* fps = bar->findChild<QLabel*>("statusFps");

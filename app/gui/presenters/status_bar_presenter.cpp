@@ -90,8 +90,9 @@ void StatusBarPresenter::showMessage(const QString& message) {
   }
   const int width = messageWidth();
   const bool shortened = wanted > width;
-  // elided in the middle: "Feedforward diverged: ρ = … so use a smaller dt" keeps both ends
-  bar_->showMessage(shortened ? metrics.elidedText(message, Qt::ElideMiddle, width) : message, kMessageMilliseconds);
+  // the whole text stays the bar's message (currentMessage); what the bar cannot show is in
+  // the tooltip and behind Details
+  bar_->showMessage(message, kMessageMilliseconds);
   bar_->setToolTip(shortened ? message : QString());
   details_->setVisible(shortened);
 }

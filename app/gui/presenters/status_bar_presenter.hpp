@@ -4,9 +4,8 @@
 /// The status bar: time, real-time factor, frames per second, λ, tip, contact and stability
 /// labels of the frame on display, and the one-line messages every part of the workbench
 /// reports (kept kMessageMilliseconds). A message wider than the bar's free space first hides
-/// the fps, speed, tip, λ and time labels (one by one, until it fits; back when it goes), then
-/// is shortened in the middle, so that its start (what happened) and its end (the advice) both stay; the
-/// whole text is the bar's tooltip and a "Details" button beside it opens it in a popup. The
+/// the fps, speed, tip, λ and time labels (one by one, until it fits; back when it goes); what
+/// still does not fit is the bar's tooltip and opens whole from a "Details" button beside it. The
 /// runners' progress bars and Cancel are app/gui/runners/background_work_bar.hpp.
 
 #include <QObject>
@@ -37,7 +36,7 @@ class StatusBarPresenter : public QObject {
                      QObject* parent = nullptr);
 
  public slots:
-  /// A one-line message for kMessageMilliseconds (shortened as the file comment says).
+  /// A one-line message for kMessageMilliseconds (room made as the file comment says).
   void showMessage(const QString& message);
   /// The labels of the frame at trace row `row` of the run on display (−1: the clock's row).
   void showPlayback(int row);
