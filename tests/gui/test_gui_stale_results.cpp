@@ -21,6 +21,7 @@
 #include "widgets/torque_plot.hpp"
 #include "widgets/workspace_view.hpp"
 #include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -60,11 +61,7 @@ class TestGuiStaleResults : public QObject {
     QVERIFY(dir_.isValid());
     QVERIFY(saveSceneFile(otherScene(), path("other.plab.json").toStdString()).ok());
     window_ = std::make_unique<MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
-    window_->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
-    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    QVERIFY(testing::showUntilIdle(*window_, QSize(1400, 900), kHangGuard, testing::Activation::Activate));
   }
   void cleanupTestCase() { window_.reset(); }
 
