@@ -30,7 +30,7 @@ void bindPlanning(py::module_& module) {
         std::optional<Result<PlanResult>> plan;
         runInterruptibly([&](const std::atomic<bool>& cancel) {
           PlanRequest cancellable = request;
-          cancellable.cancel = &cancel;
+          cancellable.control.cancel = &cancel;
           plan.emplace(planPosturePath(scene, cancellable));
         });
         if (!*plan) throw py::value_error(plan->error());

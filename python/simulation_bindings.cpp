@@ -87,8 +87,8 @@ void bindSimulation(py::module_& module) {
         RunSceneOptions options;
         if (plant) options.plantType = plantFromName(*plant);
         InterruptCheck interrupt(progress);
-        options.cancel = &interrupt.cancel();
-        options.progress = [&interrupt](int step, int steps) { interrupt.poll(step, steps); };
+        options.control.cancel = &interrupt.cancel();
+        options.control.progress = [&interrupt](long long step, long long steps) { interrupt.poll(step, steps); };
         std::optional<Result<SimulationRun>> run;
         {
           py::gil_scoped_release release;

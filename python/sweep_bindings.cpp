@@ -126,9 +126,9 @@ void bindSweep(py::module_& module) {
         std::optional<Result<SweepRunResult>> result;
         std::optional<Result<SweepGrid>> grid;
         InterruptCheck interrupt(progress);
-        options.cancel = &interrupt.cancel();
+        options.control.cancel = &interrupt.cancel();
         options.progressSeconds = 0.05;
-        options.progress = [&interrupt](long long done, long long total) { interrupt.poll(done, total); };
+        options.control.progress = [&interrupt](long long done, long long total) { interrupt.poll(done, total); };
         {
           py::gil_scoped_release release;
           grid.emplace(SweepGrid::create(std::move(definition)));

@@ -154,7 +154,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
   options.memoryLimit = memoryLimit;
   // --quiet keeps a terminal clean unless --progress asks for the line
   ProgressLine progress(err, "run", parsed.progress || (!parsed.quiet && progressWanted(false, err)));
-  options.progress = [&progress](int done, int total) { progress.update(done, total); };
+  options.control.progress = [&progress](long long done, long long total) { progress.update(done, total); };
   if (!parsed.plant.empty()) {
     const std::string& name = parsed.plant;
     const auto type = plantTypeFromString(name);

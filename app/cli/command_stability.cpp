@@ -86,10 +86,12 @@ int runStability(const StabilityOptions& parsed, const CommandIo& io) {
 
   ProgressLine progress(io.err, "stability", progressWanted(parsed.progress, io.err));
   std::mutex progressMutex;
-  auto maps = computeStabilityMaps(*scene, *kp, *kv, integrators, nullptr, [&](long long done, long long total) {
+  RunControl control;
+  control.progress = [&](long long done, long long total) {
     const std::lock_guard<std::mutex> lock(progressMutex);
     progress.update(done, total);
-  });
+  };
+  auto maps = computeStabilityMaps(*scene, *kp, *kv, integrators, control);
   if (!maps) return badInput(io.err, maps.error());
   progress.finish();
 

@@ -105,7 +105,7 @@ int runSweepCommand(const SweepOptions& parsed, const CommandIo& io) {
   options.progressSeconds = 1.0;
   const bool updating = progressWanted(parsed.progress, err);
   ProgressLine line(err, "sweep", updating);
-  options.progress = [&](long long done, long long total) {
+  options.control.progress = [&](long long done, long long total) {
     if (updating) {
       line.update(done, total);
       return;

@@ -54,9 +54,9 @@ int runPlan(const PlanOptions& options, const CommandIo& io) {
 
   ProgressLine progress(err, "plan", progressWanted(options.progress, err));
   std::mutex progressMutex;
-  request.progress = [&](double fraction) {
+  request.control.progress = [&](long long done, long long total) {
     const std::lock_guard<std::mutex> lock(progressMutex);
-    progress.update(fraction);
+    progress.update(done, total);
   };
   const auto plan = planPosturePath(*scene, request);
   if (plan) progress.finish();

@@ -81,16 +81,14 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
   std::string failure;
   int running = 0;
 
-  const auto cancelled = [&] {
-    return options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed);
-  };
+  const auto cancelled = [&] { return options.control.cancelled(); };
   const auto worker = [&] {
     // What consecutive points share comes from `shared` (a gain sweep builds one World and one
     // feedforward table); nothing of a run is kept, and a row has the start's spectral radius
     // only, so the path's stability samples are not taken.
     RunSceneOptions simulation;
     simulation.plantType = grid.definition().plant;
-    simulation.cancel = options.cancel;
+    simulation.control.cancel = options.control.cancel;
     simulation.cache = &shared;
     simulation.reuseMotions = false;
     simulation.pathStabilitySamples = 0;
@@ -135,9 +133,9 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
     const auto period = std::chrono::duration<double>(std::max(0.01, options.progressSeconds));
     while (running > 0) {
       finished.wait_for(lock, period, [&] { return running == 0; });
-      if (running > 0 && options.progress) {
+      if (running > 0 && options.control.progress) {
         lock.unlock();
-        options.progress(done.load(), total);
+        options.control.report(done.load(), total);
         lock.lock();
       }
     }
@@ -149,7 +147,7 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
   result.cancelled = cancelled();
   for (auto& row : rows)
     if (row) result.rows.push_back(std::move(*row));
-  if (options.progress) options.progress(done.load(), total);
+  options.control.report(done.load(), total);
   return result;
 }
 

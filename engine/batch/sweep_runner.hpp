@@ -13,11 +13,11 @@
 /// stability estimate is taken at the start only (a row's spectral_radius): the runs handed to
 /// onRun have no pathStability.
 
-#include <atomic>
 #include <functional>
 #include <variant>
 #include <vector>
 
+#include "engine/core/run_control.hpp"
 #include "engine/core/result.hpp"
 #include "engine/batch/sweep_grid.hpp"
 #include "engine/batch/sweep_table.hpp"
@@ -29,11 +29,10 @@ namespace posturelab {
 struct SweepRunOptions {
   int jobs = 0;              ///< worker threads; 0 = std::thread::hardware_concurrency()
   SweepShard shard;          ///< the runs r with r mod N = K − 1 (default: 1 of 1, all)
-  /// Checked by every worker between runs and by each run once per control step.
-  const std::atomic<bool>* cancel = nullptr;
-  /// Called on the calling thread with (runs done, runs of the shard) about every
-  /// `progressSeconds` while the workers run, and once at the end. May set *cancel.
-  std::function<void(long long done, long long total)> progress;
+  /// Cancel: checked by every worker between runs and by each run once per control step.
+  /// Progress: (runs done, runs of the shard) on the calling thread about every
+  /// `progressSeconds` while the workers run, and once at the end; it may set *cancel.
+  RunControl control;
   double progressSeconds = 0.5;
   /// Called on a worker thread after each run (e.g. to write its trace); must be thread-safe.
   /// A failure stops the sweep with that message.

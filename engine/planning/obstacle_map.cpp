@@ -60,7 +60,7 @@ Result<PostureSlice> computePostureSlice(const World& world, const PostureJacobi
   auto work = [&]() {
     WorldWorkspace ws(world);
     for (;;) {
-      if (options.cancel && options.cancel->load(std::memory_order_relaxed)) {
+      if (options.control.cancelled()) {
         stopped.store(true, std::memory_order_relaxed);
         return;
       }
@@ -74,7 +74,7 @@ Result<PostureSlice> computePostureSlice(const World& world, const PostureJacobi
         slice.clearance[row + i] = summary.clearance;
       }
       const int done = rowsDone.fetch_add(1, std::memory_order_relaxed) + 1;
-      if (options.progress) options.progress(done, spec.a2Count);
+      options.control.report(done, spec.a2Count);
     }
   };
   const int helpers = std::min(options.threads, spec.a2Count) - 1;

@@ -11,11 +11,11 @@
 /// dynamically: each takes the next free row), each with its own WorldWorkspace, so the
 /// result does not depend on the number of threads.
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <vector>
 
+#include "engine/core/run_control.hpp"
 #include "engine/core/posture.hpp"
 #include "engine/kinematics/posture_jacobian.hpp"
 #include "engine/control/posture_path.hpp"
@@ -46,10 +46,9 @@ struct PostureSliceSpec {
 /// How to compute a slice.
 struct PostureSliceOptions {
   int threads = 2;                            ///< worker threads ≥ 1 (2 cores on this machine)
-  const std::atomic<bool>* cancel = nullptr;  ///< set to true to stop early (checked per row)
-  /// Called after each finished row with (rows finished, rows total), from a worker thread:
-  /// it must be thread-safe and quick.
-  std::function<void(int, int)> progress;
+  /// Cancel: checked per row. Progress: (rows finished, rows total) after each finished row,
+  /// from a worker thread: it must be thread-safe and quick.
+  RunControl control;
 };
 
 /// One computed slice.

@@ -308,7 +308,7 @@ Result<PlanResult> planPosturePath(const Scene& scene, const PlanRequest& reques
     return fail("plan: the time limit must be a positive number of seconds");
   const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
                                       std::min(request.timeLimit, 1e9)));
-  auto cancelled = [&] { return request.cancel != nullptr && request.cancel->load(); };
+  auto cancelled = [&] { return request.control.cancelled(); };
   const std::function<bool()> stop = [&] { return cancelled() || Clock::now() >= deadline; };
   std::string phase = "setting up";
   try {
@@ -333,10 +333,8 @@ Result<PlanResult> planWithin(const Scene& scene, const PlanRequest& request, Cl
   if (!world) return fail("plan: " + world.error());
   const PostureJacobian map(scene.linkLengths());
   const PostureValidity validity(*world, map, request.clearanceMargin, stop);
-  auto report = [&](double fraction) {
-    if (request.progress) request.progress(fraction);
-  };
-  auto cancelled = [&] { return request.cancel != nullptr && request.cancel->load(); };
+  auto report = [&](double fraction) { request.control.reportFraction(fraction); };
+  auto cancelled = [&] { return request.control.cancelled(); };
 
   phase = "checking the start posture";
   if (!validity.valid(request.start))

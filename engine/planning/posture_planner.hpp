@@ -28,7 +28,6 @@
 /// plan is reproducible within a process and across processes as long as it finishes before
 /// the time limit. Other planners draw from OMPL's own generators, seeded once per process.
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -38,6 +37,7 @@
 
 #include <Eigen/Core>
 
+#include "engine/core/run_control.hpp"
 #include "engine/core/posture.hpp"
 #include "engine/core/result.hpp"
 #include "engine/model/simulation_settings.hpp"
@@ -78,8 +78,9 @@ struct PlanRequest {
   PostureBounds bounds;              ///< widened automatically to contain start and goal
   int goalSamples = 181;             ///< α0 values tried per branch for a tip goal
   int maxRefinements = 64;           ///< segment splits allowed to make the spline free
-  const std::atomic<bool>* cancel = nullptr;      ///< set to true to stop early
-  std::function<void(double fraction)> progress;  ///< 0…1, called from the planning thread
+  /// Cancel: checked by every validity check. Progress: a fraction
+  /// (RunControl::reportFraction), called from the planning thread.
+  RunControl control;
 };
 
 /// A planned path.

@@ -193,10 +193,8 @@ class Tracker {
   }
 
  private:
-  bool cancelled() const { return request_.cancel != nullptr && request_.cancel->load(); }
-  void report(double fraction) const {
-    if (request_.progress) request_.progress(fraction);
-  }
+  bool cancelled() const { return request_.control.cancelled(); }
+  void report(double fraction) const { request_.control.reportFraction(fraction); }
   static std::string cancelledMessage() { return "track-tip: cancelled"; }
 
   /// "point 3 (x, y)" or "segment 2 (points 2 → 3) near (x, y)", 1-based, world coordinates.

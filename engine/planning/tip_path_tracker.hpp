@@ -41,12 +41,12 @@
 /// point or a place on a segment where no posture keeps the clearance, a segment whose free
 /// postures cannot be joined without a jump, a span that cannot be made to pass; cancelled.
 
-#include <atomic>
 #include <functional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "engine/core/run_control.hpp"
 #include "engine/core/posture.hpp"
 #include "engine/core/result.hpp"
 #include "engine/kinematics/inverse_kinematics.hpp"
@@ -63,8 +63,9 @@ struct TipPathRequest {
   int samples = 64;                     ///< α0 values per branch at every station, in [4, 4096]
   double deviationBound = 0.002;        ///< largest tip distance from the polyline [m] > 0
   double stationSpacing = 0.005;        ///< largest workspace step between stations [m] > 0
-  const std::atomic<bool>* cancel = nullptr;      ///< set to true to stop early
-  std::function<void(double fraction)> progress;  ///< 0…1, called from the calling thread
+  /// Cancel: checked at every station. Progress: a fraction (RunControl::reportFraction),
+  /// called from the calling thread.
+  RunControl control;
 };
 
 /// Where the chosen postures change from one branch (sign of a1) to the other.

@@ -30,8 +30,7 @@ bool motionIgnoresObstacles(const SimulationRun& run) {
 
 std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Eigen::VectorXd& linkLengths,
                                               const Eigen::Vector2d& base, CollisionMonitor* monitor,
-                                              const std::atomic<bool>* cancel,
-                                              const std::function<void(int, int)>& progress,
+                                              const RunControl& control,
                                               const Eigen::Matrix2Xd* rowJoints) {
   SimulationRun out;
   // Everything but the trace, the contacts and the outcome is the same run's.
@@ -69,7 +68,7 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
   int contactRows = 0;
   RunOutcome& outcome = out.outcome;
   for (int k = 0; k < rows; ++k) {
-    if (cancel != nullptr && k % kCancelCheckRows == 0 && cancel->load(std::memory_order_relaxed)) return std::nullopt;
+    if (k % kCancelCheckRows == 0 && control.cancelled()) return std::nullopt;
     const double* row = from.row(k);
     rowContacts.clear();
     bool overlaps = false;
@@ -118,7 +117,7 @@ std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Ei
   out.summary = run.summary;
   out.summary.maxContactForce = maxContactForce;
   out.summary.contactTime = rows > 1 ? (from.value(1, kColT) - from.value(0, kColT)) * contactRows : 0.0;
-  if (progress) progress(out.steps, out.steps);
+  control.report(out.steps, out.steps);
   return out;
 }
 

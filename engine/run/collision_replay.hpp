@@ -12,12 +12,12 @@
 /// per-row rule of engine/sim/simulation.cpp (the first collision names the step, the time,
 /// the link and the obstacle). A drag of an obstacle then costs the collision queries alone.
 
-#include <atomic>
 #include <functional>
 #include <optional>
 
 #include <Eigen/Core>
 
+#include "engine/core/run_control.hpp"
 #include "engine/plant/collision_monitor.hpp"
 #include "engine/sim/simulation.hpp"
 
@@ -29,17 +29,16 @@ bool motionIgnoresObstacles(const SimulationRun& run);
 
 /// `run` as simulate() would have produced it with `monitor` watching instead (null: no
 /// obstacles): the same trace with the contact columns, contacts and outcome recomputed row
-/// by row from the trace's q. Precondition: motionIgnoresObstacles(run). Checks `cancel`
-/// every few rows and returns nothing when it reads true. `progress` (optional) is called at
-/// the end with (steps, steps).
+/// by row from the trace's q. Precondition: motionIgnoresObstacles(run). Checks
+/// `control`'s cancel every few rows and returns nothing when it is set; reports progress
+/// once, at the end, with (steps, steps).
 /// `linkLengths` [m] and `base` [m] are the run's arm (the arm's pose per row is recomputed
 /// from q as simulate() computes it, engine/sim/arm_pose.hpp).
 /// `rowJoints` (optional): every row's joint positions as rowJointPositions() gives them for
 /// this run and arm; then no forward kinematics is done here (the numbers are the same bits).
 std::optional<SimulationRun> replayCollisions(const SimulationRun& run, const Eigen::VectorXd& linkLengths,
                                               const Eigen::Vector2d& base, CollisionMonitor* monitor,
-                                              const std::atomic<bool>* cancel = nullptr,
-                                              const std::function<void(int, int)>& progress = {},
+                                              const RunControl& control = {},
                                               const Eigen::Matrix2Xd* rowJoints = nullptr);
 
 /// The joint positions p_0 … p_n relative to the base [m] of every row of `trace` (from its q),

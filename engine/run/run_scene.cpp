@@ -26,25 +26,25 @@ struct ControllerSlot {
 /// under a lock, never decreasing.
 class SharedProgress {
  public:
-  SharedProgress(const std::function<void(int, int)>& report, std::size_t controllers, int total)
-      : report_(report), done_(controllers, 0), total_(total) {}
-  void update(std::size_t controller, int steps) {
-    if (!report_) return;
+  SharedProgress(const RunControl& control, std::size_t controllers, long long total)
+      : control_(control), done_(controllers, 0), total_(total) {}
+  void update(std::size_t controller, long long steps) {
+    if (!control_.progress) return;
     const std::lock_guard lock(mutex_);
     done_[controller] = std::max(done_[controller], steps);
-    int sum = 0;
-    for (int d : done_) sum += d;
+    long long sum = 0;
+    for (long long d : done_) sum += d;
     if (sum < reported_) return;
     reported_ = sum;
-    report_(sum, total_);
+    control_.report(sum, total_);
   }
 
  private:
-  const std::function<void(int, int)>& report_;
+  const RunControl& control_;
   std::mutex mutex_;
-  std::vector<int> done_;
-  int total_ = 0;
-  int reported_ = 0;
+  std::vector<long long> done_;
+  long long total_ = 0;
+  long long reported_ = 0;
 };
 
 }  // namespace
@@ -92,7 +92,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     }
   }
   const std::uint64_t perRun = estimateRunMemory(scene).total();
-  SharedProgress progress(options.progress, count, total);
+  SharedProgress progress(options.control, count, total);
   std::vector<ControllerSlot> slots(count);
 
   const Eigen::VectorXd lengths = scene.linkLengths();
@@ -103,10 +103,12 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     std::optional<WorldCollisionMonitor> monitor;
     if (result.world) monitor.emplace(*result.world, names);
     CollisionMonitor* watching = monitor ? &*monitor : nullptr;
-    const auto report = [&progress, c](int step, int) { progress.update(c, step); };
+    // This controller's part of the work: the caller's cancel flag, its steps into the sum.
+    RunControl part{options.control.cancel, {}};
+    if (options.control.progress) part.progress = [&progress, c](long long step, long long) { progress.update(c, step); };
     if (kept[c].run && sink == nullptr) {
       // Cancelled part-way: nothing is kept, as for a controller that never started.
-      slot.run = replayCollisions(*kept[c].run, lengths, scene.arm.base, watching, options.cancel, report,
+      slot.run = replayCollisions(*kept[c].run, lengths, scene.arm.base, watching, part,
                                   kept[c].joints.get());
       if (slot.run) {
         options.cache->countReplayed();
@@ -117,11 +119,10 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     SimulationOptions run;
     run.plantType = options.plantType;
     run.makePlant = makeScenePlant;
-    run.cancel = options.cancel;
+    run.control = part;
     run.collisions = watching;
     run.feedforwardTable = table.get();
     run.traceSink = sink;
-    if (options.progress) run.progress = report;
     run.memoryLimit = budget;
     run.pathStabilitySamples = options.pathStabilitySamples;
     try {
@@ -145,7 +146,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
                                                    "): use a larger dt, a shorter duration or fewer links");
     }
   };
-  const auto cancelled = [&options] { return options.cancel != nullptr && options.cancel->load(); };
+  const auto cancelled = [&options] { return options.control.cancelled(); };
 
   const std::uint64_t allRuns = perRun * static_cast<std::uint64_t>(count);
   const bool allFit = count == 0 || (perRun > 0 && allRuns / count == perRun && allRuns <= options.memoryLimit);

@@ -15,7 +15,6 @@
 /// worlds stepping at once may lose counts there and nothing else; every other piece of Box2D
 /// state lives in the b2World each plant owns.
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -23,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/core/run_control.hpp"
 #include "engine/core/result.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/model/simulation_settings.hpp"
@@ -37,12 +37,10 @@ namespace posturelab {
 struct RunSceneOptions {
   /// Override the scene's `simulation.plant` (SimulationOptions::plantType).
   std::optional<PlantType> plantType;
-  /// Checked once per control step; when it reads true the runs in progress stop (status
-  /// cancelled) and no further controller is started.
-  const std::atomic<bool>* cancel = nullptr;
-  /// Called with (control steps done, total) over all controllers together; never from two
-  /// threads at once, and `done` never decreases.
-  std::function<void(int done, int total)> progress;
+  /// Cancel: checked once per control step; when set, the runs in progress stop (status
+  /// cancelled) and no further controller is started. Progress: (control steps done, total)
+  /// over all controllers together; never from two threads at once.
+  RunControl control;
   /// Controllers simulated at once (≥ 1; 0: one per available core). The results do not
   /// depend on it.
   int threads = 0;

@@ -21,7 +21,7 @@ Result<PathStability> estimatePathStability(const StabilityProblem& loop, const 
   DesiredState desired(n);
   const double duration = trajectory.timing().duration();
   for (int j = 0; j <= samples; ++j) {
-    if (loop.cancel != nullptr && loop.cancel->load(std::memory_order_relaxed))
+    if (loop.control.cancelled())
       return fail(FailureKind::Cancelled, "stability along the path: cancelled");
     const double t = duration * j / samples;
     trajectory.evaluate(t, desired);

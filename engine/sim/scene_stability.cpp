@@ -2,6 +2,7 @@
 #include "engine/sim/scene_stability.hpp"
 
 #include "engine/control/desired_trajectory.hpp"
+#include "engine/model/scene_models.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace posturelab {
@@ -29,17 +30,13 @@ StabilityProblem startStabilityProblem(const Scene& scene, const ArmModel& plant
 Result<StabilityEstimate> estimateSceneStability(const Scene& scene, ControllerType controller,
                                                  std::optional<PlantType> plant) {
   if (auto valid = validateScene(scene); !valid) return valid.failure();
-  auto model = scene.armModel();
-  if (!model) return model.failure();
-  auto plantModel = scene.plantArmModel();
-  if (!plantModel) return plantModel.failure();
-  auto gains = scene.controllerSettings();
-  if (!gains) return gains.failure();
+  auto models = buildSceneModels(scene);
+  if (!models) return models.failure();
   const PlantType type = plant.value_or(scene.simulation.plant);
   const double dt = scene.simulation.dt;
   DesiredState desired(scene.links());
   makeDesiredTrajectory(scene).evaluate(0.0, desired);
-  return estimateStability(startStabilityProblem(scene, *plantModel, *model, *gains, controller, type,
+  return estimateStability(startStabilityProblem(scene, models->plant, models->controller, models->gains, controller, type,
                                                  dt / automaticControlSubsteps(type, dt), desired));
 }
 

@@ -13,6 +13,7 @@
 #endif
 
 #include "engine/control/controller.hpp"
+#include "engine/model/scene_models.hpp"
 #include "engine/kinematics/forward_kinematics.hpp"
 #include "engine/core/number_text.hpp"
 #include "engine/sim/arm_pose.hpp"
@@ -96,13 +97,9 @@ Result<RunInputs> checkRunInputs(const Scene& scene, const SimulationOptions& op
   if (auto valid = validateScene(scene); !valid) return valid.failure();
   const TraceStorage storage = options.traceSink != nullptr ? TraceStorage::Streamed : TraceStorage::Memory;
   if (auto fits = checkRunMemory(estimateRunMemory(scene, 1, storage), options.memoryLimit); !fits) return fits.failure();
-  auto model = scene.armModel();
-  if (!model) return model.failure();
-  auto plantModel = scene.plantArmModel();
-  if (!plantModel) return plantModel.failure();
-  auto gains = scene.controllerSettings();
-  if (!gains) return gains.failure();
-  return RunInputs{std::move(model).value(), std::move(plantModel).value(), std::move(gains).value(),
+  auto models = buildSceneModels(scene);
+  if (!models) return models.failure();
+  return RunInputs{std::move(models->controller), std::move(models->plant), std::move(models->gains),
                    controlSteps(scene), scene.simulation.dt};
 }
 
@@ -217,7 +214,7 @@ void RunStages::estimateStability() {
   // At the start posture; plant model: the scene's, even when a plant override is given.
   StabilityProblem problem = startStabilityProblem(scene_, inputs_.plantModel, inputs_.model, inputs_.gains,
                                                    run_.controller, run_.plant, controlPeriod_, desired_);
-  problem.cancel = options_.cancel;  // the path samples can take seconds at many substeps
+  problem.control.cancel = options_.control.cancel;  // the path samples can take seconds at many substeps
   const auto stability = posturelab::estimateStability(problem);
   if (stability) {
     run_.spectralRadius = stability->spectralRadius;
@@ -372,7 +369,7 @@ void RunStages::loop() {
   const auto start = std::chrono::steady_clock::now();
   const double startCpu = threadCpuSeconds();
   for (int k = 0; k <= steps; ++k) {
-    if (options_.cancel != nullptr && options_.cancel->load(std::memory_order_relaxed)) {
+    if (options_.control.cancelled()) {
       RunOutcome& outcome = run_.outcome;
       outcome.status = RunStatus::Cancelled;
       outcome.step = k;
@@ -404,7 +401,7 @@ void RunStages::loop() {
       break;
     }
     if (!writeRow(k)) break;
-    if (options_.progress && (k % kProgressInterval == 0)) options_.progress(k, steps);
+    if (k % kProgressInterval == 0) options_.control.report(k, steps);
     if (k == steps) break;
     plant_.step(tau_, controlPeriod_);
     noteStepContacts();
@@ -439,7 +436,7 @@ void RunStages::finish() {
   } else {
     run_.summary = summarize(run_.trace);
   }
-  if (options_.progress) options_.progress(run_.steps, steps);
+  options_.control.report(run_.steps, steps);
 }
 
 }  // namespace

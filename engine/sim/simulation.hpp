@@ -29,11 +29,11 @@
 /// SimulationRun::contacts, and the first one makes the status collision with a message naming
 /// the link, the obstacle and the time.
 
-#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
 
+#include "engine/core/run_control.hpp"
 #include "engine/plant/collision_monitor.hpp"
 #include "engine/plant/contact.hpp"
 #include "engine/sim/path_stability.hpp"
@@ -66,10 +66,10 @@ struct SimulationOptions {
   /// Builds the plant of that kind when no `plant` is given; empty: makeRigidPlantOnly (the
   /// rigid plant; runScene gives makeScenePlant, which also builds the Box2D plant).
   PlantFactory makePlant;
-  /// Checked once per control step; when it reads true the run stops with status cancelled.
-  const std::atomic<bool>* cancel = nullptr;
-  /// Called every kProgressInterval control steps and at the end with (step, total steps).
-  std::function<void(int step, int steps)> progress;
+  /// Cancel: checked once per control step; when set, the run stops with status cancelled.
+  /// Progress: (control step, total steps) every kProgressInterval steps and at the end, from
+  /// the thread that runs simulate.
+  RunControl control;
   /// Asked once per trace row for overlaps; a collision marks that row's `collision` column
   /// with 1. A plant that reports contacts (Box2D, Plant::reportsContacts) marks its rows
   /// itself, with or without a monitor: what its solver held is the contact.

@@ -46,13 +46,13 @@
 /// precision, and reset() cold-starts its iterative solver), so its loop is estimated with the exact
 /// rigid plant under semi-implicit Euler at the controller period, which is how Box2D integrates.
 
-#include <atomic>
 #include <string>
 #include <string_view>
 #include <variant>
 
 #include <Eigen/Core>
 
+#include "engine/core/run_control.hpp"
 #include "engine/model/arm_model.hpp"
 #include "engine/core/result.hpp"
 #include "engine/model/simulation_settings.hpp"
@@ -104,9 +104,9 @@ struct StabilityProblem {
   double dt = 0.005;                     ///< control step [s]
   IntegratorType integrator = IntegratorType::Euler;
   int substeps = 1;                      ///< inner plant steps per control step
-  /// Read between the samples of estimatePathStability (each costs 2n one-step maps of
-  /// `substeps` plant steps): when true, it stops and fails ("cancelled"). Not owned; may be null.
-  const std::atomic<bool>* cancel = nullptr;
+  /// Cancel: read between the samples of estimatePathStability (each costs 2n one-step maps
+  /// of `substeps` plant steps): when set, it stops and fails (cancelled). Progress: unused.
+  RunControl control;
 };
 
 /// The gain-free part of the loop about a point (see @file), formed once by finite differences.

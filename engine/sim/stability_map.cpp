@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "engine/control/desired_trajectory.hpp"
+#include "engine/model/scene_models.hpp"
+#include "engine/sim/scene_stability.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace posturelab {
@@ -89,10 +91,10 @@ KvMinimum smallestRhoOverKv(LoopRho& rho, double kp, const std::vector<double>& 
 }
 
 /// The grid's suggestion `grid` refined on the edge (computeStabilityMaps' comment);
-/// "cancelled" when `cancel` is set.
+/// "cancelled" when `control`'s cancel is set.
 Result<SuggestedGains> refineSuggestion(const StabilityMap& map, const SuggestedGains& grid, LoopRho& rho,
-                                        const std::atomic<bool>* cancel) {
-  const auto cancelled = [cancel] { return cancel != nullptr && cancel->load(std::memory_order_relaxed); };
+                                        const RunControl& control) {
+  const auto cancelled = [&control] { return control.cancelled(); };
   const std::size_t last = map.kv.size() - 1;
   // the minimum over Kv at `kp`, scanning the grid's Kv near the last best one
   std::size_t near = 0;
@@ -156,29 +158,19 @@ Result<std::vector<double>> axisValues(const GainAxis& axis, const std::string& 
 Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const std::vector<double>& kp,
                                                        const std::vector<double>& kv,
                                                        const std::vector<IntegratorType>& integrators,
-                                                       const std::atomic<bool>* cancel,
-                                                       const StabilityMapProgress& progress) {
+                                                       const RunControl& control) {
   if (auto valid = validateScene(scene); !valid) return valid.failure();
-  auto model = scene.armModel();
-  if (!model) return model.failure();
-  auto plantModel = scene.plantArmModel();
-  if (!plantModel) return plantModel.failure();
-  const int n = model->links();
-  const DesiredTrajectory trajectory = makeDesiredTrajectory(scene);
-  DesiredState desired(n);
-  trajectory.evaluate(0.0, desired);
-
-  StabilityProblem problem;
-  problem.plant = &plantModel.value();
-  problem.controller = &model.value();
-  problem.posture = desired.q;
-  problem.velocity = desired.qd;
-  problem.acceleration = desired.qdd;
-  problem.type = scene.controller.type;
-  problem.kp = Eigen::VectorXd::Zero(n);
-  problem.kv = Eigen::VectorXd::Zero(n);
-  problem.dt = scene.simulation.dt;
-  problem.substeps = scene.simulation.substeps;
+  auto models = buildSceneModels(scene);
+  if (!models) return models.failure();
+  DesiredState desired(scene.links());
+  makeDesiredTrajectory(scene).evaluate(0.0, desired);
+  // The rigid plant at the control step dt, the gains set per grid point (zero until then),
+  // the integrator per map.
+  models->gains.kp.setZero();
+  models->gains.kv.setZero();
+  StabilityProblem problem = startStabilityProblem(scene, models->plant, models->controller, models->gains,
+                                                   scene.controller.type, PlantType::Rigid, scene.simulation.dt,
+                                                   desired);
   if (auto checked = checkStabilityProblem(problem); !checked) return checked.failure();
   const LoopLinearization linearization = linearizeLoop(problem);
 
@@ -193,18 +185,18 @@ Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const
     map.rho.resize(kp.size() * kv.size());
     problem.integrator = integrator;
     for (std::size_t i = 0; i < kp.size(); ++i) {
-      if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return fail(FailureKind::Cancelled, "cancelled");
+      if (control.cancelled()) return fail(FailureKind::Cancelled, "cancelled");
       problem.kp.setConstant(kp[i]);
       for (std::size_t j = 0; j < kv.size(); ++j) {
         problem.kv.setConstant(kv[j]);
         map.rho[i * kv.size() + j] = spectralRadius(closedLoopStepMatrix(linearization, problem));
       }
       done += static_cast<long long>(kv.size());
-      if (progress) progress(done, total);
+      control.report(done, total);
     }
     if (const std::optional<SuggestedGains> grid = largestStableGains(map)) {
       LoopRho rho(linearization, problem);
-      Result<SuggestedGains> refined = refineSuggestion(map, *grid, rho, cancel);
+      Result<SuggestedGains> refined = refineSuggestion(map, *grid, rho, control);
       if (!refined) return fail(refined.error());
       map.suggestion = *refined;
     }

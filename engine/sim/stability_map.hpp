@@ -8,11 +8,11 @@
 /// point (closedLoopStepMatrix), which at the start (the arm at rest) is the real step's Jacobian.
 /// The loop is the rigid plant's at the scene's dt and substeps, with the scene's controller.
 
-#include <atomic>
 #include <functional>
 #include <optional>
 #include <vector>
 
+#include "engine/core/run_control.hpp"
 #include "engine/core/result.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/stability_estimate.hpp"
@@ -65,21 +65,19 @@ struct StabilityMap {
 /// and the axes' ends to this, not of the grid's resolution.
 inline constexpr double kSuggestionRelativeTolerance = 1e-5;
 
-/// Called after each grid row with (points done, points in all maps).
-using StabilityMapProgress = std::function<void(long long done, long long total)>;
-
 /// The maps of `integrators` over kp × kv at the scene's start, each with its refined
 /// suggestion: from the grid's (largestStableGains), Kp is bisected between the largest stable
 /// row and the next, each Kp judged stable when the smallest ρ over Kv (the grid's Kv values,
 /// then golden section between the best one's neighbours) is < 1 − kStabilityTolerance; the Kv
 /// of that smallest ρ at the last stable Kp is the suggestion's. Both to
 /// kSuggestionRelativeTolerance. Fails on an invalid scene, an arm beyond
-/// kMaxStabilityEstimateLinks, or when cancelled ("cancelled").
+/// kMaxStabilityEstimateLinks, or when cancelled ("cancelled"). `control`: cancel is checked
+/// per grid point; progress is (points done, points in all maps) after each grid row, from
+/// the calling thread.
 Result<std::vector<StabilityMap>> computeStabilityMaps(const Scene& scene, const std::vector<double>& kp,
                                                        const std::vector<double>& kv,
                                                        const std::vector<IntegratorType>& integrators,
-                                                       const std::atomic<bool>* cancel = nullptr,
-                                                       const StabilityMapProgress& progress = {});
+                                                       const RunControl& control = {});
 
 /// The grid's "largest stable gains": the stable grid point (ρ < 1 − tolerance) of largest Kp,
 /// and of that Kp the Kv of smallest ρ (brackets 0). None when no point is stable.

@@ -74,9 +74,9 @@ JobWork blockingWork(std::shared_ptr<std::atomic<bool>> started, std::shared_ptr
                      std::shared_ptr<int> deliveries) {
   return [started, sawCancel, deliveries](const JobContext& context) -> std::function<void()> {
     started->store(true);
-    while (!context.cancel->load()) std::this_thread::yield();
+    while (!context.control.cancelled()) std::this_thread::yield();
     sawCancel->store(true);
-    context.progress(5, 10);
+    context.control.report(5, 10);
     return [deliveries] { ++*deliveries; };
   };
 }
@@ -135,9 +135,9 @@ class TestGuiDebouncedJob : public QObject {
     auto newDeliveries = std::make_shared<int>(0);
     job.request([newDeliveries, clock](const JobContext& context) mutable -> std::function<void()> {
       clock.advance(DebouncedJob::kProgressDelayMilliseconds - 1);
-      context.progress(3, 10);  // too early: a short job shows no progress
+      context.control.report(3, 10);  // too early: a short job shows no progress
       clock.advance(1);
-      context.progress(7, 10);  // the job has run kProgressDelayMilliseconds
+      context.control.report(7, 10);  // the job has run kProgressDelayMilliseconds
       return [newDeliveries] { ++*newDeliveries; };
     });
     QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
@@ -292,8 +292,8 @@ class TestGuiDebouncedJob : public QObject {
     std::vector<int> delivered;
     job.request([release, secondStarted, secondCancelled, &delivered](const JobContext& context) -> std::function<void()> {
       secondStarted->store(true);
-      while (!release->load() && !context.cancel->load()) std::this_thread::yield();
-      secondCancelled->store(context.cancel->load());
+      while (!release->load() && !context.control.cancelled()) std::this_thread::yield();
+      secondCancelled->store(context.control.cancelled());
       return [&delivered] { delivered.push_back(2); };
     });
     QTRY_VERIFY_WITH_TIMEOUT(secondStarted->load(), kHangGuard);
@@ -330,7 +330,7 @@ class TestGuiDebouncedJob : public QObject {
     auto secondCancelled = std::make_shared<std::atomic<bool>>(false);
     job.request([&shown, secondCancelled](const JobContext& context) -> std::function<void()> {
       context.deliverPartial([&shown] { shown.push_back("coarse 2"); });
-      while (!context.cancel->load()) std::this_thread::yield();
+      while (!context.control.cancelled()) std::this_thread::yield();
       secondCancelled->store(true);
       return [&shown] { shown.push_back("fine 2"); };
     });

@@ -1,11 +1,25 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/runners/debounced_job.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <utility>
 
 #include "app/gui/runners/job_clock.hpp"
 
 namespace posturelab::gui {
+namespace {
+
+/// (done, total) for the progress signal's ints: as they are when total fits an int, else
+/// the same fraction in millionths.
+std::pair<int, int> narrowProgress(long long done, long long total) {
+  if (total <= INT_MAX && done <= INT_MAX && done >= INT_MIN) return {static_cast<int>(done), static_cast<int>(total)};
+  constexpr long long kUnits = RunControl::kFractionUnits;
+  const long long scaled = total > 0 ? static_cast<long long>(static_cast<double>(done) / static_cast<double>(total) * kUnits) : 0;
+  return {static_cast<int>(std::min(std::max(scaled, 0LL), kUnits)), static_cast<int>(kUnits)};
+}
+
+}  // namespace
 
 DebouncedJob::DebouncedJob(int debounceMilliseconds, QObject* parent) : QObject(parent) {
   pool_.setMaxThreadCount(1);
@@ -62,12 +76,13 @@ void DebouncedJob::launch(bool supersedes) {
   pool_.start([this, work = std::move(work_), cancel = cancel_, alive = alive_, clock = jobClock(), generation] {
     JobContext context;
     context.generation = generation;
-    context.cancel = cancel.get();
+    context.control.cancel = cancel.get();
     // Progress only from jobs that last: a short job's bar would only flicker, and each
     // report costs the GUI thread a status-bar update.
     const auto startedAt = clock();
-    context.progress = [this, alive, clock, generation, startedAt](int done, int total) {
+    context.control.progress = [this, alive, clock, generation, startedAt](long long wide, long long wideTotal) {
       if (clock() - startedAt < std::chrono::milliseconds(kProgressDelayMilliseconds)) return;
+      const auto [done, total] = narrowProgress(wide, wideTotal);
       QMetaObject::invokeMethod(
           this,
           [this, alive, generation, done, total] {

@@ -25,6 +25,8 @@
 #include <functional>
 #include <memory>
 
+#include "engine/core/run_control.hpp"
+
 #include <QObject>
 #include <QThreadPool>
 #include <QTimer>
@@ -34,11 +36,11 @@ namespace posturelab::gui {
 /// What a job's work sees on the worker thread.
 struct JobContext {
   int generation = 0;                        ///< the job's generation (increasing from 1)
-  /// Set when a newer job supersedes it, when DebouncedJob::cancel() is called, or on destruction.
-  const std::atomic<bool>* cancel = nullptr;
-  /// Reports progress (done of total); thread-safe. Dropped unless the job is still the newest
-  /// and has run for DebouncedJob::kProgressDelayMilliseconds.
-  std::function<void(int done, int total)> progress;
+  /// What the work hands the engine as it is. Cancel: set when a newer job supersedes it, when
+  /// DebouncedJob::cancel() is called, or on destruction. Progress (done of total): thread-safe;
+  /// dropped unless the job is still the newest and has run for
+  /// DebouncedJob::kProgressDelayMilliseconds.
+  RunControl control;
   /// Runs `deliver` on the GUI thread soon, if the job is then still the newest started: an
   /// intermediate result. Thread-safe.
   std::function<void(std::function<void()> deliver)> deliverPartial;

@@ -55,7 +55,7 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
     // A stopped job delivers nothing: the user's cancel() said so already (and a superseded
     // job's delivery is dropped).
     const std::function<void()> stopped;
-    if (context.cancel->load()) return stopped;
+    if (context.control.cancelled()) return stopped;
     Result<World> world = World::fromScene(scene);
     if (!world) {
       failure = QString::fromStdString(world.error());
@@ -63,8 +63,7 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
     }
     const PostureJacobian map(scene.linkLengths());
     PostureSliceOptions options;
-    options.cancel = context.cancel;
-    options.progress = context.progress;
+    options.control = context.control;
     // The coarse grid first, delivered at once.
     PostureSliceSpec coarseSpec = spec;
     coarseSpec.a1Count = coarseSpec.a2Count = coarseNodes(scene.links());
@@ -84,7 +83,7 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
     // so the cores go to the next coarse map and simulation instead of a map soon stale.
     const auto refineAt = std::chrono::steady_clock::now() + std::chrono::milliseconds(kRefineDelayMilliseconds);
     while (std::chrono::steady_clock::now() < refineAt) {
-      if (context.cancel->load()) return stopped;
+      if (context.control.cancelled()) return stopped;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     Result<PostureSlice> slice = computePostureSlice(*world, map, spec, options);

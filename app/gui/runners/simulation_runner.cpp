@@ -59,15 +59,14 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
   result->generation = context.generation;
   result->sceneGeneration = sceneGeneration;
   result->scene = scene;
-  if (context.cancel->load()) return result;
+  if (context.control.cancelled()) return result;
   const auto started = std::chrono::steady_clock::now();
 
   std::vector<ControllerType> controllers{scene.controller.type};
   if (compare)
     for (ControllerType other : comparedControllers(scene.controller.type)) controllers.push_back(other);
   RunSceneOptions options;
-  options.cancel = context.cancel;
-  options.progress = context.progress;
+  options.control = context.control;
   options.memoryLimit = kWorkbenchMemoryLimit;
   options.cache = cache;
   Result<SceneRuns> runs = runScene(scene, controllers, options);
@@ -89,7 +88,7 @@ std::shared_ptr<SimulationResult> SimulationRunner::run(const Scene& scene, bool
     }
   }
   // Cancelled when some controller did not finish; a flag raised after the last step changes nothing.
-  if (context.cancel->load()) {
+  if (context.control.cancelled()) {
     std::size_t stopped = 0;
     for (const SimulationRun& run : result->runs)
       if (run.outcome.status == RunStatus::Cancelled) ++stopped;

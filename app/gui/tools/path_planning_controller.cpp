@@ -80,12 +80,9 @@ bool PathPlanningController::plan(const PlanGoal& goal) {
   connect(progress_.get(), &JobProgressDialog::cancelRequested, this, [this] { job_.cancel(); });
   connect(&job_, &DebouncedJob::progress, progress_.get(), &JobProgressDialog::setProgress);
   job_.request([this, scene, request](const JobContext& context) mutable -> std::function<void()> {
-    request.cancel = context.cancel;
-    request.progress = [report = context.progress](double fraction) {
-      report(static_cast<int>(1000.0 * fraction), 1000);
-    };
+    request.control = context.control;
     auto result = std::make_shared<Result<PlanResult>>(planPosturePath(scene, request));
-    return [this, result, cancelled = context.cancel->load()] { finish(*result, cancelled); };
+    return [this, result, cancelled = context.control.cancelled()] { finish(*result, cancelled); };
   });
   return true;
 }

@@ -247,13 +247,13 @@ class TestSweep : public QObject {
     long long lastDone = -1, lastTotal = -1;
     SweepRunOptions options;
     options.jobs = 2;
-    options.cancel = &cancel;
+    options.control.cancel = &cancel;
     options.progressSeconds = 0.01;
     options.onRun = [&](long long, const SimulationRun&) -> Result<std::monostate> {
       cancel = true;  // stop after the first runs
       return std::monostate{};
     };
-    options.progress = [&](long long done, long long total) {
+    options.control.progress = [&](long long done, long long total) {
       lastDone = done;
       lastTotal = total;
     };

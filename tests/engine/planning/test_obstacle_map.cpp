@@ -127,9 +127,9 @@ class TestPostureSpaceMap : public QObject {
     std::atomic<int> calls{0};
     PostureSliceOptions options;
     options.threads = 2;
-    options.cancel = &cancel;
-    options.progress = [&](int done, int total) {
-      QCOMPARE(total, 400);
+    options.control.cancel = &cancel;
+    options.control.progress = [&](long long done, long long total) {
+      QCOMPARE(total, 400LL);
       calls.fetch_add(1);
       if (done >= 3) cancel.store(true);
     };
@@ -143,7 +143,7 @@ class TestPostureSpaceMap : public QObject {
     // a flag raised before the start computes nothing
     std::atomic<bool> already{true};
     PostureSliceOptions stopped;
-    stopped.cancel = &already;
+    stopped.control.cancel = &already;
     const PostureSlice none = slice(world, spec, stopped);
     QCOMPARE(none.rowsDone, 0);
     QVERIFY(none.cancelled);

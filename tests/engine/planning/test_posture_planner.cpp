@@ -138,7 +138,7 @@ class TestPosturePlanner : public QObject {
     PlanRequest request;
     request.start = scene.path.waypoints.front();
     request.goal = scene.path.waypoints.back();
-    request.cancel = &cancel;
+    request.control.cancel = &cancel;
     const auto plan = planPosturePath(scene, request);
     QVERIFY(!plan.ok());
     QVERIFY2(plan.error().find("cancelled") != std::string::npos, plan.error().c_str());
@@ -154,15 +154,15 @@ class TestPosturePlanner : public QObject {
     request.goal = scene.path.waypoints.back();
     request.seed = 7;
     std::vector<double> fractions;
-    request.progress = [&fractions](double fraction) { fractions.push_back(fraction); };
+    request.control.progress = [&fractions](long long done, long long total) { fractions.push_back(double(done) / double(total)); };
     const auto whole = planPosturePath(scene, request);
     QVERIFY2(whole.ok(), whole.error().c_str());
     QVERIFY(fractions.size() >= 3);
     for (std::size_t at = 0; at + 1 < fractions.size(); ++at) {
       std::atomic<bool> cancel{false};
       std::size_t reports = 0;
-      request.cancel = &cancel;
-      request.progress = [&cancel, &reports, at](double) {
+      request.control.cancel = &cancel;
+      request.control.progress = [&cancel, &reports, at](long long, long long) {
         if (reports++ == at) cancel.store(true);
       };
       const auto plan = planPosturePath(scene, request);

@@ -255,14 +255,14 @@ class TestTipPathTracker : public QObject {
     TipPathRequest request;
     request.points = {{0.5, 0.3}, {0.6, 0.1}};
     std::vector<double> fractions;
-    request.progress = [&](double f) { fractions.push_back(f); };
+    request.control.progress = [&](long long done, long long total) { fractions.push_back(double(done) / double(total)); };
     const auto done = trackTipPath(scene, request);
     QVERIFY2(done.ok(), done.error().c_str());
     QVERIFY(fractions.size() >= 2);
     QCOMPARE(fractions.back(), 1.0);
     QVERIFY(std::is_sorted(fractions.begin(), fractions.end()));
     std::atomic<bool> cancel{true};
-    request.cancel = &cancel;
+    request.control.cancel = &cancel;
     const auto cancelled = trackTipPath(scene, request);
     QVERIFY(!cancelled.ok());
     QVERIFY(cancelled.error().find("cancelled") != std::string::npos);

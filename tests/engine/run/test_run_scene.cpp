@@ -112,9 +112,9 @@ class TestRunScene : public QObject {
 
   void progressCountsOverAllControllers() {
     const Scene scene = paperScene();
-    std::vector<std::pair<int, int>> reports;
+    std::vector<std::pair<long long, long long>> reports;
     RunSceneOptions options;
-    options.progress = [&reports](int done, int total) { reports.emplace_back(done, total); };
+    options.control.progress = [&reports](long long done, long long total) { reports.emplace_back(done, total); };
     const std::vector<ControllerType> two{ControllerType::Feedforward, ControllerType::Pd};
     auto ran = runScene(scene, two, options);
     QVERIFY2(ran.ok(), ran.error().c_str());
@@ -136,8 +136,8 @@ class TestRunScene : public QObject {
       one.plantType = plant;
       RunSceneOptions four = one;
       four.threads = 4;
-      std::vector<std::pair<int, int>> reports;
-      four.progress = [&reports](int done, int total) { reports.emplace_back(done, total); };
+      std::vector<std::pair<long long, long long>> reports;
+      four.control.progress = [&reports](long long done, long long total) { reports.emplace_back(done, total); };
       auto sequential = runScene(scene, kFour, one);
       auto parallel = runScene(scene, kFour, four);
       QVERIFY2(sequential.ok() && parallel.ok(), "runScene failed");
@@ -236,7 +236,7 @@ class TestRunScene : public QObject {
     const Scene scene = paperScene();
     std::atomic<bool> cancel{true};
     RunSceneOptions options;
-    options.cancel = &cancel;
+    options.control.cancel = &cancel;
     auto ran = runScene(scene, kFour, options);
     QVERIFY2(ran.ok(), ran.error().c_str());
     QVERIFY(ran->runs.empty());

@@ -75,7 +75,7 @@ class TestPathStability : public QObject {
   void aCancelStopsItWithItsKind() {
     StartProblem start(ControllerType::Pd);
     std::atomic<bool> cancel{true};
-    start.problem.cancel = &cancel;
+    start.problem.control.cancel = &cancel;
     const auto along = estimatePathStability(start.problem, start.trajectory, 1600, 8);
     QVERIFY(!along);
     QVERIFY(along.errorKind() == FailureKind::Cancelled);

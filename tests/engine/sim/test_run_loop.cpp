@@ -57,9 +57,9 @@ struct LoopWindow {
   int from = 0;
   long newAtStart = -1, newAtEnd = -1;
   int eigenAtStart = 0, eigenAtEnd = 0;
-  std::function<void(int, int)> callback() {
-    return [this](int k, int total) {
-      const int lastInLoop = (total / kProgressInterval) * kProgressInterval;
+  std::function<void(long long, long long)> callback() {
+    return [this](long long k, long long total) {
+      const long long lastInLoop = (total / kProgressInterval) * kProgressInterval;
       if (k == from && newAtStart < 0) {
         eigenAtStart = testing::failedEigenChecks.load();
         newAtStart = testing::heapAllocations.load();
@@ -82,7 +82,7 @@ SimulationRun runWatched(const Scene& scene, ControllerType controller, TraceSin
   SimulationOptions options;
   options.collisions = &*monitor;
   options.traceSink = sink;
-  options.progress = window.callback();
+  options.control.progress = window.callback();
   auto run = simulate(scene, controller, options);
   Eigen::internal::set_is_malloc_allowed(true);
   return std::move(run).value();

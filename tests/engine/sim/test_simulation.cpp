@@ -112,9 +112,9 @@ class TestSimulation : public QObject {
     const Scene scene = paperScene();
     std::atomic<bool> cancel{false};
     SimulationOptions options;
-    options.cancel = &cancel;
+    options.control.cancel = &cancel;
     int calls = 0;
-    options.progress = [&](int step, int) {
+    options.control.progress = [&](long long step, long long) {
       ++calls;
       if (step >= 512) cancel = true;
     };
@@ -130,7 +130,7 @@ class TestSimulation : public QObject {
     // The set-up's stability samples along the path (seconds at many substeps) stop too.
     QVERIFY(!none.pathStability);
     cancel = false;
-    options.progress = nullptr;
+    options.control.progress = nullptr;
     QVERIFY(run(scene, ControllerType::Feedforward, options).pathStability.has_value());
   }
 

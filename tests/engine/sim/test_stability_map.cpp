@@ -117,7 +117,7 @@ class TestStabilityMap : public QObject {
     QVERIFY(!axisValues({1.0, std::nan(""), 5, false}, "kv").ok());
     QVERIFY(QString::fromStdString(axisValues({1.0, 2.0, 0, false}, "--kp").error()).startsWith("--kp"));
     std::atomic<bool> cancel{true};
-    const auto maps = computeStabilityMaps(Scene::paperDefaults(), {1.0, 2.0}, {0.01}, {IntegratorType::Euler}, &cancel);
+    const auto maps = computeStabilityMaps(Scene::paperDefaults(), {1.0, 2.0}, {0.01}, {IntegratorType::Euler}, RunControl{&cancel, {}});
     QVERIFY(!maps.ok());
     QCOMPARE(QString::fromStdString(maps.error()), QStringLiteral("cancelled"));
   }
