@@ -45,11 +45,7 @@ QCPGraph* markerGraph(QCustomPlot* plot) {
 
 }  // namespace
 
-StabilityDock::StabilityDock(QWidget* parent) : QWidget(parent) {
-  pool_.setMaxThreadCount(1);
-  debounce_.setSingleShot(true);
-  debounce_.setInterval(kDebounceMilliseconds);
-  connect(&debounce_, &QTimer::timeout, this, &StabilityDock::start);
+StabilityDock::StabilityDock(QWidget* parent) : QWidget(parent), job_(kDebounceMilliseconds) {
 
   auto* layout = new QVBoxLayout(this);
   auto* top = new QHBoxLayout;
@@ -106,86 +102,63 @@ StabilityDock::StabilityDock(QWidget* parent) : QWidget(parent) {
   layout->addWidget(note_);
 
   connect(integrator_, &QComboBox::currentIndexChanged, this, [this] {
-    if (scene_) debounce_.start();
+    if (scene_) requestMap();
   });
   connect(cancelButton_, &QPushButton::clicked, this, [this] {
     cancel();
-    debounce_.stop();
     suggestionLabel_->setText(tr("Cancelled."));
   });
+  connect(&job_, &DebouncedJob::progress, this,
+          [this](int done, int total) { progress_->setValue(static_cast<int>(1000LL * done / std::max(1, total))); });
   connect(useSuggestion_, &QPushButton::clicked, this, [this] {
     if (suggestion_) emit gainsChosen(suggestion_->kp, suggestion_->kv);
   });
 }
 
-StabilityDock::~StabilityDock() {
-  cancel();
-  pool_.waitForDone();
-}
+StabilityDock::~StabilityDock() = default;
 
 void StabilityDock::setScene(const Scene& scene) {
   scene_ = scene;
   gains_ = uniformGains(scene);
-  debounce_.start();
+  requestMap();
 }
 
 void StabilityDock::cancel() {
-  if (cancel_) cancel_->store(true);
-  computing_ = false;
+  job_.cancel();
+  wanted_ = false;
   progress_->setVisible(false);
   cancelButton_->setVisible(false);
 }
 
-void StabilityDock::start() {
+void StabilityDock::requestMap() {
   if (!scene_) return;
-  cancel();
-  cancel_ = std::make_shared<std::atomic<bool>>(false);
-  const std::uint64_t generation = ++generation_;
-  computing_ = true;
-  progress_->setValue(0);
-  progress_->setVisible(true);
-  cancelButton_->setVisible(true);
-
   // Axes: a tenth to ten times the scene's gains (their mean for per-joint gains), log-spaced.
-  Scene scene = *scene_;
-  auto gains = scene.controllerSettings();
+  auto gains = scene_->controllerSettings();
   const double kp0 = gains && gains->kp.size() ? std::max(1e-6, gains->kp.mean()) : 1.0;
   const double kv0 = gains && gains->kv.size() ? std::max(1e-6, gains->kv.mean()) : 0.01;
   const int choice = integrator_->currentIndex();
-  const IntegratorType integrator = choice <= 0 ? scene.simulation.integrator : kIntegrators[choice - 1];
+  const IntegratorType integrator = choice <= 0 ? scene_->simulation.integrator : kIntegrators[choice - 1];
   auto kp = axisValues({kp0 / 10.0, kp0 * 10.0, kStabilityDockGrid, true}, "kp");
   auto kv = axisValues({kv0 / 10.0, kv0 * 10.0, kStabilityDockGrid, true}, "kv");
   if (!kp || !kv) return;
-  pool_.start([this, scene = std::move(scene), kp = *kp, kv = *kv, integrator, cancel = cancel_, generation] {
-    auto maps = computeStabilityMaps(
-        scene, kp, kv, {integrator}, cancel.get(), [this, generation](long long done, long long total) {
-          QMetaObject::invokeMethod(
-              this,
-              [this, generation, value = static_cast<int>(1000 * done / std::max(1LL, total))] {
-                if (generation == generation_) progress_->setValue(value);
-              },
-              Qt::QueuedConnection);
-        });
-    if (!maps) {
-      if (!cancel->load())
-        QMetaObject::invokeMethod(
-            this,
-            [this, generation, message = QString::fromStdString(maps.error())] {
-              if (generation != generation_) return;
-              this->cancel();
-              suggestionLabel_->setText(message);
-            },
-            Qt::QueuedConnection);
-      return;
-    }
-    QMetaObject::invokeMethod(
-        this, [this, generation, map = std::move(maps->front())] { display(map, generation); }, Qt::QueuedConnection);
+  wanted_ = true;
+  progress_->setValue(0);
+  progress_->setVisible(true);
+  cancelButton_->setVisible(true);
+  job_.request([this, scene = *scene_, kp = *kp, kv = *kv, integrator](const JobContext& context) -> std::function<void()> {
+    auto maps = computeStabilityMaps(scene, kp, kv, {integrator}, context.control);
+    if (context.control.cancelled()) return {};  // the user's Cancel said so already
+    if (!maps)
+      return [this, message = QString::fromStdString(maps.error())] {
+        cancel();
+        suggestionLabel_->setText(message);
+      };
+    return [this, map = std::move(maps->front())] { display(map); };
   });
 }
 
-void StabilityDock::display(const StabilityMap& map, std::uint64_t generation) {
-  if (generation != generation_) return;
-  computing_ = false;
+void StabilityDock::display(const StabilityMap& map) {
+  wanted_ = false;
   progress_->setVisible(false);
   cancelButton_->setVisible(false);
   map_ = map;

@@ -3,19 +3,17 @@
 /// @file
 /// The Stability dock's content: the stability map (engine/sim/stability_map.hpp) of the scene
 /// on display over Kp, Kv from a tenth to ten times its gains (log axes), for a chosen
-/// integrator, computed off the GUI thread (a newer scene or Cancel stops it), drawn by
+/// integrator, computed off the GUI thread on a DebouncedJob (a newer scene supersedes it,
+/// Cancel stops it), drawn by
 /// widgets/stability_map_plot with the scene's gains as a marker the user can drag — the
 /// release emits gainsChosen once (the main window makes it one undoable edit) — and the
 /// largest stable gains for this dt as a suggestion with a button to use them.
 
-#include <atomic>
-#include <memory>
 #include <optional>
 
-#include <QThreadPool>
-#include <QTimer>
 #include <QWidget>
 
+#include "app/gui/runners/debounced_job.hpp"
 #include "engine/model/scene.hpp"
 #include "engine/sim/stability_map.hpp"
 
@@ -39,8 +37,9 @@ class StabilityDock : public QWidget {
 
   /// Recomputes the map for `scene` (debounced; a computation under way is cancelled).
   void setScene(const Scene& scene);
-  /// Whether a map is being computed or waits for the debounce.
-  bool isComputing() const { return computing_ || debounce_.isActive(); }
+  /// Whether a map for the scene on display is being computed or waits for the debounce
+  /// (false from Cancel on, while the cancelled job winds down).
+  bool isComputing() const { return wanted_; }
   /// The map on display; empty before the first one arrived.
   const std::optional<StabilityMap>& map() const { return map_; }
   QCustomPlot* plot() const { return plot_; }
@@ -55,9 +54,11 @@ class StabilityDock : public QWidget {
   bool eventFilter(QObject* watched, QEvent* event) override;
 
  private:
-  void start();
+  /// Asks job_ for the map of scene_ with the integrator chosen now.
+  void requestMap();
+  /// The user's Cancel: the job stops, the bar goes, the map on display stays.
   void cancel();
-  void display(const StabilityMap& map, std::uint64_t generation);
+  void display(const StabilityMap& map);
   void setMarker(double kp, double kv);
 
   QComboBox* integrator_ = nullptr;
@@ -68,11 +69,8 @@ class StabilityDock : public QWidget {
   QPushButton* useSuggestion_ = nullptr;
   QLabel* note_ = nullptr;
 
-  QThreadPool pool_;
-  QTimer debounce_;
-  std::shared_ptr<std::atomic<bool>> cancel_;
-  std::uint64_t generation_ = 0;
-  bool computing_ = false;
+  DebouncedJob job_;
+  bool wanted_ = false;  ///< a map was requested and neither delivered nor cancelled
   std::optional<Scene> scene_;
   std::optional<StabilityMap> map_;
   std::optional<QPointF> gains_;        ///< the scene's (Kp, Kv) when uniform

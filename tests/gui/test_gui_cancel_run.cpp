@@ -25,6 +25,7 @@
 #include "engine/io/scene_json.hpp"
 #include "widgets/workspace_view.hpp"
 #include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -69,11 +70,7 @@ class TestGuiCancelRun : public QObject {
   void initTestCase() {
     QVERIFY(settings_.install("test_gui_cancel_run"));
     window_ = std::make_unique<MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
-    window_->activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
-    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    QVERIFY(testing::showUntilIdle(*window_, QSize(1400, 900), kHangGuard, testing::Activation::Activate));
   }
   void cleanupTestCase() { window_.reset(); }
 

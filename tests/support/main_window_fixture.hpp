@@ -35,7 +35,13 @@ enum class Activation { Leave, Activate };
     qWarning("main window fixture: the window was never exposed");
     return false;
   }
-  if (activation == Activation::Activate) window.activateWindow();
+  if (activation == Activation::Activate) {
+    window.activateWindow();
+    if (!QTest::qWaitForWindowActive(&window)) {
+      qWarning("main window fixture: the window never became active");
+      return false;
+    }
+  }
   if (!window.waitUntilIdle(idleWait)) {
     qWarning("main window fixture: the window was not idle after %d ms", idleWait);
     return false;

@@ -4,12 +4,11 @@
 #include <QAction>
 #include <QKeyEvent>
 #include <QMouseEvent>
-#include <QProgressDialog>
-#include <QThread>
 #include <QUndoCommand>
 #include <QUndoStack>
 
 #include "app/gui/document/scene_document.hpp"
+#include "app/gui/runners/job_progress_dialog.hpp"
 #include "engine/core/plane_math.hpp"
 #include "engine/model/scene.hpp"
 #include "widgets/workspace_view.hpp"
@@ -89,7 +88,7 @@ std::vector<Eigen::Vector2d> simplifyPolyline(const std::vector<Eigen::Vector2d>
 }
 
 TipPathTool::TipPathTool(SceneDocument* document, widgets::WorkspaceView* workspace, QWidget* dialogParent)
-    : QObject(dialogParent), document_(document), workspace_(workspace), dialogParent_(dialogParent) {
+    : QObject(dialogParent), document_(document), workspace_(workspace), dialogParent_(dialogParent), job_(0) {
   draw_ = new QAction(tr("Draw &tip path"), this);
   draw_->setObjectName("drawTipPathAction");
   draw_->setCheckable(true);
@@ -99,19 +98,25 @@ TipPathTool::TipPathTool(SceneDocument* document, widgets::WorkspaceView* worksp
   connect(draw_, &QAction::toggled, this, &TipPathTool::setDrawMode);
   // A different scene: the drawn path belonged to the old one.
   connect(document_, &SceneDocument::sceneReplaced, this, [this] {
-    if (thread_ != nullptr) cancel_ = true;
-    pending_ = false;
+    if (isRunning()) cancel();
     points_.clear();
     failed_ = false;
     showPoints();
   });
 }
 
-TipPathTool::~TipPathTool() {
-  if (thread_ != nullptr) {
-    cancel_ = true;
-    thread_->wait();
-  }
+TipPathTool::~TipPathTool() = default;  // job_ cancels and waits for its worker
+
+void TipPathTool::cancel() {
+  // A request not started yet is dropped without a delivery: say so here. A running one
+  // delivers, cancelled, and finish() says so.
+  if (job_.cancel() == DebouncedJob::Cancelled::Request) reportCancelled();
+}
+
+void TipPathTool::reportCancelled() {
+  if (progress_) progress_->finish();
+  progress_.reset();
+  emit trackingFinished(false, tr("Draw tip path: cancelled"));
 }
 
 void TipPathTool::setDrawMode(bool on) {
@@ -243,88 +248,51 @@ void TipPathTool::pointsChanged() {
   failed_ = false;
   showPoints();
   if (points_.size() < 2) {
-    if (thread_ != nullptr) cancel_ = true;
-    pending_ = false;
+    if (isRunning()) cancel();
     return;
   }
-  if (thread_ != nullptr) {
-    // Superseded: stop the running one, start again with these points when it has ended.
-    cancel_ = true;
-    pending_ = true;
-    return;
-  }
-  start();
+  start();  // supersedes a tracking under way: its result would be stale
 }
 
 void TipPathTool::start() {
-  pending_ = false;
   TipPathRequest request = settings_;
   request.points = points_;
-  request.cancel = &cancel_;
-  request.progress = [this](double fraction) {
-    QMetaObject::invokeMethod(
-        this,
-        [this, fraction] {
-          if (progress_ != nullptr) progress_->setValue(static_cast<int>(100.0 * fraction));
-        },
-        Qt::QueuedConnection);
-  };
-  cancel_ = false;
-  result_.reset();
-  runningDragId_ = dragId_;
-
-  if (progress_ == nullptr) {
-    progress_ = new QProgressDialog(tr("Finding postures whose tip follows the drawn path…"), tr("Cancel"), 0, 100,
-                                    dialogParent_);
-    progress_->setWindowTitle(tr("Draw tip path"));
-    progress_->setWindowModality(Qt::NonModal);  // drawing and dragging go on while it runs
-    progress_->setMinimumDuration(kProgressDelayMilliseconds);
-    progress_->setAutoClose(false);
-    progress_->setAutoReset(false);
-    connect(progress_, &QProgressDialog::canceled, this, [this] {
-      cancel_ = true;
-      pending_ = false;
-    });
+  if (!progress_) {
+    // Non-modal: drawing and dragging go on while it runs.
+    progress_ = std::make_unique<JobProgressDialog>(dialogParent_, tr("Draw tip path"),
+                                                    tr("Finding postures whose tip follows the drawn path…"),
+                                                    Qt::NonModal);
+    connect(progress_.get(), &JobProgressDialog::cancelRequested, this, &TipPathTool::cancel);
+    connect(&job_, &DebouncedJob::progress, progress_.get(), &JobProgressDialog::setProgress);
+  } else {
+    progress_->restart();
   }
-  progress_->reset();
-  progress_->setValue(0);
-
-  const Scene scene = document_->scene();
-  thread_ = QThread::create([this, scene, request] { result_.emplace(trackTipPath(scene, request)); });
-  connect(thread_, &QThread::finished, this, &TipPathTool::onThreadFinished);
-  thread_->start();
+  job_.request([this, scene = document_->scene(), request, dragId = dragId_](
+                   const JobContext& context) mutable -> std::function<void()> {
+    request.control = context.control;
+    auto result = std::make_shared<const Result<TipPathResult>>(trackTipPath(scene, request));
+    return [this, result, cancelled = context.control.cancelled(), dragId] { finish(*result, cancelled, dragId); };
+  });
 }
 
-void TipPathTool::onThreadFinished() {
-  thread_->wait();
-  thread_->deleteLater();
-  thread_ = nullptr;
-  if (pending_ && points_.size() >= 2) {
-    start();  // the points changed meanwhile: this result is stale
-    return;
-  }
-  if (progress_ != nullptr) {
-    progress_->disconnect(this);  // closing a QProgressDialog emits canceled()
-    progress_->close();
-    progress_->deleteLater();
-    progress_ = nullptr;
-  }
-  if (cancel_ || points_.size() < 2) {
+void TipPathTool::finish(const Result<TipPathResult>& result, bool cancelled, int dragId) {
+  if (cancelled || points_.size() < 2) {
     // Cancelled, or the points (or the scene) went away meanwhile: nothing to apply.
-    emit trackingFinished(false, tr("Draw tip path: cancelled"));
+    reportCancelled();
     return;
   }
-  if (!result_ || !result_->ok()) {
-    const QString message = result_ ? QString::fromStdString(result_->error()) : tr("track-tip: no result");
+  if (progress_) progress_->finish();
+  progress_.reset();
+  if (!result.ok()) {
     failed_ = true;
     showPoints();
-    emit trackingFinished(false, message);
+    emit trackingFinished(false, QString::fromStdString(result.error()));
     return;
   }
-  const TipPathResult& tracked = result_->value();
+  const TipPathResult& tracked = result.value();
   failed_ = false;
   showPoints();
-  document_->undoStack()->push(new TipPathCommand(document_, tracked.waypoints, tracked.interpolation, runningDragId_));
+  document_->undoStack()->push(new TipPathCommand(document_, tracked.waypoints, tracked.interpolation, dragId));
   QString message = tr("Tip path: %1 points, %2 waypoints in %3 ms, min clearance %4 m, α0 %5…%6 rad")
                         .arg(points_.size())
                         .arg(tracked.waypoints.size())

@@ -11,14 +11,13 @@
 /// - Backspace: remove the last point; Delete: remove all; Escape: leave the tool (the drawn
 ///   path stays visible);
 /// - wheel, middle and right drags still zoom and pan the view.
-/// Whenever there are ≥ 2 points the path is tracked on a worker thread (progress dialog after
-/// kProgressDelayMilliseconds, with Cancel); a change while it runs cancels it and starts again
-/// with the newest points. The result replaces the posture path as one undoable edit (all the
+/// Whenever there are ≥ 2 points the path is tracked on a DebouncedJob (the JobProgressDialog
+/// when it lasts, with Cancel); a change while it runs supersedes it: the newest points are
+/// tracked and the stale result is dropped. The result replaces the posture path as one undoable edit (all the
 /// results of one point drag merge into one). The drawn polyline is shown in the workspace
 /// beside the tip trails, in the contact colour when the last tracking was refused.
 
-#include <atomic>
-#include <optional>
+#include <memory>
 #include <vector>
 
 #include <QObject>
@@ -27,12 +26,11 @@
 
 #include <Eigen/Core>
 
+#include "app/gui/runners/debounced_job.hpp"
 #include "engine/core/result.hpp"
 #include "engine/planning/tip_path_tracker.hpp"
 
 class QAction;
-class QProgressDialog;
-class QThread;
 class QWidget;
 
 namespace posturelab::widgets {
@@ -41,17 +39,17 @@ class WorkspaceView;
 
 namespace posturelab::gui {
 
+class JobProgressDialog;
 class SceneDocument;
 
 /// Douglas–Peucker: the points of `stroke` kept so that every dropped point lies within
 /// `tolerance` of the simplified polyline (same units as the points); first and last kept.
 std::vector<Eigen::Vector2d> simplifyPolyline(const std::vector<Eigen::Vector2d>& stroke, double tolerance);
 
-/// Owns the action, the drawn points, the worker thread and the progress dialog.
+/// Owns the action, the drawn points, the tracking job and its progress dialog.
 class TipPathTool : public QObject {
   Q_OBJECT
  public:
-  static constexpr int kProgressDelayMilliseconds = 300;
   /// How near the cursor must be to a drawn point to drag it [px].
   static constexpr double kPointGrabPixels = 8.0;
   /// A press that moves farther than this draws freehand instead of clicking [px].
@@ -69,9 +67,10 @@ class TipPathTool : public QObject {
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
   /// Replaces the drawn points and tracks them (when there are ≥ 2).
   void setPoints(std::vector<Eigen::Vector2d> points);
-  bool isRunning() const { return thread_ != nullptr; }
-  /// Asks the running tracking to stop.
-  void cancel() { cancel_ = true; }
+  /// Whether a tracking is under way (or about to start).
+  bool isRunning() const { return job_.isBusy(); }
+  /// Stops the tracking under way; nothing of it is applied.
+  void cancel();
   /// Clearance, samples and bounds every tracking starts from.
   TipPathRequest& settings() { return settings_; }
 
@@ -86,7 +85,10 @@ class TipPathTool : public QObject {
   void setDrawMode(bool on);
   void pointsChanged();
   void start();
-  void onThreadFinished();
+  /// On the GUI thread, once a tracking that was not superseded ended.
+  void finish(const Result<TipPathResult>& result, bool cancelled, int dragId);
+  /// Closes the progress dialog (if any) and says that the tracking was cancelled.
+  void reportCancelled();
   void showPoints();
   int pointNear(const QPointF& pixel) const;
 
@@ -94,13 +96,11 @@ class TipPathTool : public QObject {
   widgets::WorkspaceView* workspace_;
   QWidget* dialogParent_;
   QAction* draw_ = nullptr;
-  QProgressDialog* progress_ = nullptr;
-  QThread* thread_ = nullptr;
-  std::atomic<bool> cancel_{false};
+  DebouncedJob job_;
+  std::unique_ptr<JobProgressDialog> progress_;
   TipPathRequest settings_;
   std::vector<Eigen::Vector2d> points_;
   bool failed_ = false;
-  bool pending_ = false;  ///< points changed while a tracking ran: start again when it ends
 
   /// The mouse gesture in progress.
   struct Gesture {
@@ -113,9 +113,6 @@ class TipPathTool : public QObject {
   Gesture gesture_;
   int dragId_ = 0;        ///< merge key of the results of one point drag (0: no merging)
   int nextDragId_ = 1;
-  int runningDragId_ = 0; ///< the merge key of the tracking running now
-  /// Written by the worker thread, read on the GUI thread after it finished.
-  std::optional<Result<TipPathResult>> result_;
 };
 
 }  // namespace posturelab::gui
