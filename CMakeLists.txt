@@ -95,7 +95,7 @@ include(GNUInstallDirs)
 # Every install rule without a component belongs to the application (Runtime, the Debian
 # package); the engine's headers, libraries and CMake package are Development.
 set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
-# The engine's headers install as <prefix>/include/posturelab/engine/<folder>/<file>.hpp.
+# The engine's public headers install as <prefix>/include/posturelab/<folder>/<file>.hpp.
 set(POSTURELAB_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/posturelab)
 add_subdirectory(engine)
 # Qt: the workbench and the plot widgets need Widgets and QCustomPlot (also for

@@ -14,6 +14,12 @@
 # Only world/ links Box2D and only planning/ links OMPL.
 # posturelab_engine (ALIAS posturelab::engine) is all of them; the fronts link that.
 
+# Headers are included as "posturelab/<folder>/<file>.hpp" (cmake/EngineIncludeRoot.cmake); the
+# public ones, which `cmake --install` puts under <prefix>/include/posturelab/, are listed in
+# public_headers.cmake.
+include(${PROJECT_SOURCE_DIR}/cmake/EngineIncludeRoot.cmake)
+posturelab_engine_include_root(${CMAKE_CURRENT_SOURCE_DIR} POSTURELAB_ENGINE_INCLUDE_ROOT)
+
 # posturelab_engine_library(<folder> [PUBLIC <dep>...] [PRIVATE <dep>...]): the library of
 # engine/<folder>, every .cpp of the folder (and its subfolders, e.g. dynamics/detail/).
 function(posturelab_engine_library folder)
@@ -22,8 +28,9 @@ function(posturelab_engine_library folder)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_library(${target} STATIC ${sources})
   add_library(posturelab::${folder} ALIAS ${target})
-  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                              $<INSTALL_INTERFACE:${POSTURELAB_INSTALL_INCLUDEDIR}>)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${POSTURELAB_ENGINE_INCLUDE_ROOT}>
+                                              $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${arg_PUBLIC}
                         PRIVATE ${arg_PRIVATE} $<BUILD_INTERFACE:posturelab_warnings>)
   # No fused multiply-add contraction: the same source gives the same numbers on every build

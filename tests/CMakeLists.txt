@@ -139,6 +139,12 @@ add_test(NAME engine_layers_point_down
   COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
           -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_layers.cmake)
 
+# The installed headers (engine/public_headers.cmake) are closed under includes, and every
+# engine header is included as posturelab/… (the spelling a consumer of the package uses).
+add_test(NAME engine_public_headers_closed
+  COMMAND ${CMAKE_COMMAND} -DENGINE_DIR=${PROJECT_SOURCE_DIR}/engine
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/engine/check_public_headers.cmake)
+
 # The engine and the CLI build without Qt Widgets and QCustomPlot (POSTURELAB_BUILD_GUI=OFF): a
 # configure of that build below this build tree, checked without building it, and the same CLI
 # built here from the same objects (app/CMakeLists.txt: posturelab-cli-without-gui). Not again

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <string>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/sim/simulation.hpp"
+#include <posturelab/io/scene_json.hpp>
+#include <posturelab/sim/simulation.hpp>
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -2,7 +2,8 @@
 # cmake -DBUILD_DIR=… -DSOURCE_DIR=… -DWORK_DIR=… -DSCENE=… -DGENERATOR=… -DCXX_COMPILER=…
 #       [-DCXX_LAUNCHER=…] [-DBUILD_TYPE=…] [-DLINKER_FLAGS=…] -P run_consumer_test.cmake
 # Installs the engine (component Development) of the build in BUILD_DIR into WORK_DIR/prefix,
-# configures and builds tests/consumer against it and runs it on SCENE.
+# checks that exactly the public headers were installed, configures and builds tests/consumer
+# against it (#include <posturelab/…>) and runs it on SCENE.
 cmake_minimum_required(VERSION 3.25)
 foreach(variable BUILD_DIR SOURCE_DIR WORK_DIR SCENE GENERATOR CXX_COMPILER)
   if(NOT DEFINED ${variable})
@@ -21,6 +22,21 @@ file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 step("cmake --install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix}
      --component Development)
+# The installed headers are the public list (engine/public_headers.cmake), nothing more: no
+# detail/, no internal helper.
+include(${SOURCE_DIR}/engine/public_headers.cmake)
+file(GLOB_RECURSE installed RELATIVE ${prefix}/include/posturelab ${prefix}/include/posturelab/*)
+set(expected ${POSTURELAB_PUBLIC_HEADERS})
+list(SORT installed)
+list(SORT expected)
+if(NOT installed STREQUAL expected)
+  set(extra ${installed})
+  list(REMOVE_ITEM extra ${expected})
+  set(missing ${expected})
+  list(REMOVE_ITEM missing ${installed})
+  message(FATAL_ERROR "engine_package_consumer: the installed headers are not the public list; "
+                      "installed but not public: ${extra}; public but not installed: ${missing}")
+endif()
 set(configure ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build
     -G ${GENERATOR} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
 if(CXX_LAUNCHER)

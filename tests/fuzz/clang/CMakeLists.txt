@@ -27,7 +27,9 @@ set(scene_loader_sources io/scene_json.cpp io/scene_encoding.cpp io/scene_json_g
     core/message_text.cpp core/number_text.cpp core/result.cpp)
 list(TRANSFORM scene_loader_sources PREPEND ${POSTURELAB_SOURCE_DIR}/engine/)
 add_library(fuzz_scene_loader_engine STATIC ${scene_loader_sources})
-target_include_directories(fuzz_scene_loader_engine PUBLIC ${POSTURELAB_SOURCE_DIR})
+include(${POSTURELAB_SOURCE_DIR}/cmake/EngineIncludeRoot.cmake)
+posturelab_engine_include_root(${POSTURELAB_SOURCE_DIR}/engine engine_include_root)
+target_include_directories(fuzz_scene_loader_engine PUBLIC ${engine_include_root} ${POSTURELAB_SOURCE_DIR})
 target_link_libraries(fuzz_scene_loader_engine
   PUBLIC Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json)
 # The library is instrumented for coverage and sanitizers; only the target links the fuzzer main.
