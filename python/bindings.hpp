@@ -12,8 +12,8 @@
 
 #include <pybind11/pybind11.h>
 
-#include "engine/io/scene_file.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/io/scene_file.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab::python {
 

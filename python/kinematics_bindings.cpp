@@ -5,11 +5,11 @@
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/inverse_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/kinematics/serpenoid_curve.hpp"
-#include "engine/batch/sweep_spec.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/inverse_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
+#include "posturelab/batch/sweep_spec.hpp"
 #include "python/bindings.hpp"
 
 namespace posturelab::python {

@@ -5,7 +5,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
-#include "engine/planning/posture_planner.hpp"
+#include "posturelab/planning/posture_planner.hpp"
 #include "python/bindings.hpp"
 
 namespace posturelab::python {

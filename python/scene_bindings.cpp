@@ -4,7 +4,7 @@
 
 #include <pybind11/stl/filesystem.h>
 
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "python/bindings.hpp"
 
 namespace posturelab::python {

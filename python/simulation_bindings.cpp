@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/run_summary_json.hpp"
-#include "engine/run/run_scene.hpp"
-#include "engine/sim/scene_stability.hpp"
+#include "posturelab/io/run_summary_json.hpp"
+#include "posturelab/run/run_scene.hpp"
+#include "posturelab/sim/scene_stability.hpp"
 #include "python/bindings.hpp"
 
 namespace posturelab::python {

@@ -5,9 +5,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
-#include "engine/batch/sweep_grid.hpp"
-#include "engine/batch/sweep_runner.hpp"
-#include "engine/batch/sweep_table.hpp"
+#include "posturelab/batch/sweep_grid.hpp"
+#include "posturelab/batch/sweep_runner.hpp"
+#include "posturelab/batch/sweep_table.hpp"
 #include "python/bindings.hpp"
 
 namespace posturelab::python {

@@ -11,8 +11,8 @@
 
 #include <variant>
 
-#include "engine/core/atomic_file.hpp"
-#include "engine/core/result.hpp"
+#include "posturelab/core/atomic_file.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab::widgets {
 

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <variant>
 
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 #include "widgets/atomic_save.hpp"
 
 class QCustomPlot;

@@ -9,7 +9,7 @@
 
 #include <optional>
 
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab::widgets {
 

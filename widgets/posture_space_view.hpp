@@ -15,8 +15,8 @@
 #include <memory>
 #include <vector>
 
-#include "engine/core/posture.hpp"
-#include "engine/planning/obstacle_map.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/planning/obstacle_map.hpp"
 
 class QCustomPlot;
 class QCPAxisRect;

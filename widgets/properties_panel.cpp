@@ -18,8 +18,8 @@
 #include <limits>
 #include <numbers>
 
-#include "engine/model/simulation_settings.hpp"
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/model/simulation_settings.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 #include "widgets/error_growth.hpp"
 #include "widgets/number_spin_box.hpp"
 #include "widgets/view_palette.hpp"

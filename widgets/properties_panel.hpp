@@ -12,10 +12,10 @@
 #include <memory>
 #include <optional>
 
-#include "engine/model/obstacle.hpp"
-#include "engine/core/posture.hpp"
-#include "engine/model/scene_edit.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/model/scene_edit.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 class QScrollArea;
 

@@ -8,8 +8,8 @@
 
 #include <vector>
 
-#include "engine/core/result.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/sim/simulation.hpp"
 #include "widgets/plot_export.hpp"
 
 namespace posturelab::widgets {

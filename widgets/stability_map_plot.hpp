@@ -12,7 +12,7 @@
 #include <QPointF>
 #include <QString>
 
-#include "engine/sim/stability_map.hpp"
+#include "posturelab/sim/stability_map.hpp"
 
 class QCustomPlot;
 

@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include "engine/sim/simulation.hpp"
+#include "posturelab/sim/simulation.hpp"
 #include "widgets/plot_series.hpp"
 
 namespace posturelab::widgets {

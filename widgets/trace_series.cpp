@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
 
 namespace posturelab::widgets {
 

@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/sim/simulation.hpp"
-#include "engine/sim/trace.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/sim/trace.hpp"
 #include "widgets/plot_series.hpp"
 
 namespace posturelab::widgets {

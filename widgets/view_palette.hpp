@@ -13,7 +13,7 @@
 #include <functional>
 #include <optional>
 
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 class QWidget;
 

@@ -17,7 +17,7 @@
 
 #include <vector>
 
-#include "engine/model/obstacle.hpp"
+#include "posturelab/model/obstacle.hpp"
 #include "widgets/view_palette.hpp"
 
 class QPainter;

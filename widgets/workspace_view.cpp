@@ -10,7 +10,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/core/plane_math.hpp"
+#include "posturelab/core/plane_math.hpp"
 #include "widgets/view_palette.hpp"
 #include "widgets/workspace_painter.hpp"
 

@@ -17,7 +17,7 @@
 #include <optional>
 #include <vector>
 
-#include "engine/model/obstacle.hpp"
+#include "posturelab/model/obstacle.hpp"
 #include "widgets/workspace_painter.hpp"
 
 namespace posturelab::widgets {

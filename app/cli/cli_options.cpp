@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <istream>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/sim/run_memory.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/sim/run_memory.hpp"
 
 namespace posturelab::cli {
 namespace {

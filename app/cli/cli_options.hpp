@@ -15,9 +15,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "engine/core/result.hpp"
-#include "engine/io/scene_file.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/io/scene_file.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab::cli {
 

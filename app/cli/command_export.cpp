@@ -6,9 +6,9 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
-#include "engine/core/atomic_file.hpp"
-#include "engine/io/mjcf_export.hpp"
-#include "engine/io/urdf_export.hpp"
+#include "posturelab/core/atomic_file.hpp"
+#include "posturelab/io/mjcf_export.hpp"
+#include "posturelab/io/urdf_export.hpp"
 
 namespace posturelab::cli {
 namespace {

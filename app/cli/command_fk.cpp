@@ -7,9 +7,9 @@
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/json_output.hpp"
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 
 namespace posturelab::cli {
 namespace {

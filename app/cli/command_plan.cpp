@@ -7,7 +7,7 @@
 #include "app/cli/command.hpp"
 #include "app/cli/plan_search.hpp"
 #include "app/cli/progress_line.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab::cli {
 namespace {

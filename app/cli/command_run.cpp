@@ -16,12 +16,12 @@
 #include "app/cli/progress_line.hpp"
 #include "app/cli/run_output_folder.hpp"
 #include "app/cli/run_plots.hpp"
-#include "engine/core/atomic_file.hpp"
-#include "engine/io/run_summary_json.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/io/trace_csv.hpp"
-#include "engine/sim/run_memory.hpp"
-#include "engine/run/run_scene.hpp"
+#include "posturelab/core/atomic_file.hpp"
+#include "posturelab/io/run_summary_json.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/io/trace_csv.hpp"
+#include "posturelab/sim/run_memory.hpp"
+#include "posturelab/run/run_scene.hpp"
 
 namespace posturelab::cli {
 namespace {

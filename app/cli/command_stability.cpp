@@ -14,8 +14,8 @@
 #include "app/cli/command.hpp"
 #include "app/cli/progress_line.hpp"
 #include "app/cli/stability_plots.hpp"
-#include "engine/core/atomic_file.hpp"
-#include "engine/sim/stability_map.hpp"
+#include "posturelab/core/atomic_file.hpp"
+#include "posturelab/sim/stability_map.hpp"
 
 namespace posturelab::cli {
 namespace {

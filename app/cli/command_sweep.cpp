@@ -12,11 +12,11 @@
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/progress_line.hpp"
-#include "engine/core/atomic_file.hpp"
-#include "engine/batch/sweep_grid.hpp"
-#include "engine/batch/sweep_runner.hpp"
-#include "engine/batch/sweep_table.hpp"
-#include "engine/io/trace_csv.hpp"
+#include "posturelab/core/atomic_file.hpp"
+#include "posturelab/batch/sweep_grid.hpp"
+#include "posturelab/batch/sweep_runner.hpp"
+#include "posturelab/batch/sweep_table.hpp"
+#include "posturelab/io/trace_csv.hpp"
 
 namespace posturelab::cli {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "app/cli/cli.hpp"
 #include "app/cli/command.hpp"
-#include "engine/batch/sweep_table.hpp"
+#include "posturelab/batch/sweep_table.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -8,10 +8,10 @@
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
 #include "app/cli/json_output.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/io/tip_path_csv.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/planning/tip_path_tracker.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/io/tip_path_csv.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/planning/tip_path_tracker.hpp"
 
 namespace posturelab::cli {
 namespace {

@@ -10,8 +10,8 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/sim/run_memory.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/sim/run_memory.hpp"
 
 namespace posturelab::cli {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <unistd.h>
 
-#include "engine/core/temporary_files.hpp"
+#include "posturelab/core/temporary_files.hpp"
 
 namespace posturelab::cli {
 namespace {

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab::cli {
 

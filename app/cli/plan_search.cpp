@@ -10,8 +10,8 @@
 #include "app/cli/cli_options.hpp"
 #include "app/cli/json_output.hpp"
 #include "app/cli/progress_line.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab::cli {
 namespace {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "app/cli/command.hpp"
-#include "engine/planning/posture_planner.hpp"
+#include "posturelab/planning/posture_planner.hpp"
 
 namespace posturelab::cli {
 

@@ -5,7 +5,7 @@
 #include <cctype>
 #include <filesystem>
 
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab::cli {
 namespace {

@@ -14,9 +14,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "engine/core/atomic_file.hpp"
-#include "engine/core/result.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/core/atomic_file.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace posturelab::cli {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/atomic_file.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/stability_map.hpp"
+#include "posturelab/core/atomic_file.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/stability_map.hpp"
 
 namespace posturelab::cli {
 

@@ -20,7 +20,7 @@
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::gui {

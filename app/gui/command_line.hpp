@@ -12,9 +12,9 @@
 #include <QString>
 #include <QStringList>
 
-#include "engine/core/result.hpp"
-#include "engine/io/scene_file.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/io/scene_file.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab::gui {
 

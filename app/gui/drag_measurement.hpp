@@ -18,7 +18,7 @@
 #include <string>
 #include <variant>
 
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab::gui {
 

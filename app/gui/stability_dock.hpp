@@ -14,8 +14,8 @@
 #include <QWidget>
 
 #include "app/gui/runners/debounced_job.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/stability_map.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/stability_map.hpp"
 
 class QComboBox;
 class QCustomPlot;

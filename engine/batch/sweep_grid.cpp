@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/batch/sweep_grid.hpp"
+#include "posturelab/batch/sweep_grid.hpp"
 
 #include <charconv>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 
 namespace posturelab {
 namespace {

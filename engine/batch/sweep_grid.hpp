@@ -21,11 +21,11 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "engine/core/result.hpp"
-#include "engine/io/scene_file.hpp"
-#include "engine/batch/sweep_spec.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/io/scene_file.hpp"
+#include "posturelab/batch/sweep_spec.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/batch/sweep_runner.hpp"
+#include "posturelab/batch/sweep_runner.hpp"
 
 #include <chrono>
 #include <condition_variable>
@@ -7,9 +7,9 @@
 #include <optional>
 #include <thread>
 
-#include "engine/run/run_scene.hpp"
-#include "engine/run/run_scene_cache.hpp"
-#include "engine/world/box2d_plant.hpp"
+#include "posturelab/run/run_scene.hpp"
+#include "posturelab/run/run_scene_cache.hpp"
+#include "posturelab/world/box2d_plant.hpp"
 
 namespace posturelab {
 namespace {

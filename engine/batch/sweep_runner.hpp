@@ -17,11 +17,11 @@
 #include <variant>
 #include <vector>
 
-#include "engine/core/run_control.hpp"
-#include "engine/core/result.hpp"
-#include "engine/batch/sweep_grid.hpp"
-#include "engine/batch/sweep_table.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/core/run_control.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/batch/sweep_grid.hpp"
+#include "posturelab/batch/sweep_table.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/batch/sweep_spec.hpp"
+#include "posturelab/batch/sweep_spec.hpp"
 
 #include <charconv>
 #include <cmath>

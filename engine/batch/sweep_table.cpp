@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/batch/sweep_table.hpp"
+#include "posturelab/batch/sweep_table.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/core/atomic_file.hpp"
+#include "posturelab/core/atomic_file.hpp"
 
 namespace posturelab {
 namespace {

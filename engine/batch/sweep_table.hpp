@@ -19,9 +19,9 @@
 #include <variant>
 #include <vector>
 
-#include "engine/core/result.hpp"
-#include "engine/batch/sweep_grid.hpp"
-#include "engine/sim/trace.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/batch/sweep_grid.hpp"
+#include "posturelab/sim/trace.hpp"
 
 namespace posturelab {
 

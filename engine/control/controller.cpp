@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/control/controller.hpp"
+#include "posturelab/control/controller.hpp"
 
 #include <cassert>
 #include <utility>
 
-#include "engine/dynamics/inverse_dynamics.hpp"
+#include "posturelab/dynamics/inverse_dynamics.hpp"
 
 namespace posturelab {
 

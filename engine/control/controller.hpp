@@ -12,10 +12,10 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/arm_model.hpp"
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/control/desired_trajectory.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
 
 #include <utility>
 
-#include "engine/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
 
 namespace posturelab {
 

@@ -7,10 +7,10 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/posture.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/control/posture_path.hpp"
-#include "engine/control/time_scaling.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/control/time_scaling.hpp"
 
 namespace posturelab {
 

@@ -14,9 +14,9 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/arm_model.hpp"
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
 
 namespace posturelab {
 

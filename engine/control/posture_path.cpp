@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/control/posture_path.hpp"
+#include "posturelab/control/posture_path.hpp"
 
 #include <algorithm>
 #include <cmath>

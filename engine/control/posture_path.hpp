@@ -26,8 +26,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/posture.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/control/time_scaling.hpp"
+#include "posturelab/control/time_scaling.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 ///   a = v/(fT). f = 0.5 is the bang-bang profile.
 /// - Quintic: z = 10τ³ − 15τ⁴ + 6τ⁵; ż = z̈ = 0 at both ends, z̈ continuous; peak speed 15/(8T).
 
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/atomic_file.hpp"
+#include "posturelab/core/atomic_file.hpp"
 
-#include "engine/core/temporary_files.hpp"
+#include "posturelab/core/temporary_files.hpp"
 
 #include <cerrno>
 #include <cstdio>

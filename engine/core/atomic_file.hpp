@@ -15,7 +15,7 @@
 #include <variant>
 #include <vector>
 
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/batch_sin_cos.hpp"
+#include "posturelab/core/batch_sin_cos.hpp"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/large_block_allocator.hpp"
+#include "posturelab/core/large_block_allocator.hpp"
 
 #include <cstdlib>
 #include <mutex>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/message_text.hpp"
+#include "posturelab/core/message_text.hpp"
 
 #include <array>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/number_text.hpp"
+#include "posturelab/core/number_text.hpp"
 
 #include <algorithm>
 #include <sstream>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/temporary_files.hpp"
+#include "posturelab/core/temporary_files.hpp"
 
 #include <atomic>
 #include <cstring>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/dynamics/bias_forces.hpp"
+#include "posturelab/dynamics/bias_forces.hpp"
 
 #include <cassert>
 
-#include "engine/dynamics/detail/newton_euler_pass.hpp"
+#include "posturelab/dynamics/detail/newton_euler_pass.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
 
 namespace posturelab {
 

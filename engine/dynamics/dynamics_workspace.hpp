@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "engine/model/arm_model.hpp"
+#include "posturelab/model/arm_model.hpp"
 
 namespace posturelab {
 

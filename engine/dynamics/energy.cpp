@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/dynamics/energy.hpp"
+#include "posturelab/dynamics/energy.hpp"
 
 #include <cassert>
 #include <cmath>
 
-#include "engine/core/batch_sin_cos.hpp"
+#include "posturelab/core/batch_sin_cos.hpp"
 
 namespace posturelab {
 

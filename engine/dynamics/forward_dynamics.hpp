@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/arm_model.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
 
 namespace posturelab {
 

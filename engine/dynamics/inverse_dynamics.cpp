@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/dynamics/inverse_dynamics.hpp"
+#include "posturelab/dynamics/inverse_dynamics.hpp"
 
 #include <cassert>
 
-#include "engine/core/batch_sin_cos.hpp"
-#include "engine/dynamics/detail/newton_euler_pass.hpp"
+#include "posturelab/core/batch_sin_cos.hpp"
+#include "posturelab/dynamics/detail/newton_euler_pass.hpp"
 
 namespace posturelab {
 namespace detail {

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/dynamics/mass_matrix.hpp"
+#include "posturelab/dynamics/mass_matrix.hpp"
 
 #include <cassert>
-#include "engine/core/batch_sin_cos.hpp"
+#include "posturelab/core/batch_sin_cos.hpp"
 
 namespace posturelab {
 

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/mjcf_export.hpp"
+#include "posturelab/io/mjcf_export.hpp"
 
 #include <sstream>
 #include <variant>
 
-#include "engine/io/scene_validation.hpp"
-#include "engine/io/xml_text.hpp"
-#include "engine/world/convex_decomposition.hpp"
+#include "posturelab/io/scene_validation.hpp"
+#include "posturelab/io/xml_text.hpp"
+#include "posturelab/world/convex_decomposition.hpp"
 
 namespace posturelab {
 namespace {

@@ -23,8 +23,8 @@
 
 #include <string>
 
-#include "engine/core/result.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/run_summary_json.hpp"
+#include "posturelab/io/run_summary_json.hpp"
 
 #include <nlohmann/json.hpp>
 

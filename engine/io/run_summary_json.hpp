@@ -17,8 +17,8 @@
 #include <variant>
 #include <vector>
 
-#include "engine/core/result.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace posturelab {
 

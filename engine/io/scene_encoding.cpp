@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/scene_encoding.hpp"
+#include "posturelab/io/scene_encoding.hpp"
 
 namespace posturelab {
 

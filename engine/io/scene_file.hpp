@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/model/obstacle.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 
 #include <cerrno>
 #include <cstdint>
@@ -11,12 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/core/atomic_file.hpp"
-#include "engine/io/scene_encoding.hpp"
-#include "engine/io/scene_json_guard.hpp"
-#include "engine/io/scene_json_print.hpp"
-#include "engine/io/scene_reader.hpp"
-#include "engine/io/scene_writer.hpp"
+#include "posturelab/core/atomic_file.hpp"
+#include "posturelab/io/scene_encoding.hpp"
+#include "posturelab/io/scene_json_guard.hpp"
+#include "posturelab/io/scene_json_print.hpp"
+#include "posturelab/io/scene_reader.hpp"
+#include "posturelab/io/scene_writer.hpp"
 
 namespace posturelab {
 namespace {

@@ -18,10 +18,10 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "engine/core/result.hpp"
-#include "engine/io/scene_file.hpp"
-#include "engine/io/scene_validation.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/io/scene_file.hpp"
+#include "posturelab/io/scene_validation.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab {
 

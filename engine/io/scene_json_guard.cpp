@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/scene_json_guard.hpp"
+#include "posturelab/io/scene_json_guard.hpp"
 
 #include <cstdint>
 #include <unordered_set>
 #include <utility>
 #include <vector>
 
-#include "engine/io/scene_json_error.hpp"
-#include "engine/io/scene_json_pointer.hpp"
+#include "posturelab/io/scene_json_error.hpp"
+#include "posturelab/io/scene_json_pointer.hpp"
 
 namespace posturelab {
 namespace {

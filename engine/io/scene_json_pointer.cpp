@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/scene_json_pointer.hpp"
+#include "posturelab/io/scene_json_pointer.hpp"
 
-#include "engine/core/message_text.hpp"
+#include "posturelab/core/message_text.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/scene_reader.hpp"
+#include "posturelab/io/scene_reader.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "engine/core/message_text.hpp"
-#include "engine/io/scene_json_pointer.hpp"
+#include "posturelab/core/message_text.hpp"
+#include "posturelab/io/scene_json_pointer.hpp"
 
 namespace posturelab {
 namespace {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/core/result.hpp"
-#include "engine/io/scene_file.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/io/scene_file.hpp"
 
 namespace posturelab {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/scene_validation.hpp"
+#include "posturelab/io/scene_validation.hpp"
 
-#include "engine/model/scene_check.hpp"
+#include "posturelab/model/scene_check.hpp"
 
 namespace posturelab {
 namespace {

@@ -10,10 +10,10 @@
 #include <string>
 #include <variant>
 
-#include "engine/core/result.hpp"
-#include "engine/io/scene_file.hpp"
-#include "engine/model/model_path.hpp"
-#include "engine/model/scene_edit.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/io/scene_file.hpp"
+#include "posturelab/model/model_path.hpp"
+#include "posturelab/model/scene_edit.hpp"
 
 namespace posturelab {
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/scene_writer.hpp"
+#include "posturelab/io/scene_writer.hpp"
 
 #include <optional>
 #include <utility>
 #include <vector>
 
-#include "engine/io/scene_json_guard.hpp"
+#include "posturelab/io/scene_json_guard.hpp"
 
 namespace posturelab {
 namespace {

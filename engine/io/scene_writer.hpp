@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/scene_file.hpp"
+#include "posturelab/io/scene_file.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/tip_path_csv.hpp"
+#include "posturelab/io/tip_path_csv.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab {
 

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/trace_csv.hpp"
+#include "posturelab/io/trace_csv.hpp"
 
 #include <ostream>
 #include <charconv>
 
-#include "engine/core/atomic_file.hpp"
+#include "posturelab/core/atomic_file.hpp"
 
 namespace posturelab {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <variant>
 
-#include "engine/core/result.hpp"
-#include "engine/sim/trace.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/sim/trace.hpp"
 
 namespace posturelab {
 

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/urdf_export.hpp"
+#include "posturelab/io/urdf_export.hpp"
 
 #include <numbers>
 #include <sstream>
 
-#include "engine/io/scene_validation.hpp"
-#include "engine/io/xml_text.hpp"
+#include "posturelab/io/scene_validation.hpp"
+#include "posturelab/io/xml_text.hpp"
 
 namespace posturelab {
 namespace {

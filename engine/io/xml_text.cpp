@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/io/xml_text.hpp"
+#include "posturelab/io/xml_text.hpp"
 
 #include <charconv>
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
 
 #include <cmath>
 
-#include "engine/kinematics/link_directions.hpp"
+#include "posturelab/kinematics/link_directions.hpp"
 
 namespace posturelab {
 

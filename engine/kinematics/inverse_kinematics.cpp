@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/plane_math.hpp"
-#include "engine/core/number_text.hpp"
-#include "engine/kinematics/inverse_kinematics.hpp"
+#include "posturelab/core/plane_math.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/kinematics/inverse_kinematics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,9 +16,9 @@
 #include <boost/math/tools/roots.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 
 namespace posturelab {
 namespace {

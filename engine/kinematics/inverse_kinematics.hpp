@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/posture.hpp"
-#include "engine/core/result.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab {
 

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/batch_sin_cos.hpp"
+#include "posturelab/core/batch_sin_cos.hpp"
 
 namespace posturelab {
 

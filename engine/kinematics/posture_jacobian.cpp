@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
 
 #include <cmath>
 #include <numbers>

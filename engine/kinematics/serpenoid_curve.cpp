@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/posture.hpp"
+#include "posturelab/core/posture.hpp"
 
 namespace posturelab {
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/number_text.hpp"
-#include "engine/model/arm_model.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/model/arm_model.hpp"
 
 #include <cmath>
 #include <sstream>

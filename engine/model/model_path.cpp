@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/model/model_path.hpp"
+#include "posturelab/model/model_path.hpp"
 
 namespace posturelab {
 namespace {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/model/scene.hpp"
+#include "posturelab/model/scene.hpp"
 
 
 namespace posturelab {

@@ -15,12 +15,12 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/arm_model.hpp"
-#include "engine/model/obstacle.hpp"
-#include "engine/model/scene_check.hpp"
-#include "engine/core/posture.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/model/scene_check.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

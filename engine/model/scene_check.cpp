@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/model/scene_check.hpp"
+#include "posturelab/model/scene_check.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 
-#include "engine/model/scene.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <variant>
 
-#include "engine/core/posture.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/model_path.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/model_path.hpp"
 
 namespace posturelab {
 

@@ -9,9 +9,9 @@
 #include <optional>
 #include <variant>
 
-#include "engine/model/model_path.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/model_path.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

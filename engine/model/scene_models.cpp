@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/model/scene_models.hpp"
+#include "posturelab/model/scene_models.hpp"
 
 #include <utility>
 

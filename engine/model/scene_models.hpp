@@ -5,10 +5,10 @@
 /// the gains — in one step, so that a run (simulate), the start-of-run stability estimate and
 /// the stability maps build them one way and fail with the same first reason.
 
-#include "engine/core/result.hpp"
-#include "engine/model/arm_model.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 #include <array>
 #include <utility>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/planning/obstacle_map.hpp"
+#include "posturelab/planning/obstacle_map.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -15,12 +15,12 @@
 #include <functional>
 #include <vector>
 
-#include "engine/core/run_control.hpp"
-#include "engine/core/posture.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/control/posture_path.hpp"
-#include "engine/core/result.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/core/run_control.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace posturelab {
 

@@ -6,7 +6,7 @@
 #include <array>
 #include <utility>
 
-#include "engine/planning/posture_planner.hpp"
+#include "posturelab/planning/posture_planner.hpp"
 
 namespace posturelab {
 namespace {

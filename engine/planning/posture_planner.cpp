@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/number_text.hpp"
-#include "engine/planning/posture_planner.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/planning/posture_planner.hpp"
 
 #include <algorithm>
 #include <array>
@@ -28,12 +28,12 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include "engine/core/message_text.hpp"
-#include "engine/kinematics/inverse_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/control/posture_path.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/core/message_text.hpp"
+#include "posturelab/kinematics/inverse_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

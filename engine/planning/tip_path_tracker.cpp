@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/plane_math.hpp"
-#include "engine/core/number_text.hpp"
-#include "engine/planning/tip_path_tracker.hpp"
+#include "posturelab/core/plane_math.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/planning/tip_path_tracker.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -12,14 +12,14 @@
 #include <sstream>
 #include <string>
 
-#include "engine/core/message_text.hpp"
-#include "engine/control/posture_path.hpp"
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/world/obstacle_geometry.hpp"
-#include "engine/world/self_clearance.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/core/message_text.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/world/obstacle_geometry.hpp"
+#include "posturelab/world/self_clearance.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace posturelab {
 namespace {

@@ -46,11 +46,11 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/run_control.hpp"
-#include "engine/core/posture.hpp"
-#include "engine/core/result.hpp"
-#include "engine/kinematics/inverse_kinematics.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/core/run_control.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/kinematics/inverse_kinematics.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

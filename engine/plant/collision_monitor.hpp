@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/plant/contact.hpp"
+#include "posturelab/plant/contact.hpp"
 
 namespace posturelab {
 

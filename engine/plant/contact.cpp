@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/plant/contact.hpp"
+#include "posturelab/plant/contact.hpp"
 
 #include <algorithm>
 

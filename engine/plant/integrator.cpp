@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/plant/integrator.hpp"
+#include "posturelab/plant/integrator.hpp"
 
 #include <cassert>
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

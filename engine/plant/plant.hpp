@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/simulation_settings.hpp"
-#include "engine/plant/contact.hpp"
+#include "posturelab/model/simulation_settings.hpp"
+#include "posturelab/plant/contact.hpp"
 
 namespace posturelab {
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/plant/plant_factory.hpp"
+#include "posturelab/plant/plant_factory.hpp"
 
 #include <string>
 
-#include "engine/plant/rigid_plant.hpp"
+#include "posturelab/plant/rigid_plant.hpp"
 
 namespace posturelab {
 

@@ -9,10 +9,10 @@
 #include <functional>
 #include <memory>
 
-#include "engine/core/result.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/simulation_settings.hpp"
-#include "engine/plant/plant.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/simulation_settings.hpp"
+#include "posturelab/plant/plant.hpp"
 
 namespace posturelab {
 

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/plant/rigid_plant.hpp"
+#include "posturelab/plant/rigid_plant.hpp"
 
 #include <algorithm>
 #include <utility>
 
-#include "engine/dynamics/forward_dynamics.hpp"
+#include "posturelab/dynamics/forward_dynamics.hpp"
 
 namespace posturelab {
 

@@ -9,13 +9,13 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/result.hpp"
-#include "engine/model/arm_model.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/plant/integrator.hpp"
-#include "engine/plant/plant.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/plant/integrator.hpp"
+#include "posturelab/plant/plant.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

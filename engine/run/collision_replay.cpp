@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/number_text.hpp"
-#include "engine/run/collision_replay.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/run/collision_replay.hpp"
 
-#include "engine/sim/arm_pose.hpp"
+#include "posturelab/sim/arm_pose.hpp"
 
 #include <algorithm>
 #include <bit>

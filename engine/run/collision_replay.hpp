@@ -17,9 +17,9 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/run_control.hpp"
-#include "engine/plant/collision_monitor.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/core/run_control.hpp"
+#include "posturelab/plant/collision_monitor.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace posturelab {
 

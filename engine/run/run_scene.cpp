@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/run/run_scene.hpp"
+#include "posturelab/run/run_scene.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -8,9 +8,9 @@
 #include <thread>
 #include <utility>
 
-#include "engine/run/collision_replay.hpp"
-#include "engine/run/scene_plant.hpp"
-#include "engine/world/world_collision_monitor.hpp"
+#include "posturelab/run/collision_replay.hpp"
+#include "posturelab/run/scene_plant.hpp"
+#include "posturelab/world/world_collision_monitor.hpp"
 
 namespace posturelab {
 namespace {

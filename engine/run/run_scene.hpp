@@ -22,14 +22,14 @@
 #include <string>
 #include <vector>
 
-#include "engine/core/run_control.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/simulation_settings.hpp"
-#include "engine/sim/run_memory.hpp"
-#include "engine/run/run_scene_cache.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/core/run_control.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/simulation_settings.hpp"
+#include "posturelab/sim/run_memory.hpp"
+#include "posturelab/run/run_scene_cache.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace posturelab {
 

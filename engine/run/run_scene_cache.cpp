@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/run/run_scene_cache.hpp"
+#include "posturelab/run/run_scene_cache.hpp"
 
 #include <utility>
 
-#include "engine/run/collision_replay.hpp"
+#include "posturelab/run/collision_replay.hpp"
 
 namespace posturelab {
 namespace {

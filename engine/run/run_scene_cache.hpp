@@ -21,12 +21,12 @@
 #include <optional>
 #include <vector>
 
-#include "engine/core/result.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/control/feedforward_torque.hpp"
-#include "engine/model/simulation_settings.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/control/feedforward_torque.hpp"
+#include "posturelab/model/simulation_settings.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace posturelab {
 

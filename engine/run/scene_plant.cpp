@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/run/scene_plant.hpp"
+#include "posturelab/run/scene_plant.hpp"
 
-#include "engine/plant/rigid_plant.hpp"
-#include "engine/world/box2d_plant.hpp"
+#include "posturelab/plant/rigid_plant.hpp"
+#include "posturelab/world/box2d_plant.hpp"
 
 namespace posturelab {
 

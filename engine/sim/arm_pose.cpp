@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/sim/arm_pose.hpp"
+#include "posturelab/sim/arm_pose.hpp"
 
-#include "engine/kinematics/link_directions.hpp"
+#include "posturelab/kinematics/link_directions.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/sim/path_stability.hpp"
+#include "posturelab/sim/path_stability.hpp"
 
 #include <atomic>
 #include <cmath>

@@ -10,9 +10,9 @@
 /// unstable half way is named before the run. A frozen-time ρ > 1 bounds the growth of an
 /// error over the N steps of the run by about ρ^N (`growth`); the paper's 1 + 5.9e-4 gives ≈ 2.6.
 
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/core/result.hpp"
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 
 namespace posturelab {
 

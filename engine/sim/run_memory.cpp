@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/sim/run_memory.hpp"
+#include "posturelab/sim/run_memory.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "engine/sim/simulation.hpp"
-#include "engine/sim/trace.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/sim/trace.hpp"
 
 namespace posturelab {
 namespace {

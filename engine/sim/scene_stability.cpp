@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/sim/scene_stability.hpp"
+#include "posturelab/sim/scene_stability.hpp"
 
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/model/scene_models.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/model/scene_models.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace posturelab {
 

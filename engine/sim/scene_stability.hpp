@@ -10,12 +10,12 @@
 
 #include <optional>
 
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/arm_model.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/simulation_settings.hpp"
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/simulation_settings.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 
 namespace posturelab {
 

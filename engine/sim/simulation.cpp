@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/sim/simulation.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 #include <chrono>
 #include <algorithm>
@@ -12,14 +12,14 @@
 #include <emmintrin.h>
 #endif
 
-#include "engine/control/controller.hpp"
-#include "engine/model/scene_models.hpp"
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/core/number_text.hpp"
-#include "engine/sim/arm_pose.hpp"
-#include "engine/sim/scene_stability.hpp"
-#include "engine/sim/path_stability.hpp"
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/control/controller.hpp"
+#include "posturelab/model/scene_models.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/sim/arm_pose.hpp"
+#include "posturelab/sim/scene_stability.hpp"
+#include "posturelab/sim/path_stability.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 
 namespace posturelab {
 namespace {

@@ -33,20 +33,20 @@
 #include <optional>
 #include <string>
 
-#include "engine/core/run_control.hpp"
-#include "engine/plant/collision_monitor.hpp"
-#include "engine/plant/contact.hpp"
-#include "engine/sim/path_stability.hpp"
-#include "engine/sim/stability_estimate.hpp"
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/control/feedforward_torque.hpp"
-#include "engine/plant/plant.hpp"
-#include "engine/plant/plant_factory.hpp"
-#include "engine/sim/run_memory.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/simulation_settings.hpp"
-#include "engine/sim/trace.hpp"
+#include "posturelab/core/run_control.hpp"
+#include "posturelab/plant/collision_monitor.hpp"
+#include "posturelab/plant/contact.hpp"
+#include "posturelab/sim/path_stability.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/control/feedforward_torque.hpp"
+#include "posturelab/plant/plant.hpp"
+#include "posturelab/plant/plant_factory.hpp"
+#include "posturelab/sim/run_memory.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/simulation_settings.hpp"
+#include "posturelab/sim/trace.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +10,12 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "engine/control/controller.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/forward_dynamics.hpp"
-#include "engine/dynamics/inverse_dynamics.hpp"
-#include "engine/dynamics/mass_matrix.hpp"
-#include "engine/plant/rigid_plant.hpp"
+#include "posturelab/control/controller.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/forward_dynamics.hpp"
+#include "posturelab/dynamics/inverse_dynamics.hpp"
+#include "posturelab/dynamics/mass_matrix.hpp"
+#include "posturelab/plant/rigid_plant.hpp"
 
 namespace posturelab {
 namespace {

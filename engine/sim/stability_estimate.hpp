@@ -52,10 +52,10 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/run_control.hpp"
-#include "engine/model/arm_model.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/core/run_control.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab {
 

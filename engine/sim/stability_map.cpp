@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/number_text.hpp"
-#include "engine/sim/stability_map.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/sim/stability_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/model/scene_models.hpp"
-#include "engine/sim/scene_stability.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/model/scene_models.hpp"
+#include "posturelab/sim/scene_stability.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace posturelab {
 namespace {

@@ -12,10 +12,10 @@
 #include <optional>
 #include <vector>
 
-#include "engine/core/run_control.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/core/run_control.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/sim/trace.hpp"
+#include "posturelab/sim/trace.hpp"
 
 #include <algorithm>
 #include <cassert>

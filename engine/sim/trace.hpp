@@ -28,8 +28,8 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/core/large_block_allocator.hpp"
-#include "engine/plant/collision_monitor.hpp"
+#include "posturelab/core/large_block_allocator.hpp"
+#include "posturelab/plant/collision_monitor.hpp"
 
 namespace posturelab {
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/number_text.hpp"
-#include "engine/world/box2d_plant.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/world/box2d_plant.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 
 #include <box2d/box2d.h>
 
-#include "engine/world/obstacle_geometry.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/world/obstacle_geometry.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab {
 namespace {

@@ -41,10 +41,10 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/arm_model.hpp"
-#include "engine/model/obstacle.hpp"
-#include "engine/plant/plant.hpp"
-#include "engine/core/result.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/plant/plant.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/world/convex_decomposition.hpp"
+#include "posturelab/world/convex_decomposition.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/number_text.hpp"
-#include "engine/world/obstacle_geometry.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/world/obstacle_geometry.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <string>
 
-#include "engine/world/convex_decomposition.hpp"
-#include "engine/core/message_text.hpp"
+#include "posturelab/world/convex_decomposition.hpp"
+#include "posturelab/core/message_text.hpp"
 
 namespace posturelab {
 namespace {

@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/obstacle.hpp"
-#include "engine/core/result.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/core/result.hpp"
 
 namespace posturelab {
 

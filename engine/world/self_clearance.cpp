@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/world/self_clearance.hpp"
+#include "posturelab/world/self_clearance.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/core/number_text.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/core/number_text.hpp"
+#include "posturelab/world/world.hpp"
 
 #include <algorithm>
 #include <array>
@@ -11,8 +11,8 @@
 #include <box2d/b2_distance.h>
 #include <box2d/box2d.h>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/model/scene.hpp"
 
 // Note on threads: b2Distance increments the diagnostic globals b2_gjkCalls / b2_gjkIters /
 // b2_gjkMaxIters without synchronisation. Nothing here reads them; concurrent queries race

@@ -39,12 +39,12 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/obstacle.hpp"
-#include "engine/world/obstacle_geometry.hpp"
-#include "engine/core/posture.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/core/result.hpp"
-#include "engine/plant/contact.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/world/obstacle_geometry.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/plant/contact.hpp"
 
 namespace posturelab {
 

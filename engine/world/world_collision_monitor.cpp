@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "engine/world/world_collision_monitor.hpp"
+#include "posturelab/world/world_collision_monitor.hpp"
 
-#include "engine/model/scene.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab {
 

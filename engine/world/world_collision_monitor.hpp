@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/plant/collision_monitor.hpp"
-#include "engine/core/result.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/plant/collision_monitor.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace posturelab {
 

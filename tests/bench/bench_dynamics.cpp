@@ -6,10 +6,10 @@
 #include <chrono>
 #include <cmath>
 
-#include "engine/model/arm_model.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/forward_dynamics.hpp"
-#include "engine/dynamics/inverse_dynamics.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/forward_dynamics.hpp"
+#include "posturelab/dynamics/inverse_dynamics.hpp"
 #include "bench/bench_loops.hpp"
 
 using namespace posturelab;

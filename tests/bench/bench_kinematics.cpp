@@ -2,9 +2,9 @@
 // Kinematics costs: closed-form IK (5), q = Jλ·λ (6), joint positions, tip-exact IK.
 #include <benchmark/benchmark.h>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/inverse_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/inverse_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
 
 namespace {
 

@@ -13,10 +13,10 @@
 
 #include <Eigen/Core>
 
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/forward_dynamics.hpp"
-#include "engine/dynamics/inverse_dynamics.hpp"
-#include "engine/model/arm_model.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/forward_dynamics.hpp"
+#include "posturelab/dynamics/inverse_dynamics.hpp"
+#include "posturelab/model/arm_model.hpp"
 #include "support/mujoco_chain.hpp"
 
 namespace posturelab::bench {

@@ -6,11 +6,11 @@
 
 #include <string>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/planning/posture_planner.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/planning/posture_planner.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/io/scene_json.hpp"
 
 namespace {
 

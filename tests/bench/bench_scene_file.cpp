@@ -10,7 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 
 namespace {
 

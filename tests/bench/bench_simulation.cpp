@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace {
 

@@ -7,9 +7,9 @@
 
 #include <string>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/sim/path_stability.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/sim/path_stability.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace {
 

@@ -28,8 +28,8 @@
 #include <string>
 
 #include "bench/bench_loops.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/run/run_scene.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/run/run_scene.hpp"
 
 namespace {
 

@@ -3,11 +3,11 @@
 // slice of the paper scene (docs/design.md section 5: ≤ 100 ms), one Box2D plant step.
 #include <benchmark/benchmark.h>
 
-#include "engine/world/box2d_plant.hpp"
-#include "engine/planning/obstacle_map.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/world/box2d_plant.hpp"
+#include "posturelab/planning/obstacle_map.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace {
 

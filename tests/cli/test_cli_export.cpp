@@ -8,9 +8,9 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
-#include "engine/io/mjcf_export.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/io/urdf_export.hpp"
+#include "posturelab/io/mjcf_export.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/io/urdf_export.hpp"
 #include "support/cli_process.hpp"
 #include "support/file_bytes.hpp"
 

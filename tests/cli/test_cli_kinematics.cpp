@@ -4,10 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/inverse_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/inverse_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 #include "support/cli_process.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 #include <string>
 #include <string_view>
 
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 
 namespace {
 

@@ -22,7 +22,7 @@
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_document.hpp"
 #include "app/gui/runners/background_work_bar.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "widgets/workspace_view.hpp"
 #include "support/isolated_settings.hpp"
 #include "support/main_window_fixture.hpp"

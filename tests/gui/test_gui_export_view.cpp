@@ -47,7 +47,7 @@
 #include "app/gui/export/trace_export.hpp"
 #include "app/gui/export/view_export_controller.hpp"
 #include "app/gui/export/workspace_image_export.hpp"
-#include "engine/io/trace_csv.hpp"
+#include "posturelab/io/trace_csv.hpp"
 #include "widgets/trace_series.hpp"
 #include "widgets/view_palette.hpp"
 #include "widgets/workspace_view.hpp"

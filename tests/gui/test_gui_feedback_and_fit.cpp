@@ -29,7 +29,7 @@
 #include "app/gui/runners/memory_error_dialog.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
 #include "app/gui/stability_dock.hpp"
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 #include "widgets/number_spin_box.hpp"
 #include "widgets/properties_panel.hpp"
 #include "widgets/workspace_view.hpp"

@@ -24,8 +24,8 @@
 
 #include "app/gui/main_window.hpp"
 #include "widgets/trace_series.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 #include "widgets/error_plot.hpp"
 #include "widgets/posture_space_view.hpp"
 #include "widgets/properties_panel.hpp"

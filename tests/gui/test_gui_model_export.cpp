@@ -19,8 +19,8 @@
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/export/model_export_controller.hpp"
-#include "engine/io/mjcf_export.hpp"
-#include "engine/io/urdf_export.hpp"
+#include "posturelab/io/mjcf_export.hpp"
+#include "posturelab/io/urdf_export.hpp"
 #include "support/isolated_settings.hpp"
 #include "support/main_window_fixture.hpp"
 #include "support/top_level_widgets.hpp"

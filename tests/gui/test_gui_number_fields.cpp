@@ -12,7 +12,7 @@
 #include <memory>
 
 #include "app/gui/main_window.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "widgets/number_spin_box.hpp"
 #include "widgets/properties_panel.hpp"
 #include "widgets/workspace_view.hpp"

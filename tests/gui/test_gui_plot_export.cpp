@@ -32,8 +32,8 @@
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/export/plot_exporter.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/sim/simulation.hpp"
 #include "widgets/error_plot.hpp"
 #include "widgets/plot_export.hpp"
 #include "widgets/run_figures.hpp"

@@ -21,7 +21,7 @@
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/document/scene_commands.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "support/file_permissions_enforced.hpp"
 #include "support/file_size_limit.hpp"
 #include "support/isolated_settings.hpp"

@@ -9,7 +9,7 @@
 
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_document.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "app/gui/presenters/playback_clock.hpp"
 
 using namespace posturelab;

@@ -14,7 +14,7 @@
 #include "app/gui/command_line.hpp"
 #include "app/gui/resources.hpp"
 #include "app/gui/scene_locations.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "support/file_bytes.hpp"
 
 using namespace posturelab;

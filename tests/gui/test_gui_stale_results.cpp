@@ -17,7 +17,7 @@
 
 #include "app/gui/main_window.hpp"
 #include "app/gui/runners/background_work_bar.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "widgets/torque_plot.hpp"
 #include "widgets/workspace_view.hpp"
 #include "support/isolated_settings.hpp"

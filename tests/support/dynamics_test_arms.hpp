@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/arm_model.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab::testing {
 

@@ -17,7 +17,7 @@
 
 #include "app/gui/command_line.hpp"
 #include "app/gui/main_window.hpp"
-#include "engine/io/scene_file.hpp"
+#include "posturelab/io/scene_file.hpp"
 
 namespace posturelab::testing {
 

@@ -16,7 +16,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "engine/model/arm_model.hpp"
+#include "posturelab/model/arm_model.hpp"
 
 namespace posturelab::testing {
 

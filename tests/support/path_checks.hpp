@@ -8,11 +8,11 @@
 
 #include <Eigen/Core>
 
-#include "engine/control/posture_path.hpp"
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace posturelab::testing {
 

@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/model/scene.hpp"
 #include "support/scene_files.hpp"
 
 namespace posturelab::testing {

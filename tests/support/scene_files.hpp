@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab::testing {
 

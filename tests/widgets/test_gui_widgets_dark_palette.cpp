@@ -11,7 +11,7 @@
 
 #include <cmath>
 
-#include "engine/core/posture.hpp"
+#include "posturelab/core/posture.hpp"
 #include "widgets/error_plot.hpp"
 #include "widgets/posture_space_view.hpp"
 #include "widgets/torque_plot.hpp"

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "engine/sim/simulation.hpp"
+#include "posturelab/sim/simulation.hpp"
 #include "widgets/error_plot.hpp"
 #include "widgets/torque_figure.hpp"
 #include "widgets/torque_plot.hpp"

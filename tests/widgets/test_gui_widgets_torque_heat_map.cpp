@@ -12,7 +12,7 @@
 #include <cmath>
 #include <memory>
 
-#include "engine/sim/simulation.hpp"
+#include "posturelab/sim/simulation.hpp"
 #include "widgets/torque_figure.hpp"
 #include "widgets/torque_plot.hpp"
 

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "app/gui/document/scene_commands.hpp"
-#include "engine/model/obstacle.hpp"
+#include "posturelab/model/obstacle.hpp"
 
 namespace posturelab::gui {
 

@@ -8,8 +8,8 @@
 
 #include <QUndoCommand>
 
-#include "engine/core/posture.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 namespace posturelab::gui {
 

@@ -10,7 +10,7 @@
 #include <QUndoStack>
 
 #include "app/gui/document/scene_document.hpp"
-#include "engine/io/scene_validation.hpp"
+#include "posturelab/io/scene_validation.hpp"
 
 namespace posturelab::gui {
 

@@ -10,11 +10,11 @@
 #include <QString>
 #include <QUndoCommand>
 
-#include "engine/model/obstacle.hpp"
-#include "engine/core/posture.hpp"
-#include "engine/core/result.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/scene_edit.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/scene_edit.hpp"
 
 namespace posturelab::gui {
 

@@ -12,10 +12,10 @@
 #include <QString>
 #include <QUndoStack>
 
-#include "engine/model/obstacle.hpp"
-#include "engine/core/posture.hpp"
-#include "engine/io/scene_file.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/io/scene_file.hpp"
+#include "posturelab/model/scene.hpp"
 
 namespace posturelab::gui {
 

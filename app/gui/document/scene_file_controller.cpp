@@ -17,7 +17,7 @@
 #include "app/gui/document/scene_document.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
 #include "app/gui/scene_locations.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "widgets/atomic_save.hpp"
 
 namespace posturelab::gui {

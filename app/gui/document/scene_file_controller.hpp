@@ -9,8 +9,8 @@
 #include <QObject>
 #include <QString>
 
-#include "engine/io/scene_file.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/io/scene_file.hpp"
+#include "posturelab/model/scene.hpp"
 
 class QAction;
 class QMainWindow;

@@ -13,7 +13,7 @@
 
 #include "app/gui/export/animation_exporter.hpp"
 #include "app/gui/export/workspace_image_export.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 class QCheckBox;
 class QComboBox;

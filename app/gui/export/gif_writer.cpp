@@ -15,7 +15,7 @@
 #include <gif_lib.h>
 #include <libimagequant.h>
 
-#include "engine/core/temporary_files.hpp"
+#include "posturelab/core/temporary_files.hpp"
 
 namespace posturelab::gui {
 namespace {

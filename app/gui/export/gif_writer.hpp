@@ -12,7 +12,7 @@
 #include <string>
 #include <variant>
 
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 
 struct GifFileType;
 

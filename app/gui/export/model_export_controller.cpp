@@ -11,8 +11,8 @@
 
 #include "app/gui/export/export_folders.hpp"
 #include "app/gui/main_window.hpp"
-#include "engine/io/mjcf_export.hpp"
-#include "engine/io/urdf_export.hpp"
+#include "posturelab/io/mjcf_export.hpp"
+#include "posturelab/io/urdf_export.hpp"
 #include "widgets/atomic_save.hpp"
 
 namespace posturelab::gui {

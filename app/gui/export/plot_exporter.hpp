@@ -13,7 +13,7 @@
 #include <QStringList>
 
 #include "app/gui/export/plot_export_dialog.hpp"
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 
 class QAction;
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "engine/io/trace_csv.hpp"
+#include "posturelab/io/trace_csv.hpp"
 #include "widgets/atomic_save.hpp"
 
 namespace posturelab::gui {

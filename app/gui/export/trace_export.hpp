@@ -9,8 +9,8 @@
 
 #include <QString>
 
-#include "engine/core/result.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 namespace posturelab::gui {
 

@@ -13,7 +13,7 @@
 #include <QSize>
 #include <QString>
 
-#include "engine/core/result.hpp"
+#include "posturelab/core/result.hpp"
 #include "widgets/workspace_painter.hpp"
 
 namespace posturelab::widgets {

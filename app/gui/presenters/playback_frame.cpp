@@ -3,7 +3,7 @@
 
 #include <QCoreApplication>
 
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 #include "widgets/trace_series.hpp"
 
 namespace posturelab::gui {

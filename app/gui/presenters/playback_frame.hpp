@@ -12,9 +12,9 @@
 
 #include <Eigen/Core>
 
-#include "engine/model/scene.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/world/world.hpp"
 #include "widgets/workspace_painter.hpp"
 
 namespace posturelab::gui {

@@ -8,11 +8,11 @@
 #include <QObject>
 #include <QString>
 
-#include "engine/core/posture.hpp"
-#include "engine/model/obstacle.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/scene_edit.hpp"
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/model/obstacle.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/scene_edit.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 #include "widgets/properties_panel.hpp"
 
 class QActionGroup;

@@ -7,7 +7,7 @@
 
 #include "app/gui/document/waypoint_selection.hpp"
 #include "app/gui/runners/obstacle_map_runner.hpp"
-#include "engine/control/posture_path.hpp"
+#include "posturelab/control/posture_path.hpp"
 #include "widgets/posture_space_view.hpp"
 #include "widgets/trace_series.hpp"
 #include "widgets/workspace_view.hpp"

@@ -12,7 +12,7 @@
 #include "app/gui/presenters/playback_clock.hpp"
 #include "app/gui/presenters/playback_presenter.hpp"
 #include "app/gui/presenters/properties_presenter.hpp"
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 #include "widgets/error_growth.hpp"
 #include "widgets/trace_series.hpp"
 

@@ -12,7 +12,7 @@
 #include <QPointF>
 #include <QString>
 
-#include "engine/core/posture.hpp"
+#include "posturelab/core/posture.hpp"
 
 class QLabel;
 class QStatusBar;

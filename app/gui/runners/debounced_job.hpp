@@ -25,7 +25,7 @@
 #include <functional>
 #include <memory>
 
-#include "engine/core/run_control.hpp"
+#include "posturelab/core/run_control.hpp"
 
 #include <QObject>
 #include <QThreadPool>

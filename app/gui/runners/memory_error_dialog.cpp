@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "app/gui/runners/simulation_runner.hpp"
-#include "engine/sim/run_memory.hpp"
+#include "posturelab/sim/run_memory.hpp"
 
 namespace posturelab::gui {
 namespace {

@@ -8,7 +8,7 @@
 #include <optional>
 #include <thread>
 
-#include "engine/world/world.hpp"
+#include "posturelab/world/world.hpp"
 
 namespace posturelab::gui {
 namespace {

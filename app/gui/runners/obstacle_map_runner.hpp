@@ -18,8 +18,8 @@
 #include <QString>
 
 #include "app/gui/runners/debounced_job.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/planning/obstacle_map.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/planning/obstacle_map.hpp"
 
 namespace posturelab::gui {
 

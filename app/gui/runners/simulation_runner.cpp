@@ -4,7 +4,7 @@
 #include <chrono>
 #include <utility>
 
-#include "engine/run/run_scene.hpp"
+#include "posturelab/run/run_scene.hpp"
 
 namespace posturelab::gui {
 

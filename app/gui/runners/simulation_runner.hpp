@@ -20,11 +20,11 @@
 #include <QObject>
 
 #include "app/gui/runners/debounced_job.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/run_memory.hpp"
-#include "engine/run/run_scene_cache.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/run_memory.hpp"
+#include "posturelab/run/run_scene_cache.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/world/world.hpp"
 #include "widgets/torque_figure.hpp"
 
 namespace posturelab::gui {

@@ -7,7 +7,7 @@
 #include <QObject>
 #include <QString>
 
-#include "engine/model/obstacle.hpp"
+#include "posturelab/model/obstacle.hpp"
 
 class QAction;
 

@@ -13,8 +13,8 @@
 #include <QString>
 
 #include "app/gui/runners/debounced_job.hpp"
-#include "engine/planning/posture_planner.hpp"
-#include "engine/core/result.hpp"
+#include "posturelab/planning/posture_planner.hpp"
+#include "posturelab/core/result.hpp"
 
 class QAction;
 class QWidget;

@@ -9,8 +9,8 @@
 
 #include "app/gui/document/scene_document.hpp"
 #include "app/gui/runners/job_progress_dialog.hpp"
-#include "engine/core/plane_math.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/core/plane_math.hpp"
+#include "posturelab/model/scene.hpp"
 #include "widgets/workspace_view.hpp"
 
 namespace posturelab::gui {

@@ -27,8 +27,8 @@
 #include <Eigen/Core>
 
 #include "app/gui/runners/debounced_job.hpp"
-#include "engine/core/result.hpp"
-#include "engine/planning/tip_path_tracker.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/planning/tip_path_tracker.hpp"
 
 class QAction;
 class QWidget;

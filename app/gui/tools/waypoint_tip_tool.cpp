@@ -9,7 +9,7 @@
 
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_document.hpp"
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 #include "widgets/workspace_view.hpp"
 
 namespace posturelab::gui {

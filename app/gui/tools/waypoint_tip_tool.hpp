@@ -15,8 +15,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/posture.hpp"
-#include "engine/kinematics/inverse_kinematics.hpp"
+#include "posturelab/core/posture.hpp"
+#include "posturelab/kinematics/inverse_kinematics.hpp"
 
 namespace posturelab::widgets {
 class WorkspaceView;

@@ -8,7 +8,7 @@
 #include <QObject>
 #include <QString>
 
-#include "engine/core/posture.hpp"
+#include "posturelab/core/posture.hpp"
 
 namespace posturelab::widgets {
 class PostureSpaceView;

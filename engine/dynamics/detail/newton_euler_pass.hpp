@@ -3,8 +3,8 @@
 /// @file
 /// Internal: the recursive Newton–Euler pass shared by inverseDynamics and biasForces.
 
-#include "engine/model/arm_model.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
 
 namespace posturelab::detail {
 

@@ -9,12 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/batch/sweep_grid.hpp"
-#include "engine/batch/sweep_runner.hpp"
-#include "engine/batch/sweep_spec.hpp"
-#include "engine/batch/sweep_table.hpp"
-#include "engine/run/run_scene.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/batch/sweep_grid.hpp"
+#include "posturelab/batch/sweep_runner.hpp"
+#include "posturelab/batch/sweep_spec.hpp"
+#include "posturelab/batch/sweep_table.hpp"
+#include "posturelab/run/run_scene.hpp"
 
 using namespace posturelab;
 

@@ -13,13 +13,13 @@
 
 #include <QtTest/QtTest>
 
-#include "engine/dynamics/bias_forces.hpp"
-#include "engine/control/controller.hpp"
-#include "engine/control/feedforward_torque.hpp"
-#include "engine/dynamics/mass_matrix.hpp"
-#include "engine/plant/rigid_plant.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/dynamics/bias_forces.hpp"
+#include "posturelab/control/controller.hpp"
+#include "posturelab/control/feedforward_torque.hpp"
+#include "posturelab/dynamics/mass_matrix.hpp"
+#include "posturelab/plant/rigid_plant.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 using namespace posturelab;
 

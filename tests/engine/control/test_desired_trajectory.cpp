@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 using namespace posturelab;
 

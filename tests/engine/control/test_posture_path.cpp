@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "engine/control/posture_path.hpp"
+#include "posturelab/control/posture_path.hpp"
 
 using namespace posturelab;
 

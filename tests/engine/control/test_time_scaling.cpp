@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "engine/control/time_scaling.hpp"
+#include "posturelab/control/time_scaling.hpp"
 
 using namespace posturelab;
 

@@ -16,7 +16,7 @@
 
 #include <sys/stat.h>
 
-#include "engine/core/atomic_file.hpp"
+#include "posturelab/core/atomic_file.hpp"
 #include "support/file_size_limit.hpp"
 
 using namespace posturelab;

@@ -12,7 +12,7 @@
 #include <random>
 #include <vector>
 
-#include "engine/core/batch_sin_cos.hpp"
+#include "posturelab/core/batch_sin_cos.hpp"
 
 using namespace posturelab;
 

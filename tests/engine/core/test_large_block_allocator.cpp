@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/core/large_block_allocator.hpp"
-#include "engine/sim/trace.hpp"
+#include "posturelab/core/large_block_allocator.hpp"
+#include "posturelab/sim/trace.hpp"
 
 using namespace posturelab;
 

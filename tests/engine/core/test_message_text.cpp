@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "engine/core/message_text.hpp"
+#include "posturelab/core/message_text.hpp"
 
 using namespace posturelab;
 

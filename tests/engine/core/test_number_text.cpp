@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-#include "engine/core/number_text.hpp"
+#include "posturelab/core/number_text.hpp"
 
 using namespace posturelab;
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "engine/core/plane_math.hpp"
+#include "posturelab/core/plane_math.hpp"
 
 using namespace posturelab;
 

@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "engine/core/result.hpp"
-#include "engine/sim/run_memory.hpp"
+#include "posturelab/core/result.hpp"
+#include "posturelab/sim/run_memory.hpp"
 
 using namespace posturelab;
 

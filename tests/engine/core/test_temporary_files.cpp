@@ -13,7 +13,7 @@
 
 #include <sys/stat.h>
 
-#include "engine/core/temporary_files.hpp"
+#include "posturelab/core/temporary_files.hpp"
 
 using namespace posturelab;
 

@@ -7,9 +7,9 @@
 #include <string>
 
 #include "support/dynamics_test_arms.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/forward_dynamics.hpp"
-#include "engine/dynamics/inverse_dynamics.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/forward_dynamics.hpp"
+#include "posturelab/dynamics/inverse_dynamics.hpp"
 #include "support/mujoco_chain.hpp"
 
 using namespace posturelab;

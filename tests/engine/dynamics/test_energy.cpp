@@ -6,10 +6,10 @@
 #include <random>
 
 #include "support/dynamics_test_arms.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/energy.hpp"
-#include "engine/dynamics/forward_dynamics.hpp"
-#include "engine/dynamics/mass_matrix.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/energy.hpp"
+#include "posturelab/dynamics/forward_dynamics.hpp"
+#include "posturelab/dynamics/mass_matrix.hpp"
 
 using namespace posturelab;
 

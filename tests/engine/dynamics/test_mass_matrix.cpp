@@ -9,9 +9,9 @@
 #include <random>
 
 #include "support/dynamics_test_arms.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/inverse_dynamics.hpp"
-#include "engine/dynamics/mass_matrix.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/inverse_dynamics.hpp"
+#include "posturelab/dynamics/mass_matrix.hpp"
 
 using namespace posturelab;
 

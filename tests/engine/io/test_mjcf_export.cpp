@@ -9,10 +9,10 @@
 
 #include <mujoco/mujoco.h>
 
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/inverse_dynamics.hpp"
-#include "engine/io/mjcf_export.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/inverse_dynamics.hpp"
+#include "posturelab/io/mjcf_export.hpp"
+#include "posturelab/io/scene_json.hpp"
 #include "support/dynamics_test_arms.hpp"
 
 using namespace posturelab;

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "engine/io/scene_encoding.hpp"
+#include "posturelab/io/scene_encoding.hpp"
 
 using namespace posturelab;
 

@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/model/scene.hpp"
 
 using namespace posturelab;
 using Json = nlohmann::ordered_json;

@@ -13,10 +13,10 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/control/posture_path.hpp"
-#include "engine/io/scene_json.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/io/scene_json.hpp"
 
 using namespace posturelab;
 using Json = nlohmann::ordered_json;

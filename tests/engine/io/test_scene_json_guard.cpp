@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/scene_json_guard.hpp"
+#include "posturelab/io/scene_json_guard.hpp"
 
 using namespace posturelab;
 using Json = nlohmann::ordered_json;

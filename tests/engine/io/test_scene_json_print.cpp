@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/io/scene_json_print.hpp"
+#include "posturelab/io/scene_json_print.hpp"
 
 using namespace posturelab;
 using Json = nlohmann::ordered_json;

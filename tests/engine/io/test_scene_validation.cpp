@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "engine/io/scene_validation.hpp"
+#include "posturelab/io/scene_validation.hpp"
 
 using namespace posturelab;
 

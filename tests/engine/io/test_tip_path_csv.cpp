@@ -2,7 +2,7 @@
 // The tip path CSV of track-tip: header x,y, ≥ 2 rows, one-line refusals naming the line.
 #include <QtTest>
 
-#include "engine/io/tip_path_csv.hpp"
+#include "posturelab/io/tip_path_csv.hpp"
 
 using namespace posturelab;
 

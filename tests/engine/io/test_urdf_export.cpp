@@ -6,7 +6,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
-#include "engine/io/urdf_export.hpp"
+#include "posturelab/io/urdf_export.hpp"
 #include "support/dynamics_test_arms.hpp"
 
 using namespace posturelab;

@@ -8,9 +8,9 @@
 
 #include <boost/math/special_functions/bessel.hpp>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 
 using posturelab::Posture;
 

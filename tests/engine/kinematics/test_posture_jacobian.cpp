@@ -8,7 +8,7 @@
 
 #include <Eigen/SVD>
 
-#include "engine/kinematics/posture_jacobian.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
 
 using posturelab::Posture;
 using posturelab::PostureJacobian;

@@ -8,7 +8,7 @@
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
-#include "engine/kinematics/serpenoid_curve.hpp"
+#include "posturelab/kinematics/serpenoid_curve.hpp"
 
 using posturelab::Posture;
 

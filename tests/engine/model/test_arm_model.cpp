@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "engine/model/arm_model.hpp"
+#include "posturelab/model/arm_model.hpp"
 
 using namespace posturelab;
 

@@ -6,9 +6,9 @@
 
 #include <string>
 
-#include "engine/model/scene.hpp"
-#include "engine/model/scene_check.hpp"
-#include "engine/model/scene_edit.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/scene_check.hpp"
+#include "posturelab/model/scene_edit.hpp"
 
 using namespace posturelab;
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/io/scene_validation.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/model/scene_edit.hpp"
+#include "posturelab/io/scene_validation.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/model/scene_edit.hpp"
 
 using namespace posturelab;
 

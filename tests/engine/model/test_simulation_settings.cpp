@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/model/simulation_settings.hpp"
+#include "posturelab/model/simulation_settings.hpp"
 
 using namespace posturelab;
 

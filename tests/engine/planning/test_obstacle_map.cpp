@@ -6,9 +6,9 @@
 
 #include <QtTest>
 
-#include "engine/control/posture_path.hpp"
-#include "engine/planning/obstacle_map.hpp"
-#include "engine/model/scene.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/planning/obstacle_map.hpp"
+#include "posturelab/model/scene.hpp"
 
 using namespace posturelab;
 

@@ -3,8 +3,8 @@
 // checks included; a goal at the start or beyond the posture bounds is refused, never planned.
 #include <QtTest>
 
-#include "engine/model/scene.hpp"
-#include "engine/planning/posture_planner.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/planning/posture_planner.hpp"
 
 using namespace posturelab;
 

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/control/posture_path.hpp"
-#include "engine/planning/posture_planner.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/planning/posture_planner.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/world/world.hpp"
 #include "support/path_checks.hpp"
 #include "support/planning_scenes.hpp"
 #include "support/scene_files.hpp"

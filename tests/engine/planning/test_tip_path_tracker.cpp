@@ -9,15 +9,15 @@
 #include <string>
 #include <vector>
 
-#include "engine/control/posture_path.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/planning/tip_path_tracker.hpp"
-#include "engine/run/run_scene.hpp"
-#include "engine/world/self_clearance.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/control/posture_path.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/planning/tip_path_tracker.hpp"
+#include "posturelab/run/run_scene.hpp"
+#include "posturelab/world/self_clearance.hpp"
+#include "posturelab/world/world.hpp"
 #include "support/scene_files.hpp"
 
 using namespace posturelab;

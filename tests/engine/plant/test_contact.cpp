@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "engine/plant/contact.hpp"
+#include "posturelab/plant/contact.hpp"
 
 using namespace posturelab;
 

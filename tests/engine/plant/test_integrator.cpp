@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "engine/model/arm_model.hpp"
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/energy.hpp"
-#include "engine/plant/integrator.hpp"
-#include "engine/plant/rigid_plant.hpp"
+#include "posturelab/model/arm_model.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/energy.hpp"
+#include "posturelab/plant/integrator.hpp"
+#include "posturelab/plant/rigid_plant.hpp"
 
 using namespace posturelab;
 

@@ -8,11 +8,11 @@
 #include <cstring>
 #include <string>
 
-#include "engine/plant/plant_factory.hpp"
-#include "engine/plant/rigid_plant.hpp"
-#include "engine/run/run_scene.hpp"
-#include "engine/run/scene_plant.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/plant/plant_factory.hpp"
+#include "posturelab/plant/rigid_plant.hpp"
+#include "posturelab/run/run_scene.hpp"
+#include "posturelab/run/scene_plant.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 using namespace posturelab;
 

@@ -9,9 +9,9 @@
 #include <atomic>
 #include <vector>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/run/run_scene.hpp"
-#include "engine/world/world_collision_monitor.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/run/run_scene.hpp"
+#include "posturelab/world/world_collision_monitor.hpp"
 #include "support/scene_files.hpp"
 
 using namespace posturelab;

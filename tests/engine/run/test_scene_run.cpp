@@ -3,10 +3,10 @@
 // estimate without a run, equal to the run's own.
 #include <QtTest>
 
-#include "engine/run/run_scene.hpp"
-#include "engine/run/scene_plant.hpp"
-#include "engine/sim/scene_stability.hpp"
-#include "engine/world/world_collision_monitor.hpp"
+#include "posturelab/run/run_scene.hpp"
+#include "posturelab/run/scene_plant.hpp"
+#include "posturelab/sim/scene_stability.hpp"
+#include "posturelab/world/world_collision_monitor.hpp"
 
 using namespace posturelab;
 

@@ -10,8 +10,8 @@
 #include <cstring>
 #include <numbers>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/sim/arm_pose.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/sim/arm_pose.hpp"
 
 using namespace posturelab;
 

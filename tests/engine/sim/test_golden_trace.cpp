@@ -15,9 +15,9 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/io/trace_csv.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/io/trace_csv.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 using namespace posturelab;
 

@@ -9,12 +9,12 @@
 #include <atomic>
 #include <cmath>
 
-#include "engine/control/desired_trajectory.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/path_stability.hpp"
-#include "engine/sim/scene_stability.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/control/desired_trajectory.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/path_stability.hpp"
+#include "posturelab/sim/scene_stability.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 
 using namespace posturelab;
 

@@ -25,12 +25,12 @@
 
 #include <QtTest/QtTest>
 
-#include "engine/io/trace_csv.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/run_memory.hpp"
-#include "engine/run/run_scene.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/world/world_collision_monitor.hpp"
+#include "posturelab/io/trace_csv.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/run_memory.hpp"
+#include "posturelab/run/run_scene.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/world/world_collision_monitor.hpp"
 
 using namespace posturelab;
 

@@ -3,8 +3,8 @@
 // simulate() refusing before it allocates, sizes as the user types them.
 #include <QtTest>
 
-#include "engine/sim/run_memory.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/sim/run_memory.hpp"
+#include "posturelab/sim/simulation.hpp"
 
 using namespace posturelab;
 

@@ -8,9 +8,9 @@
 #include <atomic>
 #include <cmath>
 
-#include "engine/io/scene_json.hpp"
-#include "engine/batch/sweep_spec.hpp"
-#include "engine/sim/simulation.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/batch/sweep_spec.hpp"
+#include "posturelab/sim/simulation.hpp"
 #include "support/scene_files.hpp"
 
 using namespace posturelab;

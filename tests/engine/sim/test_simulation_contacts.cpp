@@ -6,13 +6,13 @@
 
 #include <cmath>
 
-#include "engine/io/run_summary_json.hpp"
-#include "engine/io/scene_json.hpp"
-#include "engine/io/trace_csv.hpp"
-#include "engine/run/scene_plant.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/world/box2d_plant.hpp"
-#include "engine/world/world_collision_monitor.hpp"
+#include "posturelab/io/run_summary_json.hpp"
+#include "posturelab/io/scene_json.hpp"
+#include "posturelab/io/trace_csv.hpp"
+#include "posturelab/run/scene_plant.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/world/box2d_plant.hpp"
+#include "posturelab/world/world_collision_monitor.hpp"
 #include "support/scene_files.hpp"
 
 using namespace posturelab;

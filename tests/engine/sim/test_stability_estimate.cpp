@@ -7,11 +7,11 @@
 
 #include <Eigen/LU>
 
-#include "engine/dynamics/mass_matrix.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/sim/path_stability.hpp"
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/dynamics/mass_matrix.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/sim/path_stability.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 
 using namespace posturelab;
 

@@ -10,11 +10,11 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "engine/dynamics/dynamics_workspace.hpp"
-#include "engine/dynamics/mass_matrix.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/sim/stability_map.hpp"
+#include "posturelab/dynamics/dynamics_workspace.hpp"
+#include "posturelab/dynamics/mass_matrix.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/sim/stability_map.hpp"
 
 using namespace posturelab;
 

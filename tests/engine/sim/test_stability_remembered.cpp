@@ -4,7 +4,7 @@
 // changed in place (same address), a gain — is computed again.
 #include <QtTest/QtTest>
 
-#include "engine/sim/stability_estimate.hpp"
+#include "posturelab/sim/stability_estimate.hpp"
 
 using namespace posturelab;
 

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "engine/model/scene.hpp"
-#include "engine/sim/stability_map.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/stability_map.hpp"
 
 using namespace posturelab;
 

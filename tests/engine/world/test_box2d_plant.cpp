@@ -11,11 +11,11 @@
 
 #include <QtTest>
 
-#include "engine/world/box2d_plant.hpp"
-#include "engine/plant/rigid_plant.hpp"
-#include "engine/model/scene.hpp"
-#include "engine/sim/simulation.hpp"
-#include "engine/world/world_collision_monitor.hpp"
+#include "posturelab/world/box2d_plant.hpp"
+#include "posturelab/plant/rigid_plant.hpp"
+#include "posturelab/model/scene.hpp"
+#include "posturelab/sim/simulation.hpp"
+#include "posturelab/world/world_collision_monitor.hpp"
 
 using namespace posturelab;
 

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "engine/kinematics/forward_kinematics.hpp"
-#include "engine/world/self_clearance.hpp"
+#include "posturelab/kinematics/forward_kinematics.hpp"
+#include "posturelab/world/self_clearance.hpp"
 
 using namespace posturelab;
 

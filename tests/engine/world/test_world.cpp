@@ -7,8 +7,8 @@
 
 #include <QtTest>
 
-#include "engine/world/convex_decomposition.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/world/convex_decomposition.hpp"
+#include "posturelab/world/world.hpp"
 #include "support/allocation_counter.hpp"
 
 using namespace posturelab;

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "engine/kinematics/posture_jacobian.hpp"
-#include "engine/world/world.hpp"
+#include "posturelab/kinematics/posture_jacobian.hpp"
+#include "posturelab/world/world.hpp"
 
 using namespace posturelab;
 
