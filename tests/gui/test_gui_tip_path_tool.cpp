@@ -2,7 +2,8 @@
 // "Draw tip path" in the workbench, driven like a user: Ctrl+T, clicks on three points through
 // tight-passage's gap in the workspace view, the tracked path replaces the posture path as one
 // undoable edit whose desired tip goes through the clicked points; dragging a drawn point
-// recomputes (one more undo step for the whole drag); Ctrl+Z restores the old path.
+// recomputes (one more undo step for the whole drag); Ctrl+Z restores the old path. A path
+// replaced by something else (a plan's edit, Ctrl+Z) takes the drawn polyline off the view.
 
 #include <QAction>
 #include <QApplication>
@@ -12,6 +13,8 @@
 
 #include <memory>
 
+#include "app/gui/document/replace_path_command.hpp"
+#include "app/gui/document/scene_document.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/tools/tip_path_tool.hpp"
 #include "posturelab/control/posture_path.hpp"
@@ -117,6 +120,36 @@ class TestGuiTipPathTool : public QObject {
     QCOMPARE(view->frame().drawnTipPath.size(), qsizetype(3));
     while (undo->index() > commands) undo->undo();
     QVERIFY(window_->document()->scene().path.waypoints == before.path.waypoints);
+  }
+
+  void aPathReplacedOtherwiseTakesTheDrawnPathAway() {
+    TipPathTool* tool = window_->tipPathTool();
+    widgets::WorkspaceView* view = window_->workspaceView();
+    QUndoStack* undo = window_->document()->undoStack();
+    view->setView(QPointF(0.35, 0.0), 1500.0);
+    QTest::keyClick(window_.get(), Qt::Key_T, Qt::ControlModifier);
+    for (const QPointF target : {QPointF(0.22, 0.0), QPointF(0.36, 0.0)})
+      QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->mapFromWorld(target).toPoint());
+    const int commands = undo->count();
+    QTRY_VERIFY_WITH_TIMEOUT(!tool->isRunning() && undo->count() == commands + 1, kWait);
+    QCOMPARE(view->frame().drawnTipPath.size(), qsizetype(2));
+    // The tracked path is on top: the drawn points stay while it is the scene's.
+    QCoreApplication::processEvents();
+    QCOMPARE(tool->points().size(), std::size_t{2});
+
+    // A plan replaces the path (what PathPlanningController pushes): the drawn path goes.
+    const std::vector<Posture> planned{window_->document()->scene().path.waypoints.front(), Posture(0.1, 0.0, 0.0)};
+    undo->push(new ReplacePathCommand(window_->document(), planned, PathInterpolation::Linear, QStringLiteral("Plan path")));
+    QVERIFY(tool->points().empty());
+    QCOMPARE(view->frame().drawnTipPath.size(), qsizetype(0));
+
+    // Ctrl+Z back to the tracked path does not bring it back (it was not drawn for that edit),
+    // and drawing again starts from nothing.
+    QTest::keyClick(view, Qt::Key_Escape);  // leave the tool
+    const int afterPlan = undo->index();
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(undo->index(), afterPlan - 1);
+    QVERIFY(tool->points().empty());
   }
 
   void unreachablePointIsReportedAndChangesNothing() {

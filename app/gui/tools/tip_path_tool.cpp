@@ -103,6 +103,14 @@ TipPathTool::TipPathTool(SceneDocument* document, widgets::WorkspaceView* worksp
     failed_ = false;
     showPoints();
   });
+  // Another edit replaced the path the drawn points were tracked into: they no longer describe it.
+  connect(document_, &SceneDocument::sceneChanged, this, [this](SceneChanges what) {
+    if (!(what & SceneChange::Path) || points_.empty() || isRunning()) return;
+    if (document_->scene().path.waypoints == applied_) return;
+    points_.clear();
+    failed_ = false;
+    showPoints();
+  });
 }
 
 TipPathTool::~TipPathTool() = default;  // job_ cancels and waits for its worker
@@ -292,6 +300,7 @@ void TipPathTool::finish(const Result<TipPathResult>& result, bool cancelled, in
   const TipPathResult& tracked = result.value();
   failed_ = false;
   showPoints();
+  applied_ = tracked.waypoints;
   document_->undoStack()->push(new TipPathCommand(document_, tracked.waypoints, tracked.interpolation, dragId));
   QString message = tr("Tip path: %1 points, %2 waypoints in %3 ms, min clearance %4 m, α0 %5…%6 rad")
                         .arg(points_.size())

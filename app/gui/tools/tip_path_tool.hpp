@@ -15,7 +15,9 @@
 /// when it lasts, with Cancel); a change while it runs supersedes it: the newest points are
 /// tracked and the stale result is dropped. The result replaces the posture path as one undoable edit (all the
 /// results of one point drag merge into one). The drawn polyline is shown in the workspace
-/// beside the tip trails, in the contact colour when the last tracking was refused.
+/// beside the tip trails, in the contact colour when the last tracking was refused. When the
+/// posture path is replaced by anything else (a plan, an edit of a waypoint, undo), the drawn
+/// polyline no longer describes it and goes.
 
 #include <memory>
 #include <vector>
@@ -100,6 +102,7 @@ class TipPathTool : public QObject {
   std::unique_ptr<JobProgressDialog> progress_;
   TipPathRequest settings_;
   std::vector<Eigen::Vector2d> points_;
+  std::vector<Posture> applied_;  ///< the waypoints of the last tracking applied
   bool failed_ = false;
 
   /// The mouse gesture in progress.
