@@ -17,8 +17,12 @@ packages=(
   qt6-base-dev qt6-base-dev-tools qt6-svg-dev libqcustomplot-dev libgl-dev
   # animated GIF export (in-process: giflib writes, libimagequant makes each frame's palette)
   libgif-dev libimagequant-dev
+  # video export (posturelab-cli render: H.264 via libx264, VP9 via libvpx, in-process)
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   # tests and benchmarks (urdfdom reads the URDF export back; parallel runs sweep shards)
   libmujoco-dev libqhull-dev libbenchmark-dev liburdfdom-dev parallel
+  # the interactive replay's test opens reports in a real browser (tests/cli/test_cli_report.cpp)
+  chromium
   # the Python module's memory test (python/CMakeLists.txt: test_python_memory)
   valgrind
   # the Python module (pybind11, for Debian's python3) and its tests

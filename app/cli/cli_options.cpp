@@ -125,6 +125,22 @@ std::uint64_t memoryLimitOf(const std::string& limit) {
   return bytes ? *bytes : kDefaultMemoryLimit;
 }
 
+void addControllerOption(CLI::App& command, std::string& name) {
+  command.add_option("--controller", name,
+                     "feedforward, pd, open-loop, computed-torque, or all (the four in that "
+                     "order: open-loop, pd, feedforward, computed-torque)")
+      ->option_text("NAME|all")
+      ->default_str("the scene's")
+      ->check(oneOf({"feedforward", "pd", "open-loop", "computed-torque", "all"}, "controller"));
+}
+
+Result<std::vector<ControllerType>> controllersOf(const std::string& name, const Scene& scene) {
+  if (name.empty()) return std::vector<ControllerType>{scene.controller.type};
+  if (name == "all") return std::vector<ControllerType>(kPaperFigureControllers.begin(), kPaperFigureControllers.end());
+  if (auto type = controllerTypeFromString(name)) return std::vector<ControllerType>{*type};
+  return fail("--controller: unknown controller '" + name + "' (feedforward, pd, open-loop, computed-torque or all)");
+}
+
 std::string joinNames(const std::vector<std::string>& names) {
   std::string joined;
   for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;

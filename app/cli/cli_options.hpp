@@ -59,6 +59,12 @@ Result<std::monostate> checkEqualLinkArm(const EqualLinkArm& arm);
 /// Adds the required `--links N` and `--link-length L` to `command`, bound to `arm`.
 void addEqualLinkArmOptions(CLI::App& command, EqualLinkArm& arm);
 
+/// Adds `--controller NAME|all` (default: the scene's) bound to `name`.
+void addControllerOption(CLI::App& command, std::string& name);
+/// The controllers `--controller` names: the scene's own when empty, the four of the paper's
+/// figures for "all" (kPaperFigureControllers), or one; fails naming the option.
+Result<std::vector<ControllerType>> controllersOf(const std::string& name, const Scene& scene);
+
 /// Adds the required positional SCENE (a scene file, or "-" for standard input) bound to `path`.
 CLI::Option* addSceneArgument(CLI::App& command, std::string& path);
 

@@ -58,5 +58,6 @@ CommandAction defineStability(CLI::App& command);
 CommandAction defineSweep(CLI::App& command);
 CommandAction defineSweepMerge(CLI::App& command);
 CommandAction defineExport(CLI::App& command);
+CommandAction defineReport(CLI::App& command);
 
 }  // namespace posturelab::cli

@@ -117,20 +117,9 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
   const auto stride = traceStride(parsed, scene->simulation.dt);
   if (!stride) return badInput(err, stride.error());
 
-  std::vector<ControllerType> controllers;
-  if (!parsed.controller.empty()) {
-    const std::string& name = parsed.controller;
-    if (name == "all") {
-      controllers.assign(kPaperFigureControllers.begin(), kPaperFigureControllers.end());
-    } else if (auto type = controllerTypeFromString(name)) {
-      controllers.push_back(*type);
-    } else {
-      return badInput(err, "--controller: unknown controller '" + name +
-                               "' (feedforward, pd, open-loop, computed-torque or all)");
-    }
-  } else {
-    controllers.push_back(scene->controller.type);
-  }
+  const auto chosen = controllersOf(parsed.controller, *scene);
+  if (!chosen) return badInput(err, chosen.error());
+  const std::vector<ControllerType>& controllers = *chosen;
 
   // With --out and without --plots the traces stream into their files as the runs make them
   // (memory: one block of rows per run, whatever the number of steps); otherwise every run's
@@ -309,12 +298,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
 CommandAction defineRun(CLI::App& command) {
   auto options = std::make_shared<RunOptions>();
   addSceneArgument(command, options->scenePath);
-  command.add_option("--controller", options->controller,
-                     "feedforward, pd, open-loop, computed-torque, or all (the four in that "
-                     "order: open-loop, pd, feedforward, computed-torque)")
-      ->option_text("NAME|all")
-      ->default_str("the scene's")
-      ->check(oneOf({"feedforward", "pd", "open-loop", "computed-torque", "all"}, "controller"));
+  addControllerOption(command, options->controller);
   command.add_option("--plant", options->plant, "the simulated arm: rigid (exact dynamics) or box2d")
       ->option_text("NAME")
       ->default_str("the scene's")

@@ -25,6 +25,8 @@ const std::vector<Command>& commands() {
        defineSweepMerge},
       {"export", "write the scene's arm as a MuJoCo model (MJCF) and/or a URDF robot",
        defineExport},
+      {"report", "run a scene and write its interactive replay: one HTML file for any browser",
+       defineReport},
   };
   return list;
 }

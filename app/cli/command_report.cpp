@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// posturelab-cli report: runs a scene and writes its interactive replay, one HTML file
+// (engine/io/replay_report.hpp).
+#include <memory>
+#include <ostream>
+
+#include "app/cli/cli.hpp"
+#include "app/cli/cli_options.hpp"
+#include "app/cli/command.hpp"
+#include "app/cli/output_file.hpp"
+#include "app/cli/progress_line.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/io/replay_report.hpp"
+#include "engine/io/scene_json.hpp"
+#include "engine/run/run_scene.hpp"
+#include "engine/sim/run_memory.hpp"
+
+namespace posturelab::cli {
+namespace {
+
+struct ReportOptions {
+  std::string scenePath;
+  std::string outPath;
+  std::string controller;   ///< a controller name, "all", or empty: the scene's own
+  std::string memoryLimit;  ///< empty: the default budget
+  bool progress = false;
+};
+
+int report(const ReportOptions& parsed, const CommandIo& io) {
+  std::ostream& err = io.err;
+  auto badInput = [&err](const std::string& reason) {
+    err << "posturelab-cli report: " << reason << "\n";
+    return kExitBadInput;
+  };
+  if (auto checked = checkOutputFile(parsed.outPath, {"html", "htm"}); !checked) return badInput(checked.error());
+  auto file = loadSceneFileArgument(parsed.scenePath, io.in);
+  if (!file) return badInput(file.error());
+  const Scene& scene = file->scene;
+  const auto controllers = controllersOf(parsed.controller, scene);
+  if (!controllers) return badInput(controllers.error());
+  // The report needs every run's whole trace: refuse up front what cannot be held.
+  const std::uint64_t memoryLimit = memoryLimitOf(parsed.memoryLimit);
+  if (auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(controllers->size()), TraceStorage::Memory),
+                                 memoryLimit);
+      !fits)
+    return badInput((parsed.scenePath == "-" ? std::string("standard input") : parsed.scenePath) + ": " + fits.error());
+
+  RunSceneOptions options;
+  options.memoryLimit = memoryLimit;
+  ProgressLine progress(err, "report", progressWanted(parsed.progress, err));
+  options.progress = [&progress](int done, int total) { progress.update(done, total); };
+  auto ran = runScene(scene, *controllers, options);
+  if (!ran) return badInput(ran.error());
+  if (!ran->failures.empty()) return badInput(ran->failures.front().reason);
+  progress.finish();
+
+  ReplayReportInput input;
+  input.scene = &scene;
+  input.sceneText = sceneToJson(*file);
+  input.version = POSTURELAB_VERSION;
+  for (const SimulationRun& run : ran->runs) input.runs.push_back(&run);
+  auto page = replayReportHtml(input);
+  if (!page) return badInput(page.error());
+  if (auto written = writeFileAtomically(parsed.outPath, *page); !written) {
+    err << "posturelab-cli report: " << written.error() << "\n";
+    return kExitFailure;
+  }
+  // A run that did not finish is in the report as far as it went; the exit status says so.
+  int code = kExitOk;
+  for (const SimulationRun& run : ran->runs) {
+    if (run.outcome.status == RunStatus::Ok || run.outcome.status == RunStatus::Collision) continue;
+    err << "posturelab-cli report: " << toString(run.controller) << ": " << run.outcome.message << "\n";
+    code = kExitFailure;
+  }
+  return code;
+}
+
+}  // namespace
+
+CommandAction defineReport(CLI::App& command) {
+  auto options = std::make_shared<ReportOptions>();
+  addSceneArgument(command, options->scenePath);
+  command.add_option("--out", options->outPath, "the replay to write: one .html file that needs nothing else")
+      ->option_text("RUN.html")
+      ->required();
+  addControllerOption(command, options->controller);
+  addMemoryLimitOption(command, options->memoryLimit);
+  addProgressOption(command, options->progress);
+  command.footer(
+      "Runs the scene and writes an interactive replay: the arm animated with its obstacles, desired "
+      "ghost and tip trails, play/pause, time slider and speed, the torque and tip-error plots, the "
+      "summary and the scene. Open it in a browser; RUN.html#t=4.2 opens at t = 4.2 s.");
+  return [options](const CommandIo& io) { return report(*options, io); };
+}
+
+}  // namespace posturelab::cli
