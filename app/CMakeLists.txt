@@ -34,7 +34,9 @@ set_target_properties(posturelab_cli_core PROPERTIES AUTOMOC OFF)
 # the tests' runCli), or refusing to in a build without the GUI libraries.
 if(POSTURELAB_BUILD_GUI)
   add_library(posturelab_cli_lib STATIC ${POSTURELAB_CLI_PLOT_SOURCES} ${POSTURELAB_CLI_IN_PROCESS})
-  target_link_libraries(posturelab_cli_lib PRIVATE posturelab_widgets)
+  # render_video.cpp draws with the workbench's export code (app/gui/export/run_video.hpp): a
+  # cycle of two static libraries, which CMake links as such.
+  target_link_libraries(posturelab_cli_lib PRIVATE posturelab_widgets posturelab_gui_lib)
 else()
   add_library(posturelab_cli_lib STATIC ${POSTURELAB_CLI_STAND_IN_SOURCES} ${POSTURELAB_CLI_IN_PROCESS})
 endif()
@@ -88,8 +90,12 @@ if(POSTURELAB_BUILD_GUI)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(POSTURELAB_GIFLIB REQUIRED IMPORTED_TARGET libgif)
   pkg_check_modules(POSTURELAB_IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
+  # Videos (app/gui/export/video_writer.cpp): Debian's FFmpeg libraries (libx264, libvpx inside);
+  # GLOBAL: the video tests probe what was written with libavformat.
+  pkg_check_modules(POSTURELAB_FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
   target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PkgConfig::POSTURELAB_GIFLIB
-                        PRIVATE posturelab_cli_lib PkgConfig::POSTURELAB_IMAGEQUANT posturelab_warnings)
+                        PRIVATE posturelab_cli_lib PkgConfig::POSTURELAB_IMAGEQUANT PkgConfig::POSTURELAB_FFMPEG
+                        posturelab_warnings)
   add_executable(posturelab gui/gui_main.cpp)
   target_link_libraries(posturelab PRIVATE posturelab_gui_lib posturelab_warnings)
 endif()

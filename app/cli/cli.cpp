@@ -71,7 +71,7 @@ std::string reason(const CLI::ParseError& error, const CLI::App* sub) {
 }  // namespace
 
 bool needsHelper(const CLI::App& command) {
-  if (command.get_name() == "plan") return true;
+  if (command.get_name() == "plan" || command.get_name() == "render") return true;
   for (const char* name : {"--plots", "--plot-size", "--plot-dpi", "--plot-joint", "--plot-log"})
     if (const CLI::Option* option = command.get_option_no_throw(name); option != nullptr && option->count() > 0)
       return true;

@@ -59,5 +59,6 @@ CommandAction defineSweep(CLI::App& command);
 CommandAction defineSweepMerge(CLI::App& command);
 CommandAction defineExport(CLI::App& command);
 CommandAction defineReport(CLI::App& command);
+CommandAction defineRender(CLI::App& command);
 
 }  // namespace posturelab::cli

@@ -7,13 +7,12 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cli_options.hpp"
 #include "app/cli/command.hpp"
+#include "app/cli/kept_runs.hpp"
 #include "app/cli/output_file.hpp"
 #include "app/cli/progress_line.hpp"
 #include "engine/core/atomic_file.hpp"
 #include "engine/io/replay_report.hpp"
 #include "engine/io/scene_json.hpp"
-#include "engine/run/run_scene.hpp"
-#include "engine/sim/run_memory.hpp"
 
 namespace posturelab::cli {
 namespace {
@@ -38,20 +37,13 @@ int report(const ReportOptions& parsed, const CommandIo& io) {
   const Scene& scene = file->scene;
   const auto controllers = controllersOf(parsed.controller, scene);
   if (!controllers) return badInput(controllers.error());
-  // The report needs every run's whole trace: refuse up front what cannot be held.
-  const std::uint64_t memoryLimit = memoryLimitOf(parsed.memoryLimit);
-  if (auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(controllers->size()), TraceStorage::Memory),
-                                 memoryLimit);
-      !fits)
-    return badInput((parsed.scenePath == "-" ? std::string("standard input") : parsed.scenePath) + ": " + fits.error());
-
-  RunSceneOptions options;
-  options.memoryLimit = memoryLimit;
   ProgressLine progress(err, "report", progressWanted(parsed.progress, err));
-  options.progress = [&progress](int done, int total) { progress.update(done, total); };
-  auto ran = runScene(scene, *controllers, options);
-  if (!ran) return badInput(ran.error());
-  if (!ran->failures.empty()) return badInput(ran->failures.front().reason);
+  auto ran = runKeepingTraces(scene, *controllers, memoryLimitOf(parsed.memoryLimit), parsed.scenePath,
+                              [&progress](int done, int total) { progress.update(done, total); });
+  if (!ran) {
+    err << "posturelab-cli report: " << ran.error() << "\n";
+    return exitCodeOf(ran.failure().kind);
+  }
   progress.finish();
 
   ReplayReportInput input;
@@ -66,13 +58,7 @@ int report(const ReportOptions& parsed, const CommandIo& io) {
     return kExitFailure;
   }
   // A run that did not finish is in the report as far as it went; the exit status says so.
-  int code = kExitOk;
-  for (const SimulationRun& run : ran->runs) {
-    if (run.outcome.status == RunStatus::Ok || run.outcome.status == RunStatus::Collision) continue;
-    err << "posturelab-cli report: " << toString(run.controller) << ": " << run.outcome.message << "\n";
-    code = kExitFailure;
-  }
-  return code;
+  return unfinishedRunsExit(ran->runs, "posturelab-cli report", err);
 }
 
 }  // namespace

@@ -27,6 +27,8 @@ const std::vector<Command>& commands() {
        defineExport},
       {"report", "run a scene and write its interactive replay: one HTML file for any browser",
        defineReport},
+      {"render", "run a scene and write it as a video (.mp4, .webm), a .gif, or one frame (.png)",
+       defineRender},
   };
   return list;
 }

@@ -27,7 +27,8 @@ namespace posturelab::cli {
 /// The helper's file name.
 inline constexpr const char* kHelperName = "posturelab-cli-full";
 
-/// Whether the parsed `command` needs the helper: `plan`, or any of --plots, --plot-size,
+/// Whether the parsed `command` needs the helper: `plan`, `render` (frames drawn by the
+/// workspace painter, encoded by FFmpeg), or any of --plots, --plot-size,
 /// --plot-dpi, --plot-joint or --plot-log given.
 bool needsHelper(const CLI::App& command);
 
