@@ -74,7 +74,7 @@ Result<std::monostate> VideoWriter::open(const std::string& path, VideoCodec cod
   if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   if (codec == VideoCodec::H264) {
     // fast and small for drawings: large flat areas, thin lines
-    av_opt_set(codec_->priv_data, "preset", "veryfast", 0);
+    av_opt_set(codec_->priv_data, "preset", "superfast", 0);
     av_opt_set(codec_->priv_data, "tune", "animation", 0);
     av_opt_set(codec_->priv_data, "crf", "20", 0);
   } else {
@@ -97,7 +97,7 @@ Result<std::monostate> VideoWriter::open(const std::string& path, VideoCodec cod
     abandon();
     return fail(FailureKind::Memory, path + ": " + avError(error));
   }
-  scaler_ = sws_getContext(width, height, AV_PIX_FMT_BGRA, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
+  scaler_ = sws_getContext(width, height, AV_PIX_FMT_BGRA, width, height, AV_PIX_FMT_YUV420P, SWS_POINT, nullptr,
                            nullptr, nullptr);
   if (scaler_ == nullptr) {
     abandon();
