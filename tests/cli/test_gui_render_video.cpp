@@ -14,14 +14,9 @@
 
 #include <csignal>
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/pixdesc.h>
-}
-
 #include "support/cli_process.hpp"
 #include "support/file_bytes.hpp"
+#include "support/video_probe.hpp"
 
 namespace {
 
@@ -33,39 +28,7 @@ Outcome runCli(const QStringList& arguments) {
 
 QString paperScene() { return QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"); }
 
-/// What FFmpeg reads of a video file: its video stream's codec, pixel format, size and the
-/// number of video packets (one per frame for these encoders' output).
-struct Probe {
-  bool opened = false;
-  QString codec, pixelFormat;
-  int width = 0, height = 0, frames = 0;
-};
-
-Probe probe(const QString& path) {
-  Probe result;
-  AVFormatContext* format = nullptr;
-  if (avformat_open_input(&format, path.toUtf8().constData(), nullptr, nullptr) < 0) return result;
-  if (avformat_find_stream_info(format, nullptr) >= 0) {
-    const int stream = av_find_best_stream(format, AVMEDIA_TYPE_VIDEO, -1, -1, nullptr, 0);
-    if (stream >= 0) {
-      const AVCodecParameters* parameters = format->streams[stream]->codecpar;
-      result.opened = true;
-      result.codec = QString::fromUtf8(avcodec_get_name(parameters->codec_id));
-      const char* pixels = av_get_pix_fmt_name(static_cast<AVPixelFormat>(parameters->format));
-      result.pixelFormat = pixels ? QString::fromUtf8(pixels) : QString();
-      result.width = parameters->width;
-      result.height = parameters->height;
-      AVPacket* packet = av_packet_alloc();
-      while (av_read_frame(format, packet) >= 0) {
-        if (packet->stream_index == stream) ++result.frames;
-        av_packet_unref(packet);
-      }
-      av_packet_free(&packet);
-    }
-  }
-  avformat_close_input(&format);
-  return result;
-}
+using posturelab::testing::probeVideo;
 
 QStringList filesIn(const QString& folder) {
   return QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
@@ -97,7 +60,7 @@ class TestGuiRenderVideo : public QObject {
     const Outcome result = runCli({"render", paperScene(), "--out", out, "--size", "320x240", "--fps", "10", "--speed", speed});
     QVERIFY2(result.code == 0, qPrintable(result.err));
     QVERIFY2(result.err.isEmpty(), qPrintable(result.err));  // no encoder chatter
-    const Probe video = probe(out);
+    const auto video = probeVideo(out);
     QVERIFY(video.opened);
     QCOMPARE(video.codec, codec);
     QCOMPARE(video.pixelFormat, QStringLiteral("yuv420p"));
@@ -112,7 +75,7 @@ class TestGuiRenderVideo : public QObject {
     const QString out = dir.filePath("all.mp4");
     const Outcome result = runCli({"render", paperScene(), "--out", out, "--controller", "all", "--size", "640x360", "--fps", "5"});
     QVERIFY2(result.code == 0, qPrintable(result.err));
-    const Probe video = probe(out);
+    const auto video = probeVideo(out);
     QCOMPARE(video.width, 640);
     QCOMPARE(video.frames, 41);
   }

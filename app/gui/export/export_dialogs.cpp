@@ -256,4 +256,64 @@ AnimationOptions AnimationExportDialog::options() const {
 
 QString AnimationExportDialog::folder() const { return path_->text().trimmed(); }
 
+VideoExportDialog::VideoExportDialog(const QString& defaultPath, QWidget* parent) : QDialog(parent) {
+  setObjectName("videoExportDialog");
+  setWindowTitle(tr("Export video"));
+  auto* form = new QFormLayout;
+  width_ = sideSpin(1280, "widthSpin", this);
+  height_ = sideSpin(720, "heightSpin", this);
+  width_->setRange(kMinVideoSide, kMaxVideoWidth);
+  height_->setRange(kMinVideoSide, kMaxVideoHeight);
+  width_->setSingleStep(2);
+  height_->setSingleStep(2);
+  form->addRow(tr("Frame size:"), sizeRow(width_, height_, this));
+  fps_ = new QDoubleSpinBox(this);
+  fps_->setObjectName("fpsSpin");
+  fps_->setRange(kMinVideoFps, kMaxVideoFps);
+  fps_->setDecimals(1);
+  fps_->setValue(30.0);
+  fps_->setSuffix(tr(" fps"));
+  form->addRow(tr("Frame rate:"), fps_);
+  speed_ = new QDoubleSpinBox(this);
+  speed_->setObjectName("speedSpin");
+  speed_->setRange(kMinVideoSpeed, kMaxVideoSpeed);
+  speed_->setDecimals(2);
+  speed_->setValue(1.0);
+  speed_->setSuffix(tr(" × real time"));
+  form->addRow(tr("Speed:"), speed_);
+  path_ = pathRow(form, tr("File:"), defaultPath, this, nullptr, [this](const QString& current) {
+    return QFileDialog::getSaveFileName(this, tr("Video file"), current, tr("Videos (*.mp4 *.webm *.gif)"));
+  });
+  path_->setToolTip(tr(".mp4 (H.264), .webm (VP9) or .gif; every run shown is drawn, side by side"));
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(okCancel(this, path_));
+}
+
+RunVideoOptions VideoExportDialog::options() const {
+  RunVideoOptions options;
+  options.format = runVideoFormatOf(QFileInfo(path()).suffix().toLower().toStdString()).value_or(RunVideoFormat::Mp4);
+  options.size = QSize(width_->value(), height_->value());
+  options.fps = fps_->value();
+  options.speed = speed_->value();
+  return options;
+}
+
+QString VideoExportDialog::path() const { return path_->text(); }
+
+ReplayExportDialog::ReplayExportDialog(const QString& defaultPath, QWidget* parent) : QDialog(parent) {
+  setObjectName("replayExportDialog");
+  setWindowTitle(tr("Export interactive replay"));
+  auto* form = new QFormLayout;
+  path_ = pathRow(form, tr("File:"), defaultPath, this, nullptr, [this](const QString& current) {
+    return QFileDialog::getSaveFileName(this, tr("Interactive replay"), current, tr("Web pages (*.html)"));
+  });
+  path_->setToolTip(tr("One HTML file that opens in any browser, with nothing to download"));
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(okCancel(this, path_));
+}
+
+QString ReplayExportDialog::path() const { return path_->text(); }
+
 }  // namespace posturelab::gui

@@ -12,6 +12,7 @@
 #include <QString>
 
 #include "app/gui/export/animation_exporter.hpp"
+#include "app/gui/export/run_video.hpp"
 #include "app/gui/export/workspace_image_export.hpp"
 #include "engine/model/simulation_settings.hpp"
 
@@ -85,6 +86,34 @@ class AnimationExportDialog : public QDialog {
   QLabel* frames_ = nullptr;
   QLineEdit* path_ = nullptr;
   double duration_ = 0.0;
+};
+
+/// File ▸ Export ▸ Video…: the file (its extension picks .mp4, .webm or .gif), frame size,
+/// frame rate and speed (app/gui/export/run_video.hpp).
+class VideoExportDialog : public QDialog {
+  Q_OBJECT
+ public:
+  VideoExportDialog(const QString& defaultPath, QWidget* parent = nullptr);
+  RunVideoOptions options() const;
+  QString path() const;
+
+ private:
+  QSpinBox* width_ = nullptr;
+  QSpinBox* height_ = nullptr;
+  QDoubleSpinBox* fps_ = nullptr;
+  QDoubleSpinBox* speed_ = nullptr;
+  QLineEdit* path_ = nullptr;
+};
+
+/// File ▸ Export ▸ Interactive replay…: the .html file (engine/io/replay_report.hpp).
+class ReplayExportDialog : public QDialog {
+  Q_OBJECT
+ public:
+  ReplayExportDialog(const QString& defaultPath, QWidget* parent = nullptr);
+  QString path() const;
+
+ private:
+  QLineEdit* path_ = nullptr;
 };
 
 }  // namespace posturelab::gui

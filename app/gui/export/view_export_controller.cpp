@@ -13,6 +13,9 @@
 #include "app/gui/export/export_dialogs.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/export/trace_export.hpp"
+#include "engine/core/atomic_file.hpp"
+#include "engine/io/replay_report.hpp"
+#include "engine/io/scene_json.hpp"
 #include "widgets/workspace_view.hpp"
 
 namespace posturelab::gui {
@@ -41,6 +44,17 @@ ViewExportController::ViewExportController(MainWindow* window) : QObject(window)
   window->exportMenu()->addAction(image_);
   window->exportMenu()->addAction(trace_);
   window->exportMenu()->addAction(animation_);
+  video_ = new QAction(tr("&Video…"), this);
+  video_->setObjectName("exportVideoAction");
+  video_->setStatusTip(tr("Save the runs shown as a video (.mp4, .webm) or a GIF, with a caption"));
+  connect(video_, &QAction::triggered, this, &ViewExportController::showVideoDialog);
+  replay_ = new QAction(tr("&Interactive replay…"), this);
+  replay_->setObjectName("exportReplayAction");
+  replay_->setStatusTip(tr("Save the runs shown as one HTML file to scrub through in any browser"));
+  connect(replay_, &QAction::triggered, this, &ViewExportController::showReplayDialog);
+  window->exportMenu()->addAction(video_);
+  window->exportMenu()->addAction(replay_);
+  background_ = new BackgroundExport(window);
   connect(&exporter_, &AnimationExporter::finished, this, &ViewExportController::onAnimationFinished);
 }
 
@@ -216,6 +230,89 @@ void ViewExportController::onAnimationFinished(const AnimationOutcome& outcome) 
                      .arg(outcome.folder)
                      .arg(outcome.seconds, 0, 'f', 2));
   }
+}
+
+// ---------------------------------------------------------------- video and replay
+
+void ViewExportController::showVideoDialog() {
+  auto* dialog = new VideoExportDialog(QDir(defaultFolder(ExportKind::Animation)).filePath("run.mp4"), window_);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this, dialog] { exportVideo(dialog->path(), dialog->options()); });
+  dialog->open();
+}
+
+void ViewExportController::showReplayDialog() {
+  auto* dialog = new ReplayExportDialog(QDir(defaultFolder(ExportKind::Animation)).filePath("run.html"), window_);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  connect(dialog, &QDialog::accepted, this, [this, dialog] { exportReplay(dialog->path()); });
+  dialog->open();
+}
+
+bool ViewExportController::exportVideo(const QString& path, const RunVideoOptions& options) {
+  const auto result = window_->result();
+  if (!result || result->runs.empty() || result->runs.front().trace.rows() == 0) {
+    report(false, tr("Video not saved: there is no simulated run"));
+    return false;
+  }
+  if (!runVideoFormatOf(QFileInfo(path).suffix().toLower().toStdString()) || QFileInfo(path).suffix().toLower() == "png") {
+    report(false, tr("Video not saved: %1 is not .mp4, .webm or .gif").arg(path));
+    return false;
+  }
+  if (auto checked = checkRunVideoOptions(options); !checked) {
+    report(false, tr("Video not saved: %1").arg(QString::fromStdString(checked.error())));
+    return false;
+  }
+  const bool started = background_->start(tr("Export video"), [result, path, options](const auto& progress, const auto* cancel) {
+    RunVideoSource source{&result->scene, {}, result->world};
+    for (const SimulationRun& run : result->runs) source.runs.push_back(&run);
+    return writeRunVideo(path.toStdString(), source, options, progress, cancel);
+  });
+  if (!started) {
+    report(false, tr("Video not started: another export is running"));
+    return false;
+  }
+  connect(background_, &BackgroundExport::finished, this, [this, path](bool ok, bool cancelled, const QString& error) {
+    if (cancelled) report(true, tr("Video cancelled: nothing was written"));
+    else if (!ok) report(false, tr("Video not saved: %1").arg(error));
+    else {
+      rememberExportFolder(ExportKind::Animation, QFileInfo(path).absolutePath());
+      report(true, tr("Saved the video to %1").arg(path));
+    }
+  }, Qt::SingleShotConnection);
+  return true;
+}
+
+bool ViewExportController::exportReplay(const QString& path) {
+  const auto result = window_->result();
+  if (!result || result->runs.empty() || result->runs.front().trace.rows() == 0) {
+    report(false, tr("Replay not saved: there is no simulated run"));
+    return false;
+  }
+  const bool started = background_->start(tr("Export interactive replay"), [result, path](const auto& progress, const auto*) {
+    ReplayReportInput input;
+    input.scene = &result->scene;
+    input.sceneText = sceneToJson(result->scene);
+    input.version = POSTURELAB_VERSION;
+    for (const SimulationRun& run : result->runs) input.runs.push_back(&run);
+    auto page = replayReportHtml(input);
+    if (!page) return Result<std::monostate>(page.failure());
+    progress(1, 2);
+    auto written = writeFileAtomically(path.toStdString(), *page);
+    progress(2, 2);
+    return written;
+  });
+  if (!started) {
+    report(false, tr("Replay not started: another export is running"));
+    return false;
+  }
+  connect(background_, &BackgroundExport::finished, this, [this, path](bool ok, bool, const QString& error) {
+    if (!ok) report(false, tr("Replay not saved: %1").arg(error));
+    else {
+      rememberExportFolder(ExportKind::Animation, QFileInfo(path).absolutePath());
+      report(true, tr("Saved the interactive replay to %1").arg(path));
+    }
+  }, Qt::SingleShotConnection);
+  return true;
 }
 
 }  // namespace posturelab::gui

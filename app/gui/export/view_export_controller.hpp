@@ -3,7 +3,8 @@
 /// @file
 /// File ▸ Export for the workspace: "Workspace image…" (PNG / SVG), "Trace as CSV…" and
 /// "Animation…" (PNG frames, optional GIF, on a worker thread with a progress dialog and
-/// Cancel). Owns the actions and the animation exporter; the dialogs are window-modal and
+/// Cancel), "Video…" (.mp4, .webm, .gif of every run shown, side by side) and "Interactive
+/// replay…" (one HTML file), both on a worker thread with the job progress dialog and Cancel. Owns the actions and the animation exporter; the dialogs are window-modal and
 /// opened without blocking (found by objectName in tests). Failures show a message box
 /// (objectName "exportErrorBox") and a status bar message naming the file and the reason.
 
@@ -11,6 +12,8 @@
 #include <QString>
 
 #include "app/gui/export/animation_exporter.hpp"
+#include "app/gui/export/background_export.hpp"
+#include "app/gui/export/run_video.hpp"
 #include "app/gui/export/export_folders.hpp"
 
 class QAction;
@@ -30,6 +33,9 @@ class ViewExportController : public QObject {
   QAction* traceCsvAction() const { return trace_; }
   QAction* animationAction() const { return animation_; }
   AnimationExporter* animationExporter() { return &exporter_; }
+  QAction* videoAction() const { return video_; }
+  QAction* replayAction() const { return replay_; }
+  BackgroundExport* backgroundExport() { return background_; }
 
   /// Exports the workspace as shown (no chrome); reports as the menu action does.
   bool exportImage(const QString& path, const WorkspaceImageOptions& options);
@@ -40,6 +46,11 @@ class ViewExportController : public QObject {
   /// frame-*.png and !options.overwrite, asks first (message box "overwriteFramesBox", opened
   /// without blocking) and starts on Yes. False when refused or asking.
   bool exportAnimation(const QString& folder, const AnimationOptions& options);
+  /// Starts writing every run of the result on display as a video to `path`; false when
+  /// refused (no run, bad options, an export running).
+  bool exportVideo(const QString& path, const RunVideoOptions& options);
+  /// Starts writing the interactive replay of the result on display to `path`.
+  bool exportReplay(const QString& path);
 
  signals:
   /// An export ended (for the animation: when the worker finished), with the status line.
@@ -50,6 +61,8 @@ class ViewExportController : public QObject {
   void showTraceDialog();
   void showAnimationDialog();
   void onAnimationFinished(const AnimationOutcome& outcome);
+  void showVideoDialog();
+  void showReplayDialog();
   /// Status bar message; on failure also a non-blocking warning box.
   void report(bool ok, const QString& message);
   /// Where the dialog for `kind` starts (app/gui/export/export_folders.hpp).
@@ -61,6 +74,9 @@ class ViewExportController : public QObject {
   QAction* animation_ = nullptr;
   AnimationExporter exporter_;
   QProgressDialog* progress_ = nullptr;
+  QAction* video_ = nullptr;
+  QAction* replay_ = nullptr;
+  BackgroundExport* background_ = nullptr;
 };
 
 }  // namespace posturelab::gui
