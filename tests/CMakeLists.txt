@@ -71,7 +71,8 @@ endforeach()
 set(_slow_tests test_gui_main_window 42 test_box2d_plant 13 test_cli_hostile 13
                 test_gui_export_view 9 test_cli_sweep 8 test_gui_plot_export 7
                 test_gui_stability_dock 7 test_scene_hostile 6 test_cli_stability 6
-                test_cli_run 5 test_cli_script_output 5 test_tip_path_tracker 4)
+                test_cli_run 5 test_cli_script_output 5 test_tip_path_tracker 4
+                test_gui_replay_report 40 test_gui_render_video 8)
 
 # A QTest executable with a QSKIP and no failure is reported by ctest as skipped, not passed
 # (its last line: "Totals: 5 passed, 0 failed, 1 skipped, …"). A failure beside the skip
