@@ -2,8 +2,8 @@
 // posturelab-cli render (issue 25; a test_gui_ test for QImage), the real binary: the .mp4
 // and .webm it writes open in FFmpeg's own demuxer (libavformat, not our writer) with the
 // codec, pixel format, size and frame count asked for; .gif and .png are what they say; bad
-// input is refused with exit 2 before anything is written; an interrupted render leaves
-// nothing behind.
+// input is refused with exit 2 before anything is written; a failed write (render and report)
+// is exit 1 and an interrupted render leaves nothing behind.
 #include <QtTest/QtTest>
 
 #include <QDir>
@@ -16,6 +16,7 @@
 
 #include "support/cli_process.hpp"
 #include "support/file_bytes.hpp"
+#include "support/file_size_limit.hpp"
 #include "support/video_probe.hpp"
 
 namespace {
@@ -114,6 +115,28 @@ class TestGuiRenderVideo : public QObject {
     QVERIFY2(result.err.contains(needle), qPrintable(result.err));
     QCOMPARE(result.err.count('\n'), 1);
     QVERIFY(filesIn(dir.path()).isEmpty());
+  }
+
+  // A write that fails (beyond `ulimit -f`, as on a full disk): exit 1 naming the file, and
+  // nothing left, for the video and for the replay page.
+  void failedWriteLeavesNothing_data() {
+    QTest::addColumn<QStringList>("arguments");
+    QTest::newRow("mp4") << QStringList{"render", paperScene(), "--out", "run.mp4"};
+    QTest::newRow("html") << QStringList{"report", paperScene(), "--out", "run.html"};
+  }
+  void failedWriteLeavesNothing() {
+    QFETCH(QStringList, arguments);
+    QTemporaryDir dir;
+    arguments[3] = dir.filePath(arguments[3]);
+    Outcome result;
+    {
+      const posturelab::testing::FileSizeLimit limit(100 * 1024);  // the paper's files are larger
+      QVERIFY(limit.installed());
+      result = runCli(arguments);
+    }
+    QCOMPARE(result.code, 1);
+    QVERIFY2(result.err.contains(QFileInfo(arguments[3]).fileName()), qPrintable(result.err));
+    QVERIFY2(filesIn(dir.path()).isEmpty(), qPrintable(filesIn(dir.path()).join(", ")));
   }
 
   // Ctrl+C while frames are being encoded: exit 130 and no file, not even the temporary.

@@ -37,7 +37,7 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [ "$(field Package)" = posturelab ] && pass "Package: posturelab" || fail "Package: $(field Package)"
 [ "$(field Version)" = "$version" ] && pass "Version: $version" || fail "Version: $(field Version), expected $version"
 depends=$(field Depends)
-for library in libc6 libstdc++6 libqt6widgets6 libqcustomplot2.1-qt6 libbox2d2 libompl16; do
+for library in libc6 libstdc++6 libqt6widgets6 libqcustomplot2.1-qt6 libbox2d2 libompl16 libavcodec59 libavformat59 libswscale6; do
   grep -Fq -e ", $library " -e ", $library," <<<", $depends," && pass "Depends names $library" ||
     fail "Depends lacks $library: $depends"
 done
