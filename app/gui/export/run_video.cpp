@@ -42,13 +42,15 @@ class FrameRenderer {
       snapshot.view = exportTransform(snapshot, panel_, ExportView::FitScene);
       snapshots_.push_back(std::move(snapshot));
     }
+    image_ = QImage(size, QImage::Format_RGB32);
+    panelImage_ = QImage(panel_, QImage::Format_ARGB32_Premultiplied);
     captionFont_ = font_;
     captionFont_.setPointSizeF(font_.pointSizeF() * 1.15);
   }
 
-  /// The frame at run time t [s] (Format_RGB32).
-  QImage render(double t) {
-    QImage image(size_, QImage::Format_RGB32);
+  /// The frame at run time t [s] (Format_RGB32), valid until the next call (its pixels are reused).
+  const QImage& render(double t) {
+    QImage& image = image_;
     image.fill(snapshots_.front().frame.colours.background);
     QPainter painter(&image);
     const QSize grid = gridOf(static_cast<int>(builders_.size()));
@@ -56,7 +58,8 @@ class FrameRenderer {
     for (std::size_t r = 0; r < builders_.size(); ++r) {
       WorkspaceSnapshot& snapshot = snapshots_[r];
       const int row = builders_[r]->fillFrame(t, snapshot.frame);
-      const QImage panel = renderWorkspaceImage(snapshot, snapshot.view);
+      paintWorkspaceImage(panelImage_, snapshot, snapshot.view);
+      const QImage& panel = panelImage_;
       const int column = static_cast<int>(r) % grid.width(), line = static_cast<int>(r) / grid.width();
       painter.drawImage(column * panel_.width(), line * panel_.height(), panel);
       const SimulationRun& run = *source_.runs[r];
@@ -82,6 +85,7 @@ class FrameRenderer {
   const RunVideoSource& source_;
   QSize size_, panel_;
   QFont font_, captionFont_;
+  QImage image_, panelImage_;  ///< the frame and one panel, painted over for every frame
   std::vector<std::unique_ptr<PlaybackFrameBuilder>> builders_;
   std::vector<WorkspaceSnapshot> snapshots_;
 };
@@ -149,7 +153,7 @@ Result<std::monostate> writeRunVideo(const std::string& path, const RunVideoSour
   if (!opened) return opened;
   for (int k = 0; k < frames; ++k) {
     if (cancel != nullptr && cancel->load()) return fail(FailureKind::Cancelled, path + ": cancelled");
-    const QImage image = renderer.render(k * options.speed / options.fps);
+    const QImage& image = renderer.render(k * options.speed / options.fps);
     Result<std::monostate> added = std::monostate{};
     if (isGif) {
       const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);

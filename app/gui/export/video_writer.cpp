@@ -73,9 +73,12 @@ Result<std::monostate> VideoWriter::open(const std::string& path, VideoCodec cod
   codec_->thread_count = 1;
   if (format_->oformat->flags & AVFMT_GLOBALHEADER) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
   if (codec == VideoCodec::H264) {
-    // fast and small for drawings: large flat areas, thin lines
-    av_opt_set(codec_->priv_data, "preset", "superfast", 0);
+    // Fast enough for the 2 s target of an 8 s run at 1280×720 (tests/bench/gui): ultrafast
+    // with CABAC and B-frames put back. Measured on the paper run: 1.65 s and 1.3 MB
+    // (ultrafast alone 1.49 s and 1.6 MB; superfast 2.0 s and 0.47 MB).
+    av_opt_set(codec_->priv_data, "preset", "ultrafast", 0);
     av_opt_set(codec_->priv_data, "tune", "animation", 0);
+    av_opt_set(codec_->priv_data, "x264-params", "cabac=1:bframes=3", 0);
     av_opt_set(codec_->priv_data, "crf", "20", 0);
   } else {
     av_opt_set(codec_->priv_data, "deadline", "realtime", 0);

@@ -51,11 +51,8 @@ widgets::WorkspaceTransform exportTransform(const WorkspaceSnapshot& snapshot, c
   return {snapshot.view.centre, snapshot.view.pixelsPerMetre * zoom, target};
 }
 
-QImage renderWorkspaceImage(const WorkspaceSnapshot& snapshot, const widgets::WorkspaceTransform& view,
-                            double scale) {
-  const int width = std::max(1, static_cast<int>(std::lround(view.size.width() * scale)));
-  const int height = std::max(1, static_cast<int>(std::lround(view.size.height() * scale)));
-  QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
+void paintWorkspaceImage(QImage& image, const WorkspaceSnapshot& snapshot, const widgets::WorkspaceTransform& view,
+                         double scale) {
   // Text converts points at the widget's DPI while painting; the file then says DPI × scale,
   // so it prints at the widget's physical size.
   const int dotsPerMetre = static_cast<int>(std::lround(snapshot.logicalDpi / kMetresPerInch));
@@ -69,6 +66,14 @@ QImage renderWorkspaceImage(const WorkspaceSnapshot& snapshot, const widgets::Wo
   const int fileDotsPerMetre = static_cast<int>(std::lround(snapshot.logicalDpi * scale / kMetresPerInch));
   image.setDotsPerMeterX(fileDotsPerMetre);
   image.setDotsPerMeterY(fileDotsPerMetre);
+}
+
+QImage renderWorkspaceImage(const WorkspaceSnapshot& snapshot, const widgets::WorkspaceTransform& view,
+                            double scale) {
+  const int width = std::max(1, static_cast<int>(std::lround(view.size.width() * scale)));
+  const int height = std::max(1, static_cast<int>(std::lround(view.size.height() * scale)));
+  QImage image(width, height, QImage::Format_ARGB32_Premultiplied);
+  paintWorkspaceImage(image, snapshot, view, scale);
   return image;
 }
 

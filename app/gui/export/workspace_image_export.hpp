@@ -62,6 +62,10 @@ widgets::WorkspaceTransform exportTransform(const WorkspaceSnapshot& snapshot, c
 /// (ARGB32 premultiplied, dots per metre of logicalDpi × scale).
 QImage renderWorkspaceImage(const WorkspaceSnapshot& snapshot, const widgets::WorkspaceTransform& view,
                             double scale = 1.0);
+/// renderWorkspaceImage into an existing `image` of view.size × scale pixels (ARGB32
+/// premultiplied), which a frame loop reuses instead of allocating one per frame.
+void paintWorkspaceImage(QImage& image, const WorkspaceSnapshot& snapshot, const widgets::WorkspaceTransform& view,
+                         double scale = 1.0);
 /// Writes `image` as PNG to `path` atomically; the error names the file and the reason.
 Result<std::monostate> savePngAtomically(const QImage& image, const QString& path);
 
