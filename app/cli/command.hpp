@@ -58,5 +58,7 @@ CommandAction defineStability(CLI::App& command);
 CommandAction defineSweep(CLI::App& command);
 CommandAction defineSweepMerge(CLI::App& command);
 CommandAction defineExport(CLI::App& command);
+CommandAction defineReport(CLI::App& command);
+CommandAction defineRender(CLI::App& command);
 
 }  // namespace posturelab::cli

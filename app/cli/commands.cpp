@@ -25,6 +25,10 @@ const std::vector<Command>& commands() {
        defineSweepMerge},
       {"export", "write the scene's arm as a MuJoCo model (MJCF) and/or a URDF robot",
        defineExport},
+      {"report", "run a scene and write its interactive replay: one HTML file for any browser",
+       defineReport},
+      {"render", "run a scene and write it as a video (.mp4, .webm), a .gif, or one frame (.png)",
+       defineRender},
   };
   return list;
 }
