@@ -188,7 +188,10 @@ void readArm(const Json& object, SceneArm& arm, LinksForm& form, SceneExtras& ex
   if (const Json* v = member(object, "base")) arm.base = numbers<2>(*v, at + "/base");
   if (const Json* v = member(object, "gravity")) arm.definition.gravity = number(*v, at + "/gravity");
   if (const Json* v = member(object, "width")) arm.width = number(*v, at + "/width");
-  extra.arm = extras(object, {"links", "link_length", "link_mass", "inertia", "friction", "base", "gravity", "width"});
+  if (const Json* v = member(object, "torque_limit")) arm.torqueLimit = gainOf(*v, at + "/torque_limit");
+  if (const Json* v = member(object, "speed_limit")) arm.speedLimit = gainOf(*v, at + "/speed_limit");
+  extra.arm = extras(object, {"links", "link_length", "link_mass", "inertia", "friction", "base", "gravity", "width",
+                              "torque_limit", "speed_limit"});
 }
 
 void readPath(const Json& object, ScenePath& path, ExtraKeys& extra) {
@@ -208,10 +211,12 @@ void readTiming(const Json& object, SceneTiming& timing, ExtraKeys& extra) {
   requireObject(object, at);
   if (const Json* v = member(object, "profile"))
     timing.profile = named(*v, at + "/profile", "profile", timingProfileFromString,
-                           {TimingProfile::BangBang, TimingProfile::Trapezoidal, TimingProfile::Quintic});
+                           {TimingProfile::BangBang, TimingProfile::Trapezoidal, TimingProfile::Quintic,
+                            TimingProfile::TimeOptimal});
   if (const Json* v = member(object, "duration")) timing.duration = number(*v, at + "/duration");
   if (const Json* v = member(object, "accel_fraction")) timing.accelFraction = number(*v, at + "/accel_fraction");
-  extra = extras(object, {"profile", "duration", "accel_fraction"});
+  if (const Json* v = member(object, "torque_fraction")) timing.torqueFraction = number(*v, at + "/torque_fraction");
+  extra = extras(object, {"profile", "duration", "accel_fraction", "torque_fraction"});
 }
 
 void readController(const Json& object, SceneController& controller, ExtraKeys& extra) {

@@ -42,10 +42,14 @@ std::string jsonPointer(const ModelPath& path, const SceneArm& arm, LinksForm fo
     case SceneField::Gravity: return "/arm/gravity";
     case SceneField::Base: return withAxis("/arm/base", path.axis);
     case SceneField::Width: return "/arm/width";
+    case SceneField::TorqueLimit: return indexed("/arm/torque_limit", i);
+    case SceneField::SpeedLimit: return indexed("/arm/speed_limit", i);
     case SceneField::Waypoints: return "/path/waypoints";
     case SceneField::Waypoint: return withAxis(indexed("/path/waypoints", i), path.axis);
     case SceneField::Duration: return "/timing/duration";
     case SceneField::AccelFraction: return "/timing/accel_fraction";
+    case SceneField::Profile: return "/timing/profile";
+    case SceneField::TorqueFraction: return "/timing/torque_fraction";
     case SceneField::Kp: return indexed("/controller/kp", i);
     case SceneField::Kv: return indexed("/controller/kv", i);
     case SceneField::TimeStep: return "/simulation/dt";

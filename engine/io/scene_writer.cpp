@@ -60,6 +60,8 @@ Json armJson(const SceneArm& arm, LinksForm form, const SceneExtras& extra) {
   object["base"] = vector2(arm.base);
   object["gravity"] = arm.definition.gravity;
   if (arm.width) object["width"] = *arm.width;
+  if (arm.torqueLimit) object["torque_limit"] = gainJson(*arm.torqueLimit);
+  if (arm.speedLimit) object["speed_limit"] = gainJson(*arm.speedLimit);
   appendExtras(object, extra.arm);
   return object;
 }
@@ -110,6 +112,8 @@ nlohmann::ordered_json sceneDocument(const Scene& scene, const SceneFileForm& fo
   timing["duration"] = scene.timing.duration;
   if (scene.timing.profile == TimingProfile::Trapezoidal || scene.timing.accelFraction != SceneTiming{}.accelFraction)
     timing["accel_fraction"] = scene.timing.accelFraction;
+  if (scene.timing.profile == TimingProfile::TimeOptimal || scene.timing.torqueFraction != SceneTiming{}.torqueFraction)
+    timing["torque_fraction"] = scene.timing.torqueFraction;
   appendExtras(timing, extra.timing);
   document["timing"] = std::move(timing);
 

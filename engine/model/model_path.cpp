@@ -34,10 +34,14 @@ std::string describePath(const ModelPath& path) {
     case SceneField::Gravity: return "gravity";
     case SceneField::Base: return "base" + axisName(path.axis, kXy);
     case SceneField::Width: return "link width";
+    case SceneField::TorqueLimit: return i ? numbered("torque limit of joint", i) : "torque limit";
+    case SceneField::SpeedLimit: return i ? numbered("speed limit of joint", i) : "speed limit";
     case SceneField::Waypoints: return "waypoints";
     case SceneField::Waypoint: return numbered("waypoint", i) + axisName(path.axis, kPosture);
     case SceneField::Duration: return "duration";
     case SceneField::AccelFraction: return "acceleration fraction";
+    case SceneField::Profile: return "timing profile";
+    case SceneField::TorqueFraction: return "torque fraction";
     case SceneField::Kp: return i ? numbered("kp of joint", i) : "kp";
     case SceneField::Kv: return i ? numbered("kv of joint", i) : "kv";
     case SceneField::TimeStep: return "time step";

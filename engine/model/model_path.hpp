@@ -26,10 +26,14 @@ enum class SceneField : std::uint8_t {
   Gravity,         ///< g [m/s²]
   Base,            ///< component `axis` of the base position [m]
   Width,           ///< the links' width [m]
+  TorqueLimit,     ///< the motors' torque limit; joint `index`'s entry when given [N·m]
+  SpeedLimit,      ///< the motors' speed limit; joint `index`'s entry when given [rad/s]
   Waypoints,       ///< the waypoint list as a whole
   Waypoint,        ///< waypoint `index`; component `axis` (a1, a2, α0) when given [rad]
   Duration,        ///< T [s]
   AccelFraction,   ///< the trapezoidal profile's acceleration fraction
+  Profile,         ///< the timing profile
+  TorqueFraction,  ///< the time-optimal profile's share of the torque limit
   Kp,              ///< the gain; joint `index`'s entry when given
   Kv,              ///< the gain; joint `index`'s entry when given
   TimeStep,        ///< dt [s]

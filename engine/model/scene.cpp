@@ -71,6 +71,25 @@ Result<Eigen::VectorXd> resolveGain(const GainValue& gain, int n, const std::str
   return Eigen::Map<const Eigen::VectorXd>(values.data(), n).eval();
 }
 
+namespace {
+
+Result<std::optional<Eigen::VectorXd>> resolveLimit(const std::optional<GainValue>& limit, int n, const std::string& what) {
+  if (!limit) return std::optional<Eigen::VectorXd>{};
+  auto values = resolveGain(*limit, n, what);
+  if (!values) return values.failure();
+  return std::optional<Eigen::VectorXd>(std::move(values).value());
+}
+
+}  // namespace
+
+Result<std::optional<Eigen::VectorXd>> Scene::torqueLimits() const {
+  return resolveLimit(arm.torqueLimit, links(), "torque_limit");
+}
+
+Result<std::optional<Eigen::VectorXd>> Scene::speedLimits() const {
+  return resolveLimit(arm.speedLimit, links(), "speed_limit");
+}
+
 Result<ControllerSettings> Scene::controllerSettings() const {
   auto kp = resolveGain(controller.kp, links(), "kp");
   if (!kp) return kp.failure();

@@ -24,12 +24,20 @@
 
 namespace posturelab {
 
+/// A gain (or a per-joint limit): one number for every joint, or one number per joint.
+using GainValue = std::variant<double, std::vector<double>>;
+
 /// The arm: dynamics (ArmDefinition) and where and how wide it is drawn.
 struct SceneArm {
   /// Links base to tip and gravity; `inertia` nullopt means "uniform-beam" (m·L²/12).
   ArmDefinition definition;
   Eigen::Vector2d base = Eigen::Vector2d::Zero();  ///< position of joint 1 in the world [m]
   std::optional<double> width;  ///< drawn / collision width of every link [m] > 0; default L_1/4
+  /// The largest |τ_i| each joint's motor gives [N·m] > 0: one number for every joint or one
+  /// per joint; nullopt: ideal motors (no saturation, no `saturated` trace column).
+  std::optional<GainValue> torqueLimit;
+  /// The largest |q̇_i| [rad/s] > 0, one number or one per joint; used by the time-optimal timing.
+  std::optional<GainValue> speedLimit;
 
   /// The width used for drawing and contacts [m]: `width`, or a quarter of link 1's length.
   double effectiveWidth() const;
@@ -50,11 +58,11 @@ struct SceneTiming {
   /// Trapezoidal profile only: fraction of T spent accelerating (and as much decelerating),
   /// in (0, 0.5], default 0.25.
   double accelFraction = 0.25;
+  /// Time-optimal profile only: the share f ∈ (0, 1] of arm.torque_limit the feedforward torque
+  /// may use (the rest is left for feedback); `duration` is then the computed T.
+  double torqueFraction = 1.0;
   bool operator==(const SceneTiming&) const = default;
 };
-
-/// A gain: one number for every joint, or one number per joint.
-using GainValue = std::variant<double, std::vector<double>>;
 
 /// The controller and its gains as given.
 struct SceneController {
@@ -105,6 +113,10 @@ struct Scene {
   /// The arm that is simulated: the model with `plantModel` applied (mass scale; tip payload
   /// added to link n with its centre of mass and inertia moved by the parallel-axis rule).
   Result<ArmModel> plantArmModel() const;
+  /// arm.torque_limit resolved to n joints [N·m]; nullopt when the scene has none.
+  Result<std::optional<Eigen::VectorXd>> torqueLimits() const;
+  /// arm.speed_limit resolved to n joints [rad/s]; nullopt when the scene has none.
+  Result<std::optional<Eigen::VectorXd>> speedLimits() const;
   /// Controller type and gains resolved to size-n vectors; fails if an array has the wrong length.
   Result<ControllerSettings> controllerSettings() const;
 

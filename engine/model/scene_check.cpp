@@ -163,17 +163,55 @@ Fault checkPath(const ScenePath& path) {
   return std::nullopt;
 }
 
-Fault checkGain(const GainValue& gain, std::size_t n, SceneField field) {
-  auto check = [](double value, const ModelPath& where) -> Fault {
-    POSTURELAB_CHECK(checkNonNegative(value, where));
-    return checkRange(value, 0.0, kMaxGain, where, "");
-  };
-  if (const auto* number = std::get_if<double>(&gain)) return check(*number, at(field));
-  const auto& values = std::get<std::vector<double>>(gain);
+/// One number for every joint or exactly n numbers, each passing `check`.
+template <class Check>
+Fault checkPerJoint(const GainValue& value, std::size_t n, SceneField field, Check check) {
+  if (const auto* number = std::get_if<double>(&value)) return check(*number, at(field));
+  const auto& values = std::get<std::vector<double>>(value);
   if (values.size() != n)
     return SceneFault{at(field), "expected " + std::to_string(n) + " numbers (one per link), got " +
                                      std::to_string(values.size())};
   for (std::size_t i = 0; i < values.size(); ++i) POSTURELAB_CHECK(check(values[i], at(field, i)));
+  return std::nullopt;
+}
+
+Fault checkGain(const GainValue& gain, std::size_t n, SceneField field) {
+  return checkPerJoint(gain, n, field, [](double value, const ModelPath& where) -> Fault {
+    POSTURELAB_CHECK(checkNonNegative(value, where));
+    return checkRange(value, 0.0, kMaxGain, where, "");
+  });
+}
+
+/// A motor limit (torque [N·m] or speed [rad/s]): every entry > 0, finite and at most kMaxMotorLimit.
+Fault checkMotorLimit(const std::optional<GainValue>& limit, std::size_t n, SceneField field, const char* unit) {
+  if (!limit) return std::nullopt;
+  return checkPerJoint(*limit, n, field, [unit](double value, const ModelPath& where) -> Fault {
+    POSTURELAB_CHECK(checkPositive(value, where));
+    return checkRange(value, 0.0, kMaxMotorLimit, where, unit);
+  });
+}
+
+/// The timing: duration, the trapezoidal fraction, and what the time-optimal profile needs
+/// (a limit to be fastest within, f ∈ (0, 1], no joint friction: the retimer's torque is
+/// quadratic in ż only without it).
+Fault checkTiming(const Scene& scene) {
+  const SceneTiming& timing = scene.timing;
+  POSTURELAB_CHECK(checkPositive(timing.duration, at(SceneField::Duration)));
+  POSTURELAB_CHECK(checkRange(timing.duration, 0.0, kMaxSceneDuration, at(SceneField::Duration), "s"));
+  if (!finite(timing.accelFraction) || timing.accelFraction <= 0.0 || timing.accelFraction > 0.5)
+    return SceneFault{at(SceneField::AccelFraction), "must be in (0, 0.5] (got " + describe(timing.accelFraction) + ")"};
+  if (!finite(timing.torqueFraction) || timing.torqueFraction <= 0.0 || timing.torqueFraction > 1.0)
+    return SceneFault{at(SceneField::TorqueFraction), "must be in (0, 1] (got " + describe(timing.torqueFraction) + ")"};
+  if (timing.profile != TimingProfile::TimeOptimal) return std::nullopt;
+  if (!scene.arm.torqueLimit && !scene.arm.speedLimit)
+    return SceneFault{at(SceneField::Profile),
+                      "\"time-optimal\" needs /arm/torque_limit (or /arm/speed_limit): the fastest timing within which limits?"};
+  const auto& links = scene.arm.definition.links;
+  for (std::size_t i = 0; i < links.size(); ++i)
+    if (links[i].friction != 0.0)
+      return SceneFault{at(SceneField::Profile), "\"time-optimal\" does not model joint friction yet (joint " +
+                                                     std::to_string(i + 1) + " has " + describe(links[i].friction) +
+                                                     " N*m*s/rad): set friction to 0 or choose another profile"};
   return std::nullopt;
 }
 
@@ -240,11 +278,10 @@ Fault checkObstacle(const Obstacle& obstacle, std::size_t k) {
 std::optional<SceneFault> checkScene(const Scene& scene) {
   POSTURELAB_CHECK(checkArm(scene.arm));
   POSTURELAB_CHECK(checkPath(scene.path));
-  POSTURELAB_CHECK(checkPositive(scene.timing.duration, at(SceneField::Duration)));
-  POSTURELAB_CHECK(checkRange(scene.timing.duration, 0.0, kMaxSceneDuration, at(SceneField::Duration), "s"));
-  if (!finite(scene.timing.accelFraction) || scene.timing.accelFraction <= 0.0 || scene.timing.accelFraction > 0.5)
-    return SceneFault{at(SceneField::AccelFraction), "must be in (0, 0.5] (got " + describe(scene.timing.accelFraction) + ")"};
   const auto n = scene.arm.definition.links.size();
+  POSTURELAB_CHECK(checkMotorLimit(scene.arm.torqueLimit, n, SceneField::TorqueLimit, "N*m"));
+  POSTURELAB_CHECK(checkMotorLimit(scene.arm.speedLimit, n, SceneField::SpeedLimit, "rad/s"));
+  POSTURELAB_CHECK(checkTiming(scene));
   POSTURELAB_CHECK(checkGain(scene.controller.kp, n, SceneField::Kp));
   POSTURELAB_CHECK(checkGain(scene.controller.kv, n, SceneField::Kv));
   const double dt = scene.simulation.dt;

@@ -53,6 +53,8 @@ inline constexpr double kMaxLinkInertia = 1e14;
 inline constexpr double kMaxGravity = 1e3;
 inline constexpr double kMaxFriction = 1e6;
 inline constexpr double kMaxGain = 1e9;
+/// Largest motor limit: arm.torque_limit [N·m] and arm.speed_limit [rad/s].
+inline constexpr double kMaxMotorLimit = 1e9;
 /// plant_model.mass_scale lies in [1/kMaxMassScale, kMaxMassScale].
 inline constexpr double kMaxMassScale = 1e3;
 /// Longest duration [s].

@@ -25,10 +25,11 @@ constexpr NameTable<PlantType, 2> kPlantNames{{
     {PlantType::Rigid, "rigid"},
     {PlantType::Box2d, "box2d"},
 }};
-constexpr NameTable<TimingProfile, 3> kProfileNames{{
+constexpr NameTable<TimingProfile, 4> kProfileNames{{
     {TimingProfile::BangBang, "bang-bang"},
     {TimingProfile::Trapezoidal, "trapezoidal"},
     {TimingProfile::Quintic, "quintic"},
+    {TimingProfile::TimeOptimal, "time-optimal"},
 }};
 constexpr NameTable<PathInterpolation, 2> kInterpolationNames{{
     {PathInterpolation::CubicSpline, "cubic-spline"},
@@ -50,10 +51,11 @@ constexpr NameTable<IntegratorType, 3> kIntegratorDisplayNames{{
     {IntegratorType::SemiImplicitEuler, "Semi-implicit Euler"},
     {IntegratorType::Rk4, "Runge–Kutta 4"},
 }};
-constexpr NameTable<TimingProfile, 3> kProfileDisplayNames{{
+constexpr NameTable<TimingProfile, 4> kProfileDisplayNames{{
     {TimingProfile::BangBang, "Bang-bang"},
     {TimingProfile::Trapezoidal, "Trapezoidal"},
     {TimingProfile::Quintic, "Quintic"},
+    {TimingProfile::TimeOptimal, "Time-optimal"},
 }};
 constexpr NameTable<PathInterpolation, 2> kInterpolationDisplayNames{{
     {PathInterpolation::CubicSpline, "Cubic spline"},

@@ -40,6 +40,9 @@ enum class TimingProfile {
   BangBang,     ///< z̈ = +4/T² then −4/T², the paper's
   Trapezoidal,  ///< accelerate, cruise, decelerate
   Quintic,      ///< z = 10τ³ − 15τ⁴ + 6τ⁵, τ = t/T: zero velocity and acceleration at both ends
+  /// The fastest z(t) from rest to rest within the motors' limits (arm.torque_limit,
+  /// arm.speed_limit): T is the result (engine/control/time_optimal_scaling.hpp)
+  TimeOptimal,
 };
 
 /// How the posture path η(z) passes through its waypoints.
@@ -80,7 +83,7 @@ std::string_view displayName(ControllerType value);
 std::string_view displayName(PlantType value);
 /// "Explicit Euler", "Semi-implicit Euler", "Runge–Kutta 4".
 std::string_view displayName(IntegratorType value);
-/// "Bang-bang", "Trapezoidal", "Quintic".
+/// "Bang-bang", "Trapezoidal", "Quintic", "Time-optimal".
 std::string_view displayName(TimingProfile value);
 /// "Cubic spline", "Linear".
 std::string_view displayName(PathInterpolation value);
