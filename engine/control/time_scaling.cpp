@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace posturelab {
 
@@ -11,7 +12,14 @@ TimeScaling::TimeScaling(TimingProfile profile, double duration, double accelFra
       duration_(duration),
       fraction_(std::isfinite(accelFraction) ? std::clamp(accelFraction, 1e-9, 0.5) : kDefaultAccelFraction) {}
 
+TimeScaling::TimeScaling(std::shared_ptr<const TabulatedTiming> table)
+    : profile_(TimingProfile::TimeOptimal),
+      duration_(table->duration()),
+      fraction_(kDefaultAccelFraction),
+      table_(std::move(table)) {}
+
 TimePoint TimeScaling::evaluate(double t) const {
+  if (table_) return table_->evaluate(t);
   TimePoint point;
   if (!(t >= 0.0)) return point;  // before the start (or t NaN): at rest at z = 0
   if (!(duration_ > 0.0) || !std::isfinite(duration_) || t >= duration_) {
@@ -70,6 +78,9 @@ TimePoint TimeScaling::evaluate(double t) const {
       point.zddot = 60.0 * tau * u * (1.0 - 2.0 * tau) / (T * T);
       break;
     }
+    case TimingProfile::TimeOptimal:
+      // Without its table (a scene that was not retimed): the bang-bang profile of T.
+      return TimeScaling(TimingProfile::BangBang, T).evaluate(t);
   }
   return point;
 }
@@ -80,6 +91,7 @@ double TimeScaling::peakSpeed() const {
     case TimingProfile::BangBang: return 2.0 / duration_;
     case TimingProfile::Trapezoidal: return 1.0 / ((1.0 - fraction_) * duration_);
     case TimingProfile::Quintic: return 15.0 / (8.0 * duration_);
+    case TimingProfile::TimeOptimal: return table_ ? table_->peakSpeed() : 2.0 / duration_;
   }
   return 0.0;
 }

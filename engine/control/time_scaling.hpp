@@ -12,17 +12,16 @@
 ///   [(1 − f)T, T), with f the accel fraction in (0, 0.5] (default 1/4), v = 1/((1 − f)T),
 ///   a = v/(fT). f = 0.5 is the bang-bang profile.
 /// - Quintic: z = 10τ³ − 15τ⁴ + 6τ⁵; ż = z̈ = 0 at both ends, z̈ continuous; peak speed 15/(8T).
+/// - TimeOptimal: a TabulatedTiming that the retimer computed (engine/control/
+///   time_optimal_scaling.hpp); T is its duration.
 
+#include <memory>
+
+#include "engine/control/tabulated_timing.hpp"
+#include "engine/control/time_point.hpp"
 #include "engine/model/simulation_settings.hpp"
 
 namespace posturelab {
-
-/// z and its derivatives at one t.
-struct TimePoint {
-  double z = 0.0;      ///< path parameter, 0 → 1
-  double zdot = 0.0;   ///< ż [1/s]
-  double zddot = 0.0;  ///< z̈ [1/s²]
-};
 
 /// z(t) for one profile and duration.
 class TimeScaling {
@@ -35,6 +34,8 @@ class TimeScaling {
   /// into (0, 0.5].
   TimeScaling(TimingProfile profile, double duration,
               double accelFraction = kDefaultAccelFraction);
+  /// The time-optimal profile: z(t) of a computed table (shared, immutable; copies are cheap).
+  explicit TimeScaling(std::shared_ptr<const TabulatedTiming> table);
 
   double z(double t) const { return evaluate(t).z; }
   double zdot(double t) const { return evaluate(t).zdot; }
@@ -45,13 +46,16 @@ class TimeScaling {
   TimingProfile profile() const { return profile_; }
   double duration() const { return duration_; }      ///< T [s]
   double accelFraction() const { return fraction_; } ///< f (trapezoidal)
-  /// Largest ż over [0, T] [1/s]: 2/T, 1/((1 − f)T) or 15/(8T).
+  /// Largest ż over [0, T] [1/s]: 2/T, 1/((1 − f)T), 15/(8T) or the table's largest ṡ_k.
   double peakSpeed() const;
+  /// The table of the time-optimal profile; null for the closed-form profiles.
+  const TabulatedTiming* table() const { return table_.get(); }
 
  private:
   TimingProfile profile_;
   double duration_;
   double fraction_;
+  std::shared_ptr<const TabulatedTiming> table_;
 };
 
 }  // namespace posturelab

@@ -17,6 +17,7 @@
 #include "engine/io/scene_json_print.hpp"
 #include "engine/io/scene_reader.hpp"
 #include "engine/io/scene_writer.hpp"
+#include "engine/sim/scene_timing.hpp"
 
 namespace posturelab {
 namespace {
@@ -47,6 +48,15 @@ Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document)
     auto file = readSceneDocument(document);
     if (!file) return file;
     if (auto valid = validateSceneFile(*file); !valid) return valid.failure();
+    if (file->scene.timing.profile == TimingProfile::TimeOptimal) {
+      // The duration of a time-optimal scene is the retimed T (the file's is informative).
+      auto resolved = withResolvedTiming(file->scene);
+      if (!resolved) {
+        const char* pointer = file->scene.arm.torqueLimit ? "/arm/torque_limit" : "/arm/speed_limit";
+        return Failure{std::string(pointer) + ": " + resolved.error(), resolved.errorKind()};
+      }
+      file->scene = std::move(resolved).value();
+    }
     return file;
   } catch (const std::exception& error) {
     return fail(std::string("scene: ") + error.what());

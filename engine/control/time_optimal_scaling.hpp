@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// The fastest time scaling of a posture path within the motors' limits, from rest to rest
+/// (time-optimal path parameterization: Bobrow 1985; on a grid as in Pham's TOPP-RA, 2018).
+///
+/// Along the path q(s) = Jλ·η(s), s ∈ [0, 1], with q̇ = q′·ṡ and q̈ = q′·s̈ + q″·ṡ², the
+/// torque of paper (13)–(14) (no joint friction) is, per joint i,
+///   τ_i = a_i(s)·s̈ + b_i(s)·ṡ² + c_i(s),
+///   a = M(q)·q′,  b = M(q)·q″ + C(q, q′)·q′,  c = g(q)
+/// (a, b, c from three inverse-dynamics calls: c = RNEA(q, 0, 0), a = RNEA(q, 0, q′) − c,
+/// b = RNEA(q, q′, q″) − c). With the state x = ṡ² and the control u = s̈ (dx/ds = 2u), a
+/// grid s_k = k/N gives x_{k+1} = x_k + 2Δ·u_k (Δ = 1/N) and at every grid point the
+/// constraints, linear in (u, x):
+///   |a_i·u + b_i·x + c_i| ≤ f·τ_max,i,   x·q′_i² ≤ v_max,i²,   x ≥ 0.
+/// Backward pass: the controllable sets K_N = {0}, K_k = {x : ∃u, (u, x) feasible at k and
+/// x + 2Δu ∈ K_{k+1}} — each an interval, the projection on x of a convex polygon in (u, x).
+/// The projection is computed exactly by Fourier–Motzkin elimination of u: every constraint
+/// bounds u from below (u ≥ p_l + q_l·x) or above (u ≤ P_m + Q_m·x) or bounds x alone, and x
+/// is feasible iff p_l + q_l·x ≤ P_m + Q_m·x for every pair (l, m): one linear inequality in x
+/// per pair, i.e. an intersection of half-lines — the tiny 2-D LP of TOPP-RA solved in closed
+/// form, O(n²) per grid point. Forward pass from x_0 = 0: the largest u that keeps
+/// x_k + 2Δu in K_{k+1} (greedy, which is optimal because K_{k+1} is controllable). Then
+/// ṡ_k = √x_k and t by dt = 2Δ/(ṡ_k + ṡ_{k+1}) (engine/control/tabulated_timing.hpp).
+///
+/// The limits hold at the grid points with the u of the interval that starts there; between
+/// them (and at s_{k+1} with u_k instead of u_{k+1}) the torque can pass f·τ_max by a slack
+/// that shrinks with the grid (measured: docs/motors.md).
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/control/posture_path.hpp"
+#include "engine/control/tabulated_timing.hpp"
+#include "engine/core/result.hpp"
+#include "engine/kinematics/posture_jacobian.hpp"
+#include "engine/model/arm_model.hpp"
+
+namespace posturelab {
+
+/// Grid intervals N of the time-optimal retiming unless asked otherwise.
+inline constexpr int kDefaultRetimeGrid = 1000;
+/// Fewest and most grid intervals a retiming accepts.
+inline constexpr int kMinRetimeGrid = 2;
+inline constexpr int kMaxRetimeGrid = 1000000;
+/// Most memory the per-grid-point coefficients a, b, c may take [bytes] (3n·(N + 1) doubles).
+inline constexpr double kMaxRetimeBytes = 256.0 * 1024 * 1024;
+
+/// What the motors allow.
+struct MotorLimits {
+  std::optional<Eigen::VectorXd> torque;  ///< τ_max,i [N·m] > 0, size n; nullopt: unlimited
+  std::optional<Eigen::VectorXd> speed;   ///< v_max,i [rad/s] > 0, size n; nullopt: unlimited
+  double torqueFraction = 1.0;            ///< f ∈ (0, 1]: the share of τ_max the timing may use
+};
+
+/// Which limit binds.
+enum class LimitKind { Torque, Speed };
+
+/// A stretch of the path where one joint's limit binds (active at every grid point in it).
+struct LimitingInterval {
+  double zBegin = 0.0;  ///< first grid point [-]
+  double zEnd = 0.0;    ///< last grid point [-]
+  int joint = 0;        ///< 0-based
+  LimitKind kind = LimitKind::Torque;
+};
+
+/// The answer of a retiming.
+struct TimeOptimalTiming {
+  std::shared_ptr<const TabulatedTiming> timing;  ///< z(t), for TimeScaling
+  double duration = 0.0;          ///< T [s]
+  double bangBangDuration = 0.0;  ///< the shortest paper bang-bang timing within the same limits [s]
+  int grid = 0;                   ///< N intervals
+  std::vector<LimitingInterval> limiting;  ///< where a limit binds, in order of z
+};
+
+/// The fastest rest-to-rest z(t) of `path` for the arm `model` (no friction: validation refuses
+/// time-optimal scenes with friction), within `limits` (at least one of torque and speed), on
+/// `grid` intervals. Fails: InvalidInput for a grid outside [kMinRetimeGrid, kMaxRetimeGrid]
+/// or over kMaxRetimeBytes, no limit or sizes that do not match; Infeasible when gravity alone
+/// needs more than f·τ_max somewhere ("at z = 0.62 joint 1 needs 9.1 N·m to hold the arm
+/// against gravity; 0.8 × 8 N·m is available") or no speed profile passes.
+Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const PostureJacobian& map, const PosturePath& path,
+                                            const MotorLimits& limits, int grid = kDefaultRetimeGrid);
+
+}  // namespace posturelab
