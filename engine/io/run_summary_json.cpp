@@ -19,6 +19,7 @@ std::string runSummaryToJson(const std::string& scene, const std::string& name,
     entry["plant"] = toString(run->plant);
     entry["status"] = std::string(toString(run->outcome.status));
     entry["steps"] = run->steps;
+    entry["duration"] = run->duration;
     entry["max_posture_error"] = run->summary.maxPostureError;
     entry["rms_posture_error"] = run->summary.rmsPostureError;
     entry["max_tip_error"] = run->summary.maxTipError;
@@ -45,6 +46,8 @@ std::string runSummaryToJson(const std::string& scene, const std::string& name,
     entry["control_substeps"] = run->controlSubsteps;
     entry["max_contact_force"] = run->summary.maxContactForce;
     entry["contact_time"] = run->summary.contactTime;
+    if (run->saturatedSteps) entry["saturated_steps"] = *run->saturatedSteps;
+    if (run->maxTorqueRatio) entry["max_torque_ratio"] = *run->maxTorqueRatio;
     if (!run->outcome.message.empty()) entry["message"] = run->outcome.message;
     if (!run->outcome.hint.empty()) entry["hint"] = run->outcome.hint;
     if (!run->stabilityNote.empty() || !run->pathStabilityNote.empty()) {

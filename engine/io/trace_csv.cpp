@@ -83,8 +83,9 @@ Result<std::monostate> saveTraceCsv(const Trace& trace, const std::string& path)
   return writeFileAtomically(path, traceToCsv(trace));
 }
 
-TraceCsvWriter::TraceCsvWriter(std::ostream& out, int links, int every) : out_(out), every_(every < 1 ? 1 : every) {
-  appendHeader(Trace(links, 0), block_);
+TraceCsvWriter::TraceCsvWriter(std::ostream& out, int links, int every, bool saturationColumn)
+    : out_(out), every_(every < 1 ? 1 : every) {
+  appendHeader(Trace(links, 0, saturationColumn), block_);
 }
 
 TraceCsvWriter::~TraceCsvWriter() { flush(); }

@@ -31,7 +31,8 @@ class TraceCsvWriter final : public TraceSink {
  public:
   /// @param out the file's stream (not owned; it must outlive the writer); @param links the
   /// arm's n (the header's columns); @param every ≥ 1.
-  TraceCsvWriter(std::ostream& out, int links, int every = 1);
+  /// @param saturationColumn the scene has arm.torque_limit (the trace's `saturated` column).
+  TraceCsvWriter(std::ostream& out, int links, int every = 1, bool saturationColumn = false);
   ~TraceCsvWriter() override;
   TraceCsvWriter(const TraceCsvWriter&) = delete;
   TraceCsvWriter& operator=(const TraceCsvWriter&) = delete;

@@ -17,6 +17,7 @@
 #include "engine/core/number_text.hpp"
 #include "engine/sim/arm_pose.hpp"
 #include "engine/sim/scene_stability.hpp"
+#include "engine/sim/scene_timing.hpp"
 #include "engine/sim/path_stability.hpp"
 #include "engine/sim/stability_estimate.hpp"
 
@@ -89,6 +90,7 @@ struct RunInputs {
   ControllerSettings gains;
   int steps = 0;        ///< N control steps
   double dt = 0.0;      ///< control step [s]
+  std::optional<Eigen::VectorXd> torqueLimit;  ///< arm.torque_limit per joint [N·m]; nullopt: ideal motors
 };
 
 /// Validation, the memory budget, the two arm models and the gains; the first reason not to run.
@@ -102,8 +104,10 @@ Result<RunInputs> checkRunInputs(const Scene& scene, const SimulationOptions& op
   if (!plantModel) return plantModel.failure();
   auto gains = scene.controllerSettings();
   if (!gains) return gains.failure();
+  auto torqueLimit = scene.torqueLimits();
+  if (!torqueLimit) return torqueLimit.failure();
   return RunInputs{std::move(model).value(), std::move(plantModel).value(), std::move(gains).value(),
-                   controlSteps(scene), scene.simulation.dt};
+                   controlSteps(scene), scene.simulation.dt, std::move(torqueLimit).value()};
 }
 
 /// The plant a run drives: the caller's, or one its factory builds (owned by `owned`).
@@ -149,6 +153,9 @@ class RunStages {
 
  private:
   bool writeRow(int k);
+  /// Clamps tau_ to ±torque_limit (when the scene has one), noting |τ_i|/limit_i before the
+  /// clamp; returns the number of joints clamped.
+  int saturate();
   void diverge(int k, int joint, const std::string& what);
   void noteStepContacts();
   void flushRows();
@@ -168,6 +175,7 @@ class RunStages {
   DesiredState desired_;
   ArmPose pose_;
   Eigen::VectorXd tauFf_, tau_;
+  int saturatedJoints_ = 0;  ///< joints clamped at the row's control step
   bool collided_ = false;
   // Contacts: the row's, and the plant's strongest step (largest total normal force) since
   // the previous row (between rows the controller may step the plant several times).
@@ -192,7 +200,13 @@ void RunStages::prepare() {
   // The controller period h = dt / k: the sampled loop the estimate and the plant see.
   controlPeriod_ = inputs_.dt / run_.controlSubsteps;
   const int steps = inputs_.steps;
-  run_.trace = Trace(n_, options_.traceSink != nullptr ? std::min(steps + 1, streamBlockRows(n_)) : steps + 1);
+  run_.trace = Trace(n_, options_.traceSink != nullptr ? std::min(steps + 1, streamBlockRows(n_)) : steps + 1,
+                     inputs_.torqueLimit.has_value());
+  run_.duration = scene_.timing.duration;
+  if (inputs_.torqueLimit) {
+    run_.saturatedSteps = 0;
+    run_.maxTorqueRatio = 0.0;
+  }
   trajectory_.evaluate(0.0, desired_);
 
   // The rows of a fixed path, off-line: the caller's table, or one built here when it is small.
@@ -330,6 +344,7 @@ bool RunStages::writeRow(int k) {
   row[trace.collisionColumn()] = 0.0;
   row[trace.contactForceColumn()] = 0.0;
   row[trace.contactLinksColumn()] = 0.0;
+  if (trace.hasSaturationColumn()) row[trace.saturatedColumn()] = saturatedJoints_;
   // Contacts of row k: what the plant's solver held (Box2D), or else overlaps at q.
   rowContacts_.swap(stepContacts_);
   stepContacts_.clear();
@@ -364,6 +379,23 @@ bool RunStages::writeRow(int k) {
     outcome.collision = std::move(overlap);
   }
   return !options_.stopAtCollision;
+}
+
+int RunStages::saturate() {
+  if (!inputs_.torqueLimit) return 0;
+  const Eigen::VectorXd& limit = *inputs_.torqueLimit;
+  int clamped = 0;
+  double ratio = *run_.maxTorqueRatio;
+  for (int i = 0; i < n_; ++i) {
+    const double magnitude = std::abs(tau_[i]);
+    ratio = std::max(ratio, magnitude / limit[i]);
+    if (magnitude >= limit[i]) {
+      tau_[i] = std::copysign(limit[i], tau_[i]);
+      ++clamped;
+    }
+  }
+  run_.maxTorqueRatio = ratio;
+  return clamped;
 }
 
 void RunStages::loop() {
@@ -403,6 +435,8 @@ void RunStages::loop() {
       diverge(k, joint, "torque is not finite");
       break;
     }
+    saturatedJoints_ = saturate();
+    if (saturatedJoints_ > 0) ++*run_.saturatedSteps;
     if (!writeRow(k)) break;
     if (options_.progress && (k % kProgressInterval == 0)) options_.progress(k, steps);
     if (k == steps) break;
@@ -413,6 +447,7 @@ void RunStages::loop() {
       trajectory_.evaluate(t + j * controlPeriod_, desired_);
       if (controller_.usesFeedforward()) feedforward_.torque(desired_, tauFf_);
       controller_.torque(desired_, tauFf_, plant_.q(), plant_.qd(), tau_);
+      saturate();
       plant_.step(tau_, controlPeriod_);
       noteStepContacts();
     }
@@ -439,6 +474,13 @@ void RunStages::finish() {
   } else {
     run_.summary = summarize(run_.trace);
   }
+  if (run_.saturatedSteps && *run_.saturatedSteps > 0) {
+    // The estimate linearizes the unclamped loop; a clamped torque is not that loop.
+    const std::string note = "the stability estimate is of the unsaturated loop and does not hold while torques are at "
+                             "their limits (" + std::to_string(*run_.saturatedSteps) + " of " +
+                             std::to_string(run_.steps + 1) + " steps saturated)";
+    run_.stabilityNote = run_.stabilityNote.empty() ? note : run_.stabilityNote + "; " + note;
+  }
   if (options_.progress) options_.progress(run_.steps, steps);
 }
 
@@ -462,14 +504,24 @@ int automaticControlSubsteps(PlantType plant, double dt) {
 }
 
 DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
+  // A time-optimal scene that cannot be retimed (refused before any run) falls back to its
+  // closed form of the same duration.
+  auto timing = sceneTimeScaling(scene);
   return DesiredTrajectory(PostureJacobian(scene.linkLengths()),
                            PosturePath(scene.path.waypoints, scene.path.interpolation),
-                           TimeScaling(scene.timing.profile, scene.timing.duration,
-                                       scene.timing.accelFraction),
+                           timing ? *timing : TimeScaling(scene.timing.profile, scene.timing.duration,
+                                                          scene.timing.accelFraction),
                            scene.arm.base);
 }
 
 Result<SimulationRun> simulate(const Scene& scene, ControllerType controller, const SimulationOptions& options) {
+  if (scene.timing.profile == TimingProfile::TimeOptimal) {
+    // The run lasts the retimed T: run the scene that says so.
+    if (auto valid = validateScene(scene); !valid) return valid.failure();
+    auto resolved = withResolvedTiming(scene);
+    if (!resolved) return resolved.failure();
+    if (resolved->timing.duration != scene.timing.duration) return simulate(*resolved, controller, options);
+  }
   auto inputs = checkRunInputs(scene, options);
   if (!inputs) return inputs.failure();
   std::unique_ptr<Plant> ownedPlant;

@@ -157,6 +157,12 @@ struct SimulationRun {
   /// Wall time spent before the loop building the automatic FeedforwardTable [s] (0 when one
   /// was given or none was built): the off-line part of the run, not in simSeconds.
   double tableSeconds = 0.0;
+  /// The run's duration T [s]: timing.duration, the retimed T for a time-optimal scene.
+  double duration = 0.0;
+  /// Scenes with arm.torque_limit only: control steps (rows) with at least one joint clamped
+  /// to its limit, and max over the run of |τ_i| / limit_i before clamping.
+  std::optional<int> saturatedSteps;
+  std::optional<double> maxTorqueRatio;
 };
 
 /// N = round(T/dt) control steps of the scene (at least 1).

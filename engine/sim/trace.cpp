@@ -7,10 +7,11 @@
 
 namespace posturelab {
 
-Trace::Trace(int links, int capacity)
+Trace::Trace(int links, int capacity, bool saturationColumn)
     : links_(links),
-      columns_(kTraceFixedColumns + kJointGroups * links + kTraceContactColumns),
+      columns_(kTraceFixedColumns + kJointGroups * links + kTraceContactColumns + (saturationColumn ? 1 : 0)),
       capacity_(capacity),
+      saturation_(saturationColumn),
       data_(std::make_shared<Values>(static_cast<std::size_t>(capacity) * static_cast<std::size_t>(columns_), 0.0)) {}
 
 void Trace::unshare() {
@@ -38,6 +39,7 @@ std::vector<std::string> Trace::header() const {
   names.emplace_back("collision");
   names.emplace_back("contact_force");
   names.emplace_back("contact_links");
+  if (saturation_) names.emplace_back("saturated");
   return names;
 }
 

@@ -54,8 +54,9 @@ inline constexpr int kTraceContactColumns = 3;
 class Trace {
  public:
   Trace() = default;
-  /// Empty trace for an n-link arm with room for `capacity` rows (allocated now).
-  Trace(int links, int capacity);
+  /// Empty trace for an n-link arm with room for `capacity` rows (allocated now); with
+  /// `saturationColumn` (a scene with arm.torque_limit) one more column, `saturated`, last.
+  Trace(int links, int capacity, bool saturationColumn = false);
 
   int links() const { return links_; }
   int columns() const { return columns_; }
@@ -71,6 +72,11 @@ class Trace {
   int contactForceColumn() const { return collisionColumn() + 1; }
   /// Number of links in contact.
   int contactLinksColumn() const { return collisionColumn() + 2; }
+  /// Whether the trace has the `saturated` column (scenes with arm.torque_limit only).
+  bool hasSaturationColumn() const { return saturation_; }
+  /// Number of joints whose applied torque is at its limit (clamped) in that row; the last
+  /// column, after contact_links; only when hasSaturationColumn().
+  int saturatedColumn() const { return collisionColumn() + kTraceContactColumns; }
   /// Column names exactly as in the CSV header.
   std::vector<std::string> header() const;
 
@@ -102,6 +108,7 @@ class Trace {
   int columns_ = 0;
   int rows_ = 0;
   int capacity_ = 0;
+  bool saturation_ = false;
   const double* base() const { return data_ ? data_->data() : nullptr; }
   /// Makes data_ this trace's own (a copy when it is shared).
   void unshare();
