@@ -54,6 +54,7 @@ CommandAction defineValidate(CLI::App& command);
 CommandAction defineRun(CLI::App& command);
 CommandAction definePlan(CLI::App& command);
 CommandAction defineTrackTip(CLI::App& command);
+CommandAction defineRetime(CLI::App& command);
 CommandAction defineStability(CLI::App& command);
 CommandAction defineSweep(CLI::App& command);
 CommandAction defineSweepMerge(CLI::App& command);

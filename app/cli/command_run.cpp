@@ -218,7 +218,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
         return;
       }
       const auto staged = files.stage(tracePath(controllers[c]), [&](std::ostream& file) {
-        writers[c] = std::make_unique<TraceCsvWriter>(file, links, *stride);
+        writers[c] = std::make_unique<TraceCsvWriter>(file, links, *stride, scene->arm.torqueLimit.has_value());
         stageFrom(c + 1);
         writers[c].reset();  // writes out what it buffered, before the stream is checked
       });

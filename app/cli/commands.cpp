@@ -17,6 +17,8 @@ const std::vector<Command>& commands() {
        definePlan},
       {"track-tip", "a posture path whose desired tip follows a polyline, through the redundancy",
        defineTrackTip},
+      {"retime", "the fastest timing of the path within the motors' torque and speed limits",
+       defineRetime},
       {"stability", "the stability map: spectral radius over a Kp x Kv grid per integrator, as CSV",
        defineStability},
       {"sweep", "run a parameter grid of a scene (or one shard of it) into DIR/sweep.csv",
