@@ -49,49 +49,42 @@ struct LineBound {
   double at(double x) const { return p + q * x; }
 };
 
-/// The constraints of one grid point on (u, x): bounds on u linear in x, and [xLow, xHigh].
+/// The constraints of one grid interval on (u, x): bounds on u linear in x, and [xLow, xHigh].
 class PointConstraints {
  public:
   explicit PointConstraints(int links) {
-    lower_.reserve(static_cast<std::size_t>(links) + 1);
-    upper_.reserve(static_cast<std::size_t>(links) + 1);
+    lower_.reserve(2 * static_cast<std::size_t>(links) + 1);
+    upper_.reserve(2 * static_cast<std::size_t>(links) + 1);
   }
 
-  /// Grid point k: torques within ±F (F = f·τ_max, when given), x·q′² ≤ v² (when given), x ≥ 0.
-  void build(const PathCoefficients& coefficients, int k, const Eigen::VectorXd* available,
+  /// Grid point k: torques within ±F (F = f·τ_max, when given), x·q′² ≤ v² (when given), x ≥ 0;
+  /// and for k < N the torques at the interval's other end s_{k+1} with the same u:
+  /// a_{k+1}·u + b_{k+1}·(x + 2Δu) + c_{k+1} = (a_{k+1} + 2Δ·b_{k+1})·u + b_{k+1}·x + c_{k+1}
+  /// (TOPP-RA's first-order interpolation: the torque of the interval holds at both its ends,
+  /// so between grid points it can pass the limit only by the path's curvature, O(Δ²)).
+  void build(const PathCoefficients& coefficients, int k, double delta, const Eigen::VectorXd* available,
              const Eigen::VectorXd* speed) {
     lower_.clear();
     upper_.clear();
     xLow_ = 0.0;
     xHigh_ = kInfinity;
     feasible_ = true;
-    const auto a = coefficients.a.col(k), b = coefficients.b.col(k), c = coefficients.c.col(k);
     const auto dq = coefficients.dq.col(k);
-    for (Eigen::Index i = 0; i < a.size(); ++i) {
-      if (available != nullptr) {
-        const double F = (*available)[i];
-        // −F − c_i ≤ a_i u + b_i x ≤ F − c_i.
-        const double hi = F - c[i], lo = -F - c[i];
-        const double scale = std::abs(a[i]) + std::abs(b[i]) + std::abs(c[i]) + F;
-        if (std::abs(a[i]) > 1e-12 * scale) {
-          const LineBound toHi{hi / a[i], -b[i] / a[i]}, toLo{lo / a[i], -b[i] / a[i]};
-          if (a[i] > 0.0) {
-            upper_.push_back(toHi);
-            lower_.push_back(toLo);
-          } else {
-            upper_.push_back(toLo);
-            lower_.push_back(toHi);
-          }
-        } else {
-          boundX(b[i], hi);    // b_i x ≤ F − c_i
-          boundX(-b[i], -lo);  // −b_i x ≤ F + c_i
-        }
-      }
-      if (speed != nullptr && dq[i] != 0.0) {
-        const double limit = (*speed)[i] / std::abs(dq[i]);
-        xHigh_ = std::min(xHigh_, limit * limit);
-      }
+    const Eigen::Index n = dq.size();
+    if (available != nullptr) {
+      for (Eigen::Index i = 0; i < n; ++i)
+        addTorque(coefficients.a(i, k), coefficients.b(i, k), coefficients.c(i, k), (*available)[i]);
+      if (k + 1 < coefficients.a.cols())
+        for (Eigen::Index i = 0; i < n; ++i)
+          addTorque(coefficients.a(i, k + 1) + 2.0 * delta * coefficients.b(i, k + 1), coefficients.b(i, k + 1),
+                    coefficients.c(i, k + 1), (*available)[i]);
     }
+    if (speed != nullptr)
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (dq[i] != 0.0) {
+          const double limit = (*speed)[i] / std::abs(dq[i]);
+          xHigh_ = std::min(xHigh_, limit * limit);
+        }
   }
 
   /// Adds x_next = x + 2Δu ∈ [low, high]: (low − x)/(2Δ) ≤ u ≤ (high − x)/(2Δ).
@@ -128,6 +121,20 @@ class PointConstraints {
   }
 
  private:
+  /// −F ≤ a·u + b·x + c ≤ F as bounds on u (or on x alone when a is 0).
+  void addTorque(double a, double b, double c, double F) {
+    const double hi = F - c, lo = -F - c;
+    const double scale = std::abs(a) + std::abs(b) + std::abs(c) + F;
+    if (std::abs(a) > 1e-12 * scale) {
+      const LineBound toHi{hi / a, -b / a}, toLo{lo / a, -b / a};
+      upper_.push_back(a > 0.0 ? toHi : toLo);
+      lower_.push_back(a > 0.0 ? toLo : toHi);
+    } else {
+      boundX(b, hi);    // b x ≤ F − c
+      boundX(-b, -lo);  // −b x ≤ F + c
+    }
+  }
+
   /// β·x ≤ r.
   void boundX(double beta, double r) {
     const double tolerance = 1e-12 * std::abs(r);
@@ -249,7 +256,7 @@ Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const Posture
   // Backward pass: the controllable sets K_k.
   for (int k = grid - 1; k >= 0; --k) {
     const auto next = static_cast<std::size_t>(k + 1);
-    constraints.build(coefficients, k, available, speed);
+    constraints.build(coefficients, k, delta, available, speed);
     constraints.requireNext(low[next], high[next], delta);
     auto& lo = low[static_cast<std::size_t>(k)];
     auto& hi = high[static_cast<std::size_t>(k)];
@@ -264,7 +271,7 @@ Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const Posture
   std::vector<double> x(static_cast<std::size_t>(grid) + 1, 0.0), u(static_cast<std::size_t>(grid), 0.0);
   for (int k = 0; k < grid; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    constraints.build(coefficients, k, available, speed);
+    constraints.build(coefficients, k, delta, available, speed);
     constraints.requireNext(low[i + 1], high[i + 1], delta);
     u[i] = constraints.largestControl(x[i]);
     x[i + 1] = std::clamp(x[i] + 2.0 * delta * u[i], low[i + 1], high[i + 1]);

@@ -12,20 +12,24 @@
 /// b = RNEA(q, q′, q″) − c). With the state x = ṡ² and the control u = s̈ (dx/ds = 2u), a
 /// grid s_k = k/N gives x_{k+1} = x_k + 2Δ·u_k (Δ = 1/N) and at every grid point the
 /// constraints, linear in (u, x):
-///   |a_i·u + b_i·x + c_i| ≤ f·τ_max,i,   x·q′_i² ≤ v_max,i²,   x ≥ 0.
+///   |a_i·u + b_i·x + c_i| ≤ f·τ_max,i,   x·q′_i² ≤ v_max,i²,   x ≥ 0,
+/// and the torque at the interval's far end with the same u (TOPP-RA's first-order
+/// interpolation: a_i(s_{k+1})·u + b_i(s_{k+1})·(x + 2Δu) + c_i(s_{k+1}) within ±f·τ_max,i), so
+/// the limit holds at both ends of every interval. Without it the torque passed f·τ_max by
+/// 4 % between grid points on the paper path at N = 1000 (a jump of u at a switch).
 /// Backward pass: the controllable sets K_N = {0}, K_k = {x : ∃u, (u, x) feasible at k and
 /// x + 2Δu ∈ K_{k+1}} — each an interval, the projection on x of a convex polygon in (u, x).
 /// The projection is computed exactly by Fourier–Motzkin elimination of u: every constraint
 /// bounds u from below (u ≥ p_l + q_l·x) or above (u ≤ P_m + Q_m·x) or bounds x alone, and x
 /// is feasible iff p_l + q_l·x ≤ P_m + Q_m·x for every pair (l, m): one linear inequality in x
 /// per pair, i.e. an intersection of half-lines — the tiny 2-D LP of TOPP-RA solved in closed
-/// form, O(n²) per grid point. Forward pass from x_0 = 0: the largest u that keeps
+/// form, O(n²) per grid point (about 4n² pairs with the far-end constraints). Forward pass
+/// from x_0 = 0: the largest u that keeps
 /// x_k + 2Δu in K_{k+1} (greedy, which is optimal because K_{k+1} is controllable). Then
 /// ṡ_k = √x_k and t by dt = 2Δ/(ṡ_k + ṡ_{k+1}) (engine/control/tabulated_timing.hpp).
 ///
-/// The limits hold at the grid points with the u of the interval that starts there; between
-/// them (and at s_{k+1} with u_k instead of u_{k+1}) the torque can pass f·τ_max by a slack
-/// that shrinks with the grid (measured: docs/motors.md).
+/// The limits hold at both ends of every interval with its u; between them the torque can pass
+/// f·τ_max by a slack that shrinks with the grid (measured: docs/motors.md).
 
 #include <memory>
 #include <optional>

@@ -129,10 +129,12 @@ class TestTimeOptimalScaling : public QObject {
   }
 
   void matchesBruteForcePhasePlane() {
-    // Paper arm and path with gravity: the grid answer within 0.5 % of the integrated phase
-    // plane, and closer on a finer grid.
-    const double limit = 0.05, gravity = 0.5;
-    const Scene scene = limitedPaperScene(limit, gravity);
+    // Paper arm with gravity on the straight path between the paper path's first and last
+    // waypoints (one switch): the grid answer within 0.5 % of the integrated phase plane, and
+    // closer on a finer grid.
+    const double limit = 0.3, gravity = 0.1;
+    Scene scene = limitedPaperScene(limit, gravity);
+    scene.path.waypoints = {scene.path.waypoints.front(), scene.path.waypoints.back()};
     bool oneSwitch = false;
     const double reference = phasePlaneDuration(scene, limit, 20000, oneSwitch);
     QVERIFY2(oneSwitch, "the reference assumes a single switch");
@@ -151,8 +153,8 @@ class TestTimeOptimalScaling : public QObject {
   void bangBangBisectionIsAnUpperBound() {
     // The shortest paper bang-bang timing within f·limit, bisected on T with the existing
     // TimeScaling and FeedforwardTorque sampled densely in t, is never faster than the optimum.
-    const double limit = 0.05, f = 0.8;
-    Scene scene = limitedPaperScene(limit, 0.5);
+    const double limit = 0.3, f = 0.8;
+    Scene scene = limitedPaperScene(limit, 0.1);
     scene.timing.torqueFraction = f;
     const auto timed = retimeScene(scene, 1000);
     QVERIFY2(timed, timed.error().c_str());
@@ -189,7 +191,7 @@ class TestTimeOptimalScaling : public QObject {
     const auto timed = retimeScene(scene, 1000);
     QVERIFY2(timed, timed.error().c_str());
     QVERIFY(!timed->limiting.empty());
-    QCOMPARE(timed->limiting.front().kind, LimitKind::Speed);
+    QVERIFY(timed->limiting.front().kind == LimitKind::Speed);
     // ż at the end is 0 (rest to rest), and T is finite and positive.
     QVERIFY(timed->duration > 0.0 && std::isfinite(timed->duration));
     QCOMPARE(timed->timing->speeds().back(), 0.0);
@@ -200,7 +202,7 @@ class TestTimeOptimalScaling : public QObject {
     scene.timing.torqueFraction = 0.8;
     const auto timed = retimeScene(scene, 1000);
     QVERIFY(!timed);
-    QCOMPARE(timed.errorKind(), FailureKind::Infeasible);
+    QVERIFY(timed.errorKind() == FailureKind::Infeasible);
     const std::string& message = timed.error();
     QVERIFY2(message.find("at z = 0 joint 1 needs ") == 0, message.c_str());
     QVERIFY2(message.find("N*m to hold the arm against gravity; 0.8 x 0.05 N*m is available") != std::string::npos,

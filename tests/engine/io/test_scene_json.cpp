@@ -243,7 +243,7 @@ class TestSceneJson : public QObject {
     row("interpolation", "/path/interpolation", "(accepted: cubic-spline, linear)", [](Json& d) {
       d["path"]["interpolation"] = "bezier";
     });
-    row("profile", "/timing/profile", "(accepted: bang-bang, trapezoidal, quintic)", [](Json& d) {
+    row("profile", "/timing/profile", "(accepted: bang-bang, trapezoidal, quintic, time-optimal)", [](Json& d) {
       d["timing"]["profile"] = "sine";
     });
     row("duration zero", "/timing/duration", "> 0", [](Json& d) { d["timing"]["duration"] = 0; });
@@ -295,6 +295,25 @@ class TestSceneJson : public QObject {
       d["obstacles"][2]["points"] = Json::parse("[[0, 0], [0, 0], [1, 0], [0, 1]]");
     });
     row("document array", "(document)", "expected an object", [](Json& d) { d = Json::array({1, 2}); });
+    row("torque limit zero", "/arm/torque_limit", "> 0", [](Json& d) { d["arm"]["torque_limit"] = 0.0; });
+    row("torque limit negative entry", "/arm/torque_limit/2", "> 0",
+        [](Json& d) { d["arm"]["torque_limit"] = Json::parse("[1, 1, -1, 1]"); });
+    row("torque limit wrong length", "/arm/torque_limit", "expected 4 numbers",
+        [](Json& d) { d["arm"]["torque_limit"] = Json::parse("[1, 1]"); });
+    row("torque limit string", "/arm/torque_limit", "expected a number", [](Json& d) { d["arm"]["torque_limit"] = "8"; });
+    row("speed limit zero", "/arm/speed_limit/0", "> 0",
+        [](Json& d) { d["arm"]["speed_limit"] = Json::parse("[0, 1, 1, 1]"); });
+    row("torque fraction above 1", "/timing/torque_fraction", "(0, 1]", [](Json& d) {
+      d["arm"]["torque_limit"] = 8.0;
+      d["timing"] = {{"profile", "time-optimal"}, {"torque_fraction", 1.5}};
+    });
+    row("time-optimal without limits", "/timing/profile", "needs /arm/torque_limit",
+        [](Json& d) { d["timing"] = {{"profile", "time-optimal"}}; });
+    row("time-optimal against gravity", "/arm/torque_limit", "to hold the arm against gravity", [](Json& d) {
+      d["arm"]["gravity"] = 9.81;
+      d["arm"]["torque_limit"] = 1e-6;
+      d["timing"] = {{"profile", "time-optimal"}, {"torque_fraction", 0.8}};
+    });
   }
 
   void refusesBadDocuments() {
@@ -440,6 +459,35 @@ class TestSceneJson : public QObject {
     Scene changed = second->scene;
     changed.path.waypoints[2][1] = 0.0;
     QVERIFY(!(changed == second->scene));
+  }
+
+  void motorKeysRoundTrip() {
+    // torque_limit and speed_limit as a number and per joint, the time-optimal profile with its
+    // fraction: read, written back, read again to the same scene; the duration is the retimed T.
+    Json document = goodDocument();
+    document["arm"]["torque_limit"] = Json::parse("[2, 1.5, 1, 0.30000000000000004]");
+    document["arm"]["speed_limit"] = 3.0;
+    document["timing"] = {{"profile", "time-optimal"}, {"torque_fraction", 0.8}, {"duration", 123.0}};
+    const auto first = parseSceneFile(document.dump());
+    QVERIFY2(first.ok(), first.error().c_str());
+    QVERIFY(first->scene.timing.profile == TimingProfile::TimeOptimal);
+    QCOMPARE(first->scene.timing.torqueFraction, 0.8);
+    QVERIFY(first->scene.arm.torqueLimit && std::holds_alternative<std::vector<double>>(*first->scene.arm.torqueLimit));
+    QVERIFY(first->scene.arm.speedLimit && std::get<double>(*first->scene.arm.speedLimit) == 3.0);
+    QVERIFY(first->scene.timing.duration != 123.0 && first->scene.timing.duration > 0.0);
+    const std::string saved = sceneToJson(*first);
+    const Json written = Json::parse(saved);
+    QCOMPARE(written["arm"]["torque_limit"], document["arm"]["torque_limit"]);
+    QCOMPARE(written["arm"]["speed_limit"], document["arm"]["speed_limit"]);
+    QCOMPARE(written["timing"]["torque_fraction"], Json(0.8));
+    const auto second = parseSceneFile(saved);
+    QVERIFY2(second.ok(), second.error().c_str());
+    QVERIFY(*second == *first);
+    QCOMPARE(sceneToJson(*second), saved);
+    // A scene without the keys writes none of them.
+    const Json plain = Json::parse(sceneToJson(Scene::paperDefaults()));
+    QVERIFY(!plain["arm"].contains("torque_limit") && !plain["arm"].contains("speed_limit"));
+    QVERIFY(!plain["timing"].contains("torque_fraction"));
   }
 
   void obstacleKeysFollowTheirObstacle() {
