@@ -5,6 +5,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "engine/io/scene_json.hpp"
+#include "engine/sim/scene_timing.hpp"
 #include "python/bindings.hpp"
 
 namespace posturelab::python {
@@ -58,6 +59,25 @@ void bindScene(py::module_& module) {
       py::arg("d"),
       "A scene from the dict of a scene file (as json.load gives it; NumPy arrays allowed). "
       "ValueError names the key as a JSON pointer and the reason.");
+  module.def(
+      "retime",
+      [](const SceneFile& file, std::optional<double> torqueFraction, int grid) {
+        // posturelab-cli retime's scene: the time-optimal profile, the fraction, the retimed T.
+        if (torqueFraction && !(*torqueFraction > 0.0 && *torqueFraction <= 1.0))
+          throw py::value_error("torque_fraction: must be in (0, 1]");
+        auto retimed = retimeScene(file.scene, grid, torqueFraction);
+        if (!retimed) throw py::value_error(retimed.error());
+        SceneFile output = file;
+        output.scene.timing.profile = TimingProfile::TimeOptimal;
+        output.scene.timing.torqueFraction = torqueFraction.value_or(file.scene.timing.torqueFraction);
+        output.scene.timing.duration = retimed->duration;
+        if (auto valid = validateSceneFile(output); !valid) throw py::value_error(valid.error());
+        return output;
+      },
+      py::arg("scene"), py::arg("torque_fraction") = py::none(), py::arg("grid") = kDefaultRetimeGrid,
+      "The scene with the fastest timing of its path within arm.torque_limit (and arm.speed_limit): "
+      "timing {profile: time-optimal, torque_fraction, duration: T}, as posturelab-cli retime writes it. "
+      "ValueError when the scene has no limit or the path cannot be timed (the reason names z and the joint).");
 }
 
 }  // namespace posturelab::python

@@ -137,3 +137,21 @@ def test_copy_gives_an_independent_equal_scene(scenes_dir, make_copy):
     other = json.loads(expected)
     other["arm"]["link_length"] = 0.09
     assert make_copy(posturelab.scene_from_dict(other)) != duplicate
+
+
+def test_retime_gives_the_time_optimal_scene_and_saturation_fields():
+    """retime() writes the time-optimal timing; a run of it reports duration and the saturation fields."""
+    paper = json.loads((ROOT / "scenes" / "paper.json").read_text())
+    with pytest.raises(ValueError, match="torque"):
+        posturelab.retime(posturelab.scene_from_dict(paper))
+    paper["arm"]["torque_limit"] = 0.3
+    scene = posturelab.retime(posturelab.scene_from_dict(paper), torque_fraction=0.8)
+    timing = scene.to_dict()["timing"]
+    assert timing["profile"] == "time-optimal"
+    assert timing["torque_fraction"] == 0.8
+    assert 0 < timing["duration"] < 8
+    run = posturelab.simulate(scene, "feedforward")
+    assert run.summary["duration"] == timing["duration"]
+    assert run.summary["saturated_steps"] == 0
+    assert 0.8 <= run.summary["max_torque_ratio"] < 0.9
+    assert run.columns[-1] == "saturated"
