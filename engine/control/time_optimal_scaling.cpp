@@ -103,11 +103,16 @@ class PointConstraints {
     for (const LineBound& l : lower_)
       for (const LineBound& m : upper_) {
         // l.p + l.q x ≤ m.p + m.q x  ⇔  (l.q − m.q) x ≤ m.p − l.p
-        const double alpha = l.q - m.q, beta = m.p - l.p;
-        const double tolerance = 1e-12 * (std::abs(m.p) + std::abs(l.p));
-        if (alpha > 0.0) high = std::min(high, (beta + tolerance) / alpha);
-        else if (alpha < 0.0) low = std::max(low, (beta + tolerance) / alpha);
-        else if (beta < -tolerance) return false;
+        // (compared by multiplying, dividing only when the bound moves: most pairs do not bind)
+        const double alpha = l.q - m.q;
+        const double beta = m.p - l.p + 1e-12 * (std::abs(m.p) + std::abs(l.p));
+        if (alpha > 0.0) {
+          if (beta < high * alpha) high = beta / alpha;
+        } else if (alpha < 0.0) {
+          if (beta < low * alpha) low = beta / alpha;
+        } else if (beta < 0.0) {
+          return false;
+        }
       }
     return low <= high;
   }
