@@ -2,6 +2,7 @@
 // posturelab.Scene, load_scene, scene_from_dict: scene files as the command line reads them.
 #include <filesystem>
 
+#include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include "engine/io/scene_json.hpp"
