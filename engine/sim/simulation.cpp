@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <memory>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -138,9 +139,9 @@ Result<Plant*> choosePlant(const Scene& scene, const RunInputs& inputs, const Si
 class RunStages {
  public:
   RunStages(const Scene& scene, const RunInputs& inputs, Plant& plant, ControllerType controllerType,
-            const SimulationOptions& options, SimulationRun& run)
+            const SimulationOptions& options, SimulationRun& run, DesiredTrajectory trajectory)
       : scene_(scene), inputs_(inputs), plant_(plant), options_(options), run_(run),
-        n_(inputs.model.links()), trajectory_(makeDesiredTrajectory(scene)),
+        n_(inputs.model.links()), trajectory_(std::move(trajectory)),
         feedforward_(inputs.model, trajectory_), controller_(inputs.model, controllerType, inputs.gains.kp, inputs.gains.kv),
         desired_(n_), pose_(n_) {}
   RunStages(const RunStages&) = delete;
@@ -514,26 +515,42 @@ DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
                            scene.arm.base);
 }
 
-Result<SimulationRun> simulate(const Scene& scene, ControllerType controller, const SimulationOptions& options) {
-  if (scene.timing.profile == TimingProfile::TimeOptimal) {
-    // The run lasts the retimed T: run the scene that says so.
-    if (auto valid = validateScene(scene); !valid) return valid.failure();
-    auto resolved = withResolvedTiming(scene);
-    if (!resolved) return resolved.failure();
-    if (resolved->timing.duration != scene.timing.duration) return simulate(*resolved, controller, options);
-  }
+namespace {
+
+/// simulate() once the scene's timing is resolved: `scene.timing.duration` is the run's T and
+/// `timing` its z(t) (retimed once for a time-optimal scene).
+Result<SimulationRun> simulateTimed(const Scene& scene, const TimeScaling& timing, ControllerType controller,
+                                    const SimulationOptions& options) {
   auto inputs = checkRunInputs(scene, options);
   if (!inputs) return inputs.failure();
   std::unique_ptr<Plant> ownedPlant;
   auto plant = choosePlant(scene, *inputs, options, ownedPlant);
   if (!plant) return plant.failure();
   SimulationRun run;
-  RunStages stages(scene, *inputs, **plant, controller, options, run);
+  RunStages stages(scene, *inputs, **plant, controller, options, run,
+                   DesiredTrajectory(PostureJacobian(scene.linkLengths()),
+                                     PosturePath(scene.path.waypoints, scene.path.interpolation), timing,
+                                     scene.arm.base));
   stages.prepare();
   stages.estimateStability();
   stages.loop();
   stages.finish();
   return run;
+}
+
+}  // namespace
+
+Result<SimulationRun> simulate(const Scene& scene, ControllerType controller, const SimulationOptions& options) {
+  if (scene.timing.profile != TimingProfile::TimeOptimal)
+    return simulateTimed(scene, TimeScaling(scene.timing.profile, scene.timing.duration, scene.timing.accelFraction),
+                         controller, options);
+  // The run lasts the retimed T: retimed once, run as the scene that says so.
+  if (auto valid = validateScene(scene); !valid) return valid.failure();
+  auto retimed = retimeScene(scene);
+  if (!retimed) return retimed.failure();
+  Scene resolved = scene;
+  resolved.timing.duration = retimed->duration;
+  return simulateTimed(resolved, TimeScaling(retimed->timing), controller, options);
 }
 
 }  // namespace posturelab
