@@ -2,6 +2,7 @@
 #include "engine/io/scene_validation.hpp"
 
 #include "engine/model/scene_check.hpp"
+#include "engine/sim/scene_timing.hpp"
 
 namespace posturelab {
 namespace {
@@ -80,6 +81,15 @@ Result<Scene> applySceneEdit(const SceneFile& file, const SceneEdit& edit) {
   Scene edited = withSceneEdit(file.scene, edit);
   // Named as the file would hold the edited scene (an edit can make the links all equal).
   if (auto fault = checkScene(edited)) return fail(faultMessage(*fault, edited.arm, file.form.links));
+  if (edited.timing.profile == TimingProfile::TimeOptimal) {
+    // The time-optimal duration is the retimed T of the edited scene.
+    auto resolved = withResolvedTiming(edited);
+    if (!resolved) {
+      const char* pointer = edited.arm.torqueLimit ? "/arm/torque_limit" : "/arm/speed_limit";
+      return Failure{std::string(pointer) + ": " + resolved.error(), resolved.errorKind()};
+    }
+    return std::move(resolved).value();
+  }
   return edited;
 }
 

@@ -52,6 +52,14 @@ Scene withSceneEdit(const Scene& scene, const SceneEdit& change) {
                    for (LinkDefinition& link : links) link.mass = e.kilograms;
                  },
                  [&](const edit::SetGravity& e) { edited.arm.definition.gravity = e.acceleration; },
+                 [&](const edit::SetTorqueLimit& e) {
+                   edited.arm.torqueLimit = e.newtonMetres == 0.0 ? std::nullopt : std::optional<GainValue>(e.newtonMetres);
+                 },
+                 [&](const edit::SetSpeedLimit& e) {
+                   edited.arm.speedLimit =
+                       e.radiansPerSecond == 0.0 ? std::nullopt : std::optional<GainValue>(e.radiansPerSecond);
+                 },
+                 [&](const edit::SetTorqueFraction& e) { edited.timing.torqueFraction = e.fraction; },
              },
              change);
   return edited;

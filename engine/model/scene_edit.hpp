@@ -35,12 +35,19 @@ struct SetLinkCount { int links = 1; };
 struct SetLinkLength { double metres = 0.0; };           ///< every link's L [m]
 struct SetLinkMass { double kilograms = 0.0; };          ///< every link's m [kg]
 struct SetGravity { double acceleration = 0.0; };       ///< g along −y [m/s²]
+/// Every joint's torque limit [N·m]; 0 removes the limit (ideal motors).
+struct SetTorqueLimit { double newtonMetres = 0.0; };
+/// Every joint's speed limit [rad/s]; 0 removes the limit.
+struct SetSpeedLimit { double radiansPerSecond = 0.0; };
+/// The time-optimal profile's share f of the torque limit, in (0, 1].
+struct SetTorqueFraction { double fraction = 1.0; };
 }  // namespace edit
 
 using SceneEdit =
     std::variant<edit::SetControllerType, edit::SetGain, edit::SetTimingProfile, edit::SetDuration,
                  edit::SetInterpolation, edit::SetTimeStep, edit::SetIntegrator, edit::SetPlant,
-                 edit::SetLinkCount, edit::SetLinkLength, edit::SetLinkMass, edit::SetGravity>;
+                 edit::SetLinkCount, edit::SetLinkLength, edit::SetLinkMass, edit::SetGravity,
+                 edit::SetTorqueLimit, edit::SetSpeedLimit, edit::SetTorqueFraction>;
 
 /// Why `edit` cannot be applied to `scene` at all: a link count out of [1, kMaxSceneLinks]
 /// (checked before anything is sized) or no link to copy; nullopt when it can.
