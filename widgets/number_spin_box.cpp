@@ -47,6 +47,8 @@ QString NumberSpinBox::number(const QString& text) const {
 }
 
 double NumberSpinBox::valueFromText(const QString& text) const {
+  // the minimum's word ("none" for a limit that is not set) reads back as the minimum
+  if (!specialValueText().isEmpty() && text == specialValueText()) return minimum();
   bool ok = false;
   const double value = withoutGroups(locale()).toDouble(number(text), &ok);
   // C-locale digits are understood in every locale: files and other programs write them
@@ -55,6 +57,7 @@ double NumberSpinBox::valueFromText(const QString& text) const {
 }
 
 QValidator::State NumberSpinBox::validate(QString& input, int& /*pos*/) const {
+  if (!specialValueText().isEmpty() && input == specialValueText()) return QValidator::Acceptable;
   const QString core = number(input);
   if (core.isEmpty()) return QValidator::Intermediate;
   bool ok = false;

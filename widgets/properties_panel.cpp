@@ -198,10 +198,15 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   addChoice(timing, tr("Profile"), QStringLiteral("/timing/profile"),
             QList<std::pair<TimingProfile, QString>>{{TimingProfile::BangBang, name(TimingProfile::BangBang)},
                                                      {TimingProfile::Trapezoidal, name(TimingProfile::Trapezoidal)},
-                                                     {TimingProfile::Quintic, name(TimingProfile::Quintic)}},
+                                                     {TimingProfile::Quintic, name(TimingProfile::Quintic)},
+                                                     {TimingProfile::TimeOptimal, name(TimingProfile::TimeOptimal)}},
             [](TimingProfile profile) -> SceneEdit { return edit::SetTimingProfile{profile}; });
   addDouble(timing, tr("Duration T"), QStringLiteral("/timing/duration"), 1e-3, 1e5, 0.5, tr(" s"),
             [](double v) -> SceneEdit { return edit::SetDuration{v}; });
+  addDouble(timing, tr("Torque fraction f"), QStringLiteral("/timing/torque_fraction"), 0.01, 1.0, 0.05, QString(),
+            [](double v) -> SceneEdit { return edit::SetTorqueFraction{v}; })
+      ->setToolTip(tr("Time-optimal: the share of the torque limit the feedforward torque may use; "
+                      "the rest is left for feedback"));
   addChoice(timing, tr("Path"), QStringLiteral("/path/interpolation"),
             QList<std::pair<PathInterpolation, QString>>{{PathInterpolation::CubicSpline, name(PathInterpolation::CubicSpline)},
                                                          {PathInterpolation::Linear, name(PathInterpolation::Linear)}},
@@ -239,6 +244,13 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
             [](double v) -> SceneEdit { return edit::SetLinkMass{v}; });
   addDouble(arm, tr("Gravity g"), QStringLiteral("/arm/gravity"), 0.0, 100.0, 0.5, tr(" m/s²"),
             [](double v) -> SceneEdit { return edit::SetGravity{v}; });
+  // 0 is "none": ideal motors (the spin box's minimum shows the word).
+  addDouble(arm, tr("Torque limit"), QStringLiteral("/arm/torque_limit"), 0.0, 1e6, 0.05, tr(" N·m"),
+            [](double v) -> SceneEdit { return edit::SetTorqueLimit{v}; })
+      ->setSpecialValueText(tr("none"));
+  addDouble(arm, tr("Speed limit"), QStringLiteral("/arm/speed_limit"), 0.0, 1e6, 0.5, tr(" rad/s"),
+            [](double v) -> SceneEdit { return edit::SetSpeedLimit{v}; })
+      ->setSpecialValueText(tr("none"));
 
   // ---- the selected obstacle
   impl_->obstacleGroup = new QGroupBox(tr("Obstacle"), content);
@@ -373,6 +385,12 @@ void PropertiesPanel::setValues(const PropertiesValues& values) {
   show("/arm/link_length", values.linkLength, values.linksDiffer);
   show("/arm/link_mass", values.linkMass, values.linksDiffer);
   show("/arm/gravity", values.gravity);
+  show("/arm/torque_limit", values.torqueLimit, values.limitsPerJoint);
+  show("/arm/speed_limit", values.speedLimit, values.limitsPerJoint);
+  const bool timeOptimal = values.profile == TimingProfile::TimeOptimal;
+  // The time-optimal duration is the result: shown, not edited.
+  show("/timing/duration", values.duration, timeOptimal);
+  show("/timing/torque_fraction", values.torqueFraction, !timeOptimal);
 }
 
 void PropertiesPanel::setSpectralRadius(std::optional<double> rho, double dt, double duration) {

@@ -38,6 +38,10 @@ struct PropertiesValues {
   double linkMass = 0.3;                              ///< m [kg]
   bool linksDiffer = false;  ///< per-link arm with unequal links: length/mass show link 1, read-only
   double gravity = 0.0;                               ///< [m/s²] along −y, 0 = none
+  double torqueLimit = 0.0;     ///< every joint's motor torque limit [N·m], 0 = none (ideal motors)
+  double speedLimit = 0.0;      ///< every joint's motor speed limit [rad/s], 0 = none
+  bool limitsPerJoint = false;  ///< per-joint limits in the scene: joint 1 shown, read-only
+  double torqueFraction = 1.0;  ///< time-optimal: the share f of the torque limit for feedforward
 };
 
 /// A QScrollArea holding a QFormLayout.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/torque_plot.hpp"
 
+#include <array>
+
 #include <QComboBox>
 #include <QFontMetrics>
 #include <QHBoxLayout>
@@ -56,6 +58,9 @@ struct TorquePlot::Impl {
   QCPLayoutGrid* side = nullptr;        ///< [legend, note, filler]: right of or under the axes
   QCPLayoutElement* filler = nullptr;   ///< takes the side's spare height when it is on the right
   bool legendBelow = false;
+  /// ±limit and ±f·limit [N·m] (0: none) and their lines (created when first needed).
+  double limit = 0.0, feedforwardLimit = 0.0;
+  std::array<QCPItemStraightLine*, 4> limitLines{};
 };
 
 TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -439,12 +444,35 @@ void TorquePlot::resetView() {
   };
   for (const LiveGraph& g : impl_->feedforward) include(g);
   for (const LiveGraph& g : impl_->applied) include(g);
+  if (anyValue && impl_->limit > 0.0)
+    values = QCPRange(std::min(values.lower, -impl_->limit), std::max(values.upper, impl_->limit));
   plot_->xAxis->setRange(anyKey && keys.size() > 0 ? keys : QCPRange(0.0, 1.0));
   if (anyValue) {
     const double pad = std::max(values.size(), 1e-9) * kFitMargin;
     plot_->yAxis->setRange(values.lower - pad, values.upper + pad);
   } else {
     plot_->yAxis->setRange(-1.0, 1.0);
+  }
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void TorquePlot::setTorqueLimits(double limit, double feedforwardLimit) {
+  if (limit == impl_->limit && feedforwardLimit == impl_->feedforwardLimit) return;
+  impl_->limit = limit;
+  impl_->feedforwardLimit = feedforwardLimit;
+  const double levels[4] = {limit, -limit, feedforwardLimit, -feedforwardLimit};
+  for (int k = 0; k < 4; ++k) {
+    QCPItemStraightLine*& line = impl_->limitLines[static_cast<std::size_t>(k)];
+    if (line == nullptr) {
+      line = new QCPItemStraightLine(plot_);
+      line->setSelectable(false);
+      QPen pen(QColor(120, 120, 120), 1.0, k < 2 ? Qt::SolidLine : Qt::DashLine);
+      line->setPen(pen);
+    }
+    const double level = levels[k];
+    line->setVisible(level != 0.0);
+    line->point1->setCoords(0.0, level);
+    line->point2->setCoords(1.0, level);
   }
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }

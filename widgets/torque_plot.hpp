@@ -40,6 +40,9 @@ class TorquePlot : public QWidget {
   /// Shows the data with t ≤ `t` [s] and moves the time cursor there. Cost grows with the
   /// change of t, not with the trace length.
   void setPlaybackTime(double t);
+  /// The motors' torque limit [N·m] as lines at ±`limit` (solid), and ±`feedforwardLimit` (dashed:
+  /// f·limit of the time-optimal timing); 0 hides a pair. The fitted view includes them.
+  void setTorqueLimits(double limit, double feedforwardLimit);
   /// Shows joint `joint` (0-based) or all joints (−1), without emitting jointSelected.
   void setSelectedJoint(int joint);
 

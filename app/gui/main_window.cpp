@@ -223,6 +223,7 @@ void MainWindow::createMenus() {
   simulation->addAction(planning_->planToLastWaypointAction());
   simulation->addAction(planning_->planToTipAction());
   simulation->addAction(tipPath_->drawAction());
+  simulation->addAction(propertiesPresenter_->fastestTimingAction());
   simulation->addSeparator();
   simulation->addAction(transport_->playPauseAction());
   simulation->addAction(transport_->stepBackwardAction());

@@ -18,6 +18,7 @@
 #include "widgets/workspace_view.hpp"
 #include "support/isolated_settings.hpp"
 #include "support/main_window_fixture.hpp"
+#include "support/properties_fields.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -29,17 +30,8 @@ constexpr int kIdleWait = 60000;
 
 QString scenePath(const char* file) { return QStringLiteral(POSTURELAB_SCENES_DIR "/") + QLatin1String(file); }
 
-widgets::NumberSpinBox* field(MainWindow& window, const char* key) {
-  return qobject_cast<widgets::NumberSpinBox*>(window.propertiesPanel()->editorFor(QLatin1String(key)));
-}
-
-/// Replaces the number in `box` by `text` as a user does: select all, type, Return.
-void typeInto(QAbstractSpinBox* box, const QString& text) {
-  box->setFocus(Qt::MouseFocusReason);
-  QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
-  QTest::keyClicks(box, text);
-  QTest::keyClick(box, Qt::Key_Return);
-}
+widgets::NumberSpinBox* field(MainWindow& window, const char* key) { return testing::propertiesField(window, key); }
+using testing::typeInto;
 
 }  // namespace
 
@@ -119,8 +111,9 @@ void TestGuiNumberFields::focusThroughEveryFieldChangesNothing() {
     ++visited;
   }
   QVERIFY(waitIdle());
-  // Kp, Kv, T, dt, L, m, g; the circle's centre x, y and radius; the waypoint's a1, a2, α0
-  QCOMPARE(visited, 13);
+  // Kp, Kv, T, dt, L, m, g, torque and speed limit ("none"); the circle's centre x, y and
+  // radius; the waypoint's a1, a2, α0 (the torque fraction is disabled without time-optimal)
+  QCOMPARE(visited, 15);
   QCOMPARE(window_->document()->undoStack()->count(), 0);
   QVERIFY(window_->document()->scene() == before);
   QCOMPARE(sceneToJson(window_->document()->scene()), json);

@@ -144,8 +144,15 @@ QString sceneEditText(const SceneEdit& edit) {
           return tr("Set link length to %1 m").arg(number(e.metres));
         else if constexpr (std::is_same_v<Edit, edit::SetLinkMass>)
           return tr("Set link mass to %1 kg").arg(number(e.kilograms));
-        else
+        else if constexpr (std::is_same_v<Edit, edit::SetGravity>)
           return tr("Set gravity to %1 m/s²").arg(number(e.acceleration));
+        else if constexpr (std::is_same_v<Edit, edit::SetTorqueLimit>)
+          return e.newtonMetres == 0.0 ? tr("Remove torque limit") : tr("Set torque limit to %1 N·m").arg(number(e.newtonMetres));
+        else if constexpr (std::is_same_v<Edit, edit::SetSpeedLimit>)
+          return e.radiansPerSecond == 0.0 ? tr("Remove speed limit")
+                                           : tr("Set speed limit to %1 rad/s").arg(number(e.radiansPerSecond));
+        else
+          return tr("Set torque fraction to %1").arg(number(e.fraction));
       },
       edit);
 }

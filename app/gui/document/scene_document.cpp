@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <utility>
 
+#include "engine/sim/scene_timing.hpp"
+
 namespace posturelab::gui {
 
 SceneDocument::SceneDocument(QObject* parent) : QObject(parent), file_(Scene::paperDefaults()) {
@@ -63,6 +65,7 @@ void SceneDocument::removeObstacle(int index) {
 void SceneDocument::setWaypoint(int k, const Posture& waypoint) {
   if (k < 0 || k >= static_cast<int>(file_.scene.path.waypoints.size())) return;
   file_.scene.path.waypoints[static_cast<std::size_t>(k)] = waypoint;
+  retimePath();
   emit sceneChanged(SceneChange::Path);
 }
 
@@ -70,6 +73,7 @@ void SceneDocument::insertWaypoint(int k, const Posture& waypoint) {
   auto& waypoints = file_.scene.path.waypoints;
   k = std::clamp(k, 0, static_cast<int>(waypoints.size()));
   waypoints.insert(waypoints.begin() + k, waypoint);
+  retimePath();
   emit sceneChanged(SceneChange::Path);
 }
 
@@ -77,6 +81,7 @@ void SceneDocument::removeWaypoint(int k) {
   auto& waypoints = file_.scene.path.waypoints;
   if (k < 0 || k >= static_cast<int>(waypoints.size())) return;
   waypoints.erase(waypoints.begin() + k);
+  retimePath();
   emit sceneChanged(SceneChange::Path);
 }
 
@@ -87,7 +92,15 @@ void SceneDocument::moveWaypoint(int from, int to) {
   const Posture moved = waypoints[static_cast<std::size_t>(from)];
   waypoints.erase(waypoints.begin() + from);
   waypoints.insert(waypoints.begin() + to, moved);
+  retimePath();
   emit sceneChanged(SceneChange::Path);
+}
+
+void SceneDocument::retimePath() {
+  // A time-optimal scene's duration is the retimed T of its path (about 2 ms at the default
+  // grid: every drag frame); a path the motors cannot time keeps the last T, and the run says why.
+  if (file_.scene.timing.profile != TimingProfile::TimeOptimal) return;
+  if (auto resolved = withResolvedTiming(file_.scene)) file_.scene.timing.duration = resolved->timing.duration;
 }
 
 void SceneDocument::replaceScene(const Scene& scene, SceneChanges what) {

@@ -80,6 +80,8 @@ class SceneDocument : public QObject {
   void sceneReplaced();
 
  private:
+  /// A time-optimal scene's duration set to the retimed T of its (edited) path.
+  void retimePath();
   SceneFile file_;
   QString filePath_;
   QUndoStack undoStack_;

@@ -82,6 +82,11 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
     for (const SimulationRun& run : result_->runs) runs.push_back(&run);
     widgets::showRunErrors(*views_.errorPlot, runs);
   }
+  // The motors' limit (the largest joint's) and, for the time-optimal timing, f·limit.
+  double limit = 0.0;
+  if (const auto limits = scene.torqueLimits(); limits && *limits) limit = (*limits)->maxCoeff();
+  views_.torquePlot->setTorqueLimits(
+      limit, scene.timing.profile == TimingProfile::TimeOptimal ? scene.timing.torqueFraction * limit : 0.0);
   views_.workspace->setLinkWidth(scene.arm.effectiveWidth());
   emit resultShown(*result_);
 

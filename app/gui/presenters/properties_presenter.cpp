@@ -49,13 +49,23 @@ widgets::PropertiesValues propertiesOf(const Scene& scene) {
            link.inertia != links.front().inertia;
   });
   values.gravity = scene.arm.definition.gravity;
+  if (scene.arm.torqueLimit) values.torqueLimit = firstGain(*scene.arm.torqueLimit);
+  if (scene.arm.speedLimit) values.speedLimit = firstGain(*scene.arm.speedLimit);
+  values.limitsPerJoint = (scene.arm.torqueLimit && std::holds_alternative<std::vector<double>>(*scene.arm.torqueLimit)) ||
+                          (scene.arm.speedLimit && std::holds_alternative<std::vector<double>>(*scene.arm.speedLimit));
+  values.torqueFraction = scene.timing.torqueFraction;
   return values;
 }
 
 PropertiesPresenter::PropertiesPresenter(SceneDocument* document, widgets::PropertiesPanel* panel,
                                          const widgets::WorkspaceView* workspace, QObject* parent)
     : QObject(parent), document_(document), panel_(panel), workspace_(workspace),
-      controllers_(new QActionGroup(this)) {
+      controllers_(new QActionGroup(this)), fastestTiming_(new QAction(tr("&Fastest timing"), this)) {
+  fastestTiming_->setStatusTip(tr("Time the path as fast as the motors' torque and speed limits allow "
+                                  "(Properties ▸ Arm ▸ Torque limit; Timing ▸ Torque fraction f)"));
+  connect(fastestTiming_, &QAction::triggered, this, [this] {
+    if (document_->scene().timing.profile != TimingProfile::TimeOptimal) edit(edit::SetTimingProfile{TimingProfile::TimeOptimal}, 0);
+  });
   for (ControllerType type : kAllControllers) {
     auto* action = new QAction(controllerLabel(type), controllers_);
     action->setCheckable(true);

@@ -41,6 +41,9 @@ class PropertiesPresenter : public QObject {
 
   /// One checkable action per controller (the scene's is checked); triggering one sets it.
   QActionGroup* controllerActions() const { return controllers_; }
+  /// Simulation ▸ Fastest timing: the time-optimal profile within the scene's motor limits, one
+  /// undo step (refused with the reason in the status bar when the scene has no limit).
+  QAction* fastestTimingAction() const { return fastestTiming_; }
 
  public slots:
   /// The scene changed: the settings and the selected obstacle's details.
@@ -68,6 +71,7 @@ class PropertiesPresenter : public QObject {
   widgets::PropertiesPanel* panel_;
   const widgets::WorkspaceView* workspace_;
   QActionGroup* controllers_;
+  QAction* fastestTiming_;
 };
 
 }  // namespace posturelab::gui

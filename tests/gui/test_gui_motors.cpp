@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Real motors in the workbench, driven as a user drives it: the torque limit typed into
+// Properties ▸ Arm, Simulation ▸ Fastest timing as one undoable edit (refused with the reason
+// without a limit), the duration the retimed T shown read-only, and a waypoint moved retiming it.
+
+#include <QAction>
+#include <QApplication>
+#include <QLineEdit>
+#include <QLocale>
+#include <QTest>
+#include <QUndoStack>
+
+#include <cmath>
+#include <memory>
+
+#include "app/gui/document/scene_commands.hpp"
+#include "app/gui/main_window.hpp"
+#include "engine/sim/scene_timing.hpp"
+#include "widgets/number_spin_box.hpp"
+#include "widgets/properties_panel.hpp"
+#include "support/isolated_settings.hpp"
+#include "support/main_window_fixture.hpp"
+#include "support/properties_fields.hpp"
+
+using namespace posturelab;
+using namespace posturelab::gui;
+
+namespace {
+
+/// Hang guard for a run [ms]; not a timing limit.
+constexpr int kIdleWait = 60000;
+
+QAction* fastestTiming(MainWindow& window) {
+  for (QAction* action : window.findChildren<QAction*>())
+    if (action->text() == QStringLiteral("&Fastest timing")) return action;
+  return nullptr;
+}
+
+}  // namespace
+
+class TestGuiMotors : public QObject {
+  Q_OBJECT
+ private slots:
+  void initTestCase() {
+    QVERIFY(settings_.install("test_gui_motors"));
+    QLocale::setDefault(QLocale::c());
+  }
+  void cleanup() { window_.reset(); }
+
+  void fastestTimingIsOneUndoableEdit() {
+    window_ = testing::windowOnFile(QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"), QSize(1400, 900), kIdleWait);
+    QVERIFY(window_ != nullptr);
+    window_->activateWindow();
+    QUndoStack* undo = window_->document()->undoStack();
+    QAction* action = fastestTiming(*window_);
+    QVERIFY(action != nullptr);
+    // Without a torque limit: refused, nothing changes.
+    action->trigger();
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QCOMPARE(undo->count(), 0);
+    QVERIFY(window_->document()->scene().timing.profile == TimingProfile::BangBang);
+    // "none" is the torque limit's empty value; type 0.3 N·m.
+    widgets::NumberSpinBox* limit = testing::propertiesField(*window_, "/arm/torque_limit");
+    QVERIFY(limit != nullptr);
+    QCOMPARE(limit->text(), QStringLiteral("none"));
+    testing::typeInto(limit, QStringLiteral("0.3"));
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QCOMPARE(undo->count(), 1);
+    QVERIFY(window_->document()->scene().arm.torqueLimit.has_value());
+    action->trigger();
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QCOMPARE(undo->count(), 2);
+    const Scene& scene = window_->document()->scene();
+    QVERIFY(scene.timing.profile == TimingProfile::TimeOptimal);
+    const auto retimed = retimeScene(scene);
+    QVERIFY2(retimed, retimed.error().c_str());
+    QCOMPARE(scene.timing.duration, retimed->duration);
+    QVERIFY(scene.timing.duration < 8.0);
+    // The duration is the result: shown, not editable; the fraction is now editable.
+    QVERIFY(!testing::propertiesField(*window_, "/timing/duration")->isEnabled());
+    QVERIFY(testing::propertiesField(*window_, "/timing/torque_fraction")->isEnabled());
+    // A slower fraction retimes: T grows as 1/√f without gravity.
+    testing::typeInto(testing::propertiesField(*window_, "/timing/torque_fraction"), QStringLiteral("0.25"));
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QVERIFY(std::abs(window_->document()->scene().timing.duration / retimed->duration - 2.0) < 1e-9);
+    undo->undo();
+    undo->undo();
+    QVERIFY(window_->document()->scene().timing.profile == TimingProfile::BangBang);
+    QCOMPARE(window_->document()->scene().timing.duration, 8.0);
+  }
+
+  void movingAWaypointRetimes() {
+    window_ = testing::windowOnFile(QStringLiteral(POSTURELAB_SCENES_DIR "/paper-motors.json"), QSize(1400, 900), kIdleWait);
+    QVERIFY(window_ != nullptr);
+    const double before = window_->document()->scene().timing.duration;
+    Posture moved = window_->document()->scene().path.waypoints[1];
+    const Posture start = moved;
+    moved[0] += 0.3;
+    window_->document()->undoStack()->push(new WaypointMoveCommand(window_->document(), 1, start, moved, 0));
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    const Scene& scene = window_->document()->scene();
+    const auto retimed = retimeScene(scene);
+    QVERIFY2(retimed, retimed.error().c_str());
+    QCOMPARE(scene.timing.duration, retimed->duration);
+    QVERIFY(scene.timing.duration != before);
+  }
+
+ private:
+  testing::IsolatedSettings settings_;
+  std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(TestGuiMotors)
+#include "test_gui_motors.moc"
