@@ -14,6 +14,9 @@ namespace posturelab {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+/// Most pairs of bounds the backward pass may compare, (2n + 1)²·N: about 2 s here. Beyond it
+/// the retiming is refused up front (an arm of 700 links at N = 1000), never left to hang.
+constexpr double kMaxRetimePairs = 2e9;
 
 /// a, b, c and q′ of every grid point, one column each (n × (N + 1)).
 struct PathCoefficients {
@@ -232,6 +235,12 @@ Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const Posture
     return fail(FailureKind::Memory, "grid: " + std::to_string(grid) + " intervals for " + std::to_string(n) +
                                          " links need " + formatNumber(bytes / 1048576.0) + " MB, more than " +
                                          formatNumber(kMaxRetimeBytes / 1048576.0) + " MB; use a coarser grid");
+  const double pairs = (2.0 * n + 1.0) * (2.0 * n + 1.0) * grid;
+  if (pairs > kMaxRetimePairs)
+    return fail(FailureKind::Memory, "grid: the time-optimal timing of " + std::to_string(n) + " links on " +
+                                         std::to_string(grid) + " intervals compares " + formatNumber(pairs, 3) +
+                                         " pairs of torque bounds, more than " + formatNumber(kMaxRetimePairs, 3) +
+                                         "; use a coarser grid or fewer links");
   if (!limits.torque && !limits.speed) return fail("time-optimal timing needs a torque or a speed limit");
   if ((limits.torque && limits.torque->size() != n) || (limits.speed && limits.speed->size() != n))
     return fail("motor limits: expected " + std::to_string(n) + " joints");

@@ -213,6 +213,13 @@ class TestTimeOptimalScaling : public QObject {
     const Scene scene = limitedPaperScene(0.05);
     QVERIFY(!retimeScene(scene, 1));
     QVERIFY(!retimeScene(scene, kMaxRetimeGrid + 1));
+    // Work that would take minutes is refused up front, naming the grid.
+    Scene big = scene;
+    big.arm.definition.links.resize(1000, big.arm.definition.links.front());
+    const auto refused = retimeScene(big, 1000);
+    QVERIFY(!refused);
+    QVERIFY(refused.errorKind() == FailureKind::Memory);
+    QVERIFY2(refused.error().find("grid: ") == 0, refused.error().c_str());
   }
 };
 
