@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
 #include <QTest>
@@ -87,6 +88,21 @@ class TestGuiMotors : public QObject {
     undo->undo();
     QVERIFY(window_->document()->scene().timing.profile == TimingProfile::BangBang);
     QCOMPARE(window_->document()->scene().timing.duration, 8.0);
+  }
+
+  void statusBarShowsTheSaturatedShare() {
+    // f = 1 leaves nothing for feedback: the feedforward run saturates, and the status bar says
+    // how much of the run.
+    window_ = testing::windowOnFile(QStringLiteral(POSTURELAB_SCENES_DIR "/paper-motors.json"), QSize(1400, 900),
+                                    kIdleWait);
+    QVERIFY(window_ != nullptr);
+    window_->activateWindow();
+    testing::typeInto(testing::propertiesField(*window_, "/timing/torque_fraction"), QStringLiteral("1"));
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QLabel* contact = window_->findChild<QLabel*>(QStringLiteral("statusContact"));
+    QVERIFY(contact != nullptr);
+    QVERIFY2(contact->text().contains(QStringLiteral("saturated ")) && contact->text().contains(QStringLiteral("% of the run")),
+             qPrintable(contact->text()));
   }
 
   void movingAWaypointRetimes() {

@@ -148,6 +148,10 @@ void StatusBarPresenter::showPlayback(int row) {
                       : force > 0 ? tr("⚠ contact: %n link(s), %1 N", nullptr, links).arg(force, 0, 'g', 3)
                                   : tr("⚠ contact: %n link(s) overlap", nullptr, links));
     contact_->setStyleSheet(contact ? "color: #d62728; font-weight: bold;" : "");
+    // The motors' share of the run at their limit (scenes with arm.torque_limit).
+    if (own.saturatedSteps && *own.saturatedSteps > 0)
+      contact_->setText(contact_->text() + tr(" · saturated %1 % of the run")
+                                               .arg(100.0 * *own.saturatedSteps / std::max(1, own.steps + 1), 0, 'f', 0));
   }
   if (own.spectralRadius) {
     const bool unstable = own.stabilityLabel == StabilityLabel::Unstable;
