@@ -2,6 +2,7 @@
 #include "posturelab/io/scene_validation.hpp"
 
 #include "posturelab/model/scene_check.hpp"
+#include "posturelab/sim/scene_timing.hpp"
 
 namespace posturelab {
 namespace {
@@ -42,10 +43,14 @@ std::string jsonPointer(const ModelPath& path, const SceneArm& arm, LinksForm fo
     case SceneField::Gravity: return "/arm/gravity";
     case SceneField::Base: return withAxis("/arm/base", path.axis);
     case SceneField::Width: return "/arm/width";
+    case SceneField::TorqueLimit: return indexed("/arm/torque_limit", i);
+    case SceneField::SpeedLimit: return indexed("/arm/speed_limit", i);
     case SceneField::Waypoints: return "/path/waypoints";
     case SceneField::Waypoint: return withAxis(indexed("/path/waypoints", i), path.axis);
     case SceneField::Duration: return "/timing/duration";
     case SceneField::AccelFraction: return "/timing/accel_fraction";
+    case SceneField::Profile: return "/timing/profile";
+    case SceneField::TorqueFraction: return "/timing/torque_fraction";
     case SceneField::Kp: return indexed("/controller/kp", i);
     case SceneField::Kv: return indexed("/controller/kv", i);
     case SceneField::TimeStep: return "/simulation/dt";
@@ -76,6 +81,15 @@ Result<Scene> applySceneEdit(const SceneFile& file, const SceneEdit& edit) {
   Scene edited = withSceneEdit(file.scene, edit);
   // Named as the file would hold the edited scene (an edit can make the links all equal).
   if (auto fault = checkScene(edited)) return fail(faultMessage(*fault, edited.arm, file.form.links));
+  if (edited.timing.profile == TimingProfile::TimeOptimal) {
+    // The time-optimal duration is the retimed T of the edited scene.
+    auto resolved = withResolvedTiming(edited);
+    if (!resolved) {
+      const char* pointer = edited.arm.torqueLimit ? "/arm/torque_limit" : "/arm/speed_limit";
+      return Failure{std::string(pointer) + ": " + resolved.error(), resolved.errorKind()};
+    }
+    return std::move(resolved).value();
+  }
   return edited;
 }
 

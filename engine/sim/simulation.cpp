@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 #include <memory>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -18,6 +19,7 @@
 #include "posturelab/core/number_text.hpp"
 #include "posturelab/sim/arm_pose.hpp"
 #include "posturelab/sim/scene_stability.hpp"
+#include "posturelab/sim/scene_timing.hpp"
 #include "posturelab/sim/path_stability.hpp"
 #include "posturelab/sim/stability_estimate.hpp"
 
@@ -90,6 +92,7 @@ struct RunInputs {
   ControllerSettings gains;
   int steps = 0;        ///< N control steps
   double dt = 0.0;      ///< control step [s]
+  std::optional<Eigen::VectorXd> torqueLimit;  ///< arm.torque_limit per joint [N·m]; nullopt: ideal motors
 };
 
 /// Validation, the memory budget, the two arm models and the gains; the first reason not to run.
@@ -99,8 +102,10 @@ Result<RunInputs> checkRunInputs(const Scene& scene, const SimulationOptions& op
   if (auto fits = checkRunMemory(estimateRunMemory(scene, 1, storage), options.memoryLimit); !fits) return fits.failure();
   auto models = buildSceneModels(scene);
   if (!models) return models.failure();
+  auto torqueLimit = scene.torqueLimits();
+  if (!torqueLimit) return torqueLimit.failure();
   return RunInputs{std::move(models->controller), std::move(models->plant), std::move(models->gains),
-                   controlSteps(scene), scene.simulation.dt};
+                   controlSteps(scene), scene.simulation.dt, std::move(torqueLimit).value()};
 }
 
 /// The plant a run drives: the caller's, or one its factory builds (owned by `owned`).
@@ -131,9 +136,9 @@ Result<Plant*> choosePlant(const Scene& scene, const RunInputs& inputs, const Si
 class RunStages {
  public:
   RunStages(const Scene& scene, const RunInputs& inputs, Plant& plant, ControllerType controllerType,
-            const SimulationOptions& options, SimulationRun& run)
+            const SimulationOptions& options, SimulationRun& run, DesiredTrajectory trajectory)
       : scene_(scene), inputs_(inputs), plant_(plant), options_(options), run_(run),
-        n_(inputs.model.links()), trajectory_(makeDesiredTrajectory(scene)),
+        n_(inputs.model.links()), trajectory_(std::move(trajectory)),
         feedforward_(inputs.model, trajectory_), controller_(inputs.model, controllerType, inputs.gains.kp, inputs.gains.kv),
         desired_(n_), pose_(n_) {}
   RunStages(const RunStages&) = delete;
@@ -146,6 +151,9 @@ class RunStages {
 
  private:
   bool writeRow(int k);
+  /// Clamps tau_ to ±torque_limit (when the scene has one), noting |τ_i|/limit_i before the
+  /// clamp; returns the number of joints clamped.
+  int saturate();
   void diverge(int k, int joint, const std::string& what);
   void noteStepContacts();
   void flushRows();
@@ -165,6 +173,7 @@ class RunStages {
   DesiredState desired_;
   ArmPose pose_;
   Eigen::VectorXd tauFf_, tau_;
+  int saturatedJoints_ = 0;  ///< joints clamped at the row's control step
   bool collided_ = false;
   // Contacts: the row's, and the plant's strongest step (largest total normal force) since
   // the previous row (between rows the controller may step the plant several times).
@@ -189,7 +198,13 @@ void RunStages::prepare() {
   // The controller period h = dt / k: the sampled loop the estimate and the plant see.
   controlPeriod_ = inputs_.dt / run_.controlSubsteps;
   const int steps = inputs_.steps;
-  run_.trace = Trace(n_, options_.traceSink != nullptr ? std::min(steps + 1, streamBlockRows(n_)) : steps + 1);
+  run_.trace = Trace(n_, options_.traceSink != nullptr ? std::min(steps + 1, streamBlockRows(n_)) : steps + 1,
+                     inputs_.torqueLimit.has_value());
+  run_.duration = scene_.timing.duration;
+  if (inputs_.torqueLimit) {
+    run_.saturatedSteps = 0;
+    run_.maxTorqueRatio = 0.0;
+  }
   trajectory_.evaluate(0.0, desired_);
 
   // The rows of a fixed path, off-line: the caller's table, or one built here when it is small.
@@ -327,6 +342,7 @@ bool RunStages::writeRow(int k) {
   row[trace.collisionColumn()] = 0.0;
   row[trace.contactForceColumn()] = 0.0;
   row[trace.contactLinksColumn()] = 0.0;
+  if (trace.hasSaturationColumn()) row[trace.saturatedColumn()] = saturatedJoints_;
   // Contacts of row k: what the plant's solver held (Box2D), or else overlaps at q.
   rowContacts_.swap(stepContacts_);
   stepContacts_.clear();
@@ -361,6 +377,23 @@ bool RunStages::writeRow(int k) {
     outcome.collision = std::move(overlap);
   }
   return !options_.stopAtCollision;
+}
+
+int RunStages::saturate() {
+  if (!inputs_.torqueLimit) return 0;
+  const Eigen::VectorXd& limit = *inputs_.torqueLimit;
+  int clamped = 0;
+  double ratio = *run_.maxTorqueRatio;
+  for (int i = 0; i < n_; ++i) {
+    const double magnitude = std::abs(tau_[i]);
+    ratio = std::max(ratio, magnitude / limit[i]);
+    if (magnitude >= limit[i]) {
+      tau_[i] = std::copysign(limit[i], tau_[i]);
+      ++clamped;
+    }
+  }
+  run_.maxTorqueRatio = ratio;
+  return clamped;
 }
 
 void RunStages::loop() {
@@ -400,6 +433,8 @@ void RunStages::loop() {
       diverge(k, joint, "torque is not finite");
       break;
     }
+    saturatedJoints_ = saturate();
+    if (saturatedJoints_ > 0) ++*run_.saturatedSteps;
     if (!writeRow(k)) break;
     if (k % kProgressInterval == 0) options_.control.report(k, steps);
     if (k == steps) break;
@@ -410,6 +445,7 @@ void RunStages::loop() {
       trajectory_.evaluate(t + j * controlPeriod_, desired_);
       if (controller_.usesFeedforward()) feedforward_.torque(desired_, tauFf_);
       controller_.torque(desired_, tauFf_, plant_.q(), plant_.qd(), tau_);
+      saturate();
       plant_.step(tau_, controlPeriod_);
       noteStepContacts();
     }
@@ -436,6 +472,13 @@ void RunStages::finish() {
   } else {
     run_.summary = summarize(run_.trace);
   }
+  if (run_.saturatedSteps && *run_.saturatedSteps > 0) {
+    // The estimate linearizes the unclamped loop; a clamped torque is not that loop.
+    const std::string note = "the stability estimate is of the unsaturated loop and does not hold while torques are at "
+                             "their limits (" + std::to_string(*run_.saturatedSteps) + " of " +
+                             std::to_string(run_.steps + 1) + " steps saturated)";
+    run_.stabilityNote = run_.stabilityNote.empty() ? note : run_.stabilityNote + "; " + note;
+  }
   options_.control.report(run_.steps, steps);
 }
 
@@ -459,26 +502,52 @@ int automaticControlSubsteps(PlantType plant, double dt) {
 }
 
 DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
+  // A time-optimal scene that cannot be retimed (refused before any run) falls back to its
+  // closed form of the same duration.
+  auto timing = sceneTimeScaling(scene);
   return DesiredTrajectory(PostureJacobian(scene.linkLengths()),
                            PosturePath(scene.path.waypoints, scene.path.interpolation),
-                           TimeScaling(scene.timing.profile, scene.timing.duration,
-                                       scene.timing.accelFraction),
+                           timing ? *timing : TimeScaling(scene.timing.profile, scene.timing.duration,
+                                                          scene.timing.accelFraction),
                            scene.arm.base);
 }
 
-Result<SimulationRun> simulate(const Scene& scene, ControllerType controller, const SimulationOptions& options) {
+namespace {
+
+/// simulate() once the scene's timing is resolved: `scene.timing.duration` is the run's T and
+/// `timing` its z(t) (retimed once for a time-optimal scene).
+Result<SimulationRun> simulateTimed(const Scene& scene, const TimeScaling& timing, ControllerType controller,
+                                    const SimulationOptions& options) {
   auto inputs = checkRunInputs(scene, options);
   if (!inputs) return inputs.failure();
   std::unique_ptr<Plant> ownedPlant;
   auto plant = choosePlant(scene, *inputs, options, ownedPlant);
   if (!plant) return plant.failure();
   SimulationRun run;
-  RunStages stages(scene, *inputs, **plant, controller, options, run);
+  RunStages stages(scene, *inputs, **plant, controller, options, run,
+                   DesiredTrajectory(PostureJacobian(scene.linkLengths()),
+                                     PosturePath(scene.path.waypoints, scene.path.interpolation), timing,
+                                     scene.arm.base));
   stages.prepare();
   stages.estimateStability();
   stages.loop();
   stages.finish();
   return run;
+}
+
+}  // namespace
+
+Result<SimulationRun> simulate(const Scene& scene, ControllerType controller, const SimulationOptions& options) {
+  if (scene.timing.profile != TimingProfile::TimeOptimal)
+    return simulateTimed(scene, TimeScaling(scene.timing.profile, scene.timing.duration, scene.timing.accelFraction),
+                         controller, options);
+  // The run lasts the retimed T: retimed once, run as the scene that says so.
+  if (auto valid = validateScene(scene); !valid) return valid.failure();
+  auto retimed = retimeScene(scene);
+  if (!retimed) return retimed.failure();
+  Scene resolved = scene;
+  resolved.timing.duration = retimed->duration;
+  return simulateTimed(resolved, TimeScaling(retimed->timing), controller, options);
 }
 
 }  // namespace posturelab
