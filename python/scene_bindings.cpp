@@ -31,6 +31,15 @@ void bindScene(py::module_& module) {
       .def("__eq__", [](const SceneFile& a, const SceneFile& b) { return a == b; })
       .def("__copy__", [](const SceneFile& file) { return SceneFile(file); })
       .def("__deepcopy__", [](const SceneFile& file, const py::dict&) { return SceneFile(file); }, py::arg("memo"))
+      // pickle (processes, Dask workers): the scene file's text, read back by the file reader.
+      .def(py::pickle([](const SceneFile& file) { return py::make_tuple(sceneToJson(file)); },
+                      [](const py::tuple& state) {
+                        if (state.size() != 1 || !py::isinstance<py::str>(state[0]))
+                          throw py::value_error("Scene pickle: expected the scene file's text");
+                        auto scene = parseSceneFile(state[0].cast<std::string>());
+                        if (!scene) throw py::value_error(scene.error());
+                        return std::move(scene.value());
+                      }))
       .def("__repr__", [](const SceneFile& file) {
         const Scene& scene = file.scene;
         return "<posturelab.Scene '" + scene.name + "': " + std::to_string(scene.links()) + " links, " +

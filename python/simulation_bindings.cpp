@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab.simulate, Run and stability: one run of a scene as `posturelab-cli run` does it.
+#include <cstring>
 #include <optional>
 
 #include <pybind11/numpy.h>
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/run_summary_json.hpp"
+#include "engine/model/scene_check.hpp"
 #include "engine/run/run_scene.hpp"
 #include "engine/sim/scene_stability.hpp"
 #include "python/bindings.hpp"
@@ -55,6 +57,48 @@ py::array traceView(const py::object& self) {
   return view;
 }
 
+/// What a pickled Run carries: everything Python reads from it (status, names, message, summary,
+/// the trace's rows), format 1: (1, controller, plant, status, steps, message, scene name,
+/// summary JSON, links, rows, the trace's row-major float64 bytes).
+py::tuple runState(const PythonRun& holder) {
+  const SimulationRun& run = holder.run;
+  const Trace& trace = run.trace;
+  const std::size_t bytes = static_cast<std::size_t>(trace.rows()) * static_cast<std::size_t>(trace.columns()) * sizeof(double);
+  return py::make_tuple(1, std::string(toString(run.controller)), std::string(toString(run.plant)),
+                        static_cast<int>(run.outcome.status), run.steps, run.outcome.message, holder.sceneName,
+                        holder.summary(), trace.links(), trace.rows(),
+                        py::bytes(reinterpret_cast<const char*>(trace.rows() > 0 ? trace.row(0) : nullptr), bytes));
+}
+
+PythonRun runFromState(const py::tuple& state) {
+  if (state.size() != 11 || state[0].cast<int>() != 1)
+    throw py::value_error("Run pickle: not a posturelab.Run of this format (format 1, 11 fields)");
+  PythonRun holder;
+  SimulationRun& run = holder.run;
+  run.controller = controllerFromName(state[1].cast<std::string>());
+  run.plant = plantFromName(state[2].cast<std::string>());
+  const int status = state[3].cast<int>();
+  if (status < static_cast<int>(RunStatus::Ok) || status > static_cast<int>(RunStatus::Cancelled))
+    throw py::value_error("Run pickle: unknown status " + std::to_string(status));
+  run.outcome.status = static_cast<RunStatus>(status);
+  run.steps = state[4].cast<int>();
+  run.outcome.message = state[5].cast<std::string>();
+  holder.sceneName = state[6].cast<std::string>();
+  holder.summaryJson = state[7].cast<std::string>();
+  const int links = state[8].cast<int>();
+  const int rows = state[9].cast<int>();
+  const std::string values = state[10].cast<std::string>();
+  if (links < 1 || links > kMaxSceneLinks || rows < 0)
+    throw py::value_error("Run pickle: a trace of " + std::to_string(rows) + " rows of " + std::to_string(links) + " links");
+  run.trace = Trace(links, rows);
+  const std::size_t rowBytes = static_cast<std::size_t>(run.trace.columns()) * sizeof(double);
+  if (values.size() != rowBytes * static_cast<std::size_t>(rows))
+    throw py::value_error("Run pickle: the trace's bytes do not fill its rows");
+  for (int k = 0; k < rows; ++k)
+    std::memcpy(run.trace.appendRowUnset(), values.data() + rowBytes * static_cast<std::size_t>(k), rowBytes);
+  return holder;
+}
+
 }  // namespace
 
 void bindSimulation(py::module_& module) {
@@ -73,6 +117,7 @@ void bindSimulation(py::module_& module) {
       .def_property_readonly("trace", &traceView,
                              "the trace as a read-only float64 array, one row per trace row "
                              "(a view of the run's memory, no copy)")
+      .def(py::pickle(&runState, &runFromState))
       .def("__repr__", [](const PythonRun& r) {
         return "<posturelab.Run " + std::string(toString(r.run.controller)) + " on " + std::string(toString(r.run.plant)) + ": " +
                std::string(toString(r.run.outcome.status)) + ", " + std::to_string(r.run.steps) + " steps>";
