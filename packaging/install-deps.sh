@@ -23,8 +23,11 @@ packages=(
   valgrind
   # the Python module (pybind11, for Debian's python3) and its tests
   pybind11-dev python3-dev python3-numpy python3-pytest
-  # examples/kp_sweep.py draws its plot with it (python/tests/test_example.py tests that path)
+  # examples/kp_sweep.py and Run.plot() draw with it (python/tests test both)
   python3-matplotlib
+  # sweeps on Dask (python/tests/test_sweep_executor.py, examples/dask_sweep.py), the sweep
+  # table and the trace as pandas frames (test_notebook.py), the stubs checked by mypy --strict
+  python3-distributed python3-pandas mypy
   # the Debian package and its checks (tests/packaging): man pages from --help, lintian,
   # the MIME database tools (update-mime-database, gio) for the scene type
   dpkg-dev desktop-file-utils appstream help2man lintian shared-mime-info libglib2.0-bin

@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The Python module `posturelab` (pybind11) for Debian's python3, built into build/python/:
+# The Python package `posturelab` for Debian's python3, built into build/python/posturelab/:
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import posturelab"
-# The package installs it into /usr/lib/python3/dist-packages. Debian's interpreter is used
+# the compiled engine `posturelab._posturelab` (pybind11) and the Python beside it (posturelab/:
+# executors, pandas, plots, its PEP 561 stubs and py.typed). The .deb installs the package into
+# /usr/lib/python3/dist-packages/posturelab. Debian's interpreter is used
 # even when another python3 comes first on PATH (a pyenv one may lack NumPy): pass
 # -DPython3_EXECUTABLE=... to build for another.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -14,13 +16,22 @@ pybind11_add_module(posturelab_python MODULE NO_EXTRAS
   module.cpp scene_bindings.cpp simulation_bindings.cpp kinematics_bindings.cpp
   planning_bindings.cpp sweep_bindings.cpp)
 set_target_properties(posturelab_python PROPERTIES
-  OUTPUT_NAME posturelab AUTOMOC OFF
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  OUTPUT_NAME _posturelab AUTOMOC OFF
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/posturelab)
 target_include_directories(posturelab_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(posturelab_python PRIVATE POSTURELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(posturelab_python PRIVATE posturelab_engine posturelab_warnings)
 
-install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages)
+# The package's Python files, copied beside the extension (configure_file re-runs cmake when
+# one of them changes).
+set(POSTURELAB_PYTHON_FILES __init__.py)
+foreach(_file IN LISTS POSTURELAB_PYTHON_FILES)
+  configure_file(posturelab/${_file} ${PROJECT_BINARY_DIR}/python/posturelab/${_file} COPYONLY)
+endforeach()
+list(TRANSFORM POSTURELAB_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/posturelab/)
+
+install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages/posturelab)
+install(FILES ${POSTURELAB_PYTHON_FILES} DESTINATION lib/python3/dist-packages/posturelab)
 
 if(POSTURELAB_BUILD_TESTS)
   # pytest on python/tests with the module from the build tree, Debian's NumPy and pytest.

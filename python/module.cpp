@@ -99,7 +99,7 @@ void InterruptCheck::raiseIfInterrupted() {
 
 }  // namespace posturelab::python
 
-PYBIND11_MODULE(posturelab, module) {
+PYBIND11_MODULE(_posturelab, module) {
   using namespace posturelab::python;
   module.doc() =
       "PostureLab: curve-constrained hyper-redundant arms (serpenoid kinematics, dynamics, "

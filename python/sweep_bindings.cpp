@@ -94,6 +94,26 @@ py::array wordColumn(const std::vector<SweepRow>& rows, Field field) {
   return py::module_::import("numpy").attr("array")(words, py::arg("dtype") = "str");
 }
 
+/// The sweep of `vary` (`{pointer: values}`, first key slowest, or `[(pointer, values), …]`) over
+/// the scene with the controllers and plant as Python names them.
+SweepDefinition definitionOf(const SceneFile& file, const py::object& vary, const py::object& controller,
+                             const std::optional<std::string>& plant) {
+  const Scene& scene = file.scene;
+  SweepDefinition definition;
+  definition.base = SceneFile(scene, file.form);  // the file's form, without its unknown keys
+  definition.sceneLabel = scene.name;
+  // vary: {pointer: values} (first key slowest) or [(pointer, values), …]
+  const py::object items = py::isinstance<py::dict>(vary) ? vary.attr("items")() : vary;
+  for (const auto& item : items) {
+    const py::tuple pair = py::tuple(py::reinterpret_borrow<py::object>(item));
+    if (pair.size() != 2) throw py::value_error("vary: expected {pointer: values} or [(pointer, values), …]");
+    definition.axes.push_back(axisOf(pair[0].cast<std::string>(), pair[1]));
+  }
+  definition.controllers = controllersOf(controller, scene);
+  if (plant) definition.plant = plantFromName(*plant);
+  return definition;
+}
+
 }  // namespace
 
 void bindSweep(py::module_& module) {
@@ -102,19 +122,7 @@ void bindSweep(py::module_& module) {
       [](const SceneFile& file, const py::object& vary, const py::object& controller,
          const std::optional<std::string>& plant, int jobs, const std::optional<std::string>& shard,
          const py::object& progress) {
-        const Scene& scene = file.scene;
-        SweepDefinition definition;
-        definition.base = SceneFile(scene, file.form);  // the file's form, without its unknown keys
-        definition.sceneLabel = scene.name;
-        // vary: {pointer: values} (first key slowest) or [(pointer, values), …]
-        const py::object items = py::isinstance<py::dict>(vary) ? vary.attr("items")() : vary;
-        for (const auto& item : items) {
-          const py::tuple pair = py::tuple(py::reinterpret_borrow<py::object>(item));
-          if (pair.size() != 2) throw py::value_error("vary: expected {pointer: values} or [(pointer, values), …]");
-          definition.axes.push_back(axisOf(pair[0].cast<std::string>(), pair[1]));
-        }
-        definition.controllers = controllersOf(controller, scene);
-        if (plant) definition.plant = plantFromName(*plant);
+        SweepDefinition definition = definitionOf(file, vary, controller, plant);
         SweepRunOptions options;
         if (jobs < 0) throw py::value_error("jobs: must be ≥ 0 (0 = the cores)");
         options.jobs = jobs;
@@ -171,6 +179,23 @@ void bindSweep(py::module_& module) {
       "(0 = the cores); shard 'K/N'. Returns the sweep table as a dict of NumPy columns (the "
       "columns of sweep.csv; spectral_radius NaN where not estimated). Ctrl+C cancels; "
       "`progress(done, total)` is called about every 50 ms and at the end.");
+
+  module.def(
+      "_sweep_runs",
+      [](const SceneFile& file, const py::object& vary, const py::object& controller,
+         const std::optional<std::string>& plant) {
+        SweepDefinition definition = definitionOf(file, vary, controller, plant);
+        std::optional<Result<SweepGrid>> grid;
+        {
+          py::gil_scoped_release release;
+          grid.emplace(SweepGrid::create(std::move(definition)));
+        }
+        if (!grid->ok()) throw py::value_error(grid->error());
+        return grid->value().runs();
+      },
+      py::arg("scene"), py::arg("vary"), py::arg("controller") = py::none(), py::arg("plant") = py::none(),
+      "The number of runs of a sweep (grid points × controllers), every grid point checked as "
+      "sweep checks it (ValueError naming the pointer and value); nothing is run.");
 }
 
 }  // namespace posturelab::python

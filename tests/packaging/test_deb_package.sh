@@ -114,11 +114,16 @@ fi
   grep -q "$version" "$work/gui-version.txt" && pass "posturelab --version: $(cat "$work/gui-version.txt")" ||
   fail "posturelab --version: $(cat "$work/gui-version.txt")"
 
-# The Python module: in Debian's dist-packages, importable by Debian's python3 from the package,
-# its numbers those of the packaged command line; Depends names the interpreter and NumPy.
-module=$(grep -E '^/usr/lib/python3/dist-packages/posturelab\.cpython-[0-9]+-[^/]*\.so$' "$work/contents" || true)
+# The Python package: in Debian's dist-packages (the compiled engine, the Python beside it, its
+# PEP 561 stubs and py.typed), importable by Debian's python3 from the package, its numbers
+# those of the packaged command line; Depends names the interpreter and NumPy.
+module=$(grep -E '^/usr/lib/python3/dist-packages/posturelab/_posturelab\.cpython-[0-9]+-[^/]*\.so$' "$work/contents" || true)
 if [ -n "$module" ]; then
   pass "$module"
+  for file in __init__.py; do
+    grep -qx "/usr/lib/python3/dist-packages/posturelab/$file" "$work/contents" && pass "posturelab/$file" ||
+      fail "the package lacks /usr/lib/python3/dist-packages/posturelab/$file"
+  done
   for dependency in python3 python3-numpy; do
     grep -Fq -e ", $dependency " -e ", $dependency," <<<", $depends," && pass "Depends names $dependency" ||
       fail "Depends lacks $dependency: $depends"
