@@ -24,7 +24,7 @@ target_link_libraries(posturelab_python PRIVATE posturelab_engine posturelab_war
 
 # The package's Python files, copied beside the extension (configure_file re-runs cmake when
 # one of them changes).
-set(POSTURELAB_PYTHON_FILES __init__.py)
+set(POSTURELAB_PYTHON_FILES __init__.py __init__.pyi py.typed)
 foreach(_file IN LISTS POSTURELAB_PYTHON_FILES)
   configure_file(posturelab/${_file} ${PROJECT_BINARY_DIR}/python/posturelab/${_file} COPYONLY)
 endforeach()
@@ -43,6 +43,14 @@ if(POSTURELAB_BUILD_TESTS)
     SKIP_REGULAR_EXPRESSION "(^|\n)([0-9]+ passed, )?[0-9]+ skipped(, [0-9]+ warnings?)? in "
     ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POSTURELAB_CLI=$<TARGET_FILE:posturelab-cli>;POSTURELAB_SCENES_DIR=${PROJECT_SOURCE_DIR}/scenes;PYTHONDONTWRITEBYTECODE=1")
+  # The package's stubs against its users: Debian's mypy --strict (python3-mypy) on examples/ and
+  # on a test that uses every public name (python/mypy.ini says which libraries are taken as Any).
+  add_test(NAME test_python_types
+           COMMAND ${Python3_EXECUTABLE} -m mypy --config-file ${CMAKE_CURRENT_SOURCE_DIR}/mypy.ini
+                   --no-incremental --cache-dir=/dev/null
+                   ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_public_names.py)
+  set_tests_properties(test_python_types PROPERTIES TIMEOUT 300 COST 10
+    ENVIRONMENT "MYPYPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
   # The module's memory safety: the sanitizer build leaves the module out (an instrumented
   # extension needs the sanitizer runtimes preloaded into python3), so the tests of what it
   # hands to Python and takes back (a trace view outliving its run, copied scenes) run under

@@ -102,12 +102,17 @@ void InterruptCheck::raiseIfInterrupted() {
 PYBIND11_MODULE(_posturelab, module) {
   using namespace posturelab::python;
   module.doc() =
-      "PostureLab: curve-constrained hyper-redundant arms (serpenoid kinematics, dynamics, "
-      "posture-space path tracking), the engine of the posturelab workbench and posturelab-cli.";
+      "The compiled engine of the package posturelab (import posturelab, not this): "
+      "curve-constrained hyper-redundant arms, the engine of the workbench and posturelab-cli.";
   module.attr("__version__") = POSTURELAB_VERSION;
+  // The classes and functions under the name users import them by (the package posturelab
+  // re-exports them): help(), signatures, reprs and pickles say posturelab.Scene.
+  const py::object name = module.attr("__name__");
+  module.attr("__name__") = "posturelab";
   bindScene(module);
   bindSimulation(module);
   bindKinematics(module);
   bindPlanning(module);
   bindSweep(module);
+  module.attr("__name__") = name;
 }

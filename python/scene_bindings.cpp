@@ -13,20 +13,45 @@ void bindScene(py::module_& module) {
   // A Python Scene is the scene with the unknown keys of its file (engine/io/scene_file.hpp):
   // to_dict, to_json and save write them back.
   py::class_<SceneFile>(module, "Scene",
-                        "A validated scene (scene file format \"posturelab-scene\", version 1). Build one "
-                        "with load_scene(path) or scene_from_dict(d); to_dict() gives the file's content.")
+                        R"doc(A validated scene: the arm, its path, controller, simulation and obstacles.
+
+The scene file format "posturelab-scene", version 1 (docs/scene-files.md), SI units (m, kg, s,
+rad, N·m/rad). Scenes compare equal when their files are the same; they copy and pickle (the
+file's text), so they cross processes.
+
+Attributes
+----------
+name : str
+    The scene's name.
+links : int
+    Number of links n of the arm.
+
+Examples
+--------
+>>> scene = posturelab.load_scene("scenes/paper.json")
+>>> scene.name, scene.links
+('Paper scenario', 10)
+>>> d = scene.to_dict(); d["controller"]["kp"] = 8.0
+>>> posturelab.scene_from_dict(d) == scene
+False
+)doc")
       .def("to_dict", [](const SceneFile& file) { return jsonToPython(sceneToJson(file)); },
-           "The scene as the dict of its file (defaults written out, unknown keys kept).")
+           "The scene as the dict of its file.\n\nReturns\n-------\ndict\n    The file's content "
+           "(defaults written out, unknown keys kept), as json.load gives it.")
       .def("to_json", [](const SceneFile& file) { return sceneToJson(file); },
-           "The scene file's text (2-space indented JSON).")
+           "The scene file's text.\n\nReturns\n-------\nstr\n    The file as save writes it (2-space "
+           "indented JSON).")
       .def(
           "save",
           [](const SceneFile& file, const std::filesystem::path& path) {
             if (auto valid = validateSceneFile(file); !valid) throw py::value_error(valid.error());
             if (auto saved = saveSceneFile(file, path.string()); !saved) throw py::value_error(saved.error());
           },
-          py::arg("path"), "Writes the scene file atomically (old file kept on any failure).")
-      .def_property_readonly("name", [](const SceneFile& file) { return file.scene.name; })
+          py::arg("path"),
+          "Writes the scene file atomically.\n\nParameters\n----------\npath : str or os.PathLike\n    "
+          "The file; an old one is kept whole on any failure.\n\nRaises\n------\nValueError\n    "
+          "The scene is not valid or the file cannot be written (the message names it).")
+      .def_property_readonly("name", [](const SceneFile& file) { return file.scene.name; }, "the scene's name")
       .def_property_readonly("links", [](const SceneFile& file) { return file.scene.links(); }, "number of links n")
       .def("__eq__", [](const SceneFile& a, const SceneFile& b) { return a == b; })
       .def("__copy__", [](const SceneFile& file) { return SceneFile(file); })

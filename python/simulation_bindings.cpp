@@ -102,7 +102,34 @@ PythonRun runFromState(const py::tuple& state) {
 }  // namespace
 
 void bindSimulation(py::module_& module) {
-  py::class_<PythonRun>(module, "Run", "One simulation run (posturelab.simulate).")
+  py::class_<PythonRun>(module, "Run", R"doc(One simulation run (posturelab.simulate): how it ended, its summary, its trace.
+
+Runs pickle (status, names, message, summary and every trace row), so they cross processes.
+In Jupyter a run shows its summary as a table; run.plot() draws the paper's Fig. 6 and 7
+panels (matplotlib) and run.trace_frame() gives the trace as a pandas DataFrame.
+
+Attributes
+----------
+status : str
+    "ok", "diverged", "collision" or "cancelled".
+controller, plant : str
+    The controller and plant it ran with.
+steps : int
+    Control steps taken (N when ok, the stopping step otherwise).
+message : str
+    What happened and where (empty when ok).
+summary : dict
+    The run's entry of summary.json (errors in rad and m, torques in N·m, times in s).
+columns : list of str
+    The trace CSV's header (docs/trace-files.md).
+trace : numpy.ndarray
+    float64 (rows, columns), one row per control step, read-only, no copy.
+
+Examples
+--------
+>>> run = posturelab.simulate(posturelab.load_scene("scenes/paper.json"))
+>>> run.trace[:, run.columns.index("posture_error")].max()  # rad
+)doc")
       .def_property_readonly("status", [](const PythonRun& r) { return std::string(toString(r.run.outcome.status)); },
                              "ok, diverged, collision or cancelled")
       .def_property_readonly("controller", [](const PythonRun& r) { return std::string(toString(r.run.controller)); })

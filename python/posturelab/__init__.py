@@ -20,12 +20,13 @@ from __future__ import annotations
 
 import html
 import math
+import os
 from typing import Any, Callable, Iterable, Mapping, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _posturelab
-from ._posturelab import Run, Scene, __version__, fk, ik, load_scene, plan, scene_from_dict, simulate, stability
+from ._posturelab import Run, Scene, __version__
 
 __all__ = [
     "Run",
@@ -42,9 +43,246 @@ __all__ = [
     "sweep",
 ]
 
-# The compiled classes under the name users import them by (help(), reprs, pickles).
-Run.__module__ = "posturelab"
-Scene.__module__ = "posturelab"
+def load_scene(path: Union[str, "os.PathLike[str]"]) -> Scene:
+    """Reads and validates a scene file, as ``posturelab-cli validate`` does.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A scene file (JSON, format "posturelab-scene", version 1).
+
+    Returns
+    -------
+    Scene
+        The validated scene (defaults filled in, unknown keys kept for saving).
+
+    Raises
+    ------
+    ValueError
+        The file cannot be read or is not a valid scene; the message names the key as a JSON
+        pointer and the reason (``/controller/kp: must be ≥ 0 (got -1)``).
+
+    Examples
+    --------
+    >>> scene = posturelab.load_scene("scenes/paper.json")
+    >>> scene.links
+    10
+    """
+    return _posturelab.load_scene(path)
+
+
+def scene_from_dict(d: Mapping[str, Any]) -> Scene:
+    """A scene from the dict of a scene file (as ``json.load`` gives it).
+
+    Parameters
+    ----------
+    d : mapping
+        The scene file's content; NumPy arrays and scalars are taken as lists and numbers.
+        Units are the file's: m, kg, s, rad, N·m/rad.
+
+    Returns
+    -------
+    Scene
+        The validated scene.
+
+    Raises
+    ------
+    ValueError
+        Not a valid scene: the message names the key as a JSON pointer and the reason.
+    TypeError
+        A value that is not JSON (a set, an object).
+
+    Examples
+    --------
+    >>> d = posturelab.load_scene("scenes/paper.json").to_dict()
+    >>> d["controller"]["kp"] = 8.0
+    >>> posturelab.scene_from_dict(d).to_dict()["controller"]["kp"]
+    8.0
+    """
+    return _posturelab.scene_from_dict(d)
+
+
+def simulate(scene: Scene, controller: str = "feedforward", plant: Optional[str] = None,
+             progress: Optional[Callable[[int, int], object]] = None) -> Run:
+    """Runs the scene under one controller, exactly as ``posturelab-cli run`` does.
+
+    The arm follows the scene's posture-space path with its time scaling over T seconds in
+    N = round(T/dt) control steps, its obstacles watched for collisions. The GIL is released
+    while it runs (threads run side by side).
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene to run.
+    controller : {"feedforward", "pd", "open-loop", "computed-torque"}, optional
+        The control law (default ``"feedforward"``, the paper's eq. 15).
+    plant : {"rigid", "box2d"}, optional
+        The plant the arm is simulated on (default: the scene's ``simulation.plant``).
+    progress : callable, optional
+        ``progress(step, steps)``, called every 256 control steps and at the end; an
+        exception it raises stops the run and is raised by ``simulate``.
+
+    Returns
+    -------
+    Run
+        Its status, summary (errors in rad and m, torques in N·m) and trace.
+
+    Raises
+    ------
+    ValueError
+        An unknown controller or plant name, or a scene the engine cannot run.
+    KeyboardInterrupt
+        Ctrl+C: the run is cancelled.
+
+    Examples
+    --------
+    >>> run = posturelab.simulate(posturelab.load_scene("scenes/paper.json"), "pd")
+    >>> run.status, run.steps
+    ('collision', 1600)
+    >>> run.summary["max_posture_error"]  # rad
+    """
+    return _posturelab.simulate(scene, controller, plant, progress)
+
+
+def stability(scene: Scene, controller: Optional[str] = None, plant: Optional[str] = None) -> float:
+    """Spectral radius of the scene's sampled closed loop at the start posture.
+
+    The run's ``spectral_radius``: ρ > 1 means small errors grow every control step.
+
+    Parameters
+    ----------
+    scene : Scene
+        The scene (its gains, dt and integrator).
+    controller : str, optional
+        A controller name (default: the scene's).
+    plant : {"rigid", "box2d"}, optional
+        The plant (default: the scene's).
+
+    Returns
+    -------
+    float
+        ρ, dimensionless.
+
+    Raises
+    ------
+    ValueError
+        An unknown name, or an arm too large to estimate.
+
+    Examples
+    --------
+    >>> posturelab.stability(posturelab.load_scene("scenes/paper.json"), "pd")
+    """
+    return _posturelab.stability(scene, controller, plant)
+
+
+def ik(links: int, link_length: float, x: float, y: float, alpha0: float, branch: str = "+",
+       exact_tip: bool = False) -> dict[str, Any]:
+    """Inverse kinematics of the serpenoid arm (paper eq. 5, 6), as ``posturelab-cli ik``.
+
+    Parameters
+    ----------
+    links : int
+        Number of equal links n (1 … 100000).
+    link_length : float
+        Length of each link [m]; the curve's length is n · link_length.
+    x, y : float
+        The tip target [m], base at the origin.
+    alpha0 : float
+        The curve's start angle α0 [rad], within the reachable range.
+    branch : {"+", "-"}, optional
+        The branch of the closed form.
+    exact_tip : bool, optional
+        Correct the closed form so that the links' tip (not the curve's end) is on the target.
+
+    Returns
+    -------
+    dict
+        ``a1``, ``a2``, ``alpha0`` [rad]; ``alpha0_range`` (2,) [rad]; ``q`` (n,) joint angles
+        [rad]; ``tip`` and ``curve_end`` (2,) [m]; with exact_tip also ``closed_form``,
+        ``posture_shift`` and ``tip_error`` [m].
+
+    Raises
+    ------
+    ValueError
+        A bad arm, or a target out of reach for this alpha0 (the message gives the range).
+
+    Examples
+    --------
+    >>> posturelab.ik(10, 0.08, 0.45, -0.3, 0.2)["q"].shape
+    (10,)
+    """
+    return _posturelab.ik(links, link_length, x, y, alpha0, branch, exact_tip)
+
+
+def fk(links: int, link_length: float, posture: Sequence[float]) -> dict[str, Any]:
+    """Forward kinematics of a posture (a1, a2, alpha0), as ``posturelab-cli fk``.
+
+    Parameters
+    ----------
+    links : int
+        Number of equal links n.
+    link_length : float
+        Length of each link [m].
+    posture : sequence of 3 floats
+        (a1, a2, alpha0) [rad].
+
+    Returns
+    -------
+    dict
+        ``q`` (n,) joint angles [rad], ``joints`` (n+1, 2) joint positions [m], ``tip`` and
+        ``curve_end`` (2,) [m].
+
+    Raises
+    ------
+    ValueError
+        A bad arm or a posture that is not 3 finite numbers.
+
+    Examples
+    --------
+    >>> posturelab.fk(10, 0.08, (0.5, 0.0, 0.6))["joints"].shape
+    (11, 2)
+    """
+    return _posturelab.fk(links, link_length, posture)
+
+
+def plan(scene: Scene, goal_tip: Optional[Sequence[float]] = None, goal_posture: Optional[Sequence[float]] = None,
+         seed: int = 0, time_limit: float = 5.0) -> Scene:
+    """Plans a collision-free posture path, as ``posturelab-cli plan --out`` writes it.
+
+    From the scene's first waypoint to a tip position or a posture, with OMPL's RRT-Connect
+    (seeded: the same seed gives the same path). The GIL is released; Ctrl+C cancels.
+
+    Parameters
+    ----------
+    scene : Scene
+        The arm, its obstacles and its start (the first waypoint).
+    goal_tip : sequence of 2 floats, optional
+        The tip's goal (x, y) [m].
+    goal_posture : sequence of 3 floats, optional
+        The goal posture (a1, a2, alpha0) [rad]; give exactly one of the two goals.
+    seed : int, optional
+        The planner's seed, 0 … 4294967295.
+    time_limit : float, optional
+        Planning time [s], > 0.
+
+    Returns
+    -------
+    Scene
+        The scene with the planned waypoints (its unknown keys kept).
+
+    Raises
+    ------
+    ValueError
+        Both or neither goal, a bad seed or time limit, or no path found in time.
+    KeyboardInterrupt
+        Ctrl+C.
+
+    Examples
+    --------
+    >>> planned = posturelab.plan(scene, goal_tip=(0.5, 0.3), seed=1)
+    """
+    return _posturelab.plan(scene, goal_tip, goal_posture, seed, time_limit)
+
 
 #: Trace and sweep columns that hold whole numbers, and the trace's 0/1 column.
 _INTEGER_COLUMNS = ("run", "steps", "contact_links")

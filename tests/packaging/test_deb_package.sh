@@ -120,7 +120,7 @@ fi
 module=$(grep -E '^/usr/lib/python3/dist-packages/posturelab/_posturelab\.cpython-[0-9]+-[^/]*\.so$' "$work/contents" || true)
 if [ -n "$module" ]; then
   pass "$module"
-  for file in __init__.py; do
+  for file in __init__.py __init__.pyi py.typed; do
     grep -qx "/usr/lib/python3/dist-packages/posturelab/$file" "$work/contents" && pass "posturelab/$file" ||
       fail "the package lacks /usr/lib/python3/dist-packages/posturelab/$file"
   done
