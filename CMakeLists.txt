@@ -144,5 +144,6 @@ if(POSTURELAB_BUILD_PYTHON AND NOT POSTURELAB_SANITIZE)
   add_subdirectory(python)
 endif()
 
+include(cmake/ApiDocs.cmake)
 include(cmake/EngineExport.cmake)
 include(cmake/Packaging.cmake)

@@ -23,6 +23,7 @@ namespace posturelab {
 class Controller {
  public:
   /// @param model the controller's arm model (copied; used by computed torque);
+  /// @param type the control law;
   /// @param kp, kv per-joint gains, size n.
   Controller(ArmModel model, ControllerType type, Eigen::VectorXd kp, Eigen::VectorXd kv);
 

@@ -24,6 +24,7 @@ namespace posturelab {
 class FeedforwardTorque {
  public:
   /// @param model the controller's arm model (copied); its size must match the trajectory's.
+  /// @param trajectory the desired trajectory τ_ff is evaluated along.
   FeedforwardTorque(ArmModel model, const DesiredTrajectory& trajectory);
 
   /// τ_ff [N·m] = RNEA(q_d, q̇_d, q̈_d) of a desired state already evaluated. No allocation.

@@ -30,6 +30,7 @@ class TimeScaling {
   /// Default fraction of T spent accelerating in the trapezoidal profile.
   static constexpr double kDefaultAccelFraction = 0.25;
 
+  /// @param profile the shape of z(t);
   /// @param duration T [s] > 0 (a non-positive or non-finite T is treated as a jump at t = 0:
   /// z = 1 for t ≥ 0, callers validate first); @param accelFraction trapezoidal only, clamped
   /// into (0, 0.5].

@@ -15,7 +15,7 @@ namespace posturelab {
 inline constexpr std::size_t kMessageTextBytes = 64;
 
 /// `text` with each control character (U+0000–U+001F, U+007F) written as a JSON-style escape
-/// (\n, \t, \r, \b, \f, or \u00XX), cut after `maxBytes` bytes at a UTF-8 character boundary
+/// (`\n`, `\t`, `\r`, `\b`, `\f`, or `\u00XX`), cut after `maxBytes` bytes at a UTF-8 character boundary
 /// (then "..." follows). Everything else, including UTF-8, is kept as given.
 std::string printableText(std::string_view text, std::size_t maxBytes = kMessageTextBytes);
 

@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// summary.json of a headless run (docs/design.md section 4):
-///   {"format": "posturelab-summary", "version": 1, "scene": <scene file or name>, "name": <scene name>, "runs": [ {"controller", "plant",
+///   {"format": "posturelab-summary", "version": 1, "scene": \<scene file or name\>, "name": \<scene name\>, "runs": [ {"controller", "plant",
 ///    "status" (ok | diverged | collision), "steps", "max_posture_error", "rms_posture_error",
 ///    "max_tip_error", "rms_tip_error", "max_abs_torque", "sim_seconds", "spectral_radius",
 ///    plus "integrator", "stability" (the label of spectral_radius: stable | marginal | unstable),

@@ -113,6 +113,7 @@ struct Scene {
 };
 
 /// Resolves a gain to n joints: a number is repeated, an array must have exactly n entries.
+/// @param gain a number or an array; @param n the number of joints;
 /// @param what names the gain in the message, e.g. "kp".
 Result<Eigen::VectorXd> resolveGain(const GainValue& gain, int n, const std::string& what);
 

@@ -109,7 +109,7 @@ struct StabilityProblem {
   const std::atomic<bool>* cancel = nullptr;
 };
 
-/// The gain-free part of the loop about a point (see @file), formed once by finite differences.
+/// The gain-free part of the loop about a point (see this file's description), formed once by finite differences.
 struct LoopLinearization {
   Eigen::MatrixXd Fq;     ///< ∂q̈/∂q at the held operating torque [1/s²], n × n
   Eigen::MatrixXd Fqd;    ///< ∂q̈/∂q̇ [1/s], n × n
@@ -121,7 +121,7 @@ struct LoopLinearization {
 /// Checks sizes, dt and the link limit; the reason when the estimate cannot be made.
 Result<std::monostate> checkStabilityProblem(const StabilityProblem& problem);
 
-/// Central finite differences of the real one-control-step map (see @file), 2n × 2n.
+/// Central finite differences of the real one-control-step map (see this file's description), 2n × 2n.
 Eigen::MatrixXd stepJacobian(const StabilityProblem& problem);
 /// The gain-free linear model at the problem's point.
 LoopLinearization linearizeLoop(const StabilityProblem& problem);

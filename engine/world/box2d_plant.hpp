@@ -69,12 +69,13 @@ struct Box2dPlantOptions {
   bool selfCollision = true;    ///< links i, j ≥ i+2 collide with each other
 };
 
-/// The Box2D arm; see @file. Not copyable; reset() rebuilds the Box2D world, step() does not allocate
+/// The Box2D arm; see this file's description. Not copyable; reset() rebuilds the Box2D world, step() does not allocate
 /// (beyond what Box2D's own block allocator does when a new contact appears).
 class Box2dPlant final : public Plant {
  public:
   /// @param model the simulated arm; @param obstacles static obstacles; @param base joint 1 [m];
-  /// @param linkWidth w [m] > 0. Fails on a bad obstacle or option, naming it.
+  /// @param linkWidth w [m] > 0; @param options the solver's iterations and scale
+  /// (Box2dPlantOptions). Fails on a bad obstacle or option, naming it.
   static Result<std::unique_ptr<Box2dPlant>> create(const ArmModel& model, const std::vector<Obstacle>& obstacles,
                                                     const Eigen::Vector2d& base, double linkWidth,
                                                     const Box2dPlantOptions& options = {});

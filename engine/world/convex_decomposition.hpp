@@ -29,7 +29,7 @@ bool isConvexCounterClockwise(const PolygonVertices& polygon);
 /// first. A convex polygon of ≤ maxVertices vertices is returned as it is (one part).
 /// Refused, with the reason: fewer than 3 distinct vertices, a non-finite coordinate, zero area,
 /// edges that cross or touch (the polygon is not simple: "edges 2 and 5 cross"), a spike that
-/// folds back on its own edge. @param maxVertices ≥ 3.
+/// folds back on its own edge. @param polygon the vertices [m] in order; @param maxVertices ≥ 3.
 Result<std::vector<PolygonVertices>> convexDecomposition(const PolygonVertices& polygon,
                                                          int maxVertices = 8);
 

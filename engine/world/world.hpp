@@ -56,7 +56,7 @@ struct WorldDefinition {
   Eigen::VectorXd linkLengths;                      ///< L_i [m] > 0, size n ≥ 1
   std::optional<double> linkWidth;                  ///< capsule diameter w [m] > 0; default L_1/4
   Eigen::Vector2d base = Eigen::Vector2d::Zero();   ///< joint 1 in the world [m]
-  double lengthScale = 1.0;                         ///< Box2D units per metre (see @file) > 0
+  double lengthScale = 1.0;                         ///< Box2D units per metre (see this file's description) > 0
 };
 
 /// Link `link` (0-based) touches or overlaps obstacle `obstacle` (0-based, scene order).

@@ -21,6 +21,7 @@ struct Scene;
 /// CollisionMonitor backed by a World; one per simulation (it owns a workspace, not thread-safe).
 class WorldCollisionMonitor final : public CollisionMonitor {
  public:
+  /// @param world the obstacles, watched for contact with the arm;
   /// @param obstacleNames one per obstacle of the world; an empty name is reported as
   /// "obstacle <k>" (1-based).
   WorldCollisionMonitor(World world, const std::vector<std::string>& obstacleNames);

@@ -191,6 +191,10 @@ grep -q '^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/
   grep -q '^License: GPL-3+' "$root$doc/copyright" && pass "copyright is DEP-5, GPL-3+" ||
   fail "$doc/copyright is not a DEP-5 file naming GPL-3+"
 expect_file "$doc/changelog.gz"
+# The engine's API documentation (Doxygen, cmake/ApiDocs.cmake) with its main page.
+expect_file "$doc/api/index.html"
+grep -q "scene → run → trace" "$root$doc/api/index.html" 2>/dev/null && pass "$doc/api/index.html is the API main page" ||
+  fail "$doc/api/index.html lacks the API main page's data flow"
 changelog_head=$(gzip -dc "$root$doc/changelog.gz" 2>/dev/null | head -1 || true)
 [[ $changelog_head == "posturelab ($version) "* ]] && pass "changelog.gz starts with $version" ||
   fail "changelog.gz first line '$changelog_head', expected posturelab ($version) …"

@@ -1,0 +1,43 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The engine's API documentation: Doxygen HTML of the public headers (engine/**/*.hpp but
+# detail/) with docs/api/mainpage.md, into build/docs/api/html; every Doxygen warning fails it.
+# `cmake --build build --target docs`; part of the default build when Doxygen is there
+# (POSTURELAB_API_DOCS), installed into the package's doc folder (share/doc/posturelab/api), and
+# built by the test api_docs (label docs) so that CI fails on a warning.
+find_package(Doxygen 1.9)
+option(POSTURELAB_API_DOCS "Build the engine's API documentation (Doxygen) with the default build" ${DOXYGEN_FOUND})
+if(NOT DOXYGEN_FOUND)
+  if(POSTURELAB_API_DOCS)
+    message(FATAL_ERROR "POSTURELAB_API_DOCS needs Doxygen (apt-get install doxygen)")
+  endif()
+  return()
+endif()
+
+set(POSTURELAB_API_DOCS_DIR ${PROJECT_BINARY_DIR}/docs/api)
+configure_file(${PROJECT_SOURCE_DIR}/docs/api/Doxyfile.in ${POSTURELAB_API_DOCS_DIR}/Doxyfile @ONLY)
+file(GLOB_RECURSE _api_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.hpp)
+list(FILTER _api_headers EXCLUDE REGEX "/detail/")
+set(_api_stamp ${POSTURELAB_API_DOCS_DIR}/html/index.html)
+add_custom_command(OUTPUT ${_api_stamp}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${POSTURELAB_API_DOCS_DIR}/html
+  COMMAND Doxygen::doxygen ${POSTURELAB_API_DOCS_DIR}/Doxyfile
+  DEPENDS ${_api_headers} ${PROJECT_SOURCE_DIR}/docs/api/mainpage.md ${PROJECT_SOURCE_DIR}/tests/consumer/main.cpp
+          ${POSTURELAB_API_DOCS_DIR}/Doxyfile
+  WORKING_DIRECTORY ${POSTURELAB_API_DOCS_DIR}
+  COMMENT "Doxygen: the engine's API documentation (docs/api/html)" VERBATIM)
+if(POSTURELAB_API_DOCS)
+  add_custom_target(docs ALL DEPENDS ${_api_stamp})
+  install(DIRECTORY ${POSTURELAB_API_DOCS_DIR}/html/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/posturelab/api)
+else()
+  add_custom_target(docs DEPENDS ${_api_stamp})
+endif()
+
+if(POSTURELAB_BUILD_TESTS)
+  # Doxygen again from scratch into a scratch folder, so a warning fails even when the build
+  # tree's pages are up to date.
+  add_test(NAME api_docs
+           COMMAND ${CMAKE_COMMAND} -DDOXYGEN=$<TARGET_FILE:Doxygen::doxygen>
+                   -DDOXYFILE=${POSTURELAB_API_DOCS_DIR}/Doxyfile -DOUT=${PROJECT_BINARY_DIR}/tests/api_docs
+                   -P ${PROJECT_SOURCE_DIR}/tests/docs/build_api_docs.cmake)
+  set_tests_properties(api_docs PROPERTIES LABELS docs TIMEOUT 300 COST 5)
+endif()
