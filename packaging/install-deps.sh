@@ -28,6 +28,8 @@ packages=(
   # sweeps on Dask (python/tests/test_sweep_executor.py, examples/dask_sweep.py), the sweep
   # table and the trace as pandas frames (test_notebook.py), the stubs checked by mypy --strict
   python3-distributed python3-pandas mypy
+  # the sweep as a Slurm job array, run for real on a one-node Slurm (tests/cluster)
+  munge slurmctld slurmd slurm-client
   # the engine's API documentation (cmake/ApiDocs.cmake, test api_docs)
   doxygen
   # the Debian package and its checks (tests/packaging): man pages from --help, lintian,

@@ -187,6 +187,9 @@ if(POSTURELAB_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
+# --- Sweeps on a real Slurm (tests/cluster, label cluster): ctest -L cluster.
+add_subdirectory(cluster)
+
 # --- Packaging and fuzzing (helper "pkg"): the Debian package test (tests/packaging) and the
 # libFuzzer targets built with clang++ (tests/fuzz). Run them with ctest -R 'packag|fuzz'.
 # The asan preset turns both off: the default preset runs them already.
