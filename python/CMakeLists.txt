@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The Python module `posturelab` (pybind11) for Debian's python3, built into build/python/:
+# The Python package `posturelab` for Debian's python3, built into build/python/posturelab/:
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import posturelab"
-# The package installs it into /usr/lib/python3/dist-packages. Debian's interpreter is used
+# the compiled engine `posturelab._posturelab` (pybind11) and the Python beside it (posturelab/:
+# executors, pandas, plots, its PEP 561 stubs and py.typed). The .deb installs the package into
+# /usr/lib/python3/dist-packages/posturelab. Debian's interpreter is used
 # even when another python3 comes first on PATH (a pyenv one may lack NumPy): pass
 # -DPython3_EXECUTABLE=... to build for another.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -14,13 +16,22 @@ pybind11_add_module(posturelab_python MODULE NO_EXTRAS
   module.cpp scene_bindings.cpp simulation_bindings.cpp kinematics_bindings.cpp
   planning_bindings.cpp sweep_bindings.cpp)
 set_target_properties(posturelab_python PROPERTIES
-  OUTPUT_NAME posturelab AUTOMOC OFF
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+  OUTPUT_NAME _posturelab AUTOMOC OFF
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/posturelab)
 target_include_directories(posturelab_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(posturelab_python PRIVATE POSTURELAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(posturelab_python PRIVATE posturelab_engine posturelab_warnings)
 
-install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages)
+# The package's Python files, copied beside the extension (configure_file re-runs cmake when
+# one of them changes).
+set(POSTURELAB_PYTHON_FILES __init__.py __init__.pyi py.typed)
+foreach(_file IN LISTS POSTURELAB_PYTHON_FILES)
+  configure_file(posturelab/${_file} ${PROJECT_BINARY_DIR}/python/posturelab/${_file} COPYONLY)
+endforeach()
+list(TRANSFORM POSTURELAB_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/posturelab/)
+
+install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages/posturelab)
+install(FILES ${POSTURELAB_PYTHON_FILES} DESTINATION lib/python3/dist-packages/posturelab)
 
 if(POSTURELAB_BUILD_TESTS)
   # pytest on python/tests with the module from the build tree, Debian's NumPy and pytest.
@@ -32,6 +43,14 @@ if(POSTURELAB_BUILD_TESTS)
     SKIP_REGULAR_EXPRESSION "(^|\n)([0-9]+ passed, )?[0-9]+ skipped(, [0-9]+ warnings?)? in "
     ENVIRONMENT
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;POSTURELAB_CLI=$<TARGET_FILE:posturelab-cli>;POSTURELAB_SCENES_DIR=${PROJECT_SOURCE_DIR}/scenes;PYTHONDONTWRITEBYTECODE=1")
+  # The package's stubs against its users: Debian's mypy --strict (python3-mypy) on examples/ and
+  # on a test that uses every public name (python/mypy.ini says which libraries are taken as Any).
+  add_test(NAME test_python_types
+           COMMAND ${Python3_EXECUTABLE} -m mypy --config-file ${CMAKE_CURRENT_SOURCE_DIR}/mypy.ini
+                   --no-incremental --cache-dir=/dev/null
+                   ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_public_names.py)
+  set_tests_properties(test_python_types PROPERTIES TIMEOUT 300 COST 10
+    ENVIRONMENT "MYPYPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
   # The module's memory safety: the sanitizer build leaves the module out (an instrumented
   # extension needs the sanitizer runtimes preloaded into python3), so the tests of what it
   # hands to Python and takes back (a trace view outliving its run, copied scenes) run under

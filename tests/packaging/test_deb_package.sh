@@ -114,11 +114,16 @@ fi
   grep -q "$version" "$work/gui-version.txt" && pass "posturelab --version: $(cat "$work/gui-version.txt")" ||
   fail "posturelab --version: $(cat "$work/gui-version.txt")"
 
-# The Python module: in Debian's dist-packages, importable by Debian's python3 from the package,
-# its numbers those of the packaged command line; Depends names the interpreter and NumPy.
-module=$(grep -E '^/usr/lib/python3/dist-packages/posturelab\.cpython-[0-9]+-[^/]*\.so$' "$work/contents" || true)
+# The Python package: in Debian's dist-packages (the compiled engine, the Python beside it, its
+# PEP 561 stubs and py.typed), importable by Debian's python3 from the package, its numbers
+# those of the packaged command line; Depends names the interpreter and NumPy.
+module=$(grep -E '^/usr/lib/python3/dist-packages/posturelab/_posturelab\.cpython-[0-9]+-[^/]*\.so$' "$work/contents" || true)
 if [ -n "$module" ]; then
   pass "$module"
+  for file in __init__.py __init__.pyi py.typed; do
+    grep -qx "/usr/lib/python3/dist-packages/posturelab/$file" "$work/contents" && pass "posturelab/$file" ||
+      fail "the package lacks /usr/lib/python3/dist-packages/posturelab/$file"
+  done
   for dependency in python3 python3-numpy; do
     grep -Fq -e ", $dependency " -e ", $dependency," <<<", $depends," && pass "Depends names $dependency" ||
       fail "Depends lacks $dependency: $depends"
@@ -186,6 +191,10 @@ grep -q '^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/
   grep -q '^License: GPL-3+' "$root$doc/copyright" && pass "copyright is DEP-5, GPL-3+" ||
   fail "$doc/copyright is not a DEP-5 file naming GPL-3+"
 expect_file "$doc/changelog.gz"
+# The engine's API documentation (Doxygen, cmake/ApiDocs.cmake) with its main page.
+expect_file "$doc/api/index.html"
+grep -q "scene → run → trace" "$root$doc/api/index.html" 2>/dev/null && pass "$doc/api/index.html is the API main page" ||
+  fail "$doc/api/index.html lacks the API main page's data flow"
 changelog_head=$(gzip -dc "$root$doc/changelog.gz" 2>/dev/null | head -1 || true)
 [[ $changelog_head == "posturelab ($version) "* ]] && pass "changelog.gz starts with $version" ||
   fail "changelog.gz first line '$changelog_head', expected posturelab ($version) …"
