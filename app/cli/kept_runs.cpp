@@ -10,14 +10,14 @@ namespace posturelab::cli {
 
 Result<SceneRuns> runKeepingTraces(const Scene& scene, const std::vector<ControllerType>& controllers,
                                    std::uint64_t memoryLimit, const std::string& scenePath,
-                                   const std::function<void(int, int)>& progress) {
+                                   const std::function<void(long long, long long)>& progress) {
   if (auto fits = checkRunMemory(estimateRunMemory(scene, static_cast<int>(controllers.size()), TraceStorage::Memory),
                                  memoryLimit);
       !fits)
     return fail((scenePath == "-" ? std::string("standard input") : scenePath) + ": " + fits.error());
   RunSceneOptions options;
   options.memoryLimit = memoryLimit;
-  options.progress = progress;
+  options.control.progress = progress;
   auto ran = runScene(scene, controllers, options);
   if (!ran) return ran.failure();
   if (!ran->failures.empty()) return fail(ran->failures.front().kind, ran->failures.front().reason);

@@ -20,7 +20,7 @@ namespace posturelab::cli {
 /// a controller cannot run. `progress(done, total)` over the simulation.
 Result<SceneRuns> runKeepingTraces(const Scene& scene, const std::vector<ControllerType>& controllers,
                                    std::uint64_t memoryLimit, const std::string& scenePath,
-                                   const std::function<void(int, int)>& progress);
+                                   const std::function<void(long long, long long)>& progress);
 
 /// kExitOk when every run ended ok or in a collision; otherwise kExitFailure after one line per
 /// unfinished run on `err`, "<program>: <controller>: <message>".

@@ -33,7 +33,9 @@ Result<std::monostate> renderVideo(const Scene& scene, const SceneRuns& runs, co
   source.scene = &scene;
   source.world = runs.world;
   for (const SimulationRun& run : runs.runs) source.runs.push_back(&run);
-  return gui::writeRunVideo(request.out, source, optionsOf(request), progress);
+  RunControl control;
+  control.progress = progress;
+  return gui::writeRunVideo(request.out, source, optionsOf(request), control);
 }
 
 }  // namespace posturelab::cli

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file
-/// One file export at a time on a worker thread (File ▸ Export ▸ Video…, Interactive
-/// replay…), with the workbench's job progress dialog (app/gui/runners/job_progress_dialog.hpp)
-/// and its Cancel. The work reports progress and reads the cancel flag; it writes atomically,
-/// so a cancelled or failed export leaves nothing.
+/// One file export at a time off the GUI thread (File ▸ Export ▸ Video…, Interactive
+/// replay…), on a DebouncedJob like every background job of the workbench, with the job
+/// progress dialog (app/gui/runners/job_progress_dialog.hpp) and its Cancel. The work reports
+/// progress and reads the cancel flag through its RunControl; it writes atomically, so a
+/// cancelled or failed export leaves nothing.
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <variant>
@@ -14,9 +14,10 @@
 #include <QObject>
 #include <QString>
 
+#include "app/gui/runners/debounced_job.hpp"
 #include "posturelab/core/result.hpp"
+#include "posturelab/core/run_control.hpp"
 
-class QThread;
 class QWidget;
 
 namespace posturelab::gui {
@@ -26,29 +27,31 @@ class JobProgressDialog;
 class BackgroundExport : public QObject {
   Q_OBJECT
  public:
-  /// The work: calls progress(done, total) (any thread), stops when *cancel reads true.
-  using Work = std::function<Result<std::monostate>(const std::function<void(int, int)>& progress,
-                                                    const std::atomic<bool>* cancel)>;
+  /// The work, on the worker thread: reports (done, total) and stops when cancelled, both
+  /// through `control`.
+  using Work = std::function<Result<std::monostate>(const RunControl& control)>;
 
   explicit BackgroundExport(QWidget* dialogParent);
-  /// Cancels a running export and waits for it.
+  /// Cancels a running export and waits for it (DebouncedJob's destructor).
   ~BackgroundExport() override;
 
   /// Starts `work` with a progress dialog titled `title`; false when one is running.
   bool start(const QString& title, Work work);
-  bool isRunning() const { return thread_ != nullptr; }
-  void cancel() { cancel_ = true; }
+  bool isRunning() const { return job_.isBusy(); }
+  /// Stops the export (its file is not written); finished() says cancelled.
+  void cancel();
 
  signals:
   /// The export ended (GUI thread): ok, or cancelled, or failed with `error`.
   void finished(bool ok, bool cancelled, const QString& error);
 
  private:
+  /// Closes the dialog and emits finished().
+  void end(const Result<std::monostate>& outcome);
+
   QWidget* dialogParent_;
-  QThread* thread_ = nullptr;
-  std::atomic<bool> cancel_{false};
+  DebouncedJob job_;
   std::unique_ptr<JobProgressDialog> dialog_;
-  Result<std::monostate> outcome_ = std::monostate{};
 };
 
 }  // namespace posturelab::gui

@@ -130,8 +130,7 @@ int runVideoFrameCount(const RunVideoSource& source, const RunVideoOptions& opti
 }
 
 Result<std::monostate> writeRunVideo(const std::string& path, const RunVideoSource& source, const RunVideoOptions& options,
-                                     const std::function<void(int done, int total)>& progress,
-                                     const std::atomic<bool>* cancel) {
+                                     const RunControl& control) {
   if (auto checked = checkRunVideoOptions(options); !checked) return checked;
   if (source.scene == nullptr || source.runs.empty()) return fail("there is no run to render");
   for (const SimulationRun* run : source.runs)
@@ -139,7 +138,7 @@ Result<std::monostate> writeRunVideo(const std::string& path, const RunVideoSour
   FrameRenderer renderer(source, options.size);
   if (options.format == RunVideoFormat::Png) {
     auto saved = savePngAtomically(renderer.render(options.at), QString::fromStdString(path));
-    if (saved && progress) progress(1, 1);
+    if (saved) control.report(1, 1);
     return saved;
   }
   const int frames = runVideoFrameCount(source, options);
@@ -152,7 +151,7 @@ Result<std::monostate> writeRunVideo(const std::string& path, const RunVideoSour
                                    options.size.width(), options.size.height(), options.fps);
   if (!opened) return opened;
   for (int k = 0; k < frames; ++k) {
-    if (cancel != nullptr && cancel->load()) return fail(FailureKind::Cancelled, path + ": cancelled");
+    if (control.cancelled()) return fail(FailureKind::Cancelled, path + ": cancelled");
     const QImage& image = renderer.render(k * options.speed / options.fps);
     Result<std::monostate> added = std::monostate{};
     if (isGif) {
@@ -162,7 +161,7 @@ Result<std::monostate> writeRunVideo(const std::string& path, const RunVideoSour
       added = video.addFrame(image.constBits(), static_cast<int>(image.bytesPerLine()));
     }
     if (!added) return added;
-    if (progress) progress(k + 1, frames);
+    control.report(k + 1, frames);
   }
   return isGif ? gif.finish() : video.finish();
 }

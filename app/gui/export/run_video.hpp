@@ -13,7 +13,6 @@
 /// duration T (the longest run's; a shorter run stays at its last row). Frames are rendered
 /// and encoded one at a time: memory does not grow with the run's length.
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -25,6 +24,7 @@
 #include <QSize>
 
 #include "posturelab/core/result.hpp"
+#include "posturelab/core/run_control.hpp"
 #include "posturelab/model/scene.hpp"
 #include "posturelab/sim/simulation.hpp"
 #include "posturelab/world/world.hpp"
@@ -66,10 +66,10 @@ struct RunVideoSource {
 int runVideoFrameCount(const RunVideoSource& source, const RunVideoOptions& options);
 
 /// Renders `source` into `path` (written atomically: a temporary renamed into place; nothing
-/// is left on failure or cancel). `progress(done, total)` after each frame; `cancel` read
-/// before each frame (stops with a Cancelled failure). Fails naming the file or the option.
+/// is left on failure or cancel). `control`: progress (frames done, frames) after each frame;
+/// the cancel flag read before each frame (stops with a Cancelled failure). Fails naming the
+/// file or the option.
 Result<std::monostate> writeRunVideo(const std::string& path, const RunVideoSource& source, const RunVideoOptions& options,
-                                     const std::function<void(int done, int total)>& progress = {},
-                                     const std::atomic<bool>* cancel = nullptr);
+                                     const RunControl& control = {});
 
 }  // namespace posturelab::gui

@@ -262,10 +262,10 @@ bool ViewExportController::exportVideo(const QString& path, const RunVideoOption
     report(false, tr("Video not saved: %1").arg(QString::fromStdString(checked.error())));
     return false;
   }
-  const bool started = background_->start(tr("Export video"), [result, path, options](const auto& progress, const auto* cancel) {
+  const bool started = background_->start(tr("Export video"), [result, path, options](const RunControl& control) {
     RunVideoSource source{&result->scene, {}, result->world};
     for (const SimulationRun& run : result->runs) source.runs.push_back(&run);
-    return writeRunVideo(path.toStdString(), source, options, progress, cancel);
+    return writeRunVideo(path.toStdString(), source, options, control);
   });
   if (!started) {
     report(false, tr("Video not started: another export is running"));
@@ -288,7 +288,7 @@ bool ViewExportController::exportReplay(const QString& path) {
     report(false, tr("Replay not saved: there is no simulated run"));
     return false;
   }
-  const bool started = background_->start(tr("Export interactive replay"), [result, path](const auto& progress, const auto*) {
+  const bool started = background_->start(tr("Export interactive replay"), [result, path](const RunControl& control) {
     ReplayReportInput input;
     input.scene = &result->scene;
     input.sceneText = sceneToJson(result->scene);
@@ -296,9 +296,9 @@ bool ViewExportController::exportReplay(const QString& path) {
     for (const SimulationRun& run : result->runs) input.runs.push_back(&run);
     auto page = replayReportHtml(input);
     if (!page) return Result<std::monostate>(page.failure());
-    progress(1, 2);
+    control.report(1, 2);
     auto written = writeFileAtomically(path.toStdString(), *page);
-    progress(2, 2);
+    control.report(2, 2);
     return written;
   });
   if (!started) {
