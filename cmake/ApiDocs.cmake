@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The engine's API documentation: Doxygen HTML of the public headers (engine/**/*.hpp but
-# detail/) with docs/api/mainpage.md, into build/docs/api/html; every Doxygen warning fails it.
+# The engine's API documentation: Doxygen HTML of the public headers (engine/public_headers.cmake,
+# read through build/include/posturelab/ so that the pages name them as a consumer includes
+# them: <posturelab/sim/simulation.hpp>) with docs/api/mainpage.md, into build/docs/api/html;
+# every Doxygen warning fails it.
 # `cmake --build build --target docs`; part of the default build when Doxygen is there
 # (POSTURELAB_API_DOCS), installed into the package's doc folder (share/doc/posturelab/api), and
 # built by the test api_docs (label docs) so that CI fails on a warning.
@@ -14,9 +16,15 @@ if(NOT DOXYGEN_FOUND)
 endif()
 
 set(POSTURELAB_API_DOCS_DIR ${PROJECT_BINARY_DIR}/docs/api)
+include(${PROJECT_SOURCE_DIR}/engine/public_headers.cmake)
+set(_api_headers ${POSTURELAB_PUBLIC_HEADERS})
+list(TRANSFORM _api_headers PREPEND ${PROJECT_SOURCE_DIR}/engine/)
+# Doxygen's INPUT: the same files by their include name (the link made by engine/CMakeLists.txt).
+set(POSTURELAB_API_INCLUDE_ROOT ${PROJECT_BINARY_DIR}/include)
+set(POSTURELAB_API_DOCS_INPUT ${POSTURELAB_PUBLIC_HEADERS})
+list(TRANSFORM POSTURELAB_API_DOCS_INPUT PREPEND ${POSTURELAB_API_INCLUDE_ROOT}/posturelab/)
+list(JOIN POSTURELAB_API_DOCS_INPUT " " POSTURELAB_API_DOCS_INPUT)
 configure_file(${PROJECT_SOURCE_DIR}/docs/api/Doxyfile.in ${POSTURELAB_API_DOCS_DIR}/Doxyfile @ONLY)
-file(GLOB_RECURSE _api_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/*.hpp)
-list(FILTER _api_headers EXCLUDE REGEX "/detail/")
 set(_api_stamp ${POSTURELAB_API_DOCS_DIR}/html/index.html)
 add_custom_command(OUTPUT ${_api_stamp}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${POSTURELAB_API_DOCS_DIR}/html

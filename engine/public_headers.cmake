@@ -15,15 +15,16 @@ set(POSTURELAB_PUBLIC_HEADERS
   dynamics/bias_forces.hpp dynamics/dynamics_workspace.hpp dynamics/energy.hpp
   dynamics/forward_dynamics.hpp dynamics/inverse_dynamics.hpp dynamics/mass_matrix.hpp
   control/controller.hpp control/desired_trajectory.hpp control/feedforward_torque.hpp
-  control/posture_path.hpp control/time_scaling.hpp
+  control/posture_path.hpp control/tabulated_timing.hpp control/time_optimal_scaling.hpp
+  control/time_point.hpp control/time_scaling.hpp
   plant/collision_monitor.hpp plant/contact.hpp plant/integrator.hpp plant/plant.hpp
   plant/plant_factory.hpp plant/rigid_plant.hpp
   world/box2d_plant.hpp world/obstacle_geometry.hpp world/world.hpp
   world/world_collision_monitor.hpp
-  sim/path_stability.hpp sim/run_memory.hpp sim/scene_stability.hpp sim/simulation.hpp
-  sim/stability_estimate.hpp sim/stability_map.hpp sim/trace.hpp
+  sim/path_stability.hpp sim/run_memory.hpp sim/scene_stability.hpp sim/scene_timing.hpp
+  sim/simulation.hpp sim/stability_estimate.hpp sim/stability_map.hpp sim/trace.hpp
   run/run_scene.hpp run/run_scene_cache.hpp
-  io/mjcf_export.hpp io/run_summary_json.hpp io/scene_file.hpp io/scene_json.hpp
+  io/mjcf_export.hpp io/replay_report.hpp io/run_summary_json.hpp io/scene_file.hpp io/scene_json.hpp
   io/scene_validation.hpp io/tip_path_csv.hpp io/trace_csv.hpp io/urdf_export.hpp
   batch/sweep_grid.hpp batch/sweep_runner.hpp batch/sweep_spec.hpp batch/sweep_table.hpp
   planning/obstacle_map.hpp planning/posture_planner.hpp planning/tip_path_tracker.hpp
