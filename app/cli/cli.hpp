@@ -21,7 +21,7 @@ enum ExitCode : int {
 
 /// The exit code of an engine failure, by its kind (never by its wording): invalid input and a
 /// run refused for its memory budget kExitBadInput; a failed write or read, no answer
-/// (infeasible), a divergence or a cancel kExitFailure.
+/// (infeasible), a divergence, a cancel or an output another process is writing kExitFailure.
 constexpr ExitCode exitCodeOf(FailureKind kind) {
   switch (kind) {
     case FailureKind::InvalidInput:
@@ -31,6 +31,7 @@ constexpr ExitCode exitCodeOf(FailureKind kind) {
     case FailureKind::Cancelled:
     case FailureKind::Infeasible:
     case FailureKind::Diverged:
+    case FailureKind::Busy:
       return kExitFailure;
   }
   return kExitFailure;

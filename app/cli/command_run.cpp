@@ -17,6 +17,7 @@
 #include "app/cli/run_output_folder.hpp"
 #include "app/cli/run_plots.hpp"
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/output_lock.hpp"
 #include "engine/io/run_summary_json.hpp"
 #include "engine/io/scene_json.hpp"
 #include "engine/io/trace_csv.hpp"
@@ -162,13 +163,21 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     options.plantType = *type;
   }
   const std::string& directory = parsed.outDir;
+  // One writer of the folder's run set at a time (engine/core/output_lock.hpp), from the
+  // folder's creation to the last stale file removed. Declared before madeFolder, so that the
+  // lock is still held while a failed run's folder is taken away.
+  std::optional<OutputLock> lock;
   // A streamed run writes into the folder while it runs: make it now, and take it away again
-  // (when this run made it and it stayed empty) if the run fails.
+  // (when this run made it and nothing but its lock file is in it) if the run fails.
   struct MadeFolder {
-    std::string path;
+    std::string path, lockFile;
     ~MadeFolder() {
+      if (path.empty()) return;
       std::error_code ignored;
-      if (!path.empty() && std::filesystem::is_empty(path, ignored)) std::filesystem::remove(path, ignored);
+      for (const auto& entry : std::filesystem::directory_iterator(path, ignored))
+        if (entry.path().string() != lockFile) return;
+      std::filesystem::remove(lockFile, ignored);
+      std::filesystem::remove(path, ignored);
     }
   } madeFolder;
   auto makeFolder = [&]() -> Result<std::monostate> {
@@ -176,11 +185,22 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     const bool existed = std::filesystem::exists(directory, error);
     std::filesystem::create_directories(directory, error);
     if (error) return fail("--out: cannot create '" + directory + "' (" + error.message() + ")");
-    if (!existed && stream) madeFolder.path = directory;
+    auto locked = OutputLock::acquire(directory, "run", "posturelab-cli run");
+    if (!locked) return locked.failure();
+    lock.emplace(std::move(locked).value());
+    if (!existed && stream) {
+      madeFolder.path = directory;
+      madeFolder.lockFile = lock->path();
+    }
     return std::monostate{};
   };
+  // Bad input exits 2, a folder another run is writing 1 (exitCodeOf).
+  const auto refuse = [&err](const Failure& failure) {
+    err << "posturelab-cli run: " << failure.message << "\n";
+    return static_cast<int>(exitCodeOf(failure.kind));
+  };
   if (stream)
-    if (auto made = makeFolder(); !made) return badInput(err, made.error());
+    if (auto made = makeFolder(); !made) return refuse(made.failure());
   if (!directory.empty()) {
     if (!parsed.quiet) {
       // N + 1 rows a complete run writes, thinned by the stride; 16 + 7n + 3 columns.
@@ -236,7 +256,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
 
   if (!directory.empty()) {
     if (!stream)
-      if (auto made = makeFolder(); !made) return badInput(err, made.error());
+      if (auto made = makeFolder(); !made) return refuse(made.failure());
     std::set<std::string> written{"summary.json"};
     std::vector<const SimulationRun*> pointers;
     for (const SimulationRun& run : runs) {

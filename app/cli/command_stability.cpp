@@ -15,6 +15,7 @@
 #include "app/cli/progress_line.hpp"
 #include "app/cli/stability_plots.hpp"
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/output_lock.hpp"
 #include "engine/sim/stability_map.hpp"
 
 namespace posturelab::cli {
@@ -111,6 +112,11 @@ int runStability(const StabilityOptions& parsed, const CommandIo& io) {
   std::error_code error;
   std::filesystem::create_directories(parsed.outDir, error);
   if (error) return badInput(io.err, "--out: cannot create '" + parsed.outDir + "' (" + error.message() + ")");
+  const auto lock = OutputLock::acquire(parsed.outDir, "stability", "posturelab-cli stability");
+  if (!lock) {
+    io.err << "posturelab-cli stability: " << lock.error() << "\n";
+    return exitCodeOf(lock.errorKind());
+  }
   StagedFiles files;
   const std::string path = (std::filesystem::path(parsed.outDir) / "stability.csv").string();
   if (auto staged = files.stage(path, csv); !staged) return badInput(io.err, staged.error());

@@ -13,6 +13,7 @@
 #include "app/cli/command.hpp"
 #include "app/cli/progress_line.hpp"
 #include "engine/core/atomic_file.hpp"
+#include "engine/core/output_lock.hpp"
 #include "engine/batch/sweep_grid.hpp"
 #include "engine/batch/sweep_runner.hpp"
 #include "engine/batch/sweep_table.hpp"
@@ -94,6 +95,13 @@ int runSweepCommand(const SweepOptions& parsed, const CommandIo& io) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) return badInput(err, "--out: cannot create '" + parsed.outDir + "' (" + error.message() + ")");
+  // One writer of this table (and its traces) at a time; other shards have their own lock.
+  const std::string tableName = sweepTableName(options.shard);
+  const auto lock = OutputLock::acquire(parsed.outDir, tableName.substr(0, tableName.rfind('.')), "posturelab-cli sweep");
+  if (!lock) {
+    err << "posturelab-cli sweep: " << lock.error() << "\n";
+    return exitCodeOf(lock.errorKind());
+  }
   if (parsed.traces) {
     options.onRun = [&directory](long long run, const SimulationRun& result) {
       return saveTraceCsv(result.trace, (directory / ("trace-" + std::to_string(run) + ".csv")).string());
@@ -132,7 +140,7 @@ int runSweepCommand(const SweepOptions& parsed, const CommandIo& io) {
     return kExitFailure;
   }
   StagedFiles files;
-  const std::string table = (directory / sweepTableName(options.shard)).string();
+  const std::string table = (directory / tableName).string();
   if (auto staged = files.stage(table, sweepTableCsv(*grid, result->rows)); !staged)
     return badInput(err, staged.error());
   if (auto staged = files.stage((directory / sweepInfoName(options.shard)).string(), sweepInfoJson(*grid, options.shard));

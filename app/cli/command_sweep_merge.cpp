@@ -6,6 +6,7 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/command.hpp"
 #include "engine/batch/sweep_table.hpp"
+#include "engine/core/output_lock.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -18,6 +19,12 @@ CommandAction defineSweepMerge(CLI::App& command) {
       "Writes DIR/sweep.csv (rows ordered by run) and DIR/sweep.json. Refuses, naming the file, "
       "a missing, duplicated or unfinished shard and a shard of another sweep (scene or grid).");
   return [directory](const CommandIo& io) {
+    // The merged table is the unsharded sweep's set: one writer at a time (engine/core/output_lock.hpp).
+    const auto lock = OutputLock::acquire(*directory, "sweep", "posturelab-cli sweep-merge");
+    if (!lock && lock.errorKind() == FailureKind::Busy) {
+      io.err << "posturelab-cli sweep-merge: " << lock.error() << "\n";
+      return static_cast<int>(exitCodeOf(lock.errorKind()));
+    }
     const auto merged = mergeSweepShards(*directory);
     if (!merged) {
       io.err << "posturelab-cli sweep-merge: " << merged.error() << "\n";

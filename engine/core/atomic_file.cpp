@@ -137,4 +137,17 @@ Result<std::monostate> writeFileAtomically(const std::string& path, const std::s
   return files.commit();
 }
 
+Result<std::monostate> moveIntoPlaceDurably(const std::string& temporary, const std::string& target) {
+  if (const int failed = syncToDisk(temporary, false); failed != 0)
+    return fail(FailureKind::Io, target + ": cannot flush to disk (" + reasonOf(failed) + "); the file was not changed");
+  std::error_code error;
+  std::filesystem::rename(temporary, target, error);
+  if (error) return fail(FailureKind::Io, target + ": cannot move into place (" + error.message() + ")");
+  const std::string folder = folderOf(target);
+  if (const int failed = syncToDisk(folder, true); failed != 0 && failed != EINVAL)
+    return fail(FailureKind::Io, folder + ": the file was moved into place, but flushing the folder to disk failed (" +
+                reasonOf(failed) + ")");
+  return std::monostate{};
+}
+
 }  // namespace posturelab

@@ -47,4 +47,10 @@ class StagedFiles {
 /// Stages and commits one file.
 Result<std::monostate> writeFileAtomically(const std::string& path, const std::string& contents);
 
+/// For a writer that fills its own temporary (an encoder writing through its own descriptor):
+/// flushes the closed file `temporary` to the disk, renames it over `target` and flushes the
+/// target's folder, as commit() does for each staged file. On a failure before the rename the
+/// target is unchanged (the temporary is left to the caller).
+Result<std::monostate> moveIntoPlaceDurably(const std::string& temporary, const std::string& target);
+
 }  // namespace posturelab

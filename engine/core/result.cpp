@@ -11,6 +11,7 @@ std::string_view toString(FailureKind kind) {
     case FailureKind::Cancelled: return "cancelled";
     case FailureKind::Infeasible: return "infeasible";
     case FailureKind::Diverged: return "diverged";
+    case FailureKind::Busy: return "busy";
   }
   return "invalid input";
 }

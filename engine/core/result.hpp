@@ -20,9 +20,10 @@ enum class FailureKind {
   Cancelled,     ///< stopped by the user (a cancel flag, Ctrl+C)
   Infeasible,    ///< a valid question without an answer: a target out of reach, no path found
   Diverged,      ///< the numbers left every finite bound
+  Busy,          ///< another process is writing the same output (engine/core/folder_lock.hpp)
 };
 
-/// "invalid input", "memory", "i/o", "cancelled", "infeasible", "diverged".
+/// "invalid input", "memory", "i/o", "cancelled", "infeasible", "diverged", "busy".
 std::string_view toString(FailureKind kind);
 
 /// Why there is no value: its kind and one line that names what is wrong (a key, a link, a number).

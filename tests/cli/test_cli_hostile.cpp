@@ -54,9 +54,10 @@ QString writePaperVariant(const QTemporaryDir& dir, const QString& name, Edit ed
   return writeText(dir, name, QJsonDocument(scene).toJson());
 }
 
-/// Hidden files in `folder` (staged temporaries are ".<name>.tmp-<n>").
+/// Staged temporaries in `folder` (".<name>.tmp-<n>"; the folder's lock file,
+/// .posturelab-run.lock, is not one).
 QStringList hiddenFiles(const QString& folder) {
-  return QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot).filter(QRegularExpression("^\\."));
+  return QDir(folder).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot).filter(QRegularExpression("^\\..*\\.tmp-"));
 }
 
 /// A one-line refusal with exit 2 that contains `needle`.
@@ -240,7 +241,7 @@ class TestCliHostile : public QObject {
     QVERIFY2(one.code == 0, qPrintable(one.err));
     QStringList left = QDir(out).entryList(QDir::Files | QDir::Hidden | QDir::NoDotAndDotDot);
     left.sort();
-    QCOMPARE(left, (QStringList{"notes.txt", "summary.json", "trace-feedforward.csv"}));
+    QCOMPARE(left, (QStringList{".posturelab-run.lock", "notes.txt", "summary.json", "trace-feedforward.csv"}));
     QVERIFY2(one.err.contains("removed files of an earlier run: .trace-pd.csv.tmp-1234, errors.png"), qPrintable(one.err));
   }
 };

@@ -105,8 +105,9 @@ class TestCliRun : public QObject {
       QCOMPARE(entry.value("plant").toString(), QStringLiteral("rigid"));
       QCOMPARE(entry.value("steps").toInt(), 1600);
     }
-    // No temporaries are left behind.
-    QCOMPARE(QDir(out).entryList(QDir::Files | QDir::Hidden).size(), 5);
+    // No temporaries are left behind; the folder's lock file stays (engine/core/output_lock.hpp).
+    QCOMPARE(QDir(out).entryList(QDir::Files | QDir::Hidden).size(), 6);
+    QVERIFY(QFile::exists(out + "/.posturelab-run.lock"));
   }
 
   void withoutOutWritesNothing() {

@@ -315,6 +315,7 @@ void TestGuiPlotExport::cliWritesEveryFigureInEveryFormat() {
       expected << QStringLiteral("torques-%1.%2").arg(controller, format);
   }
   for (const char* format : {"png", "pdf", "svg"}) expected << QStringLiteral("errors.%1").arg(format);
+  expected << QStringLiteral(".posturelab-run.lock");  // the folder's lock (engine/core/output_lock.hpp)
   QStringList found = QDir(out).entryList(QDir::Files | QDir::Hidden);
   found.sort();
   expected.sort();

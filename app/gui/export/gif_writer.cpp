@@ -15,6 +15,7 @@
 #include <gif_lib.h>
 #include <libimagequant.h>
 
+#include "engine/core/atomic_file.hpp"
 #include "engine/core/temporary_files.hpp"
 
 namespace posturelab::gui {
@@ -175,11 +176,10 @@ Result<std::monostate> GifWriter::finish() {
     abandon();
     return fail(path_ + ": write failed (" + reason + ")");
   }
-  std::error_code renameError;
-  std::filesystem::rename(temporary_, path_, renameError);
-  if (renameError) {
+  // fsync of the file, rename, fsync of the folder (engine/core/atomic_file.hpp)
+  if (auto moved = moveIntoPlaceDurably(temporary_, path_); !moved) {
     abandon();
-    return fail(path_ + ": cannot move into place (" + renameError.message() + ")");
+    return moved.failure();
   }
   forgetTemporaryFile(temporary_);
   temporary_.clear();

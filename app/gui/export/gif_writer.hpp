@@ -5,7 +5,8 @@
 /// from libimagequant (median-cut quantization with light dithering), the file from giflib
 /// (GIF89a, a local colour table per frame, NETSCAPE2.0 loop block, delay in centiseconds).
 /// Memory is one frame's pixels and indices, whatever the number of frames. The file is
-/// written to a hidden temporary beside the target and renamed over it by finish(); a writer
+/// written to a hidden temporary beside the target and, by finish(), flushed to the disk,
+/// renamed over it and its folder flushed (engine/core/atomic_file.hpp); a writer
 /// destroyed before finish() removes its temporary.
 
 #include <cstdint>

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "engine/core/output_lock.hpp"
 #include "engine/io/trace_csv.hpp"
 #include "widgets/atomic_save.hpp"
 
@@ -25,6 +26,10 @@ Result<std::vector<QString>> exportTraceCsvs(const QString& folder, const std::v
     return fail(QCoreApplication::translate("posturelab::gui::TraceExport", "cannot create folder %1")
                     .arg(folder)
                     .toStdString());
+  // The folder's run set (trace-<controller>.csv) has one writer at a time, as
+  // `posturelab-cli run --out` (engine/core/output_lock.hpp).
+  const auto lock = OutputLock::acquire(folder.toStdString(), "run", "posturelab, trace export");
+  if (!lock) return lock.failure();
   // every file staged first, then all moved into place
   StagedFiles files;
   std::vector<QString> paths;
