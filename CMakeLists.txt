@@ -18,6 +18,7 @@ if("$ENV{CI}" STREQUAL "true")
 endif()
 option(POSTURELAB_WERROR "Treat compiler warnings as errors" ${_werror_default})
 option(POSTURELAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POSTURELAB_SANITIZE_THREAD "Build with ThreadSanitizer (the tsan preset; not with POSTURELAB_SANITIZE)" OFF)
 option(POSTURELAB_BUILD_GUI "Build the Qt workbench" ON)
 option(POSTURELAB_BUILD_TESTS "Build the tests" ON)
 option(POSTURELAB_BUILD_BENCHMARKS "Build the benchmarks" ON)
@@ -30,9 +31,25 @@ add_library(posturelab_warnings INTERFACE)
 target_compile_options(posturelab_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>
                        $<$<BOOL:${POSTURELAB_WERROR}>:-Werror>)
+if(POSTURELAB_SANITIZE AND POSTURELAB_SANITIZE_THREAD)
+  message(FATAL_ERROR "POSTURELAB_SANITIZE and POSTURELAB_SANITIZE_THREAD exclude each other "
+                      "(ThreadSanitizer cannot be combined with AddressSanitizer)")
+endif()
+# Any sanitizer: what an instrumented build leaves out (hardening, the Python module, the checks
+# that ask the same question of the release build) follows this.
+set(POSTURELAB_ANY_SANITIZER OFF)
+if(POSTURELAB_SANITIZE OR POSTURELAB_SANITIZE_THREAD)
+  set(POSTURELAB_ANY_SANITIZER ON)
+endif()
 if(POSTURELAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+# ThreadSanitizer (docs/building.md): Qt's own libraries are not instrumented; the tsan test
+# preset reads tests/tsan.supp, which names Qt and system libraries only.
+if(POSTURELAB_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 # Hardening, as Debian builds its packages (lintian checks the packaged binaries):
 # relocations read-only and bound at load (full RELRO, -z relro -z now) always; fortified libc
@@ -46,7 +63,7 @@ if(CMAKE_BUILD_TYPE STREQUAL "Debug")
 endif()
 option(POSTURELAB_HARDENING "Compile with _FORTIFY_SOURCE=2 and -fstack-protector-strong"
        ${_hardening_default})
-if(POSTURELAB_HARDENING AND NOT POSTURELAB_SANITIZE)
+if(POSTURELAB_HARDENING AND NOT POSTURELAB_ANY_SANITIZER)
   add_compile_options(-fstack-protector-strong
                       $<$<NOT:$<CONFIG:Debug>>:-U_FORTIFY_SOURCE> $<$<NOT:$<CONFIG:Debug>>:-D_FORTIFY_SOURCE=2>)
 endif()
@@ -107,7 +124,8 @@ if(POSTURELAB_BUILD_GUI OR POSTURELAB_BUILD_TESTS)
   set(CMAKE_AUTORCC ON)
 endif()
 if(POSTURELAB_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport)
+  # Test: the workbench's --monkey sends its events through QTest (app/gui/monkey).
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Test)
   find_package(QCustomPlotQt6 REQUIRED)
   add_subdirectory(widgets)
 endif()
@@ -140,7 +158,7 @@ endif()
 # sanitizer build: an ASan-instrumented extension cannot load into the uninstrumented python3
 # unless the sanitizer runtimes are preloaded into the interpreter (the release build tests it).
 option(POSTURELAB_BUILD_PYTHON "Build the Python module posturelab (pybind11)" ON)
-if(POSTURELAB_BUILD_PYTHON AND NOT POSTURELAB_SANITIZE)
+if(POSTURELAB_BUILD_PYTHON AND NOT POSTURELAB_ANY_SANITIZER)
   add_subdirectory(python)
 endif()
 

@@ -89,7 +89,8 @@ if(POSTURELAB_BUILD_GUI)
   pkg_check_modules(POSTURELAB_GIFLIB REQUIRED IMPORTED_TARGET libgif)
   pkg_check_modules(POSTURELAB_IMAGEQUANT REQUIRED IMPORTED_TARGET imagequant)
   target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PkgConfig::POSTURELAB_GIFLIB
-                        PRIVATE posturelab_cli_lib PkgConfig::POSTURELAB_IMAGEQUANT posturelab_warnings)
+                        PRIVATE posturelab_cli_lib PkgConfig::POSTURELAB_IMAGEQUANT posturelab_warnings
+                        Qt6::Test)  # --monkey's events (app/gui/monkey)
   add_executable(posturelab gui/gui_main.cpp)
   target_link_libraries(posturelab PRIVATE posturelab_gui_lib posturelab_warnings)
 endif()

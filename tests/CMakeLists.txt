@@ -73,6 +73,15 @@ set(_slow_tests test_gui_main_window 42 test_box2d_plant 13 test_cli_hostile 13
                 test_gui_stability_dock 7 test_scene_hostile 6 test_cli_stability 6
                 test_cli_run 5 test_cli_script_output 5 test_tip_path_tracker 4)
 
+# Tests of threaded code (label "threads": `ctest -L threads`, the subset for the tsan preset,
+# CMakePresets.json tsan-threads): the GUI's background jobs and their cancels and supersedes,
+# runScene's per-controller threads, the sweep's workers, the obstacle map, the tip-path tool,
+# video export, the stability dock, and concurrent processes on one output folder.
+set(_threaded_tests test_gui_debounced_job test_gui_stale_results test_gui_cancel_run test_gui_stability_dock
+                    test_gui_export_view test_gui_job_progress_dialog test_obstacle_map test_run_scene
+                    test_scene_run test_sweep test_cli_sweep test_tip_path_tracker test_cli_output_lock
+                    test_gui_debounced_job_stress)
+
 # A QTest executable with a QSKIP and no failure is reported by ctest as skipped, not passed
 # (its last line: "Totals: 5 passed, 0 failed, 1 skipped, …"). A failure beside the skip
 # does not match, so ctest still reports the failure.
@@ -120,6 +129,9 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 600
                        SKIP_REGULAR_EXPRESSION "${POSTURELAB_QTEST_SKIPPED}")
+  if(name IN_LIST _threaded_tests)
+    set_tests_properties(${name} PROPERTIES LABELS threads)
+  endif()
   list(FIND _slow_tests ${name} _slow)
   if(_slow GREATER_EQUAL 0)
     math(EXPR _slow "${_slow} + 1")
@@ -127,6 +139,23 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
     set_tests_properties(${name} PROPERTIES COST ${_cost})
   endif()
 endforeach()
+
+# The monkey (app/gui/monkey): 60 s of random real events on the workbench, offscreen, in the
+# release build (label "monkey"); its settings and autosaves in the build tree, never the user's.
+# Each further seed is a regression test for what that seed once found (docs/reliability.md).
+if(TARGET posturelab AND NOT POSTURELAB_ANY_SANITIZER)
+  set(_monkey_home ${CMAKE_CURRENT_BINARY_DIR}/monkey)
+  file(MAKE_DIRECTORY ${_monkey_home})
+  foreach(_seed_seconds "1:60")
+    string(REPLACE ":" ";" _pair ${_seed_seconds})
+    list(GET _pair 0 _seed)
+    list(GET _pair 1 _seconds)
+    add_test(NAME gui_monkey_${_seed}
+      COMMAND posturelab --monkey ${_seed} --seconds ${_seconds} --log ${_monkey_home}/monkey-${_seed}.log)
+    set_tests_properties(gui_monkey_${_seed} PROPERTIES LABELS monkey TIMEOUT 600
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${_monkey_home}/config;XDG_STATE_HOME=${_monkey_home}/state;XDG_CACHE_HOME=${_monkey_home}/cache")
+  endforeach()
+endif()
 
 # The engine never includes Qt (the layers: engine ← widgets ← app).
 add_test(NAME engine_includes_no_qt
@@ -143,7 +172,7 @@ add_test(NAME engine_layers_point_down
 # configure of that build below this build tree, checked without building it, and the same CLI
 # built here from the same objects (app/CMakeLists.txt: posturelab-cli-without-gui). Not again
 # under the sanitizers: the question is the same.
-if(POSTURELAB_BUILD_GUI AND NOT POSTURELAB_SANITIZE)
+if(POSTURELAB_BUILD_GUI AND NOT POSTURELAB_ANY_SANITIZER)
   add_test(NAME build_without_gui
     COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/without_gui
             -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
@@ -156,7 +185,7 @@ endif()
 # (app/cli/helper_hand_over.hpp), which draws the same files. Not under the sanitizers: their
 # Debug link keeps libompl among posturelab-cli's NEEDED entries (why is not found yet); what
 # ships is the release link, which the release suite checks.
-if(TARGET posturelab-cli-full AND NOT POSTURELAB_SANITIZE)
+if(TARGET posturelab-cli-full AND NOT POSTURELAB_ANY_SANITIZER)
   add_test(NAME cli_hand_over
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:posturelab-cli> -DHELPER=$<TARGET_FILE:posturelab-cli-full>
             -DSCENE=${PROJECT_SOURCE_DIR}/scenes/paper.json -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli_hand_over
@@ -169,6 +198,8 @@ endif()
 set(_consumer_linker_flags "")
 if(POSTURELAB_SANITIZE)
   set(_consumer_linker_flags "-fsanitize=address,undefined")
+elseif(POSTURELAB_SANITIZE_THREAD)
+  set(_consumer_linker_flags "-fsanitize=thread")
 endif()
 add_test(NAME engine_package_consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

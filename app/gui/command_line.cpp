@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/command_line.hpp"
 
+#include <cstdint>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -17,6 +18,7 @@
 
 #include "app/cli/help_formatter.hpp"
 #include "app/cli/shell_completion.hpp"
+#include "app/gui/export/workspace_image_export.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
@@ -44,6 +46,10 @@ struct GuiCommandLine {
   CLI::Option* measureOption = nullptr;
   bool compare = false;
   double seconds = 5.0;
+  CLI::Option* secondsOption = nullptr;
+  std::uint32_t monkeySeed = 0;
+  CLI::Option* monkeyOption = nullptr;
+  std::string monkeyLog;
 
   GuiCommandLine() {
     app.formatter(std::make_shared<cli::HelpFormatter>());
@@ -71,10 +77,21 @@ struct GuiCommandLine {
             ->option_text("SCENE")
             ->excludes(screenshotOption);
     app.add_flag("--compare", compare, "with --measure-drag: compare all controllers")->needs(measureOption);
-    app.add_option("--seconds", seconds, "with --measure-drag: length of the drag (default 5)")
-        ->option_text("S")
-        ->check(CLI::PositiveNumber)
-        ->needs(measureOption);
+    monkeyOption = app.add_option("--monkey", monkeySeed,
+                                  "send random real events (clicks, drags, keys, menu actions, spin-box "
+                                  "edits, undo storms, dock moves, resizes) for --seconds (default 60) and "
+                                  "exit 0 only if nothing crashed, hung or warned (app/gui/monkey)")
+                       ->option_text("SEED")
+                       ->excludes(screenshotOption)
+                       ->excludes(measureOption);
+    app.add_option("--log", monkeyLog, "with --monkey: write every event to FILE (the seed replays them)")
+        ->option_text("FILE")
+        ->needs(monkeyOption);
+    secondsOption = app.add_option("--seconds", seconds,
+                                   "with --measure-drag: length of the drag (default 5); with --monkey: "
+                                   "how long it runs (default 60)")
+                        ->option_text("S")
+                        ->check(CLI::PositiveNumber);
     app.footer(
         "Qt's own options (-platform NAME, -style NAME, -reverse, …) are accepted too. Without "
         "a display (neither DISPLAY nor WAYLAND_DISPLAY set) the workbench says so and exits "
@@ -151,6 +168,13 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
   if (!wide || !high || width < 320 || height < 240 || width > 8192 || height > 8192)
     return fail("--size: expected WIDTHxHEIGHT between 320x240 and 8192x8192, got '" + line.size + "'");
   options.windowSize = QSize(width, height);
+  if (line.secondsOption->count() > 0 && line.measureOption->count() == 0 && line.monkeyOption->count() == 0)
+    return fail("--seconds: only with --measure-drag or --monkey");
+  if (line.monkeyOption->count() > 0) {
+    options.monkeySeed = line.monkeySeed;
+    options.monkeySeconds = line.secondsOption->count() > 0 ? line.seconds : 60.0;
+    options.monkeyLog = QString::fromStdString(line.monkeyLog);
+  }
   if (line.measureOption->count() > 0) {
     if (line.measureScene.empty()) return fail("--measure-drag: needs a scene file");
     if (!line.scene.empty()) return fail("--measure-drag takes the scene as its value, not a second scene '" + line.scene + "'");
@@ -197,8 +221,13 @@ int takeScreenshot(MainWindow& window, const QString& file) {
   window.showPlaybackEnd();
   QCoreApplication::processEvents();
   const QPixmap shot = window.grab();
-  if (shot.isNull() || !shot.save(file, "PNG")) {
-    std::cerr << "posturelab: --screenshot: cannot write " << file.toStdString() << "\n";
+  if (shot.isNull()) {
+    std::cerr << "posturelab: --screenshot: cannot write " << file.toStdString() << " (nothing was rendered)\n";
+    return kExitBadScene;
+  }
+  // Atomically and durably, as every other file the workbench writes.
+  if (auto saved = savePngAtomically(shot.toImage(), file); !saved) {
+    std::cerr << "posturelab: --screenshot: " << saved.error() << "\n";
     return kExitBadScene;
   }
   return 0;

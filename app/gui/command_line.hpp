@@ -3,8 +3,10 @@
 /// @file
 /// The workbench's command line: `posturelab [SCENE]`,
 /// `posturelab --screenshot FILE.png [SCENE]` (docs/design.md section 4, "GUI from scripts") and
-/// `posturelab --measure-drag SCENE [--compare] [--seconds S]` (app/gui/drag_measurement.hpp).
+/// `posturelab --measure-drag SCENE [--compare] [--seconds S]` (app/gui/drag_measurement.hpp) and
+/// `posturelab --monkey SEED [--seconds S] [--log FILE] [SCENE]` (app/gui/monkey/monkey.hpp).
 
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -33,6 +35,10 @@ struct CommandLineOptions {
   bool measureDrag = false;
   bool compare = false;        ///< --compare (with --measure-drag)
   double dragSeconds = 5.0;    ///< --seconds S (with --measure-drag) [s]
+  /// --monkey SEED: random real events (app/gui/monkey/monkey.hpp); empty: no monkey.
+  std::optional<std::uint32_t> monkeySeed;
+  double monkeySeconds = 60.0;  ///< --seconds S (with --monkey) [s]
+  QString monkeyLog;            ///< --log FILE (with --monkey); empty: no log
 };
 
 /// Applies --palette to the application (Fusion style and darkPalette() for Dark, Fusion and

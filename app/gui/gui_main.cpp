@@ -6,8 +6,11 @@
 
 #include "app/gui/command_line.hpp"
 #include "app/gui/display_check.hpp"
+#include "app/gui/document/autosave_recovery.hpp"
 #include "app/gui/drag_measurement.hpp"
+#include "app/gui/document/autosaver.hpp"
 #include "app/gui/main_window.hpp"
+#include "app/gui/monkey/monkey.hpp"
 #include "app/gui/resources.hpp"
 #include "app/gui/runtime_directory.hpp"
 
@@ -70,6 +73,20 @@ int main(int argc, char** argv) {
     window.show();
     return takeScreenshot(window, options->screenshotPath);
   }
+  if (options->monkeySeed) {
+    window.resize(1280, 800);
+    window.show();
+    MonkeyOptions monkey;
+    monkey.seed = *options->monkeySeed;
+    monkey.seconds = options->monkeySeconds;
+    monkey.logPath = options->monkeyLog;
+    const int code = runMonkey(window, monkey);
+    window.autosaver()->endSession();  // the monkey's edits are not for recovery
+    return code;
+  }
   window.show();
+  // Autosaves of a workbench that did not end cleanly: Recover, Discard or Later (only here,
+  // never in the scripted modes above).
+  offerAutosaveRecovery(window);
   return QApplication::exec();
 }

@@ -16,6 +16,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "app/gui/document/autosaver.hpp"
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_file_controller.hpp"
 #include "app/gui/help_menu.hpp"
@@ -123,6 +124,7 @@ void MainWindow::createViews() {
 
 void MainWindow::createParts() {
   files_ = new SceneFileController(&document_, this);
+  autosaver_ = new Autosaver(&document_, this);
   playback_ = new PlaybackPresenter(&clock_, {workspace_, postureView_, torquePlot_, errorPlot_, transport_}, this);
   backgroundWork_ = new BackgroundWorkBar(statusBar(), this, &simulation_, &obstacleMap_, this);
   status_ = new StatusBarPresenter(statusBar(), &clock_, playback_, this);
@@ -319,6 +321,7 @@ void MainWindow::connectParts() {
 
   // Everything that reports one line.
   connect(files_, &SceneFileController::message, status_, &StatusBarPresenter::showMessage);
+  connect(autosaver_, &Autosaver::message, status_, &StatusBarPresenter::showMessage);
   connect(scenePresenter_, &ScenePresenter::message, status_, &StatusBarPresenter::showMessage);
   connect(propertiesPresenter_, &PropertiesPresenter::message, status_, &StatusBarPresenter::showMessage);
   connect(waypointTool_, &WaypointTool::message, status_, &StatusBarPresenter::showMessage);
@@ -357,6 +360,12 @@ void MainWindow::setScene(const SceneFile& file, const QString& filePath) { file
 bool MainWindow::openFile(const QString& path) { return files_->openFile(path); }
 bool MainWindow::saveFileAs(const QString& path) { return files_->saveFileAs(path); }
 bool MainWindow::save() { return files_->save(); }
+
+void MainWindow::recoverScene(const SceneFile& file, const QString& originalFile) {
+  files_->setScene(file, originalFile);
+  document_.markRecovered();
+  autosaver_->saveNow();
+}
 
 std::shared_ptr<const SimulationResult> MainWindow::result() const { return playback_->result(); }
 long MainWindow::framesDrawn() const { return playback_->framesDrawn(); }
@@ -402,6 +411,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   clock_.pause();
   saveSettings();
+  autosaver_->endSession();  // a clean end: nothing left to recover
   event->accept();
 }
 

@@ -44,6 +44,7 @@ class PlaybackPresenter;
 class PlotExporter;
 class PropertiesPresenter;
 class SceneFileController;
+class Autosaver;
 class ScenePresenter;
 class StatusBarPresenter;
 class WaypointTipTool;
@@ -68,9 +69,15 @@ class MainWindow : public QMainWindow {
   bool saveFileAs(const QString& path);
   /// Save to the current file (asks for a name when there is none).
   bool save();
+  /// Shows `file`, recovered from an autosave of `originalFile` (empty: untitled), as a
+  /// modified document marked "(recovered)" whose undo history starts here, and autosaves it
+  /// at once under this session.
+  void recoverScene(const SceneFile& file, const QString& originalFile);
 
   // ---- state, for tests and scripts ----
 
+  /// The document's autosave (app/gui/document/autosaver.hpp).
+  Autosaver* autosaver() const { return autosaver_; }
   SceneDocument* document() { return &document_; }
   PlaybackClock* clock() { return &clock_; }
   SimulationRunner* simulationRunner() { return &simulation_; }
@@ -148,6 +155,7 @@ class MainWindow : public QMainWindow {
   class StabilityDock* stability_ = nullptr;  ///< the Stability dock's map (app/gui/stability_dock.hpp)
 
   SceneFileController* files_ = nullptr;
+  Autosaver* autosaver_ = nullptr;
   PlaybackPresenter* playback_ = nullptr;
   BackgroundWorkBar* backgroundWork_ = nullptr;
   StatusBarPresenter* status_ = nullptr;

@@ -13,6 +13,7 @@ SceneDocument::SceneDocument(QObject* parent) : QObject(parent), file_(Scene::pa
 
 void SceneDocument::reset(const SceneFile& file, const QString& filePath) {
   file_ = file;
+  recovered_ = false;
   undoStack_.clear();
   undoStack_.setClean();
   const bool pathChanged = filePath != filePath_;
@@ -26,8 +27,15 @@ void SceneDocument::reset(const SceneFile& file, const QString& filePath) {
 void SceneDocument::markSaved(const QString& filePath) {
   const bool pathChanged = filePath != filePath_;
   filePath_ = filePath;
+  recovered_ = false;
   undoStack_.setClean();
   if (pathChanged) emit filePathChanged(filePath_);
+}
+
+void SceneDocument::markRecovered() {
+  recovered_ = true;
+  undoStack_.resetClean();  // no index is clean: modified, whatever is undone
+  emit modifiedChanged(true);
 }
 
 void SceneDocument::setObstacle(int index, const Obstacle& obstacle) {

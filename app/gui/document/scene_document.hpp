@@ -48,6 +48,11 @@ class SceneDocument : public QObject {
   void reset(const SceneFile& file, const QString& filePath);
   /// Records that the scene now lives in `filePath` and is saved there (undo stack clean).
   void markSaved(const QString& filePath);
+  /// Marks a scene just recovered from an autosave (after reset()): modified, its undo history
+  /// starting here, until it is saved or replaced.
+  void markRecovered();
+  /// True from markRecovered() to the next save or reset().
+  bool isRecovered() const { return recovered_; }
 
   // Mutators, for the undo commands only. Indices are 0-based; each emits sceneChanged.
   /// Replaces obstacle `index`; it stays the same obstacle (its id, and so its unknown keys, kept).
@@ -83,6 +88,7 @@ class SceneDocument : public QObject {
   SceneFile file_;
   QString filePath_;
   QUndoStack undoStack_;
+  bool recovered_ = false;
 };
 
 }  // namespace posturelab::gui

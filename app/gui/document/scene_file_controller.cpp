@@ -185,6 +185,7 @@ void SceneFileController::updateTitle() {
     name = QString::fromStdString(document_->scene().name);
   else
     name = tr("Untitled");
+  if (document_->isRecovered()) name = tr("%1 (recovered)").arg(name);
   window_->setWindowTitle(tr("%1[*] — PostureLab").arg(name));
   window_->setWindowModified(document_->isModified());
 }

@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// `posturelab --monkey SEED [--seconds S] [--log FILE]`: fuzzing of the interface itself. For S
+/// seconds the window gets random real events chosen by a generator seeded with SEED — clicks,
+/// drags and wheel turns in every view, keys and shortcuts, menu actions, spin-box edits
+/// (steps and typed text), undo and redo storms, dock moves, window resizes. Modal dialogs are
+/// answered: a file dialog with a path in a scratch folder (the scene to open is a copy of the
+/// paper scene), a message box with one of its buttons, any other dialog closed. The log has
+/// the seed and one line per event (the same seed chooses the same events). It fails — exit 1
+/// naming why — on a Qt warning or critical message that is ours (the offscreen platform's
+/// "not supported" notes are not), and exits 3 from a watchdog thread when the event loop did
+/// not turn for 2 s (a hang); a crash or a sanitizer report ends the process by itself.
+
+#include <QString>
+
+#include <cstdint>
+
+namespace posturelab::gui {
+
+class MainWindow;
+
+struct MonkeyOptions {
+  std::uint32_t seed = 0;
+  double seconds = 60.0;  ///< how long it runs [s]
+  QString logPath;        ///< one line per event; empty: no log
+};
+
+/// Exit status of a hang found by the watchdog.
+inline constexpr int kMonkeyHung = 3;
+/// Longest time the event loop may stay still [ms].
+inline constexpr int kMonkeyHangMilliseconds = 2000;
+
+/// Runs the monkey on the shown `window`; returns 0 when nothing was found, 1 after a warning
+/// of ours (printed on stderr with the event that preceded it), 2 when the log cannot be written.
+int runMonkey(MainWindow& window, const MonkeyOptions& options);
+
+}  // namespace posturelab::gui
