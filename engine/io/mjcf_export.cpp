@@ -26,6 +26,10 @@ Result<std::string> sceneToMjcf(const Scene& scene) {
   if (!model) return model.failure();
   const ArmModel& arm = *model;
   const int n = arm.links();
+  if (n > kMaxMjcfLinks)
+    return fail("/arm/links: " + std::to_string(n) + " links nest " + std::to_string(n) +
+                " bodies in MJCF, deeper than MuJoCo's XML loader reads (at most " + std::to_string(kMaxMjcfLinks) +
+                " links); export an arm of fewer links, or use URDF");
   const double width = scene.arm.effectiveWidth();
   const double halfThickness = width;  // obstacles span z ∈ [−w, w], the links z ∈ [−w/2, w/2]
 

@@ -19,7 +19,9 @@
 /// One motor per joint (`tau_i`, gear 1, unlimited) applies the joint torque.
 /// The arm is the controller's model (Scene::armModel); a `plant_model` is not exported.
 /// Numbers are written with 17 significant digits, so MuJoCo reads back the scene's values.
-/// MuJoCo's XML loader refuses nesting deeper than about 100 bodies.
+/// MuJoCo's XML loader (tinyxml2) refuses elements nested more than 100 deep: the chain's
+/// bodies nest one per link inside <mujoco><worldbody>, so an arm of more than kMaxMjcfLinks
+/// links is refused up front (measured with Debian's MuJoCo: 96 links load, 97 do not).
 
 #include <string>
 
@@ -28,7 +30,11 @@
 
 namespace posturelab {
 
-/// The MJCF text of the scene; fails on an invalid scene or a polygon that cannot be split.
+/// Most links an exported chain may have: MuJoCo reads no deeper nesting.
+inline constexpr int kMaxMjcfLinks = 96;
+
+/// The MJCF text of the scene; fails on an invalid scene, an arm of more than kMaxMjcfLinks
+/// links (saying why) or a polygon that cannot be split.
 Result<std::string> sceneToMjcf(const Scene& scene);
 
 }  // namespace posturelab

@@ -93,6 +93,13 @@ double worstInverseError(const Scene& scene, const ArmModel& arm, std::mt19937& 
 
 }  // namespace
 
+/// The paper scene with `n` of its links (each as the paper's first).
+Scene withLinks(int n) {
+  Scene scene = Scene::paperDefaults();
+  scene.arm.definition.links.resize(static_cast<std::size_t>(n), scene.arm.definition.links.front());
+  return scene;
+}
+
 class TestMjcfExport : public QObject {
   Q_OBJECT
  private slots:
@@ -172,6 +179,35 @@ class TestMjcfExport : public QObject {
     auto loaded = load(*xml);
     QVERIFY2(loaded->model, loaded->error.c_str());
     QVERIFY(loaded->model->nmesh >= 3);  // the triangle of paper.json and ≥ 2 parts of the L
+  }
+
+  void everyArmSizeLoadsOrIsRefusedUpFront() {
+    // Every size MuJoCo can read loads there, with the right number of bodies; the next size
+    // (and the largest the scene limits allow) is refused by export, naming the key and why.
+    for (int n = 1; n <= kMaxMjcfLinks; ++n) {
+      const Scene scene = withLinks(n);
+      const auto xml = sceneToMjcf(scene);
+      QVERIFY2(xml, xml ? "" : xml.error().c_str());
+      auto loaded = load(*xml);
+      QVERIFY2(loaded->model, (std::to_string(n) + " links: " + loaded->error).c_str());
+      QCOMPARE(loaded->model->nbody, n + 1);
+    }
+    for (int n : {kMaxMjcfLinks + 1, 200}) {
+      const Scene scene = withLinks(n);
+      const auto xml = sceneToMjcf(scene);
+      QVERIFY(!xml);
+      QVERIFY2(xml.error().find("/arm/links") != std::string::npos &&
+                   xml.error().find("MuJoCo's XML loader") != std::string::npos,
+               xml.error().c_str());
+    }
+    // The limit is MuJoCo's own: one more nesting level than allowed does not load there.
+    std::string xml = *sceneToMjcf(withLinks(kMaxMjcfLinks));
+    const auto body = xml.find("<body name=\"link_1\"");
+    QVERIFY(body != std::string::npos);
+    xml.insert(body, "<body name=\"extra\">");
+    const auto closing = xml.rfind("</worldbody>");
+    xml.insert(closing, "</body>");
+    QVERIFY(!load(xml)->model);
   }
 
   void invalidScenesAreRefused() {
