@@ -4,6 +4,7 @@
 #include <QCoreApplication>
 #include <QFontMetrics>
 #include <QPainter>
+#include <QPainterPath>
 
 #include <algorithm>
 #include <cmath>
@@ -112,12 +113,61 @@ double polylineLength(const QVector<QPointF>& points) {
 }
 
 /// Draws an arm as capsules (round-capped thick segments) with joint dots.
+/// Link strokes wider than this [px] are drawn as their outlines clipped to the view: Qt's
+/// raster engine strokes a wide pen over its whole extent, not only the visible part (measured
+/// here: a 10-link arm at 1e6 px/m, pens 20000 px wide, 1.9 s a stroke; 0 ms clipped), which
+/// froze the GUI thread for seconds when zoomed in (the monkey's seed 5).
+constexpr double kClippedStrokeWidth = 256.0;
+/// A pixel coordinate beyond which a shape is clipped (or culled) before Qt draws it [px].
+constexpr double kFarPixel = 16000.0;
+
+/// The link from a to b as a stroke of `width` px with round ends, intersected with `view`.
+QPainterPath clippedLink(const QPointF& a, const QPointF& b, double width, const QPainterPath& view) {
+  QPainterPath link;
+  link.setFillRule(Qt::WindingFill);
+  const QPointF d = b - a;
+  const double length = std::hypot(d.x(), d.y());
+  if (length > 0.0) {
+    const QPointF normal(-d.y() / length * width / 2.0, d.x() / length * width / 2.0);
+    link.addPolygon(QPolygonF{a + normal, b + normal, b - normal, a - normal, a + normal});
+  }
+  link.addEllipse(a, width / 2.0, width / 2.0);
+  link.addEllipse(b, width / 2.0, width / 2.0);
+  return view.intersected(link);
+}
+
+/// paintArm for very wide strokes: every shape clipped to the painter's device first.
+void paintArmClipped(QPainter& p, const QVector<QPointF>& px, double widthPx, const QColor& fill,
+                     const QColor& outline, const QVector<int>& redLinks, const QColor& red, bool ghost) {
+  QPainterPath view;
+  view.addRect(QRectF(-8.0, -8.0, p.device()->width() + 16.0, p.device()->height() + 16.0));
+  const QRectF near = view.boundingRect().adjusted(-widthPx, -widthPx, widthPx, widthPx);
+  p.save();
+  p.setPen(Qt::NoPen);
+  for (int i = 0; i + 1 < px.size(); ++i) {
+    if (!near.intersects(QRectF(px[i], px[i + 1]).normalized().adjusted(-1.0, -1.0, 1.0, 1.0))) continue;
+    if (!ghost) {
+      p.setBrush(outline);
+      p.drawPath(clippedLink(px[i], px[i + 1], widthPx + 2.0, view));
+    }
+    p.setBrush(!ghost && redLinks.contains(i) ? red : fill);
+    p.drawPath(clippedLink(px[i], px[i + 1], widthPx, view));
+  }
+  p.restore();
+}
+
 void paintArm(QPainter& p, const ViewPalette& pal, const QVector<QPointF>& px, double widthPx,
               const QColor& fill, const QColor& outline, const QVector<int>& redLinks, bool joints) {
   if (px.size() < 2) return;
   const QColor red = pal.contact;
   const bool ghost = fill.alpha() < 255;
-  if (!ghost) {
+  // Far-off points take Qt's slow path too (coordinates beyond its raster limit, ~2^15 px).
+  const bool farOff = std::any_of(px.begin(), px.end(), [](const QPointF& q) {
+    return std::abs(q.x()) > kFarPixel || std::abs(q.y()) > kFarPixel;
+  });
+  if (widthPx > kClippedStrokeWidth || farOff) {
+    paintArmClipped(p, px, widthPx, fill, outline, redLinks, red, ghost);
+  } else if (!ghost) {
     QPen pen(outline, widthPx + 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
     p.setPen(pen);
     p.drawPolyline(px.constData(), static_cast<int>(px.size()));
@@ -139,7 +189,9 @@ void paintArm(QPainter& p, const ViewPalette& pal, const QVector<QPointF>& px, d
   QColor dot = pal.paper;
   if (ghost) dot.setAlpha(140);
   p.setBrush(dot);
-  for (int i = 1; i + 1 < px.size(); ++i) p.drawEllipse(px[i], r, r);
+  const QRectF visible = QRectF(0.0, 0.0, p.device()->width(), p.device()->height()).adjusted(-r - 2, -r - 2, r + 2, r + 2);
+  for (int i = 1; i + 1 < px.size(); ++i)
+    if (visible.contains(px[i])) p.drawEllipse(px[i], r, r);  // only those in view (see kFarPixel)
 }
 
 void drawHandle(QPainter& p, const ViewPalette& pal, const QPointF& at, bool round = false) {

@@ -14,16 +14,21 @@ namespace {
 constexpr unsigned kKronrodPoints = 31;
 constexpr unsigned kMaxDepth = 12;
 constexpr double kRelativeTolerance = 1e-12;
+/// Depth for each piece of sampleSerpenoid: at most 2^5 intervals of 31 points a piece, so that
+/// drawing a curve costs O(count) whatever the posture. (At depth 12 a curve of |a1|, |a2| near
+/// the scene bound, 1e3 rad, whose pieces oscillate ~16 times, took 2–3 s of the GUI thread:
+/// the monkey's seed 4.) Smooth pieces converge long before.
+constexpr unsigned kSampleMaxDepth = 5;
 
 using Quadrature = boost::math::quadrature::gauss_kronrod<double, kKronrodPoints>;
 
-/// ∫_{s0}^{s1} (cos α(s), sin α(s)) ds [m].
-Eigen::Vector2d integrateTangent(const Posture& lambda, double ell, double s0, double s1) {
+/// ∫_{s0}^{s1} (cos α(s), sin α(s)) ds [m], adaptive to `depth` levels.
+Eigen::Vector2d integrateTangent(const Posture& lambda, double ell, double s0, double s1, unsigned depth = kMaxDepth) {
   if (s1 == s0) return Eigen::Vector2d::Zero();
   const auto cosine = [&](double s) { return std::cos(serpenoidInclination(lambda, ell, s)); };
   const auto sine = [&](double s) { return std::sin(serpenoidInclination(lambda, ell, s)); };
-  return {Quadrature::integrate(cosine, s0, s1, kMaxDepth, kRelativeTolerance),
-          Quadrature::integrate(sine, s0, s1, kMaxDepth, kRelativeTolerance)};
+  return {Quadrature::integrate(cosine, s0, s1, depth, kRelativeTolerance),
+          Quadrature::integrate(sine, s0, s1, depth, kRelativeTolerance)};
 }
 
 }  // namespace
@@ -62,7 +67,7 @@ std::vector<Eigen::Vector2d> sampleSerpenoid(const Posture& lambda, double ell, 
   for (int k = 1; k < count; ++k) {
     const double s0 = step * static_cast<double>(k - 1);
     const double s1 = (k == count - 1) ? ell : step * static_cast<double>(k);
-    points.emplace_back(points.back() + integrateTangent(lambda, ell, s0, s1));
+    points.emplace_back(points.back() + integrateTangent(lambda, ell, s0, s1, kSampleMaxDepth));
   }
   return points;
 }

@@ -27,7 +27,8 @@ Eigen::Vector2d serpenoidEndPoint(const Posture& lambda, double ell);
 Eigen::Vector2d serpenoidPointAt(const Posture& lambda, double ell, double s);
 
 /// `count` ≥ 2 points evenly spaced in s from the base (s = 0) to the end (s = ℓ) [m],
-/// integrated piecewise so the cost is O(count); for drawing the curve.
+/// integrated piecewise with a bounded depth a piece, so the cost is O(count) for any posture;
+/// for drawing the curve.
 std::vector<Eigen::Vector2d> sampleSerpenoid(const Posture& lambda, double ell, int count);
 
 }  // namespace posturelab

@@ -94,6 +94,17 @@ class TestSerpenoidCurve : public QObject {
     }
     QVERIFY((points.back() - posturelab::serpenoidEndPoint(lambda, ell)).norm() < kEndPointTolerance * ell);
   }
+
+  void samplesOfAStronglyCurledPostureStillEndAtTheClosedForm() {
+    // Amplitudes at the scene bound (1e3 rad): each of 64 pieces oscillates ~16 times; the
+    // bounded-depth pieces still add up to the closed-form end point (3)(4) to drawing accuracy.
+    const Posture lambda(1e3, -7e2, 0.3);
+    const double ell = 0.8;
+    const auto points = posturelab::sampleSerpenoid(lambda, ell, 64);
+    QCOMPARE(static_cast<int>(points.size()), 64);
+    QVERIFY2((points.back() - posturelab::serpenoidEndPoint(lambda, ell)).norm() < 1e-6 * ell,
+             qPrintable(QString::number((points.back() - posturelab::serpenoidEndPoint(lambda, ell)).norm())));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestSerpenoidCurve)
