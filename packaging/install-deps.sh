@@ -19,6 +19,8 @@ packages=(
   libgif-dev libimagequant-dev
   # tests and benchmarks (urdfdom reads the URDF export back; parallel runs sweep shards)
   libmujoco-dev libqhull-dev libbenchmark-dev liburdfdom-dev parallel
+  # check_urdf reads the URDF export as a ROS user would (tests/engine/io/test_urdf_export)
+  liburdfdom-tools
   # strace watches the atomic writes' fsync and rename calls (tests/cli/test_cli_durable_writes)
   strace
   # the Python module's memory test (python/CMakeLists.txt: test_python_memory)

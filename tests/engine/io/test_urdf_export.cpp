@@ -2,6 +2,11 @@
 // The URDF export parses in urdfdom with the scene's links, joints, masses and inertias.
 #include <QtTest>
 
+#include <QFile>
+#include <QProcess>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+
 #include <random>
 
 #include <urdf_parser/urdf_parser.h>
@@ -72,6 +77,33 @@ class TestUrdfExport : public QObject {
     const auto text = sceneToUrdf(scene);
     QVERIFY(!text);
     QVERIFY2(text.error().find("mass") != std::string::npos, text.error().c_str());
+  }
+
+  void urdfdomsOwnCheckerAcceptsTheExport_data() {
+    QTest::addColumn<int>("links");
+    for (int n : {1, 10, 97, 1000}) QTest::addRow("n=%d", n) << n;
+  }
+  void urdfdomsOwnCheckerAcceptsTheExport() {
+    // check_urdf (liburdfdom-tools, packaging/install-deps.sh): the program a ROS user runs.
+    QFETCH(int, links);
+    const QString checker = QStandardPaths::findExecutable(QStringLiteral("check_urdf"));
+    if (checker.isEmpty()) QFAIL("check_urdf is not installed (packaging/install-deps.sh installs liburdfdom-tools)");
+    std::mt19937 rng(static_cast<unsigned>(links) + 7U);
+    const auto text = sceneToUrdf(testing::sceneWithArm(testing::randomArm(links, 0.0, rng), Eigen::Vector2d(0.0, 0.0)));
+    QVERIFY2(text, text ? "" : text.error().c_str());
+    QTemporaryDir folder;
+    const QString path = folder.filePath(QStringLiteral("arm.urdf"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(text->data(), static_cast<qint64>(text->size()));
+    file.close();
+    QProcess check;
+    check.start(checker, {path});
+    QVERIFY(check.waitForFinished(300000));  // a hang guard, not a timing limit
+    const QString out = QString::fromUtf8(check.readAllStandardOutput());
+    QCOMPARE(check.exitCode(), 0);
+    QVERIFY2(out.contains(QStringLiteral("Successfully Parsed XML")), qPrintable(out.left(400)));
+    QVERIFY2(out.contains(QStringLiteral("link_%1").arg(links)), qPrintable(out.left(400)));
   }
 };
 
