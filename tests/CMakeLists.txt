@@ -146,10 +146,10 @@ endforeach()
 if(TARGET posturelab AND NOT POSTURELAB_ANY_SANITIZER)
   set(_monkey_home ${CMAKE_CURRENT_BINARY_DIR}/monkey)
   file(MAKE_DIRECTORY ${_monkey_home})
-  # Seed 4 once froze the GUI thread 2–3 s drawing a strongly curled serpenoid (sampleSerpenoid).
-  # (Seed 5's freeze, wide strokes zoomed in, is fixed too; it still finds an uncaught
-  # std::bad_alloc and a hang at exit, not fixed yet: not in the suite until they are.)
-  foreach(_seed_seconds "1:60" "4:30")
+  # Seed 4 once froze the GUI thread 2–3 s drawing a strongly curled serpenoid (sampleSerpenoid);
+  # seed 5 froze it stroking 20000 px wide links zoomed in (paintArm), then ended in an uncaught
+  # std::bad_alloc off the GUI thread and hung at exit on a tip-path thread that missed its cancel.
+  foreach(_seed_seconds "1:60" "4:30" "5:30")
     string(REPLACE ":" ";" _pair ${_seed_seconds})
     list(GET _pair 0 _seed)
     list(GET _pair 1 _seconds)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/stability_dock.hpp"
 
+#include <new>
+
 #include <algorithm>
 #include <cmath>
 
@@ -157,15 +159,23 @@ void StabilityDock::start() {
   auto kv = axisValues({kv0 / 10.0, kv0 * 10.0, kStabilityDockGrid, true}, "kv");
   if (!kp || !kv) return;
   pool_.start([this, scene = std::move(scene), kp = *kp, kv = *kv, integrator, cancel = cancel_, generation] {
-    auto maps = computeStabilityMaps(
-        scene, kp, kv, {integrator}, cancel.get(), [this, generation](long long done, long long total) {
-          QMetaObject::invokeMethod(
-              this,
-              [this, generation, value = static_cast<int>(1000 * done / std::max(1LL, total))] {
-                if (generation == generation_) progress_->setValue(value);
-              },
-              Qt::QueuedConnection);
-        });
+    const auto compute = [&]() -> Result<std::vector<StabilityMap>> {
+      // Out of memory on this worker (a big arm's matrices) is a message, never std::terminate.
+      try {
+        return computeStabilityMaps(
+            scene, kp, kv, {integrator}, cancel.get(), [this, generation](long long done, long long total) {
+              QMetaObject::invokeMethod(
+                  this,
+                  [this, generation, value = static_cast<int>(1000 * done / std::max(1LL, total))] {
+                    if (generation == generation_) progress_->setValue(value);
+                  },
+                  Qt::QueuedConnection);
+            });
+      } catch (const std::bad_alloc&) {
+        return fail(FailureKind::Memory, "out of memory while computing the stability map");
+      }
+    };
+    auto maps = compute();
     if (!maps) {
       if (!cancel->load())
         QMetaObject::invokeMethod(

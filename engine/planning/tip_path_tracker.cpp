@@ -187,6 +187,7 @@ class Tracker {
     if (auto bad = choose(); !bad.empty()) return fail(bad);
     if (auto bad = refine(); !bad.empty()) return fail(bad);
     TipPathResult result = measure();
+    if (cancelled()) return fail(FailureKind::Cancelled, cancelledMessage());  // measure()'s checks stopped early
     report(1.0);
     result.planSeconds = std::chrono::duration<double>(Clock::now() - started).count();
     return result;
@@ -298,6 +299,9 @@ class Tracker {
       if (cancelled()) return cancelledMessage();
       const Station& s = stations_[j];
       for (int k = 0; k < count_; ++k) {
+        // Each room() is O(n²) (self-clearance): on a big arm one station takes seconds, so the
+        // cancel is seen per candidate (a closing workbench waits for this thread).
+        if (k % 8 == 0 && cancelled()) return cancelledMessage();
         Candidate& c = candidate(j, k);
         const auto lambda = familyPosture(s.tip, s.direction, s.amplitude, phiOf(k));
         if (!lambda) continue;
@@ -486,6 +490,7 @@ class Tracker {
     const int samples = std::clamp(
         static_cast<int>(std::ceil(std::max(chord / tipStep, postureChord / kCheckPostureStep))), 4, 200000);
     for (int s = 1; s < samples; ++s) {
+      if (s % 64 == 0 && cancelled()) break;  // the caller sees the cancel and stops
       const double z = z0 + (z1 - z0) * s / samples;
       const Posture lambda = path.eta(z);
       const Eigen::Vector2d tip = arm_.tip(lambda);

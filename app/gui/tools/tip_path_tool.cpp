@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/tools/tip_path_tool.hpp"
 
+#include <new>
+
 #include <QAction>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -290,7 +292,14 @@ void TipPathTool::start() {
   progress_->setValue(0);
 
   const Scene scene = document_->scene();
-  thread_ = QThread::create([this, scene, request] { result_.emplace(trackTipPath(scene, request)); });
+  thread_ = QThread::create([this, scene, request] {
+    // Out of memory on this thread (a big arm) is a failed track, never std::terminate.
+    try {
+      result_.emplace(trackTipPath(scene, request));
+    } catch (const std::bad_alloc&) {
+      result_.emplace(fail(FailureKind::Memory, "track-tip: out of memory"));
+    }
+  });
   connect(thread_, &QThread::finished, this, &TipPathTool::onThreadFinished);
   thread_->start();
 }
