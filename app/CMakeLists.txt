@@ -95,7 +95,7 @@ if(POSTURELAB_BUILD_GUI)
   pkg_check_modules(POSTURELAB_FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
   target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PkgConfig::POSTURELAB_GIFLIB
                         PRIVATE posturelab_cli_lib PkgConfig::POSTURELAB_IMAGEQUANT PkgConfig::POSTURELAB_FFMPEG
-                        posturelab_warnings)
+                        posturelab_warnings Qt6::Test)  # Qt6::Test: --monkey's events (app/gui/monkey)
   add_executable(posturelab gui/gui_main.cpp)
   target_link_libraries(posturelab PRIVATE posturelab_gui_lib posturelab_warnings)
 endif()

@@ -21,8 +21,12 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   # tests and benchmarks (urdfdom reads the URDF export back; parallel runs sweep shards)
   libmujoco-dev libqhull-dev libbenchmark-dev liburdfdom-dev parallel
-  # the interactive replay's test opens reports in a real browser (tests/cli/test_cli_report.cpp)
+  # the interactive replay's test opens reports in a real browser (tests/cli/test_gui_replay_report.cpp)
   chromium
+  # check_urdf reads the URDF export as a ROS user would (tests/engine/io/test_urdf_export)
+  liburdfdom-tools
+  # strace watches the atomic writes' fsync and rename calls (tests/cli/test_cli_durable_writes)
+  strace
   # the Python module's memory test (python/CMakeLists.txt: test_python_memory)
   valgrind
   # the Python module (pybind11, for Debian's python3) and its tests

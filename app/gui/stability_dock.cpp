@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/stability_dock.hpp"
 
+#include <new>
+
 #include <algorithm>
 #include <cmath>
 
@@ -146,7 +148,15 @@ void StabilityDock::requestMap() {
   progress_->setVisible(true);
   cancelButton_->setVisible(true);
   job_.request([this, scene = *scene_, kp = *kp, kv = *kv, integrator](const JobContext& context) -> std::function<void()> {
-    auto maps = computeStabilityMaps(scene, kp, kv, {integrator}, context.control);
+    const auto compute = [&]() -> Result<std::vector<StabilityMap>> {
+      // Out of memory on this worker (a big arm's matrices) is a message, never std::terminate.
+      try {
+        return computeStabilityMaps(scene, kp, kv, {integrator}, context.control);
+      } catch (const std::bad_alloc&) {
+        return fail(FailureKind::Memory, "out of memory while computing the stability map");
+      }
+    };
+    auto maps = compute();
     if (context.control.cancelled()) return {};  // the user's Cancel said so already
     if (!maps)
       return [this, message = QString::fromStdString(maps.error())] {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/tools/tip_path_tool.hpp"
 
+#include <new>
+
 #include <QAction>
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -278,7 +280,13 @@ void TipPathTool::start() {
   job_.request([this, scene = document_->scene(), request, dragId = dragId_](
                    const JobContext& context) mutable -> std::function<void()> {
     request.control = context.control;
-    auto result = std::make_shared<const Result<TipPathResult>>(trackTipPath(scene, request));
+    std::shared_ptr<const Result<TipPathResult>> result;
+    // Out of memory on the worker (a big arm) is a failed track, never std::terminate.
+    try {
+      result = std::make_shared<const Result<TipPathResult>>(trackTipPath(scene, request));
+    } catch (const std::bad_alloc&) {
+      result = std::make_shared<const Result<TipPathResult>>(fail(FailureKind::Memory, "track-tip: out of memory"));
+    }
     return [this, result, cancelled = context.control.cancelled(), dragId] { finish(*result, cancelled, dragId); };
   });
 }
