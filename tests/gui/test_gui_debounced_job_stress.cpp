@@ -60,14 +60,14 @@ class TestGuiDebouncedJobStress : public QObject {
         const bool partial = below(3) == 0;
         job->request([seen, raw, sleepMicroseconds, partial](const JobContext& context) -> std::function<void()> {
           for (int k = 0; k < 4; ++k) {
-            if (context.cancel->load()) break;
+            if (context.control.cancelled()) break;
             std::this_thread::sleep_for(std::chrono::microseconds(sleepMicroseconds / 4));
-            context.progress(k + 1, 4);
+            context.control.report(k + 1, 4);
             if (partial && k == 1)
               context.deliverPartial([seen] { ++seen->partials; });
           }
           const int generation = context.generation;
-          const bool cancelled = context.cancel->load();
+          const bool cancelled = context.control.cancelled();
           return [seen, raw, generation, cancelled] {
             if (generation <= seen->lastGeneration) seen->outOfOrder = true;
             if (generation != raw->generation()) seen->notNewest = true;
@@ -94,7 +94,7 @@ class TestGuiDebouncedJobStress : public QObject {
     // Destroyed with a job in flight: nothing arrives afterwards.
     auto late = std::make_shared<std::atomic<bool>>(false);
     job->request([late](const JobContext& context) -> std::function<void()> {
-      while (!context.cancel->load()) std::this_thread::sleep_for(std::chrono::microseconds(100));
+      while (!context.control.cancelled()) std::this_thread::sleep_for(std::chrono::microseconds(100));
       return [late] { *late = true; };
     });
     QTest::qWait(below(5));
