@@ -20,7 +20,7 @@
 /// The arm is the controller's model (Scene::armModel); a `plant_model` is not exported.
 /// Numbers are written with 17 significant digits, so MuJoCo reads back the scene's values.
 /// MuJoCo's XML loader (tinyxml2) refuses elements nested more than 100 deep: the chain's
-/// bodies nest one per link inside <mujoco><worldbody>, so an arm of more than kMaxMjcfLinks
+/// bodies nest one per link inside \<mujoco\>\<worldbody\>, so an arm of more than kMaxMjcfLinks
 /// links is refused up front (measured with Debian's MuJoCo: 96 links load, 97 do not).
 
 #include <string>

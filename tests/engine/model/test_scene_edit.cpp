@@ -34,6 +34,9 @@ std::string editKey(const SceneEdit& change) {
     std::string operator()(const edit::SetLinkLength&) const { return "/arm/link_length"; }
     std::string operator()(const edit::SetLinkMass&) const { return "/arm/link_mass"; }
     std::string operator()(const edit::SetGravity&) const { return "/arm/gravity"; }
+    std::string operator()(const edit::SetTorqueLimit&) const { return "/arm/torque_limit"; }
+    std::string operator()(const edit::SetSpeedLimit&) const { return "/arm/speed_limit"; }
+    std::string operator()(const edit::SetTorqueFraction&) const { return "/timing/torque_fraction"; }
   };
   return std::visit(Key{}, change);
 }
@@ -78,6 +81,9 @@ class TestSceneEdit : public QObject {
       for (LinkDefinition& link : s.arm.definition.links) link.mass = 0.4;
     });
     expect(edit::SetGravity{9.81}, [](Scene& s) { s.arm.definition.gravity = 9.81; });
+    expect(edit::SetTorqueLimit{0.5}, [](Scene& s) { s.arm.torqueLimit = GainValue(0.5); });
+    expect(edit::SetSpeedLimit{3.0}, [](Scene& s) { s.arm.speedLimit = GainValue(3.0); });
+    expect(edit::SetTorqueFraction{0.8}, [](Scene& s) { s.timing.torqueFraction = 0.8; });
     for (const auto& [change, expected] : cases) {
       const Scene result = edited(paper, change);
       QVERIFY2(result == expected, editKey(change).c_str());
