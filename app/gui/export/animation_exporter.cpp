@@ -5,7 +5,6 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
-#include <QThread>
 
 #include <algorithm>
 #include <cmath>
@@ -39,13 +38,15 @@ QStringList existingFrames(const QString& folder) {
   return QDir(folder).entryList({QStringLiteral("frame-*.png")}, QDir::Files, QDir::Name);
 }
 
-AnimationExporter::AnimationExporter(QObject* parent) : QObject(parent) {}
+AnimationExporter::AnimationExporter(QObject* parent) : QObject(parent), job_(0) {}
 
-AnimationExporter::~AnimationExporter() {
-  if (thread_ != nullptr) {
-    cancel_ = true;
-    thread_->wait();
-  }
+AnimationExporter::~AnimationExporter() = default;  // job_ cancels the export and waits for it
+
+void AnimationExporter::cancel() {
+  // An export not started yet is dropped without a delivery: it ends here, with nothing written.
+  if (job_.cancel() != DebouncedJob::Cancelled::Request) return;
+  outcome_.cancelled = true;
+  emit finished(outcome_);
 }
 
 bool AnimationExporter::start(const QString& folder, const AnimationSource& source,
@@ -55,7 +56,7 @@ bool AnimationExporter::start(const QString& folder, const AnimationSource& sour
     lastError_ = message;
     return false;
   };
-  if (thread_ != nullptr) return refuse(tr("an animation export is already running"));
+  if (isRunning()) return refuse(tr("an animation export is already running"));
   if (!source.result || source.run < 0 || source.run >= static_cast<int>(source.result->runs.size()) ||
       source.result->runs[static_cast<std::size_t>(source.run)].trace.rows() == 0)
     return refuse(tr("there is no simulated run to animate"));
@@ -80,11 +81,14 @@ bool AnimationExporter::start(const QString& folder, const AnimationSource& sour
   const int frames = animationFrameCount(duration, options.fps);
   const widgets::WorkspaceTransform view = exportTransform(source.snapshot, options.size, options.view);
 
-  cancel_ = false;
   outcome_ = AnimationOutcome{};
   outcome_.frames = frames;
   outcome_.folder = folder;
-  thread_ = QThread::create([this, folder, source, options, frames, view] {
+  job_.request([this, folder, source, options, frames, view,
+                started = outcome_](const JobContext& context) -> std::function<void()> {
+    const RunControl& control = context.control;
+    auto outcome = std::make_shared<AnimationOutcome>(started);
+    AnimationOutcome& out = *outcome;  // this job's own, delivered on the GUI thread
     QElapsedTimer timer;
     timer.start();
     const SimulationRun& shown = source.result->runs[static_cast<std::size_t>(source.run)];
@@ -96,48 +100,43 @@ bool AnimationExporter::start(const QString& folder, const AnimationSource& sour
     if (options.gif) {
       if (auto opened = gif.open(gifPath.toStdString(), view.size.width(), view.size.height(), gifDelay(options.fps));
           !opened)
-        outcome_.error = QString::fromStdString(opened.error());
+        out.error = QString::fromStdString(opened.error());
     }
-    for (int k = 0; k < frames && !cancel_ && outcome_.error.isEmpty(); ++k) {
+    for (int k = 0; k < frames && !control.cancelled() && out.error.isEmpty(); ++k) {
       snapshot.frame = builder.frameAt(k / options.fps, source.snapshot.frame);
       const QString path = QDir(folder).filePath(animationFrameName(k, frames));
       const QImage image = renderWorkspaceImage(snapshot, view);
       if (auto saved = savePngAtomically(image, path); !saved) {
-        outcome_.error = QString::fromStdString(saved.error());
+        out.error = QString::fromStdString(saved.error());
         break;
       }
       if (options.gif) {
         const QImage rgba = image.convertToFormat(QImage::Format_RGBA8888);
         if (auto added = gif.addFrame(rgba.constBits(), static_cast<int>(rgba.bytesPerLine())); !added) {
-          outcome_.error = QString::fromStdString(added.error());
+          out.error = QString::fromStdString(added.error());
           break;
         }
       }
-      outcome_.framesWritten = k + 1;
-      QMetaObject::invokeMethod(this, [this, done = outcome_.framesWritten, frames] { emit progress(done, frames); },
+      out.framesWritten = k + 1;
+      QMetaObject::invokeMethod(this, [this, done = out.framesWritten, frames] { emit progress(done, frames); },
                                 Qt::QueuedConnection);
     }
-    outcome_.cancelled = cancel_;
-    if (outcome_.error.isEmpty() && !cancel_ && options.gif) {
+    out.cancelled = control.cancelled();
+    if (out.error.isEmpty() && !out.cancelled && options.gif) {
       QMetaObject::invokeMethod(this, [this] { emit makingGif(); }, Qt::QueuedConnection);
       if (auto finished = gif.finish(); !finished)
-        outcome_.error = QString::fromStdString(finished.error());
+        out.error = QString::fromStdString(finished.error());
       else
-        outcome_.gifPath = gifPath;
+        out.gifPath = gifPath;
     }
-    outcome_.ok = outcome_.error.isEmpty() && !outcome_.cancelled && outcome_.framesWritten == frames;
-    outcome_.seconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+    out.ok = out.error.isEmpty() && !out.cancelled && out.framesWritten == frames;
+    out.seconds = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+    return [this, outcome] {
+      outcome_ = *outcome;
+      emit finished(outcome_);
+    };
   });
-  connect(thread_, &QThread::finished, this, &AnimationExporter::onThreadFinished);
-  thread_->start();
   return true;
-}
-
-void AnimationExporter::onThreadFinished() {
-  thread_->wait();
-  thread_->deleteLater();
-  thread_ = nullptr;
-  emit finished(outcome_);
 }
 
 }  // namespace posturelab::gui

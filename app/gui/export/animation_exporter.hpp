@@ -3,7 +3,8 @@
 /// @file
 /// A run as a numbered PNG frame sequence (frame-0001.png, …) and optionally an animated GIF
 /// (app/gui/export/gif_writer.hpp: giflib + libimagequant, in-process, one frame in memory at a time),
-/// rendered on a worker thread with the workspace painter.
+/// rendered off the GUI thread (a DebouncedJob, like every background job of the workbench)
+/// with the workspace painter.
 ///
 /// Frames: frame k (k = 0 … N−1, file number k+1) shows the run at t = k/fps through
 /// PlaybackFrameBuilder (trace row round(t/dt)); N = ⌊T·fps⌋ + 1 with T = (rows − 1)·dt the
@@ -12,7 +13,6 @@
 /// cancelled or failed export leaves only whole frames. The GIF's frame delay is 100/fps
 /// rounded to whole centiseconds (GIF's unit), looping forever.
 
-#include <atomic>
 #include <memory>
 
 #include <QObject>
@@ -20,10 +20,9 @@
 #include <QString>
 #include <QStringList>
 
-#include "app/gui/runners/simulation_runner.hpp"
 #include "app/gui/export/workspace_image_export.hpp"
-
-class QThread;
+#include "app/gui/runners/debounced_job.hpp"
+#include "app/gui/runners/simulation_runner.hpp"
 
 namespace posturelab::gui {
 
@@ -76,9 +75,9 @@ class AnimationExporter : public QObject {
   /// an export is running, the folder holds frame-*.png and !options.overwrite (with
   /// overwrite, those frames are removed first), bad options, no run.
   bool start(const QString& folder, const AnimationSource& source, const AnimationOptions& options);
-  bool isRunning() const { return thread_ != nullptr; }
-  /// Stops after the frame being written (a GIF begun is removed).
-  void cancel() { cancel_ = true; }
+  bool isRunning() const { return job_.isBusy(); }
+  /// Stops after the frame being written (a GIF begun is removed); finished() says cancelled.
+  void cancel();
   QString lastError() const { return lastError_; }
   /// The last finished export.
   const AnimationOutcome& outcome() const { return outcome_; }
@@ -92,10 +91,7 @@ class AnimationExporter : public QObject {
   void finished(const posturelab::gui::AnimationOutcome& outcome);
 
  private:
-  void onThreadFinished();
-
-  QThread* thread_ = nullptr;
-  std::atomic<bool> cancel_{false};
+  DebouncedJob job_;
   QString lastError_;
   AnimationOutcome outcome_;
 };
