@@ -10,8 +10,10 @@
 // 'd' = AVX2, 4 lanes. libm.so pulls libmvec in as needed.
 extern "C" __m128d _ZGVbN2v_sin(__m128d);
 extern "C" __m128d _ZGVbN2v_cos(__m128d);
-extern "C" __m256d _ZGVdN4v_sin(__m256d);
-extern "C" __m256d _ZGVdN4v_cos(__m256d);
+// The 4-lane ones take AVX registers: declared with the target they need (Clang refuses an
+// __m256d argument in a function compiled without AVX).
+extern "C" __attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_sin(__m256d);
+extern "C" __attribute__((target("avx2,fma"))) __m256d _ZGVdN4v_cos(__m256d);
 #endif
 
 namespace posturelab {

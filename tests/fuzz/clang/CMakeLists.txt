@@ -24,7 +24,12 @@ set(scene_loader_sources io/scene_json.cpp io/scene_encoding.cpp io/scene_json_g
     io/scene_json_pointer.cpp io/scene_reader.cpp io/scene_validation.cpp io/scene_file.cpp io/scene_writer.cpp
     io/scene_json_print.cpp model/scene.cpp model/scene_check.cpp model/model_path.cpp model/scene_edit.cpp
     model/simulation_settings.cpp model/arm_model.cpp core/temporary_files.cpp core/atomic_file.cpp
-    core/message_text.cpp core/number_text.cpp core/result.cpp)
+    core/message_text.cpp core/number_text.cpp core/result.cpp
+    # a time-optimal scene's duration is resolved on load (sim/scene_timing: the retimer)
+    sim/scene_timing.cpp control/time_optimal_scaling.cpp control/tabulated_timing.cpp
+    control/time_scaling.cpp control/posture_path.cpp dynamics/inverse_dynamics.cpp
+    dynamics/dynamics_workspace.cpp kinematics/posture_jacobian.cpp kinematics/serpenoid_curve.cpp
+    core/batch_sin_cos.cpp)
 list(TRANSFORM scene_loader_sources PREPEND ${POSTURELAB_SOURCE_DIR}/engine/)
 add_library(fuzz_scene_loader_engine STATIC ${scene_loader_sources})
 include(${POSTURELAB_SOURCE_DIR}/cmake/EngineIncludeRoot.cmake)
