@@ -29,7 +29,7 @@ namespace posturelab::widgets {
 namespace {
 
 /// Space between the groups [px].
-constexpr int kGroupSpacing = 4;
+constexpr int kGroupSpacing = 2;
 
 /// The engine's display name of a setting ("Runge–Kutta 4"): the words the undo history and
 /// the status bar use too.
@@ -40,9 +40,10 @@ QString name(Setting value) {
 }
 
 /// Tight rows and margins, so that the scene's groups fit a 720-pixel-high window unscrolled.
+/// Tight rows, so that every group fits a 1280×720 window unscrolled (test_gui_small_window).
 void compactForm(QFormLayout* form) {
-  form->setVerticalSpacing(3);
-  form->setContentsMargins(8, 4, 8, 4);
+  form->setVerticalSpacing(1);
+  form->setContentsMargins(8, 2, 8, 2);
 }
 
 /// A spin box that reports only finished edits, shows units and keeps every digit of its
@@ -84,6 +85,7 @@ constexpr double kPi = std::numbers::pi;
 struct PropertiesPanel::Impl {
   QHash<QString, QWidget*> editors;
   QLabel* stability = nullptr;
+  QFormLayout* timing = nullptr;  ///< its torque-fraction row shows only for the time-optimal profile
   QGroupBox* obstacleGroup = nullptr;
   QLabel* obstacleType = nullptr;
   QLineEdit* obstacleName = nullptr;
@@ -195,6 +197,7 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
   control->addRow(tr("Stability ρ"), impl_->stability);
 
   QFormLayout* timing = group(tr("Timing"));
+  impl_->timing = timing;
   addChoice(timing, tr("Profile"), QStringLiteral("/timing/profile"),
             QList<std::pair<TimingProfile, QString>>{{TimingProfile::BangBang, name(TimingProfile::BangBang)},
                                                      {TimingProfile::Trapezoidal, name(TimingProfile::Trapezoidal)},
@@ -391,6 +394,7 @@ void PropertiesPanel::setValues(const PropertiesValues& values) {
   // The time-optimal duration is the result: shown, not edited.
   show("/timing/duration", values.duration, timeOptimal);
   show("/timing/torque_fraction", values.torqueFraction, !timeOptimal);
+  impl_->timing->setRowVisible(impl_->editors.value(QStringLiteral("/timing/torque_fraction")), timeOptimal);
 }
 
 void PropertiesPanel::setSpectralRadius(std::optional<double> rho, double dt, double duration) {

@@ -37,6 +37,7 @@ __all__ = [
     "ik",
     "load_scene",
     "plan",
+    "retime",
     "scene_from_dict",
     "simulate",
     "stability",
@@ -173,6 +174,43 @@ def stability(scene: Scene, controller: Optional[str] = None, plant: Optional[st
     >>> posturelab.stability(posturelab.load_scene("scenes/paper.json"), "pd")
     """
     return _posturelab.stability(scene, controller, plant)
+
+
+def retime(scene: Scene, torque_fraction: Optional[float] = None, grid: int = 1000) -> Scene:
+    """The scene with the fastest timing of its path that its motors allow, as ``posturelab-cli retime``.
+
+    Time-optimal path parameterization (TOPP-RA on a grid of the path parameter z): the
+    feedforward torque stays within ``torque_fraction`` × ``arm.torque_limit`` at every joint and
+    the joint speeds within ``arm.speed_limit``, from rest to rest.
+
+    Parameters
+    ----------
+    scene : Scene
+        A scene with ``arm.torque_limit`` [N·m] (and optionally ``arm.speed_limit`` [rad/s]).
+    torque_fraction : float, optional
+        f in (0, 1]: the share of the torque limit the feedforward may use (default: the
+        scene's ``timing.torque_fraction``, 1 when it has none).
+    grid : int, optional
+        Grid intervals over z (default 1000).
+
+    Returns
+    -------
+    Scene
+        The scene with ``timing: {profile: "time-optimal", torque_fraction: f, duration: T}``,
+        T [s] the retimed duration.
+
+    Raises
+    ------
+    ValueError
+        The scene has no limit, f is outside (0, 1], or the path cannot be timed (gravity
+        alone needs more than f × the limit somewhere: the message names z and the joint).
+
+    Examples
+    --------
+    >>> fast = posturelab.retime(posturelab.load_scene("scenes/paper-motors.json"), torque_fraction=0.8)
+    >>> posturelab.simulate(fast).summary["duration"]  # s
+    """
+    return _posturelab.retime(scene, torque_fraction, grid)
 
 
 def ik(links: int, link_length: float, x: float, y: float, alpha0: float, branch: str = "+",

@@ -40,6 +40,8 @@ def use_every_name() -> None:
     solution: dict[str, Any] = posturelab.ik(links, 0.08, 0.45, -0.3, 0.2, branch="+", exact_tip=True)
     posture: dict[str, Any] = posturelab.fk(links, 0.08, [0.5, 0.0, 0.6])
     planned: posturelab.Scene = posturelab.plan(scene, goal_tip=(0.45, 0.35), seed=1, time_limit=5.0)
+    fastest: posturelab.Scene = posturelab.retime(posturelab.load_scene(SCENES / "paper-motors.json"),
+                                                  torque_fraction=0.8, grid=200)
     table: posturelab.SweepTable = posturelab.sweep(scene, {"/controller/kp": "2:4:2"}, controller=["pd"], jobs=1)
     with concurrent.futures.ProcessPoolExecutor(1) as pool:
         same = posturelab.sweep(scene, [("/controller/kp", [2.0, 4.0])], controller="pd", executor=pool, chunks=2)
@@ -49,6 +51,7 @@ def use_every_name() -> None:
     figure = run.plot()
     assert version and name and text and html and trace.shape[1] == len(columns) and summary and described
     assert rho > 0 and solution["q"].shape == (links,) and posture["joints"].shape == (links + 1, 2)
+    assert fastest.links == links and posturelab.simulate(fastest).summary["duration"] < 8.0
     assert planned.links == links and len(frame) == 2 and len(steps) == run.steps + 1 and figure is not None
     assert table._repr_html_().startswith("<table>")
 
