@@ -159,7 +159,9 @@ if(TARGET posturelab AND NOT POSTURELAB_ANY_SANITIZER)
     list(GET _pair 1 _seconds)
     add_test(NAME gui_monkey_${_seed}
       COMMAND posturelab --monkey ${_seed} --seconds ${_seconds} --log ${_monkey_home}/monkey-${_seed}.log)
-    set_tests_properties(gui_monkey_${_seed} PROPERTIES LABELS monkey TIMEOUT 600
+    # RUN_SERIAL: its 2 s hang watchdog measures the workbench, not the tests beside it (a
+    # loaded machine once stretched a plot export past 2 s while other tests ran).
+    set_tests_properties(gui_monkey_${_seed} PROPERTIES LABELS monkey TIMEOUT 600 RUN_SERIAL TRUE
       ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${_monkey_home}/config;XDG_STATE_HOME=${_monkey_home}/state;XDG_CACHE_HOME=${_monkey_home}/cache")
   endforeach()
 endif()
