@@ -146,6 +146,10 @@ class TestGuiTipPathTool : public QObject {
     // Ctrl+Z back to the tracked path does not bring it back (it was not drawn for that edit),
     // and drawing again starts from nothing.
     QTest::keyClick(view, Qt::Key_Escape);  // leave the tool
+    // The tracking's progress dialog (shown when it lasted, e.g. under the sanitizers) may have
+    // been the active window: the shortcut goes to the main window once it is active again.
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
     const int afterPlan = undo->index();
     QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
     QCOMPARE(undo->index(), afterPlan - 1);
