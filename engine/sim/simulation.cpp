@@ -501,15 +501,23 @@ int automaticControlSubsteps(PlantType plant, double dt) {
   return std::max(1, static_cast<int>(std::ceil(dt / kBox2dControlPeriod - 1e-9)));
 }
 
+namespace {
+
+/// The scene's path under the time scaling `timing`, in joint space.
+DesiredTrajectory desiredTrajectoryOf(const Scene& scene, const TimeScaling& timing) {
+  return DesiredTrajectory(PostureJacobian(scene.linkLengths()),
+                           PosturePath(scene.path.waypoints, scene.path.interpolation), timing, scene.arm.base);
+}
+
+}  // namespace
+
 DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
   // A time-optimal scene that cannot be retimed (refused before any run) falls back to its
   // closed form of the same duration.
   auto timing = sceneTimeScaling(scene);
-  return DesiredTrajectory(PostureJacobian(scene.linkLengths()),
-                           PosturePath(scene.path.waypoints, scene.path.interpolation),
-                           timing ? *timing : TimeScaling(scene.timing.profile, scene.timing.duration,
-                                                          scene.timing.accelFraction),
-                           scene.arm.base);
+  return desiredTrajectoryOf(scene, timing ? *timing
+                                           : TimeScaling(scene.timing.profile, scene.timing.duration,
+                                                         scene.timing.accelFraction));
 }
 
 namespace {
@@ -524,10 +532,7 @@ Result<SimulationRun> simulateTimed(const Scene& scene, const TimeScaling& timin
   auto plant = choosePlant(scene, *inputs, options, ownedPlant);
   if (!plant) return plant.failure();
   SimulationRun run;
-  RunStages stages(scene, *inputs, **plant, controller, options, run,
-                   DesiredTrajectory(PostureJacobian(scene.linkLengths()),
-                                     PosturePath(scene.path.waypoints, scene.path.interpolation), timing,
-                                     scene.arm.base));
+  RunStages stages(scene, *inputs, **plant, controller, options, run, desiredTrajectoryOf(scene, timing));
   stages.prepare();
   stages.estimateStability();
   stages.loop();
