@@ -37,6 +37,10 @@ int report(const ReportOptions& parsed, const CommandIo& io) {
   const Scene& scene = file->scene;
   const auto controllers = controllersOf(parsed.controller, scene);
   if (!controllers) return badInput(controllers.error());
+  // A page too large for a browser is refused before anything runs.
+  const std::string sceneText = sceneToJson(*file);
+  if (auto fits = checkReplayPageSize(scene, static_cast<int>(controllers->size()), sceneText.size()); !fits)
+    return badInput(fits.error() + (controllers->size() > 1 ? " (--controller NAME replays one)" : ""));
   ProgressLine progress(err, "report", progressWanted(parsed.progress, err));
   auto ran = runKeepingTraces(scene, *controllers, memoryLimitOf(parsed.memoryLimit), parsed.scenePath,
                               [&progress](int done, int total) { progress.update(done, total); });
@@ -48,7 +52,7 @@ int report(const ReportOptions& parsed, const CommandIo& io) {
 
   ReplayReportInput input;
   input.scene = &scene;
-  input.sceneText = sceneToJson(*file);
+  input.sceneText = sceneText;
   input.version = POSTURELAB_VERSION;
   for (const SimulationRun& run : ran->runs) input.runs.push_back(&run);
   auto page = replayReportHtml(input);

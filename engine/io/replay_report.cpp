@@ -11,6 +11,7 @@
 
 #include "posturelab/io/html_text.hpp"
 #include "posturelab/io/replay_resources.hpp"
+#include "posturelab/sim/run_memory.hpp"
 
 namespace posturelab {
 namespace {
@@ -94,8 +95,12 @@ Json plotJson(const Trace& trace) {
   plot["envelope"] = envelope;
   plot["t"] = std::move(t);
   plot["tipError"] = series(kColTipError);
+  plot["tauJoints"] = Json::array();
   plot["tau"] = Json::array();
-  for (int i = 0; i < trace.links(); ++i) plot["tau"].push_back(series(trace.column(JointGroup::Tau, i)));
+  for (int i : replayPlottedJoints(trace.links())) {
+    plot["tauJoints"].push_back(i);
+    plot["tau"].push_back(series(trace.column(JointGroup::Tau, i)));
+  }
   return plot;
 }
 
@@ -161,9 +166,53 @@ std::vector<int> replayFrameRows(int rows, double dt) {
   return kept;
 }
 
+std::vector<int> replayPlottedJoints(int links) {
+  std::vector<int> joints;
+  if (links <= kReplayPlottedJoints) {
+    for (int i = 0; i < links; ++i) joints.push_back(i);
+    return joints;
+  }
+  for (int k = 0; k < kReplayPlottedJoints; ++k)
+    joints.push_back(static_cast<int>(std::lround(static_cast<double>(k) * (links - 1) / (kReplayPlottedJoints - 1))));
+  return joints;
+}
+
+std::uint64_t replayPageBytesEstimate(const Scene& scene, int runs, std::size_t sceneTextBytes) {
+  // In doubles: the counts of an absurd scene overflow any integer type; saturated at the end.
+  const double rows = static_cast<double>(estimateRunMemory(scene, 1).traceRows);
+  const double dt = scene.simulation.dt;
+  const double stride =
+      dt > 0.0 && std::isfinite(dt) ? std::max(1.0, std::floor(1.0 / (kReplayFrameRate * dt) + 1e-9)) : 1.0;
+  const double frames = std::ceil(rows / stride) + 1.0;
+  const double links = std::max(0, scene.links());
+  const double plotted = std::min(links, static_cast<double>(kReplayPlottedJoints)) + 1.0;  // torques, tip error
+  const double plotValues = rows <= 2.0 * kReplayPlotBuckets ? rows : 2.0 * kReplayPlotBuckets;
+  const double runCount = std::max(1, runs);
+  const double bytes = (runCount + 1.0) * frames * (9.0 * links + 120.0) + runCount * plotValues * plotted * 13.0 +
+                       6.0 * static_cast<double>(sceneTextBytes) + 30e3;
+  if (!(bytes < 1.8e19)) return UINT64_MAX;
+  return static_cast<std::uint64_t>(bytes);
+}
+
+Result<std::monostate> checkReplayPageSize(const Scene& scene, int runs, std::size_t sceneTextBytes) {
+  const std::uint64_t bytes = replayPageBytesEstimate(scene, runs, sceneTextBytes);
+  if (bytes <= kReplayPageBudgetBytes) return std::monostate{};
+  const double rows = static_cast<double>(estimateRunMemory(scene, 1).traceRows);
+  const std::vector<int> frames = rows <= 1e7 ? replayFrameRows(static_cast<int>(rows), scene.simulation.dt)
+                                              : std::vector<int>{};
+  const std::string frameCount = frames.empty() ? std::string("more than a million") : std::to_string(frames.size());
+  return fail(FailureKind::Memory,
+              "the replay of " + std::to_string(scene.links()) + " links × " + frameCount + " frames × " +
+                  std::to_string(runs) + (runs == 1 ? " run" : " runs") + " would be ≈ " + formatBytes(bytes) +
+                  ", more than a browser opens well (the limit is " + formatBinaryBytes(kReplayPageBudgetBytes) +
+                  "): replay fewer controllers, a shorter /timing/duration or fewer links");
+}
+
 Result<std::string> replayReportHtml(const ReplayReportInput& input) {
   if (input.scene == nullptr || input.runs.empty()) return fail("a replay needs at least one run");
   const Scene& scene = *input.scene;
+  if (auto fits = checkReplayPageSize(scene, static_cast<int>(input.runs.size()), input.sceneText.size()); !fits)
+    return fits.failure();
   const SimulationRun* longest = nullptr;
   for (const SimulationRun* run : input.runs) {
     if (run->trace.rows() == 0)
@@ -201,11 +250,18 @@ Result<std::string> replayReportHtml(const ReplayReportInput& input) {
   const std::string csp = "default-src 'none'; script-src " + html::cspHashSource(script.sha256) +
                           "; style-src " + html::cspHashSource(style.sha256) +
                           "; img-src data:; base-uri 'none'; form-action 'none'";
-  const std::string plotNote =
+  std::string plotNote =
       longest->trace.rows() > 2 * kReplayPlotBuckets
           ? "The plots show " + std::to_string(kReplayPlotBuckets) +
                 " time buckets, each drawn from its smallest to its largest value."
           : std::string("The plots show every trace row.");
+  if (scene.links() > kReplayPlottedJoints) {
+    const std::vector<int> joints = replayPlottedJoints(scene.links());
+    plotNote += " The torque plot shows " + std::to_string(joints.size()) + " of the " +
+                std::to_string(scene.links()) + " joints, evenly spaced: " + std::to_string(joints[0] + 1) + ", " +
+                std::to_string(joints[1] + 1) + ", " + std::to_string(joints[2] + 1) + " … " +
+                std::to_string(joints.back() + 1) + " (the trace has them all).";
+  }
   const std::map<std::string, std::string, std::less<>> fields = {
       {"CSP", html::text(csp)},
       {"VERSION", html::text(input.version)},

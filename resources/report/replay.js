@@ -181,8 +181,9 @@
   function jointColour(i) { return 'hsl(' + Math.round(300 * i / Math.max(1, n - 1)) + ', 70%, 45%)'; }
   function drawPlots() {
     const run = runs[selected];
-    const torques = run.plot.tau.map(function (values, i) {
-      return { t: run.plot.t, values: values, envelope: run.plot.envelope, colour: jointColour(i) };
+    // a long arm's plot holds some of its joints (plot.tauJoints, 0-based): coloured by joint
+    const torques = run.plot.tau.map(function (values, k) {
+      return { t: run.plot.t, values: values, envelope: run.plot.envelope, colour: jointColour(run.plot.tauJoints[k]) };
     });
     drawPlot(torqueCanvas, torques);
     drawPlot(errorCanvas, runs.map(function (r, k) {

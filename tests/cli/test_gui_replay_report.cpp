@@ -245,6 +245,43 @@ class TestGuiReplayReport : public QObject {
     QVERIFY(size > 10'000);
   }
 
+  // The largest page the budget accepts (a 3300-link arm under computed torque, one run: ≈ 28 MB of the 32 MiB)
+  // opens in chromium and #t= lands where it does for the paper arm; one of 10000 links is
+  // refused before it runs, saying why, and nothing is written.
+  void theLargestAcceptedPageOpensAndALargerOneIsRefused() {
+    QTemporaryDir dir;
+    QFile file(scenePath("arm-1000.json"));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QJsonObject scene = QJsonDocument::fromJson(file.readAll()).object();
+    auto withLinks = [&](int links) {
+      QJsonObject arm = scene["arm"].toObject();
+      arm["links"] = links;
+      arm["link_length"] = 0.8 / links;
+      arm["link_mass"] = 3.0 / links;
+      scene["arm"] = arm;
+      const QString path = dir.filePath(QString("arm-%1.json").arg(links));
+      QFile out(path);
+      if (!out.open(QIODevice::WriteOnly) || out.write(QJsonDocument(scene).toJson()) <= 0) return QString();
+      return path;
+    };
+    const QString large = withLinks(10000);
+    const Outcome refused = runCli({"report", large, "--out", dir.filePath("large.html"), "--controller", "computed-torque"});
+    QCOMPARE(refused.code, 2);
+    for (const char* part : {"10000 links", "32 MiB", "fewer links"})
+      QVERIFY2(refused.err.contains(part), qPrintable(refused.err));
+    QVERIFY(!QFileInfo::exists(dir.filePath("large.html")));
+
+    const QString page = writeReport(dir, withLinks(3300), "largest.html", "computed-torque");
+    QVERIFY(!page.isEmpty());
+    const qint64 size = QFileInfo(page).size();
+    QVERIFY2(size >= 24'000'000 && size <= (qint64(32) << 20), qPrintable(QString("%1 bytes").arg(size)));
+    const QString dom = dumpDom(dir, fileUrl(page) + "#t=4.2");
+    QVERIFY2(std::abs(readoutAttribute(dom, "data-t").toDouble() - 4.2) <= 1e-9,
+             qPrintable("readout: " + readoutAttribute(dom, "data-t")));
+    QVERIFY(std::isfinite(readoutAttribute(dom, "data-tip-x").toDouble()));
+    QVERIFY(dom.contains("The torque plot shows 24 of the 3300 joints"));
+  }
+
   void badArgumentsAreRefused_data() {
     QTest::addColumn<QString>("out");
     QTest::addColumn<QString>("needle");

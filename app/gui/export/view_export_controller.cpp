@@ -288,6 +288,12 @@ bool ViewExportController::exportReplay(const QString& path) {
     report(false, tr("Replay not saved: there is no simulated run"));
     return false;
   }
+  if (auto fits = checkReplayPageSize(result->scene, static_cast<int>(result->runs.size()),
+                                      sceneToJson(result->scene).size());
+      !fits) {
+    report(false, tr("Replay not saved: %1").arg(QString::fromStdString(fits.error())));
+    return false;
+  }
   const bool started = background_->start(tr("Export interactive replay"), [result, path](const RunControl& control) {
     ReplayReportInput input;
     input.scene = &result->scene;
