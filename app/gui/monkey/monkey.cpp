@@ -32,6 +32,8 @@
 #include <thread>
 #include <vector>
 
+#include <pthread.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "app/gui/main_window.hpp"
@@ -46,12 +48,20 @@ namespace {
 std::mutex gMessagesMutex;
 QStringList gOurWarnings;         ///< guarded by gMessagesMutex
 QtMessageHandler gPreviousHandler = nullptr;
-std::atomic<long long> gLastTurn{0};  ///< steady clock [ms] of the last event-loop turn
+std::atomic<long long> gLastTurn{0};     ///< steady clock [ms] of the last event-loop turn
+std::atomic<long long> gLastTurnCpu{0};  ///< the GUI thread's CPU time [ms] at the last turn
 std::atomic<int> gEventNumber{0};
 
 long long nowMilliseconds() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+/// CPU time [ms] consumed so far by the thread whose CPU clock is `clock`.
+long long cpuMilliseconds(clockid_t clock) {
+  timespec now{};
+  clock_gettime(clock, &now);
+  return static_cast<long long>(now.tv_sec) * 1000 + now.tv_nsec / 1000000;
 }
 
 /// Notes of the platform plugin (offscreen: "This plugin does not support …") say what the
@@ -69,10 +79,15 @@ void monkeyMessageHandler(QtMsgType type, const QMessageLogContext& context, con
   if (gPreviousHandler != nullptr) gPreviousHandler(type, context, message);
 }
 
-/// A thread that ends the process (exit kMonkeyHung) when the event loop stays still too long.
+/// A thread that ends the process (exit kMonkeyHung) when the event loop stays still too long:
+/// the GUI thread computed for kMonkeyHangMilliseconds of its own CPU time without turning it
+/// (busy), or it did not turn for kMonkeyBlockedMilliseconds whatever the CPU (blocked). CPU time,
+/// not wall time, for the busy case: on a loaded machine (other tests, a sanitizer build beside
+/// it) a 0.3 s slice can take 2 s of wall time, and that is the machine, not the workbench.
+/// Constructed on the GUI thread.
 class Watchdog {
  public:
-  explicit Watchdog(std::FILE* log) : log_(log), thread_([this] { watch(); }) {}
+  explicit Watchdog(std::FILE* log) : log_(log), guiClock_(currentThreadClock()), thread_([this] { watch(); }) {}
   ~Watchdog() {
     stop_ = true;
     thread_.join();
@@ -83,10 +98,13 @@ class Watchdog {
     while (!stop_) {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       const long long still = nowMilliseconds() - gLastTurn.load();
-      if (still > kMonkeyHangMilliseconds) {
-        char line[200];
-        std::snprintf(line, sizeof line, "posturelab: --monkey: hung: the event loop did not turn for %lld ms after event %d\n",
-                      still, gEventNumber.load());
+      const long long busy = cpuMilliseconds(guiClock_) - gLastTurnCpu.load();
+      if (busy > kMonkeyHangMilliseconds || still > kMonkeyBlockedMilliseconds) {
+        char line[240];
+        std::snprintf(line, sizeof line,
+                      "posturelab: --monkey: hung: the event loop did not turn for %lld ms (%lld ms of the GUI "
+                      "thread's CPU time) after event %d\n",
+                      still, busy, gEventNumber.load());
         std::fputs(line, stderr);
         if (log_ != nullptr) {
           std::fputs(line, log_);
@@ -96,7 +114,13 @@ class Watchdog {
       }
     }
   }
+  static clockid_t currentThreadClock() {
+    clockid_t clock = CLOCK_THREAD_CPUTIME_ID;
+    pthread_getcpuclockid(pthread_self(), &clock);
+    return clock;
+  }
   std::FILE* log_;
+  clockid_t guiClock_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
@@ -420,9 +444,13 @@ int runMonkey(MainWindow& window, const MonkeyOptions& options) {
     std::fflush(log);
   }
   gPreviousHandler = qInstallMessageHandler(monkeyMessageHandler);
-  gLastTurn = nowMilliseconds();
+  auto turned = [] {
+    gLastTurnCpu = cpuMilliseconds(CLOCK_THREAD_CPUTIME_ID);
+    gLastTurn = nowMilliseconds();
+  };
+  turned();
   QTimer heartbeat;  // fires in every event loop, a dialog's own included
-  QObject::connect(&heartbeat, &QTimer::timeout, [] { gLastTurn = nowMilliseconds(); });
+  QObject::connect(&heartbeat, &QTimer::timeout, turned);
   heartbeat.start(50);
   int code = 0;
   {

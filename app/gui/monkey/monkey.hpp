@@ -10,7 +10,8 @@
 /// the seed and one line per event (the same seed chooses the same events). It fails — exit 1
 /// naming why — on a Qt warning or critical message that is ours (the offscreen platform's
 /// "not supported" notes are not), and exits 3 from a watchdog thread when the event loop did
-/// not turn for 2 s (a hang); a crash or a sanitizer report ends the process by itself.
+/// not turn while the GUI thread used 2 s of CPU time (busy) or for 30 s at all (blocked): a
+/// hang; a crash or a sanitizer report ends the process by itself.
 
 #include <QString>
 
@@ -28,8 +29,11 @@ struct MonkeyOptions {
 
 /// Exit status of a hang found by the watchdog.
 inline constexpr int kMonkeyHung = 3;
-/// Longest time the event loop may stay still [ms].
+/// Most CPU time the GUI thread may spend without the event loop turning [ms].
 inline constexpr int kMonkeyHangMilliseconds = 2000;
+/// Longest wall time the event loop may stay still whatever the CPU [ms] (a GUI thread blocked
+/// on a lock or a worker).
+inline constexpr int kMonkeyBlockedMilliseconds = 30000;
 
 /// Runs the monkey on the shown `window`; returns 0 when nothing was found, 1 after a warning
 /// of ours (printed on stderr with the event that preceded it), 2 when the log cannot be written.
