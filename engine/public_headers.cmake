@@ -21,8 +21,8 @@ set(POSTURELAB_PUBLIC_HEADERS
   plant/plant_factory.hpp plant/rigid_plant.hpp
   world/box2d_plant.hpp world/obstacle_geometry.hpp world/world.hpp
   world/world_collision_monitor.hpp
-  sim/path_stability.hpp sim/run_memory.hpp sim/scene_stability.hpp sim/scene_timing.hpp
-  sim/simulation.hpp sim/stability_estimate.hpp sim/stability_map.hpp sim/trace.hpp
+  sim/discarding_trace_sink.hpp sim/path_stability.hpp sim/run_memory.hpp sim/scene_stability.hpp
+  sim/scene_timing.hpp sim/simulation.hpp sim/stability_estimate.hpp sim/stability_map.hpp sim/trace.hpp
   run/run_scene.hpp run/run_scene_cache.hpp
   io/mjcf_export.hpp io/replay_report.hpp io/run_summary_json.hpp io/scene_file.hpp io/scene_json.hpp
   io/scene_validation.hpp io/tip_path_csv.hpp io/trace_csv.hpp io/urdf_export.hpp

@@ -9,6 +9,7 @@
 
 #include "posturelab/run/run_scene.hpp"
 #include "posturelab/run/run_scene_cache.hpp"
+#include "posturelab/sim/discarding_trace_sink.hpp"
 #include "posturelab/world/box2d_plant.hpp"
 
 namespace posturelab {
@@ -92,6 +93,11 @@ Result<SweepRunResult> runSweep(const SweepGrid& grid, const SweepRunOptions& op
     simulation.cache = &shared;
     simulation.reuseMotions = false;
     simulation.pathStabilitySamples = 0;
+    // A row is the run's summary: without onRun (which may write the trace) the run streams
+    // into a sink that keeps no rows, the same summary without allocating and zeroing a trace
+    // per grid point (engine/sim/discarding_trace_sink.hpp).
+    DiscardingTraceSink discard;
+    if (!options.onRun) simulation.traceSink = [&discard](std::size_t) -> TraceSink* { return &discard; };
     while (!stop.load() && !cancelled()) {
       const long long slot = next.fetch_add(1);
       if (slot >= total) break;

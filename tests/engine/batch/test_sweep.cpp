@@ -3,6 +3,7 @@
 // (same rows whatever the number of workers, a diverged run is a row), the table and the merge.
 #include <QtTest>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -226,6 +227,37 @@ class TestSweep : public QObject {
     QCOMPARE(row.summary.rmsTipError, run->summary.rmsTipError);
     QVERIFY(row.spectralRadius == run->spectralRadius);
     QCOMPARE(row.steps, run->steps);
+  }
+
+  void rowsAreTheSameWhetherTheTracesAreKeptOrNot() {
+    // Without onRun every run streams into a sink that keeps no rows; with one it keeps its
+    // trace. The paper scene's obstacles make some runs collide (contact columns) and PD under
+    // semi-implicit Euler diverges: every row must be the same bits either way.
+    Scene scene = Scene::paperDefaults();
+    scene.timing.duration = 2.0;
+    const SweepGrid g = grid(scene, {axis("/simulation/integrator=euler,semi-implicit-euler"), axis("/controller/kp=3:4:2")},
+                             {ControllerType::OpenLoop, ControllerType::Pd, ControllerType::Feedforward});
+    SweepRunOptions discarding;
+    discarding.jobs = 1;
+    SweepRunOptions keeping = discarding;
+    std::atomic<int> fullTraces{0};
+    keeping.onRun = [&fullTraces](long long, const SimulationRun& run) -> Result<std::monostate> {
+      if (run.trace.rows() == run.steps + 1 || run.outcome.status != RunStatus::Ok) ++fullTraces;
+      return std::monostate{};
+    };
+    const auto a = runSweep(g, discarding);
+    const auto b = runSweep(g, keeping);
+    QVERIFY2(a && b, a ? (b ? "" : b.error().c_str()) : a.error().c_str());
+    QCOMPARE(static_cast<int>(a->rows.size()), 12);
+    QCOMPARE(fullTraces.load(), 12);
+    QCOMPARE(withoutSimSeconds(sweepTableCsv(g, a->rows)), withoutSimSeconds(sweepTableCsv(g, b->rows)));
+    const std::string csv = sweepTableCsv(g, a->rows);
+    QVERIFY2(csv.find(",diverged,") != std::string::npos, csv.c_str());
+    for (std::size_t r = 0; r < a->rows.size(); ++r) {
+      QVERIFY(a->rows[r].spectralRadius == b->rows[r].spectralRadius);
+      QCOMPARE(a->rows[r].summary.maxContactForce, b->rows[r].summary.maxContactForce);
+      QCOMPARE(a->rows[r].summary.maxPostureError, b->rows[r].summary.maxPostureError);
+    }
   }
 
   void divergedAndCollidingRunsAreRows() {
