@@ -21,6 +21,7 @@
 #include "posturelab/io/run_summary_json.hpp"
 #include "posturelab/io/scene_json.hpp"
 #include "posturelab/io/trace_csv.hpp"
+#include "posturelab/sim/discarding_trace_sink.hpp"
 #include "posturelab/sim/run_memory.hpp"
 #include "posturelab/run/run_scene.hpp"
 
@@ -236,6 +237,13 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
     stageFrom(0);
     if (!stageError.empty()) return badInput(err, stageError);
   } else {
+    // Without --out nothing reads a trace (the table and --json print summaries): one run
+    // streams into a sink that keeps no rows (engine/sim/discarding_trace_sink.hpp), the same
+    // summary without allocating and zeroing all N + 1 rows. Several runs keep their traces,
+    // which lets them run side by side (streamed runs go one after another).
+    DiscardingTraceSink discard;
+    if (directory.empty() && controllers.size() == 1)
+      options.traceSink = [&discard](std::size_t) -> TraceSink* { return &discard; };
     ran = posturelab::runScene(*scene, controllers, options);
   }
   if (!*ran) return badInput(err, ran->error());

@@ -123,6 +123,26 @@ class TestCliRun : public QObject {
     QCOMPARE(QDir(POSTURELAB_SCENES_DIR).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot), scenesBefore);
   }
 
+  void oneRunWithoutOutPrintsWhatAKeptTracePrints() {
+    // Without --out one controller's run keeps no trace rows (its summary is gathered as they
+    // stream by); with several the traces are kept. The same controller's summary must be the
+    // same bits either way, sim_seconds aside: PD collides (contact columns), open loop grows.
+    const Outcome all = runCli({"run", paperScene(), "--controller", "all", "--json"});
+    QVERIFY2(all.code == 0, qPrintable(all.err));
+    for (const char* controller : {"pd", "open-loop", "feedforward"}) {
+      const Outcome alone = runCli({"run", paperScene(), "--controller", controller, "--json"});
+      QVERIFY2(alone.code == 0, qPrintable(alone.err));
+      QJsonObject single = QJsonDocument::fromJson(alone.out.toUtf8()).object()["runs"].toArray()[0].toObject();
+      QJsonObject kept;
+      for (const auto& value : QJsonDocument::fromJson(all.out.toUtf8()).object()["runs"].toArray())
+        if (value.toObject()["controller"].toString() == QLatin1String(controller)) kept = value.toObject();
+      QVERIFY2(single.contains("path_spectral_radius") && single.contains("max_contact_force"), controller);
+      single.remove("sim_seconds");
+      kept.remove("sim_seconds");
+      QCOMPARE(QJsonDocument(single).toJson(), QJsonDocument(kept).toJson());
+    }
+  }
+
   void badInputIsOneLineAndExitTwo_data() {
     QTest::addColumn<QStringList>("arguments");
     QTest::newRow("no scene") << QStringList{"run"};
