@@ -13,3 +13,10 @@ if(POSTURELAB_BUILD_GUI)
   target_link_libraries(posturelab-bench PRIVATE posturelab_gui_lib)
 endif()
 target_compile_definitions(posturelab-bench PRIVATE POSTURELAB_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+# The process-start rows (bench_around_loop.cpp) start the built CLI and a C++ hello world of
+# the same build flags, the yardstick.
+add_executable(posturelab-bench-hello hello/hello_world.cpp)
+target_link_libraries(posturelab-bench-hello PRIVATE posturelab_warnings)
+add_dependencies(posturelab-bench posturelab-bench-hello posturelab-cli)
+target_compile_definitions(posturelab-bench PRIVATE POSTURELAB_CLI_PROGRAM="$<TARGET_FILE:posturelab-cli>"
+                           POSTURELAB_HELLO_PROGRAM="$<TARGET_FILE:posturelab-bench-hello>")
