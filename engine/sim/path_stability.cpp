@@ -5,6 +5,26 @@
 #include <cmath>
 
 namespace posturelab {
+namespace {
+
+/// ρ of sample j. The start (j = 0) is simulate()'s own start estimate, remembered by
+/// estimateStability; a later sample needs only ρ = max |λ(Φ)| of the real step's Jacobian —
+/// estimateStability's number and failures, without the warning it writes for an unstable
+/// point (the continuous loop's fastest mode: a second linearization and eigenvalue problem).
+Result<double> sampleRadius(const StabilityProblem& problem, int j) {
+  if (j == 0) {
+    auto estimate = estimateStability(problem);
+    if (!estimate) return estimate.failure();
+    return estimate->spectralRadius;
+  }
+  const Eigen::MatrixXd J = stepJacobian(problem);
+  const double rho = J.allFinite() ? spectralRadius(J) : 0.0;
+  if (!J.allFinite() || !std::isfinite(rho))
+    return fail("stability estimate: the linearized loop is not finite (check masses and gains)");
+  return rho;
+}
+
+}  // namespace
 
 Result<PathStability> estimatePathStability(const StabilityProblem& loop, const DesiredTrajectory& trajectory,
                                             int steps, int samples) {
@@ -28,10 +48,10 @@ Result<PathStability> estimatePathStability(const StabilityProblem& loop, const 
     problem.posture = desired.q;
     problem.velocity = desired.qd;
     problem.acceleration = desired.qdd;
-    auto estimate = estimateStability(problem);
-    if (!estimate) return estimate.failure();
-    if (j == 0 || estimate->spectralRadius > result.spectralRadius) {
-      result.spectralRadius = estimate->spectralRadius;
+    auto radius = sampleRadius(problem, j);
+    if (!radius) return radius.failure();
+    if (j == 0 || *radius > result.spectralRadius) {
+      result.spectralRadius = *radius;
       result.time = t;
       result.z = desired.z;
     }

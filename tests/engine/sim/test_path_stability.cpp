@@ -63,6 +63,18 @@ class TestPathStability : public QObject {
     QCOMPARE_EQ(along->growth, std::exp(1600 * std::log(along->spectralRadius)));
   }
 
+  void anUnstableSampleIsTheEstimateBitForBit() {
+    // The paper's feedforward loop under explicit Euler is marginal at rest and unstable
+    // mid-path: the samples after the start take ρ alone (no warning, no fastest mode), which
+    // must be the number estimateStability reports there.
+    const StartProblem start(ControllerType::Feedforward);
+    const auto along = estimatePathStability(start.problem, start.trajectory, 1600, 8);
+    QVERIFY2(along, along ? "" : along.error().c_str());
+    QVERIFY(along->label == StabilityLabel::Unstable);
+    QVERIFY(along->time > 0.0);
+    QCOMPARE_EQ(along->spectralRadius, start.rhoAt(along->time));
+  }
+
   void moreSamplesNeverFindLess() {
     // The times of 4 samples are among those of 8: the largest over 8 is at least the largest over 4.
     const StartProblem start(ControllerType::Feedforward);
