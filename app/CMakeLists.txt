@@ -96,6 +96,10 @@ if(POSTURELAB_BUILD_GUI)
   target_link_libraries(posturelab_gui_lib PUBLIC posturelab_widgets PkgConfig::POSTURELAB_GIFLIB
                         PRIVATE posturelab_cli_lib PkgConfig::POSTURELAB_IMAGEQUANT PkgConfig::POSTURELAB_FFMPEG
                         posturelab_warnings Qt6::Test)  # Qt6::Test: --monkey's events (app/gui/monkey)
+  # The window in the desktop's language: translations/*.ts built in (cmake/Translations.cmake).
+  include(${PROJECT_SOURCE_DIR}/cmake/Translations.cmake)
+  posturelab_translations(posturelab_gui_lib ${CMAKE_CURRENT_BINARY_DIR}/i18n/translations.qrc)
+  target_sources(posturelab_gui_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/i18n/translations.qrc)
   add_executable(posturelab gui/gui_main.cpp)
   target_link_libraries(posturelab PRIVATE posturelab_gui_lib posturelab_warnings)
 endif()

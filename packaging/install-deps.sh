@@ -38,6 +38,9 @@ packages=(
   python3-distributed python3-pandas mypy
   # the sweep as a Slurm job array, run for real on a one-node Slurm (tests/cluster)
   munge slurmctld slurmd slurm-client
+  # the window's translations (cmake/Translations.cmake: lupdate, lrelease and their CMake
+  # package; Qt's own German texts, qtbase_de.qm; tests/gui/test_gui_translation)
+  qt6-l10n-tools qt6-tools-dev qt6-translations-l10n
   # the engine's API documentation (cmake/ApiDocs.cmake, test api_docs)
   doxygen
   # the Debian package and its checks (tests/packaging): man pages from --help, lintian,

@@ -13,6 +13,7 @@
 #include "app/gui/monkey/monkey.hpp"
 #include "app/gui/resources.hpp"
 #include "app/gui/runtime_directory.hpp"
+#include "app/gui/translations.hpp"
 
 int main(int argc, char** argv) {
   using namespace posturelab::gui;
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
   // (cmake/Packaging.cmake); the window manager matches windows to it by this id.
   QGuiApplication::setDesktopFileName(QStringLiteral("io.github.posturelab.PostureLab"));
   ensureResources();
+  installTranslations(app);  // the desktop's language (LANGUAGE=de), before any window text
   QApplication::setWindowIcon(QIcon(":/icons/posturelab.svg"));
 
   const auto options = parseCommandLine(QApplication::arguments());

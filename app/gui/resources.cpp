@@ -7,6 +7,7 @@
 static void initPostureLabResources() {
   Q_INIT_RESOURCE(posturelab);
   Q_INIT_RESOURCE(user_guide);  // cmake/UserGuideResources.cmake: README.md, LICENSE, docs/
+  Q_INIT_RESOURCE(translations);  // cmake/Translations.cmake: the .qm of translations/*.ts
 }
 
 namespace posturelab::gui {
