@@ -17,17 +17,25 @@ double errorDoublingTime(double rho, double dt) {
 
 bool errorsDoubleWithin(double rho, double dt, double duration) { return errorDoublingTime(rho, dt) <= duration; }
 
+namespace {
+
+/// This file's translation context: lupdate reads a qualified Tr::tr("…") as a text of it.
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(posturelab::widgets::ErrorGrowth)
+};
+
+}  // namespace
+
 QString formatSimulatedTime(double seconds) {
-  const auto tr = [](const char* text) { return QCoreApplication::translate("posturelab::widgets::ErrorGrowth", text); };
-  if (!std::isfinite(seconds)) return tr("never");
+  if (!std::isfinite(seconds)) return Tr::tr("never");
   constexpr double kMinute = 60.0, kHour = 3600.0, kDay = 86400.0, kYear = 365.25 * kDay;
   const auto in = [](double value, const QString& unit) { return QStringLiteral("%1 %2").arg(value, 0, 'g', 2).arg(unit); };
-  if (seconds >= kYear) return in(seconds / kYear, tr("years"));
-  if (seconds >= kDay) return in(seconds / kDay, tr("days"));
-  if (seconds >= kHour) return in(seconds / kHour, tr("h"));
-  if (seconds >= kMinute) return in(seconds / kMinute, tr("min"));
-  if (seconds >= 1.0) return in(seconds, tr("s"));
-  return in(seconds * 1e3, tr("ms"));
+  if (seconds >= kYear) return in(seconds / kYear, Tr::tr("years"));
+  if (seconds >= kDay) return in(seconds / kDay, Tr::tr("days"));
+  if (seconds >= kHour) return in(seconds / kHour, Tr::tr("h"));
+  if (seconds >= kMinute) return in(seconds / kMinute, Tr::tr("min"));
+  if (seconds >= 1.0) return in(seconds, Tr::tr("s"));
+  return in(seconds * 1e3, Tr::tr("ms"));
 }
 
 }  // namespace posturelab::widgets

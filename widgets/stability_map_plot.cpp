@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include <QCoreApplication>
 #include <qcustomplot.h>
 
 #include "widgets/live_plot.hpp"
@@ -13,7 +14,10 @@
 namespace posturelab::widgets {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("posturelab::widgets::StabilityMapPlot", text); }
+/// This file's translation context: lupdate reads a qualified Tr::tr("…") as a text of it.
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(posturelab::widgets::StabilityMapPlot)
+};
 
 /// ρ − 1 with the marginal band moved just onto the unstable side, so that the contour runs
 /// between marginal and stable points (on the line Kv = dt·Kp for the paper's Euler map).
@@ -81,8 +85,8 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   }
   QCPAxis* x = rect->axis(QCPAxis::atBottom);
   QCPAxis* y = rect->axis(QCPAxis::atLeft);
-  x->setLabel(tr("Kp"));
-  y->setLabel(tr("Kv"));
+  x->setLabel(Tr::tr("Kp"));
+  y->setLabel(Tr::tr("Kv"));
   for (QCPAxis* axis : {x, y}) {
     if (marks.logarithmic) {
       axis->setScaleType(QCPAxis::stLogarithmic);
@@ -98,7 +102,7 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   }
 
   auto* heat = new QCPColorMap(x, y);
-  heat->setName(tr("spectral radius"));
+  heat->setName(Tr::tr("spectral radius"));
   const int nx = static_cast<int>(map.kp.size()), ny = static_cast<int>(map.kv.size());
   heat->data()->setSize(nx, ny);
   heat->data()->setRange(QCPRange(map.kp.front(), map.kp.back()), QCPRange(map.kv.front(), map.kv.back()));
@@ -121,7 +125,7 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   heat->setColorScale(scale);
   scale->setGradient(gradient);  // the scale hands its gradient to the map
   scale->setDataRange(QCPRange(-1.0, 1.0));
-  scale->axis()->setLabel(tr("ρ − 1: stable (−) · marginal (0) · unstable (+)"));
+  scale->axis()->setLabel(Tr::tr("ρ − 1: stable (−) · marginal (0) · unstable (+)"));
   QSharedPointer<QCPAxisTickerText> ticks(new QCPAxisTickerText);
   ticks->addTick(-1.0, QStringLiteral("−1"));
   ticks->addTick(-2.0 / 3.0, QStringLiteral("−1e-3"));
@@ -137,7 +141,7 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
 
   const QVector<QPointF> contour = stabilityContour(map);
   auto* edge = new QCPCurve(x, y);
-  edge->setName(tr("ρ = 1"));
+  edge->setName(Tr::tr("ρ = 1"));
   QVector<double> cx, cy;
   for (const QPointF& p : contour) {
     cx << p.x();
@@ -148,14 +152,14 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
 
   if (marks.suggestion) {
     auto* best = new QCPGraph(x, y);
-    best->setName(tr("largest stable gains"));
+    best->setName(Tr::tr("largest stable gains"));
     best->setData({marks.suggestion->kp}, {marks.suggestion->kv});
     best->setLineStyle(QCPGraph::lsNone);
     best->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(pal.text, 1.5), pal.paper, 10));
   }
   if (marks.sceneGains) {
     auto* own = new QCPGraph(x, y);
-    own->setName(tr("scene gains"));
+    own->setName(Tr::tr("scene gains"));
     own->setData({marks.sceneGains->x()}, {marks.sceneGains->y()});
     own->setLineStyle(QCPGraph::lsNone);
     own->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(pal.text, 2.0), pal.feedforward, 12));

@@ -22,9 +22,10 @@ constexpr double kMinGridSpacing = 70.0;
 /// Segments of a circle's outline polygon.
 constexpr int kCircleSegments = 48;
 
-QString tr(const char* text) {
-  return QCoreApplication::translate("posturelab::widgets::WorkspaceView", text);
-}
+/// This file's translation context: lupdate reads a qualified Tr::tr("…") as a text of it.
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(posturelab::widgets::WorkspaceView)
+};
 
 QPointF toQ(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
 
@@ -270,25 +271,25 @@ QRectF paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfor
     QPen pen;
   };
   QVector<Entry> entries;
-  if (!f.actualArm.isEmpty()) entries.push_back({tr("arm"), QPen(pal.arm, 5.0, Qt::SolidLine, Qt::RoundCap)});
+  if (!f.actualArm.isEmpty()) entries.push_back({Tr::tr("arm"), QPen(pal.arm, 5.0, Qt::SolidLine, Qt::RoundCap)});
   if (!f.desiredArm.isEmpty())
-    entries.push_back({tr("desired"), QPen(pal.desiredGhost, 5.0, Qt::SolidLine, Qt::RoundCap)});
+    entries.push_back({Tr::tr("desired"), QPen(pal.desiredGhost, 5.0, Qt::SolidLine, Qt::RoundCap)});
   if (!f.waypointArm.isEmpty())
-    entries.push_back({tr("waypoint"), QPen(pal.waypointGhost, 5.0, Qt::SolidLine, Qt::RoundCap)});
-  if (!f.curve.isEmpty()) entries.push_back({tr("serpenoid curve"), QPen(pal.curve, 1.5)});
-  if (!f.desiredTrail.isEmpty()) entries.push_back({tr("desired tip"), QPen(pal.desiredTrail, 1.6, Qt::DashLine)});
-  if (!f.actualTrail.isEmpty()) entries.push_back({tr("actual tip"), QPen(pal.actualTrail, 1.6)});
+    entries.push_back({Tr::tr("waypoint"), QPen(pal.waypointGhost, 5.0, Qt::SolidLine, Qt::RoundCap)});
+  if (!f.curve.isEmpty()) entries.push_back({Tr::tr("serpenoid curve"), QPen(pal.curve, 1.5)});
+  if (!f.desiredTrail.isEmpty()) entries.push_back({Tr::tr("desired tip"), QPen(pal.desiredTrail, 1.6, Qt::DashLine)});
+  if (!f.actualTrail.isEmpty()) entries.push_back({Tr::tr("actual tip"), QPen(pal.actualTrail, 1.6)});
   if (!f.drawnTipPath.isEmpty())
-    entries.push_back({tr("drawn tip path"), QPen(f.drawnTipPathFailed ? pal.contact : pal.drawnTipPath, 1.6, Qt::DotLine)});
-  if (!f.contactObstacles.isEmpty()) entries.push_back({tr("contact"), QPen(pal.contact, 5.0)});
+    entries.push_back({Tr::tr("drawn tip path"), QPen(f.drawnTipPathFailed ? pal.contact : pal.drawnTipPath, 1.6, Qt::DotLine)});
+  if (!f.contactObstacles.isEmpty()) entries.push_back({Tr::tr("contact"), QPen(pal.contact, 5.0)});
   bool forces = false;
   for (const WorkspaceContact& c : f.contactPoints) forces = forces || c.force > 0.0;
   if (forces) {
     // the arrow scale as "1 cm on screen = F N" would change with the zoom; say it per 10 px
     const double newtonsPer10px = 10.0 / (view.pixelsPerMetre * f.contactArrowScale);
-    entries.push_back({tr("normal force (10 px = %1 N)").arg(newtonsPer10px, 0, 'g', 2), QPen(pal.emphasised(pal.contact, 150), 2.0)});
+    entries.push_back({Tr::tr("normal force (10 px = %1 N)").arg(newtonsPer10px, 0, 'g', 2), QPen(pal.emphasised(pal.contact, 150), 2.0)});
   } else if (!f.contactPoints.isEmpty()) {
-    entries.push_back({tr("overlap (no contact force)"), QPen(pal.emphasised(pal.contact, 150), 2.0, Qt::DotLine)});
+    entries.push_back({Tr::tr("overlap (no contact force)"), QPen(pal.emphasised(pal.contact, 150), 2.0, Qt::DotLine)});
   }
   if (entries.isEmpty()) return {};
   const QFontMetrics fm = p.fontMetrics();
@@ -324,7 +325,7 @@ void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
     p.setPen(pal.emphasised(pal.computedTorque));
     // the label beyond the tip along the last link, so that it never lies on the arm
     const QPointF last = view.toPixel(f.waypointArm[f.waypointArm.size() - 2]);
-    const QString label = tr("waypoint %1").arg(chrome.waypointIndex + 1);
+    const QString label = Tr::tr("waypoint %1").arg(chrome.waypointIndex + 1);
     const QSizeF size = p.fontMetrics().size(0, label);
     p.drawText(outwardLabel(tip, tip - last, kHandleGrab + 3.0, size), Qt::AlignCenter, label);
     if (chrome.unreachable) {
@@ -658,7 +659,7 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     const double py = toPixel({0, y}).y();
     if (py <= height - 18) p.drawText(QPointF(3, py - 3), tickLabel(y, step));
   });
-  p.drawText(QPointF(3, height - 4), tr("[m]"));
+  p.drawText(QPointF(3, height - 4), Tr::tr("[m]"));
 
   // ---- overlay text and legend
   p.setFont(font);

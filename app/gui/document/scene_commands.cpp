@@ -11,21 +11,25 @@
 
 #include "app/gui/document/scene_document.hpp"
 #include "posturelab/io/scene_validation.hpp"
+#include "widgets/display_names.hpp"
 
 namespace posturelab::gui {
 
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("SceneCommands", text); }
+/// This file's translation context: lupdate reads a qualified Tr::tr("…") as a text of it.
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(SceneCommands)
+};
 
 QString obstacleEditText(ObstacleEditKind kind) {
   switch (kind) {
-    case ObstacleEditKind::Move: return tr("Move obstacle");
-    case ObstacleEditKind::Resize: return tr("Resize obstacle");
-    case ObstacleEditKind::Rotate: return tr("Rotate obstacle");
-    case ObstacleEditKind::MoveVertex: return tr("Move polygon vertex");
+    case ObstacleEditKind::Move: return Tr::tr("Move obstacle");
+    case ObstacleEditKind::Resize: return Tr::tr("Resize obstacle");
+    case ObstacleEditKind::Rotate: return Tr::tr("Rotate obstacle");
+    case ObstacleEditKind::MoveVertex: return Tr::tr("Move polygon vertex");
   }
-  return tr("Edit obstacle");
+  return Tr::tr("Edit obstacle");
 }
 
 /// Which part of the scene an edit touches.
@@ -65,7 +69,7 @@ void AddObstacleCommand::undo() { document_->removeObstacle(index_); }
 void AddObstacleCommand::redo() { document_->insertObstacle(index_, obstacle_); }
 
 DeleteObstacleCommand::DeleteObstacleCommand(SceneDocument* document, int index)
-    : QUndoCommand(tr("Delete obstacle")),
+    : QUndoCommand(Tr::tr("Delete obstacle")),
       document_(document),
       index_(index),
       obstacle_(document->scene().obstacles.at(static_cast<std::size_t>(index))) {}
@@ -75,7 +79,7 @@ void DeleteObstacleCommand::redo() { document_->removeObstacle(index_); }
 
 WaypointMoveCommand::WaypointMoveCommand(SceneDocument* document, int k, const Posture& before,
                                          const Posture& after, int dragId)
-    : QUndoCommand(tr("Move waypoint %1").arg(k + 1)),
+    : QUndoCommand(Tr::tr("Move waypoint %1").arg(k + 1)),
       document_(document),
       k_(k),
       before_(before),
@@ -94,13 +98,13 @@ bool WaypointMoveCommand::mergeWith(const QUndoCommand* other) {
 
 InsertWaypointCommand::InsertWaypointCommand(SceneDocument* document, int k,
                                              const Posture& waypoint)
-    : QUndoCommand(tr("Insert waypoint")), document_(document), k_(k), waypoint_(waypoint) {}
+    : QUndoCommand(Tr::tr("Insert waypoint")), document_(document), k_(k), waypoint_(waypoint) {}
 
 void InsertWaypointCommand::undo() { document_->removeWaypoint(k_); }
 void InsertWaypointCommand::redo() { document_->insertWaypoint(k_, waypoint_); }
 
 DeleteWaypointCommand::DeleteWaypointCommand(SceneDocument* document, int k)
-    : QUndoCommand(tr("Delete waypoint %1").arg(k + 1)),
+    : QUndoCommand(Tr::tr("Delete waypoint %1").arg(k + 1)),
       document_(document),
       k_(k),
       waypoint_(document->scene().path.waypoints.at(static_cast<std::size_t>(k))) {}
@@ -109,50 +113,48 @@ void DeleteWaypointCommand::undo() { document_->insertWaypoint(k_, waypoint_); }
 void DeleteWaypointCommand::redo() { document_->removeWaypoint(k_); }
 
 ReorderWaypointCommand::ReorderWaypointCommand(SceneDocument* document, int from, int to)
-    : QUndoCommand(tr("Reorder waypoints")), document_(document), from_(from), to_(to) {}
+    : QUndoCommand(Tr::tr("Reorder waypoints")), document_(document), from_(from), to_(to) {}
 
 void ReorderWaypointCommand::undo() { document_->moveWaypoint(to_, from_); }
 void ReorderWaypointCommand::redo() { document_->moveWaypoint(from_, to_); }
 
 QString sceneEditText(const SceneEdit& edit) {
-  const auto name = [](std::string_view text) {
-    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
-  };
+  const auto name = [](std::string_view text) { return widgets::displayText(text); };
   const auto number = [](double value) { return QString::number(value, 'g', 6); };
   return std::visit(
       [&](const auto& e) -> QString {
         using Edit = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<Edit, edit::SetControllerType>)
-          return tr("Set controller to %1").arg(name(displayName(e.type)));
+          return Tr::tr("Set controller to %1").arg(name(displayName(e.type)));
         else if constexpr (std::is_same_v<Edit, edit::SetGain>)
-          return (e.gain == Gain::Kp ? tr("Set Kp to %1") : tr("Set Kv to %1")).arg(number(e.value));
+          return (e.gain == Gain::Kp ? Tr::tr("Set Kp to %1") : Tr::tr("Set Kv to %1")).arg(number(e.value));
         else if constexpr (std::is_same_v<Edit, edit::SetTimingProfile>)
-          return tr("Set timing profile to %1").arg(name(displayName(e.profile)));
+          return Tr::tr("Set timing profile to %1").arg(name(displayName(e.profile)));
         else if constexpr (std::is_same_v<Edit, edit::SetDuration>)
-          return tr("Set duration to %1 s").arg(number(e.seconds));
+          return Tr::tr("Set duration to %1 s").arg(number(e.seconds));
         else if constexpr (std::is_same_v<Edit, edit::SetInterpolation>)
-          return tr("Set path interpolation to %1").arg(name(displayName(e.interpolation)));
+          return Tr::tr("Set path interpolation to %1").arg(name(displayName(e.interpolation)));
         else if constexpr (std::is_same_v<Edit, edit::SetTimeStep>)
-          return tr("Set time step to %1 s").arg(number(e.seconds));
+          return Tr::tr("Set time step to %1 s").arg(number(e.seconds));
         else if constexpr (std::is_same_v<Edit, edit::SetIntegrator>)
-          return tr("Set integrator to %1").arg(name(displayName(e.integrator)));
+          return Tr::tr("Set integrator to %1").arg(name(displayName(e.integrator)));
         else if constexpr (std::is_same_v<Edit, edit::SetPlant>)
-          return tr("Set plant to %1").arg(name(displayName(e.plant)));
+          return Tr::tr("Set plant to %1").arg(name(displayName(e.plant)));
         else if constexpr (std::is_same_v<Edit, edit::SetLinkCount>)
-          return tr("Set number of links to %1").arg(e.links);
+          return Tr::tr("Set number of links to %1").arg(e.links);
         else if constexpr (std::is_same_v<Edit, edit::SetLinkLength>)
-          return tr("Set link length to %1 m").arg(number(e.metres));
+          return Tr::tr("Set link length to %1 m").arg(number(e.metres));
         else if constexpr (std::is_same_v<Edit, edit::SetLinkMass>)
-          return tr("Set link mass to %1 kg").arg(number(e.kilograms));
+          return Tr::tr("Set link mass to %1 kg").arg(number(e.kilograms));
         else if constexpr (std::is_same_v<Edit, edit::SetGravity>)
-          return tr("Set gravity to %1 m/s²").arg(number(e.acceleration));
+          return Tr::tr("Set gravity to %1 m/s²").arg(number(e.acceleration));
         else if constexpr (std::is_same_v<Edit, edit::SetTorqueLimit>)
-          return e.newtonMetres == 0.0 ? tr("Remove torque limit") : tr("Set torque limit to %1 N·m").arg(number(e.newtonMetres));
+          return e.newtonMetres == 0.0 ? Tr::tr("Remove torque limit") : Tr::tr("Set torque limit to %1 N·m").arg(number(e.newtonMetres));
         else if constexpr (std::is_same_v<Edit, edit::SetSpeedLimit>)
-          return e.radiansPerSecond == 0.0 ? tr("Remove speed limit")
-                                           : tr("Set speed limit to %1 rad/s").arg(number(e.radiansPerSecond));
+          return e.radiansPerSecond == 0.0 ? Tr::tr("Remove speed limit")
+                                           : Tr::tr("Set speed limit to %1 rad/s").arg(number(e.radiansPerSecond));
         else
-          return tr("Set torque fraction to %1").arg(number(e.fraction));
+          return Tr::tr("Set torque fraction to %1").arg(number(e.fraction));
       },
       edit);
 }
@@ -192,7 +194,7 @@ Result<std::monostate> pushGains(SceneDocument* document, double kp, double kv) 
   auto setKp = SceneEditCommand::create(document, edit::SetGain{Gain::Kp, kp});
   if (!setKp) return setKp.failure();
   QUndoStack* stack = document->undoStack();
-  stack->beginMacro(tr("Set gains Kp %1, Kv %2")
+  stack->beginMacro(Tr::tr("Set gains Kp %1, Kv %2")
                         .arg(kp, 0, 'g', 4)
                         .arg(kv, 0, 'g', 4));
   stack->push(*setKp);

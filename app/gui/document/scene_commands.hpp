@@ -23,8 +23,9 @@ class SceneDocument;
 /// How an obstacle edit changes the obstacle (each kind is its own undo text and merge id).
 enum class ObstacleEditKind { Move, Resize, Rotate, MoveVertex };
 
-/// Command ids for mergeWith (QUndoCommand::id).
-enum CommandId : int {
+/// Command ids for mergeWith (QUndoCommand::id). No `: int` base: lupdate's parser loses the
+/// classes below behind it, and with them the translation context of their texts.
+enum CommandId {
   kObstacleEditId = 1001,
   kWaypointMoveId = 1002,
   kSceneEditId = 1003,

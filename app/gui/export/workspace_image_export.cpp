@@ -21,7 +21,10 @@ constexpr double kMetresPerInch = 0.0254;
 /// written at this resolution, the file's size reads back as the requested pixels.
 constexpr int kSvgDpi = 90;
 
-QString tr(const char* text) { return QCoreApplication::translate("posturelab::gui::WorkspaceImageExport", text); }
+/// This file's translation context: lupdate reads a qualified Tr::tr("…") as a text of it.
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(posturelab::gui::WorkspaceImageExport)
+};
 
 Failure writeFailure(const QString& path, const QString& reason) {
   return fail(QCoreApplication::translate("posturelab::gui::WorkspaceImageExport", "cannot write %1: %2")
@@ -81,14 +84,14 @@ Result<std::monostate> savePngAtomically(const QImage& image, const QString& pat
   QByteArray bytes;
   QBuffer buffer(&bytes);
   buffer.open(QIODevice::WriteOnly);
-  if (!image.save(&buffer, "PNG")) return writeFailure(path, tr("PNG encoding failed"));
+  if (!image.save(&buffer, "PNG")) return writeFailure(path, Tr::tr("PNG encoding failed"));
   return widgets::saveBytesAtomically(path, bytes);
 }
 
 Result<std::monostate> exportWorkspaceImage(const QString& path, const WorkspaceSnapshot& snapshot,
                                             const WorkspaceImageOptions& options) {
   if (!validSize(options.size))
-    return fail(tr("image size %1 × %2 px: each side must be 1 … %3")
+    return fail(Tr::tr("image size %1 × %2 px: each side must be 1 … %3")
                     .arg(options.size.width())
                     .arg(options.size.height())
                     .arg(kMaxExportSide)
@@ -96,7 +99,7 @@ Result<std::monostate> exportWorkspaceImage(const QString& path, const Workspace
   const widgets::WorkspaceTransform view = exportTransform(snapshot, options.size, options.view);
   if (options.format == ImageFormat::Png) {
     if (!(options.scale >= kMinScale && options.scale <= kMaxScale))
-      return fail(tr("scale %1: must be %2 … %3").arg(options.scale).arg(kMinScale).arg(kMaxScale).toStdString());
+      return fail(Tr::tr("scale %1: must be %2 … %3").arg(options.scale).arg(kMinScale).arg(kMaxScale).toStdString());
     return savePngAtomically(renderWorkspaceImage(snapshot, view, options.scale), path);
   }
 
@@ -108,10 +111,10 @@ Result<std::monostate> exportWorkspaceImage(const QString& path, const Workspace
   svg.setSize(options.size);
   svg.setViewBox(QRect(QPoint(0, 0), options.size));
   svg.setResolution(kSvgDpi);
-  svg.setTitle(tr("PostureLab workspace"));
+  svg.setTitle(Tr::tr("PostureLab workspace"));
   {
     QPainter painter;
-    if (!painter.begin(&svg)) return writeFailure(path, tr("SVG generator did not start"));
+    if (!painter.begin(&svg)) return writeFailure(path, Tr::tr("SVG generator did not start"));
     // the same text height in pixels as the widget: points × logicalDpi / kSvgDpi
     QFont font = snapshot.font;
     if (font.pointSizeF() > 0) font.setPointSizeF(font.pointSizeF() * snapshot.logicalDpi / kSvgDpi);

@@ -13,7 +13,10 @@
 namespace posturelab::gui {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("MemoryErrorDialog", text); }
+/// This file's translation context: lupdate reads a qualified Tr::tr("…") as a text of it.
+struct Tr {
+  Q_DECLARE_TR_FUNCTIONS(MemoryErrorDialog)
+};
 
 QString bytes(std::uint64_t value) { return QString::fromStdString(formatBytes(value)); }
 QString binaryBytes(std::uint64_t value) { return QString::fromStdString(formatBinaryBytes(value)); }
@@ -44,24 +47,24 @@ std::optional<double> fittingTimeStep(const Scene& scene, std::uint64_t limit) {
 void showMemoryErrorDialog(QWidget* parent, const SimulationResult& result, std::uint64_t limit,
                            const std::function<void(double dt)>& useTimeStep) {
   const RunMemoryEstimate estimate = estimateRunMemory(result.scene);
-  auto* box = new QMessageBox(QMessageBox::Warning, tr("Not simulated"),
-                              tr("This run needs more memory than a run in the workbench may use."),
+  auto* box = new QMessageBox(QMessageBox::Warning, Tr::tr("Not simulated"),
+                              Tr::tr("This run needs more memory than a run in the workbench may use."),
                               QMessageBox::Close, parent);
   const bool tooLarge = estimate.total() > limit;
-  QString text = tooLarge ? tr("It needs ≈ %1 (a trace of %2 rows × %3 values); a run may use %4.")
+  QString text = tooLarge ? Tr::tr("It needs ≈ %1 (a trace of %2 rows × %3 values); a run may use %4.")
                                 .arg(bytes(estimate.total()))
                                 .arg(estimate.traceRows)
                                 .arg(estimate.traceColumns)
                                 .arg(binaryBytes(limit))
-                          : tr("The machine ran out of memory for it.");
+                          : Tr::tr("The machine ran out of memory for it.");
   text += QStringLiteral("\n\n") +
-          tr("Each row is one step: a larger Step dt (Properties ▸ Simulation), a shorter Duration T "
+          Tr::tr("Each row is one step: a larger Step dt (Properties ▸ Simulation), a shorter Duration T "
              "(Properties ▸ Timing) or fewer Links n (Properties ▸ Arm) makes the run smaller.");
   box->setInformativeText(text);
   box->setObjectName("memoryErrorBox");
   box->setAttribute(Qt::WA_DeleteOnClose);
   if (const std::optional<double> dt = tooLarge ? fittingTimeStep(result.scene, limit) : std::nullopt) {
-    QPushButton* use = box->addButton(tr("Use dt = %1 s").arg(*dt, 0, 'g', 6), QMessageBox::AcceptRole);
+    QPushButton* use = box->addButton(Tr::tr("Use dt = %1 s").arg(*dt, 0, 'g', 6), QMessageBox::AcceptRole);
     use->setObjectName("useFittingTimeStep");
     box->setDefaultButton(use);
     QObject::connect(use, &QPushButton::clicked, box, [useTimeStep, value = *dt] { useTimeStep(value); });
