@@ -14,6 +14,7 @@
 #include "widgets/live_plot.hpp"
 #include "widgets/spaced_ticker.hpp"
 #include "widgets/view_palette.hpp"
+#include "widgets/display_names.hpp"
 
 namespace posturelab::widgets {
 
@@ -27,8 +28,7 @@ constexpr double kLogHeadroom = 2.0;
 QString displayName(const ErrorSeries& run) {
   if (!run.label.isEmpty()) return run.label;
   if (!run.controller) return {};
-  const std::string_view name = posturelab::displayName(*run.controller);
-  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+  return displayText(posturelab::displayName(*run.controller));
 }
 
 }  // namespace

@@ -23,6 +23,7 @@
 #include "widgets/error_growth.hpp"
 #include "widgets/number_spin_box.hpp"
 #include "widgets/view_palette.hpp"
+#include "widgets/display_names.hpp"
 
 namespace posturelab::widgets {
 
@@ -35,8 +36,7 @@ constexpr int kGroupSpacing = 2;
 /// the status bar use too.
 template <class Setting>
 QString name(Setting value) {
-  const std::string_view text = displayName(value);
-  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+  return displayText(displayName(value));
 }
 
 /// Tight rows and margins, so that the scene's groups fit a 720-pixel-high window unscrolled.

@@ -5,6 +5,7 @@
 
 #include "posturelab/kinematics/serpenoid_curve.hpp"
 #include "widgets/trace_series.hpp"
+#include "widgets/display_names.hpp"
 
 namespace posturelab::gui {
 
@@ -90,7 +91,7 @@ int PlaybackFrameBuilder::fillFrame(double t, widgets::WorkspaceFrame& frame) {
   const std::string_view controller = displayName(run_.controller);
   frame.overlayText = QCoreApplication::translate("posturelab::gui::PlaybackFrame", "t = %1 s · %2")
                           .arg(values[kColT], 0, 'f', 3)
-                          .arg(QString::fromUtf8(controller.data(), static_cast<qsizetype>(controller.size())));
+                          .arg(widgets::displayText(controller));
   return row;
 }
 

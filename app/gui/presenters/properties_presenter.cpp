@@ -12,12 +12,12 @@
 #include "app/gui/document/scene_document.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
 #include "widgets/workspace_view.hpp"
+#include "widgets/display_names.hpp"
 
 namespace posturelab::gui {
 
 QString controllerLabel(ControllerType type) {
-  const std::string_view name = displayName(type);
-  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+  return widgets::displayText(displayName(type));
 }
 
 widgets::PropertiesValues propertiesOf(const Scene& scene) {

@@ -15,6 +15,7 @@
 #include "posturelab/sim/stability_estimate.hpp"
 #include "widgets/error_growth.hpp"
 #include "widgets/trace_series.hpp"
+#include "widgets/display_names.hpp"
 
 namespace posturelab::gui {
 namespace {
@@ -160,7 +161,7 @@ void StatusBarPresenter::showPlayback(int row) {
     // "unstable" alone alarms at ρ = 1 + 1e-8 too: say how fast, in the alarm colour only
     // when errors double within the run
     stability_->setText(unstable ? tr("ρ = %1 (×2 in %2)").arg(rho, widgets::formatSimulatedTime(doubling))
-                                 : tr("ρ = %1 (%2)").arg(rho, QString::fromUtf8(toString(own.stabilityLabel).data())));
+                                 : tr("ρ = %1 (%2)").arg(rho, widgets::displayText(toString(own.stabilityLabel))));
     stability_->setStyleSheet(!unstable                            ? QString()
                               : doubling <= result->scene.timing.duration ? QStringLiteral("color: #d62728; font-weight: bold;")
                                                                           : QStringLiteral("color: #c06000;"));
