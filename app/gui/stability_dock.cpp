@@ -19,6 +19,7 @@
 #include "widgets/live_plot.hpp"
 #include "widgets/stability_map_plot.hpp"
 #include "widgets/view_palette.hpp"
+#include "widgets/display_names.hpp"
 
 namespace posturelab::gui {
 namespace {
@@ -55,7 +56,7 @@ StabilityDock::StabilityDock(QWidget* parent) : QWidget(parent), job_(kDebounceM
   integrator_ = new QComboBox;
   integrator_->setObjectName("stabilityIntegrator");
   integrator_->addItem(tr("the scene's"));
-  for (IntegratorType type : kIntegrators) integrator_->addItem(QString::fromUtf8(toString(type).data()));
+  for (IntegratorType type : kIntegrators) integrator_->addItem(widgets::displayText(displayName(type)));
   top->addWidget(integrator_, 1);
   progress_ = new QProgressBar;
   progress_->setObjectName("stabilityProgress");
@@ -177,7 +178,7 @@ void StabilityDock::display(const StabilityMap& map) {
   marks.sceneGains = gains_;
   marks.suggestion = suggestion_;
   marks.logarithmic = true;
-  marks.title = tr("%1, dt = %2 s").arg(QString::fromUtf8(toString(map.integrator).data())).arg(scene_->simulation.dt);
+  marks.title = tr("%1, dt = %2 s").arg(widgets::displayText(displayName(map.integrator))).arg(scene_->simulation.dt);
   widgets::showStabilityMap(*plot_, map, marks);
   if (suggestion_)
     suggestionLabel_->setText(tr("Largest stable gains for this dt: Kp %1, Kv %2 (ρ = %3; the edge within %4 "
