@@ -20,6 +20,7 @@
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_file_controller.hpp"
 #include "app/gui/help_menu.hpp"
+#include "app/gui/message_status_bar.hpp"
 #include "app/gui/export/model_export_controller.hpp"
 #include "app/gui/export/plot_exporter.hpp"
 #include "app/gui/export/view_export_controller.hpp"
@@ -126,8 +127,11 @@ void MainWindow::createParts() {
   files_ = new SceneFileController(&document_, this);
   autosaver_ = new Autosaver(&document_, this);
   playback_ = new PlaybackPresenter(&clock_, {workspace_, postureView_, torquePlot_, errorPlot_, transport_}, this);
-  backgroundWork_ = new BackgroundWorkBar(statusBar(), this, &simulation_, &obstacleMap_, this);
-  status_ = new StatusBarPresenter(statusBar(), &clock_, playback_, this);
+  // a long message is drawn with its advice kept, whoever shows it (the exporters too)
+  auto* bar = new MessageStatusBar;
+  setStatusBar(bar);
+  backgroundWork_ = new BackgroundWorkBar(bar, this, &simulation_, &obstacleMap_, this);
+  status_ = new StatusBarPresenter(bar, &clock_, playback_, this);
   // The scene presenter first: the properties read the workspace's obstacle selection after it.
   scenePresenter_ = new ScenePresenter(&document_, &selection_, &obstacleMap_, workspace_, postureView_, this);
   propertiesPresenter_ = new PropertiesPresenter(&document_, properties_, workspace_, this);

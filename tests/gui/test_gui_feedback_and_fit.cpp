@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What a newcomer meets on a small screen, driven with real events: the workspace refits as the
 // window is resized until the user zooms; a long status message keeps its advice and opens in
-// full; the memory refusal speaks of the workbench's fields and sets a dt that fits; a Shift-drag
+// full, and at a narrow width is drawn shortened in its middle with the advice whole; the memory refusal speaks of the workbench's fields and sets a dt that fits; a Shift-drag
 // of a waypoint's tip turns α0 with the pointer and says so; no QCustomPlot layout warning at
 // start or on a controller change.
 
@@ -25,6 +25,7 @@
 #include <qcustomplot.h>
 
 #include "app/gui/main_window.hpp"
+#include "app/gui/message_status_bar.hpp"
 #include "app/gui/presenters/status_bar_presenter.hpp"
 #include "app/gui/runners/memory_error_dialog.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
@@ -35,6 +36,7 @@
 #include "widgets/workspace_view.hpp"
 #include "support/isolated_settings.hpp"
 #include "support/main_window_fixture.hpp"
+#include "support/screenshots.hpp"
 
 using namespace posturelab;
 using namespace posturelab::gui;
@@ -75,8 +77,10 @@ class TestGuiFeedbackAndFit : public QObject {
   void noLayoutWarningAtStartOrControllerChange();
   void resizeRefitsUntilTheUserZooms();
   void longStatusMessageKeepsItsAdviceAndOpensInFull();
+  void narrowWindowShortensTheMessageNotItsAdvice();
   void memoryRefusalNamesTheFieldAndSetsAFittingDt();
   void shiftDragTurnsAlpha0WithThePointerAndSaysSo();
+  void theTipSaysWhatADragDoesAndShiftChangesIt();
   void toolbarStaysPutAsTheUndoTextChanges();
 
  private:
@@ -194,6 +198,53 @@ void TestGuiFeedbackAndFit::longStatusMessageKeepsItsAdviceAndOpensInFull() {
   QVERIFY(fps->isVisibleTo(bar));
 }
 
+void TestGuiFeedbackAndFit::narrowWindowShortensTheMessageNotItsAdvice() {
+  window_ = testing::startupWindow(QSize(900, 700), kIdleWait, testing::Activation::Activate);
+  QVERIFY(window_ != nullptr);
+  window_->resize(760, 700);
+  auto* bar = qobject_cast<MessageStatusBar*>(window_->statusBar());
+  auto* presenter = window_->findChild<StatusBarPresenter*>();
+  QVERIFY(bar != nullptr && presenter != nullptr);
+  const QString advice = QStringLiteral("use a smaller dt or raise Kv");
+  const QString message = QStringLiteral(
+                              "Feedforward diverged at step 74 (t = 0.37 s): joint 8 ran away; spectral radius 1.0042 "
+                              "at the start exceeds 1 for feedforward under semi-implicit Euler at this dt, so ") +
+                          advice;
+  presenter->showMessage(message);
+  QCOMPARE(bar->currentMessage(), message);  // the message itself stays whole
+  QVERIFY(bar->isShortened());
+  const QString shown = bar->shownMessage();
+  qInfo("%d px for the message: \"%s\"", bar->messageRect().width(), qPrintable(shown));
+  QVERIFY2(shown.endsWith(advice), qPrintable(shown));
+  QVERIFY2(shown.startsWith(QStringLiteral("Feedforward")), qPrintable(shown));
+  QVERIFY2(shown.contains(QChar(0x2026)), qPrintable(shown));
+  QVERIFY(bar->fontMetrics().horizontalAdvance(shown) <= bar->messageRect().width());
+  QCOMPARE(bar->toolTip(), message);
+  testing::saveShot(window_.get(), QStringLiteral("status-shortened.png"));
+  // a click on the shortened message opens it whole
+  QTest::mouseClick(bar, Qt::LeftButton, Qt::NoModifier, bar->messageRect().center());
+  QMessageBox* box = nullptr;
+  QTRY_VERIFY_WITH_TIMEOUT((box = messageBox("statusMessageDetails")) != nullptr, kIdleWait);
+  QCOMPARE(box->text(), message);
+  box->close();
+  QTRY_VERIFY_WITH_TIMEOUT(messageBox("statusMessageDetails") == nullptr, kIdleWait);
+  // a message written to the bar directly (the exporters do) keeps its reason at the end too
+  const QString reason = QStringLiteral("No space left on device");
+  const QString failed = QStringLiteral("Could not write /home/someone/Documents/posturelab/exports/"
+                                        "a-rather-long-folder-name/and-another-one/torques-of-the-paper-scene.png: ") +
+                         reason;
+  bar->showMessage(failed, StatusBarPresenter::kMessageMilliseconds);
+  QVERIFY(bar->isShortened());
+  QVERIFY2(bar->shownMessage().endsWith(QStringLiteral(": ") + reason), qPrintable(bar->shownMessage()));
+  QVERIFY2(bar->shownMessage().startsWith(QStringLiteral("Could not write")), qPrintable(bar->shownMessage()));
+  QCOMPARE(bar->toolTip(), failed);
+  // and a short one is drawn as it is, without a tooltip
+  bar->showMessage(QStringLiteral("Saved"), StatusBarPresenter::kMessageMilliseconds);
+  QVERIFY(!bar->isShortened());
+  QCOMPARE(bar->shownMessage(), QStringLiteral("Saved"));
+  QVERIFY(bar->toolTip().isEmpty());
+}
+
 void TestGuiFeedbackAndFit::memoryRefusalNamesTheFieldAndSetsAFittingDt() {
   window_ = testing::startupWindow(QSize(1280, 720), kIdleWait, testing::Activation::Activate);
   QVERIFY(window_ != nullptr);
@@ -281,6 +332,31 @@ void TestGuiFeedbackAndFit::shiftDragTurnsAlpha0WithThePointerAndSaysSo() {
            qPrintable(view->chrome().unreachableMessage));
   sendMouse(view, QEvent::MouseButtonRelease, press, Qt::LeftButton, Qt::NoButton, Qt::ShiftModifier);
   QVERIFY(waitIdle());
+}
+
+void TestGuiFeedbackAndFit::theTipSaysWhatADragDoesAndShiftChangesIt() {
+  window_ = testing::startupWindow(QSize(1400, 900), kIdleWait, testing::Activation::Activate);
+  QVERIFY(window_ != nullptr);
+  window_->selectWaypoint(static_cast<int>(window_->document()->scene().path.waypoints.size()) - 1);
+  QVERIFY(waitIdle());
+  widgets::WorkspaceView* view = window_->workspaceView();
+  QVERIFY(view->frame().waypointArm.size() >= 2);
+  const QPoint tip = view->mapFromWorld(view->frame().waypointArm.back()).toPoint();
+  view->setFocus(Qt::MouseFocusReason);
+  // the pointer comes to rest on the tip: what a drag does, and that Shift turns α0
+  QTest::mouseMove(view, tip + QPoint(30, 30));
+  QTest::mouseMove(view, tip);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->statusBar()->currentMessage().startsWith(QStringLiteral("Drag the tip")), kIdleWait);
+  QVERIFY2(window_->statusBar()->currentMessage().contains(QStringLiteral("Shift")),
+           qPrintable(window_->statusBar()->currentMessage()));
+  // Shift held there: what the Shift-drag does; released: the plain drag again
+  QTest::keyPress(view, Qt::Key_Shift);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->statusBar()->currentMessage().startsWith(QStringLiteral("Shift held")), kIdleWait);
+  QVERIFY(window_->statusBar()->currentMessage().contains(QStringLiteral("α0")));
+  QTest::keyRelease(view, Qt::Key_Shift);
+  QTRY_VERIFY_WITH_TIMEOUT(window_->statusBar()->currentMessage().startsWith(QStringLiteral("Drag the tip")), kIdleWait);
+  // nothing was edited by hovering
+  QCOMPARE(window_->document()->undoStack()->count(), 0);
 }
 
 void TestGuiFeedbackAndFit::toolbarStaysPutAsTheUndoTextChanges() {

@@ -3,12 +3,11 @@
 
 #include <QLabel>
 #include <QLayout>
-#include <QMessageBox>
-#include <QStatusBar>
 #include <QToolButton>
 
 #include <algorithm>
 
+#include "app/gui/message_status_bar.hpp"
 #include "app/gui/presenters/playback_clock.hpp"
 #include "app/gui/presenters/playback_presenter.hpp"
 #include "app/gui/presenters/properties_presenter.hpp"
@@ -32,7 +31,7 @@ QString formatPosture(const Posture& lambda) {
       .arg(lambda[kAlpha0], 0, 'f', 3);
 }
 
-StatusBarPresenter::StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clock,
+StatusBarPresenter::StatusBarPresenter(MessageStatusBar* bar, const PlaybackClock* clock,
                                        const PlaybackPresenter* playback, QObject* parent)
     : QObject(parent), bar_(bar), clock_(clock), playback_(playback) {
   const auto makeLabel = [this](const QString& name, int minimumWidth) {
@@ -57,12 +56,11 @@ StatusBarPresenter::StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clo
   details_->setAutoRaise(true);
   details_->setVisible(false);
   bar_->insertPermanentWidget(0, details_);
-  connect(details_, &QToolButton::clicked, this, &StatusBarPresenter::showDetails);
+  connect(details_, &QToolButton::clicked, bar_, &MessageStatusBar::showDetails);
   // the button goes with its message (timed out or replaced by the cursor position)
   connect(bar_, &QStatusBar::messageChanged, this, [this](const QString& text) {
     if (text.isEmpty()) {
       details_->setVisible(false);
-      bar_->setToolTip(QString());
       showAllLabels();
     }
   });
@@ -79,7 +77,6 @@ int StatusBarPresenter::messageWidth() const {
 }
 
 void StatusBarPresenter::showMessage(const QString& message) {
-  fullMessage_ = message;
   const QFontMetrics metrics = bar_->fontMetrics();
   // room first: the labels that matter least step aside while the message stays
   showAllLabels();
@@ -88,21 +85,10 @@ void StatusBarPresenter::showMessage(const QString& message) {
     if (wanted <= messageWidth()) break;
     label->setVisible(false);
   }
-  const int width = messageWidth();
-  const bool shortened = wanted > width;
-  // the whole text stays the bar's message (currentMessage); what the bar cannot show is in
-  // the tooltip and behind Details
+  // the whole text stays the bar's message (currentMessage); the bar draws it shortened with
+  // its advice kept, and the whole is its tooltip and behind Details
+  details_->setVisible(wanted > messageWidth());
   bar_->showMessage(message, kMessageMilliseconds);
-  bar_->setToolTip(shortened ? message : QString());
-  details_->setVisible(shortened);
-}
-
-void StatusBarPresenter::showDetails() {
-  auto* box = new QMessageBox(QMessageBox::Information, tr("Message"), fullMessage_, QMessageBox::Close, bar_->window());
-  box->setObjectName("statusMessageDetails");
-  box->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->open();
 }
 
 void StatusBarPresenter::showAllLabels() {
@@ -120,7 +106,6 @@ void StatusBarPresenter::clearRun() {
 
 void StatusBarPresenter::showCursor(QPointF world) {
   details_->setVisible(false);
-  bar_->setToolTip(QString());
   showAllLabels();
   bar_->showMessage(tr("x = %1 m, y = %2 m").arg(world.x(), 0, 'f', 3).arg(world.y(), 0, 'f', 3));
 }

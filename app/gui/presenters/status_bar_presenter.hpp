@@ -5,8 +5,9 @@
 /// labels of the frame on display, and the one-line messages every part of the workbench
 /// reports (kept kMessageMilliseconds). A message wider than the bar's free space first hides
 /// the fps, speed, tip, λ and time labels (one by one, until it fits; back when it goes); what
-/// still does not fit is the bar's tooltip and opens whole from a "Details" button beside it. The
-/// runners' progress bars and Cancel are app/gui/runners/background_work_bar.hpp.
+/// still does not fit is drawn shortened with its advice kept, is the bar's tooltip and opens
+/// whole from a "Details" button beside it (app/gui/message_status_bar.hpp). The runners'
+/// progress bars and Cancel are app/gui/runners/background_work_bar.hpp.
 
 #include <QObject>
 #include <QPointF>
@@ -15,11 +16,11 @@
 #include "posturelab/core/posture.hpp"
 
 class QLabel;
-class QStatusBar;
 class QToolButton;
 
 namespace posturelab::gui {
 
+class MessageStatusBar;
 class PlaybackClock;
 class PlaybackPresenter;
 struct SimulationResult;
@@ -32,7 +33,7 @@ class StatusBarPresenter : public QObject {
   static constexpr int kMessageMilliseconds = 8000;
 
   /// Adds the labels to `bar`.
-  StatusBarPresenter(QStatusBar* bar, const PlaybackClock* clock, const PlaybackPresenter* playback,
+  StatusBarPresenter(MessageStatusBar* bar, const PlaybackClock* clock, const PlaybackPresenter* playback,
                      QObject* parent = nullptr);
 
  public slots:
@@ -50,7 +51,7 @@ class StatusBarPresenter : public QObject {
   void clearRun();
 
  private:
-  QStatusBar* bar_;
+  MessageStatusBar* bar_;
   const PlaybackClock* clock_;
   const PlaybackPresenter* playback_;
   QLabel* time_ = nullptr;
@@ -61,15 +62,12 @@ class StatusBarPresenter : public QObject {
   QLabel* contact_ = nullptr;
   QLabel* stability_ = nullptr;
   QToolButton* details_ = nullptr;  ///< "Details": the whole of a shortened message
-  QString fullMessage_;             ///< the message shown, before shortening
 
   /// The width the bar leaves its message [px].
   int messageWidth() const;
   /// Shows the labels a long message hid (time, speed, fps, λ, tip: hidden in the reverse
   /// order while a message needs their room).
   void showAllLabels();
-  /// Opens the whole message (object name "statusMessageDetails").
-  void showDetails();
 };
 
 /// "λ = (a1, a2, α0) rad" with three decimals.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/tools/waypoint_tip_tool.hpp"
 
+#include <QKeyEvent>
+#include <QMouseEvent>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -10,6 +12,7 @@
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/document/scene_document.hpp"
 #include "posturelab/kinematics/serpenoid_curve.hpp"
+#include "widgets/workspace_painter.hpp"
 #include "widgets/workspace_view.hpp"
 
 namespace posturelab::gui {
@@ -17,6 +20,35 @@ namespace posturelab::gui {
 WaypointTipTool::WaypointTipTool(SceneDocument* document, widgets::WorkspaceView* workspace, QObject* parent)
     : QObject(parent), document_(document), workspace_(workspace) {
   connect(workspace_, &widgets::WorkspaceView::waypointTipDragged, this, &WaypointTipTool::onTipDragged);
+  workspace_->installEventFilter(this);
+}
+
+bool WaypointTipTool::eventFilter(QObject* watched, QEvent* event) {
+  // the gesture says what it does before it starts: the pointer resting on the tip (no button
+  // held), and Shift pressed or released there
+  if (watched != workspace_) return false;
+  bool shift = false;
+  if (event->type() == QEvent::MouseMove) {
+    const auto* move = static_cast<QMouseEvent*>(event);
+    if (move->buttons() != Qt::NoButton) return false;
+    pointer_ = move->position();
+    shift = move->modifiers().testFlag(Qt::ShiftModifier);
+  } else if (event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    if (key->key() != Qt::Key_Shift || key->isAutoRepeat()) return false;
+    shift = event->type() == QEvent::KeyPress;
+  } else {
+    return false;
+  }
+  const QVector<QPointF>& ghost = workspace_->frame().waypointArm;
+  if (ghost.size() < 2) return false;
+  const QPointF d = pointer_ - workspace_->mapFromWorld(ghost.back());
+  if (std::hypot(d.x(), d.y()) > widgets::kHandleGrab) return false;
+  // after the view's own handling (it writes the cursor position on every move)
+  const QString text = shift ? tr("Shift held: drag the tip around the base to turn α0 with the pointer; the tip stays")
+                             : tr("Drag the tip to move it (α0 held); hold Shift and drag around the base to turn α0");
+  QMetaObject::invokeMethod(this, [this, text] { emit message(text); }, Qt::QueuedConnection);
+  return false;
 }
 
 void WaypointTipTool::onTipDragged(int k, QPointF targetTip, bool swingAlpha0, bool, int dragId) {

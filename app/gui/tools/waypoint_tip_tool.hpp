@@ -6,7 +6,9 @@
 /// curve end follows the mouse. A Shift-drag keeps the curve end where it was when the drag
 /// started and swings α0 inside its reachable interval atan2(y, x) ± J0⁻¹(d/ℓ): α0 turns by the
 /// angle the pointer turns about the arm's base (the press is on the tip, so the tip itself
-/// cannot be the pivot), held at the interval's ends; the status bar says so during the drag.
+/// cannot be the pivot), held at the interval's ends; the status bar says so during the drag,
+/// and before it, while the pointer rests on the tip (what a drag and a Shift-drag do; with
+/// Shift held, what the Shift-drag does: the tool watches the view's pointer and Shift key).
 /// One undo step per drag; an unreachable target is shown in the workspace and reported.
 
 #include <QObject>
@@ -36,12 +38,17 @@ class WaypointTipTool : public QObject {
   /// A one-line message for the status bar (why a target cannot be reached).
   void message(const QString& text);
 
+ protected:
+  /// The view's pointer moves (no button) and Shift key: the hint on the tip (file comment).
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
   /// One step of a drag of waypoint k's tip to `targetTip` [m] (world).
   void onTipDragged(int k, QPointF targetTip, bool swingAlpha0, bool finished, int dragId);
 
   SceneDocument* document_;
   widgets::WorkspaceView* workspace_;
+  QPointF pointer_{-1e9, -1e9};  ///< where the pointer last moved in the view [px]
 
   /// The Shift-drag in progress: start posture, curve end, α0 interval.
   struct Swing {
