@@ -65,8 +65,9 @@ class PointConstraints {
   /// a_{k+1}·u + b_{k+1}·(x + 2Δu) + c_{k+1} = (a_{k+1} + 2Δ·b_{k+1})·u + b_{k+1}·x + c_{k+1}
   /// (TOPP-RA's first-order interpolation: the torque of the interval holds at both its ends,
   /// so between grid points it can pass the limit only by the path's curvature, O(Δ²)).
+  /// `farEnd` false: the constraints of grid point k alone (the maximum-velocity curve's).
   void build(const PathCoefficients& coefficients, int k, double delta, const Eigen::VectorXd* available,
-             const Eigen::VectorXd* speed) {
+             const Eigen::VectorXd* speed, bool farEnd = true) {
     lower_.clear();
     upper_.clear();
     xLow_ = 0.0;
@@ -77,7 +78,7 @@ class PointConstraints {
     if (available != nullptr) {
       for (Eigen::Index i = 0; i < n; ++i)
         addTorque(coefficients.a(i, k), coefficients.b(i, k), coefficients.c(i, k), (*available)[i]);
-      if (k + 1 < coefficients.a.cols())
+      if (farEnd && k + 1 < coefficients.a.cols())
         for (Eigen::Index i = 0; i < n; ++i)
           addTorque(coefficients.a(i, k + 1) + 2.0 * delta * coefficients.b(i, k + 1), coefficients.b(i, k + 1),
                     coefficients.c(i, k + 1), (*available)[i]);
@@ -225,7 +226,7 @@ std::vector<LimitingInterval> limitingIntervals(const PathCoefficients& coeffici
 }  // namespace
 
 Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const PostureJacobian& map, const PosturePath& path,
-                                            const MotorLimits& limits, int grid) {
+                                            const MotorLimits& limits, int grid, RetimeDetail detail) {
   const int n = model.links();
   if (grid < kMinRetimeGrid || grid > kMaxRetimeGrid)
     return fail("grid: must be between " + std::to_string(kMinRetimeGrid) + " and " + std::to_string(kMaxRetimeGrid) +
@@ -305,6 +306,21 @@ Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const Posture
   out.grid = grid;
   out.limiting = limitingIntervals(coefficients, x, u, grid, available, speed);
   out.bangBangDuration = bangBangDuration(coefficients, grid, available, speed);
+  if (detail == RetimeDetail::WithPhasePlane) {
+    PhasePlane& plane = out.phasePlane;
+    plane.z = s;
+    plane.profile = sdot;
+    plane.maximumVelocity.resize(s.size());
+    plane.controllable.resize(s.size());
+    for (int k = 0; k <= grid; ++k) {
+      const auto i = static_cast<std::size_t>(k);
+      // The maximum-velocity curve: the projection on x of grid point k's own constraints.
+      constraints.build(coefficients, k, delta, available, speed, false);
+      double lo = 0.0, hi = kInfinity;
+      plane.maximumVelocity[i] = constraints.project(lo, hi) ? std::sqrt(std::max(0.0, hi)) : 0.0;
+      plane.controllable[i] = std::sqrt(std::max(0.0, high[i]));
+    }
+  }
   out.timing = std::make_shared<const TabulatedTiming>(std::move(s), std::move(sdot));
   out.duration = out.timing->duration();
   return out;

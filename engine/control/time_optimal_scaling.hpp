@@ -71,6 +71,24 @@ struct LimitingInterval {
   LimitKind kind = LimitKind::Torque;
 };
 
+/// The phase plane of a retiming (the classic figure: ż against z), at the grid points
+/// z_k = k/N, every vector of size N + 1. All three curves are what the retimer itself works
+/// with (x = ż²): profile ≤ controllable ≤ maximumVelocity at every k.
+struct PhasePlane {
+  std::vector<double> z;                ///< z_k = k/N [-]
+  std::vector<double> profile;          ///< ż_k of the time-optimal timing [1/s]
+  /// The maximum-velocity curve: √ of the largest x at z_k alone for which some u = z̈ keeps
+  /// every joint within ±f·τ_max (|a_i u + b_i x + c_i| ≤ f·τ_max,i) and x·q′_i² ≤ v_max,i²;
+  /// +∞ where nothing bounds it [1/s].
+  std::vector<double> maximumVelocity;
+  /// √ of the top of the controllable set K_k of the backward pass: the fastest ż at z_k from
+  /// which the end is still reached at rest (with the far-end torque constraint) [1/s].
+  std::vector<double> controllable;
+};
+
+/// Whether a retiming also returns its phase plane (one more projection per grid point).
+enum class RetimeDetail { Timing, WithPhasePlane };
+
 /// The answer of a retiming.
 struct TimeOptimalTiming {
   std::shared_ptr<const TabulatedTiming> timing;  ///< z(t), for TimeScaling
@@ -78,6 +96,8 @@ struct TimeOptimalTiming {
   double bangBangDuration = 0.0;  ///< the shortest paper bang-bang timing within the same limits [s]
   int grid = 0;                   ///< N intervals
   std::vector<LimitingInterval> limiting;  ///< where a limit binds, in order of z
+  /// RetimeDetail::WithPhasePlane: the phase plane; empty vectors otherwise.
+  PhasePlane phasePlane;
 };
 
 /// The fastest rest-to-rest z(t) of `path` for the arm `model` (no friction: validation refuses
@@ -85,8 +105,10 @@ struct TimeOptimalTiming {
 /// `grid` intervals. Fails: InvalidInput for a grid outside [kMinRetimeGrid, kMaxRetimeGrid]
 /// or over kMaxRetimeBytes, no limit or sizes that do not match; Infeasible when gravity alone
 /// needs more than f·τ_max somewhere ("at z = 0.62 joint 1 needs 9.1 N·m to hold the arm
-/// against gravity; 0.8 × 8 N·m is available") or no speed profile passes.
+/// against gravity; 0.8 × 8 N·m is available") or no speed profile passes. `detail`: whether
+/// the answer carries its PhasePlane.
 Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const PostureJacobian& map, const PosturePath& path,
-                                            const MotorLimits& limits, int grid = kDefaultRetimeGrid);
+                                            const MotorLimits& limits, int grid = kDefaultRetimeGrid,
+                                            RetimeDetail detail = RetimeDetail::Timing);
 
 }  // namespace posturelab

@@ -16,14 +16,15 @@ Result<MotorLimits> sceneMotorLimits(const Scene& scene) {
   return MotorLimits{std::move(torque).value(), std::move(speed).value(), scene.timing.torqueFraction};
 }
 
-Result<TimeOptimalTiming> retimeScene(const Scene& scene, int grid, std::optional<double> fraction) {
+Result<TimeOptimalTiming> retimeScene(const Scene& scene, int grid, std::optional<double> fraction,
+                                      RetimeDetail detail) {
   auto limits = sceneMotorLimits(scene);
   if (!limits) return limits.failure();
   if (fraction) limits->torqueFraction = *fraction;
   auto model = scene.armModel();
   if (!model) return model.failure();
   return timeOptimalTiming(*model, PostureJacobian(scene.linkLengths()),
-                           PosturePath(scene.path.waypoints, scene.path.interpolation), *limits, grid);
+                           PosturePath(scene.path.waypoints, scene.path.interpolation), *limits, grid, detail);
 }
 
 Result<TimeScaling> sceneTimeScaling(const Scene& scene) {

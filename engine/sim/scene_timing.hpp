@@ -16,9 +16,10 @@ Result<MotorLimits> sceneMotorLimits(const Scene& scene);
 
 /// The fastest timing of the scene's path within its limits, on `grid` intervals, with the
 /// torque fraction `fraction` (the scene's timing.torque_fraction when nullopt). The model is
-/// the controller's (the one the feedforward torque uses).
+/// the controller's (the one the feedforward torque uses). `detail`: with the phase plane or not.
 Result<TimeOptimalTiming> retimeScene(const Scene& scene, int grid = kDefaultRetimeGrid,
-                                      std::optional<double> fraction = std::nullopt);
+                                      std::optional<double> fraction = std::nullopt,
+                                      RetimeDetail detail = RetimeDetail::Timing);
 
 /// The scene's z(t): TimeScaling(profile, duration, accel_fraction), or for "time-optimal" the
 /// retimed table (failing as retimeScene does).
