@@ -2,6 +2,7 @@
 #include "widgets/run_figures.hpp"
 
 #include "widgets/error_plot.hpp"
+#include "widgets/phase_plane_plot.hpp"
 #include "widgets/torque_plot.hpp"
 #include "widgets/trace_series.hpp"
 
@@ -22,6 +23,8 @@ Result<QByteArray> renderTorqueFigure(const SimulationRun& run, PlotFormat forma
                                       const FigureOptions& options) {
   TorquePlot plot;
   showRunTorques(plot, run);
+  plot.setTorqueLimits(options.limits.limit, options.limits.feedforwardLimit);
+  plot.setSaturatedIntervals(saturatedIntervals(run.trace));
   plot.setSelectedJoint(options.joint);
   plot.resetView();
   return renderPlot(*plot.plot(), format, options.page);
@@ -35,6 +38,14 @@ Result<QByteArray> renderErrorFigure(const std::vector<const SimulationRun*>& ru
   plot.setLogScale(options.logScale);
   showRunErrors(plot, runs);
   plot.resetView();
+  return renderPlot(*plot.plot(), format, options.page);
+}
+
+Result<QByteArray> renderPhasePlaneFigure(const TimeOptimalTiming& retimed, PlotFormat format,
+                                          const FigureOptions& options) {
+  if (retimed.phasePlane.z.size() < 2) return fail("no phase plane to plot");
+  PhasePlanePlot plot;
+  plot.setPhasePlane(retimed.phasePlane, retimed.duration);
   return renderPlot(*plot.plot(), format, options.page);
 }
 

@@ -8,8 +8,10 @@
 
 #include <vector>
 
+#include "posturelab/control/time_optimal_scaling.hpp"
 #include "posturelab/core/result.hpp"
 #include "posturelab/sim/simulation.hpp"
+#include "widgets/motor_marks.hpp"
 #include "widgets/plot_export.hpp"
 
 namespace posturelab::widgets {
@@ -32,10 +34,12 @@ struct FigureOptions {
   PlotExportOptions page;  ///< size, resolution and title of the file
   int joint = -1;          ///< torque figure: joint (0-based) or −1 for all joints
   bool logScale = false;   ///< error figure: logarithmic value axes
+  TorqueLimitLines limits; ///< torque figure: the motors' ±limit and ±f·limit lines (0: none)
 };
 
 /// The torque figure of `run`, whole run, as the torque dock draws it: fresh plot, fitted axes,
-/// no playback cursor. GUI thread only.
+/// no playback cursor, the limit lines of `options` and the run's saturated stretches shaded.
+/// GUI thread only.
 Result<QByteArray> renderTorqueFigure(const SimulationRun& run, PlotFormat format,
                                       const FigureOptions& options);
 
@@ -43,6 +47,11 @@ Result<QByteArray> renderTorqueFigure(const SimulationRun& run, PlotFormat forma
 /// whole run, as the error dock draws it. GUI thread only.
 Result<QByteArray> renderErrorFigure(const std::vector<const SimulationRun*>& runs,
                                      PlotFormat format, const FigureOptions& options);
+
+/// The phase-plane figure of a retiming with its phase plane, as the Phase plane dock draws it
+/// (widgets/phase_plane_plot.hpp). GUI thread only.
+Result<QByteArray> renderPhasePlaneFigure(const TimeOptimalTiming& retimed, PlotFormat format,
+                                          const FigureOptions& options);
 
 /// `runs` in the workbench's compare order: the run of `own` first (if present), then the
 /// others as comparedControllers(own) lists them.

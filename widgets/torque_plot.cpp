@@ -61,6 +61,8 @@ struct TorquePlot::Impl {
   /// ±limit and ±f·limit [N·m] (0: none) and their lines (created when first needed).
   double limit = 0.0, feedforwardLimit = 0.0;
   std::array<QCPItemStraightLine*, 4> limitLines{};
+  /// One translucent band per saturated stretch of the run (setSaturatedIntervals).
+  std::vector<QCPItemRect*> saturatedBands;
 };
 
 TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -476,5 +478,29 @@ void TorquePlot::setTorqueLimits(double limit, double feedforwardLimit) {
   }
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
+
+void TorquePlot::setSaturatedIntervals(const std::vector<TimeInterval>& intervals) {
+  for (QCPItemRect* band : impl_->saturatedBands) plot_->removeItem(band);
+  impl_->saturatedBands.clear();
+  QColor fill = viewPaletteFor(plot_->palette()).contact;
+  fill.setAlpha(40);
+  for (const TimeInterval& interval : intervals) {
+    // t across in plot coordinates, the axis rect's whole height (ratio 0 … 1) up.
+    auto* band = new QCPItemRect(plot_);
+    band->setSelectable(false);
+    band->setLayer(QStringLiteral("background"));
+    band->setPen(Qt::NoPen);
+    band->setBrush(fill);
+    band->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    band->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    band->topLeft->setCoords(interval.begin, 0.0);
+    band->bottomRight->setCoords(interval.end, 1.0);
+    band->setClipToAxisRect(true);
+    impl_->saturatedBands.push_back(band);
+  }
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+int TorquePlot::saturatedIntervalCount() const { return static_cast<int>(impl_->saturatedBands.size()); }
 
 }  // namespace posturelab::widgets

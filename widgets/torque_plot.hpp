@@ -10,8 +10,10 @@
 #include <QWidget>
 
 #include <memory>
+#include <vector>
 
 #include "widgets/plot_series.hpp"
+#include "widgets/motor_marks.hpp"
 #include "widgets/torque_figure.hpp"
 
 class QComboBox;
@@ -43,6 +45,11 @@ class TorquePlot : public QWidget {
   /// The motors' torque limit [N·m] as lines at ±`limit` (solid), and ±`feedforwardLimit` (dashed:
   /// f·limit of the time-optimal timing); 0 hides a pair. The fitted view includes them.
   void setTorqueLimits(double limit, double feedforwardLimit);
+  /// Shades the stretches of time where the run saturated (widgets/motor_marks.hpp), the
+  /// axes' full height, behind the curves; an empty list removes the shading.
+  void setSaturatedIntervals(const std::vector<TimeInterval>& intervals);
+  /// The shaded stretches on display.
+  int saturatedIntervalCount() const;
   /// Shows joint `joint` (0-based) or all joints (−1), without emitting jointSelected.
   void setSelectedJoint(int joint);
 

@@ -22,6 +22,7 @@
 #include "posturelab/io/scene_json.hpp"
 #include "posturelab/io/trace_csv.hpp"
 #include "posturelab/sim/run_memory.hpp"
+#include "posturelab/sim/scene_timing.hpp"
 #include "posturelab/run/run_scene.hpp"
 
 namespace posturelab::cli {
@@ -260,8 +261,16 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
       written.insert(traceName(run.controller));
       pointers.push_back(&run);
     }
+    // A time-optimal scene's plots add its phase plane (the retiming once more, with it).
+    std::optional<TimeOptimalTiming> retimed;
+    if (*plots && scene->timing.profile == TimingProfile::TimeOptimal) {
+      auto timed = retimeScene(*scene, kDefaultRetimeGrid, std::nullopt, RetimeDetail::WithPhasePlane);
+      if (!timed) return badInput(err, timed.error());
+      retimed = std::move(timed).value();
+    }
     for (const std::string& extension : *plots ? plotFileSuffixes(**plots) : std::vector<std::string>{}) {
       written.insert("errors." + extension);
+      if (retimed) written.insert("phase-plane." + extension);
       for (const SimulationRun& run : runs) written.insert("torques-" + std::string(toString(run.controller)) + "." + extension);
     }
     const std::string summaryPath = (std::filesystem::path(directory) / "summary.json").string();
@@ -270,7 +279,7 @@ int runScene(const RunOptions& parsed, const CommandIo& io) {
       return badInput(err, staged.error());
     if (*plots) {
       if (auto staged =
-              stageRunPlots(**plots, runs, scene->controller.type, scene->name, directory, files);
+              stageRunPlots(**plots, runs, *scene, directory, files, retimed ? &*retimed : nullptr);
           !staged)
         return badInput(err, staged.error());
     }

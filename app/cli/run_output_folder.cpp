@@ -34,7 +34,10 @@ std::set<std::string> runOutputNames() {
     names.insert("trace-" + controller + ".csv");
     for (const char* extension : kPlotExtensions) names.insert("torques-" + controller + "." + extension);
   }
-  for (const char* extension : kPlotExtensions) names.insert(std::string("errors.") + extension);
+  for (const char* extension : kPlotExtensions) {
+    names.insert(std::string("errors.") + extension);
+    names.insert(std::string("phase-plane.") + extension);
+  }
   return names;
 }
 

@@ -3,7 +3,7 @@
 /// @file
 /// The output folder of `posturelab-cli run --out DIR` reflects one run: after the new files
 /// are in place, the files an earlier run wrote under the same naming scheme and this run did
-/// not write (trace-<controller>.csv, torques-<controller>.<format>, errors.<format> of
+/// not write (trace-<controller>.csv, torques-<controller>.<format>, errors.<format>, phase-plane.<format> of
 /// controllers or formats not run now) are removed, and so are hidden temporaries
 /// (.<name>.tmp-<digits>) that an earlier, killed run left. Other files are never touched.
 
@@ -14,7 +14,7 @@
 namespace posturelab::cli {
 
 /// Every file name a run may write into its folder: trace-<c>.csv, summary.json,
-/// torques-<c>.<f>, errors.<f> for every controller c and plot format f.
+/// torques-<c>.<f>, errors.<f>, phase-plane.<f> for every controller c and plot format f.
 std::set<std::string> runOutputNames();
 
 /// Removes from `directory` the run-output files not in `written` (names, not paths) and the

@@ -107,9 +107,11 @@ std::vector<std::string> plotFileSuffixes(const RunPlotRequest& request) {
 }
 
 Result<std::monostate> stageRunPlots(const RunPlotRequest& request,
-                                     const std::vector<SimulationRun>& runs, ControllerType own,
-                                     const std::string& sceneName, const std::string& directory,
-                                     StagedFiles& files) {
+                                     const std::vector<SimulationRun>& runs, const Scene& scene,
+                                     const std::string& directory, StagedFiles& files,
+                                     const TimeOptimalTiming* retimed) {
+  const ControllerType own = scene.controller.type;
+  const std::string& sceneName = scene.name;
   if (request.formats.empty() || runs.empty()) return std::monostate{};
   ensureApplication();
   const std::filesystem::path folder(directory);
@@ -123,6 +125,7 @@ Result<std::monostate> stageRunPlots(const RunPlotRequest& request,
   for (widgets::PlotFormat format : request.formats) {
     for (const SimulationRun& run : runs) {
       widgets::FigureOptions figure = request.figure;
+      figure.limits = widgets::torqueLimitLines(scene);
       figure.page.title = QString::fromStdString(sceneName + " — joint torques, " +
                                                  std::string(toString(run.controller)));
       const std::string stem = "torques-" + std::string(toString(run.controller));
@@ -137,6 +140,14 @@ Result<std::monostate> stageRunPlots(const RunPlotRequest& request,
                                                        figure));
         !staged)
       return staged;
+    if (retimed != nullptr) {
+      widgets::FigureOptions plane = request.figure;
+      plane.page.title = QString::fromStdString(sceneName + " — phase plane of the time-optimal timing, T = ") +
+                         QString::number(retimed->duration, 'f', 3) + QStringLiteral(" s");
+      if (auto staged = stage("phase-plane", format, widgets::renderPhasePlaneFigure(*retimed, format, plane));
+          !staged)
+        return staged;
+    }
   }
   return std::monostate{};
 }

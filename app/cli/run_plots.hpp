@@ -6,7 +6,8 @@
 ///
 /// Files: DIR/torques-<controller>.<format> for each run (the torque dock's figure) and
 /// DIR/errors.<format> (the error dock's figure; with more than one controller, "compare" on,
-/// the scene's own controller first).
+/// the scene's own controller first); for a time-optimal scene also DIR/phase-plane.<format>
+/// (the Phase plane dock's figure: ż(z) under the maximum-velocity curve).
 
 #include <memory>
 #include <string>
@@ -15,7 +16,9 @@
 #include <CLI/CLI.hpp>
 
 #include "posturelab/core/atomic_file.hpp"
+#include "posturelab/control/time_optimal_scaling.hpp"
 #include "posturelab/core/result.hpp"
+#include "posturelab/model/scene.hpp"
 #include "posturelab/sim/simulation.hpp"
 
 namespace posturelab::cli {
@@ -64,10 +67,12 @@ std::vector<std::string> plotFileSuffixes(const RunPlotRequest& request);
 
 /// Renders every figure in every format and stages it into `files` under `directory`.
 /// Creates the offscreen QApplication on first use (QT_QPA_PLATFORM is set to "offscreen"
-/// unless the caller chose a platform). `own` is the scene's controller (first in "compare").
+/// unless the caller chose a platform). `scene`: its name titles the figures, its controller
+/// comes first in "compare", its motors' limits are drawn in the torque figures. `retimed`: the
+/// time-optimal scene's retiming with its phase plane (null: no phase-plane figure).
 Result<std::monostate> stageRunPlots(const RunPlotRequest& request,
-                                     const std::vector<SimulationRun>& runs, ControllerType own,
-                                     const std::string& sceneName, const std::string& directory,
-                                     StagedFiles& files);
+                                     const std::vector<SimulationRun>& runs, const Scene& scene,
+                                     const std::string& directory, StagedFiles& files,
+                                     const TimeOptimalTiming* retimed = nullptr);
 
 }  // namespace posturelab::cli

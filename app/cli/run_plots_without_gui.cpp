@@ -23,9 +23,8 @@ Result<std::shared_ptr<const RunPlotRequest>> readRunPlotRequest(const RunPlotAr
 
 std::vector<std::string> plotFileSuffixes(const RunPlotRequest&) { return {}; }
 
-Result<std::monostate> stageRunPlots(const RunPlotRequest&, const std::vector<SimulationRun>&,
-                                     ControllerType, const std::string&, const std::string&,
-                                     StagedFiles&) {
+Result<std::monostate> stageRunPlots(const RunPlotRequest&, const std::vector<SimulationRun>&, const Scene&,
+                                     const std::string&, StagedFiles&, const TimeOptimalTiming*) {
   return fail(std::string("plots ") + kPlotsNeedGui);
 }
 

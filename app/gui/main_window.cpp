@@ -30,6 +30,7 @@
 #include "app/gui/resources.hpp"
 #include "app/gui/runners/background_work_bar.hpp"
 #include "app/gui/runners/memory_error_dialog.hpp"
+#include "app/gui/phase_plane_dock.hpp"
 #include "app/gui/stability_dock.hpp"
 #include "app/gui/tool_icons.hpp"
 #include "app/gui/tools/obstacle_tool.hpp"
@@ -107,15 +108,20 @@ void MainWindow::createViews() {
   stability_ = new StabilityDock;
   stability_->setObjectName("stabilityView");
   stabilityDock_ = makeDock(tr("Stability"), "stabilityDock", stability_);
+  phasePlane_ = new PhasePlaneDock;
+  phasePlane_->setObjectName("phasePlaneView");
+  phasePlaneDock_ = makeDock(tr("Phase plane"), "phasePlaneDock", phasePlane_);
 
   addDockWidget(Qt::RightDockWidgetArea, postureDock_);
   addDockWidget(Qt::RightDockWidgetArea, propertiesDock_);
   addDockWidget(Qt::RightDockWidgetArea, stabilityDock_);
+  addDockWidget(Qt::RightDockWidgetArea, phasePlaneDock_);
   addDockWidget(Qt::BottomDockWidgetArea, torqueDock_);
   addDockWidget(Qt::BottomDockWidgetArea, errorDock_);
   splitDockWidget(torqueDock_, errorDock_, Qt::Horizontal);
   tabifyDockWidget(postureDock_, propertiesDock_);
   tabifyDockWidget(propertiesDock_, stabilityDock_);
+  tabifyDockWidget(stabilityDock_, phasePlaneDock_);
   postureDock_->raise();
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   resizeDocks({postureDock_}, {480}, Qt::Horizontal);
@@ -210,7 +216,7 @@ void MainWindow::createMenus() {
   edit->addAction(duplicateAction_);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  for (QDockWidget* dock : {postureDock_, torqueDock_, errorDock_, propertiesDock_, stabilityDock_})
+  for (QDockWidget* dock : {postureDock_, torqueDock_, errorDock_, propertiesDock_, stabilityDock_, phasePlaneDock_})
     view->addAction(dock->toggleViewAction());
   view->addSeparator();
   view->addAction(fitAction_);
@@ -284,6 +290,10 @@ void MainWindow::connectParts() {
   // Stability does not depend on the obstacles: an obstacle drag keeps the map.
   connect(&document_, &SceneDocument::sceneChanged, stability_, [this](SceneChanges what) {
     if (what != SceneChanges(SceneChange::Obstacles)) stability_->setScene(document_.scene());
+  });
+  // The phase plane follows every retiming: load, edit, waypoint drag (not obstacles: no timing).
+  connect(&document_, &SceneDocument::sceneChanged, phasePlane_, [this](SceneChanges what) {
+    if (what != SceneChanges(SceneChange::Obstacles)) phasePlane_->setScene(document_.scene());
   });
   // The map's marker sets Kp and Kv together: one undo step.
   connect(stability_, &StabilityDock::gainsChosen, this, [this](double kp, double kv) {
@@ -378,7 +388,7 @@ bool MainWindow::waitUntilIdle(int timeoutMilliseconds) {
   timer.start();
   while (timer.elapsed() < timeoutMilliseconds) {
     QApplication::processEvents(QEventLoop::AllEvents, 10);
-    if (!simulation_.isBusy() && !obstacleMap_.isBusy() && result()) {
+    if (!simulation_.isBusy() && !obstacleMap_.isBusy() && !phasePlane_->isComputing() && result()) {
       QApplication::processEvents();
       return true;
     }

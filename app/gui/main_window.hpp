@@ -107,7 +107,7 @@ class MainWindow : public QMainWindow {
   /// File ▸ Export ▸ Plots (torque and error figures to PNG, PDF, SVG).
   PlotExporter* plotExporter() const { return plotExporter_; }
 
-  /// Runs the event loop until the simulation and the obstacle map are done and on display
+  /// Runs the event loop until the simulation, the obstacle map and the phase plane are done and on display
   /// (or `timeoutMilliseconds` passed). True when idle.
   bool waitUntilIdle(int timeoutMilliseconds);
   /// Pauses playback at the end of the trace and draws that frame.
@@ -153,6 +153,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* propertiesDock_ = nullptr;
   QDockWidget* stabilityDock_ = nullptr;
   class StabilityDock* stability_ = nullptr;  ///< the Stability dock's map (app/gui/stability_dock.hpp)
+  QDockWidget* phasePlaneDock_ = nullptr;
+  class PhasePlaneDock* phasePlane_ = nullptr;  ///< the time-optimal phase plane (app/gui/phase_plane_dock.hpp)
 
   SceneFileController* files_ = nullptr;
   Autosaver* autosaver_ = nullptr;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Real motors in the workbench, driven as a user drives it: the torque limit typed into
 // Properties ▸ Arm, Simulation ▸ Fastest timing as one undoable edit (refused with the reason
-// without a limit), the duration the retimed T shown read-only, and a waypoint moved retiming it.
+// without a limit), the duration the retimed T shown read-only, the torque plot shading the
+// stretches where the run saturated, and a waypoint moved retiming it.
 
 #include <QAction>
 #include <QApplication>
@@ -16,6 +17,7 @@
 
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/main_window.hpp"
+#include "widgets/torque_plot.hpp"
 #include "posturelab/sim/scene_timing.hpp"
 #include "widgets/number_spin_box.hpp"
 #include "widgets/properties_panel.hpp"
@@ -103,6 +105,27 @@ class TestGuiMotors : public QObject {
     QVERIFY(contact != nullptr);
     QVERIFY2(contact->text().contains(QStringLiteral("saturated ")) && contact->text().contains(QStringLiteral("% of the run")),
              qPrintable(contact->text()));
+  }
+
+  void torquePlotShadesTheSaturatedStretches() {
+    // f = 0.8 leaves a fifth of the limit for feedback: the feedforward run never saturates, no
+    // shading; f = 1 saturates, and the torque plot shades where.
+    window_ = testing::windowOnFile(QStringLiteral(POSTURELAB_SCENES_DIR "/paper-motors.json"), QSize(1400, 900),
+                                    kIdleWait);
+    QVERIFY(window_ != nullptr);
+    window_->activateWindow();
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QVERIFY(window_->result() && window_->result()->runs.front().saturatedSteps);
+    QCOMPARE(*window_->result()->runs.front().saturatedSteps, 0);
+    QCOMPARE(window_->torquePlot()->saturatedIntervalCount(), 0);
+    testing::typeInto(testing::propertiesField(*window_, "/timing/torque_fraction"), QStringLiteral("1"));
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    const SimulationRun& run = window_->result()->runs.front();
+    QVERIFY(run.saturatedSteps && *run.saturatedSteps > 0);
+    const int bands = window_->torquePlot()->saturatedIntervalCount();
+    QVERIFY2(bands > 0, qPrintable(QString::number(bands)));
+    // Each band is a stretch of rows with `saturated` > 0: no more bands than saturated rows.
+    QVERIFY(bands <= *run.saturatedSteps);
   }
 
   void movingAWaypointRetimes() {

@@ -131,6 +131,7 @@ class TestGuiPlotExport : public QObject {
   void legendsStayBesideTheData();
 
   void cliWritesEveryFigureInEveryFormat();
+  void cliWritesThePhasePlaneOfATimeOptimalScene();
   void cliRefusesBadPlotOptions();
 
   void dialogExportMatchesCliPixelForPixel();
@@ -328,6 +329,22 @@ void TestGuiPlotExport::cliWritesEveryFigureInEveryFormat() {
   QVERIFY(readBytes(QDir(out).filePath(QStringLiteral("errors.pdf"))).startsWith("%PDF-"));
   QVERIFY2(result.err.trimmed().isEmpty() || result.err.contains("collision"),
            qPrintable("unexpected messages: " + result.err));
+}
+
+void TestGuiPlotExport::cliWritesThePhasePlaneOfATimeOptimalScene() {
+  // paper-motors is time-optimal: one more figure, phase-plane.png (paper.json, bang-bang, has
+  // none: cliWritesEveryFigureInEveryFormat lists its folder exactly).
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QString out = dir.filePath(QStringLiteral("out"));
+  const Outcome result = runCli({"run", QStringLiteral(POSTURELAB_SCENES_DIR "/paper-motors.json"), "--controller",
+                                 "feedforward", "--out", out, "--plots", "png", "--plot-size", "640x400"});
+  QVERIFY2(result.exitCode == 0, qPrintable(result.err));
+  QImage plane(QDir(out).filePath(QStringLiteral("phase-plane.png")));
+  QVERIFY(!plane.isNull());
+  QCOMPARE(plane.size(), QSize(640, 400));
+  QVERIFY2(colouredPixels(plane) > plane.width(), "the profile and the boundary should be drawn");
+  QVERIFY(QFile::exists(QDir(out).filePath(QStringLiteral("torques-feedforward.png"))));
 }
 
 void TestGuiPlotExport::cliRefusesBadPlotOptions() {

@@ -15,6 +15,7 @@
 #include "app/gui/export/export_folders.hpp"
 #include "app/gui/main_window.hpp"
 #include "widgets/error_plot.hpp"
+#include "widgets/motor_marks.hpp"
 #include "widgets/run_figures.hpp"
 #include "widgets/torque_plot.hpp"
 
@@ -123,6 +124,7 @@ Result<QStringList> PlotExporter::exportPlots(const PlotExportChoice& choice,
   figure.page = choice.page;
   figure.joint = window_->torquePlot()->selectedJoint();
   figure.logScale = window_->errorPlot()->logScale();
+  figure.limits = widgets::torqueLimitLines(result->scene);
   const QString sceneName = QString::fromStdString(result->scene.name);
   const QDir folder(choice.folder);
 

@@ -10,6 +10,7 @@
 #include "app/gui/presenters/playback_clock.hpp"
 #include "app/gui/presenters/properties_presenter.hpp"
 #include "widgets/error_plot.hpp"
+#include "widgets/motor_marks.hpp"
 #include "widgets/posture_space_view.hpp"
 #include "widgets/run_figures.hpp"
 #include "widgets/torque_plot.hpp"
@@ -82,11 +83,11 @@ void PlaybackPresenter::showResult(std::shared_ptr<const SimulationResult> resul
     for (const SimulationRun& run : result_->runs) runs.push_back(&run);
     widgets::showRunErrors(*views_.errorPlot, runs);
   }
-  // The motors' limit (the largest joint's) and, for the time-optimal timing, f·limit.
-  double limit = 0.0;
-  if (const auto limits = scene.torqueLimits(); limits && *limits) limit = (*limits)->maxCoeff();
-  views_.torquePlot->setTorqueLimits(
-      limit, scene.timing.profile == TimingProfile::TimeOptimal ? scene.timing.torqueFraction * limit : 0.0);
+  // The motors' limit (the largest joint's) and, for the time-optimal timing, f·limit; the
+  // stretches where the run saturated shaded.
+  const widgets::TorqueLimitLines lines = widgets::torqueLimitLines(scene);
+  views_.torquePlot->setTorqueLimits(lines.limit, lines.feedforwardLimit);
+  views_.torquePlot->setSaturatedIntervals(widgets::saturatedIntervals(own.trace));
   views_.workspace->setLinkWidth(scene.arm.effectiveWidth());
   emit resultShown(*result_);
 
