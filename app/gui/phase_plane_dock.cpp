@@ -33,7 +33,8 @@ QString PhasePlaneDock::notTimeOptimal() {
 }
 
 void PhasePlaneDock::setScene(const Scene& scene) {
-  if (scene.timing.profile != TimingProfile::TimeOptimal) {
+  timeOptimal_ = scene.timing.profile == TimingProfile::TimeOptimal;
+  if (!timeOptimal_) {
     job_.cancel();
     plot_->showExplanation(notTimeOptimal());
     return;
@@ -50,9 +51,13 @@ void PhasePlaneDock::setScene(const Scene& scene) {
     if (context.control.cancelled()) return {};
     if (!retimed)
       return [this, message = QString::fromStdString(retimed.error())] {
-        plot_->showExplanation(tr("No phase plane: %1").arg(message));
+        if (timeOptimal_) plot_->showExplanation(tr("No phase plane: %1").arg(message));
       };
-    return [this, timed = std::move(retimed).value()] { plot_->setPhasePlane(timed.phasePlane, timed.duration); };
+    // A job cancelled just after its last check still delivers: the scene may have left the
+    // time-optimal timing since, and then the explanation stays.
+    return [this, timed = std::move(retimed).value()] {
+      if (timeOptimal_) plot_->setPhasePlane(timed.phasePlane, timed.duration);
+    };
   });
 }
 

@@ -36,6 +36,7 @@ class PhasePlaneDock : public QWidget {
 
  private:
   widgets::PhasePlanePlot* plot_ = nullptr;
+  bool timeOptimal_ = false;  ///< the scene shown last is time-optimal (its deliveries are wanted)
   DebouncedJob job_;
 };
 
