@@ -96,6 +96,28 @@ class TestGuiWidgetsTorqueHeatMap : public QObject {
     QCOMPARE(jointCosts[1].points, jointCosts[0].points);
   }
 
+  void aThousandLinksCostNoMoreGraphsThanTen() {
+    // The same delivery (setFigure of a run built off the GUI thread) for 10 and 1000 links:
+    // the 1000-link one hands QCustomPlot no more graphs and legend entries than the 10-link
+    // one, and no more cells than the heat map's fixed kHeatRows × kHeatColumns.
+    TorquePlot::DeliveryCost cost[2];
+    const int links[2] = {10, 1000};
+    for (int which = 0; which < 2; ++which) {
+      TorquePlot plot;
+      plot.resize(700, 300);
+      plot.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&plot));
+      plot.setFigure(widgets::buildTorqueFigure(syntheticRun(links[which], ControllerType::Feedforward)));
+      QCOMPARE(plot.jointCount(), links[which]);
+      cost[which] = plot.deliveryCost();
+    }
+    QCOMPARE(cost[0].graphs, 2 * links[0]);  // τ_ff and τ of each of the 10 joints
+    QVERIFY(cost[0].legendItems > 0);
+    QVERIFY(cost[1].graphs <= cost[0].graphs);
+    QVERIFY(cost[1].legendItems <= cost[0].legendItems);
+    QVERIFY(cost[1].points <= qsizetype{widgets::kHeatRows} * widgets::kHeatColumns);
+  }
+
   void heatMapKeepsEachBinsPeak() {
     // 40 joints (one row each) over 1601 rows (1024 columns): cell (r, c) is the sample of
     // joint r in time bin c of largest |τ|, exactly.
