@@ -704,6 +704,17 @@
         <source>More menus</source>
         <translation>Weitere Menüs</translation>
     </message>
+    <message>
+        <source>Phase plane</source>
+        <translation>Phasenebene</translation>
+    </message>
+</context>
+<context>
+    <name>posturelab::gui::MessageStatusBar</name>
+    <message>
+        <source>Message</source>
+        <translation>Meldung</translation>
+    </message>
 </context>
 <context>
     <name>posturelab::gui::ModelExportController</name>
@@ -844,6 +855,25 @@
     <message>
         <source>Planned %1 waypoints in %2 ms (min clearance %3 m)</source>
         <translation>%1 Stützpunkte in %2 ms geplant (kleinster Abstand %3 m)</translation>
+    </message>
+</context>
+<context>
+    <name>posturelab::gui::PhasePlaneDock</name>
+    <message>
+        <source>Phase plane</source>
+        <translation>Phasenebene</translation>
+    </message>
+    <message>
+        <source>The time-optimal timing&apos;s speed along the path against the fastest speed the motors allow at each point.</source>
+        <translation>Die Geschwindigkeit der zeitoptimalen Zeitplanung entlang der Bahn gegenüber der größten Geschwindigkeit, die die Motoren an jedem Punkt zulassen.</translation>
+    </message>
+    <message>
+        <source>No phase plane: the scene&apos;s timing is not time-optimal (Simulation ▸ Fastest timing makes it so).</source>
+        <translation>Keine Phasenebene: Die Zeitplanung der Szene ist nicht zeitoptimal (Simulation ▸ Schnellster Zeitverlauf macht sie dazu).</translation>
+    </message>
+    <message>
+        <source>No phase plane: %1</source>
+        <translation>Keine Phasenebene: %1</translation>
     </message>
 </context>
 <context>
@@ -1223,7 +1253,7 @@
     </message>
     <message>
         <source>Message</source>
-        <translation>Meldung</translation>
+        <translation type="vanished">Meldung</translation>
     </message>
     <message>
         <source>x = %1 m, y = %2 m</source>
@@ -1629,6 +1659,14 @@
         <source>out of reach</source>
         <translation>außer Reichweite</translation>
     </message>
+    <message>
+        <source>Shift held: drag the tip around the base to turn α0 with the pointer; the tip stays</source>
+        <translation>Umschalt gedrückt: die Spitze um die Basis ziehen, um α0 mit dem Zeiger zu drehen; die Spitze bleibt</translation>
+    </message>
+    <message>
+        <source>Drag the tip to move it (α0 held); hold Shift and drag around the base to turn α0</source>
+        <translation>Die Spitze ziehen, um sie zu bewegen (α0 bleibt); mit gedrückter Umschalttaste um die Basis ziehen, um α0 zu drehen</translation>
+    </message>
 </context>
 <context>
     <name>posturelab::gui::WaypointTool</name>
@@ -1787,6 +1825,41 @@
     <message>
         <source>posture error</source>
         <translation>Haltungsfehler</translation>
+    </message>
+</context>
+<context>
+    <name>posturelab::widgets::PhasePlanePlot</name>
+    <message>
+        <source>Phase plane</source>
+        <translation>Phasenebene</translation>
+    </message>
+    <message>
+        <source>The time-optimal time scaling ż(z) under the boundary of what the motors allow.</source>
+        <translation>Die zeitoptimale Zeitskalierung ż(z) unter der Grenze dessen, was die Motoren zulassen.</translation>
+    </message>
+    <message>
+        <source>z (path parameter)</source>
+        <translation>z (Bahnparameter)</translation>
+    </message>
+    <message>
+        <source>ż [1/s]</source>
+        <translation>ż [1/s]</translation>
+    </message>
+    <message>
+        <source>time-optimal ż(z)</source>
+        <translation>zeitoptimales ż(z)</translation>
+    </message>
+    <message>
+        <source>maximum-velocity curve</source>
+        <translation>Höchstgeschwindigkeitskurve</translation>
+    </message>
+    <message>
+        <source>controllable bound</source>
+        <translation>steuerbare Grenze</translation>
+    </message>
+    <message>
+        <source>T = %1 s on %2 grid intervals; peak ż = %3 1/s. The profile rides the boundary where a limit binds.</source>
+        <translation>T = %1 s auf %2 Gitterintervallen; größtes ż = %3 1/s. Das Profil läuft auf der Grenze, wo eine Beschränkung greift.</translation>
     </message>
 </context>
 <context>
