@@ -51,7 +51,13 @@ std::optional<int> handOverToHelper(const std::vector<std::string>& args, std::o
   ::execv(program.c_str(), argv.data());
   const int error = errno;
   err << "posturelab-cli: figures and plans are made by " << program << ", which cannot be started ("
-      << std::strerror(error) << ")\n";
+      << std::strerror(error) << ")";
+  // Not there at all: posturelab-cli is installed without the workbench's package, which holds
+  // the helper (cmake/Packaging.cmake).
+  if (error == ENOENT) {
+    err << "; it is in the package " << kHelperPackage << " (apt install " << kHelperPackage << ")";
+  }
+  err << "\n";
   return kExitFailure;
 }
 

@@ -26,6 +26,9 @@ namespace posturelab::cli {
 
 /// The helper's file name.
 inline constexpr const char* kHelperName = "posturelab-cli-full";
+/// The Debian package that installs the helper (the workbench's, cmake/Packaging.cmake), which
+/// posturelab-cli names when the helper is missing.
+inline constexpr const char* kHelperPackage = "posturelab";
 
 /// Whether the parsed `command` needs the helper: `plan`, `render` (frames drawn by the
 /// workspace painter, encoded by FFmpeg), or any of --plots, --plot-size,

@@ -6,7 +6,8 @@
 # 2. `run SCENE --out DIR --plots svg` through CLI writes the same figures, trace and summary
 #    rows as the helper itself does (the helper is what draws).
 # 3. A copy of CLI without its helper beside it (nor in ../libexec/posturelab): `run` works;
-#    `run --plots svg` and `plan` exit 1 naming the helper, and write nothing.
+#    `run --plots svg` and `plan` exit 1 naming the helper and the package posturelab that
+#    installs it, and write nothing.
 cmake_minimum_required(VERSION 3.25)
 foreach(variable CLI HELPER SCENE WORK_DIR)
   if(NOT DEFINED ${variable})
@@ -59,8 +60,10 @@ endif()
 foreach(arguments "run;${SCENE};--out;${alone}/figures;--plots;svg" "plan;${SCENE};--goal-tip;0.6;0.3")
   execute_process(COMMAND ${alone}/${name} ${arguments} RESULT_VARIABLE status OUTPUT_VARIABLE out
                   ERROR_VARIABLE errors)
-  if(NOT (status EQUAL 1) OR NOT errors MATCHES "posturelab-cli-full")
-    refuse("posturelab-cli without its helper, ${arguments}: exit ${status}, '${errors}' (expected 1 naming posturelab-cli-full)")
+  if(NOT (status EQUAL 1) OR NOT errors MATCHES "posturelab-cli-full"
+     OR NOT errors MATCHES "in the package posturelab \\(apt install posturelab\\)")
+    refuse("posturelab-cli without its helper, ${arguments}: exit ${status}, '${errors}' (expected 1 "
+           "naming posturelab-cli-full and the package posturelab that installs it)")
   endif()
   if(EXISTS ${alone}/figures OR NOT out STREQUAL "")
     refuse("posturelab-cli without its helper, ${arguments}: wrote something")
