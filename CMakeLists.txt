@@ -109,9 +109,10 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 
 include(cmake/PrecompiledHeaders.cmake)
 include(GNUInstallDirs)
-# Every install rule without a component belongs to the application (Runtime, the Debian
-# package); the engine's headers, libraries and CMake package are Development.
-set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Runtime)
+# Every install rule names its component, one per Debian package (cmake/Packaging.cmake: cli,
+# workbench, python, Development); one without would land in Unassigned, which Packaging.cmake
+# refuses.
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME Unassigned)
 # The engine's public headers install as <prefix>/include/posturelab/<folder>/<file>.hpp.
 set(POSTURELAB_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/posturelab)
 add_subdirectory(engine)

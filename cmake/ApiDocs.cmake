@@ -4,8 +4,9 @@
 # them: <posturelab/sim/simulation.hpp>) with docs/api/mainpage.md, into build/docs/api/html;
 # every Doxygen warning fails it.
 # `cmake --build build --target docs`; part of the default build when Doxygen is there
-# (POSTURELAB_API_DOCS), installed into the package's doc folder (share/doc/posturelab/api), and
-# built by the test api_docs (label docs) so that CI fails on a warning.
+# (POSTURELAB_API_DOCS), installed with the engine's headers (component Development, the package
+# posturelab-dev: share/doc/posturelab-dev/api), and built by the test api_docs (label docs)
+# so that CI fails on a warning.
 find_package(Doxygen 1.9)
 option(POSTURELAB_API_DOCS "Build the engine's API documentation (Doxygen) with the default build" ${DOXYGEN_FOUND})
 if(NOT DOXYGEN_FOUND)
@@ -35,7 +36,8 @@ add_custom_command(OUTPUT ${_api_stamp}
   COMMENT "Doxygen: the engine's API documentation (docs/api/html)" VERBATIM)
 if(POSTURELAB_API_DOCS)
   add_custom_target(docs ALL DEPENDS ${_api_stamp})
-  install(DIRECTORY ${POSTURELAB_API_DOCS_DIR}/html/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/posturelab/api)
+  install(DIRECTORY ${POSTURELAB_API_DOCS_DIR}/html/ DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/posturelab-dev/api
+          COMPONENT Development)
 else()
   add_custom_target(docs DEPENDS ${_api_stamp})
 endif()

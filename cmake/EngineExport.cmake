@@ -9,8 +9,8 @@
 #
 # and writes #include <posturelab/sim/simulation.hpp>.
 #
-# (or one folder's library, e.g. posturelab::kinematics). The Debian package (cmake/Packaging.cmake)
-# holds only the Runtime component. tests/consumer is such a project; the ctest test
+# (or one folder's library, e.g. posturelab::kinematics). The Debian package posturelab-dev
+# (cmake/Packaging.cmake) holds the Development component. tests/consumer is such a project; the ctest test
 # engine_package_consumer installs this build and builds and runs it.
 include(CMakePackageConfigHelpers)
 

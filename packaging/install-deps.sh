@@ -43,6 +43,8 @@ packages=(
   # the Debian package and its checks (tests/packaging): man pages from --help, lintian,
   # the MIME database tools (update-mime-database, gio) for the scene type
   dpkg-dev desktop-file-utils appstream help2man lintian shared-mime-info libglib2.0-bin
+  # each package installed into a fresh minimal Debian 12 root (tests/packaging/test_deb_install.sh)
+  debootstrap
 )
 
 missing=()

@@ -2,8 +2,8 @@
 # The Python package `posturelab` for Debian's python3, built into build/python/posturelab/:
 #   PYTHONPATH=build/python /usr/bin/python3 -c "import posturelab"
 # the compiled engine `posturelab._posturelab` (pybind11) and the Python beside it (posturelab/:
-# executors, pandas, plots, its PEP 561 stubs and py.typed). The .deb installs the package into
-# /usr/lib/python3/dist-packages/posturelab. Debian's interpreter is used
+# executors, pandas, plots, its PEP 561 stubs and py.typed). The package python3-posturelab
+# (component python, cmake/Packaging.cmake) installs it into /usr/lib/python3/dist-packages/posturelab. Debian's interpreter is used
 # even when another python3 comes first on PATH (a pyenv one may lack NumPy): pass
 # -DPython3_EXECUTABLE=... to build for another.
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -30,8 +30,8 @@ foreach(_file IN LISTS POSTURELAB_PYTHON_FILES)
 endforeach()
 list(TRANSFORM POSTURELAB_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/posturelab/)
 
-install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages/posturelab)
-install(FILES ${POSTURELAB_PYTHON_FILES} DESTINATION lib/python3/dist-packages/posturelab)
+install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages/posturelab COMPONENT python)
+install(FILES ${POSTURELAB_PYTHON_FILES} DESTINATION lib/python3/dist-packages/posturelab COMPONENT python)
 
 if(POSTURELAB_BUILD_TESTS)
   # pytest on python/tests with the module from the build tree, Debian's NumPy and pytest.

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Builds the Debian package from a complete build tree, unpacks it and checks what it holds:
+# Builds the Debian packages from a complete build tree (cmake/Packaging.cmake: posturelab-cli,
+# posturelab, python3-posturelab, posturelab-dev), unpacks them and checks what they hold:
 #   test_deb_package.sh BUILD_DIR SOURCE_DIR VERSION [fortified|plain]
-# Files (binaries, scenes, desktop entry, metainfo, icons), the control fields (Depends from
-# dpkg-shlibdeps), desktop-file-validate, appstreamcli validate, the packaged
+# Files (binaries, scenes, desktop entry, metainfo, icons) each in its package, the control
+# fields (Depends from dpkg-shlibdeps and between the packages, Suggests), desktop-file-validate, appstreamcli validate, the packaged
 # posturelab-cli on the packaged scenes, the packaged GUI's --screenshot with the scenes
-# of the package, and what Debian asks (section 7: copyright, changelog, man pages,
-# completion, hardening, the scene MIME type, lintian). Every failed check is printed; exit 1
+# of the package, and what Debian asks (section 7: copyright, changelog, man pages that troff
+# reads without a warning, completion, hardening, the scene MIME type, lintian on each package).
+# test_deb_install.sh installs them into fresh Debian 12 roots. Every failed check is printed; exit 1
 # if any failed.
 set -euo pipefail
 build=$1 source=$2 version=$3 compiled=${4:-plain}
@@ -22,33 +24,72 @@ for tool in cpack dpkg-deb dpkg-shlibdeps desktop-file-validate appstreamcli rea
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# 1. The package, from what the build tree holds.
+# 1. The packages, from what the build tree holds: exactly these four.
+packages=(posturelab-cli posturelab python3-posturelab posturelab-dev)
 (cd "$build" && cpack -G DEB -B "$work/out" >"$work/cpack.log" 2>&1) ||
   { cat "$work/cpack.log" >&2; echo "FAIL: cpack -G DEB" >&2; exit 1; }
-mapfile -t debs < <(find "$work/out" -maxdepth 1 -name '*.deb')
-[ ${#debs[@]} -eq 1 ] || { echo "FAIL: expected one .deb, got ${#debs[@]}" >&2; exit 1; }
-deb=${debs[0]}
 arch=$(dpkg --print-architecture)
-[ "$(basename "$deb")" = "posturelab_${version}_${arch}.deb" ] && pass "file name $(basename "$deb")" ||
-  fail "file name $(basename "$deb"), expected posturelab_${version}_${arch}.deb"
-
-# 2. Control fields.
-field() { dpkg-deb -f "$deb" "$1"; }
-[ "$(field Package)" = posturelab ] && pass "Package: posturelab" || fail "Package: $(field Package)"
-[ "$(field Version)" = "$version" ] && pass "Version: $version" || fail "Version: $(field Version), expected $version"
-depends=$(field Depends)
-for library in libc6 libstdc++6 libqt6widgets6 libqcustomplot2.1-qt6 libbox2d2 libompl16 libavcodec59 libavformat59 libswscale6; do
-  grep -Fq -e ", $library " -e ", $library," <<<", $depends," && pass "Depends names $library" ||
-    fail "Depends lacks $library: $depends"
+declare -A deb
+for package in "${packages[@]}"; do
+  deb[$package]=$work/out/${package}_${version}_${arch}.deb
+  [ -f "${deb[$package]}" ] || { echo "FAIL: cpack wrote no ${package}_${version}_${arch}.deb" >&2; exit 1; }
 done
+mapfile -t debs < <(find "$work/out" -maxdepth 1 -name '*.deb' -printf '%f\n' | sort)
+[ ${#debs[@]} -eq ${#packages[@]} ] && pass "cpack wrote ${debs[*]}" ||
+  fail "cpack wrote ${#debs[@]} packages, expected ${#packages[@]}: ${debs[*]}"
 
-# 3. The file list: everything under /usr, nothing from the build tree.
-dpkg-deb -c "$deb" | awk '{print $6}' | sed 's|^\./|/|' >"$work/contents"
-outside=$(grep -Ev '^/$|^/usr(/|$)' "$work/contents" || true)
-[ -z "$outside" ] && pass "every file is under /usr" || fail "files outside /usr: $outside"
-dpkg-deb -x "$deb" "$work/root"
+# 2. Control fields: Depends from dpkg-shlibdeps and between the packages of one version.
+field() { dpkg-deb -f "${deb[$1]}" "$2"; }  # field PACKAGE FIELD
+names() {  # names PACKAGE FIELD NAME...: FIELD of PACKAGE names every NAME
+  local package=$1 name=$2 value
+  value=$(field "$package" "$name")
+  shift 2
+  for item in "$@"; do
+    grep -Fq -e ", $item " -e ", $item," <<<", $value," && pass "$package $name names $item" ||
+      fail "$package $name lacks $item: $value"
+  done
+}
+for package in "${packages[@]}"; do
+  [ "$(field "$package" Package)" = "$package" ] && [ "$(field "$package" Version)" = "$version" ] &&
+    [ "$(field "$package" Source)" = posturelab ] && pass "$package $version from the source posturelab" ||
+    fail "$package: Package $(field "$package" Package), Version $(field "$package" Version), Source $(field "$package" Source)"
+done
+names posturelab-cli Depends libc6 libstdc++6 libbox2d2
+heavy=$(field posturelab-cli Depends | tr ',' '\n' | grep -E 'qt6|qcustomplot|ompl|libav|libsw|libgl|libegl|libx11' || true)
+[ -z "$heavy" ] && pass "posturelab-cli Depends names no Qt, QCustomPlot, OMPL, FFmpeg or OpenGL library" ||
+  fail "posturelab-cli Depends names $(echo $heavy)"
+names posturelab-cli Suggests parallel slurm-wlm posturelab
+names posturelab Depends "posturelab-cli (= $version)" libqt6widgets6 libqcustomplot2.1-qt6 libompl16 libavcodec59 libavformat59 libswscale6
+names python3-posturelab Depends python3 python3-numpy
+names posturelab-dev Depends libeigen3-dev nlohmann-json3-dev libbox2d-dev libompl-dev
+
+# 3. The file lists: everything under /usr, nothing from the build tree; each file in the
+# package it belongs to. All four are unpacked into one tree, as installed together.
 root=$work/root
+: >"$work/contents"
+for package in "${packages[@]}"; do
+  dpkg-deb -c "${deb[$package]}" | awk '{print $6}' | sed 's|^\./|/|' >"$work/contents.$package"
+  cat "$work/contents.$package" >>"$work/contents"
+  outside=$(grep -Ev '^/$|^/usr(/|$)' "$work/contents.$package" || true)
+  [ -z "$outside" ] && pass "every file of $package is under /usr" || fail "files of $package outside /usr: $outside"
+  dpkg-deb -x "${deb[$package]}" "$root"
+done
+doubled=$(grep -v '/$' "$work/contents" | sort | uniq -d)
+[ -z "$doubled" ] && pass "no file is in two packages" || fail "files in two packages: $doubled"
 expect_file() { [ -f "$root$1" ] && pass "$1" || fail "missing $1"; }
+in_package() {  # in_package PACKAGE PATH...: each PATH is a file of PACKAGE
+  local package=$1 path
+  shift
+  for path in "$@"; do
+    grep -qx -- "$path" "$work/contents.$package" && pass "$path is in $package" || fail "$path is not in $package"
+  done
+}
+in_package posturelab-cli /usr/bin/posturelab-cli /usr/share/man/man1/posturelab-cli.1.gz \
+  /usr/share/bash-completion/completions/posturelab-cli /usr/share/posturelab/scenes/paper.json
+in_package posturelab /usr/bin/posturelab /usr/libexec/posturelab/posturelab-cli-full \
+  /usr/share/man/man1/posturelab.1.gz /usr/share/applications/$app_id.desktop
+in_package python3-posturelab /usr/lib/python3/dist-packages/posturelab/__init__.py
+in_package posturelab-dev /usr/include/posturelab/sim/simulation.hpp /usr/lib/cmake/PostureLab/PostureLabConfig.cmake
 for binary in posturelab posturelab-cli; do
   expect_file "/usr/bin/$binary"
   [ -x "$root/usr/bin/$binary" ] || fail "/usr/bin/$binary is not executable"
@@ -124,10 +165,6 @@ if [ -n "$module" ]; then
     grep -qx "/usr/lib/python3/dist-packages/posturelab/$file" "$work/contents" && pass "posturelab/$file" ||
       fail "the package lacks /usr/lib/python3/dist-packages/posturelab/$file"
   done
-  for dependency in python3 python3-numpy; do
-    grep -Fq -e ", $dependency " -e ", $dependency," <<<", $depends," && pass "Depends names $dependency" ||
-      fail "Depends lacks $dependency: $depends"
-  done
   if PYTHONPATH="$root/usr/lib/python3/dist-packages" /usr/bin/python3 -c "
 import json, sys, posturelab
 run = posturelab.simulate(posturelab.load_scene(sys.argv[1]), 'feedforward')
@@ -185,25 +222,29 @@ screenshot "$work/relocated/bin/posturelab" "$work/relocated.png" || status=$?
 # Maintainer with an e-mail, a description whose synopsis is not repeated and whose lines fit,
 # hardened binaries, man pages and shell completion for both programs, the scene MIME type
 # registered and named by the desktop entry and the metainfo, and lintian itself when present.
+for package in "${packages[@]}"; do
+  doc=/usr/share/doc/$package
+  in_package "$package" "$doc/copyright" "$doc/changelog.gz"
+  grep -q '^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' "$root$doc/copyright" &&
+    grep -q '^License: GPL-3+' "$root$doc/copyright" && pass "$doc/copyright is DEP-5, GPL-3+" ||
+    fail "$doc/copyright is not a DEP-5 file naming GPL-3+"
+  changelog_head=$(gzip -dc "$root$doc/changelog.gz" 2>/dev/null | head -1 || true)
+  [[ $changelog_head == "posturelab ($version) "* ]] && pass "$doc/changelog.gz starts with $version" ||
+    fail "$doc/changelog.gz first line '$changelog_head', expected posturelab ($version) …"
+  maintainer=$(field "$package" Maintainer)
+  [[ $maintainer =~ ^[^\<]+\ \<[^@\>]+@[^\>]+\>$ ]] && pass "$package Maintainer: $maintainer" ||
+    fail "$package Maintainer without an e-mail: $maintainer"
+done
 doc=/usr/share/doc/posturelab
-expect_file "$doc/copyright"
-grep -q '^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/' "$root$doc/copyright" &&
-  grep -q '^License: GPL-3+' "$root$doc/copyright" && pass "copyright is DEP-5, GPL-3+" ||
-  fail "$doc/copyright is not a DEP-5 file naming GPL-3+"
-expect_file "$doc/changelog.gz"
-# The engine's API documentation (Doxygen, cmake/ApiDocs.cmake) with its main page.
-expect_file "$doc/api/index.html"
-grep -q "scene → run → trace" "$root$doc/api/index.html" 2>/dev/null && pass "$doc/api/index.html is the API main page" ||
-  fail "$doc/api/index.html lacks the API main page's data flow"
-changelog_head=$(gzip -dc "$root$doc/changelog.gz" 2>/dev/null | head -1 || true)
-[[ $changelog_head == "posturelab ($version) "* ]] && pass "changelog.gz starts with $version" ||
-  fail "changelog.gz first line '$changelog_head', expected posturelab ($version) …"
-maintainer=$(field Maintainer)
-[[ $maintainer =~ ^[^\<]+\ \<[^@\>]+@[^\>]+\>$ ]] && pass "Maintainer: $maintainer" || fail "Maintainer without an e-mail: $maintainer"
+# The engine's API documentation (Doxygen, cmake/ApiDocs.cmake) with its main page, beside its headers.
+api=/usr/share/doc/posturelab-dev/api/index.html
+in_package posturelab-dev "$api"
+grep -q "scene → run → trace" "$root$api" 2>/dev/null && pass "$api is the API main page" ||
+  fail "$api lacks the API main page's data flow"
 # A homepage only where the project has one (-DPOSTURELAB_HOMEPAGE, none by default): the
 # Homepage field, the copyright's Source and the metainfo's homepage name the same URL or are
 # all absent; no file of the package's metadata keeps an unsubstituted @VARIABLE@.
-homepage=$(field Homepage)
+homepage=$(field posturelab Homepage)
 copyright_source=$(sed -n 's/^Source: //p' "$root$doc/copyright")
 metainfo_homepage=$(sed -n 's|.*<url type="homepage">\(.*\)</url>.*|\1|p' "$root$metainfo")
 [ "$copyright_source" = "$homepage" ] && [ "$metainfo_homepage" = "$homepage" ] &&
@@ -212,11 +253,17 @@ metainfo_homepage=$(sed -n 's|.*<url type="homepage">\(.*\)</url>.*|\1|p' "$root
 [ -z "$homepage" ] || [[ $homepage =~ ^https?:// ]] || fail "Homepage is not an http(s) URL: $homepage"
 unsubstituted=$(grep -l '@[A-Z_]*@' "$root$doc/copyright" "$root$metainfo" 2>/dev/null || true)
 [ -z "$unsubstituted" ] && pass "no @VARIABLE@ left in copyright and metainfo" || fail "unsubstituted variables in $unsubstituted"
-mapfile -t description < <(field Description)
-[ "${#description[@]}" -ge 3 ] && [ "${description[1]# }" != "${description[0]}" ] &&
-  pass "Description synopsis not repeated" || fail "Description synopsis repeated or no extended text"
-long=$(printf '%s\n' "${description[@]}" | awk 'length($0) > 80' | head -1)
-[ -z "$long" ] && pass "Description lines ≤ 80" || fail "Description line over 80: $long"
+synopses=()
+for package in "${packages[@]}"; do
+  mapfile -t description < <(field "$package" Description)
+  synopses+=("${description[0]}")
+  [ "${#description[@]}" -ge 3 ] && [ "${description[1]# }" != "${description[0]}" ] &&
+    pass "$package Description synopsis not repeated" || fail "$package Description synopsis repeated or no extended text"
+  long=$(printf '%s\n' "${description[@]}" | awk 'length($0) > 80' | head -1)
+  [ -z "$long" ] && pass "$package Description lines ≤ 80" || fail "$package Description line over 80: $long"
+done
+[ "$(printf '%s\n' "${synopses[@]}" | sort -u | wc -l)" -eq ${#packages[@]} ] && pass "every package has its own synopsis" ||
+  fail "packages share a synopsis: $(printf '%s; ' "${synopses[@]}")"
 for binary in usr/bin/posturelab usr/bin/posturelab-cli; do
   readelf -d "$root/$binary" | grep -E 'BIND_NOW|FLAGS.*NOW' >/dev/null && readelf -lW "$root/$binary" | grep GNU_RELRO >/dev/null &&
     pass "$binary: full RELRO" || fail "$binary: not linked with -z relro -z now"
@@ -230,6 +277,14 @@ for program in posturelab posturelab-cli; do
   expect_file "$page"
   [ -f "$root$page" ] || continue
   gzip -dc "$root$page" | grep -i "^\.TH \"\?$program" >/dev/null && pass "$page is a man page" || fail "$page has no .TH $program"
+  # ASCII only (packaging/man-ascii.sh writes \[uXXXX]), so that troff reads it in the C locale.
+  gzip -dc "$root$page" | LC_ALL=C grep -n '[^[:print:][:space:]]' | head -3 >"$work/man-8bit.txt" || true
+  [ ! -s "$work/man-8bit.txt" ] && pass "$page is ASCII" || fail "$page holds non-ASCII bytes: $(cat "$work/man-8bit.txt")"
+  if command -v groff >/dev/null; then
+    gzip -dc "$root$page" | LC_ALL=C groff -ww -man -Tutf8 >/dev/null 2>"$work/troff.txt" || true
+    [ ! -s "$work/troff.txt" ] && pass "groff -ww -man reads $page without a warning under LC_ALL=C" ||
+      fail "groff -ww -man warns on $page: $(head -5 "$work/troff.txt")"
+  fi
   expect_file "/usr/share/bash-completion/completions/$program"
   expect_file "/usr/share/zsh/vendor-completions/_$program"
   bash -n "$root/usr/share/bash-completion/completions/$program" && pass "bash completion of $program parses" ||
@@ -277,7 +332,7 @@ if command -v lintian >/dev/null; then
   # Its exit status: 0 ran, nothing at --fail-on (errors); 2 ran and found errors (listed
   # below); 1 or anything else: lintian itself failed, and its silence is no "clean".
   lintian_status=0
-  lintian --tag-display-limit 0 -I "$deb" >"$work/lintian.txt" 2>&1 || lintian_status=$?
+  lintian --tag-display-limit 0 -I "${deb[@]}" >"$work/lintian.txt" 2>&1 || lintian_status=$?
   { grep -E '^[EWI]: ' "$work/lintian.txt" || true; } | sed 's/^/  lintian: /'
   if [ "$lintian_status" -ne 0 ] && [ "$lintian_status" -ne 2 ]; then
     fail "lintian did not run to its end (exit $lintian_status):"
