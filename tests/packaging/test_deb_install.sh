@@ -18,7 +18,21 @@
 # (packaging/install-deps.sh). Every failed check is printed; exit 1 if any failed.
 set -euo pipefail
 build=$1 source=$2 version=$3 cache=$4
-mirror=${POSTURELAB_DEBIAN_MIRROR:-http://deb.debian.org/debian}
+# The Debian archive this machine's apt uses (its bookworm entry, deb822 or one-line form), or
+# POSTURELAB_DEBIAN_MIRROR: the fresh roots are made from the same archive apt installs from.
+machine_mirror() {
+  local file
+  for file in /etc/apt/sources.list.d/*.sources; do
+    [ -f "$file" ] || continue
+    awk 'BEGIN { RS = ""; FS = "\n" }
+         /(^|\n)Suites:[^\n]*bookworm([ \t]|\n|$)/ && /(^|\n)Types:[^\n]*deb([ \t]|\n|$)/ {
+           for (i = 1; i <= NF; i++) if ($i ~ /^URIs:/) { split($i, f, /[ \t]+/); print f[2]; exit } }' "$file"
+  done | head -n 1
+  [ -f /etc/apt/sources.list ] &&
+    awk '$1 == "deb" && $0 ~ /[ \t]bookworm[ \t]/ { for (i = 2; i <= NF; i++) if ($i ~ /^[a-z]+:/) { print $i; exit } }' /etc/apt/sources.list
+}
+mirror=${POSTURELAB_DEBIAN_MIRROR:-$(machine_mirror | head -n 1)}
+[ -n "$mirror" ] || { echo "FAIL: no bookworm entry in this machine's apt sources (set POSTURELAB_DEBIAN_MIRROR)" >&2; exit 1; }
 
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
