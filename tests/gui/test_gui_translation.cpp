@@ -274,7 +274,7 @@ class WindowWalk {
       if (auto* dialog = qobject_cast<QDialog*>(w)) dialog->reject();
       else w->close();
     }
-    QTest::qWaitFor([&] { return openWindows(&window).isEmpty(); }, kShowWait);
+    QVERIFY(QTest::qWaitFor([&] { return openWindows(&window).isEmpty(); }, kShowWait));
   }
 };
 
