@@ -28,8 +28,10 @@ machine_mirror() {
          /(^|\n)Suites:[^\n]*bookworm([ \t]|\n|$)/ && /(^|\n)Types:[^\n]*deb([ \t]|\n|$)/ {
            for (i = 1; i <= NF; i++) if ($i ~ /^URIs:/) { split($i, f, /[ \t]+/); print f[2]; exit } }' "$file"
   done | head -n 1
-  [ -f /etc/apt/sources.list ] &&
+  if [ -f /etc/apt/sources.list ]; then
     awk '$1 == "deb" && $0 ~ /[ \t]bookworm[ \t]/ { for (i = 2; i <= NF; i++) if ($i ~ /^[a-z]+:/) { print $i; exit } }' /etc/apt/sources.list
+  fi
+  return 0
 }
 mirror=${POSTURELAB_DEBIAN_MIRROR:-$(machine_mirror | head -n 1)}
 [ -n "$mirror" ] || { echo "FAIL: no bookworm entry in this machine's apt sources (set POSTURELAB_DEBIAN_MIRROR)" >&2; exit 1; }
