@@ -98,12 +98,17 @@ class TestGuiTipPathTool : public QObject {
       QTest::qWait(20);
     }
     QTest::mouseRelease(view, Qt::LeftButton, Qt::NoModifier, to);
-    QTRY_VERIFY_WITH_TIMEOUT(!tool->isRunning(), kWait);
-    QTRY_COMPARE_WITH_TIMEOUT(undo->count(), afterClicks + 1, kWait);
-    const Scene& dragged = window_->document()->scene();
-    const PosturePath draggedPath(dragged.path.waypoints, dragged.path.interpolation);
+    // The moves' trackings may finish (and the tool stand idle for a moment) before the
+    // release's own one starts: wait for the path that ends at the released point, then check
+    // that the drag was one undo step and nothing runs.
     const QPointF released = view->mapToWorld(QPointF(to));
-    QVERIFY((tipOf(dragged, draggedPath.eta(1.0)) - Eigen::Vector2d(released.x(), released.y())).norm() < 1e-6);
+    auto endsAtRelease = [&] {
+      const Scene& dragged = window_->document()->scene();
+      const PosturePath draggedPath(dragged.path.waypoints, dragged.path.interpolation);
+      return (tipOf(dragged, draggedPath.eta(1.0)) - Eigen::Vector2d(released.x(), released.y())).norm() < 1e-6;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(endsAtRelease() && !tool->isRunning(), kWait);
+    QCOMPARE(undo->count(), afterClicks + 1);
 
     // POSTURELAB_SCREENSHOT_DIR=folder keeps a picture of the window with the run played to the end.
     if (const QString shots = qEnvironmentVariable("POSTURELAB_SCREENSHOT_DIR"); !shots.isEmpty()) {
