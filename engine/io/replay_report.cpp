@@ -156,10 +156,28 @@ std::string fillTemplate(std::string_view page, const std::map<std::string, std:
   return out;
 }
 
+/// s = max(1, ⌊1 / (kReplayFrameRate · dt)⌋): every s-th row is a frame (1 for a dt that is
+/// not a positive finite number).
+double frameStride(double dt) {
+  return dt > 0.0 && std::isfinite(dt) ? std::max(1.0, std::floor(1.0 / (kReplayFrameRate * dt) + 1e-9)) : 1.0;
+}
+
+/// The trace rows of one run of `scene` and the frames a replay keeps of them: ⌈rows / s⌉ and
+/// the last row (the count replayFrameRows gives, or one more when the last row is itself a
+/// frame row: an upper bound). In doubles: an absurd scene's counts overflow any integer type.
+struct PageShape {
+  double rows = 0.0;
+  double frames = 0.0;
+};
+PageShape pageShape(const Scene& scene) {
+  const double rows = static_cast<double>(estimateRunMemory(scene, 1).traceRows);
+  return {rows, std::ceil(rows / frameStride(scene.simulation.dt)) + 1.0};
+}
+
 }  // namespace
 
 std::vector<int> replayFrameRows(int rows, double dt) {
-  const int stride = std::max(1, static_cast<int>(std::floor(1.0 / (kReplayFrameRate * dt) + 1e-9)));
+  const int stride = static_cast<int>(frameStride(dt));
   std::vector<int> kept;
   for (int row = 0; row < rows; row += stride) kept.push_back(row);
   if (rows > 0 && kept.back() != rows - 1) kept.push_back(rows - 1);
@@ -178,12 +196,7 @@ std::vector<int> replayPlottedJoints(int links) {
 }
 
 std::uint64_t replayPageBytesEstimate(const Scene& scene, int runs, std::size_t sceneTextBytes) {
-  // In doubles: the counts of an absurd scene overflow any integer type; saturated at the end.
-  const double rows = static_cast<double>(estimateRunMemory(scene, 1).traceRows);
-  const double dt = scene.simulation.dt;
-  const double stride =
-      dt > 0.0 && std::isfinite(dt) ? std::max(1.0, std::floor(1.0 / (kReplayFrameRate * dt) + 1e-9)) : 1.0;
-  const double frames = std::ceil(rows / stride) + 1.0;
+  const auto [rows, frames] = pageShape(scene);
   const double links = std::max(0, scene.links());
   const double plotted = std::min(links, static_cast<double>(kReplayPlottedJoints)) + 1.0;  // torques, tip error
   const double plotValues = rows <= 2.0 * kReplayPlotBuckets ? rows : 2.0 * kReplayPlotBuckets;
@@ -197,12 +210,10 @@ std::uint64_t replayPageBytesEstimate(const Scene& scene, int runs, std::size_t 
 Result<std::monostate> checkReplayPageSize(const Scene& scene, int runs, std::size_t sceneTextBytes) {
   const std::uint64_t bytes = replayPageBytesEstimate(scene, runs, sceneTextBytes);
   if (bytes <= kReplayPageBudgetBytes) return std::monostate{};
-  const double rows = static_cast<double>(estimateRunMemory(scene, 1).traceRows);
-  const std::vector<int> frames = rows <= 1e7 ? replayFrameRows(static_cast<int>(rows), scene.simulation.dt)
-                                              : std::vector<int>{};
-  const std::string frameCount = frames.empty() ? std::string("more than a million") : std::to_string(frames.size());
+  char frames[32];
+  std::snprintf(frames, sizeof frames, "%.0f", pageShape(scene).frames);
   return fail(FailureKind::Memory,
-              "the replay of " + std::to_string(scene.links()) + " links × " + frameCount + " frames × " +
+              "the replay of " + std::to_string(scene.links()) + " links × " + frames + " frames × " +
                   std::to_string(runs) + (runs == 1 ? " run" : " runs") + " would be ≈ " + formatBytes(bytes) +
                   ", more than a browser opens well (the limit is " + formatBinaryBytes(kReplayPageBudgetBytes) +
                   "): replay fewer controllers, a shorter /timing/duration or fewer links");
