@@ -288,16 +288,16 @@ bool ViewExportController::exportReplay(const QString& path) {
     report(false, tr("Replay not saved: there is no simulated run"));
     return false;
   }
-  if (auto fits = checkReplayPageSize(result->scene, static_cast<int>(result->runs.size()),
-                                      sceneToJson(result->scene).size());
-      !fits) {
+  std::string sceneText = sceneToJson(result->scene);
+  if (auto fits = checkReplayPageSize(result->scene, static_cast<int>(result->runs.size()), sceneText.size()); !fits) {
     report(false, tr("Replay not saved: %1").arg(QString::fromStdString(fits.error())));
     return false;
   }
-  const bool started = background_->start(tr("Export interactive replay"), [result, path](const RunControl& control) {
+  const bool started = background_->start(tr("Export interactive replay"), [result, path, sceneText = std::move(sceneText)](
+                                                                               const RunControl& control) {
     ReplayReportInput input;
     input.scene = &result->scene;
-    input.sceneText = sceneToJson(result->scene);
+    input.sceneText = sceneText;
     input.version = POSTURELAB_VERSION;
     for (const SimulationRun& run : result->runs) input.runs.push_back(&run);
     auto page = replayReportHtml(input);
