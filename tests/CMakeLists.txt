@@ -72,7 +72,8 @@ set(_slow_tests test_gui_main_window 42 test_box2d_plant 13 test_cli_hostile 13
                 test_gui_export_view 9 test_cli_sweep 8 test_gui_plot_export 7
                 test_gui_stability_dock 7 test_scene_hostile 6 test_cli_stability 6
                 test_cli_run 5 test_cli_script_output 5 test_tip_path_tracker 4
-                test_gui_replay_report 40 test_gui_render_video 8)
+                test_gui_replay_report 40 test_gui_render_video 8
+                test_gui_number_fields 30 test_stability_suggestion 15)
 
 # Tests of threaded code (label "threads": `ctest -L threads`, the subset for the tsan preset,
 # CMakePresets.json tsan-threads): the GUI's background jobs and their cancels and supersedes,
@@ -149,7 +150,6 @@ endforeach()
 # Each further seed is a regression test for what that seed once found (docs/reliability.md).
 if(TARGET posturelab AND NOT POSTURELAB_ANY_SANITIZER)
   set(_monkey_home ${CMAKE_CURRENT_BINARY_DIR}/monkey)
-  file(MAKE_DIRECTORY ${_monkey_home})
   # Seed 4 once froze the GUI thread 2–3 s drawing a strongly curled serpenoid (sampleSerpenoid);
   # seed 5 froze it stroking 20000 px wide links zoomed in (paintArm), then ended in an uncaught
   # std::bad_alloc off the GUI thread and hung at exit on a tip-path thread that missed its cancel.
@@ -157,12 +157,15 @@ if(TARGET posturelab AND NOT POSTURELAB_ANY_SANITIZER)
     string(REPLACE ":" ";" _pair ${_seed_seconds})
     list(GET _pair 0 _seed)
     list(GET _pair 1 _seconds)
+    set(_home ${_monkey_home}/seed-${_seed})
+    file(MAKE_DIRECTORY ${_home})
     add_test(NAME gui_monkey_${_seed}
-      COMMAND posturelab --monkey ${_seed} --seconds ${_seconds} --log ${_monkey_home}/monkey-${_seed}.log)
-    # RUN_SERIAL: its 2 s hang watchdog measures the workbench, not the tests beside it (a
-    # loaded machine once stretched a plot export past 2 s while other tests ran).
-    set_tests_properties(gui_monkey_${_seed} PROPERTIES LABELS monkey TIMEOUT 600 RUN_SERIAL TRUE
-      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${_monkey_home}/config;XDG_STATE_HOME=${_monkey_home}/state;XDG_CACHE_HOME=${_monkey_home}/cache")
+      COMMAND posturelab --monkey ${_seed} --seconds ${_seconds} --log ${_home}/monkey-${_seed}.log)
+    # Not RUN_SERIAL: the hang watchdog counts the GUI thread's CPU time (2 s without the event
+    # loop turning), so tests beside it on the other core do not stretch it; each seed has its own
+    # settings, state and cache folders. COST: started early, as the long test it is.
+    set_tests_properties(gui_monkey_${_seed} PROPERTIES LABELS monkey TIMEOUT 600 COST ${_seconds}
+      ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${_home}/config;XDG_STATE_HOME=${_home}/state;XDG_CACHE_HOME=${_home}/cache")
   endforeach()
 endif()
 

@@ -5,8 +5,10 @@ add_test(NAME packaging_deb
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_deb_package.sh
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION}
           $<IF:$<AND:$<BOOL:${POSTURELAB_HARDENING}>,$<NOT:$<BOOL:${POSTURELAB_ANY_SANITIZER}>>>,fortified,plain>)
+# RESOURCE_LOCK (not RUN_SERIAL): the two package tests each run cpack on this build tree, so
+# they take turns; the rest of the suite runs beside them. COST: started first, as long tests.
 set_tests_properties(packaging_deb PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
-                     RUN_SERIAL ON)
+                     RESOURCE_LOCK posturelab_cpack COST 50)
 # Each package installed into a fresh minimal Debian 12 root with its declared Depends only
 # (debootstrap, apt-get from Debian's archive; root), its commands run there. The first run
 # makes the base root and downloads ≈ 250 MB of Debian packages into
@@ -16,4 +18,5 @@ add_test(NAME packaging_deb_install
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_deb_install.sh
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${PROJECT_VERSION} ${CMAKE_CURRENT_BINARY_DIR}/fresh-root-cache)
 set_tests_properties(packaging_deb PROPERTIES LABELS package)
-set_tests_properties(packaging_deb_install PROPERTIES LABELS package TIMEOUT 1800 RUN_SERIAL ON)
+set_tests_properties(packaging_deb_install PROPERTIES LABELS package TIMEOUT 1800
+                     RESOURCE_LOCK posturelab_cpack COST 300)
