@@ -2,6 +2,7 @@
 #include "posturelab/control/time_optimal_scaling.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -225,8 +226,16 @@ std::vector<LimitingInterval> limitingIntervals(const PathCoefficients& coeffici
 
 }  // namespace
 
+namespace {
+/// The calls of timeOptimalTiming so far (retimeCount).
+std::atomic<long long> retimings{0};
+}  // namespace
+
+long long retimeCount() { return retimings.load(std::memory_order_relaxed); }
+
 Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const PostureJacobian& map, const PosturePath& path,
                                             const MotorLimits& limits, int grid, RetimeDetail detail) {
+  retimings.fetch_add(1, std::memory_order_relaxed);
   const int n = model.links();
   if (grid < kMinRetimeGrid || grid > kMaxRetimeGrid)
     return fail("grid: must be between " + std::to_string(kMinRetimeGrid) + " and " + std::to_string(kMaxRetimeGrid) +

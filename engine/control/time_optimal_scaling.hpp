@@ -111,4 +111,8 @@ Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const Posture
                                             const MotorLimits& limits, int grid = kDefaultRetimeGrid,
                                             RetimeDetail detail = RetimeDetail::Timing);
 
+/// How many times timeOptimalTiming has been called in this process, from every thread: what a
+/// test counts to see that one run of a time-optimal scene retimes its path once.
+long long retimeCount();
+
 }  // namespace posturelab

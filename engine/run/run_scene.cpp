@@ -5,11 +5,13 @@
 #include <atomic>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <thread>
 #include <utility>
 
 #include "posturelab/run/collision_replay.hpp"
 #include "posturelab/run/scene_plant.hpp"
+#include "posturelab/sim/scene_timing.hpp"
 #include "posturelab/world/world_collision_monitor.hpp"
 
 namespace posturelab {
@@ -81,14 +83,22 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
       anySimulated = true;
     }
   }
+  // The timing is the same for every controller: a time-optimal path is retimed once, here,
+  // for the table and every run (a scene that cannot be retimed leaves it to each run, which
+  // fails with the reason).
+  const bool valid = static_cast<bool>(validateScene(scene));
+  std::optional<TimeScaling> timing;
+  if (valid && anySimulated)
+    if (auto resolved = sceneTimeScaling(scene)) timing = std::move(resolved).value();
   // The path is the same for every controller: its rows (desired states, τ_ff) off-line, once
   // (with a cache, once for as long as the arm, path, timing and dt stay).
   std::shared_ptr<const FeedforwardTable> table;
-  if (anySimulated && validateScene(scene) && FeedforwardTable::bytes(scene.links(), stepsPerRun) <= kAutomaticTableBytes) {
+  if (timing && FeedforwardTable::bytes(scene.links(), stepsPerRun) <= kAutomaticTableBytes) {
     if (options.cache != nullptr) {
-      table = options.cache->table(scene);
+      table = options.cache->table(scene, *timing);
     } else if (auto model = scene.armModel()) {
-      table = std::make_shared<const FeedforwardTable>(*model, makeDesiredTrajectory(scene), scene.simulation.dt, stepsPerRun);
+      table = std::make_shared<const FeedforwardTable>(*model, makeDesiredTrajectory(scene, *timing), scene.simulation.dt,
+                                                       stepsPerRun);
     }
   }
   const std::uint64_t perRun = estimateRunMemory(scene).total();
@@ -122,6 +132,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     run.control = part;
     run.collisions = watching;
     run.feedforwardTable = table.get();
+    run.timing = timing ? &*timing : nullptr;
     run.traceSink = sink;
     run.memoryLimit = budget;
     run.pathStabilitySamples = options.pathStabilitySamples;

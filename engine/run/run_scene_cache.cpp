@@ -36,7 +36,7 @@ Scene tableKey(const Scene& scene) {
 
 }  // namespace
 
-std::shared_ptr<const FeedforwardTable> RunSceneCache::table(const Scene& scene) {
+std::shared_ptr<const FeedforwardTable> RunSceneCache::table(const Scene& scene, const TimeScaling& timing) {
   Scene key = tableKey(scene);
   {
     const std::lock_guard lock(mutex_);
@@ -44,7 +44,7 @@ std::shared_ptr<const FeedforwardTable> RunSceneCache::table(const Scene& scene)
   }
   auto model = scene.armModel();
   if (!model) return nullptr;
-  auto built = std::make_shared<const FeedforwardTable>(*model, makeDesiredTrajectory(scene), scene.simulation.dt,
+  auto built = std::make_shared<const FeedforwardTable>(*model, makeDesiredTrajectory(scene, timing), scene.simulation.dt,
                                                         controlSteps(scene));
   ++tablesBuilt_;
   const std::lock_guard lock(mutex_);

@@ -24,6 +24,7 @@
 #include "posturelab/core/result.hpp"
 #include "posturelab/model/scene.hpp"
 #include "posturelab/control/feedforward_torque.hpp"
+#include "posturelab/control/time_scaling.hpp"
 #include "posturelab/model/simulation_settings.hpp"
 #include "posturelab/sim/simulation.hpp"
 #include "posturelab/world/world.hpp"
@@ -57,8 +58,9 @@ class RunSceneCache {
 
   /// The feedforward table (desired rows and τ_ff off-line) of the scene's arm, path, timing
   /// and dt for controlSteps(scene) steps: the one built before when those are the same, else
-  /// a new one (counted by tablesBuilt); null when the scene's arm model is invalid.
-  std::shared_ptr<const FeedforwardTable> table(const Scene& scene);
+  /// a new one (counted by tablesBuilt) along `timing`, the scene's z(t) resolved by the caller
+  /// (sceneTimeScaling); null when the scene's arm model is invalid.
+  std::shared_ptr<const FeedforwardTable> table(const Scene& scene, const TimeScaling& timing);
 
   /// Worlds built through world() so far.
   int worldsBuilt() const { return worldsBuilt_.load(); }

@@ -501,23 +501,18 @@ int automaticControlSubsteps(PlantType plant, double dt) {
   return std::max(1, static_cast<int>(std::ceil(dt / kBox2dControlPeriod - 1e-9)));
 }
 
-namespace {
-
-/// The scene's path under the time scaling `timing`, in joint space.
-DesiredTrajectory desiredTrajectoryOf(const Scene& scene, const TimeScaling& timing) {
+DesiredTrajectory makeDesiredTrajectory(const Scene& scene, const TimeScaling& timing) {
   return DesiredTrajectory(PostureJacobian(scene.linkLengths()),
                            PosturePath(scene.path.waypoints, scene.path.interpolation), timing, scene.arm.base);
 }
-
-}  // namespace
 
 DesiredTrajectory makeDesiredTrajectory(const Scene& scene) {
   // A time-optimal scene that cannot be retimed (refused before any run) falls back to its
   // closed form of the same duration.
   auto timing = sceneTimeScaling(scene);
-  return desiredTrajectoryOf(scene, timing ? *timing
-                                           : TimeScaling(scene.timing.profile, scene.timing.duration,
-                                                         scene.timing.accelFraction));
+  return makeDesiredTrajectory(scene, timing ? *timing
+                                             : TimeScaling(scene.timing.profile, scene.timing.duration,
+                                                           scene.timing.accelFraction));
 }
 
 namespace {
@@ -532,7 +527,7 @@ Result<SimulationRun> simulateTimed(const Scene& scene, const TimeScaling& timin
   auto plant = choosePlant(scene, *inputs, options, ownedPlant);
   if (!plant) return plant.failure();
   SimulationRun run;
-  RunStages stages(scene, *inputs, **plant, controller, options, run, desiredTrajectoryOf(scene, timing));
+  RunStages stages(scene, *inputs, **plant, controller, options, run, makeDesiredTrajectory(scene, timing));
   stages.prepare();
   stages.estimateStability();
   stages.loop();
@@ -543,6 +538,12 @@ Result<SimulationRun> simulateTimed(const Scene& scene, const TimeScaling& timin
 }  // namespace
 
 Result<SimulationRun> simulate(const Scene& scene, ControllerType controller, const SimulationOptions& options) {
+  if (options.timing != nullptr) {
+    // Resolved by the caller (once for all its runs): the run lasts that timing's T.
+    Scene resolved = scene;
+    resolved.timing.duration = options.timing->duration();
+    return simulateTimed(resolved, *options.timing, controller, options);
+  }
   if (scene.timing.profile != TimingProfile::TimeOptimal)
     return simulateTimed(scene, TimeScaling(scene.timing.profile, scene.timing.duration, scene.timing.accelFraction),
                          controller, options);

@@ -81,6 +81,11 @@ struct SimulationOptions {
   /// same dt, the scene's path, timing and controller model): the run reads its rows instead of
   /// evaluating them. Shared by runs of the same path (runScene builds one for all controllers).
   const FeedforwardTable* feedforwardTable = nullptr;
+  /// The scene's z(t) resolved once by the caller (sceneTimeScaling, engine/sim/scene_timing.hpp):
+  /// for a time-optimal scene its retimed table, whose duration is the run's T. runScene resolves
+  /// it once for the feedforward table and every controller. nullptr: simulate resolves it
+  /// (retiming a time-optimal path). Not owned.
+  const TimeScaling* timing = nullptr;
   /// Without a feedforwardTable, build one before the loop when it takes at most
   /// kAutomaticTableBytes (the path is fixed for the whole run, so every row is known up
   /// front); the rows are the same numbers either way. false: evaluate every row on-line.
@@ -172,6 +177,8 @@ int controlSteps(const Scene& scene);
 int automaticControlSubsteps(PlantType plant, double dt);
 /// The scene's desired trajectory: its arm's Jλ, its path, its time scaling and base.
 DesiredTrajectory makeDesiredTrajectory(const Scene& scene);
+/// The same with the scene's time scaling `timing` resolved already (no retiming).
+DesiredTrajectory makeDesiredTrajectory(const Scene& scene, const TimeScaling& timing);
 
 /// Runs the scene under `controller`. Fails (nothing run) on an invalid scene, gains of the
 /// wrong size, an unavailable plant or a plant override of the wrong size.

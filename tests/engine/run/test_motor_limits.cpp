@@ -3,7 +3,8 @@
 // `saturated` column only with a limit (every other scene's trace keeps its columns), the
 // summary's saturation fields; the time-optimal paper path's feedforward torque within f·limit
 // (plus the measured grid slack) at every control step; and the paper's comparison under
-// saturation: which controllers still track at f = 0.8 and f = 1.
+// saturation: which controllers still track at f = 0.8 and f = 1; a run of every controller
+// retimes the path once (with and without the workbench's cache).
 #include <QtTest>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "posturelab/io/scene_json.hpp"
 #include "posturelab/model/scene.hpp"
 #include "posturelab/run/run_scene.hpp"
+#include "posturelab/run/run_scene_cache.hpp"
 #include "posturelab/sim/scene_timing.hpp"
 #include "posturelab/sim/simulation.hpp"
 
@@ -52,6 +54,31 @@ double peakRatio(const Trace& trace, JointGroup group, double limit) {
 class TestMotorLimits : public QObject {
   Q_OBJECT
  private slots:
+  void aRunOfEveryControllerRetimesOnce() {
+    // Loading resolves T (one retiming); the four controllers' run then retimes once more,
+    // for the feedforward table and every controller together.
+    auto loaded = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/paper-motors.json");
+    QVERIFY2(loaded, loaded.error().c_str());
+    const Scene scene = *loaded;
+    QVERIFY(scene.timing.profile == TimingProfile::TimeOptimal);
+    for (const bool cached : {false, true}) {
+      RunSceneCache cache;
+      RunSceneOptions options;
+      if (cached) options.cache = &cache;
+      const long long before = retimeCount();
+      auto runs = runScene(scene, kAllControllers, options);
+      QVERIFY2(runs, runs.error().c_str());
+      QCOMPARE(static_cast<int>(runs->runs.size()), 4);
+      QCOMPARE(retimeCount() - before, 1LL);
+      for (const SimulationRun& run : runs->runs) QCOMPARE(run.trace.rows(), controlSteps(scene) + 1);
+    }
+    // One controller alone: once too.
+    const long long before = retimeCount();
+    auto one = runScene(scene, ControllerType::Feedforward);
+    QVERIFY2(one, one.error().c_str());
+    QCOMPARE(retimeCount() - before, 1LL);
+  }
+
   void appliedTorqueIsClampedOnBothPlants() {
     // The paper run peaks at 0.259 N·m: with 0.2 N·m motors it saturates.
     Scene scene = paperScene();
