@@ -5,6 +5,7 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QHash>
 #include <QLabel>
 #include <QLineEdit>
@@ -13,6 +14,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -86,6 +88,9 @@ struct PropertiesPanel::Impl {
   QHash<QString, QWidget*> editors;
   QLabel* stability = nullptr;
   QFormLayout* timing = nullptr;  ///< its torque-fraction row shows only for the time-optimal profile
+  /// The joint whose limits the torque and speed fields show and set, 0-based; -1: all joints.
+  int limitJoint = -1;
+  QComboBox* limitJoints = nullptr;  ///< "All joints", "Joint 1" … "Joint n" (item data: joint or -1)
   QGroupBox* obstacleGroup = nullptr;
   QLabel* obstacleType = nullptr;
   QLineEdit* obstacleName = nullptr;
@@ -247,13 +252,39 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
             [](double v) -> SceneEdit { return edit::SetLinkMass{v}; });
   addDouble(arm, tr("Gravity g"), QStringLiteral("/arm/gravity"), 0.0, 100.0, 0.5, tr(" m/s²"),
             [](double v) -> SceneEdit { return edit::SetGravity{v}; });
-  // 0 is "none": ideal motors (the spin box's minimum shows the word).
-  addDouble(arm, tr("Torque limit"), QStringLiteral("/arm/torque_limit"), 0.0, 1e6, 0.05, tr(" N·m"),
-            [](double v) -> SceneEdit { return edit::SetTorqueLimit{v}; })
-      ->setSpecialValueText(tr("none"));
+  // 0 is "none": ideal motors (the spin box's minimum shows the word). Beside the torque limit,
+  // which joint the two limit fields show and set: every joint at once, or one.
+  impl_->limitJoints = new QComboBox(content);
+  impl_->limitJoints->setToolTip(tr("Show and set the motors' limits of every joint at once, or of one joint"));
+  impl_->editors.insert(QStringLiteral("/arm/limit_joint"), impl_->limitJoints);
+  connect(impl_->limitJoints, &QComboBox::activated, this, [this](int index) {
+    impl_->limitJoint = impl_->limitJoints->itemData(index).toInt();
+    setValues(values_);
+  });
+  QDoubleSpinBox* torqueLimit =
+      addDouble(arm, tr("Torque limit"), QStringLiteral("/arm/torque_limit"), 0.0, 1e6, 0.05, tr(" N·m"),
+                [this](double v) -> SceneEdit {
+                  if (impl_->limitJoint >= 0) return edit::SetJointTorqueLimit{impl_->limitJoint, v};
+                  return edit::SetTorqueLimit{v};
+                });
+  {
+    // One row for both, so that the panel stays as short as before.
+    const QFormLayout::TakeRowResult taken = arm->takeRow(torqueLimit);
+    auto* both = new QWidget(content);
+    auto* beside = new QHBoxLayout(both);
+    beside->setContentsMargins(0, 0, 0, 0);
+    beside->setSpacing(4);
+    beside->addWidget(torqueLimit, 1);
+    beside->addWidget(impl_->limitJoints);
+    arm->addRow(taken.labelItem->widget(), both);
+    delete taken.labelItem;  // the layout items; their widgets live on in the new row
+    delete taken.fieldItem;
+  }
   addDouble(arm, tr("Speed limit"), QStringLiteral("/arm/speed_limit"), 0.0, 1e6, 0.5, tr(" rad/s"),
-            [](double v) -> SceneEdit { return edit::SetSpeedLimit{v}; })
-      ->setSpecialValueText(tr("none"));
+            [this](double v) -> SceneEdit {
+              if (impl_->limitJoint >= 0) return edit::SetJointSpeedLimit{impl_->limitJoint, v};
+              return edit::SetSpeedLimit{v};
+            });
 
   // ---- the selected obstacle
   impl_->obstacleGroup = new QGroupBox(tr("Obstacle"), content);
@@ -388,13 +419,55 @@ void PropertiesPanel::setValues(const PropertiesValues& values) {
   show("/arm/link_length", values.linkLength, values.linksDiffer);
   show("/arm/link_mass", values.linkMass, values.linksDiffer);
   show("/arm/gravity", values.gravity);
-  show("/arm/torque_limit", values.torqueLimit, values.limitsPerJoint);
-  show("/arm/speed_limit", values.speedLimit, values.limitsPerJoint);
+  showLimits(values);
   const bool timeOptimal = values.profile == TimingProfile::TimeOptimal;
   // The time-optimal duration is the result: shown, not edited.
   show("/timing/duration", values.duration, timeOptimal);
   show("/timing/torque_fraction", values.torqueFraction, !timeOptimal);
   impl_->timing->setRowVisible(impl_->editors.value(QStringLiteral("/timing/torque_fraction")), timeOptimal);
+}
+
+void PropertiesPanel::showLimits(const PropertiesValues& values) {
+  // The joint selector: "All joints" and one item per joint; the chosen joint stays while it exists.
+  QComboBox* joints = impl_->limitJoints;
+  // Without any limit there is nothing to set per joint: the selector is hidden and the fields
+  // are every joint's.
+  const bool anyLimit = !values.torqueLimits.empty() || !values.speedLimits.empty();
+  joints->setVisible(anyLimit);
+  if (impl_->limitJoint >= values.links || !anyLimit) impl_->limitJoint = -1;
+  if (joints->count() != values.links + 1) {
+    const QSignalBlocker block(joints);
+    joints->clear();
+    joints->addItem(tr("All joints"), -1);
+    for (int k = 0; k < values.links; ++k) joints->addItem(tr("Joint %1").arg(k + 1), k);
+  }
+  {
+    const QSignalBlocker block(joints);
+    joints->setCurrentIndex(impl_->limitJoint + 1);
+  }
+  const int k = impl_->limitJoint;
+  // Shows one limit field: every joint's (joint 1's when they differ) or joint k's; "none" is the
+  // all-joints field's 0 (ideal motors); a joint's field is off while the arm has no such limit.
+  const auto field = [&](const char* key, double every, const std::vector<double>& each, const QString& noneTip) {
+    auto* box = static_cast<QDoubleSpinBox*>(impl_->editors.value(QLatin1String(key)));
+    const bool oneJoint = k >= 0;
+    const bool none = oneJoint ? static_cast<std::size_t>(k) >= each.size() : each.empty();
+    box->setSpecialValueText(oneJoint && !none ? QString() : tr("none"));
+    setDouble(box, oneJoint && !none ? each[static_cast<std::size_t>(k)] : every);
+    box->setProperty("shown", box->value());
+    const bool off = oneJoint && none;
+    box->setReadOnly(off);
+    box->setEnabled(!off);
+    const bool differ = !none && std::any_of(each.begin(), each.end(), [&](double v) { return v != each.front(); });
+    box->setToolTip(off ? noneTip
+                    : oneJoint ? tr("Joint %1's limit; the other joints keep theirs").arg(k + 1)
+                    : differ   ? tr("The joints' limits differ: joint 1's shown; a value here sets every joint")
+                               : QString());
+  };
+  field("/arm/torque_limit", values.torqueLimit, values.torqueLimits,
+        tr("No torque limit: choose All joints and set one for every joint first"));
+  field("/arm/speed_limit", values.speedLimit, values.speedLimits,
+        tr("No speed limit: choose All joints and set one for every joint first"));
 }
 
 void PropertiesPanel::setSpectralRadius(std::optional<double> rho, double dt, double duration) {

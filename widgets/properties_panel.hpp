@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "posturelab/model/obstacle.hpp"
 #include "posturelab/core/posture.hpp"
@@ -38,9 +39,10 @@ struct PropertiesValues {
   double linkMass = 0.3;                              ///< m [kg]
   bool linksDiffer = false;  ///< per-link arm with unequal links: length/mass show link 1, read-only
   double gravity = 0.0;                               ///< [m/s²] along −y, 0 = none
-  double torqueLimit = 0.0;     ///< every joint's motor torque limit [N·m], 0 = none (ideal motors)
-  double speedLimit = 0.0;      ///< every joint's motor speed limit [rad/s], 0 = none
-  bool limitsPerJoint = false;  ///< per-joint limits in the scene: joint 1 shown, read-only
+  double torqueLimit = 0.0;     ///< every joint's motor torque limit [N·m] (joint 1's), 0 = none (ideal motors)
+  double speedLimit = 0.0;      ///< every joint's motor speed limit [rad/s] (joint 1's), 0 = none
+  std::vector<double> torqueLimits;  ///< each joint's torque limit [N·m], size n; empty = none
+  std::vector<double> speedLimits;   ///< each joint's speed limit [rad/s], size n; empty = none
   double torqueFraction = 1.0;  ///< time-optimal: the share f of the torque limit for feedforward
 };
 
@@ -49,7 +51,9 @@ struct PropertiesValues {
 /// Each finished edit of a setting emits editRequested with the typed edit (SceneEdit). The
 /// steps of one spin-box turn (arrows, wheel, Page keys, until the box loses focus or Return)
 /// carry the same non-zero merge key, so that they can become one undo step; choices carry 0.
-/// The editors are found by the JSON pointer of their key (editorFor("/controller/kp")).
+/// The editors are found by the JSON pointer of their key (editorFor("/controller/kp")); the
+/// motors' joint selector ("All joints", "Joint 1" … "Joint n": which joint the torque and speed
+/// limit fields show and set) by "/arm/limit_joint".
 class PropertiesPanel : public QWidget {
   Q_OBJECT
  public:
@@ -84,6 +88,9 @@ class PropertiesPanel : public QWidget {
   void waypointEdited(int k, const posturelab::Posture& before, const posturelab::Posture& after);
 
  private:
+  /// The joint selector and the torque and speed limit fields for the selected joint (or all).
+  void showLimits(const PropertiesValues& values);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
   PropertiesValues values_;

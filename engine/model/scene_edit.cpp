@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "posturelab/model/scene_edit.hpp"
 
+#include <string>
 #include <type_traits>
+#include <vector>
 
 namespace posturelab {
 
@@ -14,6 +16,13 @@ struct Overloaded : Visitors... {
 template <class... Visitors>
 Overloaded(Visitors...) -> Overloaded<Visitors...>;
 
+/// `limit` (a number or one per joint, checked by checkSceneEdit) with joint `joint`'s entry
+/// set to `value`: a number becomes an array of `n` copies first.
+void setJointLimit(GainValue& limit, int n, int joint, double value) {
+  if (const double* every = std::get_if<double>(&limit)) limit = std::vector<double>(static_cast<std::size_t>(n), *every);
+  std::get<std::vector<double>>(limit).at(static_cast<std::size_t>(joint)) = value;
+}
+
 }  // namespace
 
 std::optional<SceneFault> checkSceneEdit(const Scene& scene, const SceneEdit& change) {
@@ -24,6 +33,23 @@ std::optional<SceneFault> checkSceneEdit(const Scene& scene, const SceneEdit& ch
                                    " (got " + std::to_string(edit->links) + ")"};
     if (scene.arm.definition.links.empty()) return SceneFault{count, "the scene has no link to copy"};
   }
+  // A joint's limit: a joint of the arm, and a limit to change.
+  const auto jointLimit = [&](SceneField field, int joint, const std::optional<GainValue>& limit,
+                              const char* what) -> std::optional<SceneFault> {
+    const ModelPath whole{field, std::nullopt, std::nullopt, std::nullopt};
+    if (joint < 0 || joint >= scene.links())
+      return SceneFault{whole, "there is no joint " + std::to_string(joint + 1) + " (the arm has " +
+                                   std::to_string(scene.links()) + ")"};
+    if (!limit)
+      return SceneFault{whole, std::string("the arm has no ") + what + " to set per joint; set one for every joint first"};
+    if (const auto* each = std::get_if<std::vector<double>>(&*limit); each && each->size() != scene.arm.definition.links.size())
+      return SceneFault{whole, "has " + std::to_string(each->size()) + " entries for " + std::to_string(scene.links()) + " joints"};
+    return std::nullopt;
+  };
+  if (const auto* edit = std::get_if<edit::SetJointTorqueLimit>(&change))
+    return jointLimit(SceneField::TorqueLimit, edit->joint, scene.arm.torqueLimit, "torque limit");
+  if (const auto* edit = std::get_if<edit::SetJointSpeedLimit>(&change))
+    return jointLimit(SceneField::SpeedLimit, edit->joint, scene.arm.speedLimit, "speed limit");
   return std::nullopt;
 }
 
@@ -59,6 +85,12 @@ Scene withSceneEdit(const Scene& scene, const SceneEdit& change) {
                    edited.arm.speedLimit =
                        e.radiansPerSecond == 0.0 ? std::nullopt : std::optional<GainValue>(e.radiansPerSecond);
                  },
+                 [&](const edit::SetJointTorqueLimit& e) {
+                   setJointLimit(edited.arm.torqueLimit.value(), edited.links(), e.joint, e.newtonMetres);
+                 },
+                 [&](const edit::SetJointSpeedLimit& e) {
+                   setJointLimit(edited.arm.speedLimit.value(), edited.links(), e.joint, e.radiansPerSecond);
+                 },
                  [&](const edit::SetTorqueFraction& e) { edited.timing.torqueFraction = e.fraction; },
              },
              change);
@@ -67,9 +99,12 @@ Scene withSceneEdit(const Scene& scene, const SceneEdit& change) {
 
 bool sameSetting(const SceneEdit& a, const SceneEdit& b) {
   if (a.index() != b.index()) return false;
-  const auto* gainA = std::get_if<edit::SetGain>(&a);
-  const auto* gainB = std::get_if<edit::SetGain>(&b);
-  return gainA == nullptr || gainA->gain == gainB->gain;
+  if (const auto* gainA = std::get_if<edit::SetGain>(&a)) return gainA->gain == std::get<edit::SetGain>(b).gain;
+  if (const auto* torqueA = std::get_if<edit::SetJointTorqueLimit>(&a))
+    return torqueA->joint == std::get<edit::SetJointTorqueLimit>(b).joint;
+  if (const auto* speedA = std::get_if<edit::SetJointSpeedLimit>(&a))
+    return speedA->joint == std::get<edit::SetJointSpeedLimit>(b).joint;
+  return true;
 }
 
 bool editsPath(const SceneEdit& change) { return std::holds_alternative<edit::SetInterpolation>(change); }

@@ -39,6 +39,12 @@ struct SetGravity { double acceleration = 0.0; };       ///< g along −y [m/s²
 struct SetTorqueLimit { double newtonMetres = 0.0; };
 /// Every joint's speed limit [rad/s]; 0 removes the limit.
 struct SetSpeedLimit { double radiansPerSecond = 0.0; };
+/// One joint's torque limit [N·m] > 0 (`joint` 0-based, in [0, n)); the others keep theirs: a
+/// number becomes an array of n with entry `joint` changed. Refused when the arm has no torque
+/// limit yet (set one for every joint first).
+struct SetJointTorqueLimit { int joint = 0; double newtonMetres = 0.0; };
+/// One joint's speed limit [rad/s] > 0, as SetJointTorqueLimit.
+struct SetJointSpeedLimit { int joint = 0; double radiansPerSecond = 0.0; };
 /// The time-optimal profile's share f of the torque limit, in (0, 1].
 struct SetTorqueFraction { double fraction = 1.0; };
 }  // namespace edit
@@ -47,16 +53,19 @@ using SceneEdit =
     std::variant<edit::SetControllerType, edit::SetGain, edit::SetTimingProfile, edit::SetDuration,
                  edit::SetInterpolation, edit::SetTimeStep, edit::SetIntegrator, edit::SetPlant,
                  edit::SetLinkCount, edit::SetLinkLength, edit::SetLinkMass, edit::SetGravity,
-                 edit::SetTorqueLimit, edit::SetSpeedLimit, edit::SetTorqueFraction>;
+                 edit::SetTorqueLimit, edit::SetSpeedLimit, edit::SetJointTorqueLimit,
+                 edit::SetJointSpeedLimit, edit::SetTorqueFraction>;
 
 /// Why `edit` cannot be applied to `scene` at all: a link count out of [1, kMaxSceneLinks]
-/// (checked before anything is sized) or no link to copy; nullopt when it can.
+/// (checked before anything is sized) or no link to copy, a joint's limit for a joint outside
+/// [0, n) or for an arm without that limit; nullopt when it can.
 std::optional<SceneFault> checkSceneEdit(const Scene& scene, const SceneEdit& edit);
 
 /// `scene` with `edit` applied, not checked: checkSceneEdit before, checkScene after.
 Scene withSceneEdit(const Scene& scene, const SceneEdit& edit);
 
-/// True when both edits set the same setting (successive values of one spin box, which merge).
+/// True when both edits set the same setting (successive values of one spin box, which merge):
+/// the same gain, the same joint's limit.
 bool sameSetting(const SceneEdit& a, const SceneEdit& b);
 
 /// True for the edits that change the posture path (only the interpolation); the others

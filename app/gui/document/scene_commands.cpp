@@ -153,6 +153,10 @@ QString sceneEditText(const SceneEdit& edit) {
         else if constexpr (std::is_same_v<Edit, edit::SetSpeedLimit>)
           return e.radiansPerSecond == 0.0 ? Tr::tr("Remove speed limit")
                                            : Tr::tr("Set speed limit to %1 rad/s").arg(number(e.radiansPerSecond));
+        else if constexpr (std::is_same_v<Edit, edit::SetJointTorqueLimit>)
+          return Tr::tr("Set joint %1 torque limit to %2 N·m").arg(e.joint + 1).arg(number(e.newtonMetres));
+        else if constexpr (std::is_same_v<Edit, edit::SetJointSpeedLimit>)
+          return Tr::tr("Set joint %1 speed limit to %2 rad/s").arg(e.joint + 1).arg(number(e.radiansPerSecond));
         else
           return Tr::tr("Set torque fraction to %1").arg(number(e.fraction));
       },

@@ -51,8 +51,16 @@ widgets::PropertiesValues propertiesOf(const Scene& scene) {
   values.gravity = scene.arm.definition.gravity;
   if (scene.arm.torqueLimit) values.torqueLimit = firstGain(*scene.arm.torqueLimit);
   if (scene.arm.speedLimit) values.speedLimit = firstGain(*scene.arm.speedLimit);
-  values.limitsPerJoint = (scene.arm.torqueLimit && std::holds_alternative<std::vector<double>>(*scene.arm.torqueLimit)) ||
-                          (scene.arm.speedLimit && std::holds_alternative<std::vector<double>>(*scene.arm.speedLimit));
+  const auto eachJoint = [&](const std::optional<GainValue>& limit) {
+    std::vector<double> each;
+    if (const double* every = limit ? std::get_if<double>(&*limit) : nullptr)
+      each.assign(links.size(), *every);
+    else if (limit)
+      each = std::get<std::vector<double>>(*limit);
+    return each;
+  };
+  values.torqueLimits = eachJoint(scene.arm.torqueLimit);
+  values.speedLimits = eachJoint(scene.arm.speedLimit);
   values.torqueFraction = scene.timing.torqueFraction;
   return values;
 }

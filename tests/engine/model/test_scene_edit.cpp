@@ -6,9 +6,11 @@
 // of range is refused before anything is sized; sameSetting and editsPath.
 #include <QTest>
 
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "posturelab/io/scene_json.hpp"
 #include "posturelab/io/scene_validation.hpp"
 #include "posturelab/model/scene.hpp"
 #include "posturelab/model/scene_edit.hpp"
@@ -36,6 +38,8 @@ std::string editKey(const SceneEdit& change) {
     std::string operator()(const edit::SetGravity&) const { return "/arm/gravity"; }
     std::string operator()(const edit::SetTorqueLimit&) const { return "/arm/torque_limit"; }
     std::string operator()(const edit::SetSpeedLimit&) const { return "/arm/speed_limit"; }
+    std::string operator()(const edit::SetJointTorqueLimit& e) const { return "/arm/torque_limit/" + std::to_string(e.joint); }
+    std::string operator()(const edit::SetJointSpeedLimit& e) const { return "/arm/speed_limit/" + std::to_string(e.joint); }
     std::string operator()(const edit::SetTorqueFraction&) const { return "/timing/torque_fraction"; }
   };
   return std::visit(Key{}, change);
@@ -110,6 +114,62 @@ class TestSceneEdit : public QObject {
     QVERIFY(sameSetting(edit::SetGain{Gain::Kp, 1.0}, edit::SetGain{Gain::Kp, 2.0}));
     QVERIFY(!sameSetting(edit::SetGain{Gain::Kp, 1.0}, edit::SetGain{Gain::Kv, 1.0}));
     QVERIFY(!sameSetting(edit::SetLinkLength{0.1}, edit::SetLinkMass{0.1}));
+    QVERIFY(sameSetting(edit::SetJointTorqueLimit{2, 0.1}, edit::SetJointTorqueLimit{2, 0.4}));
+    QVERIFY(!sameSetting(edit::SetJointTorqueLimit{2, 0.1}, edit::SetJointTorqueLimit{3, 0.1}));
+    QVERIFY(!sameSetting(edit::SetJointSpeedLimit{1, 2.0}, edit::SetJointSpeedLimit{0, 2.0}));
+    QVERIFY(!sameSetting(edit::SetJointTorqueLimit{1, 2.0}, edit::SetTorqueLimit{2.0}));
+  }
+
+  void aJointLimitEditSetsThatJointOnly() {
+    Scene limited = Scene::paperDefaults();
+    limited.arm.torqueLimit = GainValue(0.5);
+    limited.arm.speedLimit = GainValue(std::vector<double>(10, 3.0));
+    // A number becomes an array of n with joint 3 (index 2) changed; an array keeps the others.
+    Scene expected = limited;
+    std::vector<double> torque(10, 0.5);
+    torque[2] = 0.7;
+    expected.arm.torqueLimit = GainValue(torque);
+    const Scene torqueEdited = edited(limited, edit::SetJointTorqueLimit{2, 0.7});
+    QVERIFY(torqueEdited == expected);
+    std::vector<double> speed(10, 3.0);
+    speed[9] = 1.5;
+    expected.arm.speedLimit = GainValue(speed);
+    const Scene bothEdited = edited(torqueEdited, edit::SetJointSpeedLimit{9, 1.5});
+    QVERIFY(bothEdited == expected);
+    // Saved and read back: the arrays stay arrays, every entry exact.
+    const auto reread = parseScene(sceneToJson(bothEdited));
+    QVERIFY2(reread, reread.error().c_str());
+    QVERIFY(*reread == bothEdited);
+    // A uniform array (every joint set to one value) stays an array.
+    Scene uniform = edited(limited, edit::SetJointTorqueLimit{0, 0.5});
+    QVERIFY(uniform.arm.torqueLimit && std::holds_alternative<std::vector<double>>(*uniform.arm.torqueLimit));
+    const auto uniformReread = parseScene(sceneToJson(uniform));
+    QVERIFY2(uniformReread, uniformReread.error().c_str());
+    QVERIFY(*uniformReread == uniform);
+  }
+
+  void badJointLimitsAreRefusedNamingTheJoint() {
+    Scene limited = Scene::paperDefaults();
+    limited.arm.torqueLimit = GainValue(0.5);
+    limited.arm.speedLimit = GainValue(3.0);
+    // (edit, the start of its refusal): ≤ 0 and non-finite name the joint's entry as the file
+    // does; a joint outside the arm names the key.
+    const std::pair<SceneEdit, std::string> refused[] = {
+        {edit::SetJointTorqueLimit{3, 0.0}, "/arm/torque_limit/3: "},
+        {edit::SetJointTorqueLimit{3, -0.2}, "/arm/torque_limit/3: "},
+        {edit::SetJointTorqueLimit{0, std::numeric_limits<double>::quiet_NaN()}, "/arm/torque_limit/0: "},
+        {edit::SetJointSpeedLimit{5, std::numeric_limits<double>::infinity()}, "/arm/speed_limit/5: "},
+        {edit::SetJointTorqueLimit{10, 0.3}, "/arm/torque_limit: there is no joint 11"},
+        {edit::SetJointSpeedLimit{-1, 0.3}, "/arm/speed_limit: there is no joint 0"}};
+    for (const auto& [change, start] : refused) {
+      const auto result = applySceneEdit(SceneFile(limited), change);
+      QVERIFY2(!result.ok(), start.c_str());
+      QVERIFY2(result.error().rfind(start, 0) == 0, result.error().c_str());
+    }
+    // Without a limit there is no joint's limit to change: refused with the way to set one.
+    const auto none = applySceneEdit(SceneFile(Scene::paperDefaults()), edit::SetJointTorqueLimit{1, 0.3});
+    QVERIFY(!none.ok());
+    QVERIFY2(none.error().rfind("/arm/torque_limit: the arm has no torque limit", 0) == 0, none.error().c_str());
   }
 };
 
