@@ -191,6 +191,14 @@
         <source>Set gains Kp %1, Kv %2</source>
         <translation>Verstärkungen auf Kp %1, Kv %2 setzen</translation>
     </message>
+    <message>
+        <source>Set joint %1 torque limit to %2 N·m</source>
+        <translation>Drehmomentgrenze von Gelenk %1 auf %2 N·m setzen</translation>
+    </message>
+    <message>
+        <source>Set joint %1 speed limit to %2 rad/s</source>
+        <translation>Geschwindigkeitsgrenze von Gelenk %1 auf %2 rad/s setzen</translation>
+    </message>
 </context>
 <context>
     <name>posturelab::DisplayName</name>
@@ -2195,6 +2203,34 @@
         <source>Waypoint %1</source>
         <translation>Stützpunkt %1</translation>
     </message>
+    <message>
+        <source>Show and set the motors&apos; limits of every joint at once, or of one joint</source>
+        <translation>Die Grenzen der Motoren aller Gelenke auf einmal oder eines einzelnen Gelenks zeigen und setzen</translation>
+    </message>
+    <message>
+        <source>All joints</source>
+        <translation>Alle Gelenke</translation>
+    </message>
+    <message>
+        <source>Joint %1</source>
+        <translation>Gelenk %1</translation>
+    </message>
+    <message>
+        <source>Joint %1&apos;s limit; the other joints keep theirs</source>
+        <translation>Grenze von Gelenk %1; die anderen Gelenke behalten ihre</translation>
+    </message>
+    <message>
+        <source>The joints&apos; limits differ: joint 1&apos;s shown; a value here sets every joint</source>
+        <translation>Die Grenzen der Gelenke unterscheiden sich: gezeigt wird die von Gelenk 1; ein Wert hier setzt alle Gelenke</translation>
+    </message>
+    <message>
+        <source>No torque limit: choose All joints and set one for every joint first</source>
+        <translation>Keine Drehmomentgrenze: zuerst „Alle Gelenke“ wählen und eine für alle Gelenke setzen</translation>
+    </message>
+    <message>
+        <source>No speed limit: choose All joints and set one for every joint first</source>
+        <translation>Keine Geschwindigkeitsgrenze: zuerst „Alle Gelenke“ wählen und eine für alle Gelenke setzen</translation>
+    </message>
 </context>
 <context>
     <name>posturelab::widgets::StabilityMapPlot</name>
@@ -2322,6 +2358,18 @@ gestrichelt: τ_ff (nominal) · durchgezogen: τ (aufgebracht)</translation>
 solid: τ (applied)</source>
         <translation>gestrichelt: τ_ff (nominal)
 durchgezogen: τ (aufgebracht)</translation>
+    </message>
+    <message>
+        <source>±limit</source>
+        <translation>±Grenze</translation>
+    </message>
+    <message>
+        <source>±f·limit (τ_ff)</source>
+        <translation>±f·Grenze (τ_ff)</translation>
+    </message>
+    <message>
+        <source>saturated</source>
+        <translation>gesättigt</translation>
     </message>
 </context>
 <context>

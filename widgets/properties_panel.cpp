@@ -268,7 +268,9 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QWidget(parent), impl_(std::
                   return edit::SetTorqueLimit{v};
                 });
   {
-    // One row for both, so that the panel stays as short as before.
+    // One row for both, so that the panel stays as short as before; the field, no longer the
+    // label's buddy, names itself.
+    torqueLimit->setAccessibleName(tr("Torque limit"));
     const QFormLayout::TakeRowResult taken = arm->takeRow(torqueLimit);
     auto* both = new QWidget(content);
     auto* beside = new QHBoxLayout(both);

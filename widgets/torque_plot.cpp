@@ -16,6 +16,7 @@
 
 #include "widgets/joint_list_model.hpp"
 #include "widgets/live_plot.hpp"
+#include "widgets/motor_legend_item.hpp"
 #include "widgets/view_palette.hpp"
 
 namespace posturelab::widgets {
@@ -63,7 +64,21 @@ struct TorquePlot::Impl {
   std::array<QCPItemStraightLine*, 4> limitLines{};
   /// One translucent band per saturated stretch of the run (setSaturatedIntervals).
   std::vector<QCPItemRect*> saturatedBands;
+  /// The entries for ±limit, ±f·limit and the shading: a legend of their own under the joints'
+  /// (its columns as wide as its own entries), in the side grid only while it has entries.
+  QCPLegend* motorLegend = nullptr;
 };
+
+namespace {
+/// The pen of the limit lines: solid at ±limit, dashed at ±f·limit.
+QPen limitPen(bool feedforward) { return QPen(QColor(120, 120, 120), 1.0, feedforward ? Qt::DashLine : Qt::SolidLine); }
+/// The fill of the saturated stretches: the contact colour, faint.
+QBrush saturatedFill(const ViewPalette& palette) {
+  QColor fill = palette.contact;
+  fill.setAlpha(40);
+  return fill;
+}
+}  // namespace
 
 TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
   selector_ = new QComboBox(this);
@@ -98,6 +113,12 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   impl_->styleNote = new QCPTextElement(plot_, QString(), noteFont);
   impl_->styleNote->setTextFlags(Qt::AlignLeft | Qt::AlignTop);
   impl_->filler = new QCPLayoutElement(plot_);
+  impl_->motorLegend = new QCPLegend;
+  side->addElement(0, 0, impl_->motorLegend);  // gives it the plot; arrangeSide places it
+  impl_->motorLegend->setLayer(QStringLiteral("legend"));
+  impl_->motorLegend->setFont(plot_->legend->font());
+  impl_->motorLegend->setIconSize(plot_->legend->iconSize());
+  impl_->motorLegend->setVisible(false);
   // The heat map of a many-joint arm: τ coloured by joint (rows) and time (columns).
   impl_->heat = new QCPColorMap(plot_->xAxis, plot_->yAxis);
   impl_->heat->removeFromLegend();
@@ -111,6 +132,9 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   const auto applyPalette = [this] {
     const ViewPalette palette = viewPaletteFor(plot_->palette());
     impl_->styleNote->setTextColor(palette.text);
+    impl_->motorLegend->setTextColor(palette.text);
+    impl_->motorLegend->setBrush(palette.legendFill);
+    impl_->motorLegend->setBorderPen(QPen(palette.grid, 1.0));
     impl_->heat->setGradient(torqueGradient(palette));
     QCPAxis* axis = impl_->scale->axis();
     axis->setBasePen(QPen(palette.axis));
@@ -251,6 +275,7 @@ void TorquePlot::updateHeatMapVisibility() {
 void TorquePlot::arrangeSide() {
   QCPLayoutGrid* side = impl_->side;
   for (QCPLayoutElement* element : {static_cast<QCPLayoutElement*>(plot_->legend),
+                                    static_cast<QCPLayoutElement*>(impl_->motorLegend),
                                     static_cast<QCPLayoutElement*>(impl_->styleNote),
                                     static_cast<QCPLayoutElement*>(impl_->scale), impl_->filler})
     if (element->layout() == side) side->take(element);
@@ -262,6 +287,10 @@ void TorquePlot::arrangeSide() {
   // wider than its narrowest maximum): only a legend with entries takes part.
   if (plot_->legend->itemCount() > 0) {
     side->addElement(row++, 0, plot_->legend);
+    stretch << 0.001;
+  }
+  if (impl_->motorLegend->itemCount() > 0) {
+    side->addElement(row++, 0, impl_->motorLegend);
     stretch << 0.001;
   }
   side->addElement(row++, 0, impl_->styleNote);
@@ -335,6 +364,7 @@ void TorquePlot::setSelectedJoint(int joint) {
   };
   apply(impl_->feedforward, true);
   apply(impl_->applied, false);
+  showMotorLegend();
   plot_->legend->setVisible(plot_->legend->itemCount() > 0);
   if ((plot_->legend->layout() == impl_->side) != plot_->legend->visible()) arrangeSide();
   const bool explainDashes = all && impl_->joints > 0 && !impl_->feedforward.empty();
@@ -390,11 +420,13 @@ void TorquePlot::placeLegend() {
     layout->setRowStretchFactors({1.0, 0.001});
     impl_->side->setMargins(QMargins(6, 0, 6, 4));
     plot_->legend->setIconSize(20, 10);
+    impl_->motorLegend->setIconSize(20, 10);
   } else {
     layout->addElement(0, 1, impl_->side);
     layout->setColumnStretchFactors({1.0, 0.001});
     impl_->side->setMargins(QMargins(6, 10, 6, 0));
     plot_->legend->setIconSize(32, 18);
+    impl_->motorLegend->setIconSize(32, 18);
   }
   arrangeSide();
   setSelectedJoint(impl_->selected);
@@ -468,22 +500,21 @@ void TorquePlot::setTorqueLimits(double limit, double feedforwardLimit) {
     if (line == nullptr) {
       line = new QCPItemStraightLine(plot_);
       line->setSelectable(false);
-      QPen pen(QColor(120, 120, 120), 1.0, k < 2 ? Qt::SolidLine : Qt::DashLine);
-      line->setPen(pen);
+      line->setPen(limitPen(k >= 2));
     }
     const double level = levels[k];
     line->setVisible(level != 0.0);
     line->point1->setCoords(0.0, level);
     line->point2->setCoords(1.0, level);
   }
+  showMotorLegend();
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TorquePlot::setSaturatedIntervals(const std::vector<TimeInterval>& intervals) {
   for (QCPItemRect* band : impl_->saturatedBands) plot_->removeItem(band);
   impl_->saturatedBands.clear();
-  QColor fill = viewPaletteFor(plot_->palette()).contact;
-  fill.setAlpha(40);
+  const QBrush fill = saturatedFill(viewPaletteFor(plot_->palette()));
   for (const TimeInterval& interval : intervals) {
     // t across in plot coordinates, the axis rect's whole height (ratio 0 … 1) up.
     auto* band = new QCPItemRect(plot_);
@@ -498,8 +529,34 @@ void TorquePlot::setSaturatedIntervals(const std::vector<TimeInterval>& interval
     band->setClipToAxisRect(true);
     impl_->saturatedBands.push_back(band);
   }
+  showMotorLegend();
   plot_->replot(QCustomPlot::rpQueuedReplot);
 }
+
+void TorquePlot::showMotorLegend() {
+  QCPLegend* legend = impl_->motorLegend;
+  const bool wasShown = legend->itemCount() > 0;
+  legend->clearItems();
+  // One row under the axes, one column on the right.
+  legend->setWrap(0);
+  legend->setFillOrder(impl_->legendBelow ? QCPLayoutGrid::foColumnsFirst : QCPLayoutGrid::foRowsFirst, false);
+  legend->setColumnSpacing(impl_->legendBelow ? 10 : 4);
+  // Over the heat map the value axis is the joint: no lines there to explain.
+  if (!showsHeatMap()) {
+    const auto add = [&](MotorLegendMark mark, const QPen& pen, const QBrush& brush, const QString& text) {
+      legend->addItem(new MotorLegendItem(legend, mark, pen, brush, text));
+    };
+    if (impl_->limit > 0.0) add(MotorLegendMark::Line, limitPen(false), Qt::NoBrush, tr("±limit"));
+    if (impl_->feedforwardLimit > 0.0) add(MotorLegendMark::Line, limitPen(true), Qt::NoBrush, tr("±f·limit (τ_ff)"));
+    if (!impl_->saturatedBands.empty())
+      add(MotorLegendMark::Band, Qt::NoPen, saturatedFill(viewPaletteFor(plot_->palette())), tr("saturated"));
+  }
+  const bool shown = legend->itemCount() > 0;
+  legend->setVisible(shown);
+  if (shown != wasShown) arrangeSide();
+}
+
+QCPLegend* TorquePlot::motorLegend() const { return impl_->motorLegend; }
 
 int TorquePlot::saturatedIntervalCount() const { return static_cast<int>(impl_->saturatedBands.size()); }
 

@@ -18,6 +18,7 @@
 
 class QComboBox;
 class QCustomPlot;
+class QCPLegend;
 
 namespace posturelab::widgets {
 
@@ -46,10 +47,13 @@ class TorquePlot : public QWidget {
   /// f·limit of the time-optimal timing); 0 hides a pair. The fitted view includes them.
   void setTorqueLimits(double limit, double feedforwardLimit);
   /// Shades the stretches of time where the run saturated (widgets/motor_marks.hpp), the
-  /// axes' full height, behind the curves; an empty list removes the shading.
+  /// axes' full height, behind the curves; an empty list removes the shading. The legend has an
+  /// entry for each pair of lines and for the shading while they are shown.
   void setSaturatedIntervals(const std::vector<TimeInterval>& intervals);
   /// The shaded stretches on display.
   int saturatedIntervalCount() const;
+  /// The legend of the limit lines and the shading (MotorLegendItem entries), under the joints'.
+  QCPLegend* motorLegend() const;
   /// Shows joint `joint` (0-based) or all joints (−1), without emitting jointSelected.
   void setSelectedJoint(int joint);
 
@@ -90,6 +94,9 @@ class TorquePlot : public QWidget {
   void resizeEvent(QResizeEvent* event) override;
 
  private:
+  /// The legend's entries for the limit lines and the saturated shading (after the curves'):
+  /// made again for what is on display (none over the heat map).
+  void showMotorLegend();
   /// Moves the legend right of or under the axes, as the width asks.
   void placeLegend();
   /// Legend entries a column (right of the axes) or a row (under them); 0: no wrapping.

@@ -2,9 +2,16 @@
 // Real motors in the workbench, driven as a user drives it: the torque limit typed into
 // Properties ▸ Arm, Simulation ▸ Fastest timing as one undoable edit (refused with the reason
 // without a limit), the duration the retimed T shown read-only, the torque plot shading the
-// stretches where the run saturated, and a waypoint moved retiming it.
+// stretches where the run saturated (with legend entries for the lines and the shading), a waypoint moved retiming it, and one joint's torque limit
+// set through the joint selector (saved as an array, one undo step).
 
 #include <QAction>
+#include <QComboBox>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
 #include <QApplication>
 #include <QLabel>
 #include <QLineEdit>
@@ -17,6 +24,7 @@
 
 #include "app/gui/document/scene_commands.hpp"
 #include "app/gui/main_window.hpp"
+#include "widgets/motor_legend_item.hpp"
 #include "widgets/torque_plot.hpp"
 #include "posturelab/sim/scene_timing.hpp"
 #include "widgets/number_spin_box.hpp"
@@ -37,6 +45,15 @@ QAction* fastestTiming(MainWindow& window) {
   for (QAction* action : window.findChildren<QAction*>())
     if (action->text() == QStringLiteral("&Fastest timing")) return action;
   return nullptr;
+}
+
+/// The texts of the torque plot's legend entries for the motors, in legend order.
+QStringList motorLegend(widgets::TorquePlot& plot) {
+  QStringList texts;
+  QCPLegend* legend = plot.motorLegend();
+  for (int k = 0; k < legend->itemCount(); ++k)
+    if (const auto* entry = dynamic_cast<const widgets::MotorLegendItem*>(legend->item(k))) texts << entry->text();
+  return texts;
 }
 
 }  // namespace
@@ -126,6 +143,14 @@ class TestGuiMotors : public QObject {
     QVERIFY2(bands > 0, qPrintable(QString::number(bands)));
     // Each band is a stretch of rows with `saturated` > 0: no more bands than saturated rows.
     QVERIFY(bands <= *run.saturatedSteps);
+    // The legend explains the lines and the shading, after the joints' entries.
+    QCOMPARE(motorLegend(*window_->torquePlot()),
+             QStringList({QStringLiteral("±limit"), QStringLiteral("±f·limit (τ_ff)"), QStringLiteral("saturated")}));
+    // Undone to f = 0.8: no shading, no entry for it.
+    window_->document()->undoStack()->undo();
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QCOMPARE(window_->torquePlot()->saturatedIntervalCount(), 0);
+    QCOMPARE(motorLegend(*window_->torquePlot()), QStringList({QStringLiteral("±limit"), QStringLiteral("±f·limit (τ_ff)")}));
   }
 
   void movingAWaypointRetimes() {
@@ -142,6 +167,66 @@ class TestGuiMotors : public QObject {
     QVERIFY2(retimed, retimed.error().c_str());
     QCOMPARE(scene.timing.duration, retimed->duration);
     QVERIFY(scene.timing.duration != before);
+  }
+
+  void oneJointsTorqueLimitIsEditedSavedAndUndone() {
+    // paper-motors.json: 0.3 N·m at every joint, time-optimal at f = 0.8.
+    window_ = testing::windowOnFile(QStringLiteral(POSTURELAB_SCENES_DIR "/paper-motors.json"), QSize(1400, 900), kIdleWait);
+    QVERIFY(window_ != nullptr);
+    window_->activateWindow();
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    const Scene before = window_->document()->scene();
+    QUndoStack* undo = window_->document()->undoStack();
+    const int steps = undo->count();
+    auto* joints = qobject_cast<QComboBox*>(window_->propertiesPanel()->editorFor(QStringLiteral("/arm/limit_joint")));
+    QVERIFY(joints != nullptr);
+    QCOMPARE(joints->currentText(), QStringLiteral("All joints"));
+    QCOMPARE(joints->count(), 11);
+    // Down three times with the keyboard: joint 3.
+    joints->setFocus(Qt::TabFocusReason);
+    for (int i = 0; i < 3; ++i) QTest::keyClick(joints, Qt::Key_Down);
+    QCOMPARE(joints->currentText(), QStringLiteral("Joint 3"));
+    widgets::NumberSpinBox* limit = testing::propertiesField(*window_, "/arm/torque_limit");
+    QVERIFY(limit->isEnabled());
+    QCOMPARE(limit->value(), 0.3);
+    testing::typeInto(limit, QStringLiteral("0.45"));
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    // One undo step naming the joint; joint 3 (index 2) changed, the others kept; retimed.
+    QCOMPARE(undo->count(), steps + 1);
+    QCOMPARE(undo->undoText(), QStringLiteral("Set joint 3 torque limit to 0.45 N·m"));
+    const Scene& scene = window_->document()->scene();
+    QVERIFY(scene.arm.torqueLimit && std::holds_alternative<std::vector<double>>(*scene.arm.torqueLimit));
+    std::vector<double> expected(10, 0.3);
+    expected[2] = 0.45;
+    QVERIFY(std::get<std::vector<double>>(*scene.arm.torqueLimit) == expected);
+    const auto retimed = retimeScene(scene);
+    QVERIFY2(retimed, retimed.error().c_str());
+    QCOMPARE(scene.timing.duration, retimed->duration);
+    // The field stays on joint 3 after the edit; All joints shows joint 1's 0.3.
+    QCOMPARE(joints->currentText(), QStringLiteral("Joint 3"));
+    QCOMPARE(limit->value(), 0.45);
+    // Saved: the file's arm.torque_limit is the array of 10.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString path = dir.filePath(QStringLiteral("joint3.json"));
+    QVERIFY(window_->saveFileAs(path));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonArray saved = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("arm")).toObject()
+                                 .value(QStringLiteral("torque_limit")).toArray();
+    QCOMPARE(saved.size(), 10);
+    for (int j = 0; j < 10; ++j) QCOMPARE(saved.at(j).toDouble(), expected[static_cast<std::size_t>(j)]);
+    // Undo: the number again, and the field shows it.
+    undo->undo();
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QVERIFY(window_->document()->scene() == before);
+    QCOMPARE(limit->value(), 0.3);
+    // Back to all joints: typing there sets every joint to one number.
+    for (int i = 0; i < 3; ++i) QTest::keyClick(joints, Qt::Key_Up);
+    QCOMPARE(joints->currentText(), QStringLiteral("All joints"));
+    testing::typeInto(limit, QStringLiteral("0.35"));
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    QVERIFY(window_->document()->scene().arm.torqueLimit == std::optional<GainValue>(GainValue(0.35)));
   }
 
  private:
