@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QFontMetrics>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QVBoxLayout>
 
 #include <qcustomplot.h>
@@ -38,13 +40,38 @@ PhasePlanePlot::PhasePlanePlot(QWidget* parent) : QWidget(parent) {
   plot_->xAxis->setLabel(tr("z (path parameter)"));
   plot_->yAxis->setLabel(tr("ż [1/s]"));
   plot_->legend->setVisible(true);
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  // Above the axes, in a row of its own: inside them it hid the curves under it.
+  auto* above = new QCPLayoutGrid;  // gives the legend room from the widget's edges
+  plot_->plotLayout()->insertRow(0);
+  plot_->plotLayout()->addElement(0, 0, above);
+  plot_->plotLayout()->setRowStretchFactor(0, 0.001);
+  above->setMargins(QMargins(8, 6, 8, 0));
+  above->addElement(0, 0, plot_->legend);
+  plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  plot_->legend->setMargins(QMargins(6, 2, 6, 2));
   style();
   followPalette(plot_, [this] {
     style();
     plot_->replot(QCustomPlot::rpQueuedReplot);
   });
   showExplanation(QString());
+}
+
+void PhasePlanePlot::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  // The three entries' width in one row, icons and spacing included [px].
+  const QCPLegend* legend = plot_->legend;
+  const QFontMetrics metrics(legend->font());
+  int oneRow = legend->margins().left() + legend->margins().right();
+  for (int k = 0; k < plot_->graphCount(); ++k)
+    oneRow += legend->iconSize().width() + legend->iconTextPadding() + metrics.horizontalAdvance(plot_->graph(k)->name()) +
+              16 + legend->columnSpacing();  // 16: an entry's own margins (8 each side)
+  const int wrap = oneRow + 40 <= width() ? 3 : 2;
+  if (wrap != plot_->legend->wrap()) {
+    plot_->legend->setWrap(wrap);
+    plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+  }
 }
 
 QString PhasePlanePlot::profileName() { return tr("time-optimal ż(z)"); }
@@ -76,6 +103,7 @@ void PhasePlanePlot::setPhasePlane(const PhasePlane& plane, double duration) {
   plot_->graph(1)->setData(z, QVector<double>(plane.controllable.begin(), plane.controllable.end()), true);
   plot_->graph(2)->setData(z, QVector<double>(plane.profile.begin(), plane.profile.end()), true);
   for (int k = 0; k < 3; ++k) plot_->graph(k)->addToLegend();
+  plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
   plot_->legend->setVisible(true);
   plot_->xAxis->setRange(0.0, 1.0);
   plot_->yAxis->setRange(0.0, top);

@@ -16,7 +16,8 @@ class QLabel;
 
 namespace posturelab::widgets {
 
-/// QCustomPlot of z across [-] and ż up [1/s], with a one-line note under it.
+/// QCustomPlot of z across [-] and ż up [1/s], with a one-line note under it. The legend sits
+/// above the axes, never over the curves (the maximum-velocity curve leaves through the top).
 class PhasePlanePlot : public QWidget {
   Q_OBJECT
  public:
@@ -37,6 +38,10 @@ class PhasePlanePlot : public QWidget {
   static QString profileName();
   static QString boundaryName();
   static QString controllableName();
+
+ protected:
+  /// One legend row when the plot is wide enough for the three entries, two rows otherwise.
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void style();

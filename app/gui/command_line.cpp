@@ -42,6 +42,8 @@ struct GuiCommandLine {
   CLI::Option* screenshotOption = nullptr;
   std::string palette = "system";
   std::string size = "1600x1000";
+  std::string dock = "posture-space";
+  CLI::Option* dockOption = nullptr;
   std::string measureScene;
   CLI::Option* measureOption = nullptr;
   bool compare = false;
@@ -70,6 +72,11 @@ struct GuiCommandLine {
     app.add_option("--size", size, "window size of --screenshot, WIDTHxHEIGHT pixels")
         ->option_text("WxH")
         ->capture_default_str();
+    dockOption = app.add_option("--show-dock", dock, "with --screenshot: the tabbed dock to raise first")
+                     ->check(CLI::IsMember({"posture-space", "properties", "stability", "phase-plane"}))
+                     ->option_text("posture-space|properties|stability|phase-plane")
+                     ->capture_default_str()
+                     ->needs(screenshotOption);
     measureOption =
         app.add_option("--measure-drag", measureScene,
                        "drag the first obstacle of SCENE along a circle with mouse events, "
@@ -104,6 +111,16 @@ struct GuiCommandLine {
 }  // namespace
 
 std::string commandLineHelp() { return GuiCommandLine().app.help(); }
+
+QString dockObjectName(ShownDock dock) {
+  switch (dock) {
+    case ShownDock::PostureSpace: return QStringLiteral("postureSpaceDock");
+    case ShownDock::Properties: return QStringLiteral("propertiesDock");
+    case ShownDock::Stability: return QStringLiteral("stabilityDock");
+    case ShownDock::PhasePlane: return QStringLiteral("phasePlaneDock");
+  }
+  return QStringLiteral("postureSpaceDock");
+}
 
 std::optional<int> answerHelpOrVersion(int argc, const char* const* argv) {
   if (argc == 3 && std::string(argv[1]) == "--completion") {  // for the build: not in --help
@@ -168,6 +185,10 @@ Result<CommandLineOptions> parseCommandLine(const QStringList& arguments) {
   if (!wide || !high || width < 320 || height < 240 || width > 8192 || height > 8192)
     return fail("--size: expected WIDTHxHEIGHT between 320x240 and 8192x8192, got '" + line.size + "'");
   options.windowSize = QSize(width, height);
+  options.shownDock = line.dock == "properties"    ? ShownDock::Properties
+                      : line.dock == "stability"   ? ShownDock::Stability
+                      : line.dock == "phase-plane" ? ShownDock::PhasePlane
+                                                   : ShownDock::PostureSpace;
   if (line.secondsOption->count() > 0 && line.measureOption->count() == 0 && line.monkeyOption->count() == 0)
     return fail("--seconds: only with --measure-drag or --monkey");
   if (line.monkeyOption->count() > 0) {

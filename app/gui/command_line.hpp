@@ -26,11 +26,19 @@ class MainWindow;
 /// --palette: the desktop's colours, or a fixed light or dark scheme on the Fusion style.
 enum class PaletteChoice { System, Light, Dark };
 
+/// --show-dock: the tabbed dock a --screenshot raises before it grabs the window (the right
+/// area's tabs show one dock at a time; the posture space by default).
+enum class ShownDock { PostureSpace, Properties, Stability, PhasePlane };
+
+/// The object name of that dock in the main window ("phasePlaneDock").
+QString dockObjectName(ShownDock dock);
+
 struct CommandLineOptions {
   QString scenePath;       ///< scene file to open; empty: the paper scene
   QString screenshotPath;  ///< --screenshot FILE.png; empty: run interactively
   PaletteChoice palette = PaletteChoice::System;  ///< --palette system|light|dark
   QSize windowSize{1600, 1000};  ///< --size WxH [px] of the --screenshot window
+  ShownDock shownDock = ShownDock::PostureSpace;  ///< --show-dock NAME (with --screenshot)
   /// --measure-drag SCENE: measure the drag loop on SCENE (then scenePath is SCENE too).
   bool measureDrag = false;
   bool compare = false;        ///< --compare (with --measure-drag)

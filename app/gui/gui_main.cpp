@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <QApplication>
+#include <QDockWidget>
 #include <QIcon>
 
 #include <iostream>
@@ -73,6 +74,7 @@ int main(int argc, char** argv) {
   if (!options->screenshotPath.isEmpty()) {
     window.resize(options->windowSize);
     window.show();
+    if (auto* dock = window.findChild<QDockWidget*>(dockObjectName(options->shownDock))) dock->raise();
     return takeScreenshot(window, options->screenshotPath);
   }
   if (options->monkeySeed) {

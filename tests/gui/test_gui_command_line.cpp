@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab's command line (CLI11): --help and --version answered without a display, the
-// help within 80 columns, --opt=value, one scene at most, unknown options refused.
+// help within 80 columns, --opt=value, one scene at most, unknown options refused, the dock
+// --show-dock raises for --screenshot.
 #include <QtTest>
 
 #include <QDir>
@@ -101,6 +102,22 @@ class TestGuiCommandLine : public QObject {
     QCOMPARE(spaced->screenshotPath, QStringLiteral("shot.png"));
     const auto none = parseCommandLine({"posturelab"});
     QVERIFY(none.ok() && none->scenePath.isEmpty() && none->screenshotPath.isEmpty());
+  }
+
+  void parsesTheDockToShow() {
+    const auto plain = parseCommandLine({"posturelab", "--screenshot", "shot.png"});
+    QVERIFY(plain.ok() && plain->shownDock == ShownDock::PostureSpace);
+    const auto phase = parseCommandLine({"posturelab", "--screenshot", "shot.png", "--show-dock", "phase-plane"});
+    QVERIFY2(phase.ok(), phase.error().c_str());
+    QVERIFY(phase->shownDock == ShownDock::PhasePlane);
+    QCOMPARE(dockObjectName(phase->shownDock), QStringLiteral("phasePlaneDock"));
+    const auto stability = parseCommandLine({"posturelab", "--screenshot=shot.png", "--show-dock=stability"});
+    QVERIFY(stability.ok() && stability->shownDock == ShownDock::Stability);
+    // Only with --screenshot, and only a dock of the tabs.
+    QVERIFY(!parseCommandLine({"posturelab", "--show-dock", "properties"}).ok());
+    const auto unknown = parseCommandLine({"posturelab", "--screenshot", "shot.png", "--show-dock", "torques"});
+    QVERIFY(!unknown.ok());
+    QVERIFY2(QString::fromStdString(unknown.error()).contains(QStringLiteral("--show-dock")), unknown.error().c_str());
   }
 
   void parsesMeasureDrag() {
