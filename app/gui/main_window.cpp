@@ -12,6 +12,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -390,8 +391,13 @@ void MainWindow::selectWaypoint(int k) { selection_.select(k); }
 bool MainWindow::waitUntilIdle(int timeoutMilliseconds) {
   QElapsedTimer timer;
   timer.start();
+  // Sleeps in the event loop between events (a wake-up timer bounds each sleep): a loop of
+  // non-blocking processEvents kept the GUI thread at 100 % of a core while the workers ran,
+  // which took a core from them and counted as GUI work in --measure-drag.
+  QTimer wake;
+  wake.start(kIdlePollMilliseconds);
   while (timer.elapsed() < timeoutMilliseconds) {
-    QApplication::processEvents(QEventLoop::AllEvents, 10);
+    QApplication::processEvents(QEventLoop::WaitForMoreEvents);
     if (!simulation_.isBusy() && !obstacleMap_.isBusy() && !phasePlane_->isComputing() && result()) {
       QApplication::processEvents();
       return true;

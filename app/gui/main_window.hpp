@@ -50,6 +50,9 @@ class StatusBarPresenter;
 class WaypointTipTool;
 class WaypointTool;
 
+/// Longest sleep of MainWindow::waitUntilIdle between two checks of its condition [ms].
+inline constexpr int kIdlePollMilliseconds = 5;
+
 /// The PostureLab main window.
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -108,7 +111,8 @@ class MainWindow : public QMainWindow {
   PlotExporter* plotExporter() const { return plotExporter_; }
 
   /// Runs the event loop until the simulation, the obstacle map and the phase plane are done and on display
-  /// (or `timeoutMilliseconds` passed). True when idle.
+  /// (or `timeoutMilliseconds` passed). True when idle. Sleeps between events; checks at
+  /// least every kIdlePollMilliseconds.
   bool waitUntilIdle(int timeoutMilliseconds);
   /// Pauses playback at the end of the trace and draws that frame.
   void showPlaybackEnd();
