@@ -157,9 +157,37 @@ void paintArmClipped(QPainter& p, const QVector<QPointF>& px, double widthPx, co
   p.restore();
 }
 
-void paintArm(QPainter& p, const ViewPalette& pal, const QVector<QPointF>& px, double widthPx,
-              const QColor& fill, const QColor& outline, const QVector<int>& redLinks, bool joints) {
+/// An arm's joints closer than this to the last point kept are left out of its stroke [px]
+/// (pixelPolyline): a polyline at sub-pixel steps looks the same as the whole one, and a
+/// 1000-link arm a few hundred pixels long hands Qt a few hundred points, not a thousand.
+constexpr double kArmPointStep = 0.75;
+/// Joint dots are drawn when the links are on average at least this many dot diameters long on
+/// screen; shorter, the dots merge into a beaded line no one can count (and cost one ellipse a
+/// link). So at most (arm length on screen) / (kJointDotSpacing · 2r) dots are drawn.
+constexpr double kJointDotSpacing = 1.5;
+
+/// The links of `links` (0-based, any order, repeats allowed) as runs of consecutive links,
+/// each run as the joint range [first, last] it covers (link i joins joints i and i + 1).
+QVector<std::pair<int, int>> linkRuns(QVector<int> links, int linkCount) {
+  std::sort(links.begin(), links.end());
+  QVector<std::pair<int, int>> runs;
+  for (int link : links) {
+    if (link < 0 || link >= linkCount) continue;
+    if (!runs.isEmpty() && link <= runs.back().second) {
+      runs.back().second = std::max(runs.back().second, link + 1);
+      continue;
+    }
+    runs.push_back({link, link + 1});
+  }
+  return runs;
+}
+
+/// `world` [m] is the arm's joints, `px` the same in pixels.
+void paintArm(QPainter& p, const ViewPalette& pal, const QVector<QPointF>& world, const QVector<QPointF>& px,
+              const WorkspaceTransform& view, double widthPx, const QColor& fill, const QColor& outline,
+              const QVector<int>& redLinks, bool joints) {
   if (px.size() < 2) return;
+  const int last = static_cast<int>(px.size()) - 1;
   const QColor red = pal.contact;
   const bool ghost = fill.alpha() < 255;
   // Far-off points take Qt's slow path too (coordinates beyond its raster limit, ~2^15 px).
@@ -168,24 +196,27 @@ void paintArm(QPainter& p, const ViewPalette& pal, const QVector<QPointF>& px, d
   });
   if (widthPx > kClippedStrokeWidth || farOff) {
     paintArmClipped(p, px, widthPx, fill, outline, redLinks, red, ghost);
-  } else if (!ghost) {
-    QPen pen(outline, widthPx + 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
-    p.setPen(pen);
-    p.drawPolyline(px.constData(), static_cast<int>(px.size()));
-    QPen inner(fill, widthPx, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
-    p.setPen(inner);
-    for (int i = 0; i + 1 < px.size(); ++i) {
-      inner.setColor(redLinks.contains(i) ? red : fill);
-      p.setPen(inner);
-      p.drawLine(px[i], px[i + 1]);
-    }
   } else {
-    // one polyline so that overlapping caps do not darken the joints
-    p.setPen(QPen(fill, widthPx, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-    p.drawPolyline(px.constData(), static_cast<int>(px.size()));
+    // The outline, the fill over it and the touching links' runs in red over that, each one
+    // thinned polyline (a ghost's one polyline, so that overlapping caps do not darken it).
+    const QRectF clip = QRectF(QPointF(0.0, 0.0), view.size)
+                            .adjusted(-widthPx - 2.0, -widthPx - 2.0, widthPx + 2.0, widthPx + 2.0);
+    const auto stroke = [&](const QVector<QPointF>& points, const QPen& pen) {
+      p.setPen(pen);
+      for (const PixelPolylineRun& run : pixelPolyline(points, static_cast<int>(points.size()), view, clip, kArmPointStep))
+        p.drawPolyline(run.points);
+    };
+    if (!ghost) stroke(world, QPen(outline, widthPx + 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    stroke(world, QPen(fill, widthPx, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    if (!ghost)
+      for (const auto& [first, end] : linkRuns(redLinks, last))
+        stroke(world.mid(first, end - first + 1), QPen(red, widthPx, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
   }
   if (!joints) return;
   const double r = std::clamp(0.22 * widthPx, 1.5, 4.0);
+  double screenLength = 0.0;
+  for (int i = 0; i < last; ++i) screenLength += std::hypot(px[i + 1].x() - px[i].x(), px[i + 1].y() - px[i].y());
+  if (screenLength < kJointDotSpacing * 2.0 * r * last) return;
   p.setPen(QPen(outline, 1.0));
   QColor dot = pal.paper;
   if (ghost) dot.setAlpha(140);
@@ -603,9 +634,9 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     for (int i = 0; i < world.size(); ++i) px[i] = toPixel(world[i]);
     return px;
   };
-  paintArm(p, pal, toPixels(f.desiredArm), widthPx, pal.desiredGhost, pal.arm, {}, false);
-  paintArm(p, pal, toPixels(f.waypointArm), widthPx, pal.waypointGhost, pal.computedTorque, {}, true);
-  paintArm(p, pal, toPixels(f.actualArm), widthPx, pal.arm, pal.armOutline, f.contactLinks, true);
+  paintArm(p, pal, f.desiredArm, toPixels(f.desiredArm), view, widthPx, pal.desiredGhost, pal.arm, {}, false);
+  paintArm(p, pal, f.waypointArm, toPixels(f.waypointArm), view, widthPx, pal.waypointGhost, pal.computedTorque, {}, true);
+  paintArm(p, pal, f.actualArm, toPixels(f.actualArm), view, widthPx, pal.arm, pal.armOutline, f.contactLinks, true);
 
   // contact points, and the obstacles' normal forces on the arm as arrows
   const QColor forceColour = pal.emphasised(pal.contact, 150);
