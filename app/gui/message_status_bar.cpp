@@ -78,6 +78,10 @@ QRect MessageStatusBar::messageRect() const {
   return {left, 0, std::max(0, right - left), height()};
 }
 
+QSize MessageStatusBar::minimumSizeHint() const {
+  return {std::min(kMinimumWidth, QStatusBar::minimumSizeHint().width()), QStatusBar::minimumSizeHint().height()};
+}
+
 QString MessageStatusBar::shownMessage() const {
   return shortenKeepingAdvice(currentMessage(), fontMetrics(), messageRect().width());
 }

@@ -36,6 +36,12 @@ class MessageStatusBar : public QStatusBar {
   /// Where the message is drawn [px]: from the left edge to the first visible permanent widget
   /// (or the size grip), as QStatusBar places it.
   QRect messageRect() const;
+  /// QStatusBar's height, and a width of kMinimumWidth: what the permanent widgets would
+  /// need is not a minimum of the window (beside both progress bars at 1280 px it was 1496 px,
+  /// and a window grown to it stays that wide). The StatusBarPresenter makes them fit.
+  QSize minimumSizeHint() const override;
+  /// The narrowest the bar asks for [px].
+  static constexpr int kMinimumWidth = 240;
 
  public slots:
   /// Opens the whole message (object name "statusMessageDetails"); nothing without a message.

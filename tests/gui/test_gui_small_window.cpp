@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The window at 1280×720 is usable: the torque plot's legend sits under its axes (which keep
 // most of the width), the workspace shows the whole reach circle, and the Properties dock
-// shows the scene's groups without a vertical scroll bar. With POSTURELAB_SCREENSHOT_DIR set,
+// shows the scene's groups without a vertical scroll bar. Every shipped scene fits a 1280×720
+// screen: the window's minimum size is at most that, and resized to it, it is that size
+// (issue 27 item 10). With POSTURELAB_SCREENSHOT_DIR set,
 // the window and its Properties tab are saved there (docs/small-window.png).
 #include <QtTest>
 
 #include <QApplication>
+#include <QDir>
 #include <QDockWidget>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -81,6 +84,27 @@ class TestGuiSmallWindow : public QObject {
     QVERIFY2(QRectF(view->rect()).contains(QRectF(topLeft, bottomRight).adjusted(1, 1, -1, -1)),
              qPrintable(QString("reach %1,%2 – %3,%4 in %5×%6").arg(topLeft.x()).arg(topLeft.y())
                             .arg(bottomRight.x()).arg(bottomRight.y()).arg(view->width()).arg(view->height())));
+  }
+
+  void everyShippedSceneFitsTheSmallScreen() {
+    const QSize screen(1280, 720);
+    const QStringList scenes = QDir(QStringLiteral(POSTURELAB_SCENES_DIR)).entryList({"*.json"}, QDir::Files);
+    QVERIFY(scenes.size() >= 7);
+    for (const QString& name : scenes) {
+      auto window = testing::windowOnFile(QDir(QStringLiteral(POSTURELAB_SCENES_DIR)).filePath(name), screen, kIdleWait);
+      QVERIFY2(window != nullptr, qPrintable(name));
+      window->showPlaybackEnd();
+      QCoreApplication::processEvents();
+      // What asks for the room, when it does not fit: every dock's minimum.
+      QString docks;
+      for (const QDockWidget* dock : window->findChildren<QDockWidget*>())
+        docks += QString(" %1 %2×%3").arg(dock->objectName()).arg(dock->minimumSizeHint().width()).arg(dock->minimumSizeHint().height());
+      const QSize minimum = window->minimumSizeHint().expandedTo(window->minimumSize());
+      const QString what = QString("%1: minimum %2×%3, size %4×%5;%6").arg(name).arg(minimum.width()).arg(minimum.height())
+                               .arg(window->width()).arg(window->height()).arg(docks);
+      QVERIFY2(minimum.width() <= screen.width() && minimum.height() <= screen.height(), qPrintable(what));
+      QVERIFY2(window->size() == screen, qPrintable(what));
+    }
   }
 
   void propertiesFitWithoutScrolling() {

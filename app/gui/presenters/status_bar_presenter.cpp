@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/presenters/status_bar_presenter.hpp"
 
+#include <QEvent>
 #include <QLabel>
 #include <QLayout>
 #include <QToolButton>
 
 #include <algorithm>
+#include <array>
 
 #include "app/gui/message_status_bar.hpp"
 #include "app/gui/presenters/playback_clock.hpp"
@@ -58,6 +60,7 @@ StatusBarPresenter::StatusBarPresenter(MessageStatusBar* bar, const PlaybackCloc
   details_->setVisible(false);
   bar_->insertPermanentWidget(0, details_);
   connect(details_, &QToolButton::clicked, bar_, &MessageStatusBar::showDetails);
+  bar_->installEventFilter(this);
   // the button goes with its message (timed out or replaced by the cursor position)
   connect(bar_, &QStatusBar::messageChanged, this, [this](const QString& text) {
     if (text.isEmpty()) {
@@ -80,6 +83,7 @@ int StatusBarPresenter::messageWidth() const {
 void StatusBarPresenter::showMessage(const QString& message) {
   const QFontMetrics metrics = bar_->fontMetrics();
   // room first: the labels that matter least step aside while the message stays
+  details_->setVisible(false);
   showAllLabels();
   const int wanted = metrics.horizontalAdvance(message);
   for (QLabel* label : {fps_, speed_, tip_, posture_, time_}) {
@@ -90,10 +94,36 @@ void StatusBarPresenter::showMessage(const QString& message) {
   // its advice kept, and the whole is its tooltip and behind Details
   details_->setVisible(wanted > messageWidth());
   bar_->showMessage(message, kMessageMilliseconds);
+  fitLabels();
 }
 
 void StatusBarPresenter::showAllLabels() {
   for (QLabel* label : {time_, speed_, fps_, posture_, tip_}) label->setVisible(true);
+  fitLabels();
+}
+
+void StatusBarPresenter::fitLabels() {
+  const int spacing = bar_->layout() != nullptr ? bar_->layout()->spacing() : 0;
+  const auto widthOf = [](const QWidget* widget) { return std::max(widget->minimumWidth(), widget->minimumSizeHint().width()); };
+  const std::array<QLabel*, 5> byImportance{time_, posture_, tip_, speed_, fps_};
+  // what the other permanent widgets take, and QStatusBar's margins
+  int needed = kMessageMargin;
+  for (const QWidget* widget : bar_->findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+    if (widget->isVisibleTo(bar_) && !widget->isWindow() &&
+        std::find(byImportance.begin(), byImportance.end(), widget) == byImportance.end())
+      needed += std::max(0, widthOf(widget)) + spacing;
+  const bool message = !bar_->currentMessage().isEmpty();
+  for (QLabel* label : byImportance) {
+    const int width = widthOf(label) + spacing;
+    const bool show = needed + width <= bar_->width() && (!message || label->isVisibleTo(bar_));
+    if (show) needed += width;
+    if (label->isVisibleTo(bar_) != show) label->setVisible(show);
+  }
+}
+
+bool StatusBarPresenter::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == bar_ && (event->type() == QEvent::LayoutRequest || event->type() == QEvent::Resize)) fitLabels();
+  return QObject::eventFilter(watched, event);
 }
 
 void StatusBarPresenter::clearRun() {

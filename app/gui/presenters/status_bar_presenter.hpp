@@ -4,7 +4,8 @@
 /// The status bar: time, real-time factor, frames per second, λ, tip, contact and stability
 /// labels of the frame on display, and the one-line messages every part of the workbench
 /// reports (kept kMessageMilliseconds). A message wider than the bar's free space first hides
-/// the fps, speed, tip, λ and time labels (one by one, until it fits; back when it goes); what
+/// the fps, speed, tip, λ and time labels (one by one, until it fits; back when it goes), as
+/// do the progress bars of background work when the bar is too narrow for them too; what
 /// still does not fit is drawn shortened with its advice kept, is the bar's tooltip and opens
 /// whole from a "Details" button beside it (app/gui/message_status_bar.hpp). The runners'
 /// progress bars and Cancel are app/gui/runners/background_work_bar.hpp.
@@ -66,8 +67,18 @@ class StatusBarPresenter : public QObject {
   /// The width the bar leaves its message [px].
   int messageWidth() const;
   /// Shows the labels a long message hid (time, speed, fps, λ, tip: hidden in the reverse
-  /// order while a message needs their room).
+  /// order while a message needs their room), as many as fit (fitLabels).
   void showAllLabels();
+  /// The bar's permanent widgets never ask for more than its width: while they would (the
+  /// simulation's and the obstacle map's progress bars up beside all the labels at 1280 px),
+  /// the fps, speed, tip, λ and time labels step aside in that order, and come back as the
+  /// room does (without a message up; with one, showMessage decides what it needs). Otherwise
+  /// the window's minimum width grew past the screen's and the window with it, for good.
+  void fitLabels();
+
+ protected:
+  /// fitLabels on every layout change and resize of the bar.
+  bool eventFilter(QObject* watched, QEvent* event) override;
 };
 
 /// "λ = (a1, a2, α0) rad" with three decimals.
