@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/main_window.hpp"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -10,6 +12,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QTimer>
@@ -359,7 +362,7 @@ void MainWindow::restoreSettings() {
   const QByteArray geometry = settings.value("mainWindow/geometry").toByteArray();
   if (!geometry.isEmpty()) restoreGeometry(geometry);
   const QByteArray state = settings.value("mainWindow/state").toByteArray();
-  if (!state.isEmpty()) restoreState(state);
+  if (!state.isEmpty()) docksUnsized_ = !restoreState(state);
   setCompare(settings.value("simulation/compare", false).toBool());
 }
 
@@ -424,6 +427,16 @@ void MainWindow::deleteSelection() {
 }
 
 // ---------------------------------------------------------------- window events
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (!docksUnsized_) return;
+  docksUnsized_ = false;
+  const int right = std::min(kRightDockWidest, static_cast<int>(kRightDockShare * width()));
+  const int bottom = static_cast<int>(kBottomDockShare * height());
+  resizeDocks({postureDock_}, {right}, Qt::Horizontal);
+  resizeDocks({torqueDock_, errorDock_}, {bottom, bottom}, Qt::Vertical);
+}
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!files_->maybeSave()) {

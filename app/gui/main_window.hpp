@@ -53,6 +53,13 @@ class WaypointTool;
 /// Longest sleep of MainWindow::waitUntilIdle between two checks of its condition [ms].
 inline constexpr int kIdlePollMilliseconds = 5;
 
+/// Shares of the window the right dock area (posture space, properties…) takes in width and
+/// the bottom one (torques, errors) in height when the window is first shown.
+inline constexpr double kRightDockShare = 0.375;
+inline constexpr double kBottomDockShare = 0.36;
+/// Widest the right dock area starts [px].
+inline constexpr int kRightDockWidest = 480;
+
 /// The PostureLab main window.
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -125,6 +132,11 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  /// On the first show without a saved dock layout: the docks take a share of the window as
+  /// shown (kRightDockShare of its width, kBottomDockShare of its height), so that on a
+  /// 1280×720 screen the workspace keeps a usable height (the fixed 480 × 330 px of a
+  /// 1600×1000 window left it ~250 px).
+  void showEvent(QShowEvent* event) override;
 
  private:
   void createViews();
@@ -135,6 +147,9 @@ class MainWindow : public QMainWindow {
   void connectParts();
   void restoreSettings();
   void saveSettings() const;
+  /// True until the first showEvent has sized the docks (false from the start when the
+  /// settings held a dock layout).
+  bool docksUnsized_ = true;
   /// Delete: the selected obstacle, or the selected waypoint when the posture space has focus
   /// (or no obstacle is selected).
   void deleteSelection();

@@ -30,6 +30,8 @@ using namespace posturelab::gui;
 namespace {
 
 constexpr int kIdleWait = 60000;
+/// The workspace view keeps at least this share of the window's height (it had ~250 of 720 px).
+constexpr double kMinWorkspaceHeightShare = 0.45;
 /// The torque axes keep at least this share of the plot's width with the legend underneath.
 constexpr double kMinAxesShare = 0.7;
 
@@ -78,6 +80,8 @@ class TestGuiSmallWindow : public QObject {
   void workspaceShowsTheReachCircle() {
     auto* view = window_->findChild<widgets::WorkspaceView*>("workspaceView");
     QVERIFY(view != nullptr);
+    QVERIFY2(view->height() >= kMinWorkspaceHeightShare * window_->height(),
+             qPrintable(QString("workspace %1 px tall in %2").arg(view->height()).arg(window_->height())));
     const QRectF reach = view->sceneBounds();  // holds the reach disc
     const QPointF topLeft = view->mapFromWorld(QPointF(reach.left(), reach.bottom()));
     const QPointF bottomRight = view->mapFromWorld(QPointF(reach.right(), reach.top()));
