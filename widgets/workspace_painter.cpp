@@ -253,46 +253,90 @@ QRectF outwardLabel(const QPointF& anchor, QPointF direction, double gap, const 
   return {centre - QPointF(size.width() / 2.0, size.height() / 2.0), size};
 }
 
-/// An obstacle's name and the bounding box of its outline [px].
-struct ObstacleName {
-  QRectF outline;
-  QString text;
-};
+/// Whether the segment a–b [px] comes within `margin` px of `box` (the box grown by the margin
+/// met by the segment: an end inside it, or the segment crossing one of its edges).
+bool segmentMeetsRect(const QPointF& a, const QPointF& b, const QRectF& box, double margin) {
+  const QRectF grown = box.adjusted(-margin, -margin, margin, margin);
+  if (grown.contains(a) || grown.contains(b)) return true;
+  const QLineF segment(a, b);
+  const QLineF edges[] = {{grown.topLeft(), grown.topRight()}, {grown.topRight(), grown.bottomRight()},
+                          {grown.bottomRight(), grown.bottomLeft()}, {grown.bottomLeft(), grown.topLeft()}};
+  for (const QLineF& edge : edges)
+    if (segment.intersects(edge, nullptr) == QLineF::BoundedIntersection) return true;
+  return false;
+}
 
-/// Each name below its obstacle, else above, right or left of it: the first place that meets
-/// no name placed before it and no obstacle's outline box (the first place when all do).
-void paintObstacleNames(QPainter& p, const ViewPalette& pal, const QVector<ObstacleName>& names,
-                        const WorkspaceFrame& f, const WorkspaceTransform& view) {
-  QVector<QRectF> taken;
+/// Whether the arm of joints `world` [m] drawn `halfWidth` px either side of its links meets `box` [px].
+bool armMeetsRect(const QVector<QPointF>& world, const WorkspaceTransform& view, double halfWidth, const QRectF& box) {
+  for (int i = 0; i + 1 < world.size(); ++i)
+    if (segmentMeetsRect(view.toPixel(world[i]), view.toPixel(world[i + 1]), box, halfWidth)) return true;
+  return false;
+}
+
+}  // namespace
+
+WorkspaceLabels workspaceLabels(const WorkspaceFrame& f, const WorkspaceTransform& view, const QFontMetrics& metrics,
+                                const WorkspaceChrome* chrome) {
+  WorkspaceLabels labels;
+  const double width = view.size.width(), height = view.size.height();
+  const QRectF viewRect(-kViewMargin, -kViewMargin, width + 2 * kViewMargin, height + 2 * kViewMargin);
   QVector<QRectF> outlines;
   for (const Obstacle& o : f.obstacles) outlines.push_back(obstacleOutline(o, view).boundingRect());
-  const QFontMetrics fm = p.fontMetrics();
-  p.setPen(pal.text);
-  for (const ObstacleName& name : names) {
-    const QSizeF size = fm.size(0, name.text) + QSizeF(2, 0);
-    const QRectF& box = name.outline;
+  const double armHalf = std::max(3.0, f.linkWidth * view.pixelsPerMetre) / 2.0 + 1.0;
+  const auto meetsAny = [](const QRectF& place, const QVector<QRectF>& boxes) {
+    return std::any_of(boxes.begin(), boxes.end(), [&](const QRectF& other) { return other.intersects(place); });
+  };
+  // Each name below its obstacle, else above, right or left of it: the first place that meets
+  // no name placed before it and no obstacle's outline box (the first place when all do).
+  // The arm is not avoided: it moves during playback, and the names would jump with it.
+  for (std::size_t i = 0; i < f.obstacles.size(); ++i) {
+    const Obstacle& o = f.obstacles[i];
+    if (o.name.empty() || !obstacleBounds(o, view).intersects(viewRect)) continue;
+    const QString text = QString::fromStdString(o.name);
+    const QSizeF size = QSizeF(metrics.size(0, text)) + QSizeF(2, 0);
+    const QRectF& box = outlines[static_cast<int>(i)];
     const QRectF places[] = {
         QRectF(QPointF(box.left(), box.bottom() + 2), size),
         QRectF(QPointF(box.left(), box.top() - 2 - size.height()), size),
         QRectF(QPointF(box.right() + 4, box.center().y() - size.height() / 2), size),
         QRectF(QPointF(box.left() - 4 - size.width(), box.center().y() - size.height() / 2), size)};
-    const auto free = [&](const QRectF& place) {
-      for (const QRectF& other : taken)
-        if (other.intersects(place)) return false;
-      for (const QRectF& other : outlines)
-        if (other.intersects(place)) return false;
-      return true;
-    };
     QRectF chosen = places[0];
     for (const QRectF& place : places)
-      if (free(place)) {
+      if (!meetsAny(place, labels.obstacleNames) && !meetsAny(place, outlines)) {
         chosen = place;
         break;
       }
-    taken.push_back(chosen);
-    p.drawText(chosen, Qt::AlignLeft | Qt::AlignVCenter, name.text);
+    labels.obstacleNames.push_back(chosen);
+    labels.obstacleTexts.push_back(text);
   }
+  // The selected waypoint's label beyond its tip: along the last link if that place meets
+  // neither an arm, an obstacle nor a name, else the first free one of the directions turned
+  // from there by ±45°, ±90°, ±135° and 180° (along the last link when none is free).
+  if (chrome != nullptr && chrome->waypointIndex >= 0 && f.waypointArm.size() >= 2) {
+    labels.waypointText = Tr::tr("waypoint %1").arg(chrome->waypointIndex + 1);
+    const QPointF tip = view.toPixel(f.waypointArm.back());
+    const QPointF along = tip - view.toPixel(f.waypointArm[f.waypointArm.size() - 2]);
+    const QSizeF size = metrics.size(0, labels.waypointText);
+    const auto placeAt = [&](double turn) {
+      const double c = std::cos(turn), sn = std::sin(turn);
+      return outwardLabel(tip, QPointF(c * along.x() - sn * along.y(), sn * along.x() + c * along.y()), kHandleGrab + 3.0, size);
+    };
+    labels.waypoint = placeAt(0.0);
+    constexpr double kQuarter = std::numbers::pi / 4.0;
+    for (double turn : {0.0, kQuarter, -kQuarter, 2 * kQuarter, -2 * kQuarter, 3 * kQuarter, -3 * kQuarter, 4 * kQuarter}) {
+      const QRectF place = placeAt(turn);
+      if (meetsAny(place, labels.obstacleNames) || meetsAny(place, outlines)) continue;
+      if (armMeetsRect(f.waypointArm, view, armHalf, place) || armMeetsRect(f.actualArm, view, armHalf, place) ||
+          armMeetsRect(f.desiredArm, view, armHalf, place))
+        continue;
+      labels.waypoint = place;
+      break;
+    }
+  }
+  return labels;
 }
+
+namespace {
 
 /// Paints the legend in the top-right corner; returns its box (empty when there is none) [px].
 QRectF paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view) {
@@ -346,7 +390,7 @@ QRectF paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfor
 
 /// The selection outline and handles, the waypoint tip handle and the unreachable target.
 void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view,
-                 const QFont& font, const WorkspaceChrome& chrome) {
+                 const QFont& font, const WorkspaceChrome& chrome, const WorkspaceLabels& labels) {
   const ViewPalette& pal = f.colours;
   if (f.waypointArm.size() >= 2 && chrome.waypointIndex >= 0) {
     const QPointF tip = view.toPixel(f.waypointArm.back());
@@ -354,11 +398,8 @@ void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform&
     p.setBrush(pal.legendFill);
     p.drawEllipse(tip, kHandleGrab - 1.0, kHandleGrab - 1.0);
     p.setPen(pal.emphasised(pal.computedTorque));
-    // the label beyond the tip along the last link, so that it never lies on the arm
-    const QPointF last = view.toPixel(f.waypointArm[f.waypointArm.size() - 2]);
-    const QString label = Tr::tr("waypoint %1").arg(chrome.waypointIndex + 1);
-    const QSizeF size = p.fontMetrics().size(0, label);
-    p.drawText(outwardLabel(tip, tip - last, kHandleGrab + 3.0, size), Qt::AlignCenter, label);
+    // the label beyond the tip where it meets no arm, obstacle or name (workspaceLabels)
+    p.drawText(labels.waypoint, Qt::AlignCenter, labels.waypointText);
     if (chrome.unreachable) {
       const QPointF target = view.toPixel(chrome.unreachableTarget);
       p.setPen(QPen(pal.contact, 1.6, Qt::DashLine));
@@ -565,7 +606,6 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   // ---- obstacles (those outside the view are not drawn: a far one would cost the rasterizer
   // its whole size in pixels)
   const QRectF viewRect(-kViewMargin, -kViewMargin, width + 2 * kViewMargin, height + 2 * kViewMargin);
-  QVector<ObstacleName> names;
   for (int i = 0; i < static_cast<int>(f.obstacles.size()); ++i) {
     const Obstacle& o = f.obstacles[static_cast<std::size_t>(i)];
     if (!obstacleBounds(o, view).intersects(viewRect)) continue;
@@ -586,10 +626,12 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
       for (const auto& q : g->points) poly << toPixel(toQ(q));
       p.drawPolygon(poly);
     }
-    if (!o.name.empty()) names.push_back({obstacleOutline(o, view).boundingRect(), QString::fromStdString(o.name)});
   }
   // the names after every obstacle, each where it meets no other name and no obstacle
-  paintObstacleNames(p, pal, names, f, view);
+  const WorkspaceLabels labels = workspaceLabels(f, view, p.fontMetrics(), chrome);
+  p.setPen(pal.text);
+  for (int i = 0; i < labels.obstacleNames.size(); ++i)
+    p.drawText(labels.obstacleNames[i], Qt::AlignLeft | Qt::AlignVCenter, labels.obstacleTexts[i]);
 
   // ---- tip trails (up to the playback time) and the serpenoid curve
   // A trail has a point per control step (10 001 for a 10 s run at 1 ms): drawn as the pixel
@@ -674,7 +716,7 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     p.drawEllipse(b, 3.5, 3.5);
   }
 
-  if (chrome != nullptr) paintChrome(p, f, view, font, *chrome);
+  if (chrome != nullptr) paintChrome(p, f, view, font, *chrome, labels);
 
   // ---- tick labels along the bottom and left edges, unit in the corner
   p.setRenderHint(QPainter::Antialiasing, false);

@@ -8,6 +8,7 @@
 
 #include <QColor>
 #include <QFont>
+#include <QFontMetrics>
 #include <QPointF>
 #include <QPolygonF>
 #include <QRectF>
@@ -96,6 +97,19 @@ struct WorkspaceChrome {
   QPointF unreachableTarget;  ///< [m]
   QString unreachableMessage;
 };
+
+/// Where paintWorkspace writes its labels [px]: the obstacles' names (in scene order, those in
+/// view with a name), each placed where it meets no other name and no obstacle, and the
+/// selected waypoint's label beyond its tip where it meets no arm, obstacle or name.
+struct WorkspaceLabels {
+  QVector<QRectF> obstacleNames;
+  QVector<QString> obstacleTexts;
+  QRectF waypoint;       ///< empty: no waypoint label
+  QString waypointText;
+};
+/// The labels of `frame` seen through `view`, written in the font of `metrics`; `chrome` null: no waypoint label.
+WorkspaceLabels workspaceLabels(const WorkspaceFrame& frame, const WorkspaceTransform& view, const QFontMetrics& metrics,
+                                const WorkspaceChrome* chrome);
 
 /// Paints `frame` seen through `view` onto `painter` (the target is view.size pixels), text in
 /// `font` (its point size converts at the painter device's logical DPI). `chrome` null: none.

@@ -14,6 +14,7 @@
 #include <QScrollBar>
 #include <qcustomplot.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "app/gui/main_window.hpp"
@@ -22,6 +23,7 @@
 #include "support/screenshots.hpp"
 #include "widgets/properties_panel.hpp"
 #include "widgets/torque_plot.hpp"
+#include "widgets/workspace_painter.hpp"
 #include "widgets/workspace_view.hpp"
 
 using namespace posturelab;
@@ -88,6 +90,40 @@ class TestGuiSmallWindow : public QObject {
     QVERIFY2(QRectF(view->rect()).contains(QRectF(topLeft, bottomRight).adjusted(1, 1, -1, -1)),
              qPrintable(QString("reach %1,%2 – %3,%4 in %5×%6").arg(topLeft.x()).arg(topLeft.y())
                             .arg(bottomRight.x()).arg(bottomRight.y()).arg(view->width()).arg(view->height())));
+  }
+
+  void labelsMeetNeitherEachOtherNorTheArm() {
+    // The paper scene at 1280×720, at its end, waypoint 4 selected: "waypoint 4" was drawn
+    // over the wall and the arm, "pocket floor" over "wall".
+    auto* view = window_->findChild<widgets::WorkspaceView*>("workspaceView");
+    QVERIFY(view != nullptr);
+    window_->selectWaypoint(3);
+    QCoreApplication::processEvents();
+    const widgets::WorkspaceFrame& frame = view->frame();
+    const widgets::WorkspaceTransform transform = view->viewTransform();
+    const widgets::WorkspaceLabels labels = widgets::workspaceLabels(frame, transform, view->fontMetrics(), &view->chrome());
+    QCOMPARE(labels.obstacleNames.size(), 3);
+    QVERIFY(!labels.waypoint.isEmpty());
+    QVector<QRectF> outlines;
+    for (const Obstacle& o : frame.obstacles) outlines.push_back(widgets::obstacleOutline(o, transform).boundingRect());
+    QVector<QRectF> all = labels.obstacleNames;
+    all.push_back(labels.waypoint);
+    for (int i = 0; i < all.size(); ++i) {
+      for (int j = i + 1; j < all.size(); ++j) QVERIFY2(!all[i].intersects(all[j]), qPrintable(QString("labels %1 and %2").arg(i).arg(j)));
+      for (const QRectF& outline : outlines) QVERIFY2(!all[i].intersects(outline), qPrintable(QString("label %1 on an obstacle").arg(i)));
+    }
+    // No point of the arms' links (every half pixel along them) within their half width of the waypoint label.
+    const double halfWidth = std::max(3.0, frame.linkWidth * transform.pixelsPerMetre) / 2.0;
+    const QRectF grown = labels.waypoint.adjusted(-halfWidth, -halfWidth, halfWidth, halfWidth);
+    for (const QVector<QPointF>* arm : {&frame.actualArm, &frame.desiredArm, &frame.waypointArm}) {
+      QVERIFY(arm->size() >= 2);
+      for (int i = 0; i + 1 < arm->size(); ++i) {
+        const QPointF a = transform.toPixel((*arm)[i]), b = transform.toPixel((*arm)[i + 1]);
+        const int steps = 1 + static_cast<int>(2.0 * QLineF(a, b).length());
+        for (int k = 0; k <= steps; ++k)
+          QVERIFY2(!grown.contains(a + (b - a) * (static_cast<double>(k) / steps)), qPrintable(QString("link %1").arg(i)));
+      }
+    }
   }
 
   void everyShippedSceneFitsTheSmallScreen() {
