@@ -3,15 +3,20 @@
 // is shown only for the scene it was computed from. Opening another file while the first
 // file's run is on its way never shows that run (its result, its "cancelled" line) under the
 // new title; opening a file empties at once what showed the old scene (its divergence banner,
-// arm, plots and status labels), and it stays empty when the new file's run is cancelled with Esc.
+// arm, plots and status labels), and it stays empty when the new file's run is cancelled with Esc;
+// the same through Ctrl+O and the real open dialog.
 // QTRY_* waits are hang guards, not timing limits.
 #include <QtTest>
 
+#include <QApplication>
 #include <QDir>
+#include <QFileDialog>
+#include <QLineEdit>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include <memory>
 
@@ -38,6 +43,16 @@ Scene slowScene(int substeps) {
   scene.timing.duration = 20.0;
   scene.simulation.dt = 0.001;
   scene.simulation.substeps = substeps;
+  return scene;
+}
+
+/// The paper scene under PD gains that make it diverge at once (a banner on display).
+Scene divergingScene(const std::string& name) {
+  Scene scene = Scene::paperDefaults();
+  scene.name = name;
+  scene.controller.type = ControllerType::Pd;
+  scene.controller.kp = 1e9;
+  scene.controller.kv = 1e7;
   return scene;
 }
 
@@ -101,11 +116,7 @@ class TestGuiStaleResults : public QObject {
 
   void escapeThenOpenLeavesNothingOfTheOldScene() {
     // A diverging run on display: its banner, its 10-link arm and plots.
-    Scene diverging = Scene::paperDefaults();
-    diverging.name = "diverging";
-    diverging.controller.type = ControllerType::Pd;
-    diverging.controller.kp = 1e9;
-    diverging.controller.kv = 1e7;
+    const Scene diverging = divergingScene("diverging");
     QVERIFY(saveSceneFile(diverging, path("diverging.plab.json").toStdString()).ok());
     QVERIFY(window_->openFile(path("diverging.plab.json")));
     QVERIFY(window_->waitUntilIdle(kHangGuard));
@@ -145,6 +156,53 @@ class TestGuiStaleResults : public QObject {
     QCOMPARE(window_->result()->scene.links(), 4);
     QCOMPARE(view->frame().actualArm.size(), 5);
     QVERIFY(view->frame().bannerText.isEmpty());
+  }
+
+  void ctrlOThroughTheFileDialogClearsTheOldSceneAtOnce() {
+    // The same as a user does it: Ctrl+O, the file's name in the open dialog's name field, Return.
+    // The dialog runs its own modal loop (getOpenFileName), so it is answered from a timer
+    // inside that loop; a modal still up after the hang guard is closed (a failure, not a hang).
+    QVERIFY(saveSceneFile(divergingScene("diverging-again"), path("diverging-again.plab.json").toStdString()).ok());
+    QVERIFY(window_->openFile(path("diverging-again.plab.json")));
+    QVERIFY(window_->waitUntilIdle(kHangGuard));
+    widgets::WorkspaceView* view = window_->workspaceView();
+    QVERIFY(!view->frame().bannerText.isEmpty());
+    QVERIFY(saveSceneFile(slowScene(2000), path("slow-through-dialog.plab.json").toStdString()).ok());
+
+    bool answered = false;
+    int tries = 0;
+    QTimer answer;
+    answer.setInterval(20);
+    connect(&answer, &QTimer::timeout, &answer, [&] {
+      // whatever modal is still up after the hang guard (no dialog, or one the Return did not close)
+      if (++tries * 20 > kHangGuard) {
+        answer.stop();
+        if (QWidget* modal = QApplication::activeModalWidget()) modal->close();
+        return;
+      }
+      auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+      auto* edit = dialog != nullptr && !answered ? dialog->findChild<QLineEdit*>("fileNameEdit") : nullptr;
+      if (edit == nullptr) return;
+      answered = true;
+      // set, not typed: typing opens the name completer's popup, which takes the Return
+      edit->setText(path("slow-through-dialog.plab.json"));
+      QTest::keyClick(edit, Qt::Key_Return);
+    });
+    answer.start();
+    window_->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(window_.get()));
+    QTest::keyClick(window_.get(), Qt::Key_O, Qt::ControlModifier);  // returns when the dialog has closed
+    answer.stop();
+    QVERIFY2(answered, "Ctrl+O showed no file dialog");
+    QVERIFY2(window_->windowTitle().contains("slow-through-dialog"), qPrintable(window_->windowTitle()));
+    // At once, before the new file's run arrives: nothing of the diverging scene.
+    QVERIFY(window_->result() == nullptr);
+    QVERIFY(view->frame().bannerText.isEmpty());
+    QVERIFY(view->frame().actualArm.isEmpty());
+    QCOMPARE(window_->torquePlot()->jointCount(), 0);
+    QVERIFY(!window_->statusBar()->currentMessage().contains("diverged"));
+    window_->simulationRunner()->cancel();
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->simulationRunner()->isBusy(), kHangGuard);
   }
 
  private:
