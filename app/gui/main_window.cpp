@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/gui/main_window.hpp"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -10,8 +12,10 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QSettings>
+#include <QShowEvent>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -358,7 +362,7 @@ void MainWindow::restoreSettings() {
   const QByteArray geometry = settings.value("mainWindow/geometry").toByteArray();
   if (!geometry.isEmpty()) restoreGeometry(geometry);
   const QByteArray state = settings.value("mainWindow/state").toByteArray();
-  if (!state.isEmpty()) restoreState(state);
+  if (!state.isEmpty()) docksUnsized_ = !restoreState(state);
   setCompare(settings.value("simulation/compare", false).toBool());
 }
 
@@ -390,8 +394,13 @@ void MainWindow::selectWaypoint(int k) { selection_.select(k); }
 bool MainWindow::waitUntilIdle(int timeoutMilliseconds) {
   QElapsedTimer timer;
   timer.start();
+  // Sleeps in the event loop between events (a wake-up timer bounds each sleep): a loop of
+  // non-blocking processEvents kept the GUI thread at 100 % of a core while the workers ran,
+  // which took a core from them and counted as GUI work in --measure-drag.
+  QTimer wake;
+  wake.start(kIdlePollMilliseconds);
   while (timer.elapsed() < timeoutMilliseconds) {
-    QApplication::processEvents(QEventLoop::AllEvents, 10);
+    QApplication::processEvents(QEventLoop::WaitForMoreEvents);
     if (!simulation_.isBusy() && !obstacleMap_.isBusy() && !phasePlane_->isComputing() && result()) {
       QApplication::processEvents();
       return true;
@@ -418,6 +427,16 @@ void MainWindow::deleteSelection() {
 }
 
 // ---------------------------------------------------------------- window events
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  if (!docksUnsized_) return;
+  docksUnsized_ = false;
+  const int right = std::min(kRightDockWidest, static_cast<int>(kRightDockShare * width()));
+  const int bottom = static_cast<int>(kBottomDockShare * height());
+  resizeDocks({postureDock_}, {right}, Qt::Horizontal);
+  resizeDocks({torqueDock_, errorDock_}, {bottom, bottom}, Qt::Vertical);
+}
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!files_->maybeSave()) {
