@@ -9,6 +9,9 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
@@ -253,6 +256,23 @@ class Monkey {
                                       widget->objectName().isEmpty() ? QString() : "#" + widget->objectName());
   }
 
+  /// A field as the user sees it: its class and objectName, and the label of its form row with
+  /// the title of the group around it (`NumberSpinBox "Simulation ▸ Step dt"`), so that the log
+  /// says which value an edit changed.
+  static QString fieldNameOf(QWidget* field) {
+    QString label;
+    for (QWidget* parent = field->parentWidget(); parent != nullptr && label.isEmpty(); parent = parent->parentWidget())
+      for (QFormLayout* form : parent->findChildren<QFormLayout*>())
+        if (auto* text = qobject_cast<QLabel*>(form->labelForField(field))) {
+          label = text->text();
+          if (auto* group = qobject_cast<QGroupBox*>(form->parentWidget()))
+            label = QStringLiteral("%1 ▸ %2").arg(group->title(), label);
+          break;
+        }
+    if (label.isEmpty() && !field->accessibleName().isEmpty()) label = field->accessibleName();
+    return label.isEmpty() ? nameOf(field) : QStringLiteral("%1 \"%2\"").arg(nameOf(field), label);
+  }
+
   void click(int number) {
     QWidget* view = someView();
     const QPoint at = somePoint(view);
@@ -369,14 +389,14 @@ class Monkey {
     if (below(2) == 0) {
       const int presses = 1 + below(8);
       const bool up = below(2) == 0;
-      write(QStringLiteral("%1 spin %2 %3 × %4").arg(number).arg(nameOf(box), up ? "Up" : "Down").arg(presses));
+      write(QStringLiteral("%1 spin %2 %3 × %4").arg(number).arg(fieldNameOf(box), up ? "Up" : "Down").arg(presses));
       for (int k = 0; k < presses && guard; ++k) QTest::keyClick(box, up ? Qt::Key_Up : Qt::Key_Down);
       return;
     }
     static const char* texts[] = {"0", "-1", "1e9", "-1e300", "abc", "0.001", "1e-12", "", "3.5", "nan", "12345678901234567890"};
     QString text = QString::fromLatin1(texts[below(static_cast<int>(std::size(texts)))]);
     if (below(3) == 0) text = QString::number(uniform(-10.0, 10.0), 'g', 6);
-    write(QStringLiteral("%1 spin %2 type \"%3\" Return").arg(number).arg(nameOf(box), text));
+    write(QStringLiteral("%1 spin %2 type \"%3\" Return").arg(number).arg(fieldNameOf(box), text));
     QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
     if (guard) QTest::keyClicks(box, text);
     if (guard) QTest::keyClick(box, Qt::Key_Return);
