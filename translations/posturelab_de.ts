@@ -193,6 +193,13 @@
     </message>
 </context>
 <context>
+    <name>WorkbenchRetime</name>
+    <message>
+        <source>the workbench retimes a time-optimal path at every edit and times at most %1 links; this scene would have %2. Use fewer links or another timing profile, or posturelab-cli retime for the fastest timing</source>
+        <translation>die Werkbank berechnet einen zeitoptimalen Pfad bei jeder Änderung neu und plant höchstens %1 Glieder zeitoptimal; diese Szene hätte %2. Verwenden Sie weniger Glieder oder einen anderen Zeitverlauf, oder posturelab-cli retime für den schnellsten Zeitverlauf</translation>
+    </message>
+</context>
+<context>
     <name>posturelab::DisplayName</name>
     <message>
         <source>Feedforward</source>

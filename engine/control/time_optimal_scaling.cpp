@@ -225,6 +225,8 @@ std::vector<LimitingInterval> limitingIntervals(const PathCoefficients& coeffici
 
 }  // namespace
 
+double retimePairs(int links, int grid) { return (2.0 * links + 1.0) * (2.0 * links + 1.0) * grid; }
+
 Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const PostureJacobian& map, const PosturePath& path,
                                             const MotorLimits& limits, int grid, RetimeDetail detail) {
   const int n = model.links();
@@ -236,7 +238,7 @@ Result<TimeOptimalTiming> timeOptimalTiming(const ArmModel& model, const Posture
     return fail(FailureKind::Memory, "grid: " + std::to_string(grid) + " intervals for " + std::to_string(n) +
                                          " links need " + formatNumber(bytes / 1048576.0) + " MB, more than " +
                                          formatNumber(kMaxRetimeBytes / 1048576.0) + " MB; use a coarser grid");
-  const double pairs = (2.0 * n + 1.0) * (2.0 * n + 1.0) * grid;
+  const double pairs = retimePairs(n, grid);
   if (pairs > kMaxRetimePairs)
     return fail(FailureKind::Memory, "grid: the time-optimal timing of " + std::to_string(n) + " links on " +
                                          std::to_string(grid) + " intervals compares " + formatNumber(pairs, 3) +

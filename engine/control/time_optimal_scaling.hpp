@@ -53,6 +53,12 @@ inline constexpr int kMaxRetimeGrid = 1000000;
 /// Most memory the per-grid-point coefficients a, b, c may take [bytes] (3n·(N + 1) doubles).
 inline constexpr double kMaxRetimeBytes = 256.0 * 1024 * 1024;
 
+/// The pairs of bounds on u = z̈ a retiming of `links` joints on `grid` intervals compares in
+/// its backward pass, (2n + 1)²·N (every lower bound against every upper one at every grid
+/// point, the far-end torque constraints included): what its time grows with, about 3 ns a
+/// pair in a release build [-].
+double retimePairs(int links, int grid);
+
 /// What the motors allow.
 struct MotorLimits {
   std::optional<Eigen::VectorXd> torque;  ///< τ_max,i [N·m] > 0, size n; nullopt: unlimited

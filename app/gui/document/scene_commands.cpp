@@ -10,6 +10,7 @@
 #include <QUndoStack>
 
 #include "app/gui/document/scene_document.hpp"
+#include "app/gui/document/workbench_retime.hpp"
 #include "posturelab/io/scene_validation.hpp"
 #include "widgets/display_names.hpp"
 
@@ -160,6 +161,10 @@ QString sceneEditText(const SceneEdit& edit) {
 }
 
 Result<QUndoCommand*> SceneEditCommand::create(SceneDocument* document, const SceneEdit& edit, int mergeKey) {
+  // Refused before the retiming that applySceneEdit makes on this (the GUI) thread.
+  if (!checkSceneEdit(document->scene(), edit))
+    if (auto refusal = workbenchRetimeRefusal(withSceneEdit(document->scene(), edit)))
+      return fail(refusal->toStdString());
   Result<Scene> edited = applySceneEdit(document->file(), edit);
   if (!edited) return edited.failure();
   QUndoCommand* command = new SceneEditCommand(document, edit, document->scene(), std::move(edited).value(), mergeKey);
