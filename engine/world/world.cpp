@@ -256,11 +256,26 @@ double World::linkRadius(int link) const { return impl_->radius[link]; }
 const Eigen::VectorXd& World::linkLengths() const { return impl_->lengths; }
 const Eigen::Vector2d& World::base() const { return impl_->base; }
 
+namespace {
+
+/// The room a report keeps for contacts of one kind: all `worst` of them for short arms, and
+/// for long ones 4 per link (at least kMinReservedContacts). The worst case n²/2 pairs of a
+/// 100000-link arm would be 40 GB (it threw std::bad_alloc on the GUI thread: monkey seed 23);
+/// a query that finds more contacts than the room grows the vector, which takes an arm folded
+/// onto itself, not a run that stays clear.
+constexpr std::size_t kMinReservedContacts = 4096;
+std::size_t reservedContacts(std::size_t worst, int links) {
+  return std::min(worst, std::max(kMinReservedContacts, 4 * static_cast<std::size_t>(links)));
+}
+
+}  // namespace
+
 WorldReport World::makeReport() const {
   WorldReport report;
   const int n = links();
-  report.obstacleContacts.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(std::max(1, obstacles())));
-  report.selfContacts.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n) / 2 + 1);
+  const auto size = static_cast<std::size_t>(n);
+  report.obstacleContacts.reserve(reservedContacts(size * static_cast<std::size_t>(std::max(1, obstacles())), n));
+  report.selfContacts.reserve(reservedContacts(size * size / 2 + 1, n));
   report.linkClearance = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
   return report;
 }

@@ -400,6 +400,29 @@ class TestWorld : public QObject {
     Q_UNUSED(s);
     Q_UNUSED(contact);
   }
+
+  void aReportOfTheLongestArmKeepsBoundedRoom() {
+    // The scene limit, 100000 links: room for every pair of links would be 5e9 contacts (40 GB,
+    // std::bad_alloc on the workbench's GUI thread, monkey seed 23); it keeps 4 per link.
+    constexpr int n = 100000;
+    const World longest = makeWorld({circle({0.3, 0.25}, 0.05)}, Eigen::VectorXd::Constant(n, 1e-5), 4e-6);
+    const WorldReport room = longest.makeReport();
+    QVERIFY(room.selfContacts.capacity() <= std::size_t{4} * n);
+    QVERIFY(room.obstacleContacts.capacity() <= std::size_t{4} * n);
+    QCOMPARE(room.linkClearance.size(), Eigen::Index{n});
+    // More contacts than the room are still all reported (the vector grows): 300 links with
+    // every joint but the first turned by π run back and forth over one stretch, each
+    // overlapping every link but its neighbours, about 300²/2 pairs for a room of 4096.
+    constexpr int folded = 300;
+    const World arm = makeWorld({}, Eigen::VectorXd::Constant(folded, 0.01), 0.004);
+    WorldReport report = arm.makeReport();
+    QVERIFY(report.selfContacts.capacity() <= std::size_t{4096});
+    WorldWorkspace ws(arm);
+    Eigen::VectorXd q = Eigen::VectorXd::Constant(folded, kPi);
+    q[0] = 0.0;
+    arm.query(q, ws, report);
+    QVERIFY2(report.selfContacts.size() > std::size_t{4096}, qPrintable(QString::number(report.selfContacts.size())));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestWorld)
