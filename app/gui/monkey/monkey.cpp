@@ -54,6 +54,8 @@ QtMessageHandler gPreviousHandler = nullptr;
 std::atomic<long long> gLastTurn{0};     ///< steady clock [ms] of the last event-loop turn
 std::atomic<long long> gLastTurnCpu{0};  ///< the GUI thread's CPU time [ms] at the last turn
 std::atomic<int> gEventNumber{0};
+std::atomic<long long> gLongestBusy{0};  ///< most GUI-thread CPU time [ms] seen without a turn
+std::atomic<int> gLongestBusyEvent{0};   ///< the event after which it was seen
 
 long long nowMilliseconds() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch())
@@ -102,6 +104,10 @@ class Watchdog {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       const long long still = nowMilliseconds() - gLastTurn.load();
       const long long busy = cpuMilliseconds(guiClock_) - gLastTurnCpu.load();
+      if (busy > gLongestBusy.load()) {
+        gLongestBusy = busy;
+        gLongestBusyEvent = gEventNumber.load();
+      }
       if (busy > kMonkeyHangMilliseconds || still > kMonkeyBlockedMilliseconds) {
         char line[240];
         std::snprintf(line, sizeof line,
@@ -504,6 +510,9 @@ int runMonkey(MainWindow& window, const MonkeyOptions& options) {
     if (!gOurWarnings.isEmpty()) code = 1;
   }
   if (log != nullptr) {
+    // The nearest the run came to a hang: what to look at on a faster build than the one that hung.
+    std::fprintf(log, "longest still: %lld ms of the GUI thread's CPU time after event %d\n", gLongestBusy.load(),
+                 gLongestBusyEvent.load());
     std::fprintf(log, "%s after %d events\n", code == 0 ? "nothing found" : "found", gEventNumber.load());
     std::fclose(log);
   }
