@@ -82,15 +82,16 @@ struct Room {
 /// The arm among the scene's obstacles: tip, room and reasons for one posture.
 class Arm {
  public:
-  Arm(const World& world, const PostureJacobian& map, double clearance)
-      : world_(world), map_(map), clearance_(clearance), ws_(world), q_(map.links()),
+  Arm(const World& world, const PostureJacobian& map, double clearance, const std::atomic<bool>* cancel)
+      : world_(world), map_(map), clearance_(clearance), cancel_(cancel), ws_(world), q_(map.links()),
         joints_(2, map.links() + 1), report_(world.makeReport()) {}
 
   Room room(const Posture& lambda) {
     map_.jointAngles(lambda, q_);
     const WorldSummary summary = world_.summarize(q_, ws_);
     jointPositions(map_.linkLengths(), q_, Eigen::Vector2d::Zero(), joints_);
-    const double self = selfClearance(joints_, world_.linkRadius(0));
+    // NaN when cancelled (the caller sees the cancel after this candidate).
+    const double self = selfClearance(joints_, world_.linkRadius(0), cancel_);
     Room room;
     room.gap = std::min(summary.clearance, self);
     room.contact = summary.obstacleHit || summary.selfContact || self <= 0.0;
@@ -128,6 +129,7 @@ class Arm {
   const World& world_;
   const PostureJacobian& map_;
   double clearance_;
+  const std::atomic<bool>* cancel_;  ///< the request's cancel flag, or null
   WorldWorkspace ws_;
   Eigen::VectorXd q_;
   Eigen::Matrix2Xd joints_;
@@ -174,7 +176,7 @@ struct SpanCheck {
 class Tracker {
  public:
   Tracker(const Scene& scene, const TipPathRequest& request, const World& world, const PostureJacobian& map)
-      : scene_(scene), request_(request), map_(map), arm_(world, map, request.clearance),
+      : scene_(scene), request_(request), map_(map), arm_(world, map, request.clearance, request.control.cancel),
         ell_(map.curveLength()), width_(2.0 * world.linkRadius(0)),
         count_(2 * request.samples) {}
 
@@ -297,9 +299,10 @@ class Tracker {
       if (cancelled()) return cancelledMessage();
       const Station& s = stations_[j];
       for (int k = 0; k < count_; ++k) {
-        // Each room() is O(n²) (self-clearance): on a big arm one station takes seconds, so the
-        // cancel is seen per candidate (a closing workbench waits for this thread).
-        if (k % 8 == 0 && cancelled()) return cancelledMessage();
+        // Each room() is O(n²) (self-clearance): on a big arm one candidate takes seconds, so
+        // room() itself stops at a cancel and the cancel is seen per candidate (a closing
+        // workbench waits for this thread: 150 s at 100000 links, monkey seed 23).
+        if (cancelled()) return cancelledMessage();
         Candidate& c = candidate(j, k);
         const auto lambda = familyPosture(s.tip, s.direction, s.amplitude, phiOf(k));
         if (!lambda) continue;

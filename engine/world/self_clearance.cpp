@@ -39,10 +39,12 @@ double segmentDistance(const Eigen::Vector2d& a0, const Eigen::Vector2d& a1, con
                    pointSegmentDistance(b0, a0, a1), pointSegmentDistance(b1, a0, a1)});
 }
 
-double selfClearance(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, double radius) {
+double selfClearance(const Eigen::Ref<const Eigen::Matrix2Xd>& joints, double radius,
+                     const std::atomic<bool>* cancel) {
   const Eigen::Index n = joints.cols() - 1;
   double best = std::numeric_limits<double>::infinity();
   for (Eigen::Index i = 0; i + 2 < n; ++i) {
+    if (cancel != nullptr && cancel->load(std::memory_order_relaxed)) return std::numeric_limits<double>::quiet_NaN();
     const Eigen::Vector2d a0 = joints.col(i), a1 = joints.col(i + 1);
     const Eigen::Vector2d midA = 0.5 * (a0 + a1);
     const double halfA = 0.5 * (a1 - a0).norm();

@@ -2,6 +2,7 @@
 // The arm's room to itself: closed forms for a straight arm, a folded arm and crossing links.
 #include <QtTest>
 
+#include <atomic>
 #include <cmath>
 
 #include "posturelab/kinematics/forward_kinematics.hpp"
@@ -51,6 +52,20 @@ class TestSelfClearance : public QObject {
     QVERIFY(std::abs(segmentDistance({0, 0}, {1, 0}, {0.2, 0.3}, {0.8, 0.3}) - 0.3) < 1e-15);
     QVERIFY(std::abs(segmentDistance({0, 0}, {1, 0}, {1.5, 0}, {2, 0}) - 0.5) < 1e-15);
     QVERIFY(std::abs(segmentDistance({0, 0}, {1, 0}, {2, 1}, {2, 3}) - std::sqrt(2.0)) < 1e-15);
+  }
+
+  void aCancelStopsItBeforeThePairs() {
+    // 100000 links: 5·10⁹ pairs, tens of seconds; a set cancel flag is read before the first
+    // row and the answer is NaN (a closing workbench once waited 150 s for it, monkey seed 23).
+    constexpr int n = 100000;
+    Eigen::Matrix2Xd joints(2, n + 1);
+    jointPositions(Eigen::VectorXd::Constant(n, 0.01), Eigen::VectorXd::Zero(n), Eigen::Vector2d::Zero(), joints);
+    const std::atomic<bool> cancel{true};
+    QVERIFY(std::isnan(selfClearance(joints, 0.001, &cancel)));
+    // Not set: the same pairs for a short arm as without a flag.
+    const std::atomic<bool> running{false};
+    const Eigen::Matrix2Xd shortArm = joints.leftCols(11);
+    QCOMPARE(selfClearance(shortArm, 0.001, &running), selfClearance(shortArm, 0.001));
   }
 };
 
