@@ -77,11 +77,13 @@ set(_slow_tests test_gui_main_window 42 test_box2d_plant 13 test_cli_hostile 13
 # Tests of threaded code (label "threads": `ctest -L threads`, the subset for the tsan preset,
 # CMakePresets.json tsan-threads): the GUI's background jobs and their cancels and supersedes,
 # runScene's per-controller threads, the sweep's workers, the obstacle map, the tip-path tool,
-# video export, the stability dock, and concurrent processes on one output folder.
+# the path planner, the phase plane's retiming, video export, the stability dock, and
+# concurrent processes on one output folder (and, in the tsan build, the Python module's
+# threads: python/CMakeLists.txt).
 set(_threaded_tests test_gui_debounced_job test_gui_stale_results test_gui_cancel_run test_gui_stability_dock
                     test_gui_export_view test_gui_job_progress_dialog test_obstacle_map test_run_scene
                     test_scene_run test_sweep test_cli_sweep test_tip_path_tracker test_cli_output_lock
-                    test_gui_debounced_job_stress)
+                    test_gui_debounced_job_stress test_gui_plan_path test_gui_tip_path_tool test_gui_phase_plane)
 
 # A QTest executable with a QSKIP and no failure is reported by ctest as skipped, not passed
 # (its last line: "Totals: 5 passed, 0 failed, 1 skipped, …"). A failure beside the skip
@@ -153,7 +155,10 @@ if(TARGET posturelab AND NOT POSTURELAB_ANY_SANITIZER)
   # Seed 4 once froze the GUI thread 2–3 s drawing a strongly curled serpenoid (sampleSerpenoid);
   # seed 5 froze it stroking 20000 px wide links zoomed in (paintArm), then ended in an uncaught
   # std::bad_alloc off the GUI thread and hung at exit on a tip-path thread that missed its cancel.
-  foreach(_seed_seconds "1:60" "4:30" "5:30")
+  # Seed 23 ended in an uncaught std::bad_alloc on the GUI thread: the playback's collision
+  # report of a 100000-link arm reserved room for every pair of links (World::makeReport, 40 GB;
+  # its regression: test_world), after 1745–1770 events (about 90 s of the release build).
+  foreach(_seed_seconds "1:60" "4:30" "5:30" "23:100")
     string(REPLACE ":" ";" _pair ${_seed_seconds})
     list(GET _pair 0 _seed)
     list(GET _pair 1 _seconds)
