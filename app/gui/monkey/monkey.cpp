@@ -9,6 +9,9 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMenuBar>
@@ -51,6 +54,8 @@ QtMessageHandler gPreviousHandler = nullptr;
 std::atomic<long long> gLastTurn{0};     ///< steady clock [ms] of the last event-loop turn
 std::atomic<long long> gLastTurnCpu{0};  ///< the GUI thread's CPU time [ms] at the last turn
 std::atomic<int> gEventNumber{0};
+std::atomic<long long> gLongestBusy{0};  ///< most GUI-thread CPU time [ms] seen without a turn
+std::atomic<int> gLongestBusyEvent{0};   ///< the event after which it was seen
 
 long long nowMilliseconds() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now().time_since_epoch())
@@ -99,6 +104,10 @@ class Watchdog {
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
       const long long still = nowMilliseconds() - gLastTurn.load();
       const long long busy = cpuMilliseconds(guiClock_) - gLastTurnCpu.load();
+      if (busy > gLongestBusy.load()) {
+        gLongestBusy = busy;
+        gLongestBusyEvent = gEventNumber.load();
+      }
       if (busy > kMonkeyHangMilliseconds || still > kMonkeyBlockedMilliseconds) {
         char line[240];
         std::snprintf(line, sizeof line,
@@ -253,6 +262,23 @@ class Monkey {
                                       widget->objectName().isEmpty() ? QString() : "#" + widget->objectName());
   }
 
+  /// A field as the user sees it: its class and objectName, and the label of its form row with
+  /// the title of the group around it (`NumberSpinBox "Simulation ▸ Step dt"`), so that the log
+  /// says which value an edit changed.
+  static QString fieldNameOf(QWidget* field) {
+    QString label;
+    for (QWidget* parent = field->parentWidget(); parent != nullptr && label.isEmpty(); parent = parent->parentWidget())
+      for (QFormLayout* form : parent->findChildren<QFormLayout*>())
+        if (auto* text = qobject_cast<QLabel*>(form->labelForField(field))) {
+          label = text->text();
+          if (auto* group = qobject_cast<QGroupBox*>(form->parentWidget()))
+            label = QStringLiteral("%1 ▸ %2").arg(group->title(), label);
+          break;
+        }
+    if (label.isEmpty() && !field->accessibleName().isEmpty()) label = field->accessibleName();
+    return label.isEmpty() ? nameOf(field) : QStringLiteral("%1 \"%2\"").arg(nameOf(field), label);
+  }
+
   void click(int number) {
     QWidget* view = someView();
     const QPoint at = somePoint(view);
@@ -369,14 +395,14 @@ class Monkey {
     if (below(2) == 0) {
       const int presses = 1 + below(8);
       const bool up = below(2) == 0;
-      write(QStringLiteral("%1 spin %2 %3 × %4").arg(number).arg(nameOf(box), up ? "Up" : "Down").arg(presses));
+      write(QStringLiteral("%1 spin %2 %3 × %4").arg(number).arg(fieldNameOf(box), up ? "Up" : "Down").arg(presses));
       for (int k = 0; k < presses && guard; ++k) QTest::keyClick(box, up ? Qt::Key_Up : Qt::Key_Down);
       return;
     }
     static const char* texts[] = {"0", "-1", "1e9", "-1e300", "abc", "0.001", "1e-12", "", "3.5", "nan", "12345678901234567890"};
     QString text = QString::fromLatin1(texts[below(static_cast<int>(std::size(texts)))]);
     if (below(3) == 0) text = QString::number(uniform(-10.0, 10.0), 'g', 6);
-    write(QStringLiteral("%1 spin %2 type \"%3\" Return").arg(number).arg(nameOf(box), text));
+    write(QStringLiteral("%1 spin %2 type \"%3\" Return").arg(number).arg(fieldNameOf(box), text));
     QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
     if (guard) QTest::keyClicks(box, text);
     if (guard) QTest::keyClick(box, Qt::Key_Return);
@@ -484,6 +510,9 @@ int runMonkey(MainWindow& window, const MonkeyOptions& options) {
     if (!gOurWarnings.isEmpty()) code = 1;
   }
   if (log != nullptr) {
+    // The nearest the run came to a hang: what to look at on a faster build than the one that hung.
+    std::fprintf(log, "longest still: %lld ms of the GUI thread's CPU time after event %d\n", gLongestBusy.load(),
+                 gLongestBusyEvent.load());
     std::fprintf(log, "%s after %d events\n", code == 0 ? "nothing found" : "found", gEventNumber.load());
     std::fclose(log);
   }
