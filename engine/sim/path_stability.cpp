@@ -3,6 +3,10 @@
 
 #include <atomic>
 #include <cmath>
+#include <utility>
+#include <vector>
+
+#include "posturelab/sim/stability_problem_key.hpp"
 
 namespace posturelab {
 namespace {
@@ -24,6 +28,18 @@ Result<double> sampleRadius(const StabilityProblem& problem, int j) {
   return rho;
 }
 
+/// One sample's ρ and the problem it answers.
+struct RememberedSample {
+  StabilityProblemKey problem;
+  Result<double> radius;
+};
+
+/// The samples of the last path estimated on this thread: simulating the same scene again
+/// (posturelab.simulate in a loop, the workbench re-running after an obstacle edit) asks the
+/// same m + 1 problems, answered from here with the same bits; a changed gain, model, dt or path
+/// changes every sample's problem and recomputes it.
+thread_local std::vector<RememberedSample> lastPath;
+
 }  // namespace
 
 Result<PathStability> estimatePathStability(const StabilityProblem& loop, const DesiredTrajectory& trajectory,
@@ -40,6 +56,8 @@ Result<PathStability> estimatePathStability(const StabilityProblem& loop, const 
   StabilityProblem problem = loop;
   DesiredState desired(n);
   const double duration = trajectory.timing().duration();
+  std::vector<RememberedSample> asked;
+  bool remembered = lastPath.size() == static_cast<std::size_t>(samples) + 1;
   for (int j = 0; j <= samples; ++j) {
     if (loop.control.cancelled())
       return fail(FailureKind::Cancelled, "stability along the path: cancelled");
@@ -48,8 +66,20 @@ Result<PathStability> estimatePathStability(const StabilityProblem& loop, const 
     problem.posture = desired.q;
     problem.velocity = desired.qd;
     problem.acceleration = desired.qdd;
-    auto radius = sampleRadius(problem, j);
-    if (!radius) return radius.failure();
+    const auto index = static_cast<std::size_t>(j);
+    remembered = remembered && lastPath[index].problem.matches(problem);
+    if (!remembered && asked.empty()) {
+      // The first sample that differs: keep this path's problems from here on (the ones
+      // before it are the remembered ones).
+      asked.reserve(static_cast<std::size_t>(samples) + 1);
+      for (std::size_t i = 0; i < index; ++i) asked.push_back(lastPath[i]);
+    }
+    const Result<double> radius = remembered ? lastPath[index].radius : sampleRadius(problem, j);
+    if (!remembered) asked.push_back({StabilityProblemKey(problem), radius});
+    if (!radius) {
+      if (!remembered) lastPath.clear();
+      return radius.failure();
+    }
     if (j == 0 || *radius > result.spectralRadius) {
       result.spectralRadius = *radius;
       result.time = t;
@@ -57,6 +87,7 @@ Result<PathStability> estimatePathStability(const StabilityProblem& loop, const 
     }
     ++result.samples;
   }
+  if (!asked.empty()) lastPath = std::move(asked);
   result.label = classifyStability(result.spectralRadius);
   // ρ^N without overflow: exp(N·ln ρ), capped.
   result.growth = std::exp(std::min(700.0, std::max(0, steps) * std::log(result.spectralRadius)));

@@ -16,6 +16,7 @@
 #include "posturelab/dynamics/inverse_dynamics.hpp"
 #include "posturelab/dynamics/mass_matrix.hpp"
 #include "posturelab/plant/rigid_plant.hpp"
+#include "posturelab/sim/stability_problem_key.hpp"
 
 namespace posturelab {
 namespace {
@@ -63,32 +64,11 @@ Eigen::VectorXd feedforwardAt(const StabilityProblem& p, const DesiredState& des
 
 double stepSize(double base, double x) { return base * std::max(1.0, std::abs(x)); }
 
-bool sameVector(const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return a.size() == b.size() && a == b; }
-
-bool sameModel(const ArmModel& a, const ArmModel& b) {
-  return a.gravity() == b.gravity() && sameVector(a.lengths(), b.lengths()) && sameVector(a.masses(), b.masses()) &&
-         sameVector(a.comOffsets(), b.comOffsets()) && sameVector(a.inertias(), b.inertias()) &&
-         sameVector(a.frictions(), b.frictions());
-}
-
-/// The last estimate made on a thread and everything it depends on (the models by value: a
-/// pointer may be reused by another model). simulate() asks for the start's estimate and then
-/// for the path's first sample, which is the same point.
+/// The last estimate made on a thread and the problem it answers. simulate() asks for the
+/// start's estimate and then for the path's first sample, which is the same point.
 struct RememberedEstimate {
-  ArmModel plant, controller;
-  Eigen::VectorXd posture, velocity, acceleration, kp, kv;
-  ControllerType type;
-  double dt;
-  IntegratorType integrator;
-  int substeps;
+  StabilityProblemKey problem;
   Result<StabilityEstimate> estimate;
-
-  bool answers(const StabilityProblem& p) const {
-    return type == p.type && dt == p.dt && integrator == p.integrator && substeps == p.substeps &&
-           sameVector(posture, p.posture) && sameVector(velocity, p.velocity) &&
-           sameVector(acceleration, p.acceleration) && sameVector(kp, p.kp) && sameVector(kv, p.kv) &&
-           sameModel(plant, *p.plant) && sameModel(controller, *p.controller);
-  }
 };
 
 thread_local std::optional<RememberedEstimate> lastEstimate;
@@ -308,10 +288,9 @@ double spectralRadius(const Eigen::MatrixXd& matrix) {
 
 Result<StabilityEstimate> estimateStability(const StabilityProblem& p) {
   if (auto checked = checkStabilityProblem(p); !checked) return checked.failure();
-  if (lastEstimate && lastEstimate->answers(p)) return lastEstimate->estimate;
+  if (lastEstimate && lastEstimate->problem.matches(p)) return lastEstimate->estimate;
   Result<StabilityEstimate> estimate = computeEstimate(p);
-  lastEstimate.emplace(RememberedEstimate{*p.plant, *p.controller, p.posture, p.velocity, p.acceleration, p.kp, p.kv,
-                                          p.type, p.dt, p.integrator, p.substeps, estimate});
+  lastEstimate.emplace(RememberedEstimate{StabilityProblemKey(p), estimate});
   return estimate;
 }
 

@@ -2,10 +2,12 @@
 // estimatePathStability (engine/sim/path_stability.hpp): its largest ρ is the estimate at its
 // own sample time, bit for bit; no sample of a finer grid that contains its times is larger at
 // those times; ρ^N is the growth; a cancel between samples stops it with FailureKind::Cancelled;
-// and a run's path figure is this function's on the run's start problem.
+// a run's path figure is this function's on the run's start problem; and the same path asked
+// again gets the same figure while a changed gain or arm is computed anew.
 
 #include <QTest>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -103,6 +105,36 @@ class TestPathStability : public QObject {
     QVERIFY(along);
     QCOMPARE_EQ(run->pathStability->spectralRadius, along->spectralRadius);
     QCOMPARE_EQ(run->pathStability->time, along->time);
+  }
+
+  void theSamePathAgainIsRememberedAndAChangedOneIsNot() {
+    StartProblem start(ControllerType::Feedforward);
+    const int samples = 8;
+    const double duration = start.scene.timing.duration;
+    // The largest ρ of the samples estimated one by one, with the problem as it is now.
+    const auto largestOneByOne = [&] {
+      double largest = 0.0;
+      for (int j = 0; j <= samples; ++j) largest = std::max(largest, start.rhoAt(duration * j / samples));
+      return largest;
+    };
+    const auto first = estimatePathStability(start.problem, start.trajectory, 1600, samples);
+    const auto again = estimatePathStability(start.problem, start.trajectory, 1600, samples);
+    QVERIFY(first && again);
+    QCOMPARE_EQ(first->spectralRadius, largestOneByOne());
+    QCOMPARE_EQ(again->spectralRadius, first->spectralRadius);
+    QCOMPARE_EQ(again->time, first->time);
+    // A gain changes every sample's problem: computed again, not the remembered figure.
+    start.problem.kp *= 3.0;
+    const auto stiffer = estimatePathStability(start.problem, start.trajectory, 1600, samples);
+    QVERIFY(stiffer);
+    QVERIFY(stiffer->spectralRadius != first->spectralRadius);
+    QCOMPARE_EQ(stiffer->spectralRadius, largestOneByOne());
+    // So does the simulated arm changed in place (the same address, a heavier arm).
+    start.plantModel = *ArmModel::uniform(start.scene.links(), start.scene.linkLengths()[0], 3.0);
+    const auto heavier = estimatePathStability(start.problem, start.trajectory, 1600, samples);
+    QVERIFY(heavier);
+    QVERIFY(heavier->spectralRadius != stiffer->spectralRadius);
+    QCOMPARE_EQ(heavier->spectralRadius, largestOneByOne());
   }
 
   void refusals() {
