@@ -82,9 +82,13 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     }
   }
   // The path is the same for every controller: its rows (desired states, τ_ff) off-line, once
-  // (with a cache, once for as long as the arm, path, timing and dt stay).
+  // (with a cache, once for as long as the arm, path, timing and dt stay). One controller
+  // without a cache evaluates them on-line instead: the same numbers and the same work, without
+  // writing a table (0.6 MB on the paper arm, fresh pages in a one-shot process) to read it back.
+  const bool shareTable = count > 1 || options.cache != nullptr;
   std::shared_ptr<const FeedforwardTable> table;
-  if (anySimulated && validateScene(scene) && FeedforwardTable::bytes(scene.links(), stepsPerRun) <= kAutomaticTableBytes) {
+  if (shareTable && anySimulated && validateScene(scene) &&
+      FeedforwardTable::bytes(scene.links(), stepsPerRun) <= kAutomaticTableBytes) {
     if (options.cache != nullptr) {
       table = options.cache->table(scene);
     } else if (auto model = scene.armModel()) {
@@ -122,6 +126,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     run.control = part;
     run.collisions = watching;
     run.feedforwardTable = table.get();
+    run.automaticTable = shareTable;
     run.traceSink = sink;
     run.memoryLimit = budget;
     run.pathStabilitySamples = options.pathStabilitySamples;
