@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // posturelab.simulate, Run and stability: one run of a scene as `posturelab-cli run` does it.
+#include <cstdint>
 #include <cstring>
 #include <optional>
 
@@ -11,11 +12,16 @@
 #include "posturelab/io/run_summary_json.hpp"
 #include "posturelab/model/scene_check.hpp"
 #include "posturelab/run/run_scene.hpp"
+#include "posturelab/run/run_scene_cache.hpp"
 #include "posturelab/sim/scene_stability.hpp"
 #include "python/bindings.hpp"
 
 namespace posturelab::python {
 namespace {
+
+/// The largest feedforward table simulate keeps between calls on a thread [bytes] (the paper
+/// scene's is 0.6 MB, scenes/arm-100.json's 5.2 MB).
+constexpr std::uint64_t kKeptTableBytes = std::uint64_t{32} << 20;
 
 /// What posturelab.Run holds: the engine's run and, once asked for, its summary entry.
 struct PythonRun {
@@ -158,6 +164,16 @@ Examples
         const ControllerType type = controllerFromName(controller);
         RunSceneOptions options;
         if (plant) options.plantType = plantFromName(*plant);
+        // One cache per calling thread: simulating the same scene again (a loop, a notebook cell
+        // run twice, a gain study) reuses its collision World and, while the arm, path, timing and
+        // dt stay, its feedforward table (engine/run/run_scene_cache.hpp); every run is simulated
+        // anew (no kept motions) and gives the same numbers. A table over kKeptTableBytes is
+        // built for the call and freed, not kept.
+        thread_local RunSceneCache cache;
+        if (FeedforwardTable::bytes(scene.links(), controlSteps(scene)) <= kKeptTableBytes) {
+          options.cache = &cache;
+          options.reuseMotions = false;
+        }
         InterruptCheck interrupt(progress);
         options.control.cancel = &interrupt.cancel();
         options.control.progress = [&interrupt](long long step, long long steps) { interrupt.poll(step, steps); };

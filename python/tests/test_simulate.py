@@ -68,6 +68,25 @@ def test_box2d_plant_equals_the_cli(tmp_path, scenes_dir, cli):
     assert_same_run(run, *cli_run(cli, scenes_dir / "paper.json", "feedforward", tmp_path, plant="box2d"))
 
 
+def test_simulating_again_and_after_edits_equals_the_cli_each_time(tmp_path, scenes_dir, cli):
+    # simulate keeps the last scene's World and feedforward table per thread, and the stability
+    # figures are remembered: each run of this chain must still be the one-shot CLI's run.
+    paper = posturelab.load_scene(scenes_dir / "paper.json")
+    stiffer = paper.to_dict()
+    stiffer["controller"]["kp"] = 6.0
+    finer = paper.to_dict()
+    finer["simulation"]["dt"] = 0.004
+    slower = paper.to_dict()
+    slower["timing"]["duration"] = 10.0
+    chain = [paper, posturelab.scene_from_dict(stiffer), posturelab.scene_from_dict(finer),
+             posturelab.scene_from_dict(slower), paper]
+    for k, scene in enumerate(chain):
+        path = tmp_path / f"scene-{k}.json"
+        scene.save(path)
+        run = posturelab.simulate(scene, "feedforward")
+        assert_same_run(run, *cli_run(cli, path, "feedforward", tmp_path / f"out-{k}"))
+
+
 def test_paper_errors_follow_the_papers_ordering(scenes_dir):
     scene = posturelab.load_scene(scenes_dir / "paper.json")
     errors = {c: posturelab.simulate(scene, c).summary["max_posture_error"] for c in ["open-loop", "pd", "feedforward"]}
