@@ -155,9 +155,11 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
 
   const std::uint64_t allRuns = perRun * static_cast<std::uint64_t>(count);
   const bool allFit = count == 0 || (perRun > 0 && allRuns / count == perRun && allRuns <= options.memoryLimit);
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  // The cores are asked only when there is a choice (glibc reads /sys for it: 2 % of a sweep's
+  // run of the paper scene when asked for every point).
+  const auto cores = [] { return static_cast<std::size_t>(std::max(1u, std::thread::hardware_concurrency())); };
   const std::size_t threads =
-      std::min<std::size_t>(count, options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores);
+      count <= 1 ? count : std::min<std::size_t>(count, options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores());
   if (allFit && threads > 1 && !options.traceSink) {
     // Every run fits: run c gets the budget the sequential order would leave it.
     std::atomic<std::size_t> next{0};
