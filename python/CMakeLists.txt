@@ -74,3 +74,12 @@ math(EXPR _next_minor "${Python3_VERSION_MINOR} + 1")
 set(POSTURELAB_PYTHON_DEPENDS
     "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_next_minor}), python3-numpy"
     PARENT_SCOPE)
+
+# The Python row of the around-the-loop benchmark (tests/bench/bench_around_loop.cpp,
+# BM_PythonSimulate) starts this interpreter on this module.
+if(TARGET posturelab-bench)
+  add_dependencies(posturelab-bench posturelab_python)
+  set_property(SOURCE ${PROJECT_SOURCE_DIR}/tests/bench/bench_around_loop.cpp
+               DIRECTORY ${PROJECT_SOURCE_DIR}/tests/bench APPEND PROPERTY COMPILE_DEFINITIONS
+               POSTURELAB_PYTHON_PROGRAM="${Python3_EXECUTABLE}" POSTURELAB_PYTHON_DIR="${PROJECT_BINARY_DIR}/python")
+endif()
