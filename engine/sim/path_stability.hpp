@@ -36,7 +36,9 @@ struct PathStability {
 
 /// ρ at t_j = j·T/m for j = 0 … m (T the trajectory's duration) with `loop`'s plant,
 /// controller, gains, integrator and dt; `steps` N for the growth. Fails as estimateStability
-/// does, and for n > kMaxPathStabilityLinks or m < 1.
+/// does, and for n > kMaxPathStabilityLinks or m < 1. Each thread remembers its last path's
+/// samples with what each depends on (StabilityProblemKey): the same path again is answered
+/// from them, the same numbers without the eigenvalue problems.
 Result<PathStability> estimatePathStability(const StabilityProblem& loop, const DesiredTrajectory& trajectory,
                                             int steps, int samples = kPathStabilitySamples);
 
