@@ -91,9 +91,12 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
   if (valid && anySimulated)
     if (auto resolved = sceneTimeScaling(scene)) timing = std::move(resolved).value();
   // The path is the same for every controller: its rows (desired states, τ_ff) off-line, once
-  // (with a cache, once for as long as the arm, path, timing and dt stay).
+  // (with a cache, once for as long as the arm, path, timing and dt stay). One controller
+  // without a cache evaluates them on-line instead: the same numbers and the same work, without
+  // writing a table (0.6 MB on the paper arm, fresh pages in a one-shot process) to read it back.
+  const bool shareTable = count > 1 || options.cache != nullptr;
   std::shared_ptr<const FeedforwardTable> table;
-  if (timing && FeedforwardTable::bytes(scene.links(), stepsPerRun) <= kAutomaticTableBytes) {
+  if (shareTable && timing && FeedforwardTable::bytes(scene.links(), stepsPerRun) <= kAutomaticTableBytes) {
     if (options.cache != nullptr) {
       table = options.cache->table(scene, *timing);
     } else if (auto model = scene.armModel()) {
@@ -133,6 +136,7 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
     run.collisions = watching;
     run.feedforwardTable = table.get();
     run.timing = timing ? &*timing : nullptr;
+    run.automaticTable = shareTable;
     run.traceSink = sink;
     run.memoryLimit = budget;
     run.pathStabilitySamples = options.pathStabilitySamples;
@@ -161,9 +165,11 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
 
   const std::uint64_t allRuns = perRun * static_cast<std::uint64_t>(count);
   const bool allFit = count == 0 || (perRun > 0 && allRuns / count == perRun && allRuns <= options.memoryLimit);
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  // The cores are asked only when there is a choice (glibc reads /sys for it: 2 % of a sweep's
+  // run of the paper scene when asked for every point).
+  const auto cores = [] { return static_cast<std::size_t>(std::max(1u, std::thread::hardware_concurrency())); };
   const std::size_t threads =
-      std::min<std::size_t>(count, options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores);
+      count <= 1 ? count : std::min<std::size_t>(count, options.threads > 0 ? static_cast<std::size_t>(options.threads) : cores());
   if (allFit && threads > 1 && !options.traceSink) {
     // Every run fits: run c gets the budget the sequential order would leave it.
     std::atomic<std::size_t> next{0};
