@@ -35,10 +35,12 @@ function(posturelab_test_usage target gui)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
   # With a PCH, GCC 12 no longer treats libstdc++'s inlined std::string code as a system header
   # and reports -Warray-bounds / -Wstringop-overflow false positives in it at -O1 -DNDEBUG
-  # (std::string(…) + "…" in tests/engine/sim/test_simulation.cpp). Off for the release tests
-  # with a PCH only: the asan build compiles the same test code with both on.
+  # (std::string(…) + "…" in tests/engine/sim/test_simulation.cpp; under -fsanitize=thread at
+  # -O1 in tests/support/scene_files.hpp too). Off for the release and tsan tests with a PCH
+  # only: the asan build compiles the same test code with both on.
   if(POSTURELAB_PRECOMPILE_HEADERS AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-Wno-array-bounds -Wno-stringop-overflow>)
+    target_compile_options(${target} PRIVATE
+      $<$<OR:$<CONFIG:Release>,$<BOOL:${POSTURELAB_SANITIZE_THREAD}>>:-Wno-array-bounds -Wno-stringop-overflow>)
   endif()
 endfunction()
 
