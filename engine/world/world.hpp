@@ -30,7 +30,9 @@
 /// obstacle, 0 when touching or overlapping, +∞ when there are no obstacles (never NaN).
 ///
 /// Threads: World is immutable and may be shared; each thread needs its own WorldWorkspace.
-/// No query allocates (reports are preallocated by makeReport()).
+/// No query allocates while its contacts fit the room makeReport() reserved (4 a link and at
+/// least 4096 of each kind, or every pair when there are fewer); a folded arm that touches more
+/// makes the report's vectors grow.
 
 #include <limits>
 #include <memory>
