@@ -86,9 +86,8 @@ Result<SceneRuns> runScene(const Scene& scene, std::span<const ControllerType> c
   // The timing is the same for every controller: a time-optimal path is retimed once, here,
   // for the table and every run (a scene that cannot be retimed leaves it to each run, which
   // fails with the reason).
-  const bool valid = static_cast<bool>(validateScene(scene));
   std::optional<TimeScaling> timing;
-  if (valid && anySimulated)
+  if (anySimulated && validateScene(scene))
     if (auto resolved = sceneTimeScaling(scene)) timing = std::move(resolved).value();
   // The path is the same for every controller: its rows (desired states, τ_ff) off-line, once
   // (with a cache, once for as long as the arm, path, timing and dt stay). One controller
