@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/curve_pen.hpp"
 #include "widgets/error_plot.hpp"
 
 #include <QCheckBox>
@@ -149,12 +150,12 @@ void ErrorPlot::setRuns(const QVector<ErrorSeries>& runs) {
     const QColor colour = controllerColor(run.controller);
     QCPGraph* p = plot_->addGraph(impl_->postureRect->axis(QCPAxis::atBottom),
                                   impl_->postureRect->axis(QCPAxis::atLeft));
-    p->setPen(QPen(colour, 1.8));
+    p->setPen(curvePen(colour));
     p->setName(displayName(run));
     impl_->posture.emplace_back(p);
     impl_->posture.back().setData(run.t, run.postureError, impl_->log);
     QCPGraph* q = plot_->addGraph(impl_->tipRect->axis(QCPAxis::atBottom), impl_->tipRect->axis(QCPAxis::atLeft));
-    q->setPen(QPen(colour, 1.8));
+    q->setPen(curvePen(colour));
     q->setName(displayName(run));
     q->removeFromLegend();
     impl_->tip.emplace_back(q);

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/curve_pen.hpp"
 #include "widgets/phase_plane_plot.hpp"
 
 #include <algorithm>
@@ -81,9 +82,9 @@ QString PhasePlanePlot::controllableName() { return tr("controllable bound"); }
 void PhasePlanePlot::style() {
   stylePlotColours(plot_);
   const ViewPalette palette = viewPalette();
-  plot_->graph(0)->setPen(QPen(palette.contact, 2.0));
-  plot_->graph(1)->setPen(QPen(palette.neutral, 1.2, Qt::DashLine));
-  plot_->graph(2)->setPen(QPen(palette.arm, 2.2));
+  plot_->graph(0)->setPen(curvePen(palette.contact));
+  plot_->graph(1)->setPen(curvePen(palette.neutral, Qt::DashLine));
+  plot_->graph(2)->setPen(curvePen(palette.arm));
   plot_->legend->setBrush(palette.legendFill);
 }
 

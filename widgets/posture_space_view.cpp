@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/curve_pen.hpp"
 #include "widgets/posture_space_view.hpp"
 
 #include <QContextMenuEvent>
@@ -215,7 +216,7 @@ void PostureSpaceView::applyColours() {
   gradient.setNanHandling(QCPColorGradient::nhTransparent);
   impl_->map->setGradient(gradient);
   for (PanelItems& items : impl_->panels) {
-    items.path->setPen(QPen(pal.curve, 2.0));
+    items.path->setPen(curvePen(pal.curve));
     items.path->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssNone));
     items.waypoints->setPen(QPen(pal.emphasised(pal.computedTorque, 110), 1.5));
     items.waypoints->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle,
@@ -225,12 +226,12 @@ void PostureSpaceView::applyColours() {
                                                     QBrush(pal.dark ? pal.selection.darker(170)
                                                                     : pal.selection.lighter(170)),
                                                     14));
-    items.desired->setPen(QPen(pal.emphasised(pal.curve, 130), 2.0));
+    items.desired->setPen(curvePen(pal.emphasised(pal.curve, 130)));
     items.desired->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCrossCircle,
                                                    QPen(pal.emphasised(pal.curve), 2.0), QBrush(pal.paper), 12));
-    items.actual->setPen(QPen(pal.arm, 2.0));
+    items.actual->setPen(curvePen(pal.arm));
     items.actual->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, pal.arm, 8));
-    if (items.slice) items.slice->setPen(QPen(pal.neutral, 1.2, Qt::DashLine));
+    if (items.slice) items.slice->setPen(curvePen(pal.neutral, Qt::DashLine));
     for (QCPItemText* label : items.labels) label->setColor(pal.emphasised(pal.computedTorque, 150));
   }
   const std::array<QColor, 3> swatchColours{pal.paper, pal.mapObstacle, pal.mapSelfIntersecting};

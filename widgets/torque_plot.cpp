@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "widgets/curve_pen.hpp"
 #include "widgets/torque_plot.hpp"
 
 #include <array>
@@ -219,7 +220,7 @@ void TorquePlot::showCurves(const JointTorques& torques, int firstJoint, int joi
     const QColor colour = jointColor(joint);
     if (i < feedforward.perJoint.size()) {
       QCPGraph* g = plot_->addGraph();
-      g->setPen(QPen(colour, 1.5, Qt::DashLine));
+      g->setPen(curvePen(colour, Qt::DashLine));
       g->setName(tr("τ_ff joint %1").arg(joint + 1));
       g->setProperty("readout", tr("joint %1, τ_ff").arg(joint + 1));
       impl_->feedforward.emplace_back(g);
@@ -227,7 +228,7 @@ void TorquePlot::showCurves(const JointTorques& torques, int firstJoint, int joi
     }
     if (i < applied.perJoint.size()) {
       QCPGraph* g = plot_->addGraph();
-      g->setPen(QPen(colour, 1.5));
+      g->setPen(curvePen(colour));
       g->setName(tr("τ joint %1").arg(joint + 1));
       g->setProperty("readout", tr("joint %1, τ").arg(joint + 1));
       impl_->applied.emplace_back(g);
@@ -344,9 +345,6 @@ void TorquePlot::setSelectedJoint(int joint) {
       const int shownJoint = impl_->firstJoint + i;
       const bool visible = all || shownJoint == impl_->selected;
       g->setVisible(visible);
-      QPen pen = g->pen();
-      pen.setWidthF(all ? 1.2 : 2.0);
-      g->setPen(pen);
       g->removeFromLegend();
       if (!visible) continue;
       if (all) {

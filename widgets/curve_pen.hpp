@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file
+/// The pen of a data curve (torques, errors, posture paths, phase-plane curves): one device
+/// pixel wide, cosmetic.
+///
+/// Why not wider: Qt's raster engine draws a cosmetic pen of width ≤ 1 with its line
+/// rasterizer, while any other width strokes the polyline into an outline polygon and fills it.
+/// For the curves these plots hold (up to 4·kPlotColumns samples, min/max-decimated, so they
+/// zig-zag) that is some 50 times slower: a 1621×179 torque plot of 20 curves of 1601 samples
+/// replots in 5 ms with 1-px pens and in 240–340 ms with 1.2–2 px pens (antialiased or not), and
+/// the workbench's monkey (seed 1) saw one such replot hold the GUI thread for 1.2–2 s. Emphasis
+/// is by colour and dash, never by width.
+
+#include <QColor>
+#include <QPen>
+
+namespace posturelab::widgets {
+
+/// A 1-device-pixel cosmetic pen for a curve of many samples.
+inline QPen curvePen(const QColor& colour, Qt::PenStyle style = Qt::SolidLine) {
+  QPen pen(colour, 1.0, style);
+  pen.setCosmetic(true);
+  return pen;
+}
+
+/// True when `pen` is drawn by Qt's fast line path (what curvePen gives).
+inline bool isFastCurvePen(const QPen& pen) { return pen.isCosmetic() && pen.widthF() <= 1.0; }
+
+}  // namespace posturelab::widgets
