@@ -5,11 +5,14 @@
 #include <QDir>
 #include <QImage>
 #include <QPageSize>
+#include <QPainter>
 #include <QPdfWriter>
 #include <QSvgGenerator>
 #include <qcustomplot.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace posturelab::widgets {
 namespace {
@@ -22,12 +25,21 @@ constexpr double kMaximumDotsPerInch = 1200.0;
 constexpr double kMaximumPngPixels = 1.0e8;
 constexpr double kMetresPerInch = 0.0254;
 
-Result<QByteArray> renderPng(QCustomPlot& plot, const PlotExportOptions& options) {
-  // scale = dpi / 96: the plot is laid out at width × height logical px and painted with a
-  // scaled painter, so lines and text grow with the resolution instead of shrinking.
+/// The PNG of a recorded plot (recorded in the image's pixels: preparePlot scales by dpi/96,
+/// so lines and text grow with the resolution) played onto an image of the plot's background.
+Result<QByteArray> finishPng(const PreparedPlot& prepared) {
+  const PlotExportOptions& options = prepared.options;
   const double scale = options.dotsPerInch / kLogicalDotsPerInch;
-  QImage image = plot.toPixmap(options.width, options.height, scale).toImage();
-  if (image.isNull()) return fail("could not render the plot into an image");
+  const QSize pixels(static_cast<int>(std::lround(options.width * scale)),
+                     static_cast<int>(std::lround(options.height * scale)));
+  QImage image(pixels, QImage::Format_ARGB32_Premultiplied);
+  if (image.isNull()) return fail("could not allocate a " + std::to_string(pixels.width()) + "x" +
+                                  std::to_string(pixels.height()) + " image for the plot");
+  image.fill(prepared.background);
+  {
+    QPainter painter(&image);
+    painter.drawPicture(0, 0, prepared.picture);
+  }
   const int dotsPerMetre = static_cast<int>(std::lround(options.dotsPerInch / kMetresPerInch));
   image.setDotsPerMeterX(dotsPerMetre);
   image.setDotsPerMeterY(dotsPerMetre);
@@ -37,6 +49,31 @@ Result<QByteArray> renderPng(QCustomPlot& plot, const PlotExportOptions& options
   if (!image.save(&buffer, "PNG")) return fail("the PNG encoder failed");
   return bytes;
 }
+
+/// While alive, the plot's cosmetic pens (the curves' 1-device-pixel pens, widgets/curve_pen)
+/// are ordinary 1-logical-px pens: a 300-dpi PNG draws them 3 px wide and a PDF or SVG
+/// 1/96 inch wide, not as hairlines. (QCPPainter::pmNonCosmetic only widens 0-width pens.)
+class ScaledCurvePens {
+ public:
+  explicit ScaledCurvePens(QCustomPlot& plot) {
+    for (int k = 0; k < plot.plottableCount(); ++k) {
+      QCPAbstractPlottable* plottable = plot.plottable(k);
+      QPen pen = plottable->pen();
+      if (!pen.isCosmetic()) continue;
+      changed_.emplace_back(plottable, pen);
+      pen.setCosmetic(false);
+      plottable->setPen(pen);
+    }
+  }
+  ~ScaledCurvePens() {
+    for (auto& [plottable, pen] : changed_) plottable->setPen(pen);
+  }
+  ScaledCurvePens(const ScaledCurvePens&) = delete;
+  ScaledCurvePens& operator=(const ScaledCurvePens&) = delete;
+
+ private:
+  std::vector<std::pair<QCPAbstractPlottable*, QPen>> changed_;
+};
 
 /// Draws `plot` laid out at the options' size onto a vector `device` (PDF writer, SVG
 /// generator) in logical pixels; false if the painter cannot start on it.
@@ -124,15 +161,55 @@ std::optional<std::string> checkExportOptions(const PlotExportOptions& options) 
   return std::nullopt;
 }
 
-Result<QByteArray> renderPlot(QCustomPlot& plot, PlotFormat format,
-                              const PlotExportOptions& options) {
+Result<PreparedPlot> preparePlot(QCustomPlot& plot, PlotFormat format, const PlotExportOptions& options) {
   if (auto problem = checkExportOptions(options)) return fail(*problem);
+  const ScaledCurvePens scaledPens(plot);
+  PreparedPlot prepared;
+  prepared.format = format;
+  prepared.options = options;
   switch (format) {
-    case PlotFormat::Png: return renderPng(plot, options);
-    case PlotFormat::Pdf: return renderPdf(plot, options);
-    case PlotFormat::Svg: return renderSvg(plot, options);
+    case PlotFormat::Png: {
+      // Recorded, not rasterised, in the image's pixels: drawn as QCustomPlot::toPixmap
+      // draws (a painter scaled by dpi/96, 0-width pens widened when enlarging) but with no
+      // text cache, so text stays text.
+      QCPPainter painter;
+      if (!painter.begin(&prepared.picture)) return fail("could not record the plot");
+      painter.setMode(QCPPainter::pmNoCaching);
+      const double scale = options.dotsPerInch / kLogicalDotsPerInch;
+      if (scale > 1.0) painter.setMode(QCPPainter::pmNonCosmetic);
+      painter.scale(scale, scale);
+      plot.toPainter(&painter, options.width, options.height);
+      painter.end();
+      const QBrush background = plot.background();
+      prepared.background = background.style() == Qt::SolidPattern ? background.color() : QColor(Qt::transparent);
+      return prepared;
+    }
+    case PlotFormat::Pdf: {
+      auto bytes = renderPdf(plot, options);
+      if (!bytes) return bytes.failure();
+      prepared.vectorBytes = std::move(*bytes);
+      return prepared;
+    }
+    case PlotFormat::Svg: {
+      auto bytes = renderSvg(plot, options);
+      if (!bytes) return bytes.failure();
+      prepared.vectorBytes = std::move(*bytes);
+      return prepared;
+    }
   }
   return fail("unknown plot format");
+}
+
+Result<QByteArray> finishPlot(const PreparedPlot& prepared) {
+  if (prepared.format == PlotFormat::Png) return finishPng(prepared);
+  return prepared.vectorBytes;
+}
+
+Result<QByteArray> renderPlot(QCustomPlot& plot, PlotFormat format,
+                              const PlotExportOptions& options) {
+  auto prepared = preparePlot(plot, format, options);
+  if (!prepared) return prepared.failure();
+  return finishPlot(*prepared);
 }
 
 }  // namespace posturelab::widgets

@@ -6,6 +6,8 @@
 /// sized in); the resolution decides the PNG's pixel count and the vector files' physical size.
 
 #include <QByteArray>
+#include <QColor>
+#include <QPicture>
 #include <QString>
 #include <QStringList>
 
@@ -45,8 +47,30 @@ struct PlotExportOptions {
 /// Why `options` cannot be used (a size or resolution out of range), or nothing.
 std::optional<std::string> checkExportOptions(const PlotExportOptions& options);
 
-/// `plot` laid out at the requested size and encoded in `format`. Leaves the widget's own
-/// size and view as they were. GUI thread only (QCustomPlot is a widget).
+/// An exported plot between its two halves: what needs the widget (laying it out and drawing
+/// it) is done, what does not (a PNG's rasterising at dpi/96 and its encoding — seconds for a
+/// 300-dpi figure of many curves) is left for finishPlot on any thread.
+struct PreparedPlot {
+  PlotFormat format = PlotFormat::Png;
+  PlotExportOptions options;
+  /// PNG: the plot's paint commands in the image's pixels (layout size × dpi/96), text as
+  /// text.
+  QPicture picture;
+  QColor background = Qt::white;  ///< PNG: the plot's background (transparent if none)
+  QByteArray vectorBytes;         ///< PDF, SVG: the finished file (vector output is cheap)
+};
+
+/// The GUI-thread half of an export: `plot` laid out at the requested size and drawn (curves
+/// with their on-screen 1-px cosmetic pens drawn 1 logical px wide, so they scale with the
+/// resolution). Leaves the widget's own size, view and pens as they were. GUI thread only
+/// (QCustomPlot is a widget).
+Result<PreparedPlot> preparePlot(QCustomPlot& plot, PlotFormat format, const PlotExportOptions& options);
+
+/// The other half: the file's bytes. Touches no widget; any thread.
+Result<QByteArray> finishPlot(const PreparedPlot& prepared);
+
+/// Both halves at once: `plot` laid out at the requested size and encoded in `format`. GUI
+/// thread only.
 Result<QByteArray> renderPlot(QCustomPlot& plot, PlotFormat format,
                               const PlotExportOptions& options);
 

@@ -19,34 +19,55 @@ void showRunErrors(ErrorPlot& plot, const std::vector<const SimulationRun*>& run
   plot.setRuns(series);
 }
 
-Result<QByteArray> renderTorqueFigure(const SimulationRun& run, PlotFormat format,
-                                      const FigureOptions& options) {
+Result<PreparedPlot> prepareTorqueFigure(const SimulationRun& run, PlotFormat format,
+                                         const FigureOptions& options) {
   TorquePlot plot;
   showRunTorques(plot, run);
   plot.setTorqueLimits(options.limits.limit, options.limits.feedforwardLimit);
   plot.setSaturatedIntervals(saturatedIntervals(run.trace));
   plot.setSelectedJoint(options.joint);
   plot.resetView();
-  return renderPlot(*plot.plot(), format, options.page);
+  return preparePlot(*plot.plot(), format, options.page);
 }
 
-Result<QByteArray> renderErrorFigure(const std::vector<const SimulationRun*>& runs,
-                                     PlotFormat format, const FigureOptions& options) {
+Result<PreparedPlot> prepareErrorFigure(const std::vector<const SimulationRun*>& runs,
+                                        PlotFormat format, const FigureOptions& options) {
   if (runs.empty()) return fail("no run to plot");
   ErrorPlot plot;
   plot.setCompare(runs.size() > 1);
   plot.setLogScale(options.logScale);
   showRunErrors(plot, runs);
   plot.resetView();
-  return renderPlot(*plot.plot(), format, options.page);
+  return preparePlot(*plot.plot(), format, options.page);
+}
+
+Result<PreparedPlot> preparePhasePlaneFigure(const TimeOptimalTiming& retimed, PlotFormat format,
+                                             const FigureOptions& options) {
+  if (retimed.phasePlane.z.size() < 2) return fail("no phase plane to plot");
+  PhasePlanePlot plot;
+  plot.setPhasePlane(retimed.phasePlane, retimed.duration);
+  return preparePlot(*plot.plot(), format, options.page);
+}
+
+Result<QByteArray> renderTorqueFigure(const SimulationRun& run, PlotFormat format,
+                                      const FigureOptions& options) {
+  auto prepared = prepareTorqueFigure(run, format, options);
+  if (!prepared) return prepared.failure();
+  return finishPlot(*prepared);
+}
+
+Result<QByteArray> renderErrorFigure(const std::vector<const SimulationRun*>& runs,
+                                     PlotFormat format, const FigureOptions& options) {
+  auto prepared = prepareErrorFigure(runs, format, options);
+  if (!prepared) return prepared.failure();
+  return finishPlot(*prepared);
 }
 
 Result<QByteArray> renderPhasePlaneFigure(const TimeOptimalTiming& retimed, PlotFormat format,
                                           const FigureOptions& options) {
-  if (retimed.phasePlane.z.size() < 2) return fail("no phase plane to plot");
-  PhasePlanePlot plot;
-  plot.setPhasePlane(retimed.phasePlane, retimed.duration);
-  return renderPlot(*plot.plot(), format, options.page);
+  auto prepared = preparePhasePlaneFigure(retimed, format, options);
+  if (!prepared) return prepared.failure();
+  return finishPlot(*prepared);
 }
 
 std::vector<const SimulationRun*> inCompareOrder(const std::vector<SimulationRun>& runs,

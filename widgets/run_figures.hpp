@@ -53,6 +53,14 @@ Result<QByteArray> renderErrorFigure(const std::vector<const SimulationRun*>& ru
 Result<QByteArray> renderPhasePlaneFigure(const TimeOptimalTiming& retimed, PlotFormat format,
                                           const FigureOptions& options);
 
+/// The GUI-thread halves of the three figures above (widgets/plot_export.hpp: finishPlot does
+/// the rest on any thread). GUI thread only.
+Result<PreparedPlot> prepareTorqueFigure(const SimulationRun& run, PlotFormat format, const FigureOptions& options);
+Result<PreparedPlot> prepareErrorFigure(const std::vector<const SimulationRun*>& runs, PlotFormat format,
+                                        const FigureOptions& options);
+Result<PreparedPlot> preparePhasePlaneFigure(const TimeOptimalTiming& retimed, PlotFormat format,
+                                             const FigureOptions& options);
+
 /// `runs` in the workbench's compare order: the run of `own` first (if present), then the
 /// others as comparedControllers(own) lists them.
 std::vector<const SimulationRun*> inCompareOrder(const std::vector<SimulationRun>& runs,

@@ -10,6 +10,8 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 
+#include <chrono>
+#include <future>
 #include <vector>
 
 #include "app/gui/export/export_folders.hpp"
@@ -34,6 +36,19 @@ QString stemFor(const QString& sceneName) {
   while (stem.contains(QStringLiteral("--"))) stem.replace(QStringLiteral("--"), QStringLiteral("-"));
   stem = stem.section(QLatin1Char('-'), 0, -1, QString::SectionSkipEmpty);
   return stem.isEmpty() ? QStringLiteral("posturelab") : stem;
+}
+
+/// Runs `work` on a worker thread while the GUI thread keeps turning its event loop (the
+/// progress dialog paints, Cancel is read): `keepWaiting()` is called every few milliseconds
+/// and returns false once the user cancelled. A cancelled wait still lets the work end (it
+/// writes its file atomically: whole or not at all), so nothing is left half-written.
+/// Returns the work's result and whether the user cancelled meanwhile.
+template <typename Work>
+auto offGuiThread(Work work, const std::function<bool()>& keepWaiting, bool& cancelled) {
+  auto future = std::async(std::launch::async, std::move(work));
+  while (future.wait_for(std::chrono::milliseconds(10)) != std::future_status::ready)
+    if (keepWaiting && !keepWaiting()) cancelled = true;
+  return future.get();
 }
 
 }  // namespace
@@ -136,11 +151,24 @@ Result<QStringList> PlotExporter::exportPlots(const PlotExportChoice& choice,
                   std::to_string(total) + " files");
     return std::monostate{};
   };
-  auto write = [&](const QString& name, const Result<QByteArray>& bytes) -> Result<std::monostate> {
+  // Laying out and drawing a figure needs the widget (GUI thread, short); rasterising a PNG,
+  // encoding it and the durable write do not (seconds at 300 dpi): those run on a worker while
+  // the event loop turns.
+  auto write = [&](const QString& name, const Result<widgets::PreparedPlot>& prepared) -> Result<std::monostate> {
     const QString path = folder.filePath(name);
-    if (!bytes) return fail(QDir::toNativeSeparators(path).toStdString() + ": " + bytes.error());
-    auto saved = widgets::saveBytesAtomically(path, *bytes);
+    if (!prepared) return fail(QDir::toNativeSeparators(path).toStdString() + ": " + prepared.error());
+    bool cancelled = false;
+    const auto keepWaiting = [&] { return !progress || progress(static_cast<int>(written.size()), total); };
+    Result<std::monostate> saved = offGuiThread(
+        [&path, &prepared]() -> Result<std::monostate> {
+          const Result<QByteArray> bytes = widgets::finishPlot(*prepared);
+          if (!bytes) return fail(QDir::toNativeSeparators(path).toStdString() + ": " + bytes.error());
+          return widgets::saveBytesAtomically(path, *bytes);
+        },
+        keepWaiting, cancelled);
     if (saved) written << path;
+    if (saved && cancelled)
+      return fail("cancelled after " + std::to_string(written.size()) + " of " + std::to_string(total) + " files");
     return saved;
   };
   for (widgets::PlotFormat format : formats) {
@@ -152,19 +180,19 @@ Result<QStringList> PlotExporter::exportPlots(const PlotExportChoice& choice,
                               .arg(sceneName, QString::fromUtf8(toString(own.controller).data()));
       const QString name = QStringLiteral("%1-torques-%2.%3")
                                .arg(choice.stem, QString::fromUtf8(toString(own.controller).data()), suffix);
-      const Result<QByteArray> bytes =
-          choice.wholeRun ? widgets::renderTorqueFigure(own, format, figure)
-                          : widgets::renderPlot(*window_->torquePlot()->plot(), format, figure.page);
-      if (auto ok = write(name, bytes); !ok) return ok.failure();
+      const Result<widgets::PreparedPlot> prepared =
+          choice.wholeRun ? widgets::prepareTorqueFigure(own, format, figure)
+                          : widgets::preparePlot(*window_->torquePlot()->plot(), format, figure.page);
+      if (auto ok = write(name, prepared); !ok) return ok.failure();
     }
     if (choice.errors) {
       if (auto ok = goOn(); !ok) return ok.failure();
       figure.page.title = tr("%1 — tracking errors").arg(sceneName);
       const QString name = QStringLiteral("%1-errors.%2").arg(choice.stem, suffix);
-      const Result<QByteArray> bytes =
-          choice.wholeRun ? widgets::renderErrorFigure(runs, format, figure)
-                          : widgets::renderPlot(*window_->errorPlot()->plot(), format, figure.page);
-      if (auto ok = write(name, bytes); !ok) return ok.failure();
+      const Result<widgets::PreparedPlot> prepared =
+          choice.wholeRun ? widgets::prepareErrorFigure(runs, format, figure)
+                          : widgets::preparePlot(*window_->errorPlot()->plot(), format, figure.page);
+      if (auto ok = write(name, prepared); !ok) return ok.failure();
     }
   }
   if (progress) progress(total, total);
