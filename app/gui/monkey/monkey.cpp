@@ -35,7 +35,9 @@
 #include <thread>
 #include <vector>
 
+#include <execinfo.h>
 #include <pthread.h>
+#include <signal.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -84,6 +86,40 @@ void monkeyMessageHandler(QtMsgType type, const QMessageLogContext& context, con
   if (gPreviousHandler != nullptr) gPreviousHandler(type, context, message);
 }
 
+// ---- the GUI thread's stack at a hang ----
+
+/// The descriptors the stack goes to (stderr and the log), set before the signal is sent.
+std::atomic<int> gStackLogDescriptor{-1};
+std::atomic<bool> gStackWritten{false};
+
+/// Runs on the GUI thread when the watchdog signals it: writes its call stack (addresses and
+/// mangled names; `c++filt` reads them) to stderr and the log. backtrace() is not promised to
+/// be async-signal-safe, but it is loaded before (see installStackDump) and the process ends
+/// right after: a stack that names the busy function is worth the small risk at a hang.
+void writeGuiStack(int /*signal*/) {
+  void* frames[64];
+  const int count = backtrace(frames, 64);
+  static const char kHeader[] = "posturelab: --monkey: the GUI thread's stack at the hang:\n";
+  for (int fd : {STDERR_FILENO, gStackLogDescriptor.load()}) {
+    if (fd < 0) continue;
+    (void)!write(fd, kHeader, sizeof kHeader - 1);
+    backtrace_symbols_fd(frames, count, fd);
+  }
+  gStackWritten = true;
+}
+
+/// The signal the watchdog sends the GUI thread for its stack.
+int stackSignal() { return SIGRTMIN + 1; }
+
+void installStackDump() {
+  void* warmUp[1];
+  backtrace(warmUp, 1);  // loads libgcc's unwinder now, not inside the signal handler
+  struct sigaction action {};
+  action.sa_handler = writeGuiStack;
+  sigemptyset(&action.sa_mask);
+  sigaction(stackSignal(), &action, nullptr);
+}
+
 /// A thread that ends the process (exit kMonkeyHung) when the event loop stays still too long:
 /// the GUI thread computed for kMonkeyHangMilliseconds of its own CPU time without turning it
 /// (busy), or it did not turn for kMonkeyBlockedMilliseconds whatever the CPU (blocked). CPU time,
@@ -92,7 +128,10 @@ void monkeyMessageHandler(QtMsgType type, const QMessageLogContext& context, con
 /// Constructed on the GUI thread.
 class Watchdog {
  public:
-  explicit Watchdog(std::FILE* log) : log_(log), guiClock_(currentThreadClock()), thread_([this] { watch(); }) {}
+  explicit Watchdog(std::FILE* log)
+      : log_(log), guiClock_(currentThreadClock()), guiThread_(pthread_self()), thread_([this] { watch(); }) {
+    installStackDump();
+  }
   ~Watchdog() {
     stop_ = true;
     thread_.join();
@@ -118,7 +157,12 @@ class Watchdog {
         if (log_ != nullptr) {
           std::fputs(line, log_);
           std::fflush(log_);
+          gStackLogDescriptor = fileno(log_);
         }
+        // What the GUI thread is doing: its stack, written by itself (at most 1 s to do it).
+        pthread_kill(guiThread_, stackSignal());
+        for (int wait = 0; wait < 100 && !gStackWritten; ++wait)
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
         std::_Exit(kMonkeyHung);
       }
     }
@@ -130,6 +174,7 @@ class Watchdog {
   }
   std::FILE* log_;
   clockid_t guiClock_;
+  pthread_t guiThread_;
   std::atomic<bool> stop_{false};
   std::thread thread_;
 };
