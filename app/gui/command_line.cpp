@@ -18,6 +18,7 @@
 
 #include "app/cli/help_formatter.hpp"
 #include "app/cli/shell_completion.hpp"
+#include "app/gui/document/workbench_retime.hpp"
 #include "app/gui/export/workspace_image_export.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
@@ -217,7 +218,7 @@ void applyPaletteChoice(PaletteChoice choice) {
 Result<SceneFile> loadStartupScene(const QString& path) {
   if (!path.isEmpty()) {
     const std::string file = QFileInfo(path).absoluteFilePath().toStdString();
-    Result<SceneFile> scene = readSceneFile(file);
+    Result<SceneFile> scene = readSceneFile(file, workbenchBeforeRetime());
     if (scene) {
       if (auto fits = checkWorkbenchMemory(scene->scene); !fits) return fail(file + ": " + fits.error());
     }

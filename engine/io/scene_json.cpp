@@ -43,12 +43,14 @@ std::string printed(const nlohmann::ordered_json& document) {
 
 }  // namespace
 
-Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document) {
+Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document, const BeforeRetime& beforeRetime) {
   try {
     auto file = readSceneDocument(document);
     if (!file) return file;
     if (auto valid = validateSceneFile(*file); !valid) return valid.failure();
     if (file->scene.timing.profile == TimingProfile::TimeOptimal) {
+      if (beforeRetime)
+        if (auto refusal = beforeRetime(file->scene)) return fail(*refusal);
       // The duration of a time-optimal scene is the retimed T (the file's is informative).
       auto resolved = withResolvedTiming(file->scene);
       if (!resolved) {
@@ -63,15 +65,15 @@ Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document)
   }
 }
 
-Result<SceneFile> parseSceneFile(std::string_view text) {
+Result<SceneFile> parseSceneFile(std::string_view text, const BeforeRetime& beforeRetime) {
   if (const char* encoding = foreignEncoding(text))
     return fail(std::string("the file is ") + encoding + "; save it as UTF-8");
   const auto document = parseGuardedJson(text);
   if (!document) return document.failure();
-  return parseSceneFileDocument(*document);
+  return parseSceneFileDocument(*document, beforeRetime);
 }
 
-Result<SceneFile> readSceneFile(const std::string& path) {
+Result<SceneFile> readSceneFile(const std::string& path, const BeforeRetime& beforeRetime) {
   std::error_code code;
   if (std::filesystem::is_directory(path, code)) return fail(path + ": is a directory, not a scene file");
   const auto size = std::filesystem::file_size(path, code);
@@ -87,7 +89,7 @@ Result<SceneFile> readSceneFile(const std::string& path) {
   file.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (file.bad()) return fail(path + ": read error (" + errnoText() + ")");
   text.resize(static_cast<std::size_t>(file.gcount()));
-  auto scene = parseSceneFile(text);
+  auto scene = parseSceneFile(text, beforeRetime);
   if (!scene) return fail(path + ": " + scene.error());
   return scene;
 }

@@ -12,6 +12,8 @@
 /// write the default form. Doubles are printed with round-trip precision, so load → save → load
 /// gives an equal scene, bit for bit.
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -25,17 +27,24 @@
 
 namespace posturelab {
 
+/// A look at a parsed, valid scene just before a time-optimal one is retimed — the slow part of
+/// reading it, (2n + 1)²·N pairs of bounds (retimePairs): a reason to stop (the read then fails
+/// with it), or nullopt to go on. The workbench refuses there what it could not retime at every
+/// edit, before it spends seconds on it (app/gui/document/workbench_retime.hpp).
+using BeforeRetime = std::function<std::optional<std::string>(const Scene&)>;
+
 /// Parses scene text. Malformed JSON: "malformed JSON at line L, column C: <reason>"; invalid
 /// content: "<JSON pointer>: <reason>", e.g. "/path/waypoints/2: expected 3 numbers, got 2".
 /// Obstacle k of the file (0-based) gets Obstacle::id k + 1.
-Result<SceneFile> parseSceneFile(std::string_view text);
+Result<SceneFile> parseSceneFile(std::string_view text, const BeforeRetime& beforeRetime = {});
 /// The scene alone (form and unknown keys dropped).
 Result<Scene> parseScene(std::string_view text);
 /// Same from an already parsed document (ordered, so unknown keys keep their order).
-Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document);
+Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document,
+                                         const BeforeRetime& beforeRetime = {});
 Result<Scene> parseSceneDocument(const nlohmann::ordered_json& document);
 /// Reads and parses a file; messages are prefixed with the path ("x.json: /arm/links: …").
-Result<SceneFile> readSceneFile(const std::string& path);
+Result<SceneFile> readSceneFile(const std::string& path, const BeforeRetime& beforeRetime = {});
 /// The scene of a file alone (form and unknown keys dropped).
 Result<Scene> loadSceneFile(const std::string& path);
 

@@ -5,9 +5,15 @@
 // step retimed the path, (2n + 1)²·N pairs of bounds, on the GUI thread. Here, with real key
 // presses: Up on Properties ▸ Arm ▸ Links n of a time-optimal scene steps up to
 // workbenchRetimeLinks() and is refused beyond with the reason in the status bar, the scene
-// left as it was; Simulation ▸ Fastest timing on an arm above it is refused the same way.
+// left as it was; Simulation ▸ Fastest timing on an arm above it is refused the same way; and a
+// time-optimal file above it is refused when opened, before it is retimed (it took up to 5 s).
 
 #include <QAction>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QMessageBox>
+#include <QTemporaryDir>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTest>
@@ -17,6 +23,7 @@
 
 #include "app/gui/document/workbench_retime.hpp"
 #include "app/gui/main_window.hpp"
+#include "posturelab/control/time_optimal_scaling.hpp"
 #include "widgets/properties_panel.hpp"
 #include "support/isolated_settings.hpp"
 #include "support/main_window_fixture.hpp"
@@ -95,6 +102,37 @@ class TestGuiRetimeBudget : public QObject {
     QVERIFY(window_->document()->scene().timing.profile != TimingProfile::TimeOptimal);
     const QString message = window_->statusBar()->currentMessage();
     QVERIFY2(message.contains(QStringLiteral("would have 100")), qPrintable(message));
+  }
+
+  void aTimeOptimalFileOfTooManyLinksIsRefusedBeforeItIsRetimed() {
+    window_ = testing::windowOnFile(QStringLiteral(POSTURELAB_SCENES_DIR "/paper.json"), QSize(1400, 900), kIdleWait);
+    QVERIFY(window_ != nullptr);
+    QVERIFY(window_->waitUntilIdle(kIdleWait));
+    // paper-motors.json (time-optimal) with 700 links: ≈ 5 s of retiming on the GUI thread
+    QFile source(QStringLiteral(POSTURELAB_SCENES_DIR "/paper-motors.json"));
+    QVERIFY(source.open(QIODevice::ReadOnly));
+    QJsonObject scene = QJsonDocument::fromJson(source.readAll()).object();
+    QJsonObject arm = scene.value("arm").toObject();
+    arm["links"] = 700;
+    scene["arm"] = arm;
+    QTemporaryDir folder;
+    QVERIFY(folder.isValid());
+    const QString path = folder.filePath(QStringLiteral("long-time-optimal.plab.json"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(scene).toJson());
+    file.close();
+    const Scene before = window_->document()->scene();
+    const long long retimes = retimeCount();
+    QVERIFY(!window_->openFile(path));
+    QCOMPARE(retimeCount(), retimes);  // refused before the retiming, not after it
+    auto* box = window_->findChild<QMessageBox*>("loadErrorBox");
+    QVERIFY(box != nullptr);
+    QVERIFY2(box->informativeText().contains(QStringLiteral("at most %1 links").arg(workbenchRetimeLinks())) &&
+                 box->informativeText().contains(QStringLiteral("would have 700")),
+             qPrintable(box->informativeText()));
+    box->close();
+    QVERIFY(window_->document()->scene() == before);
   }
 
  private:

@@ -13,6 +13,7 @@
 
 #include <unistd.h>
 
+#include "app/gui/document/workbench_retime.hpp"
 #include "posturelab/core/atomic_file.hpp"
 #include "posturelab/io/scene_json.hpp"
 
@@ -116,7 +117,7 @@ std::vector<OrphanedAutosave> claimOrphanedAutosaves(const QString& folder) {
 }
 
 Result<SceneFile> readAutosavedScene(const AutosaveStore& store) {
-  return readSceneFile(store.scenePath().toStdString());
+  return readSceneFile(store.scenePath().toStdString(), workbenchBeforeRetime());
 }
 
 }  // namespace posturelab::gui

@@ -14,6 +14,7 @@
 #include <QSettings>
 #include <QUrl>
 
+#include "app/gui/document/workbench_retime.hpp"
 #include "app/gui/document/scene_document.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
 #include "app/gui/scene_locations.hpp"
@@ -76,7 +77,7 @@ void SceneFileController::setScene(const SceneFile& file, const QString& filePat
 
 bool SceneFileController::openFile(const QString& path) {
   const QString absolute = QFileInfo(path).absoluteFilePath();
-  Result<SceneFile> scene = readSceneFile(absolute.toStdString());
+  Result<SceneFile> scene = readSceneFile(absolute.toStdString(), workbenchBeforeRetime());
   if (scene) {
     // The workbench runs what it opens: a scene over the memory budget is refused here.
     if (auto fits = checkWorkbenchMemory(scene->scene); !fits)

@@ -34,4 +34,11 @@ std::optional<QString> workbenchRetimeRefusal(const Scene& scene) {
       .arg(links);
 }
 
+BeforeRetime workbenchBeforeRetime() {
+  return [](const Scene& scene) -> std::optional<std::string> {
+    if (auto refusal = workbenchRetimeRefusal(scene)) return refusal->toStdString();
+    return std::nullopt;
+  };
+}
+
 }  // namespace posturelab::gui

@@ -14,6 +14,7 @@
 
 #include <QString>
 
+#include "posturelab/io/scene_json.hpp"
 #include "posturelab/model/scene.hpp"
 
 namespace posturelab::gui {
@@ -24,6 +25,12 @@ inline constexpr double kWorkbenchRetimePairs = 1e7;
 
 /// Most links of a time-optimal scene the workbench times at the default grid.
 int workbenchRetimeLinks();
+
+/// The check readSceneFile makes before it retimes a file the workbench opens (a File ▸ Open,
+/// the scene named on the command line, a recovered autosave): workbenchRetimeRefusal, so a
+/// time-optimal file of too many links is refused in microseconds instead of timed for seconds
+/// on the GUI thread.
+BeforeRetime workbenchBeforeRetime();
 
 /// Why the workbench does not take `scene` (the scene an edit would make): time-optimal with
 /// more than workbenchRetimeLinks() links; nullopt when it does.
