@@ -9,14 +9,12 @@
 // encoder: what drawing costs alone is the /0 figure minus the encoding).
 #include <benchmark/benchmark.h>
 
-#include <QCoreApplication>
-#include <QGuiApplication>
 #include <QTemporaryDir>
 
-#include <ctime>
 #include <string>
 
 #include "app/gui/export/run_video.hpp"
+#include "bench/gui/bench_gui_support.hpp"
 #include "posturelab/io/scene_json.hpp"
 #include "posturelab/run/run_scene.hpp"
 
@@ -24,23 +22,10 @@ namespace {
 
 using namespace posturelab;
 
-double threadCpuSeconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
-
-void ensureGuiApplication() {
-  if (QCoreApplication::instance()) return;
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  static int argc = 1;
-  static char name[] = "posturelab-bench";
-  static char* argv[] = {name, nullptr};
-  static QGuiApplication application(argc, argv);
-}
+using bench::threadCpuSeconds;
 
 void BM_RenderVideo(benchmark::State& state) {
-  ensureGuiApplication();
+  if (!bench::ensureWidgetApplication()) return state.SkipWithError("another kind of application object is running");
   auto scene = loadSceneFile(std::string(POSTURELAB_SCENES_DIR) + "/paper.json");
   if (!scene) {
     state.SkipWithError(scene.error().c_str());
