@@ -80,13 +80,15 @@ set(_slow_tests test_gui_main_window 42 test_box2d_plant 13 test_cli_hostile 13
 # Tests of threaded code (label "threads": `ctest -L threads`, the subset for the tsan preset,
 # CMakePresets.json tsan-threads): the GUI's background jobs and their cancels and supersedes,
 # runScene's per-controller threads, the sweep's workers, the obstacle map, the tip-path tool,
-# the path planner, the phase plane's retiming, video export, the stability dock, and
+# the path planner, the phase plane's retiming, the animation export (test_gui_export_view),
+# the video and replay export (test_gui_export_share), the stability dock, and
 # concurrent processes on one output folder (and, in the tsan build, the Python module's
 # threads: python/CMakeLists.txt).
 set(_threaded_tests test_gui_debounced_job test_gui_stale_results test_gui_cancel_run test_gui_stability_dock
                     test_gui_export_view test_gui_job_progress_dialog test_obstacle_map test_run_scene
                     test_scene_run test_sweep test_cli_sweep test_tip_path_tracker test_cli_output_lock
-                    test_gui_debounced_job_stress test_gui_plan_path test_gui_tip_path_tool test_gui_phase_plane)
+                    test_gui_debounced_job_stress test_gui_plan_path test_gui_tip_path_tool test_gui_phase_plane
+                    test_gui_export_share)
 
 # A QTest executable with a QSKIP and no failure is reported by ctest as skipped, not passed
 # (its last line: "Totals: 5 passed, 0 failed, 1 skipped, …"). A failure beside the skip

@@ -9,6 +9,8 @@
 // cancel(): a running job sees its flag and its delivery (which says "cancelled") still
 // arrives; a waiting request is dropped; a request after a cancel runs, superseding the
 // cancelled job at once; supersede works as before afterwards; the runners report it.
+// What a job hands the GUI thread arrives in the order posted, and a delivery may delete its
+// job with more waiting.
 //
 // Nothing here depends on the machine's speed: requests made without returning to the event
 // loop coalesce whatever the debounce (its timer fires only from the loop); the progress delay
@@ -17,6 +19,7 @@
 // fire in the order they were started); and "did not run" is checked after such an event.
 
 #include <QSignalSpy>
+#include <QString>
 #include <QTest>
 #include <QTimer>
 
@@ -24,6 +27,7 @@
 #include <chrono>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include "app/gui/runners/debounced_job.hpp"
 #include "app/gui/runners/job_clock.hpp"
@@ -483,6 +487,44 @@ class TestGuiDebouncedJob : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
     QCOMPARE(finished, 2);  // coarse and full
     QCOMPARE(runner.jobsStarted(), 1);
+  }
+
+  void notesPartialsAndTheResultArriveInTheOrderPosted() {
+    // Everything a job hands the GUI thread goes through one queue (the file comment of
+    // debounced_job.hpp): a note, a partial result, another note and the result, posted in
+    // that order by the worker, arrive in that order, and post() is not a partial result.
+    DebouncedJob job(0);
+    std::vector<QString> arrived;
+    job.request([&arrived](const JobContext& context) -> std::function<void()> {
+      context.post([&arrived] { arrived.push_back("note 1"); });
+      context.deliverPartial([&arrived] { arrived.push_back("partial"); });
+      for (int k = 2; k <= 50; ++k) context.post([&arrived, k] { arrived.push_back(QString("note %1").arg(k)); });
+      return [&arrived] { arrived.push_back("result"); };
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy(), kHangGuard);
+    std::vector<QString> expected{"note 1", "partial"};
+    for (int k = 2; k <= 50; ++k) expected.push_back(QString("note %1").arg(k));
+    expected.push_back("result");
+    QCOMPARE(arrived, expected);
+    QCOMPARE(job.delivered(), 1);
+  }
+
+  void aDeliveryMayDestroyItsJobWithMoreQueued() {
+    // The result's delivery deletes the job while the worker's later notes wait in the same
+    // queue: nothing of the deleted job runs afterwards (a crash or an ASan/TSan report if it did).
+    auto* job = new DebouncedJob(0);
+    QSignalSpy destroyed(job, &QObject::destroyed);
+    auto notesAfter = std::make_shared<std::atomic<int>>(0);
+    job->request([job, notesAfter](const JobContext& context) -> std::function<void()> {
+      context.deliverPartial([job] { delete job; });
+      // Posted after the partial result: they must never run.
+      for (int k = 0; k < 20; ++k) context.post([notesAfter] { ++*notesAfter; });
+      while (!context.control.cancelled()) std::this_thread::yield();
+      return [notesAfter] { ++*notesAfter; };
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(destroyed.count() == 1, kHangGuard);  // ~DebouncedJob cancelled the worker
+    QVERIFY(passZeroTimers());
+    QCOMPARE(notesAfter->load(), 0);
   }
 };
 

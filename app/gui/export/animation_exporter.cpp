@@ -118,12 +118,11 @@ bool AnimationExporter::start(const QString& folder, const AnimationSource& sour
         }
       }
       out.framesWritten = k + 1;
-      QMetaObject::invokeMethod(this, [this, done = out.framesWritten, frames] { emit progress(done, frames); },
-                                Qt::QueuedConnection);
+      context.post([this, done = out.framesWritten, frames] { emit progress(done, frames); });
     }
     out.cancelled = control.cancelled();
     if (out.error.isEmpty() && !out.cancelled && options.gif) {
-      QMetaObject::invokeMethod(this, [this] { emit makingGif(); }, Qt::QueuedConnection);
+      context.post([this] { emit makingGif(); });
       if (auto finished = gif.finish(); !finished)
         out.error = QString::fromStdString(finished.error());
       else

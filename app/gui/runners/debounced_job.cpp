@@ -22,7 +22,6 @@ std::pair<int, int> narrowProgress(long long done, long long total) {
 }  // namespace
 
 DebouncedJob::DebouncedJob(int debounceMilliseconds, QObject* parent) : QObject(parent) {
-  pool_.setMaxThreadCount(1);
   debounce_.setSingleShot(true);
   debounce_.setInterval(debounceMilliseconds);
   connect(&debounce_, &QTimer::timeout, this, &DebouncedJob::start);
@@ -31,7 +30,59 @@ DebouncedJob::DebouncedJob(int debounceMilliseconds, QObject* parent) : QObject(
 DebouncedJob::~DebouncedJob() {
   alive_->store(false);
   if (cancel_) cancel_->store(true);
-  pool_.waitForDone();
+  // Jobs not taken yet are dropped (their deliveries would be), outside the lock; the one in
+  // flight reads its cancel flag.
+  std::deque<std::function<void()>> dropped;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    dropped.swap(tasks_);
+  }
+  wake_.notify_one();
+  if (worker_.joinable()) worker_.join();
+}
+
+void DebouncedJob::work() {
+  for (;;) {
+    std::function<void()> task;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return stopping_ || !tasks_.empty(); });
+      if (stopping_) return;
+      task = std::move(tasks_.front());
+      tasks_.pop_front();
+    }
+    task();
+  }
+}
+
+void DebouncedJob::toGuiThread(std::function<void()> onGuiThread) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    outbox_.push_back(std::move(onGuiThread));
+    if (drainPosted_) return;
+    drainPosted_ = true;
+  }
+  // By name: the queued call is built inside Qt and holds nothing of ours to hand over.
+  QMetaObject::invokeMethod(this, "drainOutbox", Qt::QueuedConnection);
+}
+
+void DebouncedJob::drainOutbox() {
+  // An entry may destroy this object (a delivery that closes its owner): then stop at once.
+  const std::shared_ptr<std::atomic<bool>> alive = alive_;
+  while (alive->load()) {
+    std::function<void()> next;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (outbox_.empty()) {
+        drainPosted_ = false;
+        return;
+      }
+      next = std::move(outbox_.front());
+      outbox_.pop_front();
+    }
+    next();
+  }
 }
 
 void DebouncedJob::request(JobWork work) {
@@ -73,7 +124,7 @@ void DebouncedJob::launch(bool supersedes) {
   const int generation = ++generation_;
   newestSupersedes_ = supersedes;
   ++pending_;
-  pool_.start([this, work = std::move(work_), cancel = cancel_, alive = alive_, clock = jobClock(), generation] {
+  auto task = [this, work = std::move(work_), cancel = cancel_, alive = alive_, clock = jobClock(), generation] {
     JobContext context;
     context.generation = generation;
     context.control.cancel = cancel.get();
@@ -83,31 +134,33 @@ void DebouncedJob::launch(bool supersedes) {
     context.control.progress = [this, alive, clock, generation, startedAt](long long wide, long long wideTotal) {
       if (clock() - startedAt < std::chrono::milliseconds(kProgressDelayMilliseconds)) return;
       const auto [done, total] = narrowProgress(wide, wideTotal);
-      QMetaObject::invokeMethod(
-          this,
-          [this, alive, generation, done, total] {
-            if (alive->load() && generation == generation_) emit progress(done, total);
-          },
-          Qt::QueuedConnection);
+      toGuiThread([this, alive, generation, done, total] {
+        if (alive->load() && generation == generation_) emit progress(done, total);
+      });
     };
     context.deliverPartial = [this, alive, generation](std::function<void()> deliver) {
-      QMetaObject::invokeMethod(
-          this,
-          [this, alive, generation, deliver = std::move(deliver)] {
-            if (!alive->load() || generation != generation_) return;
-            partialGeneration_ = generation;
-            if (deliver) deliver();
-          },
-          Qt::QueuedConnection);
+      toGuiThread([this, alive, generation, deliver = std::move(deliver)] {
+        if (!alive->load() || generation != generation_) return;
+        partialGeneration_ = generation;
+        if (deliver) deliver();
+      });
+    };
+    context.post = [this, alive, generation](std::function<void()> onGuiThread) {
+      toGuiThread([this, alive, generation, onGuiThread = std::move(onGuiThread)] {
+        if (alive->load() && generation == generation_ && onGuiThread) onGuiThread();
+      });
     };
     std::function<void()> deliver = work(context);
-    QMetaObject::invokeMethod(
-        this,
-        [this, alive, generation, deliver = std::move(deliver)] {
-          if (alive->load()) finish(generation, deliver);
-        },
-        Qt::QueuedConnection);
-  });
+    toGuiThread([this, alive, generation, deliver = std::move(deliver)] {
+      if (alive->load()) finish(generation, deliver);
+    });
+  };
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    tasks_.push_back(std::move(task));
+  }
+  wake_.notify_one();
+  if (!worker_.joinable()) worker_ = std::thread([this] { work(); });
   work_ = nullptr;
 }
 

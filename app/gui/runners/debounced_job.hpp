@@ -20,15 +20,25 @@
 /// job in flight sees its cancel flag set. That job is still delivered when it ends (unless a
 /// newer request supersedes it first, which it then does at once): its work sees the flag and
 /// returns a delivery that says "cancelled" instead of a result.
+///
+/// Threads: the GUI thread hands a started job to the worker through mutex_ (tasks_), and
+/// the worker hands progress, partial results and the result back the same way (outbox_),
+/// waking the GUI thread with a queued call of drainOutbox() that carries no data. So every
+/// hand-over is ordered by a std::mutex in this file (a happens-before that ThreadSanitizer
+/// sees), not by the mutexes inside Qt's thread pool or event queue, which are futexes in a
+/// library built without -fsanitize=thread (docs/reliability.md).
 
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 #include "posturelab/core/run_control.hpp"
 
 #include <QObject>
-#include <QThreadPool>
 #include <QTimer>
 
 namespace posturelab::gui {
@@ -44,6 +54,10 @@ struct JobContext {
   /// Runs `deliver` on the GUI thread soon, if the job is then still the newest started: an
   /// intermediate result. Thread-safe.
   std::function<void(std::function<void()> deliver)> deliverPartial;
+  /// Runs `onGuiThread` on the GUI thread soon, if the job is then still the newest started:
+  /// a note for the GUI (an export's frame count) that, unlike deliverPartial, is not a partial
+  /// result (the job is still superseded as if it had shown nothing). Thread-safe.
+  std::function<void(std::function<void()> onGuiThread)> post;
 };
 
 /// Runs on the worker thread and returns what to do with its result on the GUI thread (called
@@ -96,8 +110,21 @@ class DebouncedJob : public QObject {
   void start();
   void launch(bool supersedes);
   void finish(int generation, const std::function<void()>& deliver);
+  /// The worker thread: runs the started jobs of tasks_ in order until stopping_.
+  void work();
+  /// Queues `onGuiThread` in outbox_ for the GUI thread (any thread); the first entry of an
+  /// empty outbox posts one queued drainOutbox().
+  void toGuiThread(std::function<void()> onGuiThread);
+  /// On the GUI thread: runs outbox_'s entries in order, one at a time.
+  Q_INVOKABLE void drainOutbox();
 
-  QThreadPool pool_;
+  std::mutex mutex_;  ///< orders every hand-over between the threads (the file comment)
+  std::condition_variable wake_;                ///< tasks_ or stopping_ changed; with mutex_
+  std::deque<std::function<void()>> tasks_;     ///< started jobs the worker has not taken; mutex_
+  std::deque<std::function<void()>> outbox_;    ///< for the GUI thread, in order; mutex_
+  bool drainPosted_ = false;                    ///< a drainOutbox() call is queued; mutex_
+  bool stopping_ = false;                       ///< the destructor asks the worker to end; mutex_
+  std::thread worker_;                          ///< started with the first job
   QTimer debounce_;
   JobWork work_;               ///< the newest request not started yet
   int generation_ = 0;
