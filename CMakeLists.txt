@@ -156,10 +156,12 @@ if(POSTURELAB_BUILD_TESTS)
 endif()
 
 # The Python module (after the tests: its pytest suite is registered with CTest). Not in the
-# sanitizer build: an ASan-instrumented extension cannot load into the uninstrumented python3
+# ASan build: an ASan-instrumented extension cannot load into the uninstrumented python3
 # unless the sanitizer runtimes are preloaded into the interpreter (the release build tests it).
+# In the tsan build it is built for its threads test alone, run with libtsan preloaded into
+# Debian's python3 (python/CMakeLists.txt).
 option(POSTURELAB_BUILD_PYTHON "Build the Python module posturelab (pybind11)" ON)
-if(POSTURELAB_BUILD_PYTHON AND NOT POSTURELAB_ANY_SANITIZER)
+if(POSTURELAB_BUILD_PYTHON AND (NOT POSTURELAB_ANY_SANITIZER OR POSTURELAB_SANITIZE_THREAD))
   add_subdirectory(python)
 endif()
 

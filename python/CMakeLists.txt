@@ -33,7 +33,20 @@ list(TRANSFORM POSTURELAB_PYTHON_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/postu
 install(TARGETS posturelab_python LIBRARY DESTINATION lib/python3/dist-packages/posturelab COMPONENT python)
 install(FILES ${POSTURELAB_PYTHON_FILES} DESTINATION lib/python3/dist-packages/posturelab COMPONENT python)
 
-if(POSTURELAB_BUILD_TESTS)
+if(POSTURELAB_BUILD_TESTS AND POSTURELAB_SANITIZE_THREAD)
+  # The module's released GIL under ThreadSanitizer: test_threads.py (every controller and a
+  # two-worker sweep in Python threads at once on one scene) in Debian's python3 with the TSan
+  # runtime preloaded, the module instrumented, Python and NumPy not (CPython's GIL is a pthread
+  # mutex and condition variable, which TSan's interceptors see). Only Debian's interpreter
+  # binary: a pyenv shim is a bash script, and bash ends in a segmentation fault at start with
+  # libtsan preloaded (docs/reliability.md).
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so
+                  OUTPUT_VARIABLE _tsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  add_test(NAME test_python_threads_tsan
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_threads.py)
+  set_tests_properties(test_python_threads_tsan PROPERTIES LABELS threads TIMEOUT 600 ENVIRONMENT
+    "LD_PRELOAD=${_tsan_runtime};TSAN_OPTIONS=halt_on_error=1:ignore_noninstrumented_modules=1:suppressions=${PROJECT_SOURCE_DIR}/tests/tsan.supp;PYTHONPATH=${PROJECT_BINARY_DIR}/python;POSTURELAB_SCENES_DIR=${PROJECT_SOURCE_DIR}/scenes;PYTHONDONTWRITEBYTECODE=1")
+elseif(POSTURELAB_BUILD_TESTS)
   # pytest on python/tests with the module from the build tree, Debian's NumPy and pytest.
   add_test(NAME test_python
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
