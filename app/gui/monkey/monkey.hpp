@@ -10,8 +10,8 @@
 /// the seed and one line per event (the same seed chooses the same events). It fails — exit 1
 /// naming why — on a Qt warning or critical message that is ours (the offscreen platform's
 /// "not supported" notes are not), and exits 3 from a watchdog thread when the event loop did
-/// not turn while the GUI thread used 2 s of CPU time (busy) or for 30 s at all (blocked): a
-/// hang; a crash or a sanitizer report ends the process by itself.
+/// not turn while the GUI thread used 2 s of CPU time (busy; 14 s in a ThreadSanitizer build,
+/// kMonkeyBuildSlowdown) or for 30 s at all (blocked): a hang; a crash or a sanitizer report ends the process by itself.
 
 #include <QString>
 
@@ -29,8 +29,28 @@ struct MonkeyOptions {
 
 /// Exit status of a hang found by the watchdog.
 inline constexpr int kMonkeyHung = 3;
-/// Most CPU time the GUI thread may spend without the event loop turning [ms].
+/// Most CPU time the GUI thread may spend without the event loop turning [ms], in the release
+/// build; a ThreadSanitizer build allows kMonkeyHangMilliseconds · kMonkeyBuildSlowdown.
 inline constexpr int kMonkeyHangMilliseconds = 2000;
+
+#if defined(__SANITIZE_THREAD__)
+#define POSTURELAB_MONKEY_UNDER_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define POSTURELAB_MONKEY_UNDER_TSAN 1
+#endif
+#endif
+/// How many times the release build's CPU time the same work of the GUI thread takes in this
+/// build [1]. ThreadSanitizer routes every memory access through its runtime: the drag loop on
+/// scenes/arm-1000.json took 7.1 times the release build's GUI-thread CPU a frame
+/// (docs/reliability.md), so its busy limit is 7 × 2 s, else an edit the release build does
+/// in 0.3 s reads as a hang. ASan+UBSan (about twice the release's CPU) keeps the 2 s: its 700 s of monkey ran
+/// with it and found nothing of that kind.
+#ifdef POSTURELAB_MONKEY_UNDER_TSAN
+inline constexpr int kMonkeyBuildSlowdown = 7;
+#else
+inline constexpr int kMonkeyBuildSlowdown = 1;
+#endif
 /// Longest wall time the event loop may stay still whatever the CPU [ms] (a GUI thread blocked
 /// on a lock or a worker).
 inline constexpr int kMonkeyBlockedMilliseconds = 30000;
