@@ -86,10 +86,10 @@ void monkeyMessageHandler(QtMsgType type, const QMessageLogContext& context, con
 
 /// A thread that ends the process (exit kMonkeyHung) when the event loop stays still too long:
 /// the GUI thread computed for kMonkeyHangMilliseconds (· kMonkeyBuildSlowdown) of its own CPU
-/// time without turning it (busy), or it did not turn for kMonkeyBlockedMilliseconds whatever
-/// the CPU (blocked). CPU time, not wall time, for the busy case: on a loaded machine (other
-/// tests, a sanitizer build beside it) a 0.3 s slice can take 2 s of wall time, and that is
-/// the machine, not the workbench.
+/// time without turning it (busy), or it did not turn for kMonkeyBlockedMilliseconds (the
+/// same) whatever the CPU (blocked). CPU time, not wall time, for the busy case: on a loaded
+/// machine (other tests, a sanitizer build beside it) a 0.3 s slice can take 2 s of wall
+/// time, and that is the machine, not the workbench.
 /// Constructed on the GUI thread.
 class Watchdog {
  public:
@@ -109,7 +109,8 @@ class Watchdog {
         gLongestBusy = busy;
         gLongestBusyEvent = gEventNumber.load();
       }
-      if (busy > kMonkeyHangMilliseconds * kMonkeyBuildSlowdown || still > kMonkeyBlockedMilliseconds) {
+      if (busy > kMonkeyHangMilliseconds * kMonkeyBuildSlowdown ||
+          still > kMonkeyBlockedMilliseconds * kMonkeyBuildSlowdown) {
         char line[240];
         std::snprintf(line, sizeof line,
                       "posturelab: --monkey: hung: the event loop did not turn for %lld ms (%lld ms of the GUI "
@@ -468,7 +469,8 @@ int runMonkey(MainWindow& window, const MonkeyOptions& options) {
       return 2;
     }
     std::fprintf(log, "posturelab --monkey %u --seconds %g\n", options.seed, options.seconds);
-    std::fprintf(log, "busy limit: %d ms of the GUI thread's CPU time\n", kMonkeyHangMilliseconds * kMonkeyBuildSlowdown);
+    std::fprintf(log, "limits: %d ms of the GUI thread's CPU time (busy), %d ms of wall time (blocked)\n",
+                 kMonkeyHangMilliseconds * kMonkeyBuildSlowdown, kMonkeyBlockedMilliseconds * kMonkeyBuildSlowdown);
     std::fflush(log);
   }
   gPreviousHandler = qInstallMessageHandler(monkeyMessageHandler);

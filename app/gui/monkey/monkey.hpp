@@ -10,8 +10,9 @@
 /// the seed and one line per event (the same seed chooses the same events). It fails — exit 1
 /// naming why — on a Qt warning or critical message that is ours (the offscreen platform's
 /// "not supported" notes are not), and exits 3 from a watchdog thread when the event loop did
-/// not turn while the GUI thread used 2 s of CPU time (busy; 14 s in a ThreadSanitizer build,
-/// kMonkeyBuildSlowdown) or for 30 s at all (blocked): a hang; a crash or a sanitizer report ends the process by itself.
+/// not turn while the GUI thread used 2 s of CPU time (busy) or for 30 s at all (blocked): a
+/// hang (14 s and 210 s in a ThreadSanitizer build, kMonkeyBuildSlowdown); a crash or a
+/// sanitizer report ends the process by itself.
 
 #include <QString>
 
@@ -44,15 +45,19 @@ inline constexpr int kMonkeyHangMilliseconds = 2000;
 /// build [1]. ThreadSanitizer routes every memory access through its runtime: the drag loop on
 /// scenes/arm-1000.json took 7.1 times the release build's GUI-thread CPU a frame
 /// (docs/reliability.md), so its busy limit is 7 × 2 s, else an edit the release build does
-/// in 0.3 s reads as a hang. ASan+UBSan (about twice the release's CPU) keeps the 2 s: its 700 s of monkey ran
-/// with it and found nothing of that kind.
+/// in 0.3 s reads as a hang. The blocked limit is scaled too: on a loaded machine the GUI
+/// thread's 5 s of TSan-priced work on a 100000-link arm took 30 s of wall time (seed 34), and
+/// a thread that is really blocked never turns the loop again, so a longer limit still finds
+/// it, later. ASan+UBSan (about twice the release's CPU) keeps 2 s and 30 s: its 700 s of
+/// monkey ran with them and found nothing of that kind.
 #ifdef POSTURELAB_MONKEY_UNDER_TSAN
 inline constexpr int kMonkeyBuildSlowdown = 7;
 #else
 inline constexpr int kMonkeyBuildSlowdown = 1;
 #endif
 /// Longest wall time the event loop may stay still whatever the CPU [ms] (a GUI thread blocked
-/// on a lock or a worker).
+/// on a lock or a worker), in the release build; a ThreadSanitizer build allows
+/// kMonkeyBlockedMilliseconds · kMonkeyBuildSlowdown.
 inline constexpr int kMonkeyBlockedMilliseconds = 30000;
 
 /// Runs the monkey on the shown `window`; returns 0 when nothing was found, 1 after a warning
