@@ -46,9 +46,9 @@ inline constexpr int kMonkeyHangMilliseconds = 2000;
 /// scenes/arm-1000.json took 7.1 times the release build's GUI-thread CPU a frame
 /// (docs/reliability.md), so its busy limit is 7 × 2 s, else an edit the release build does
 /// in 0.3 s reads as a hang. The blocked limit is scaled too: on a loaded machine the GUI
-/// thread's 5 s of TSan-priced work on a 100000-link arm took 30 s of wall time (seed 34), and
-/// a thread that is really blocked never turns the loop again, so a longer limit still finds
-/// it, later. ASan+UBSan (about twice the release's CPU) keeps 2 s and 30 s: its 700 s of
+/// thread's 5 s of TSan-priced work on an arm of tens of thousands of links took 30 s of wall
+/// time (seed 34), and a thread that is really blocked never turns the loop again, so a
+/// longer limit still finds it, later. ASan+UBSan (about twice the release's CPU) keeps 2 s and 30 s: its 700 s of
 /// monkey ran with them and found nothing of that kind.
 #ifdef POSTURELAB_MONKEY_UNDER_TSAN
 inline constexpr int kMonkeyBuildSlowdown = 7;
