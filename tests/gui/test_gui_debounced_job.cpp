@@ -25,7 +25,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -487,6 +489,57 @@ class TestGuiDebouncedJob : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
     QCOMPARE(finished, 2);  // coarse and full
     QCOMPARE(runner.jobsStarted(), 1);
+  }
+
+  void aFloodOfNotesLetsTheEventLoopTurn() {
+    // While the GUI thread is inside the job's first note, the worker posts 999 more and a
+    // partial result. A call queued from inside that first note must run before them: one turn
+    // of the event loop runs only the entries queued when it began (draining until the outbox
+    // was empty ran all 1000 and the partial first, and a worker posting faster than the GUI
+    // thread runs them could hold the event loop for as long as it ran).
+    DebouncedJob job(0);
+    std::mutex mutex;
+    std::condition_variable changed;
+    bool inFirstNote = false, allPosted = false;
+    int notes = 0;
+    bool partial = false;
+    int notesBeforeTheQueuedCall = -1;
+    bool partialBeforeTheQueuedCall = true;
+    auto note = [&](int k) {
+      ++notes;
+      if (k != 0) return;
+      std::unique_lock<std::mutex> lock(mutex);
+      inFirstNote = true;
+      changed.notify_all();
+      changed.wait(lock, [&] { return allPosted; });
+      QMetaObject::invokeMethod(
+          &job,
+          [&] {
+            notesBeforeTheQueuedCall = notes;
+            partialBeforeTheQueuedCall = partial;
+          },
+          Qt::QueuedConnection);
+    };
+    job.request([&](const JobContext& context) -> std::function<void()> {
+      context.post([&] { note(0); });
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        changed.wait(lock, [&] { return inFirstNote; });
+      }
+      for (int k = 1; k < 1000; ++k) context.post([&, k] { note(k); });
+      context.deliverPartial([&] { partial = true; });
+      {
+        const std::lock_guard<std::mutex> lock(mutex);
+        allPosted = true;
+      }
+      changed.notify_all();
+      return [] {};
+    });
+    QTRY_VERIFY_WITH_TIMEOUT(!job.isBusy() && notesBeforeTheQueuedCall >= 0, kHangGuard);
+    QCOMPARE(notes, 1000);
+    QVERIFY(partial);
+    QCOMPARE(notesBeforeTheQueuedCall, 1);
+    QVERIFY(!partialBeforeTheQueuedCall);
   }
 
   void notesPartialsAndTheResultArriveInTheOrderPosted() {

@@ -68,21 +68,34 @@ void DebouncedJob::toGuiThread(std::function<void()> onGuiThread) {
 }
 
 void DebouncedJob::drainOutbox() {
-  // An entry may destroy this object (a delivery that closes its owner): then stop at once.
+  // One call runs the entries queued when it began, not those the worker adds meanwhile: they
+  // get the next call, posted behind whatever else is queued, so a worker that posts faster
+  // than the GUI thread runs its notes cannot keep the event loop from turning. An entry may
+  // destroy this object (a delivery that closes its owner): then stop at once.
   const std::shared_ptr<std::atomic<bool>> alive = alive_;
-  while (alive->load()) {
+  std::size_t queued = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    queued = outbox_.size();
+  }
+  for (std::size_t k = 0; k < queued && alive->load(); ++k) {
     std::function<void()> next;
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      if (outbox_.empty()) {
-        drainPosted_ = false;
-        return;
-      }
-      next = std::move(outbox_.front());
+      next = std::move(outbox_.front());  // only this function takes entries: still there
       outbox_.pop_front();
     }
     next();
   }
+  if (!alive->load()) return;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (outbox_.empty()) {
+      drainPosted_ = false;
+      return;
+    }
+  }
+  QMetaObject::invokeMethod(this, "drainOutbox", Qt::QueuedConnection);
 }
 
 void DebouncedJob::request(JobWork work) {

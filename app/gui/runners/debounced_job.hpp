@@ -115,7 +115,8 @@ class DebouncedJob : public QObject {
   /// Queues `onGuiThread` in outbox_ for the GUI thread (any thread); the first entry of an
   /// empty outbox posts one queued drainOutbox().
   void toGuiThread(std::function<void()> onGuiThread);
-  /// On the GUI thread: runs outbox_'s entries in order, one at a time.
+  /// On the GUI thread: runs, in order and one at a time, the entries outbox_ held when it was
+  /// called, then queues itself again if more came.
   Q_INVOKABLE void drainOutbox();
 
   std::mutex mutex_;  ///< orders every hand-over between the threads (the file comment)
