@@ -40,6 +40,7 @@ if(POSTURELAB_BUILD_TESTS AND POSTURELAB_SANITIZE_THREAD)
   # mutex and condition variable, which TSan's interceptors see). Only Debian's interpreter
   # binary: a pyenv shim is a bash script, and bash ends in a segmentation fault at start with
   # libtsan preloaded (docs/reliability.md).
+  add_dependencies(posturelab_threaded_tests posturelab_python)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so
                   OUTPUT_VARIABLE _tsan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
   add_test(NAME test_python_threads_tsan

@@ -151,6 +151,15 @@ foreach(source ${POSTURELAB_TEST_SOURCES})
   endif()
 endforeach()
 
+# Everything the "threads" label runs, to build alone: CI's tsan-threads workflow builds this
+# target in build-tsan (and the Python module: python/CMakeLists.txt), not the whole tsan tree.
+add_custom_target(posturelab_threaded_tests)
+foreach(name ${_threaded_tests})
+  if(TARGET ${name})
+    add_dependencies(posturelab_threaded_tests ${name})
+  endif()
+endforeach()
+
 # The monkey (app/gui/monkey): 60 s of random real events on the workbench, offscreen, in the
 # release build (label "monkey"); its settings and autosaves in the build tree, never the user's.
 # Each further seed is a regression test for what that seed once found (docs/reliability.md).
