@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <utility>
 #include <vector>
@@ -152,11 +154,13 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
   QObject context;
   QObject::connect(window.simulationRunner(), &SimulationRunner::finished, &context,
                    [&](std::shared_ptr<const SimulationResult> result) {
+                     if (std::getenv("PL_DBG")) std::fprintf(stderr, "DBG sim %.3f move %d of %d frames %d\n", clock.nsecsElapsed()/1e9, watch.moveOf(result->scene, kObstacle), watch.moves(), watch.frames());
                      watch.simulationShown(watch.moveOf(result->scene, kObstacle));
                      onResult();
                    });
   QObject::connect(window.obstacleMapRunner(), &ObstacleMapRunner::finished, &context,
-                   [&](const PostureSlice&) {
+                   [&](const PostureSlice& sl) {
+                     if (std::getenv("PL_DBG")) std::fprintf(stderr, "DBG map %.3f n %d move %d of %d frames %d\n", clock.nsecsElapsed()/1e9, sl.spec.a1Count, watch.moveOf(window.obstacleMapRunner()->lastScene(), kObstacle), watch.moves(), watch.frames());
                      watch.mapShown(watch.moveOf(window.obstacleMapRunner()->lastScene(), kObstacle));
                      onResult();
                    });
@@ -221,7 +225,10 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
   heartbeat.start();
   mouse.start();
   while (mouse.isActive()) QApplication::processEvents(QEventLoop::WaitForMoreEvents);
+  const int dragFrames = watch.frames();
+  const qint64 releaseNs = clock.nsecsElapsed();
   sendMouse(view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton);
+  if (std::getenv("PL_DBG")) std::fprintf(stderr, "DBG release %.3f\n", clock.nsecsElapsed()/1e9);
   // The frames still in flight for the last moves count: wait for them.
   window.waitUntilIdle(kSettleMilliseconds);
   heartbeat.stop();
@@ -237,6 +244,8 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
   // Whole nanoseconds over 1e9, as the latencies: prints as few digits as the clock has.
   out.seconds = static_cast<double>(watch.frames() > 0 ? watch.lastFrameNs() : clock.nsecsElapsed()) / 1e9;
   out.fps = out.seconds > 0.0 ? out.frames / out.seconds : 0.0;
+  out.dragFrames = dragFrames;
+  out.dragFps = releaseNs > 0 ? dragFrames / (static_cast<double>(releaseNs) / 1e9) : 0.0;
   if (out.frames > 0) {
     out.cpuMsPerFrame = 1e3 * processCpu / out.frames;
     out.guiCpuMsPerFrame = 1e3 * guiCpu / out.frames;
@@ -263,6 +272,8 @@ std::string toJson(const DragMeasurement& m) {
   json["p95_latency_ms"] = m.p95LatencyMs ? nlohmann::ordered_json(*m.p95LatencyMs) : nullptr;
   json["moves"] = m.moves;
   json["simulation_frames"] = m.simulationFrames;
+  json["drag_frames"] = m.dragFrames;
+  json["drag_fps"] = m.dragFps;
   json["cpu_ms_per_frame"] = m.cpuMsPerFrame ? nlohmann::ordered_json(*m.cpuMsPerFrame) : nullptr;
   json["gui_cpu_ms_per_frame"] = m.guiCpuMsPerFrame ? nlohmann::ordered_json(*m.guiCpuMsPerFrame) : nullptr;
   json["max_stall_ms"] = m.maxStallMs;

@@ -49,6 +49,10 @@ struct DragMeasurement {
   int simulationFrames = 0;
   double seconds = 0.0;  ///< wall time from the first move to the last frame [s]
   double fps = 0.0;      ///< frames / seconds
+  /// The frames that reached the screen before the release, over the drag's wall time from the
+  /// first move to the release [1/s]: what the user saw while dragging, whatever came after.
+  int dragFrames = 0;
+  double dragFps = 0.0;
   /// Median and 95th percentile of move → frame latency over the moves that reached a frame [ms].
   std::optional<double> medianLatencyMs;
   std::optional<double> p95LatencyMs;
@@ -78,7 +82,7 @@ Result<std::monostate> measureDrag(MainWindow& window, const DragMeasureOptions&
 
 /// The measurement as one JSON object: {"scene", "compare", "frames", "seconds", "fps",
 /// "median_latency_ms", "p95_latency_ms"} (latencies null when no frame arrived), plus "moves",
-/// "simulation_frames", "cpu_ms_per_frame", "gui_cpu_ms_per_frame", "max_stall_ms",
+/// "simulation_frames", "drag_frames", "drag_fps", "cpu_ms_per_frame", "gui_cpu_ms_per_frame", "max_stall_ms",
 /// "stall_gui_cpu_ms" and "max_slice_gui_cpu_ms".
 std::string toJson(const DragMeasurement& measurement);
 

@@ -5,7 +5,8 @@
 // once per burst, and the destructor cancels and waits. The runners built on it are checked
 // end to end: a superseded simulation request is not announced, the last one is; the map
 // comes coarse first; a gain edit keeps the World and the map, an obstacle edit the motions.
-// A job that superseded another runs to its end while newer requests wait (only the newest).
+// A job that superseded another runs to its end while newer requests wait (only the newest);
+// the obstacle map's such job ends after its coarse map, so the waiting request starts then.
 // cancel(): a running job sees its flag and its delivery (which says "cancelled") still
 // arrives; a waiting request is dropped; a request after a cancel runs, superseding the
 // cancelled job at once; supersede works as before afterwards; the runners report it.
@@ -224,6 +225,38 @@ class TestGuiDebouncedJob : public QObject {
     QCOMPARE(finished[0].cellAt(0, 0), finished[1].cellAt(0, 0));
     QCOMPARE(finished[0].cellAt(ObstacleMapRunner::kCoarseNodes - 1, ObstacleMapRunner::kCoarseNodes - 1),
              finished[1].cellAt(ObstacleMapRunner::kGridNodes - 1, ObstacleMapRunner::kGridNodes - 1));
+  }
+
+  void obstacleMapRequestWaitingForASupersedingJobSkipsItsFullMap() {
+    // The end of a drag: job 2 superseded job 1, and the last position's request waits for job 2
+    // (DebouncedJob). Job 2 delivers its coarse map and ends there: the last position's maps
+    // follow at once, not after a full map of a position already left (≈ 3 s on 1000 links).
+    ObstacleMapRunner runner;
+    std::vector<std::pair<double, int>> finished;  // (obstacle 0's x [m], nodes per axis)
+    connect(&runner, &ObstacleMapRunner::finished, this, [&](const PostureSlice& slice) {
+      finished.emplace_back(std::get<CircleObstacle>(runner.lastScene().obstacles[0].shape).center.x(), slice.spec.a1Count);
+    });
+    // 100 links: a coarse map long enough that job 2 cannot have shown it when the third
+    // request comes (that request would then supersede job 2 at once, as DebouncedJob does).
+    Scene scene = Scene::paperDefaults();
+    scene.arm.definition.links.assign(100, LinkDefinition{0.008, 0.03, std::nullopt, std::nullopt, 0.0});
+    QVERIFY(std::holds_alternative<CircleObstacle>(scene.obstacles[0].shape));
+    auto& x = std::get<CircleObstacle>(scene.obstacles[0].shape).center.x();
+    const double x0 = x;
+    runner.request(scene, 0.1, 1.5);
+    QTRY_VERIFY_WITH_TIMEOUT(runner.jobsStarted() == 1, kHangGuard);
+    x = x0 + 0.01;
+    runner.request(scene, 0.1, 1.5);  // supersedes job 1 at once
+    QTRY_VERIFY_WITH_TIMEOUT(runner.jobsStarted() == 2, kHangGuard);
+    x = x0 + 0.02;
+    runner.request(scene, 0.1, 1.5);  // waits for job 2, which delivered nothing yet
+    QTRY_VERIFY_WITH_TIMEOUT(!runner.isBusy(), kHangGuard);
+    QCOMPARE(runner.jobsStarted(), 3);
+    for (const auto& [at, nodes] : finished)
+      QVERIFY2(!(at == x0 + 0.01 && nodes == ObstacleMapRunner::kGridNodes), "a full map of the position left was computed");
+    QVERIFY(finished.size() >= 2);
+    QCOMPARE(finished[finished.size() - 2], std::make_pair(x0 + 0.02, ObstacleMapRunner::coarseNodes(100)));
+    QCOMPARE(finished.back(), std::make_pair(x0 + 0.02, ObstacleMapRunner::kGridNodes));
   }
 
   void obstacleMapKeepsItsMapForAGainEdit() {

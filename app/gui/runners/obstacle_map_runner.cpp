@@ -49,7 +49,8 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
   Scene inputs = mapInputs(scene);
   if (requested_ && requested_->first == inputs && sameSpec(requested_->second, spec)) return;
   requested_.emplace(std::move(inputs), spec);
-  job_.request([this, scene, spec](const JobContext& context) -> std::function<void()> {
+  const int request = ++*requests_;
+  job_.request([this, scene, spec, request, requests = requests_](const JobContext& context) -> std::function<void()> {
     const auto started = std::chrono::steady_clock::now();
     QString failure;
     // A stopped job delivers nothing: the user's cancel() said so already (and a superseded
@@ -80,10 +81,11 @@ void ObstacleMapRunner::request(const Scene& scene, double alpha0, double extent
       emit finished(*coarseDone);
     });
     // The full grid once the edits pause: during a drag the next request cancels this wait,
-    // so the cores go to the next coarse map and simulation instead of a map soon stale.
+    // so the cores go to the next coarse map and simulation instead of a map soon stale. A
+    // newer request that waits for this job (it superseded another) ends it here too.
     const auto refineAt = std::chrono::steady_clock::now() + std::chrono::milliseconds(kRefineDelayMilliseconds);
     while (std::chrono::steady_clock::now() < refineAt) {
-      if (context.control.cancelled()) return stopped;
+      if (context.control.cancelled() || requests->load() != request) return stopped;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     Result<PostureSlice> slice = computePostureSlice(*world, map, spec, options);

@@ -12,6 +12,8 @@
 /// gain or timing edit keeps the map. Both grids report progress (rows of the grid in work);
 /// cancel() (the user's Cancel) stops the map in flight and keeps the one on display.
 
+#include <atomic>
+#include <memory>
 #include <optional>
 
 #include <QObject>
@@ -81,6 +83,12 @@ class ObstacleMapRunner : public QObject {
   Scene lastScene_;
   /// The inputs of the newest request: the arm and obstacles (as a Scene) and the slice.
   std::optional<std::pair<Scene, PostureSliceSpec>> requested_;
+  /// Requests that started a job so far (written on the GUI thread, read by the jobs): a job
+  /// whose request is no longer the newest skips its full map after the coarse one. A job that
+  /// superseded another runs to its end while the newer request waits (DebouncedJob), so
+  /// without this the last mouse move of a drag waited for a full map of an older position
+  /// (≈ 3 s on a 1000-link arm: the drag's last frame came that long after the release).
+  std::shared_ptr<std::atomic<int>> requests_ = std::make_shared<std::atomic<int>>(0);
   DebouncedJob job_{kDebounceMilliseconds};
 };
 
