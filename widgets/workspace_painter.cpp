@@ -338,14 +338,16 @@ WorkspaceLabels workspaceLabels(const WorkspaceFrame& f, const WorkspaceTransfor
 
 namespace {
 
-/// Paints the legend in the top-right corner; returns its box (empty when there is none) [px].
-QRectF paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view) {
+/// One row of the legend: its text and the pen of its sample line.
+struct LegendEntry {
+  QString text;
+  QPen pen;
+};
+
+/// The legend's rows for what `f` shows, top down.
+QVector<LegendEntry> legendEntries(const WorkspaceFrame& f, const WorkspaceTransform& view) {
   const ViewPalette& pal = f.colours;
-  struct Entry {
-    QString text;
-    QPen pen;
-  };
-  QVector<Entry> entries;
+  QVector<LegendEntry> entries;
   if (!f.actualArm.isEmpty()) entries.push_back({Tr::tr("arm"), QPen(pal.arm, 5.0, Qt::SolidLine, Qt::RoundCap)});
   if (!f.desiredArm.isEmpty())
     entries.push_back({Tr::tr("desired"), QPen(pal.desiredGhost, 5.0, Qt::SolidLine, Qt::RoundCap)});
@@ -366,13 +368,30 @@ QRectF paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfor
   } else if (!f.contactPoints.isEmpty()) {
     entries.push_back({Tr::tr("overlap (no contact force)"), QPen(pal.emphasised(pal.contact, 150), 2.0, Qt::DotLine)});
   }
+  return entries;
+}
+
+/// Row height of the legend in the font of `fm` [px].
+int legendRowHeight(const QFontMetrics& fm) { return fm.height() + 2; }
+
+/// The legend's box in the top-right corner for `entries` (empty when there are none) [px].
+QRectF legendBox(const QVector<LegendEntry>& entries, const WorkspaceTransform& view, const QFontMetrics& fm) {
   if (entries.isEmpty()) return {};
-  const QFontMetrics fm = p.fontMetrics();
   int textWidth = 0;
-  for (const Entry& e : entries) textWidth = std::max(textWidth, fm.horizontalAdvance(e.text));
-  const int rowH = fm.height() + 2;
-  const QRectF box(static_cast<int>(view.size.width()) - textWidth - 48, 8, textWidth + 40,
-                   rowH * entries.size() + 8);
+  for (const LegendEntry& e : entries) textWidth = std::max(textWidth, fm.horizontalAdvance(e.text));
+  return QRectF(static_cast<int>(view.size.width()) - textWidth - 48, 8, textWidth + 40,
+                legendRowHeight(fm) * entries.size() + 8);
+}
+
+/// Paints the legend in the top-right corner; returns its box (empty when there is none) [px].
+QRectF paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view) {
+  const ViewPalette& pal = f.colours;
+  const QVector<LegendEntry> entries = legendEntries(f, view);
+  const QFontMetrics fm = p.fontMetrics();
+  const QRectF box = legendBox(entries, view, fm);
+  if (box.isEmpty()) return box;
+  const int rowH = legendRowHeight(fm);
+  const double textWidth = box.width() - 40;
   p.setRenderHint(QPainter::Antialiasing, false);
   p.setPen(QPen(pal.emphasised(pal.grid, 110), 1.0));
   p.setBrush(pal.legendFill);
@@ -387,6 +406,51 @@ QRectF paintLegend(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfor
   }
   return box;
 }
+
+/// The divergence banner left of `legend` (at most kBannerLines lines of the bold font of
+/// `fm`): its box, the text's rect inside it and the text, shortened in the middle to fit.
+struct Banner {
+  QRect box;
+  QRect text;
+  QString shown;
+};
+Banner layoutBanner(const QString& message, const QRectF& legend, const QSizeF& size, const QFontMetrics& fm) {
+  // Compact: at most kBannerLines lines left of the legend, shortened in the middle so that
+  // what diverged and the advice both stay (the whole message is in the status bar).
+  const int width = static_cast<int>(size.width());
+  const int right = legend.isEmpty() ? width - 12 : static_cast<int>(legend.left()) - 12;
+  const QRect area(12, 34, std::max(80, right - 12), static_cast<int>(size.height()) - 46);
+  QString text = message;
+  const auto fits = [&](const QString& candidate) {
+    return fm.boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, candidate).height() <= kBannerLines * fm.lineSpacing();
+  };
+  // shorten by a tenth of the line at a time until it wraps into kBannerLines lines
+  for (int budget = kBannerLines * area.width(); !fits(text) && budget > area.width() / 2; budget -= area.width() / 10)
+    text = fm.elidedText(message, Qt::ElideMiddle, budget);
+  const QRect r = fm.boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, text);
+  return {QRect(area.left() - 6, r.top() - 4, area.width() + 12, r.height() + 8),
+          QRect(area.left(), r.top(), area.width(), r.height()), text};
+}
+
+}  // namespace
+
+WorkspaceOverlay workspaceOverlay(const WorkspaceFrame& frame, const WorkspaceTransform& view, const QFont& font,
+                                  QPaintDevice* device) {
+  WorkspaceOverlay overlay;
+  const QFontMetrics regular = device ? QFontMetrics(font, device) : QFontMetrics(font);
+  overlay.legend = legendBox(legendEntries(frame, view), view, regular);
+  if (!frame.bannerText.isEmpty()) {
+    QFont bold = font;
+    bold.setBold(true);
+    const Banner banner = layoutBanner(frame.bannerText, overlay.legend, view.size,
+                                       device ? QFontMetrics(bold, device) : QFontMetrics(bold));
+    overlay.banner = banner.box;
+    overlay.bannerText = banner.shown;
+  }
+  return overlay;
+}
+
+namespace {
 
 /// The selection outline and handles, the waypoint tip handle and the unreachable target.
 void paintChrome(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransform& view,
@@ -744,28 +808,16 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
   }
   const QRectF legend = paintLegend(p, f, view);
   if (!f.bannerText.isEmpty()) {
-    // Compact: at most kBannerLines lines left of the legend, shortened in the middle so that
-    // what diverged and the advice both stay (the whole message is in the status bar).
     QFont bold = font;
     bold.setBold(true);
     p.setFont(bold);
-    const int right = legend.isEmpty() ? static_cast<int>(width) - 12 : static_cast<int>(legend.left()) - 12;
-    const QRect area(12, 34, std::max(80, right - 12), static_cast<int>(height) - 46);
-    const QFontMetrics fm = p.fontMetrics();
-    QString text = f.bannerText;
-    const auto fits = [&](const QString& candidate) {
-      return fm.boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, candidate).height() <= kBannerLines * fm.lineSpacing();
-    };
-    // shorten by a tenth of the line at a time until it wraps into kBannerLines lines
-    for (int budget = kBannerLines * area.width(); !fits(text) && budget > area.width() / 2; budget -= area.width() / 10)
-      text = fm.elidedText(f.bannerText, Qt::ElideMiddle, budget);
-    const QRect r = fm.boundingRect(area, Qt::AlignLeft | Qt::TextWordWrap, text);
+    const Banner banner = layoutBanner(f.bannerText, legend, view.size, p.fontMetrics());
     p.setRenderHint(QPainter::Antialiasing, false);
     p.setPen(QPen(pal.emphasised(pal.contact, 130), 1.5));
     p.setBrush(pal.bannerFill);
-    p.drawRect(QRect(area.left() - 6, r.top() - 4, area.width() + 12, r.height() + 8));
+    p.drawRect(banner.box);
     p.setPen(pal.emphasised(pal.contact, 150));
-    p.drawText(QRect(area.left(), r.top(), area.width(), r.height()), Qt::AlignLeft | Qt::TextWordWrap, text);
+    p.drawText(banner.text, Qt::AlignLeft | Qt::TextWordWrap, banner.shown);
     p.setFont(font);
   }
 }

@@ -111,6 +111,17 @@ struct WorkspaceLabels {
 WorkspaceLabels workspaceLabels(const WorkspaceFrame& frame, const WorkspaceTransform& view, const QFontMetrics& metrics,
                                 const WorkspaceChrome* chrome);
 
+/// Where paintWorkspace draws the legend (top right) and the divergence banner (at most two
+/// lines, left of the legend) [px]; empty rectangles: none. Text in `font` at `device`'s DPI
+/// (null: the screen's), as paintWorkspace on that device.
+struct WorkspaceOverlay {
+  QRectF legend;
+  QRect banner;
+  QString bannerText;  ///< the banner's text as drawn (shortened in the middle to fit)
+};
+WorkspaceOverlay workspaceOverlay(const WorkspaceFrame& frame, const WorkspaceTransform& view, const QFont& font,
+                                  QPaintDevice* device = nullptr);
+
 /// Paints `frame` seen through `view` onto `painter` (the target is view.size pixels), text in
 /// `font` (its point size converts at the painter device's logical DPI). `chrome` null: none.
 /// `backgroundDrawn`: the target already holds paintWorkspaceBackground's picture of the
