@@ -47,6 +47,9 @@ struct ErrorPlot::Impl {
   std::unique_ptr<TimeCursor> tipCursor;
   HoverReadout* hover = nullptr;
   QSharedPointer<QCPAxisTickerLog> logTicker;
+  QCPLayoutGrid* side = nullptr;       ///< [legend, filler]: right of the panels
+  QCPMarginGroup* margins = nullptr;   ///< lines the two panels up (left/right or top/bottom)
+  bool sideBySide = false;             ///< the tip panel right of the posture panel
 };
 
 ErrorPlot::ErrorPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<Impl>()) {
@@ -66,9 +69,9 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   impl_->postureRect = plot_->axisRect();
   impl_->tipRect = new QCPAxisRect(plot_);
   plot_->plotLayout()->addElement(1, 0, impl_->tipRect);
-  auto* group = new QCPMarginGroup(plot_);
-  impl_->postureRect->setMarginGroup(QCP::msLeft | QCP::msRight, group);
-  impl_->tipRect->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+  impl_->margins = new QCPMarginGroup(plot_);
+  impl_->postureRect->setMarginGroup(QCP::msLeft | QCP::msRight, impl_->margins);
+  impl_->tipRect->setMarginGroup(QCP::msLeft | QCP::msRight, impl_->margins);
   for (QCPAxisRect* r : {impl_->postureRect, impl_->tipRect}) styleAxisRect(r);
   impl_->postureRect->axis(QCPAxis::atLeft)->setLabel(tr("posture error [rad]"));
   impl_->postureRect->axis(QCPAxis::atBottom)->setTickLabels(false);
@@ -87,6 +90,7 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
   plot_->legend->setBorderPen(QPen(viewPaletteFor(plot_->palette()).grid));
   // the legend right of the posture-error panel, at its top, never over the data
   auto* side = new QCPLayoutGrid;
+  impl_->side = side;
   plot_->plotLayout()->addElement(0, 1, side);
   plot_->plotLayout()->setColumnStretchFactor(1, 0.001);
   impl_->postureRect->insetLayout()->take(plot_->legend);
@@ -138,6 +142,43 @@ ErrorPlot::ErrorPlot(QWidget* parent) : QWidget(parent), impl_(std::make_unique<
 }
 
 ErrorPlot::~ErrorPlot() = default;
+
+bool ErrorPlot::panelsSideBySide() const { return impl_->sideBySide; }
+
+void ErrorPlot::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  arrangePanels(height() < kStackedMinHeight);
+}
+
+void ErrorPlot::arrangePanels(bool sideBySide) {
+  if (sideBySide == impl_->sideBySide) return;
+  impl_->sideBySide = sideBySide;
+  QCPLayoutGrid* layout = plot_->plotLayout();
+  for (QCPLayoutElement* element : {static_cast<QCPLayoutElement*>(impl_->tipRect),
+                                    static_cast<QCPLayoutElement*>(impl_->side)})
+    layout->take(element);
+  layout->simplify();
+  // Stacked: [posture, side; tip, –], one t axis under both. Side by side: [posture, tip, side],
+  // each panel with its own t axis, their tops and bottoms lined up.
+  if (sideBySide) {
+    layout->addElement(0, 1, impl_->tipRect);
+    layout->addElement(0, 2, impl_->side);
+    layout->setColumnStretchFactors({1.0, 1.0, 0.001});
+  } else {
+    layout->addElement(1, 0, impl_->tipRect);
+    layout->addElement(0, 1, impl_->side);
+    layout->setColumnStretchFactors({1.0, 0.001});
+  }
+  const QCP::MarginSides lined = sideBySide ? QCP::msTop | QCP::msBottom : QCP::msLeft | QCP::msRight;
+  for (QCPAxisRect* r : {impl_->postureRect, impl_->tipRect}) {
+    r->setMarginGroup(QCP::msAll, nullptr);
+    r->setMarginGroup(lined, impl_->margins);
+  }
+  QCPAxis* t = impl_->postureRect->axis(QCPAxis::atBottom);
+  t->setTickLabels(sideBySide);
+  t->setLabel(sideBySide ? tr("t [s]") : QString());
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
 
 void ErrorPlot::setRuns(const QVector<ErrorSeries>& runs) {
   plot_->clearGraphs();

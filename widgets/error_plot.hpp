@@ -2,7 +2,7 @@
 #pragma once
 /// @file
 /// Tracking errors against time, like the paper's Fig. 7: the posture error ‖η(z_d) − Jλ⁺q‖
-/// (top) and the tip error (bottom, same t axis) of one run, or of every controller together
+/// (top) and the tip error (bottom, same t axis; side by side on a short plot) of one run, or of every controller together
 /// when "compare" is on; optional logarithmic value axes.
 
 #include <QVector>
@@ -44,6 +44,12 @@ class ErrorPlot : public QWidget {
   /// Curves currently visible in the posture-error panel.
   int visibleCurveCount() const;
   QCustomPlot* plot() const { return plot_; }
+  /// True while the tip-error panel is right of the posture-error panel (the widget is shorter
+  /// than kStackedMinHeight), false while it is under it.
+  bool panelsSideBySide() const;
+  /// Widget heights below this put the two panels side by side [px]: stacked, each had ≈ 60 px
+  /// in a 1280×720 window, too little for its value axis label.
+  static constexpr int kStackedMinHeight = 340;
   QCheckBox* compareBox() const { return compareBox_; }
   QCheckBox* logScaleBox() const { return logBox_; }
 
@@ -57,7 +63,12 @@ class ErrorPlot : public QWidget {
   /// The user toggled "log scale".
   void logScaleToggled(bool on);
 
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  /// Puts the tip-error panel right of (true) or under (false) the posture-error panel.
+  void arrangePanels(bool sideBySide);
   struct Impl;
   QCustomPlot* plot_ = nullptr;
   QCheckBox* compareBox_ = nullptr;

@@ -58,7 +58,14 @@ struct TorquePlot::Impl {
   QCPTextElement* styleNote = nullptr;  ///< "dashed: τ_ff …" under the legend
   QCPLayoutGrid* side = nullptr;        ///< [legend, note, filler]: right of or under the axes
   QCPLayoutElement* filler = nullptr;   ///< takes the side's spare height when it is on the right
+  /// Holds the colour scale in the side grid: [scale] under the axes, [scale, scaleFiller] on
+  /// the right, so that the bar is as narrow as its labels, not as wide as the note above it.
+  QCPLayoutGrid* scaleHolder = nullptr;
+  QCPLayoutElement* scaleFiller = nullptr;
   bool legendBelow = false;
+  /// The legend is on the right of a plot shorter than kLegendBelowMinHeight: one-line entries,
+  /// and the limit legend beside the joints' instead of under it.
+  bool compactSide = false;
   /// ±limit and ±f·limit [N·m] (0: none) and their lines (created when first needed).
   double limit = 0.0, feedforwardLimit = 0.0;
   std::array<QCPItemStraightLine*, 4> limitLines{};
@@ -119,6 +126,9 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   impl_->motorLegend->setFont(plot_->legend->font());
   impl_->motorLegend->setIconSize(plot_->legend->iconSize());
   impl_->motorLegend->setVisible(false);
+  impl_->scaleHolder = new QCPLayoutGrid;
+  side->addElement(1, 0, impl_->scaleHolder);  // gives it the plot; arrangeSide places it
+  impl_->scaleFiller = new QCPLayoutElement(plot_);
   // The heat map of a many-joint arm: τ coloured by joint (rows) and time (columns).
   impl_->heat = new QCPColorMap(plot_->xAxis, plot_->yAxis);
   impl_->heat->removeFromLegend();
@@ -277,7 +287,7 @@ void TorquePlot::arrangeSide() {
   for (QCPLayoutElement* element : {static_cast<QCPLayoutElement*>(plot_->legend),
                                     static_cast<QCPLayoutElement*>(impl_->motorLegend),
                                     static_cast<QCPLayoutElement*>(impl_->styleNote),
-                                    static_cast<QCPLayoutElement*>(impl_->scale), impl_->filler})
+                                    static_cast<QCPLayoutElement*>(impl_->scaleHolder), impl_->filler})
     if (element->layout() == side) side->take(element);
   side->simplify();
   const bool heat = impl_->scale->visible();
@@ -290,14 +300,28 @@ void TorquePlot::arrangeSide() {
     stretch << 0.001;
   }
   if (impl_->motorLegend->itemCount() > 0) {
-    side->addElement(row++, 0, impl_->motorLegend);
-    stretch << 0.001;
+    if (impl_->compactSide && row > 0) {
+      // beside the joints' legend: the side's height is the taller of the two, not their sum
+      side->addElement(0, 1, impl_->motorLegend);
+    } else {
+      side->addElement(row++, 0, impl_->motorLegend);
+      stretch << 0.001;
+    }
   }
   side->addElement(row++, 0, impl_->styleNote);
   stretch << 0.001;
   if (heat) {
     impl_->scale->setType(impl_->legendBelow ? QCPAxis::atBottom : QCPAxis::atRight);
-    side->addElement(row++, 0, impl_->scale);
+    QCPLayoutGrid* holder = impl_->scaleHolder;
+    for (QCPLayoutElement* element : {static_cast<QCPLayoutElement*>(impl_->scale), impl_->scaleFiller})
+      if (element->layout() == holder) holder->take(element);
+    holder->simplify();
+    holder->addElement(0, 0, impl_->scale);
+    if (!impl_->legendBelow) {
+      holder->addElement(0, 1, impl_->scaleFiller);
+      holder->setColumnStretchFactors({0.001, 1.0});
+    }
+    side->addElement(row++, 0, holder);
     // on the right the scale takes the height the filler would
     stretch << (impl_->legendBelow ? 0.001 : 1.0);
   }
@@ -401,8 +425,9 @@ void TorquePlot::resizeEvent(QResizeEvent* event) {
 }
 
 void TorquePlot::placeLegend() {
-  const bool below = width() < kLegendBelowWidth;
-  if (below == impl_->legendBelow) {
+  const bool below = width() < kLegendBelowWidth && height() >= kLegendBelowMinHeight;
+  const bool compact = !below && height() < kLegendBelowMinHeight;
+  if (below == impl_->legendBelow && compact == impl_->compactSide) {
     if (below && plot_->legend->wrap() != legendWrap()) {
       // entries a row follow the width
       plot_->legend->setWrap(legendWrap());
@@ -411,23 +436,26 @@ void TorquePlot::placeLegend() {
     }
     return;
   }
-  impl_->legendBelow = below;
-  QCPLayoutGrid* layout = plot_->plotLayout();
-  layout->take(impl_->side);
-  layout->simplify();
-  if (below) {
-    layout->addElement(1, 0, impl_->side);
-    layout->setRowStretchFactors({1.0, 0.001});
-    impl_->side->setMargins(QMargins(6, 0, 6, 4));
-    plot_->legend->setIconSize(20, 10);
-    impl_->motorLegend->setIconSize(20, 10);
-  } else {
-    layout->addElement(0, 1, impl_->side);
-    layout->setColumnStretchFactors({1.0, 0.001});
-    impl_->side->setMargins(QMargins(6, 10, 6, 0));
-    plot_->legend->setIconSize(32, 18);
-    impl_->motorLegend->setIconSize(32, 18);
+  if (below != impl_->legendBelow) {
+    QCPLayoutGrid* layout = plot_->plotLayout();
+    layout->take(impl_->side);
+    layout->simplify();
+    if (below) {
+      layout->addElement(1, 0, impl_->side);
+      layout->setRowStretchFactors({1.0, 0.001});
+      impl_->side->setMargins(QMargins(6, 0, 6, 4));
+    } else {
+      layout->addElement(0, 1, impl_->side);
+      layout->setColumnStretchFactors({1.0, 0.001});
+      impl_->side->setMargins(QMargins(6, 10, 6, 0));
+    }
   }
+  impl_->legendBelow = below;
+  impl_->compactSide = compact;
+  // Under the axes and on a short plot's side the entries are one text line high.
+  const QSize icon = below || compact ? QSize(20, 10) : QSize(32, 18);
+  plot_->legend->setIconSize(icon);
+  impl_->motorLegend->setIconSize(icon);
   arrangeSide();
   setSelectedJoint(impl_->selected);
 }

@@ -75,12 +75,15 @@ class TorquePlot : public QWidget {
   DeliveryCost deliveryCost() const;
   QCustomPlot* plot() const { return plot_; }
   QComboBox* jointSelector() const { return selector_; }
-  /// True when the legend sits under the axes (the plot is narrower than kLegendBelowWidth),
-  /// false when it is to their right.
+  /// True when the legend sits under the axes (the plot is narrower than kLegendBelowWidth and
+  /// at least kLegendBelowMinHeight tall), false when it is to their right.
   bool legendBelow() const;
 
   /// Plot widths below this put the legend under the axes, in rows [px].
   static constexpr int kLegendBelowWidth = 620;
+  /// A plot shorter than this keeps the legend right of the axes whatever its width [px]: under
+  /// them, the legend's rows and the note took all but ≈ 40 px of a 1280×720 window's dock.
+  static constexpr int kLegendBelowMinHeight = 320;
 
  public slots:
   /// Fits the axes to all data of the visible joints (double-click does this).

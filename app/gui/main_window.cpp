@@ -432,6 +432,10 @@ void MainWindow::showEvent(QShowEvent* event) {
   QMainWindow::showEvent(event);
   if (!docksUnsized_) return;
   docksUnsized_ = false;
+  if (height() < kTabbedPlotsBelowHeight) {
+    tabifyDockWidget(torqueDock_, errorDock_);
+    torqueDock_->raise();
+  }
   const int right = std::min(kRightDockWidest, static_cast<int>(kRightDockShare * width()));
   const int bottom = static_cast<int>(kBottomDockShare * height());
   resizeDocks({postureDock_}, {right}, Qt::Horizontal);

@@ -59,6 +59,10 @@ inline constexpr double kRightDockShare = 0.375;
 inline constexpr double kBottomDockShare = 0.36;
 /// Widest the right dock area starts [px].
 inline constexpr int kRightDockWidest = 480;
+/// A window first shown shorter than this stacks the torque and error docks as tabs, each the
+/// bottom area's whole width, instead of side by side [px]: side by side at 1280×720 each plot
+/// was ≈ 400 px wide and its legend took the height of its axes.
+inline constexpr int kTabbedPlotsBelowHeight = 900;
 
 /// The PostureLab main window.
 class MainWindow : public QMainWindow {
