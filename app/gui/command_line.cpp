@@ -11,6 +11,8 @@
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QTimer>
 #include <QStyle>
 #include <QFile>
 #include <QFileInfo>
@@ -21,6 +23,7 @@
 #include "app/gui/export/workspace_image_export.hpp"
 #include "app/gui/main_window.hpp"
 #include "app/gui/scene_locations.hpp"
+#include "app/gui/stability_dock.hpp"
 #include "app/gui/runners/simulation_runner.hpp"
 #include "posturelab/io/scene_json.hpp"
 #include "widgets/view_palette.hpp"
@@ -238,6 +241,21 @@ int takeScreenshot(MainWindow& window, const QString& file) {
     std::cerr << "posturelab: --screenshot: the simulation did not finish within "
               << kScreenshotWaitMilliseconds / 1000 << " s\n";
     return kExitNoAnswer;
+  }
+  // The Stability dock's map is no part of waitUntilIdle: shown, it is waited for too (the
+  // shot had an empty plot under a full progress bar).
+  if (const auto* stability = window.findChild<StabilityDock*>(); stability != nullptr && stability->isVisible()) {
+    QElapsedTimer waited;
+    waited.start();
+    QTimer wake;
+    wake.start(kIdlePollMilliseconds);
+    while (stability->isComputing() && waited.elapsed() < kScreenshotWaitMilliseconds)
+      QApplication::processEvents(QEventLoop::WaitForMoreEvents);
+    if (stability->isComputing()) {
+      std::cerr << "posturelab: --screenshot: the stability map did not finish within "
+                << kScreenshotWaitMilliseconds / 1000 << " s\n";
+      return kExitNoAnswer;
+    }
   }
   window.showPlaybackEnd();
   QCoreApplication::processEvents();

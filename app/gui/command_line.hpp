@@ -85,8 +85,8 @@ inline constexpr int kExitNoAnswer = 1;
 Result<std::monostate> checkScreenshotPath(const QString& file);
 
 /// The --screenshot run on a shown window with its scene loaded: waits for the simulation
-/// (and the posture-space map), sets playback to the end, renders the window with
-/// QWidget::grab() and saves it as a PNG at `file`. Returns 0 on success, otherwise prints
+/// (and the posture-space map, and the stability map when its dock is shown), sets playback
+/// to the end, renders the window with QWidget::grab() and saves it as a PNG at `file`. Returns 0 on success, otherwise prints
 /// one line on stderr and returns kExitNoAnswer (never finished) or kExitBadScene (the
 /// file cannot be written).
 int takeScreenshot(MainWindow& window, const QString& file);
