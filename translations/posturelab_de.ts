@@ -2259,7 +2259,7 @@
     </message>
     <message>
         <source>ρ − 1: stable (−) · marginal (0) · unstable (+)</source>
-        <translation>ρ − 1: stabil (−) · grenzstabil (0) · instabil (+)</translation>
+        <translation type="vanished">ρ − 1: stabil (−) · grenzstabil (0) · instabil (+)</translation>
     </message>
     <message>
         <source>ρ = 1</source>
@@ -2268,6 +2268,10 @@
     <message>
         <source>largest stable gains</source>
         <translation>größte stabile Verstärkungen</translation>
+    </message>
+    <message>
+        <source>ρ − 1 (− stable, + unstable)</source>
+        <translation>ρ − 1 (− stabil, + instabil)</translation>
     </message>
 </context>
 <context>

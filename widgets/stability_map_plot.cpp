@@ -125,7 +125,8 @@ void showStabilityMap(QCustomPlot& plot, const StabilityMap& map, const Stabilit
   heat->setColorScale(scale);
   scale->setGradient(gradient);  // the scale hands its gradient to the map
   scale->setDataRange(QCPRange(-1.0, 1.0));
-  scale->axis()->setLabel(Tr::tr("ρ − 1: stable (−) · marginal (0) · unstable (+)"));
+  // short enough for the bar of a 1280×720 window's dock (the longer one was cut at both ends)
+  scale->axis()->setLabel(Tr::tr("ρ − 1 (− stable, + unstable)"));
   QSharedPointer<QCPAxisTickerText> ticks(new QCPAxisTickerText);
   ticks->addTick(-1.0, QStringLiteral("−1"));
   ticks->addTick(-2.0 / 3.0, QStringLiteral("−1e-3"));
