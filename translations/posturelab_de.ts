@@ -723,6 +723,10 @@
         <source>Phase plane</source>
         <translation>Phasenebene</translation>
     </message>
+    <message>
+        <source>Dock tabs</source>
+        <translation>Dock-Reiter</translation>
+    </message>
 </context>
 <context>
     <name>posturelab::gui::MessageStatusBar</name>

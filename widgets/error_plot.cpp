@@ -147,7 +147,7 @@ bool ErrorPlot::panelsSideBySide() const { return impl_->sideBySide; }
 
 void ErrorPlot::resizeEvent(QResizeEvent* event) {
   QWidget::resizeEvent(event);
-  arrangePanels(height() < kStackedMinHeight);
+  arrangePanels(height() < kStackedMinHeight && width() >= kSideBySideMinWidth);
 }
 
 void ErrorPlot::arrangePanels(bool sideBySide) {

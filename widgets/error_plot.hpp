@@ -45,11 +45,14 @@ class ErrorPlot : public QWidget {
   int visibleCurveCount() const;
   QCustomPlot* plot() const { return plot_; }
   /// True while the tip-error panel is right of the posture-error panel (the widget is shorter
-  /// than kStackedMinHeight), false while it is under it.
+  /// than kStackedMinHeight and at least kSideBySideMinWidth wide), false while it is under it.
   bool panelsSideBySide() const;
   /// Widget heights below this put the two panels side by side [px]: stacked, each had ≈ 60 px
   /// in a 1280×720 window, too little for its value axis label.
   static constexpr int kStackedMinHeight = 340;
+  /// Narrower widgets keep the panels stacked whatever their height [px]: side by side, each
+  /// time axis would have room for one tick label.
+  static constexpr int kSideBySideMinWidth = 600;
   QCheckBox* compareBox() const { return compareBox_; }
   QCheckBox* logScaleBox() const { return logBox_; }
 

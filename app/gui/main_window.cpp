@@ -14,6 +14,7 @@
 #include <QSettings>
 #include <QShowEvent>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QToolBar>
 #include <QTimer>
 #include <QToolButton>
@@ -435,6 +436,9 @@ void MainWindow::showEvent(QShowEvent* event) {
   if (height() < kTabbedPlotsBelowHeight) {
     tabifyDockWidget(torqueDock_, errorDock_);
     torqueDock_->raise();
+    // the dock areas' tab bars (made by the layout, the one emptied by this too) get a name
+    for (QTabBar* bar : findChildren<QTabBar*>(Qt::FindDirectChildrenOnly))
+      if (bar->accessibleName().isEmpty()) bar->setAccessibleName(tr("Dock tabs"));
   }
   const int right = std::min(kRightDockWidest, static_cast<int>(kRightDockShare * width()));
   const int bottom = static_cast<int>(kBottomDockShare * height());
