@@ -62,6 +62,10 @@ struct TorquePlot::Impl {
   /// the right, so that the bar is as narrow as its labels, not as wide as the note above it.
   QCPLayoutGrid* scaleHolder = nullptr;
   QCPLayoutElement* scaleFiller = nullptr;
+  /// Holds the limit legend beside the joints' on a short plot: [motorLegend; motorFiller], so
+  /// that its box is as tall as its entries, not as the joints' legend beside it.
+  QCPLayoutGrid* motorHolder = nullptr;
+  QCPLayoutElement* motorFiller = nullptr;
   bool legendBelow = false;
   /// The legend is on the right of a plot shorter than kLegendBelowMinHeight: one-line entries,
   /// and the limit legend beside the joints' instead of under it.
@@ -129,6 +133,9 @@ TorquePlot::TorquePlot(QWidget* parent) : QWidget(parent), impl_(std::make_uniqu
   impl_->scaleHolder = new QCPLayoutGrid;
   side->addElement(1, 0, impl_->scaleHolder);  // gives it the plot; arrangeSide places it
   impl_->scaleFiller = new QCPLayoutElement(plot_);
+  impl_->motorHolder = new QCPLayoutGrid;
+  side->addElement(2, 0, impl_->motorHolder);  // gives it the plot; arrangeSide places it
+  impl_->motorFiller = new QCPLayoutElement(plot_);
   // The heat map of a many-joint arm: τ coloured by joint (rows) and time (columns).
   impl_->heat = new QCPColorMap(plot_->xAxis, plot_->yAxis);
   impl_->heat->removeFromLegend();
@@ -287,8 +294,13 @@ void TorquePlot::arrangeSide() {
   for (QCPLayoutElement* element : {static_cast<QCPLayoutElement*>(plot_->legend),
                                     static_cast<QCPLayoutElement*>(impl_->motorLegend),
                                     static_cast<QCPLayoutElement*>(impl_->styleNote),
-                                    static_cast<QCPLayoutElement*>(impl_->scaleHolder), impl_->filler})
+                                    static_cast<QCPLayoutElement*>(impl_->scaleHolder),
+                                    static_cast<QCPLayoutElement*>(impl_->motorHolder), impl_->filler})
     if (element->layout() == side) side->take(element);
+  QCPLayoutGrid* motorHolder = impl_->motorHolder;
+  for (QCPLayoutElement* element : {static_cast<QCPLayoutElement*>(impl_->motorLegend), impl_->motorFiller})
+    if (element->layout() == motorHolder) motorHolder->take(element);
+  motorHolder->simplify();
   side->simplify();
   const bool heat = impl_->scale->visible();
   QList<double> stretch;
@@ -302,7 +314,10 @@ void TorquePlot::arrangeSide() {
   if (impl_->motorLegend->itemCount() > 0) {
     if (impl_->compactSide && row > 0) {
       // beside the joints' legend: the side's height is the taller of the two, not their sum
-      side->addElement(0, 1, impl_->motorLegend);
+      motorHolder->addElement(0, 0, impl_->motorLegend);
+      motorHolder->addElement(1, 0, impl_->motorFiller);
+      motorHolder->setRowStretchFactors({0.001, 1.0});
+      side->addElement(0, 1, motorHolder);
     } else {
       side->addElement(row++, 0, impl_->motorLegend);
       stretch << 0.001;
