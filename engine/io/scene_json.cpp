@@ -58,6 +58,12 @@ Result<SceneFile> parseSceneFileDocument(const nlohmann::ordered_json& document,
         return Failure{std::string(pointer) + ": " + resolved.error(), resolved.errorKind()};
       }
       file->scene = std::move(resolved).value();
+      // What reads the duration is checked again on the retimed T: a time step longer than the
+      // retimed path, or more steps than a run may take, is refused here rather than accepted
+      // and then saved into a file that does not load (fuzz_scene_loader's
+      // dt_longer_than_the_retimed_duration.json).
+      if (auto valid = validateSceneFile(*file); !valid)
+        return Failure{valid.error() + " (the retimed duration of this time-optimal path)", valid.errorKind()};
     }
     return file;
   } catch (const std::exception& error) {

@@ -309,6 +309,13 @@ class TestSceneJson : public QObject {
     });
     row("time-optimal without limits", "/timing/profile", "needs /arm/torque_limit",
         [](Json& d) { d["timing"] = {{"profile", "time-optimal"}}; });
+    // the file's duration (100 s) admits dt = 50 s, the retimed one (a few seconds) does not
+    row("dt longer than the retimed duration", "/simulation/dt", "the retimed duration of this time-optimal path",
+        [](Json& d) {
+          d["arm"]["torque_limit"] = 8.0;
+          d["timing"] = {{"profile", "time-optimal"}, {"torque_fraction", 0.8}, {"duration", 100.0}};
+          d["simulation"]["dt"] = 50.0;
+        });
     row("time-optimal against gravity", "/arm/torque_limit", "to hold the arm against gravity", [](Json& d) {
       d["arm"]["gravity"] = 9.81;
       d["arm"]["torque_limit"] = 1e-6;
