@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "widgets/curve_pen.hpp"
 #include "widgets/pixel_polyline.hpp"
 #include "widgets/view_palette.hpp"
 
@@ -354,8 +355,8 @@ QVector<LegendEntry> legendEntries(const WorkspaceFrame& f, const WorkspaceTrans
   if (!f.waypointArm.isEmpty())
     entries.push_back({Tr::tr("waypoint"), QPen(pal.waypointGhost, 5.0, Qt::SolidLine, Qt::RoundCap)});
   if (!f.curve.isEmpty()) entries.push_back({Tr::tr("serpenoid curve"), QPen(pal.curve, 1.5)});
-  if (!f.desiredTrail.isEmpty()) entries.push_back({Tr::tr("desired tip"), QPen(pal.desiredTrail, 1.6, Qt::DashLine)});
-  if (!f.actualTrail.isEmpty()) entries.push_back({Tr::tr("actual tip"), QPen(pal.actualTrail, 1.6)});
+  if (!f.desiredTrail.isEmpty()) entries.push_back({Tr::tr("desired tip"), curvePen(pal.desiredTrail, Qt::DashLine)});
+  if (!f.actualTrail.isEmpty()) entries.push_back({Tr::tr("actual tip"), curvePen(pal.actualTrail)});
   if (!f.drawnTipPath.isEmpty())
     entries.push_back({Tr::tr("drawn tip path"), QPen(f.drawnTipPathFailed ? pal.contact : pal.drawnTipPath, 1.6, Qt::DotLine)});
   if (!f.contactObstacles.isEmpty()) entries.push_back({Tr::tr("contact"), QPen(pal.contact, 5.0)});
@@ -707,13 +708,16 @@ void paintWorkspace(QPainter& p, const WorkspaceFrame& f, const WorkspaceTransfo
     if (n < 2) return;
     p.setBrush(Qt::NoBrush);
     for (const PixelPolylineRun& run : pixelPolyline(points, n, view, viewRect, kTrailTolerancePixels)) {
-      pen.setDashOffset(run.startLength / pen.widthF());
+      pen.setDashOffset(run.startLength / std::max(1.0, pen.widthF()));
       p.setPen(pen);
       p.drawPolyline(run.points);
     }
   };
-  trail(f.desiredTrail, QPen(pal.desiredTrail, 1.6, Qt::DashLine, Qt::RoundCap));
-  trail(f.actualTrail, QPen(pal.actualTrail, 1.6, Qt::SolidLine, Qt::RoundCap));
+  // One device pixel wide (widgets/curve_pen.hpp): a trail of a run at a small dt that
+  // oscillates keeps tens of thousands of zig-zag points after the merging, and Qt strokes and
+  // fills any wider pen (seconds of GUI thread where the 1-px line takes milliseconds).
+  trail(f.desiredTrail, curvePen(pal.desiredTrail, Qt::DashLine));
+  trail(f.actualTrail, curvePen(pal.actualTrail));
   if (!f.drawnTipPath.isEmpty()) {
     // The drawn tip path: a dotted polyline with a ring at every point.
     const QColor colour = f.drawnTipPathFailed ? pal.contact : pal.drawnTipPath;
