@@ -6,11 +6,12 @@
 ///
 /// Why not wider: Qt's raster engine draws a cosmetic pen of width ≤ 1 with its line
 /// rasterizer, while any other width strokes the polyline into an outline polygon and fills it.
-/// For the curves these plots hold (up to 4·kPlotColumns samples, min/max-decimated, so they
-/// zig-zag) that is some 50 times slower: a 1621×179 torque plot of 20 curves of 1601 samples
-/// replots in 5 ms with 1-px pens and in 240–340 ms with 1.2–2 px pens (antialiased or not), and
-/// the workbench's monkey (seed 1) saw one such replot hold the GUI thread for 1.2–2 s. Emphasis
-/// is by colour and dash, never by width.
+/// Measured: the torque dock's replot of the paper run (20 curves of 1601 samples, 900×300)
+/// takes 2.7 ms with 1-px pens and 23.9 ms with the 1.2-px pens it had (posturelab-bench
+/// --benchmark_filter=TorquePlotReplot); 20 synthetic zig-zag curves of the same length (what a
+/// min/max-decimated series looks like) took 5 ms against 240–340 ms in a scratch program at
+/// 1621×179, and the monkey (seed 1) saw one replot hold the GUI thread for 1.2–2 s. Emphasis is
+/// by colour and dash, never by width.
 
 #include <QColor>
 #include <QPen>

@@ -192,9 +192,9 @@ class TestGuiWidgetsPlots : public QObject {
     QCOMPARE_EQ(first->data()->at(0)->value, 0.0);
   }
 
-  // Pens wider than one device pixel go through Qt's stroker and a polygon fill: for 20
-  // min/max-decimated curves of 1601 samples that was 240–340 ms a replot instead of 5 ms, and
-  // held the GUI thread up to 2 s in the monkey (seed 1). Every curve of every view, every mode.
+  // Pens wider than one device pixel go through Qt's stroker and a polygon fill: for the paper
+  // run's 20 torque curves 23.9 ms a replot instead of 2.7 ms (BM_TorquePlotReplot), and up to
+  // 2 s of GUI thread in the monkey (seed 1). Every curve of every view, every mode.
   void everyCurveIsDrawnWithAOneDevicePixelPen() {
     TorquePlot torques;
     torques.resize(900, 300);
